@@ -1,0 +1,67 @@
+// osteon phantom: writes the built-in knee CT phantom, its truth labels and seeds.
+
+#include <sstream>
+
+#include "Command.h"
+#include "VolumeLoading.h"
+#include "io/LabelVolumeIO.h"
+#include "io/MarkupsJson.h"
+#include "io/VolumeIO.h"
+
+namespace osteon::app {
+namespace {
+
+struct PhantomOptions {
+  std::string output_dir = "osteon-out";
+  std::string name = "knee";
+};
+
+Status runPhantom(RunContext& context, const PhantomOptions& options) {
+  const phantom::PhantomParams& params = context.params.phantom;
+  std::ostringstream description;
+  description << params;
+  context.console.detail(description.str());
+
+  Stopwatch clock;
+  auto made = phantom::makeKneePhantom(params, context.console.progressBar());
+  context.console.endProgress();
+  if (!made) return made.error();
+  const double make_seconds = clock.seconds();
+
+  const std::filesystem::path dir(options.output_dir);
+  const std::filesystem::path ct_path = dir / (options.name + ".nrrd");
+  const std::filesystem::path truth_path = dir / (options.name + "-truth.seg.nrrd");
+  const std::filesystem::path seeds_path = dir / (options.name + "-seeds.mrk.json");
+  Stopwatch write_clock;
+  if (Status s = io::writeCtVolume(made->ct, ct_path); !s) return s;
+  if (Status s = io::writeLabelVolume(made->truth, truth_path); !s) return s;
+  if (Status s = io::writeSeeds(made->seeds, seeds_path); !s) return s;
+
+  Console& c = context.console;
+  c.info("knee phantom: " + describeGeometry(made->ct.geometry));
+  c.info("generated in " + formatSeconds(make_seconds) + ", written in " + formatSeconds(write_clock.seconds()));
+  c.info("bones:\n" + describeLabels(made->truth));
+  c.info("wrote " + describeWrittenFile(ct_path));
+  c.info("wrote " + describeWrittenFile(truth_path));
+  size_t seed_count = 0;
+  for (const BoneSeeds& b : made->seeds) seed_count += b.points_lps_mm.size();
+  c.info("wrote " + describeWrittenFile(seeds_path) + ", " + std::to_string(seed_count) + " seeds");
+  return {};
+}
+
+}  // namespace
+
+void addPhantomCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
+  auto options = std::make_shared<PhantomOptions>();
+  CLI::App* command = cli.add_subcommand(
+      "phantom", "Write the built-in synthetic knee CT (.nrrd), its truth labels (.seg.nrrd) and seeds (.mrk.json)");
+  command->add_option("-o,--output", options->output_dir, "output folder")->capture_default_str();
+  command->add_option("--name", options->name, "file name prefix")->capture_default_str();
+  addKeyOption(*command, context, "--seed", "phantom.seed", "random seed");
+  addKeyOption(*command, context, "--size", "phantom.size", "voxels X,Y,Z");
+  addKeyOption(*command, context, "--spacing", "phantom.spacing_mm", "voxel spacing X,Y,Z in mm");
+  addKeyOption(*command, context, "--noise", "phantom.noise_sigma_hu", "noise sigma in HU");
+  command->callback([&body, options] { body = [options](RunContext& c) { return runPhantom(c, *options); }; });
+}
+
+}  // namespace osteon::app

@@ -1,0 +1,94 @@
+// osteon: CT to labelled, closed bone models. Exit codes: 0 success, 2 bad input
+// or usage, 1 internal failure.
+
+#include <exception>
+#include <iostream>
+
+#include "Command.h"
+
+namespace osteon::app {
+
+Status RunContext::resolveParameters() {
+  if (!config_file.empty()) {
+    if (Status s = registry.loadYamlFile(config_file); !s) return s;
+    console.detail("config: " + config_file);
+  } else if (auto path = defaultConfigPath()) {
+    if (Status s = registry.loadYamlFile(*path); !s) return s;
+    console.detail("config: " + path->string());
+  } else {
+    console.detail("config: no config file found; using built-in defaults");
+  }
+  for (const std::string& a : assignments)
+    if (Status s = registry.setAssignment(a, "--set"); !s) return s;
+  for (const auto& [key, value, option] : option_overrides)
+    if (Status s = registry.set(key, value, option); !s) return s;
+  return {};
+}
+
+void addKeyOption(CLI::App& command, RunContext& context, const std::string& flag, const std::string& key,
+                  const std::string& help) {
+  command.add_option_function<std::string>(
+      flag, [&context, key, flag](const std::string& value) { context.option_overrides.emplace_back(key, value, flag); },
+      help + " (config key " + key + ")");
+}
+
+int run(int argc, char** argv) {
+  RunContext context;
+  registerParameters(context.registry, context.params);
+
+  CLI::App cli{"Osteon: CT scans to separate, labelled, closed 3D bone models.", "osteon"};
+  cli.require_subcommand(1);
+  cli.fallthrough();
+  bool quiet = false, verbose = false;
+  cli.add_flag("-q,--quiet", quiet, "print only warnings and errors");
+  cli.add_flag("-v,--verbose", verbose, "print parameters and details of each stage");
+  cli.add_option("--config", context.config_file, "YAML parameter file (default: config/osteon.yaml)");
+  cli.add_option("--set", context.assignments, "override a config key, e.g. --set phantom.seed=7 (repeatable)");
+  cli.add_flag_callback(
+      "--list-keys",
+      [&] {
+        std::cout << context.registry.describe();
+        throw CLI::Success();
+      },
+      "print every config key with its default and help, and exit");
+
+  CommandBody body;
+  addPhantomCommand(cli, context, body);
+  addInfoCommand(cli, context, body);
+  addConvertCommand(cli, context, body);
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    cli.exit(e);
+    return 2;
+  }
+  context.console.verbosity = quiet ? Verbosity::Quiet : verbose ? Verbosity::Verbose : Verbosity::Normal;
+
+  Status status = context.resolveParameters();
+  if (status) {
+    context.console.detail("parameters:\n" + context.registry.describe());
+    status = body(context);
+  }
+  context.console.endProgress();
+  if (!status) {
+    context.console.error(status.error().message);
+    return status.error().kind == ErrorKind::BadInput ? 2 : 1;
+  }
+  return 0;
+}
+
+}  // namespace osteon::app
+
+int main(int argc, char** argv) {
+  try {
+    return osteon::app::run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "osteon: error: out of memory\n";
+  } catch (const std::exception& e) {
+    std::cerr << "osteon: error: internal failure: " << e.what() << '\n';
+  }
+  return 1;
+}

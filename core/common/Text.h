@@ -1,0 +1,23 @@
+#pragma once
+// String helpers shared by the parsers.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace osteon {
+
+std::string trim(std::string_view s);
+std::string toLower(std::string_view s);
+std::string toUpper(std::string_view s);
+std::vector<std::string> split(std::string_view s, char separator);
+bool endsWith(std::string_view s, std::string_view suffix);
+// The numbers in s separated by `separator` (blanks around each are allowed); nullopt
+// if any is not a number.
+std::optional<std::vector<double>> parseNumbers(std::string_view s, char separator);
+// Everything from the first dot of the file name, lower case: "a/knee.seg.nrrd" → ".seg.nrrd".
+std::string compoundExtension(const std::filesystem::path& path);
+
+}  // namespace osteon

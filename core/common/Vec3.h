@@ -1,0 +1,42 @@
+#pragma once
+// Small fixed-size vector math for positions in LPS millimetres and voxel indices.
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+namespace osteon {
+
+using Vec3 = std::array<double, 3>;
+using Index3 = std::array<int64_t, 3>;
+// Row-major 3×3 matrix; as an image direction its columns are the unit vectors
+// of the i, j, k voxel axes in LPS.
+using Mat3 = std::array<std::array<double, 3>, 3>;
+
+inline constexpr Mat3 kIdentity3 = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+
+inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
+inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+inline Vec3 normalized(const Vec3& a) {
+  const double n = norm(a);
+  return n > 0 ? (1.0 / n) * a : a;
+}
+
+inline Vec3 operator*(const Mat3& m, const Vec3& v) {
+  return {dot(m[0], v), dot(m[1], v), dot(m[2], v)};
+}
+inline Mat3 transposed(const Mat3& m) {
+  Mat3 t{};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) t[r][c] = m[c][r];
+  return t;
+}
+inline Vec3 column(const Mat3& m, int c) { return {m[0][c], m[1][c], m[2][c]}; }
+
+}  // namespace osteon

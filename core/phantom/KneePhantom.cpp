@@ -1,0 +1,237 @@
+#include "phantom/KneePhantom.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <ostream>
+#include <random>
+
+#include "common/Parallel.h"
+#include "phantom/GaussianBlur.h"
+#include "phantom/ValueNoise.h"
+
+namespace osteon::phantom {
+namespace {
+
+constexpr double kSpeckRadiusMm = 0.8;
+constexpr double kSpeckHu = 2200;
+
+struct Sample {
+  Tissue tissue = Tissue::Air;
+  uint8_t label = 0;
+  float hu = -1000;
+};
+
+// Classifies one point of the noise-free phantom and gives its HU before blur.
+class Rasterizer {
+ public:
+  Rasterizer(const KneeAnatomy& anatomy, const std::vector<Vec3>& specks, uint64_t seed)
+      : anatomy_(anatomy), specks_(specks), texture_(splitMix64(seed)), coarse_(splitMix64(seed + 1)) {}
+
+  Sample at(const Vec3& p) const {
+    Sample s;
+    if (anatomy_.skinSdf(p) > 0) {
+      if (anatomy_.tableSdf(p) <= 0) {
+        s.tissue = Tissue::Table;
+        s.hu = static_cast<float>(450 + 260 * (texture_.fractal(p, 2.0) - 0.5));
+      }
+      return s;
+    }
+    double nearest[kBoneCount];
+    for (int b = 0; b < kBoneCount; ++b) {
+      const Bone bone = static_cast<Bone>(b);
+      nearest[b] = anatomy_.bounds(bone).contains(p) ? anatomy_.boneSdf(bone, p) : 1e3;
+      if (nearest[b] > 0) continue;
+      s.label = static_cast<uint8_t>(b + 1);
+      if (nearest[b] > -anatomy_.corticalThickness(bone, p)) {
+        s.tissue = Tissue::Cortical;
+        s.hu = static_cast<float>(std::clamp(1450 + 900 * (coarse_.fractal(p, 3.0) - 0.5), 1000.0, 1900.0));
+      } else if (anatomy_.inMedullaryCanal(bone, p)) {
+        s.tissue = Tissue::Marrow;
+        s.hu = static_cast<float>(-20 + 60 * (texture_.at(p, 2.0) - 0.5));
+      } else {
+        // Porous trabecular bone: contrast-stretched noise spanning 100–400 HU, so a
+        // bone threshold around 200–300 HU leaves holes inside the bone.
+        const double n = std::clamp(0.5 + 2.4 * (texture_.fractal(p, 1.6) - 0.5), 0.0, 1.0);
+        s.tissue = Tissue::Trabecular;
+        s.hu = static_cast<float>(100 + 300 * n);
+      }
+      return s;
+    }
+    for (const Vec3& c : specks_)
+      if (norm(p - c) <= kSpeckRadiusMm) {
+        s.tissue = Tissue::Speck;
+        s.hu = static_cast<float>(kSpeckHu);
+        return s;
+      }
+    const double femur = nearest[0], tibia = nearest[1], patella = nearest[3];
+    if (femur < 5.5 && (tibia < 5.5 || patella < 5.5)) {
+      s.tissue = Tissue::Cartilage;  // the joint spaces
+      s.hu = static_cast<float>(95 + 20 * (texture_.at(p, 2.0) - 0.5));
+    } else if (anatomy_.muscleSdf(p) > 0 || anatomy_.inFatPad(p)) {
+      s.tissue = Tissue::Fat;
+      s.hu = static_cast<float>(-100 + 20 * (texture_.at(p, 3.0) - 0.5));
+    } else {
+      s.tissue = Tissue::Muscle;
+      s.hu = static_cast<float>(50 + 20 * (coarse_.at(p, 4.0) - 0.5));
+    }
+    return s;
+  }
+
+ private:
+  const KneeAnatomy& anatomy_;
+  const std::vector<Vec3>& specks_;
+  ValueNoise texture_, coarse_;
+};
+
+// Bright specks in muscle, well away from bone and fat, and from each other.
+std::vector<Vec3> placeSpecks(const KneeAnatomy& anatomy, const VolumeGeometry& g, int count, uint64_t seed) {
+  std::mt19937_64 rng(splitMix64(seed + 2));
+  const Vec3 lo = g.indexToLps({0, 0, 0});
+  const Vec3 hi = g.indexToLps({double(g.size[0] - 1), double(g.size[1] - 1), double(g.size[2] - 1)});
+  std::uniform_real_distribution<double> ux(lo[0], hi[0]), uy(lo[1], hi[1]), uz(lo[2] + 3, hi[2] - 3);
+  std::vector<Vec3> specks;
+  for (int attempt = 0; attempt < 100000 && static_cast<int>(specks.size()) < count; ++attempt) {
+    const Vec3 p{ux(rng), uy(rng), uz(rng)};
+    if (anatomy.muscleSdf(p) > -6) continue;
+    bool ok = true;
+    for (int b = 0; b < kBoneCount && ok; ++b) ok = anatomy.boneSdf(static_cast<Bone>(b), p) > 8;
+    for (const Vec3& c : specks) ok = ok && norm(p - c) > 12;
+    if (ok) specks.push_back(p);
+  }
+  return specks;
+}
+
+// `per_bone` seeds per bone on voxel centres well inside the cortical shell, on
+// slices spread over the bone's extent.
+std::vector<BoneSeeds> pickSeeds(const Volume<uint8_t>& tissue, const LabelImage& labels, int per_bone,
+                                 uint64_t seed) {
+  const VolumeGeometry& g = labels.geometry;
+  std::mt19937_64 rng(splitMix64(seed + 3));
+  std::vector<BoneSeeds> out;
+  for (int b = 0; b < kBoneCount; ++b) {
+    const uint8_t label = static_cast<uint8_t>(b + 1);
+    BoneSeeds bone{KneeAnatomy::boneName(static_cast<Bone>(b)), {}, KneeAnatomy::boneColor(static_cast<Bone>(b))};
+    std::vector<int64_t> slices;
+    for (int64_t k = 0; k < g.size[2]; ++k) {
+      bool has = false;
+      for (int64_t n = 0; n < g.size[0] * g.size[1] && !has; ++n)
+        has = labels.voxels[static_cast<size_t>(k * g.size[0] * g.size[1] + n)] == label;
+      if (has) slices.push_back(k);
+    }
+    for (int s = 0; s < per_bone && !slices.empty(); ++s) {
+      const int64_t k = slices[static_cast<size_t>((s + 0.5) / per_bone * slices.size())];
+      // Cortical voxels of this bone whose in-plane neighbours are cortical too.
+      std::vector<Index3> candidates;
+      auto cortical = [&](int64_t i, int64_t j) {
+        return labels.at(i, j, k) == label && tissue.at(i, j, k) == static_cast<uint8_t>(Tissue::Cortical);
+      };
+      for (int64_t j = 1; j + 1 < g.size[1]; ++j)
+        for (int64_t i = 1; i + 1 < g.size[0]; ++i)
+          if (cortical(i, j) && cortical(i - 1, j) && cortical(i + 1, j) && cortical(i, j - 1) && cortical(i, j + 1))
+            candidates.push_back({i, j, k});
+      if (candidates.empty()) continue;
+      const Index3 v = candidates[std::uniform_int_distribution<size_t>(0, candidates.size() - 1)(rng)];
+      bone.points_lps_mm.push_back(g.indexToLps({double(v[0]), double(v[1]), double(v[2])}));
+    }
+    out.push_back(std::move(bone));
+  }
+  return out;
+}
+
+}  // namespace
+
+VolumeGeometry PhantomParams::geometry() const {
+  VolumeGeometry g;
+  g.size = size;
+  for (int a = 0; a < 3; ++a) {
+    g.spacing_mm[a] = spacing_mm[a] > 0 ? spacing_mm[a] : field_of_view_mm[a] / static_cast<double>(size[a]);
+    // Centre the grid on the knee: voxel centres symmetric about the origin.
+    g.origin_lps_mm[a] = -0.5 * static_cast<double>(size[a] - 1) * g.spacing_mm[a];
+  }
+  return g;
+}
+
+std::ostream& operator<<(std::ostream& out, const PhantomParams& p) {
+  const VolumeGeometry g = p.geometry();
+  return out << "phantom: size " << p.size[0] << "x" << p.size[1] << "x" << p.size[2] << ", spacing "
+             << g.spacing_mm[0] << "x" << g.spacing_mm[1] << "x" << g.spacing_mm[2] << " mm, seed " << p.seed
+             << ", noise " << p.noise_sigma_hu << " HU, blur " << p.blur_sigma_mm << " mm, " << p.seeds_per_bone
+             << " seeds/bone, " << p.speck_count << " specks, gaps femur-tibia "
+             << p.anatomy.femur_tibia_gap_mm << " / femur-patella " << p.anatomy.femur_patella_gap_mm
+             << " / tibia-fibula " << p.anatomy.tibia_fibula_gap_mm << " mm";
+}
+
+const char* tissueName(Tissue tissue) {
+  static constexpr const char* kNames[] = {"air",      "fat",        "muscle", "cartilage", "cortical",
+                                           "trabecular", "marrow", "table",  "speck"};
+  return kNames[static_cast<int>(tissue)];
+}
+
+Status validate(const PhantomParams& p) {
+  for (int a = 0; a < 3; ++a) {
+    if (p.size[a] < 8 || p.size[a] > 4096) return badInput("phantom.size: each axis must be 8 to 4096 voxels");
+    if (p.spacing_mm[a] < 0) return badInput("phantom.spacing_mm: must be positive, or 0 to derive it");
+    if (!(p.field_of_view_mm[a] > 0)) return badInput("phantom.field_of_view_mm: must be positive");
+  }
+  if (p.noise_sigma_hu < 0) return badInput("phantom.noise_sigma_hu: must not be negative");
+  if (p.blur_sigma_mm < 0) return badInput("phantom.blur_sigma_mm: must not be negative");
+  if (p.seeds_per_bone < 1) return badInput("phantom.seeds_per_bone: must be at least 1");
+  if (p.speck_count < 0) return badInput("phantom.speck_count: must not be negative");
+  return {};
+}
+
+Expected<KneePhantom> makeKneePhantom(const PhantomParams& params, const ProgressFn& progress) {
+  if (Status s = validate(params); !s) return s.error();
+  const VolumeGeometry g = params.geometry();
+  const KneeAnatomy anatomy(params.anatomy);
+
+  KneePhantom phantom;
+  phantom.speck_centres_lps_mm = placeSpecks(anatomy, g, params.speck_count, params.seed);
+  const Rasterizer rasterizer(anatomy, phantom.speck_centres_lps_mm, params.seed);
+
+  std::vector<float> hu(static_cast<size_t>(g.voxelCount()));
+  phantom.tissue = Volume<uint8_t>(g);
+  phantom.truth.image = LabelImage(g);
+  std::atomic<int64_t> slices_done{0};
+  std::mutex progress_mutex;
+  parallelFor(0, g.size[2], [&](int64_t k) {
+    for (int64_t j = 0; j < g.size[1]; ++j)
+      for (int64_t i = 0; i < g.size[0]; ++i) {
+        const Sample s = rasterizer.at(g.indexToLps({double(i), double(j), double(k)}));
+        const size_t o = static_cast<size_t>(g.offset(i, j, k));
+        hu[o] = s.hu;
+        phantom.tissue.voxels[o] = static_cast<uint8_t>(s.tissue);
+        phantom.truth.image.voxels[o] = s.label;
+      }
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    report(progress, "phantom: anatomy", 0.8 * static_cast<double>(++slices_done) / g.size[2]);
+  });
+
+  report(progress, "phantom: partial-volume blur", 0.8);
+  gaussianBlur(hu, g, params.blur_sigma_mm);
+  report(progress, "phantom: noise", 0.9);
+
+  phantom.ct = CtVolume(g);
+  parallelFor(0, g.size[2], [&](int64_t k) {
+    // One generator per slice, seeded from (seed, slice): independent of threading.
+    std::mt19937_64 rng(splitMix64(params.seed * 0x100000001b3ULL + static_cast<uint64_t>(k)));
+    std::normal_distribution<float> noise(0.0f, static_cast<float>(params.noise_sigma_hu));
+    const size_t begin = static_cast<size_t>(k * g.size[0] * g.size[1]);
+    const size_t end = begin + static_cast<size_t>(g.size[0] * g.size[1]);
+    for (size_t o = begin; o < end; ++o) {
+      const float v = hu[o] + (params.noise_sigma_hu > 0 ? noise(rng) : 0.0f);
+      phantom.ct.voxels[o] = static_cast<int16_t>(std::clamp(std::nearbyint(v), -1024.0f, 3071.0f));
+    }
+  });
+
+  for (int b = 0; b < kBoneCount; ++b)
+    phantom.truth.table.labels.push_back({static_cast<uint8_t>(b + 1), KneeAnatomy::boneName(static_cast<Bone>(b)),
+                                          KneeAnatomy::boneColor(static_cast<Bone>(b))});
+  phantom.seeds = pickSeeds(phantom.tissue, phantom.truth.image, params.seeds_per_bone, params.seed);
+  report(progress, "phantom: done", 1.0);
+  return phantom;
+}
+
+}  // namespace osteon::phantom

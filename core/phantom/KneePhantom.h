@@ -1,0 +1,52 @@
+#pragma once
+// The built-in default data: a synthetic knee CT with its ground truth.
+// Defaults follow the knee CT of the paper Osteon reproduces: 512×512 pixels,
+// 156 slices 0.675 mm apart, a 180 mm field of view.
+
+#include <cstdint>
+#include <iosfwd>
+#include <vector>
+
+#include "common/BoneSeeds.h"
+#include "common/Expected.h"
+#include "common/LabelTable.h"
+#include "common/Progress.h"
+#include "common/Volume.h"
+#include "phantom/KneeAnatomy.h"
+
+namespace osteon::phantom {
+
+struct PhantomParams {
+  Index3 size{512, 512, 156};                 // voxels along x, y, z
+  Vec3 field_of_view_mm{180.0, 180.0, 105.3};  // extent covered when spacing_mm is 0
+  Vec3 spacing_mm{0, 0, 0};                   // voxel spacing; 0 on an axis = field of view / size
+  uint64_t seed = 1;                          // same seed, same phantom, on any machine and thread count
+  double noise_sigma_hu = 30.0;               // Gaussian noise added after the blur, HU
+  double blur_sigma_mm = 0.5;                 // partial-volume blur (scanner PSF), mm; 0 = none
+  int seeds_per_bone = 3;                     // seeds written per bone, spread over its slices
+  int speck_count = 8;                        // bright noise specks in the muscle
+  AnatomyParams anatomy;
+
+  VolumeGeometry geometry() const;  // centred on the knee, identity direction
+};
+std::ostream& operator<<(std::ostream& out, const PhantomParams& params);
+
+// Tissue classes of the noise-free phantom, one per voxel.
+enum class Tissue : uint8_t { Air, Fat, Muscle, Cartilage, Cortical, Trabecular, Marrow, Table, Speck };
+inline constexpr int kTissueCount = 9;
+const char* tissueName(Tissue tissue);
+
+struct KneePhantom {
+  CtVolume ct;                 // int16 HU, blurred and noisy
+  LabelledVolume truth;        // femur = 1, tibia = 2, fibula = 3, patella = 4
+  Volume<uint8_t> tissue;      // a Tissue per voxel
+  std::vector<BoneSeeds> seeds;             // voxel centres in mid-cortex, per bone
+  std::vector<Vec3> speck_centres_lps_mm;
+};
+
+// Errors name the parameter at fault.
+Status validate(const PhantomParams& params);
+
+Expected<KneePhantom> makeKneePhantom(const PhantomParams& params, const ProgressFn& progress = {});
+
+}  // namespace osteon::phantom

@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Test helpers: synthetic DICOM and image files, temporary folders, volume checks.
+add_library(osteon_test_support STATIC support/SyntheticDicom.cpp support/TempDir.cpp support/VolumeChecks.cpp
+                                       support/SharedData.cpp)
+target_include_directories(osteon_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(osteon_test_support PRIVATE OSTEON_SHARED_DATA_DIR="${OSTEON_SHARED_DATA_DIR}")
+target_link_libraries(osteon_test_support PUBLIC osteon_common GTest::gtest PRIVATE osteon_gdcm osteon_warnings)
+
+# osteon_test(NAME SOURCES... LIBS libs...): one gtest executable, each test case
+# registered with ctest.
+function(osteon_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} osteon_test_support GTest::gtest_main osteon_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OSTEON_CONFIG=${OSTEON_CONFIG_DIR}/osteon.yaml")
+endfunction()
+
+osteon_test(common_tests SOURCES common/VolumeTest.cpp common/TextTest.cpp common/AtomicFileTest.cpp
+            LIBS osteon_common)
+osteon_test(config_tests SOURCES config/ParameterRegistryTest.cpp LIBS osteon_config)
+osteon_test(io_tests SOURCES io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp
+            io/MarkupsJsonTest.cpp io/RealCtTest.cpp LIBS osteon_io)
+osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io)
+osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp LIBS osteon_cli)
+target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
+                                             OSTEON_CONFIG_FILE="${OSTEON_CONFIG_DIR}/osteon.yaml")
+add_dependencies(app_tests osteon)

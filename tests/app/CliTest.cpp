@@ -1,0 +1,127 @@
+// The osteon executable as a user meets it: exit codes, one-line errors, files.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <sys/wait.h>
+
+#include "support/TempDir.h"
+
+namespace osteon {
+namespace {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CommandResult osteon(const std::string& arguments) {
+  const std::string command = std::string(OSTEON_EXECUTABLE) + " " + arguments + " 2>&1";
+  CommandResult run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer{};
+  size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+int countLines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, HelpOnEverySubcommandExitsZero) {
+  for (const char* args : {"--help", "phantom --help", "info --help", "convert --help"}) {
+    const CommandResult r = osteon(args);
+    EXPECT_EQ(r.exit_code, 0) << args;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << args;
+  }
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(osteon("").exit_code, 2);
+  EXPECT_EQ(osteon("frobnicate").exit_code, 2);
+  EXPECT_EQ(osteon("info").exit_code, 2) << "missing input";
+  EXPECT_EQ(osteon("phantom --no-such-flag").exit_code, 2);
+}
+
+TEST(Cli, MissingInputIsOneLineNamingThePathAndExitsTwo) {
+  const CommandResult r = osteon("info /nonexistent/scan.nrrd");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output, "osteon: error: /nonexistent/scan.nrrd: no such file or folder\n");
+}
+
+TEST(Cli, UnknownConfigKeyAndOutOfRangeValueNameTheKey) {
+  test::TempDir dir;
+  CommandResult r = osteon("--set phantom.nosie=3 phantom -o " + dir.path().string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("unknown key 'phantom.nosie'"), std::string::npos) << r.output;
+  r = osteon("phantom --noise -5 -o " + dir.path().string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("phantom.noise_sigma_hu"), std::string::npos) << r.output;
+  EXPECT_EQ(countLines(r.output), 1) << r.output;
+  EXPECT_TRUE(test::listFolder(dir.path()).empty()) << "nothing written on bad input";
+}
+
+TEST(Cli, BadConfigFileIsNamed) {
+  test::TempDir dir;
+  test::writeBytes(dir / "bad.yaml", "phantom:\n  seed: [1\n");
+  const CommandResult r = osteon("--config " + (dir / "bad.yaml").string() + " phantom -o " + dir.path().string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("bad.yaml"), std::string::npos) << r.output;
+}
+
+TEST(Cli, PhantomWritesCtTruthAndSeedsThatInfoAndConvertRead) {
+  test::TempDir dir;
+  const std::string out = dir.path().string();
+  CommandResult r = osteon("phantom --size 64,64,24 --seed 5 -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(test::listFolder(dir.path()),
+            (std::vector<std::string>{"knee-seeds.mrk.json", "knee-truth.seg.nrrd", "knee.nrrd"}));
+  EXPECT_NE(r.output.find("femur"), std::string::npos);
+
+  r = osteon("info " + out + "/knee.nrrd");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("size 64 x 64 x 24"), std::string::npos) << r.output;
+
+  r = osteon("info " + out + "/knee-truth.seg.nrrd");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("patella"), std::string::npos) << r.output;
+
+  r = osteon("convert " + out + "/knee-truth.seg.nrrd -o " + out + "/truth.nii.gz");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = osteon("info " + out + "/truth.nii.gz");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("tibia"), std::string::npos) << "names survive through the colour table";
+}
+
+TEST(Cli, QuietPrintsNothingOnSuccess) {
+  test::TempDir dir;
+  const CommandResult r = osteon("--quiet phantom --size 32,32,12 -o " + dir.path().string());
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.output, "");
+}
+
+TEST(Cli, VerbosePrintsTheParameters) {
+  test::TempDir dir;
+  const CommandResult r = osteon("-v phantom --size 32,32,12 -o " + dir.path().string());
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("phantom.seed = 1"), std::string::npos) << r.output;
+}
+
+TEST(Cli, CorruptInputExitsTwoWithoutACrash) {
+  test::TempDir dir;
+  test::writeBytes(dir / "x.nii.gz", "\x1f\x8b garbage");
+  const CommandResult r = osteon("convert " + (dir / "x.nii.gz").string() + " -o " + (dir / "y.nrrd").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("x.nii.gz"), std::string::npos);
+  EXPECT_EQ(test::listFolder(dir.path()), std::vector<std::string>{"x.nii.gz"});
+}
+
+}  // namespace
+}  // namespace osteon

@@ -1,0 +1,44 @@
+// The real CT series in ../shared/data. Fails (not skips) under CI when missing.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "io/VolumeIO.h"
+#include "support/SharedData.h"
+
+namespace osteon::io {
+namespace {
+
+TEST(RealCt, ReadsAs512x512x134WithHounsfieldUnitsInPositionOrder) {
+  OSTEON_REQUIRE_REAL_CT(folder);
+  auto r = readCtVolume(folder);
+  ASSERT_TRUE(r) << r.error().message;
+  const VolumeGeometry& g = r->volume.geometry;
+  EXPECT_EQ(g.size, (Index3{512, 512, 134}));
+  EXPECT_NEAR(g.spacing_mm[0], 1.074, 0.01);
+  EXPECT_NEAR(g.spacing_mm[1], 1.074, 0.01);
+  EXPECT_NEAR(g.spacing_mm[2], 3.0, 0.01);
+  const auto [lo, hi] = std::minmax_element(r->volume.voxels.begin(), r->volume.voxels.end());
+  EXPECT_GE(*lo, -1100);
+  EXPECT_LE(*lo, -900);
+  EXPECT_GE(*hi, 1500);
+  EXPECT_LE(*hi, 3100);
+  EXPECT_EQ(r->modality, "CT");
+
+  // Slices in position order: the k axis points along the slice normal, and
+  // every slice lies one spacing further along it.
+  const Vec3 normal = column(g.direction, 2);
+  const Vec3 first = g.indexToLps({0, 0, 0}), last = g.indexToLps({0, 0, 133});
+  EXPECT_NEAR(dot(last - first, normal), 133 * 3.0, 0.5);
+
+  // Air outside the body is about −1000 HU, and so is most of the corner voxels.
+  EXPECT_LT(r->volume.at(2, 2, 67), -900);
+  // The only non-image files (LICENSE.txt, CITATION.txt) are left out with a warning.
+  ASSERT_EQ(r->warnings.size(), 1u);
+  EXPECT_NE(r->warnings[0].find("left out 2"), std::string::npos) << r->warnings[0];
+}
+
+}  // namespace
+}  // namespace osteon::io

@@ -1,0 +1,34 @@
+#pragma once
+// Small DICOM CT slices written with GDCM, for reader tests.
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/Vec3.h"
+
+namespace osteon::test {
+
+struct DicomSliceSpec {
+  int rows = 6, columns = 8;
+  Vec3 position{0, 0, 0};                               // ImagePositionPatient, mm
+  std::array<double, 6> orientation{1, 0, 0, 0, 1, 0};  // row direction, column direction
+  double row_spacing = 0.5, column_spacing = 0.75;      // PixelSpacing, mm
+  double slope = 1.0, intercept = -1024.0;
+  std::string modality = "CT";
+  std::string series_uid = "1.2.826.0.1.3680043.9.7777.1";
+  std::vector<int16_t> stored;  // rows × columns stored values, row by row; empty = zeros
+  bool jpeg2000_lossless = false;
+};
+
+void writeDicomSlice(const std::filesystem::path& path, const DicomSliceSpec& spec);
+
+// Replaces one tag's value in an existing file, e.g. (0x0028, 0x0030) "0\0".
+void overrideDicomTag(const std::filesystem::path& path, uint16_t group, uint16_t element, const std::string& value);
+
+// Cuts a file to `fraction` of its length.
+void truncateFile(const std::filesystem::path& path, double fraction);
+
+}  // namespace osteon::test

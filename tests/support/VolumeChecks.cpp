@@ -1,0 +1,76 @@
+#include "support/VolumeChecks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+namespace osteon::test {
+
+std::vector<int32_t> labelComponents(const VolumeGeometry& g, const std::vector<bool>& mask, int32_t& count) {
+  std::vector<int32_t> ids(mask.size(), 0);
+  std::vector<int64_t> stack;
+  count = 0;
+  const int64_t nx = g.size[0], ny = g.size[1], nz = g.size[2];
+  for (int64_t start = 0; start < static_cast<int64_t>(mask.size()); ++start) {
+    if (!mask[start] || ids[start]) continue;
+    ids[start] = ++count;
+    stack.push_back(start);
+    while (!stack.empty()) {
+      const int64_t o = stack.back();
+      stack.pop_back();
+      const int64_t i = o % nx, j = (o / nx) % ny, k = o / (nx * ny);
+      const int64_t neighbours[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k},
+                                        {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
+      for (const auto& n : neighbours) {
+        if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[0] >= nx || n[1] >= ny || n[2] >= nz) continue;
+        const int64_t q = (n[2] * ny + n[1]) * nx + n[0];
+        if (mask[q] && !ids[q]) {
+          ids[q] = count;
+          stack.push_back(q);
+        }
+      }
+    }
+  }
+  return ids;
+}
+
+double minimumGapMm(const LabelImage& labels, uint8_t a, uint8_t b) {
+  // Bucket the boundary voxels of `a` in a grid of 4 mm cells, then look up the
+  // cells around each boundary voxel of `b`.
+  const VolumeGeometry& g = labels.geometry;
+  constexpr double kCell = 4.0;
+  auto boundary = [&](uint8_t label) {
+    std::vector<Vec3> points;
+    for (int64_t k = 0; k < g.size[2]; ++k)
+      for (int64_t j = 0; j < g.size[1]; ++j)
+        for (int64_t i = 0; i < g.size[0]; ++i) {
+          if (labels.at(i, j, k) != label) continue;
+          bool edge = false;
+          const int64_t n[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k}, {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
+          for (const auto& q : n) edge = edge || !g.contains({q[0], q[1], q[2]}) || labels.at(q[0], q[1], q[2]) != label;
+          if (edge) points.push_back(g.indexToLps({double(i), double(j), double(k)}));
+        }
+    return points;
+  };
+  const std::vector<Vec3> pa = boundary(a), pb = boundary(b);
+  auto key = [&](const Vec3& p, int dx, int dy, int dz) {
+    const int64_t x = static_cast<int64_t>(std::floor(p[0] / kCell)) + dx;
+    const int64_t y = static_cast<int64_t>(std::floor(p[1] / kCell)) + dy;
+    const int64_t z = static_cast<int64_t>(std::floor(p[2] / kCell)) + dz;
+    return (x * 73856093) ^ (y * 19349663) ^ (z * 83492791);
+  };
+  std::unordered_multimap<int64_t, size_t> grid;
+  for (size_t i = 0; i < pa.size(); ++i) grid.emplace(key(pa[i], 0, 0, 0), i);
+  double best = std::numeric_limits<double>::infinity();
+  for (const Vec3& p : pb)
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto range = grid.equal_range(key(p, dx, dy, dz));
+          for (auto it = range.first; it != range.second; ++it) best = std::min(best, norm(pa[it->second] - p));
+        }
+  return best;
+}
+
+}  // namespace osteon::test
