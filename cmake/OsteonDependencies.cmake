@@ -1,5 +1,6 @@
 # Third-party packages, all from Debian 12 (scripts/install-deps.sh installs them).
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKCommon ITKIOImageBase ITKIOGDCM ITKIONRRD ITKIONIFTI ITKIOMeta)
 find_package(GDCM REQUIRED)

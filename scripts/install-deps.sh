@@ -9,7 +9,7 @@ packages=(
   libopenscenegraph-dev openscenegraph        # OSG 3.6 + osgviewer/osgconv
   libinsighttoolkit5-dev libgdcm-dev          # ITK 5.2 with GDCM for DICOM
   libfcl-dev                                  # FCL 0.7 proximity queries
-  libboost-dev
+  libboost-dev zlib1g-dev
   libyaml-cpp-dev                             # config/ files
   nlohmann-json3-dev                          # .mrk.json, reports
   libcli11-dev                                # osteon's subcommand CLI

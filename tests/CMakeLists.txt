@@ -20,7 +20,7 @@ endfunction()
 osteon_test(common_tests SOURCES common/VolumeTest.cpp common/TextTest.cpp common/AtomicFileTest.cpp
             LIBS osteon_common)
 osteon_test(config_tests SOURCES config/ParameterRegistryTest.cpp LIBS osteon_config)
-osteon_test(io_tests SOURCES io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp
+osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp
             io/MarkupsJsonTest.cpp io/RealCtTest.cpp LIBS osteon_io)
 osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp LIBS osteon_cli)

@@ -16,11 +16,14 @@
 #include <gdcmDirectory.h>
 #include <gdcmScanner.h>
 #include <gdcmTag.h>
+#include <gdcmTrace.h>
 #include <itkGDCMImageIO.h>
 #include <itkImage.h>
 #include <itkImageFileReader.h>
 
 #include "common/Text.h"
+#include "io/DicomIntegrity.h"
+#include "io/LibraryMessages.h"
 
 namespace osteon::io {
 namespace {
@@ -34,7 +37,6 @@ const gdcm::Tag kRows(0x0028, 0x0010);
 const gdcm::Tag kColumns(0x0028, 0x0011);
 const gdcm::Tag kPixelSpacing(0x0028, 0x0030);
 const gdcm::Tag kNumberOfFrames(0x0028, 0x0008);
-const gdcm::Tag kPixelData(0x7fe0, 0x0010);
 
 struct SliceHeader {
   std::filesystem::path file;
@@ -70,20 +72,38 @@ Status scanFolder(const std::filesystem::path& folder, FolderScan& scan) {
   gdcm::Directory::FilenamesType files = directory.GetFilenames();
   if (files.empty()) return badInput(name + ": folder is empty");
   std::sort(files.begin(), files.end());
-  for (const gdcm::Tag& t : {kSeriesUid, kSeriesDescription, kModality, kImagePosition, kImageOrientation, kRows,
-                             kColumns, kPixelSpacing, kNumberOfFrames, kPixelData})
-    scan.scanner.AddTag(t);
-  if (!scan.scanner.Scan(files)) return internalError(name + ": scanning the DICOM headers failed");
+  // GDCM reports through its own trace output; we report through our errors.
+  gdcm::Trace::WarningOff();
+  gdcm::Trace::ErrorOff();
+  itk::Object::GlobalWarningDisplayOff();
 
+  // Only structurally sound DICOM files reach GDCM (see DicomIntegrity.h). A
+  // broken file that claims to be DICOM fails the read; anything else (LICENSE.txt,
+  // thumbnails) is left out.
+  gdcm::Directory::FilenamesType dicom_files;
   for (const std::string& file : files) {
+    auto probe = probeDicomFile(file);
+    if (!probe) return probe.error();
+    if (*probe == DicomProbe::WellFormed) {
+      dicom_files.push_back(file);
+    } else if (*probe == DicomProbe::NotDicom && hasDicomExtension(file)) {
+      return badInput(file + ": not a DICOM file (no 'DICM' marker at byte 128): corrupt or truncated");
+    } else {
+      ++scan.ignored_files;
+    }
+  }
+  for (const gdcm::Tag& t : {kSeriesUid, kSeriesDescription, kModality, kImagePosition, kImageOrientation, kRows,
+                             kColumns, kPixelSpacing, kNumberOfFrames})
+    scan.scanner.AddTag(t);
+  if (!dicom_files.empty() && !scan.scanner.Scan(dicom_files))
+    return internalError(name + ": scanning the DICOM headers failed");
+
+  for (const std::string& file : dicom_files) {
     const std::filesystem::path p(file);
     const bool readable = scan.scanner.IsKey(file.c_str());
-    const std::string uid = readable ? valueOf(scan.scanner, file, kSeriesUid) : std::string();
-    if (!readable || uid.empty()) {
-      // A file that says it is DICOM but cannot be parsed is a corrupt series;
-      // anything else (LICENSE.txt, DICOMDIR, thumbnails) is left out.
-      if (hasDicomExtension(p) && !readable)
-        return badInput(file + ": corrupt or truncated DICOM file (its header cannot be parsed)");
+    if (!readable) return badInput(file + ": corrupt DICOM file (its header cannot be parsed)");
+    const std::string uid = valueOf(scan.scanner, file, kSeriesUid);
+    if (uid.empty()) {  // DICOMDIR, structured reports: no image series
       ++scan.ignored_files;
       continue;
     }
@@ -225,10 +245,8 @@ Status readSlice(const SliceHeader& slice, int16_t* out) {
   try {
     reader->Update();
   } catch (const itk::ExceptionObject& e) {
-    std::string why = e.GetDescription();
-    why = trim(why.substr(0, why.find('\n')));
-    return badInput(slice.file.string() + ": cannot decode the pixel data (truncated, corrupt or an unsupported "
-                    "compression): " + why);
+    return badInput(slice.file.string() + ": cannot decode the pixel data (corrupt, or an unsupported "
+                    "compression): " + mostSpecificLine(e.GetDescription()));
   }
   const SliceImage* image = reader->GetOutput();
   const auto size = image->GetLargestPossibleRegion().GetSize();

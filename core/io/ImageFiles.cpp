@@ -19,17 +19,13 @@
 
 #include "common/AtomicFile.h"
 #include "common/Text.h"
+#include "io/NiftiIntegrity.h"
+#include "io/LibraryMessages.h"
 
 namespace osteon::io {
 namespace {
 
-// The first line of an ITK exception's description: ITK appends source locations.
-std::string describe(const itk::ExceptionObject& e) {
-  std::string text = e.GetDescription();
-  const size_t nl = text.find('\n');
-  if (nl != std::string::npos) text.resize(nl);
-  return trim(text);
-}
+std::string describe(const itk::ExceptionObject& e) { return mostSpecificLine(e.GetDescription()); }
 
 itk::ImageIOBase::Pointer makeImageIO(ImageFormat format) {
   switch (format) {
@@ -55,6 +51,9 @@ Expected<std::pair<itk::ImageIOBase::Pointer, VolumeGeometry>> readHeader(const 
   const std::string name = path.string();
   auto format = imageFormatOf(path, false);
   if (!format) return format.error();
+  itk::Object::GlobalWarningDisplayOff();  // problems come back as our errors, not on stderr
+  if (*format == ImageFormat::Nifti)
+    if (Status s = checkNiftiFile(path); !s) return s.error();
   itk::ImageIOBase::Pointer io = makeImageIO(*format);
   if (!io->CanReadFile(name.c_str()))
     return badInput(name + ": not a readable " + formatName(*format) + " file (corrupt or wrong format)");

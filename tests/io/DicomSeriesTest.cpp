@@ -24,7 +24,7 @@ DicomSliceSpec sliceAt(double z, int k) {
 
 // Writes `count` axial slices 2 mm apart, named so that file-name order is the
 // reverse of position order.
-void writeAxialSeries(const std::filesystem::path& dir, int count, const std::string& uid = "1.2.3.4") {
+void writeAxialSeries(const std::filesystem::path& dir, int count, const std::string& uid = DicomSliceSpec{}.series_uid) {
   for (int k = 0; k < count; ++k) {
     DicomSliceSpec s = sliceAt(10.0 + 2.0 * k, k);
     s.series_uid = uid;

@@ -127,6 +127,26 @@ TEST(ImageFilesErrors, TruncatedGzipNifti) {
   EXPECT_NE(r.error().message.find("c.nii.gz"), std::string::npos);
 }
 
+TEST(ImageFilesErrors, TruncatedPlainNifti) {
+  TempDir dir;
+  ASSERT_TRUE(writeCtVolume(obliqueCt(), dir / "c.nii"));
+  const std::string bytes = test::readBytes(dir / "c.nii");
+  test::writeBytes(dir / "c.nii", bytes.substr(0, bytes.size() - 20));
+  auto r = readCtVolume(dir / "c.nii");
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("c.nii"), std::string::npos);
+}
+
+TEST(ImageFilesErrors, TruncatedGzipNrrd) {
+  TempDir dir;
+  ASSERT_TRUE(writeCtVolume(obliqueCt(), dir / "c.nrrd"));
+  const std::string bytes = test::readBytes(dir / "c.nrrd");
+  test::writeBytes(dir / "c.nrrd", bytes.substr(0, bytes.size() - 30));
+  auto r = readCtVolume(dir / "c.nrrd");
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("c.nrrd"), std::string::npos);
+}
+
 TEST(ImageFilesErrors, CorruptHeader) {
   TempDir dir;
   test::writeBytes(dir / "c.nrrd", "this is not a nrrd header at all\n\x01\x02");

@@ -51,6 +51,8 @@ struct BadMarkups {
   const char* message;
 };
 
+void PrintTo(const BadMarkups& b, std::ostream* out) { *out << b.message; }
+
 class MarkupsJsonErrors : public ::testing::TestWithParam<BadMarkups> {};
 
 TEST_P(MarkupsJsonErrors, AreOneLineNamingTheFileAndTheProblem) {

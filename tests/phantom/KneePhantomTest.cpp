@@ -28,24 +28,27 @@ const KneePhantom& defaultPhantom() {
   return phantom;
 }
 
+// Robust statistics: the blur mixes values across tissue borders, so the median
+// and the median absolute deviation describe a tissue better than mean and sd.
 struct Stats {
-  double mean = 0, sd = 0;
+  double median = 0, sd = 0;  // sd estimated as 1.4826 × MAD
   int64_t count = 0;
 };
 
 Stats huStats(const KneePhantom& p, Tissue tissue) {
+  std::vector<double> values;
+  for (size_t i = 0; i < p.ct.voxels.size(); ++i)
+    if (p.tissue.voxels[i] == static_cast<uint8_t>(tissue)) values.push_back(p.ct.voxels[i]);
   Stats s;
-  double sum = 0, sum2 = 0;
-  for (size_t i = 0; i < p.ct.voxels.size(); ++i) {
-    if (p.tissue.voxels[i] != static_cast<uint8_t>(tissue)) continue;
-    sum += p.ct.voxels[i];
-    sum2 += double(p.ct.voxels[i]) * p.ct.voxels[i];
-    ++s.count;
-  }
-  if (s.count) {
-    s.mean = sum / s.count;
-    s.sd = std::sqrt(std::max(0.0, sum2 / s.count - s.mean * s.mean));
-  }
+  s.count = static_cast<int64_t>(values.size());
+  if (values.empty()) return s;
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  s.median = median(values);
+  for (double& v : values) v = std::abs(v - s.median);
+  s.sd = 1.4826 * median(values);
   return s;
 }
 
@@ -91,10 +94,10 @@ TEST(KneePhantom, EveryBoneIsOneComponentWithCortexAndPorousInterior) {
 
   const Stats cortical = huStats(p, Tissue::Cortical);
   const Stats trabecular = huStats(p, Tissue::Trabecular);
-  EXPECT_GT(cortical.mean, 1000);
-  EXPECT_LT(cortical.mean, 1900);
-  EXPECT_GT(trabecular.mean, 100);
-  EXPECT_LT(trabecular.mean, 400);
+  EXPECT_GT(cortical.median, 1000);
+  EXPECT_LT(cortical.median, 1900);
+  EXPECT_GT(trabecular.median, 100);
+  EXPECT_LT(trabecular.median, 400);
   // The porous texture crosses typical bone thresholds: a 250 HU threshold keeps
   // some of the trabecular bone and loses some.
   int64_t above = 0, total = 0;
@@ -123,13 +126,13 @@ TEST(KneePhantom, CorticalShellIsOneToThreeMillimetresThick) {
 
 TEST(KneePhantom, SoftTissueAirAndTableHaveCtValues) {
   const KneePhantom& p = defaultPhantom();
-  EXPECT_NEAR(huStats(p, Tissue::Muscle).mean, 50, 10);
-  EXPECT_NEAR(huStats(p, Tissue::Fat).mean, -100, 15);
-  EXPECT_LT(huStats(p, Tissue::Air).mean, -950);
+  EXPECT_NEAR(huStats(p, Tissue::Muscle).median, 50, 10);
+  EXPECT_NEAR(huStats(p, Tissue::Fat).median, -100, 15);
+  EXPECT_LT(huStats(p, Tissue::Air).median, -950);
   const Stats table = huStats(p, Tissue::Table);
   EXPECT_GT(table.count, 1000);
-  EXPECT_GT(table.mean, 300);
-  EXPECT_LT(table.mean, 600);
+  EXPECT_GT(table.median, 300);
+  EXPECT_LT(table.median, 600);
   // Noise: the spread inside muscle is the configured sigma (texture adds a little).
   EXPECT_NEAR(huStats(p, Tissue::Muscle).sd, 30, 5);
 }
