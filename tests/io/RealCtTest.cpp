@@ -33,6 +33,18 @@ TEST(RealCt, ReadsAs512x512x134WithHounsfieldUnitsInPositionOrder) {
   const Vec3 first = g.indexToLps({0, 0, 0}), last = g.indexToLps({0, 0, 133});
   EXPECT_NEAR(dot(last - first, normal), 133 * 3.0, 0.5);
 
+  // Anatomy confirms the order: k grows towards the head (LPS +z), so the last
+  // slices cut through the air-filled lungs and the first through the pelvis.
+  EXPECT_GT(g.direction[2][2], 0.99);
+  auto air_fraction = [&](int64_t k) {
+    int64_t air = 0, all = 0;
+    for (int64_t j = 180; j < 300; ++j)
+      for (int64_t i = 130; i < 390; ++i, ++all) air += r->volume.at(i, j, k) < -500;
+    return double(air) / all;
+  };
+  EXPECT_GT(air_fraction(125), 0.3) << "chest (lungs) at the top";
+  EXPECT_LT(air_fraction(5), 0.15) << "pelvis at the bottom";
+
   // Air outside the body is about −1000 HU, and so is most of the corner voxels.
   EXPECT_LT(r->volume.at(2, 2, 67), -900);
   // The only non-image files (LICENSE.txt, CITATION.txt) are left out with a warning.

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The main job: installs what is missing, builds, generates the built-in knee
+# phantom and runs every pipeline stage that exists on it, writing into
+# osteon-out/ (or the folder given as $1), then prints a summary.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/build.sh > /tmp/osteon-build.log 2>&1 || { tail -30 /tmp/osteon-build.log; exit 1; }
+out="${1:-osteon-out}"
+osteon=build/app/osteon
+start=$EPOCHREALTIME
+elapsed() { awk -v a="$1" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.2f", b - a }'; }
+
+step() {
+  local name=$1; shift
+  local t0=$EPOCHREALTIME
+  echo "== $name: osteon $*"
+  "$osteon" "$@"
+  echo "   ($name: $(elapsed "$t0") s)"
+  echo
+}
+
+step phantom  phantom -o "$out"
+step info     info "$out/knee.nrrd"
+step labels   convert "$out/knee-truth.seg.nrrd" -o "$out/knee-truth.nii.gz"
+
+echo "== summary: files in $out"
+ls -l "$out" | awk 'NR > 1 {printf "   %-28s %10d bytes\n", $9, $5}'
+echo "   total $(elapsed "$start") s"
