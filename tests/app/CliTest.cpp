@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sys/wait.h>
 
+#include "support/SyntheticDicom.h"
 #include "support/TempDir.h"
 
 namespace osteon {
@@ -121,6 +122,44 @@ TEST(Cli, CorruptInputExitsTwoWithoutACrash) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("x.nii.gz"), std::string::npos);
   EXPECT_EQ(test::listFolder(dir.path()), std::vector<std::string>{"x.nii.gz"});
+}
+
+TEST(Cli, DicomFolderWithTwoSeriesIsListedAndOneCanBeChosen) {
+  test::TempDir dir;
+  for (int k = 0; k < 3; ++k) {
+    test::DicomSliceSpec s;
+    s.position = {0, 0, 2.0 * k};
+    s.series_uid = "1.2.3.30";
+    test::writeDicomSlice(dir / ("a" + std::to_string(k) + ".dcm"), s);
+  }
+  test::DicomSliceSpec other;
+  other.series_uid = "1.2.3.10";
+  test::writeDicomSlice(dir / "b.dcm", other);
+
+  CommandResult r = osteon("info " + dir.path().string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("size 8 x 6 x 3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1.2.3.10  1 slices"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning"), std::string::npos) << "says which series it read";
+
+  r = osteon("info --series 1.2.3.10 " + dir.path().string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("size 8 x 6 x 1"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BrokenDicomSeriesExitsTwoNamingTheFile) {
+  test::TempDir dir;
+  for (int k = 0; k < 3; ++k) {
+    test::DicomSliceSpec s;
+    s.position = {0, 0, 2.0 * k};
+    test::writeDicomSlice(dir / ("s" + std::to_string(k) + ".dcm"), s);
+  }
+  test::truncateFile(dir / "s1.dcm", 0.7);
+  const CommandResult r = osteon("convert " + dir.path().string() + " -o " + (dir / "ct.nrrd").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("s1.dcm"), std::string::npos) << r.output;
+  EXPECT_EQ(countLines(r.output), 1) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "ct.nrrd"));
 }
 
 }  // namespace
