@@ -19,7 +19,7 @@
 
 #include "common/AtomicFile.h"
 #include "common/Text.h"
-#include "io/NiftiIntegrity.h"
+#include "io/PayloadChecks.h"
 #include "io/LibraryMessages.h"
 
 namespace osteon::io {
@@ -54,6 +54,8 @@ Expected<std::pair<itk::ImageIOBase::Pointer, VolumeGeometry>> readHeader(const 
   itk::Object::GlobalWarningDisplayOff();  // problems come back as our errors, not on stderr
   if (*format == ImageFormat::Nifti)
     if (Status s = checkNiftiFile(path); !s) return s.error();
+  if (*format == ImageFormat::MetaImage)
+    if (Status s = checkMetaImageFile(path); !s) return s.error();
   itk::ImageIOBase::Pointer io = makeImageIO(*format);
   if (!io->CanReadFile(name.c_str()))
     return badInput(name + ": not a readable " + formatName(*format) + " file (corrupt or wrong format)");

@@ -1,11 +1,11 @@
-#include "io/NiftiIntegrity.h"
-
 #include <cstdint>
 #include <cstring>
 #include <system_error>
 #include <vector>
 
 #include <zlib.h>
+
+#include "io/PayloadChecks.h"
 
 namespace osteon::io {
 namespace {

@@ -116,36 +116,23 @@ TEST(ImageFilesErrors, TruncatedData) {
   expectBadInput(readCtVolume(dir / "t.nrrd"), "t.nrrd", "voxel data");
 }
 
-TEST(ImageFilesErrors, TruncatedGzipNifti) {
+// Writes a valid volume as `name`, drops `cut` bytes from its end, and expects the
+// reader to refuse it with a message naming the file.
+void expectTruncatedFileRefused(const std::string& name, size_t cut) {
   TempDir dir;
-  ASSERT_TRUE(writeCtVolume(obliqueCt(), dir / "c.nii.gz"));
-  const std::string bytes = test::readBytes(dir / "c.nii.gz");
-  test::writeBytes(dir / "c.nii.gz", bytes.substr(0, bytes.size() / 2));
-  auto r = readCtVolume(dir / "c.nii.gz");
-  ASSERT_FALSE(r);
+  ASSERT_TRUE(writeCtVolume(obliqueCt(), dir / name));
+  const std::string bytes = test::readBytes(dir / name);
+  test::writeBytes(dir / name, bytes.substr(0, bytes.size() - cut));
+  auto r = readCtVolume(dir / name);
+  ASSERT_FALSE(r) << name << " cut by " << cut << " bytes was accepted";
   EXPECT_EQ(r.error().kind, ErrorKind::BadInput);
-  EXPECT_NE(r.error().message.find("c.nii.gz"), std::string::npos);
+  EXPECT_NE(r.error().message.find(name), std::string::npos) << r.error().message;
 }
 
-TEST(ImageFilesErrors, TruncatedPlainNifti) {
-  TempDir dir;
-  ASSERT_TRUE(writeCtVolume(obliqueCt(), dir / "c.nii"));
-  const std::string bytes = test::readBytes(dir / "c.nii");
-  test::writeBytes(dir / "c.nii", bytes.substr(0, bytes.size() - 20));
-  auto r = readCtVolume(dir / "c.nii");
-  ASSERT_FALSE(r);
-  EXPECT_NE(r.error().message.find("c.nii"), std::string::npos);
-}
-
-TEST(ImageFilesErrors, TruncatedGzipNrrd) {
-  TempDir dir;
-  ASSERT_TRUE(writeCtVolume(obliqueCt(), dir / "c.nrrd"));
-  const std::string bytes = test::readBytes(dir / "c.nrrd");
-  test::writeBytes(dir / "c.nrrd", bytes.substr(0, bytes.size() - 30));
-  auto r = readCtVolume(dir / "c.nrrd");
-  ASSERT_FALSE(r);
-  EXPECT_NE(r.error().message.find("c.nrrd"), std::string::npos);
-}
+TEST(ImageFilesErrors, TruncatedGzipNifti) { expectTruncatedFileRefused("c.nii.gz", 60); }
+TEST(ImageFilesErrors, TruncatedPlainNifti) { expectTruncatedFileRefused("c.nii", 20); }
+TEST(ImageFilesErrors, TruncatedGzipNrrd) { expectTruncatedFileRefused("c.nrrd", 30); }
+TEST(ImageFilesErrors, TruncatedCompressedMetaImage) { expectTruncatedFileRefused("c.mha", 30); }
 
 TEST(ImageFilesErrors, CorruptHeader) {
   TempDir dir;
