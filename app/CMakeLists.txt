@@ -1,5 +1,5 @@
 # The osteon executable: CLI subcommands over the core libraries.
-add_library(osteon_cli STATIC Console.cpp ConvertCommand.cpp InfoCommand.cpp Parameters.cpp PhantomCommand.cpp
+add_library(osteon_cli STATIC Command.cpp Console.cpp ConvertCommand.cpp InfoCommand.cpp Parameters.cpp PhantomCommand.cpp
                               VolumeLoading.cpp)
 target_include_directories(osteon_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(osteon_cli PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")

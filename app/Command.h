@@ -2,6 +2,7 @@
 // Shared state of one osteon run, and the subcommands that use it.
 
 #include <functional>
+#include <tuple>
 #include <string>
 #include <vector>
 

@@ -32,8 +32,7 @@ Status runConvert(RunContext& context, const ConvertOptions& options) {
 
 }  // namespace
 
-void addConvertCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
-  (void)context;
+void addConvertCommand(CLI::App& cli, RunContext& /*context*/, CommandBody& body) {
   auto options = std::make_shared<ConvertOptions>();
   CLI::App* command = cli.add_subcommand("convert", "Convert a CT volume or a label volume to another format");
   command->add_option("input", options->input, "DICOM folder, image file or label volume")->required();

@@ -48,8 +48,7 @@ Status runInfo(RunContext& context, const InfoOptions& options) {
 
 }  // namespace
 
-void addInfoCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
-  (void)context;
+void addInfoCommand(CLI::App& cli, RunContext& /*context*/, CommandBody& body) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* command = cli.add_subcommand("info", "Describe a CT volume, a DICOM folder or a label volume");
   command->add_option("input", options->input, "DICOM folder or .nrrd/.nhdr/.nii/.nii.gz/.mha/.mhd/.seg.nrrd file")

@@ -38,6 +38,23 @@ bool hasLongLength(const char vr[2]) {
   return false;
 }
 
+// Reads an explicit-VR element's VR and length (short or long form) at the cursor.
+// Returns false when the file ends inside them.
+bool readExplicitVrAndLength(Cursor& c, char vr[2], uint32_t& length) {
+  if (!c.has(4)) return false;
+  vr[0] = c.bytes[c.pos];
+  vr[1] = c.bytes[c.pos + 1];
+  c.pos += 2;
+  if (!hasLongLength(vr)) {
+    length = c.u16();
+    return true;
+  }
+  if (!c.has(6)) return false;
+  c.pos += 2;  // reserved
+  length = c.u32();
+  return true;
+}
+
 std::string tagText(uint16_t group, uint16_t element) {
   char text[16];
   std::snprintf(text, sizeof text, "(%04x,%04x)", group, element);
@@ -66,18 +83,11 @@ class Walker {
       uint32_t length = 0;
       bool sequence = false;
       if (explicit_vr_) {
-        const char vr[2] = {c_.bytes[c_.pos], c_.bytes[c_.pos + 1]};
-        c_.pos += 2;
+        char vr[2];
+        if (!readExplicitVrAndLength(c_, vr, length)) return "ends inside the header of " + tagText(group, element);
         if (vr[0] < 'A' || vr[0] > 'Z' || vr[1] < 'A' || vr[1] > 'Z')
           return "invalid value representation at " + tagText(group, element);
         sequence = vr[0] == 'S' && vr[1] == 'Q';
-        if (hasLongLength(vr)) {
-          if (!c_.has(6)) return "ends inside the header of " + tagText(group, element);
-          c_.pos += 2;
-          length = c_.u32();
-        } else {
-          length = c_.u16();
-        }
       } else {
         length = c_.u32();
         sequence = length == kUndefinedLength;
@@ -129,17 +139,9 @@ Expected<DicomProbe> probeDicomFile(const std::filesystem::path& path) {
       scan.pos = element_start;
       break;
     }
-    const char vr[2] = {bytes[scan.pos], bytes[scan.pos + 1]};
-    scan.pos += 2;
+    char vr[2];
     uint32_t length = 0;
-    if (hasLongLength(vr)) {
-      if (!scan.has(6)) return badInput(truncated_meta);
-      scan.pos += 2;
-      length = scan.u32();
-    } else {
-      length = scan.u16();
-    }
-    if (!scan.has(length)) return badInput(truncated_meta);
+    if (!readExplicitVrAndLength(scan, vr, length) || !scan.has(length)) return badInput(truncated_meta);
     if (element == 0x0010) {
       transfer_syntax.assign(&bytes[scan.pos], length);
       while (!transfer_syntax.empty() && (transfer_syntax.back() == '\0' || transfer_syntax.back() == ' '))

@@ -1,13 +1,14 @@
+#include "io/PayloadChecks.h"
+
 #include <cstdint>
 #include <fstream>
 #include <map>
-#include <sstream>
+#include <system_error>
 #include <vector>
 
 #include <zlib.h>
 
 #include "common/Text.h"
-#include "io/PayloadChecks.h"
 
 namespace osteon::io {
 namespace {
@@ -21,22 +22,26 @@ int elementBytes(const std::string& type) {
   return it == kSizes.end() ? 0 : it->second;
 }
 
-// Inflates a zlib stream and returns the number of bytes it decodes to, or -1
-// when the stream is cut short or corrupt.
-int64_t inflatedSize(const std::string& compressed) {
+// Inflates the zlib stream that `in` holds from its current position, chunk by
+// chunk, and returns the number of bytes it decodes to, or -1 when the stream is
+// cut short or corrupt.
+int64_t inflatedSize(std::istream& in) {
   z_stream z{};
   if (inflateInit(&z) != Z_OK) return -1;
-  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data()));
-  z.avail_in = static_cast<uInt>(compressed.size());
-  std::vector<unsigned char> out(1 << 20);
+  std::vector<unsigned char> input(1 << 16), output(1 << 20);
   int64_t total = 0;
   int code = Z_OK;
   while (code == Z_OK) {
-    z.next_out = out.data();
-    z.avail_out = static_cast<uInt>(out.size());
+    if (z.avail_in == 0) {
+      in.read(reinterpret_cast<char*>(input.data()), static_cast<std::streamsize>(input.size()));
+      z.next_in = input.data();
+      z.avail_in = static_cast<uInt>(in.gcount());
+      if (z.avail_in == 0) break;  // the file ended before the stream did
+    }
+    z.next_out = output.data();
+    z.avail_out = static_cast<uInt>(output.size());
     code = inflate(&z, Z_NO_FLUSH);
-    total += static_cast<int64_t>(out.size() - z.avail_out);
-    if (code == Z_BUF_ERROR) break;
+    total += static_cast<int64_t>(output.size() - z.avail_out);
   }
   inflateEnd(&z);
   return code == Z_STREAM_END ? total : -1;
@@ -65,24 +70,29 @@ Status checkMetaImageFile(const std::filesystem::path& path) {
   for (double d : *dims) expected *= d;
   if (fields.count("ElementNumberOfChannels")) expected *= std::max(1.0, std::atof(fields["ElementNumberOfChannels"].c_str()));
 
-  std::string data;
+  // The voxel data: after the header (LOCAL) or in the file ElementDataFile names.
   const std::string& source = fields["ElementDataFile"];
-  if (source == "LOCAL") {
-    std::ostringstream rest;
-    rest << in.rdbuf();
-    data = rest.str();
-  } else if (source.find('%') == std::string::npos && source != "LIST") {
-    std::ifstream external(path.parent_path() / source, std::ios::binary);
+  std::ifstream external;
+  std::istream* data = &in;
+  std::filesystem::path data_path = path;
+  if (source != "LOCAL") {
+    if (source.find('%') != std::string::npos || source == "LIST") return {};  // one file per slice: ITK checks each
+    data_path = path.parent_path() / source;
+    external.open(data_path, std::ios::binary);
     if (!external) return badInput(name + ": its data file '" + source + "' is missing");
-    std::ostringstream rest;
-    rest << external.rdbuf();
-    data = rest.str();
-  } else {
-    return {};  // slice-per-file layouts: ITK checks each file as it opens it
+    data = &external;
   }
-  const bool compressed = toLower(fields["CompressedData"]) == "true";
-  const double available = compressed ? static_cast<double>(inflatedSize(data)) : static_cast<double>(data.size());
-  if (compressed && available < 0) return badInput(name + ": truncated or corrupt compressed voxel data");
+  double available = 0;
+  if (toLower(fields["CompressedData"]) == "true") {
+    const int64_t inflated = inflatedSize(*data);
+    if (inflated < 0) return badInput(name + ": truncated or corrupt compressed voxel data");
+    available = static_cast<double>(inflated);
+  } else {
+    std::error_code ec;
+    const double size = static_cast<double>(std::filesystem::file_size(data_path, ec));
+    const std::streamoff header_end = source == "LOCAL" ? static_cast<std::streamoff>(in.tellg()) : 0;
+    available = header_end < 0 ? 0.0 : size - static_cast<double>(header_end);
+  }
   if (available < expected)
     return badInput(name + ": truncated: holds " + std::to_string(static_cast<int64_t>(available)) +
                     " bytes of voxel data where its header needs " + std::to_string(static_cast<int64_t>(expected)));

@@ -1,11 +1,11 @@
+#include "io/PayloadChecks.h"
+
 #include <cstdint>
 #include <cstring>
 #include <system_error>
 #include <vector>
 
 #include <zlib.h>
-
-#include "io/PayloadChecks.h"
 
 namespace osteon::io {
 namespace {
@@ -60,7 +60,11 @@ Status checkNiftiFile(const std::filesystem::path& path) {
   double total = first > 0 ? first : 0;
   const bool compressed = gzdirect(file) == 0;
   if (compressed) {
-    for (int n = first; n > 0; total += (n = gzread(file, buffer.data(), static_cast<unsigned>(buffer.size())))) {
+    // Inflating to the end is what verifies the stream and its CRC.
+    int n = first;
+    while (n > 0) {
+      n = gzread(file, buffer.data(), static_cast<unsigned>(buffer.size()));
+      if (n > 0) total += n;
     }
   } else {
     std::error_code ec;

@@ -134,6 +134,20 @@ TEST(ImageFilesErrors, TruncatedPlainNifti) { expectTruncatedFileRefused("c.nii"
 TEST(ImageFilesErrors, TruncatedGzipNrrd) { expectTruncatedFileRefused("c.nrrd", 30); }
 TEST(ImageFilesErrors, TruncatedCompressedMetaImage) { expectTruncatedFileRefused("c.mha", 30); }
 
+TEST(ImageFilesErrors, TruncatedRawMetaImageAndMissingDataFile) {
+  TempDir dir;
+  const std::string header = "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\nElementSpacing = 1 1 1\n"
+                             "ElementType = MET_SHORT\n";
+  test::writeBytes(dir / "raw.mha", header + "ElementDataFile = LOCAL\n" + shorts(50));
+  expectBadInput(readCtVolume(dir / "raw.mha"), "raw.mha", "truncated");
+  test::writeBytes(dir / "ext.mhd", header + "ElementDataFile = ext.raw\n");
+  expectBadInput(readCtVolume(dir / "ext.mhd"), "ext.mhd", "ext.raw");
+  test::writeBytes(dir / "ext.raw", shorts(64));
+  auto whole = readCtVolume(dir / "ext.mhd");
+  ASSERT_TRUE(whole) << whole.error().message;
+  EXPECT_EQ(whole->volume.geometry.size, (Index3{4, 4, 4}));
+}
+
 TEST(ImageFilesErrors, CorruptHeader) {
   TempDir dir;
   test::writeBytes(dir / "c.nrrd", "this is not a nrrd header at all\n\x01\x02");
