@@ -16,6 +16,7 @@ packages=(
   libmeshoptimizer-dev                        # mesh simplification
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri                  # headless render tests (llvmpipe)
+  bsdutils                                    # `script`: a pseudo-terminal for the progress-bar test
 )
 
 missing=()

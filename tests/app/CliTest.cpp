@@ -17,18 +17,21 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-CommandResult osteon(const std::string& arguments) {
-  const std::string command = std::string(OSTEON_EXECUTABLE) + " " + arguments + " 2>&1";
-  CommandResult run;
+// Runs a shell command line, capturing stdout and stderr together.
+CommandResult run(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
+  CommandResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return run;
+  if (!pipe) return result;
   std::array<char, 4096> buffer{};
   size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
   const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
 }
+
+CommandResult osteon(const std::string& arguments) { return run(std::string(OSTEON_EXECUTABLE) + " " + arguments); }
 
 int countLines(const std::string& s) {
   int n = 0;
@@ -106,6 +109,17 @@ TEST(Cli, QuietPrintsNothingOnSuccess) {
   const CommandResult r = osteon("--quiet phantom --size 32,32,12 -o " + dir.path().string());
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.output, "");
+}
+
+TEST(Cli, LongWorkDrawsAProgressBarOnATerminal) {
+  // `script` gives osteon a pseudo-terminal; the bar appears once work has run
+  // for a second (generating this phantom takes a few).
+  test::TempDir dir;
+  const std::string command = std::string(OSTEON_EXECUTABLE) + " phantom --size 384,384,128 -o " + dir.path().string();
+  const CommandResult r = run("script -qec '" + command + "' /dev/null < /dev/null");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("% phantom: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[#"), std::string::npos) << r.output;
 }
 
 TEST(Cli, VerbosePrintsTheParameters) {
