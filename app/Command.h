@@ -37,6 +37,7 @@ using CommandBody = std::function<Status(RunContext&)>;
 void addPhantomCommand(CLI::App& cli, RunContext& context, CommandBody& body);
 void addInfoCommand(CLI::App& cli, RunContext& context, CommandBody& body);
 void addConvertCommand(CLI::App& cli, RunContext& context, CommandBody& body);
+void addSegmentCommand(CLI::App& cli, RunContext& context, CommandBody& body);
 
 // An option whose value overrides config key `key`, e.g. --seed → phantom.seed.
 void addKeyOption(CLI::App& command, RunContext& context, const std::string& flag, const std::string& key,

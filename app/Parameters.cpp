@@ -27,6 +27,57 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "narrowest joint space behind the patella, mm");
   r.add("phantom.tibia_fibula_gap_mm", &ph.anatomy.tibia_fibula_gap_mm, 0.2, 20.0,
         "narrowest gap of the proximal tibiofibular joint, mm");
+
+  segmentation::SegmentationParams& sg = p.segmentation;
+  r.add("segmentation.smoothing.mode", &p.smoothing_mode, {"none", "slice", "volume"},
+        "curvature-flow smoothing per slice (as in the paper), in 3D, or none");
+  r.add("segmentation.smoothing.filter", &p.smoothing_filter, {"curvature_flow", "min_max_curvature_flow"},
+        "ITK's curvature flow or its min-max variant");
+  r.add("segmentation.smoothing.iterations", &sg.smoothing.iterations, 0, 100, "smoothing steps");
+  r.add("segmentation.smoothing.time_step", &sg.smoothing.time_step, 0.0, 0.25,
+        "time step per smoothing step; at most 0.25 per slice, 0.125 in 3D");
+  r.add("segmentation.smoothing.min_max_radius", &sg.smoothing.min_max_radius, 1, 5,
+        "stencil radius of the min-max variant, voxels");
+  r.add("segmentation.bone_lower_hu", &sg.bone_hu.lower, -1024, 4000,
+        "bone: smoothed HU from here (inclusive) up; also the contour level");
+  r.add("segmentation.bone_upper_hu", &sg.bone_hu.upper, -1024, 32767, "bone: smoothed HU up to here, inclusive");
+  r.add("segmentation.cortical_lower_hu", &sg.cortical_hu.lower, -1024, 4000,
+        "automatic seeds: cortical bone from this HU (inclusive) up");
+  r.add("segmentation.cortical_upper_hu", &sg.cortical_hu.upper, -1024, 32767,
+        "automatic seeds: cortical bone up to this HU, inclusive");
+  r.add("segmentation.seed_min_area_mm2", &sg.seed_min_area_mm2, 0.0, 10000.0,
+        "automatic seeds: drop those whose region in its slice is smaller, mm2");
+  r.add("segmentation.propagation_window", &sg.propagation_window, 1, 15,
+        "seed propagation looks at an n x n window in the next slice; odd, pixels");
+  r.add("segmentation.contour_method", &p.contour_method, {"marching_squares", "edge_tracking"},
+        "how closed contours are extracted");
+  r.add("segmentation.auto_min_bone_volume_ml", &sg.auto_min_bone_volume_ml, 0.0, 10000.0,
+        "automatic seeds: drop groups (bones) whose regions are smaller, mL");
+  r.add("segmentation.auto_split_step_hu", &sg.auto_split_step_hu, 1, 1000,
+        "automatic seeds, touching bones: steps in which the cortical threshold is raised, HU");
+  r.add("segmentation.auto_split_max_hu", &sg.auto_split_max_hu, -1024, 4000,
+        "automatic seeds, touching bones: highest threshold tried; at or below cortical_lower_hu = never split");
+  r.add("segmentation.restrict_to_body", &sg.restrict_to_body,
+        "look for bone only inside the patient's body (excludes the table)");
+  r.add("segmentation.body_threshold_hu", &sg.body_threshold_hu, -1024, 1000,
+        "the body: the largest area above this HU per slice, holes filled");
+  r.add("segmentation.seed_snap_mm", &sg.seed_snap_mm, 0.0, 50.0,
+        "a seed off bone moves to the brightest bone voxel within this distance, mm");
+}
+
+Expected<segmentation::SegmentationParams> segmentationParams(const OsteonParameters& params) {
+  segmentation::SegmentationParams out = params.segmentation;
+  auto mode = segmentation::parseSmoothingMode(params.smoothing_mode);
+  if (!mode) return mode.error();
+  auto filter = segmentation::parseSmoothingFilter(params.smoothing_filter);
+  if (!filter) return filter.error();
+  auto contours = segmentation::parseContourMethod(params.contour_method);
+  if (!contours) return contours.error();
+  out.smoothing.mode = *mode;
+  out.smoothing.filter = *filter;
+  out.contour_method = *contours;
+  if (Status s = segmentation::validate(out); !s) return s.error();
+  return out;
 }
 
 std::optional<std::filesystem::path> defaultConfigPath() {

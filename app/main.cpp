@@ -32,6 +32,7 @@ int run(int argc, char** argv) {
   addPhantomCommand(cli, context, body);
   addInfoCommand(cli, context, body);
   addConvertCommand(cli, context, body);
+  addSegmentCommand(cli, context, body);
 
   try {
     cli.parse(argc, argv);

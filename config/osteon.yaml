@@ -18,3 +18,24 @@ phantom:
   femur_tibia_gap_mm: 3.0              # narrowest cartilage space, condyles to plateau
   femur_patella_gap_mm: 3.5            # narrowest space behind the patella
   tibia_fibula_gap_mm: 1.0             # proximal tibiofibular joint: a plain threshold bridges it
+
+segmentation:
+  smoothing:
+    mode: slice                  # slice (as in the paper), volume (3D) or none
+    filter: curvature_flow       # or min_max_curvature_flow
+    iterations: 3
+    time_step: 0.1               # at most 0.25 per slice, 0.125 in 3D
+    min_max_radius: 1            # min-max variant only, voxels
+  bone_lower_hu: 500             # bone: smoothed HU from here up; also the contour level
+  bone_upper_hu: 3071
+  cortical_lower_hu: 700         # automatic seeds start on cortical bone
+  cortical_upper_hu: 3071
+  seed_min_area_mm2: 6.0         # automatic seeds: smaller regions in a slice are dropped
+  propagation_window: 3          # n x n window searched in the next slice, pixels (odd)
+  contour_method: marching_squares   # or edge_tracking
+  auto_min_bone_volume_ml: 1.0   # automatic seeds: smaller groups are not bones
+  auto_split_step_hu: 100        # touching bones: raise the cortical threshold in these steps...
+  auto_split_max_hu: 1000        # ...up to here, until a group falls apart into bones
+  restrict_to_body: true         # never label the table or anything outside the patient
+  body_threshold_hu: -300        # the body: largest area above this per slice, holes filled
+  seed_snap_mm: 2.0              # a seed off bone moves to the brightest bone voxel this near

@@ -23,7 +23,11 @@ osteon_test(config_tests SOURCES config/ParameterRegistryTest.cpp LIBS osteon_co
 osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp
             io/MarkupsJsonTest.cpp io/RealCtTest.cpp LIBS osteon_io)
 osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io)
-osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp LIBS osteon_cli)
+osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp LIBS osteon_cli)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
                                              OSTEON_CONFIG_FILE="${OSTEON_CONFIG_DIR}/osteon.yaml")
 add_dependencies(app_tests osteon)
+osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmentation/SeedSearchTest.cpp
+            segmentation/SeedPropagationTest.cpp segmentation/ContoursTest.cpp segmentation/ContourFillingTest.cpp
+            segmentation/TouchingBonesTest.cpp segmentation/LabelCleanupTest.cpp segmentation/BodyMaskTest.cpp
+            segmentation/SegmenterTest.cpp segmentation/PhantomSegmentationTest.cpp LIBS osteon_segmentation osteon_phantom)

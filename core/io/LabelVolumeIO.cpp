@@ -66,11 +66,17 @@ Expected<LabelledVolume> readLabelVolume(const std::filesystem::path& path, int6
   return labels;
 }
 
-Status writeLabelVolume(const LabelledVolume& labels, const std::filesystem::path& path) {
+Status checkLabelOutputPath(const std::filesystem::path& path) {
   auto format = imageFormatOf(path, true);
   if (!format) return format.error();
   if (*format == ImageFormat::MetaImage)
     return badInput(path.string() + ": label volumes are written as .seg.nrrd or .nii.gz");
+  return {};
+}
+
+Status writeLabelVolume(const LabelledVolume& labels, const std::filesystem::path& path) {
+  if (Status s = checkLabelOutputPath(path); !s) return s;
+  auto format = imageFormatOf(path, true);
   if (*format == ImageFormat::Nifti) {
     if (Status s = writeImageFile(labels.image, {}, path); !s) return s;
     return writeTextFile(formatColorTable(labels.table), colorTablePathFor(path));

@@ -14,6 +14,10 @@ namespace osteon::io {
 
 Expected<LabelledVolume> readLabelVolume(const std::filesystem::path& path, int64_t max_voxels = 400'000'000);
 
+// Whether writeLabelVolume() can write this path, by its extension; lets a
+// command refuse a bad output name before any long work.
+Status checkLabelOutputPath(const std::filesystem::path& path);
+
 // Writes through temporary files renamed into place when complete.
 Status writeLabelVolume(const LabelledVolume& labels, const std::filesystem::path& path);
 

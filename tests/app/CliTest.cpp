@@ -6,32 +6,16 @@
 #include <cstdio>
 #include <sys/wait.h>
 
+#include "CliRunner.h"
 #include "support/SyntheticDicom.h"
 #include "support/TempDir.h"
 
 namespace osteon {
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-// Runs a shell command line, capturing stdout and stderr together.
-CommandResult run(const std::string& command_line) {
-  const std::string command = command_line + " 2>&1";
-  CommandResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-CommandResult osteon(const std::string& arguments) { return run(std::string(OSTEON_EXECUTABLE) + " " + arguments); }
+using test::CommandResult;
+using test::osteon;
+using test::run;
 
 int countLines(const std::string& s) {
   int n = 0;
@@ -40,7 +24,7 @@ int countLines(const std::string& s) {
 }
 
 TEST(Cli, HelpOnEverySubcommandExitsZero) {
-  for (const char* args : {"--help", "phantom --help", "info --help", "convert --help"}) {
+  for (const char* args : {"--help", "phantom --help", "info --help", "convert --help", "segment --help"}) {
     const CommandResult r = osteon(args);
     EXPECT_EQ(r.exit_code, 0) << args;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << args;

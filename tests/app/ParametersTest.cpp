@@ -28,8 +28,18 @@ TEST(DefaultConfig, ListsEveryKeyWithTheBuiltInDefault) {
   ASSERT_TRUE(text);
   const YAML::Node root = YAML::Load(*text);
   for (const std::string& key : built_in.keys()) {
-    const std::string section = key.substr(0, key.find('.')), name = key.substr(key.find('.') + 1);
-    EXPECT_TRUE(root[section] && root[section][name]) << key << " is missing from config/osteon.yaml";
+    // Walk the dotted key down the nested maps: segmentation.smoothing.mode.
+    YAML::Node node = YAML::Clone(root);
+    bool present = true;
+    for (size_t begin = 0; present;) {
+      const size_t dot = key.find('.', begin);
+      const std::string part = key.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
+      present = node.IsMap() && node[part];
+      if (present) node = node[part];
+      if (dot == std::string::npos) break;
+      begin = dot + 1;
+    }
+    EXPECT_TRUE(present) << key << " is missing from config/osteon.yaml";
     EXPECT_EQ(loaded.valueText(key), built_in.valueText(key)) << key;
   }
 }

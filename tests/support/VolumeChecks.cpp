@@ -35,6 +35,59 @@ std::vector<int32_t> labelComponents(const VolumeGeometry& g, const std::vector<
   return ids;
 }
 
+double dice(const LabelImage& a, uint8_t la, const LabelImage& b, uint8_t lb) {
+  int64_t both = 0, in_a = 0, in_b = 0;
+  for (size_t v = 0; v < a.voxels.size(); ++v) {
+    const bool x = a.voxels[v] == la, y = b.voxels[v] == lb;
+    both += x && y;
+    in_a += x;
+    in_b += y;
+  }
+  return in_a + in_b == 0 ? 0.0 : 2.0 * static_cast<double>(both) / static_cast<double>(in_a + in_b);
+}
+
+int64_t countCavities(const LabelImage& labels, uint8_t label) {
+  const VolumeGeometry& g = labels.geometry;
+  std::vector<bool> other(labels.voxels.size());
+  for (size_t v = 0; v < other.size(); ++v) other[v] = labels.voxels[v] != label;
+  int32_t count = 0;
+  const std::vector<int32_t> ids = labelComponents(g, other, count);
+  std::vector<bool> touches_border(static_cast<size_t>(count) + 1, false);
+  for (int64_t k = 0; k < g.size[2]; ++k)
+    for (int64_t j = 0; j < g.size[1]; ++j)
+      for (int64_t i = 0; i < g.size[0]; ++i)
+        if (i == 0 || j == 0 || k == 0 || i == g.size[0] - 1 || j == g.size[1] - 1 || k == g.size[2] - 1)
+          touches_border[static_cast<size_t>(ids[static_cast<size_t>(g.offset(i, j, k))])] = true;
+  int64_t cavities = 0;
+  for (int32_t c = 1; c <= count; ++c) cavities += !touches_border[static_cast<size_t>(c)];
+  return cavities;
+}
+
+LabelImage cropAroundLabel(const LabelImage& labels, uint8_t label) {
+  const VolumeGeometry& g = labels.geometry;
+  Index3 lo{g.size[0], g.size[1], g.size[2]}, hi{-1, -1, -1};
+  for (int64_t k = 0; k < g.size[2]; ++k)
+    for (int64_t j = 0; j < g.size[1]; ++j)
+      for (int64_t i = 0; i < g.size[0]; ++i)
+        if (labels.at(i, j, k) == label) {
+          const Index3 v{i, j, k};
+          for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
+        }
+  VolumeGeometry crop;
+  if (hi[0] < 0) return LabelImage(crop);
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = std::max<int64_t>(0, lo[a] - 1);
+    hi[a] = std::min<int64_t>(g.size[a] - 1, hi[a] + 1);
+    crop.size[a] = hi[a] - lo[a] + 1;
+  }
+  LabelImage out(crop, 0);
+  for (int64_t k = 0; k < crop.size[2]; ++k)
+    for (int64_t j = 0; j < crop.size[1]; ++j)
+      for (int64_t i = 0; i < crop.size[0]; ++i)
+        out.at(i, j, k) = labels.at(lo[0] + i, lo[1] + j, lo[2] + k) == label ? 1 : 0;
+  return out;
+}
+
 double minimumGapMm(const LabelImage& labels, uint8_t a, uint8_t b) {
   // Bucket the boundary voxels of `a` in a grid of 4 mm cells, then look up the
   // cells around each boundary voxel of `b`.

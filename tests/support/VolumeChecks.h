@@ -21,6 +21,18 @@ double minimumGapMm(const LabelImage& labels, uint8_t a, uint8_t b);
 // (0 = not in mask) and the number of components.
 std::vector<int32_t> labelComponents(const VolumeGeometry& g, const std::vector<bool>& mask, int32_t& count);
 
+// Dice overlap of label la in a with label lb in b (same grid): 2|A∩B| / (|A| + |B|).
+double dice(const LabelImage& a, uint8_t la, const LabelImage& b, uint8_t lb);
+
+// Enclosed cavities of a label: 6-connected components of the voxels that are not
+// `label` and do not touch the volume's border.
+int64_t countCavities(const LabelImage& labels, uint8_t label);
+
+// The part of `labels` around one label: its bounding box grown by one voxel
+// (clamped to the volume), the label's voxels 1, everything else 0. Components
+// and cavities of the label are the same in the crop as in the whole volume.
+LabelImage cropAroundLabel(const LabelImage& labels, uint8_t label);
+
 template <class T, class Mask>
 int64_t countComponents(const Volume<T>& volume, Mask mask) {
   std::vector<bool> m(volume.voxels.size());

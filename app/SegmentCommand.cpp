@@ -1,0 +1,131 @@
+// osteon segment: a CT to a labelled volume of separate, filled bones.
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include "Command.h"
+#include "VolumeLoading.h"
+#include "common/Text.h"
+#include "io/LabelVolumeIO.h"
+#include "io/MarkupsJson.h"
+#include "segmentation/Segmenter.h"
+
+namespace osteon::app {
+namespace {
+
+struct SegmentOptions {
+  std::string input;
+  std::string output;
+  std::string seeds_file;
+  std::vector<std::string> seeds;  // NAME:X,Y,Z
+  bool automatic = false;
+  std::string series;
+};
+
+// "tibia:12.5,-3,40" → a seed of bone "tibia" at LPS (12.5, -3, 40) mm.
+Status addSeedOption(const std::string& text, std::vector<BoneSeeds>& bones) {
+  const auto bad = [&] { return badInput("--seed '" + text + "': expected NAME:X,Y,Z with X, Y, Z in LPS mm"); };
+  const size_t colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0) return bad();
+  const std::string name = text.substr(0, colon);
+  std::vector<double> xyz;
+  std::stringstream coordinates(text.substr(colon + 1));
+  for (std::string part; std::getline(coordinates, part, ',');) {
+    char* end = nullptr;
+    const double value = std::strtod(part.c_str(), &end);
+    if (part.empty() || end == part.c_str() || *end != '\0' || !std::isfinite(value)) return bad();
+    xyz.push_back(value);
+  }
+  if (xyz.size() != 3) return bad();
+  for (BoneSeeds& b : bones)
+    if (b.name == name) {
+      b.points_lps_mm.push_back({xyz[0], xyz[1], xyz[2]});
+      return {};
+    }
+  bones.push_back({name, {{xyz[0], xyz[1], xyz[2]}}, std::nullopt});
+  return {};
+}
+
+Expected<std::vector<BoneSeeds>> gatherSeeds(const SegmentOptions& options) {
+  const int sources = !options.seeds_file.empty() + !options.seeds.empty() + options.automatic;
+  if (sources == 0) return badInput("segment: give seeds with --seeds FILE or --seed NAME:X,Y,Z, or use --auto");
+  if (sources > 1) return badInput("segment: use only one of --seeds, --seed and --auto");
+  std::vector<BoneSeeds> bones;
+  if (!options.seeds_file.empty()) return io::readSeeds(options.seeds_file);
+  for (const std::string& s : options.seeds)
+    if (Status st = addSeedOption(s, bones); !st) return st.error();
+  return bones;
+}
+
+std::string describeBone(const segmentation::BoneSummary& b) {
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "  %3d %-12s %10lld voxels %9.2f mL  box (%.1f, %.1f, %.1f)..(%.1f, %.1f, %.1f) mm  slices %lld-%lld "
+                "(%lld)",
+                int(b.label), b.name.c_str(), static_cast<long long>(b.voxels), b.volume_ml, b.min_lps_mm[0],
+                b.min_lps_mm[1], b.min_lps_mm[2], b.max_lps_mm[0], b.max_lps_mm[1], b.max_lps_mm[2],
+                static_cast<long long>(b.first_slice), static_cast<long long>(b.last_slice),
+                static_cast<long long>(b.slices));
+  return line;
+}
+
+Status runSegment(RunContext& context, const SegmentOptions& options) {
+  Console& c = context.console;
+  if (Status s = io::checkLabelOutputPath(options.output); !s) return s;
+  auto params = segmentationParams(context.params);
+  if (!params) return params.error();
+  auto seeds = gatherSeeds(options);
+  if (!seeds) return seeds.error();
+
+  context.params.read.series_uid = options.series;
+  Stopwatch total;
+  auto loaded = loadCt(context, options.input);
+  if (!loaded) return loaded.error();
+  c.info(options.input + ": " + describeGeometry(loaded->volume.geometry));
+  std::ostringstream described;
+  described << *params;
+  c.detail(described.str());
+
+  auto prepared = segmentation::prepareCt(loaded->volume, *params, c.progressBar());
+  c.endProgress();
+  if (!prepared) return prepared.error();
+  loaded->volume = CtVolume();  // the smoothed copy is all that is needed from here
+
+  auto result = options.automatic ? segmentation::segmentAutomatically(*prepared, *params, c.progressBar())
+                                  : segmentation::segmentFromSeeds(*prepared, *seeds, *params, c.progressBar());
+  c.endProgress();
+  if (!result) return result.error();
+  for (const std::string& w : result->warnings) c.warning(w);
+  for (const segmentation::StageTiming& t : result->timings) c.info("  " + t.stage + ": " + formatSeconds(t.seconds));
+  if (options.automatic)
+    c.info(std::to_string(result->candidate_seeds) + " automatic seeds grouped into " +
+           std::to_string(result->bones.size()) + " bones");
+  if (result->touching_groups > 0)
+    c.info(std::to_string(result->touching_groups) + " group(s) of touching bones split, " +
+           std::to_string(result->voxels_reassigned) + " voxels reassigned");
+  if (Status s = io::writeLabelVolume(result->labels, options.output); !s) return s;
+  c.info("bones:");
+  for (const segmentation::BoneSummary& b : result->bones) c.info(describeBone(b));
+  c.info("wrote " + describeWrittenFile(options.output) + "; " + formatSeconds(total.seconds()) + " in all");
+  return {};
+}
+
+}  // namespace
+
+void addSegmentCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
+  auto options = std::make_shared<SegmentOptions>();
+  CLI::App* command = cli.add_subcommand("segment", "Segment a CT into separate, filled, labelled bones (.seg.nrrd)");
+  command->add_option("input", options->input, "DICOM folder or .nrrd/.nii/.nii.gz/.mha CT volume")->required();
+  command->add_option("-o,--output", options->output, "output label volume (.seg.nrrd or .nii.gz)")->required();
+  command->add_option("--seeds", options->seeds_file, "seeds file (.mrk.json), one point list per bone");
+  command->add_option("--seed", options->seeds, "a seed NAME:X,Y,Z in LPS mm; repeat for more seeds and bones");
+  command->add_flag("--auto", options->automatic, "find seeds automatically and group them into bones");
+  command->add_option("--series", options->series, "SeriesInstanceUID to read from a folder with several series");
+  addKeyOption(*command, context, "--bone-hu", "segmentation.bone_lower_hu", "lower bone threshold, HU");
+  addKeyOption(*command, context, "--smoothing", "segmentation.smoothing.mode", "slice, volume or none");
+  command->callback([&body, options] { body = [options](RunContext& c) { return runSegment(c, *options); }; });
+}
+
+}  // namespace osteon::app

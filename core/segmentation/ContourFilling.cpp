@@ -1,0 +1,145 @@
+#include "segmentation/ContourFilling.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <numeric>
+
+#include "common/Parallel.h"
+
+namespace osteon::segmentation {
+namespace {
+
+bool boxContains(const Contour& outer, const Contour& inner) {
+  return outer.min.x <= inner.min.x && outer.min.y <= inner.min.y && outer.max.x >= inner.max.x &&
+         outer.max.y >= inner.max.y;
+}
+
+struct Box {
+  int64_t x0, y0, x1, y1;  // inclusive
+};
+
+// Algorithm 3 for one id in one slice, within the id's bounding box plus a
+// one-pixel margin (so the interpolation sees the pixels around it).
+void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const int16_t* hu, int64_t width,
+                   int64_t height, const FillOptions& options, RegionId* out) {
+  const int64_t x0 = std::max<int64_t>(0, box.x0 - 1), y0 = std::max<int64_t>(0, box.y0 - 1);
+  const int64_t x1 = std::min(width - 1, box.x1 + 1), y1 = std::min(height - 1, box.y1 + 1);
+  const int64_t w = x1 - x0 + 1, h = y1 - y0 + 1;
+  // The id's own pixels keep their HU; every other pixel is pushed below the level,
+  // so the contours are this id's and nobody else's.
+  std::vector<float> values(static_cast<size_t>(w * h));
+  for (int64_t y = 0; y < h; ++y)
+    for (int64_t x = 0; x < w; ++x) {
+      const int64_t p = (y0 + y) * width + (x0 + x);
+      const float v = static_cast<float>(hu[p]);
+      values[static_cast<size_t>(y * w + x)] = claim[p] == id ? std::max(v, options.level) : std::min(v, options.level - 1);
+    }
+  const ContourField field{values.data(), w, h, options.level};
+  const std::vector<Contour> contours = extractContours(field, options.method);
+  const std::vector<bool> external = classifyExternal(contours);
+  std::vector<RegionId> filled(values.size(), 0);
+  for (size_t c = 0; c < contours.size(); ++c)
+    if (external[c]) fillPolygon(contours[c], w, h, id, filled.data());
+  for (int64_t y = 0; y < h; ++y)
+    for (int64_t x = 0; x < w; ++x) {
+      const int64_t p = (y0 + y) * width + (x0 + x);
+      const bool mine = filled[static_cast<size_t>(y * w + x)] == id || claim[p] == id;
+      if (mine && (claim[p] == 0 || claim[p] == id) && out[p] == 0) out[p] = id;
+    }
+}
+
+}  // namespace
+
+bool insidePolygon(const Contour& polygon, Point2 p) {
+  bool inside = false;
+  const std::vector<Point2>& v = polygon.points;
+  for (size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+    if ((v[i].y > p.y) != (v[j].y > p.y)) {
+      const double x = v[j].x + (p.y - v[j].y) * (v[i].x - v[j].x) / (v[i].y - v[j].y);
+      if (p.x < x) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+std::vector<bool> classifyExternal(const std::vector<Contour>& contours) {
+  // Sorted by box width, a contour can only lie inside those before it.
+  std::vector<size_t> order(contours.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return contours[a].max.x - contours[a].min.x > contours[b].max.x - contours[b].min.x;
+  });
+  std::vector<bool> external(contours.size(), true);
+  for (size_t n = 0; n < order.size(); ++n) {
+    const Contour& c = contours[order[n]];
+    int depth = 0;
+    for (size_t m = 0; m < n; ++m) {
+      const Contour& other = contours[order[m]];
+      if (boxContains(other, c) && insidePolygon(other, c.points.front())) ++depth;
+    }
+    external[order[n]] = depth % 2 == 0;
+  }
+  return external;
+}
+
+void fillPolygon(const Contour& polygon, int64_t width, int64_t height, RegionId value, RegionId* fill,
+                 const RegionId* may_fill_only_over) {
+  const std::vector<Point2>& v = polygon.points;
+  const int64_t y_first = std::max<int64_t>(0, static_cast<int64_t>(std::ceil(polygon.min.y)));
+  const int64_t y_last = std::min<int64_t>(height - 1, static_cast<int64_t>(std::floor(polygon.max.y)));
+  std::vector<double> crossings;
+  for (int64_t y = y_first; y <= y_last; ++y) {
+    crossings.clear();
+    const double yc = static_cast<double>(y);
+    for (size_t i = 0, j = v.size() - 1; i < v.size(); j = i++)
+      if ((v[i].y > yc) != (v[j].y > yc))
+        crossings.push_back(v[j].x + (yc - v[j].y) * (v[i].x - v[j].x) / (v[i].y - v[j].y));
+    std::sort(crossings.begin(), crossings.end());
+    for (size_t c = 0; c + 1 < crossings.size(); c += 2) {
+      const int64_t x_from = std::max<int64_t>(0, static_cast<int64_t>(std::ceil(crossings[c])));
+      const int64_t x_to = std::min<int64_t>(width - 1, static_cast<int64_t>(std::ceil(crossings[c + 1])) - 1);
+      for (int64_t x = x_from; x <= x_to; ++x) {
+        const int64_t p = y * width + x;
+        if (may_fill_only_over && may_fill_only_over[p] != 0 && may_fill_only_over[p] != value) continue;
+        fill[p] = value;
+      }
+    }
+  }
+}
+
+RegionVolume fillExternalContours(const RegionVolume& regions, const CtVolume& smoothed, const FillOptions& options,
+                                  const ProgressFn& progress) {
+  const VolumeGeometry& g = regions.geometry;
+  const int64_t width = g.size[0], height = g.size[1], slice_pixels = width * height;
+  RegionVolume out(g);
+  std::atomic<int64_t> done{0};
+  std::mutex progress_mutex;
+  parallelFor(0, g.size[2], [&](int64_t k) {
+    const RegionId* claim = regions.voxels.data() + k * slice_pixels;
+    std::map<RegionId, Box> boxes;
+    for (int64_t y = 0; y < height; ++y)
+      for (int64_t x = 0; x < width; ++x) {
+        const RegionId id = claim[y * width + x];
+        if (id == 0) continue;
+        auto [it, fresh] = boxes.try_emplace(id, Box{x, y, x, y});
+        if (!fresh) {
+          Box& b = it->second;
+          b = {std::min(b.x0, x), std::min(b.y0, y), std::max(b.x1, x), std::max(b.y1, y)};
+        }
+      }
+    for (const auto& [id, box] : boxes)
+      fillIdInSlice(id, box, claim, smoothed.voxels.data() + k * slice_pixels, width, height, options,
+                    out.voxels.data() + k * slice_pixels);
+    const int64_t finished = ++done;
+    if (finished % 8 == 0 || finished == g.size[2]) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      report(progress, "filling", static_cast<double>(finished) / static_cast<double>(g.size[2]));
+    }
+  });
+  return out;
+}
+
+}  // namespace osteon::segmentation

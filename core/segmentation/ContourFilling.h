@@ -1,0 +1,41 @@
+#pragma once
+// Stage 6, the paper's Algorithm 3: external contours found by the Jordan-curve
+// test and flooded, so a bone's trabecular interior and marrow become bone.
+
+#include <cstdint>
+#include <vector>
+
+#include "common/Progress.h"
+#include "segmentation/Contours.h"
+#include "segmentation/RegionGrowing.h"
+
+namespace osteon::segmentation {
+
+// Jordan-curve test: whether p lies inside the closed polygon (ray crossing, a
+// ray towards +x; points exactly on an edge may go either way).
+bool insidePolygon(const Contour& polygon, Point2 p);
+
+// For each contour, whether it is external: enclosed by an even number of the
+// other contours (0 for an outline, 2 for an island in a hole…). Only pairs whose
+// bounding boxes nest are tested.
+std::vector<bool> classifyExternal(const std::vector<Contour>& contours);
+
+// Sets fill[x + y * width] = value for every pixel whose centre lies inside the
+// polygon (scanline even-odd over its edges), where `may_fill` allows it
+// (nullptr = everywhere).
+void fillPolygon(const Contour& polygon, int64_t width, int64_t height, RegionId value, RegionId* fill,
+                 const RegionId* may_fill_only_over = nullptr);
+
+struct FillOptions {
+  ContourMethod method = ContourMethod::MarchingSquares;
+  float level = 0;  // contour level, HU: the bone range's lower bound
+};
+
+// Algorithm 3 on a whole volume: for every slice and every region id in it, the
+// id's pixels' contours (the smoothed HU where the pixel carries the id, below the
+// level elsewhere) are classified and the external ones filled into the result.
+// A filled pixel never takes over a pixel of another id. Slices run in parallel.
+RegionVolume fillExternalContours(const RegionVolume& regions, const CtVolume& smoothed, const FillOptions& options,
+                                  const ProgressFn& progress = {});
+
+}  // namespace osteon::segmentation

@@ -1,0 +1,87 @@
+#include "segmentation/SegmentationParams.h"
+
+#include <ostream>
+
+namespace osteon::segmentation {
+namespace {
+
+template <class Enum, size_t N>
+Expected<Enum> parseChoice(const std::string& text, const std::pair<const char*, Enum> (&choices)[N],
+                           const char* what) {
+  for (const auto& [name, value] : choices)
+    if (text == name) return value;
+  std::string allowed;
+  for (const auto& choice : choices) allowed += (allowed.empty() ? "" : ", ") + std::string(choice.first);
+  return badInput(std::string(what) + ": unknown value '" + text + "' (allowed: " + allowed + ")");
+}
+
+constexpr std::pair<const char*, SmoothingMode> kModes[] = {
+    {"none", SmoothingMode::None}, {"slice", SmoothingMode::PerSlice}, {"volume", SmoothingMode::Volume}};
+constexpr std::pair<const char*, SmoothingFilter> kFilters[] = {
+    {"curvature_flow", SmoothingFilter::CurvatureFlow}, {"min_max_curvature_flow", SmoothingFilter::MinMaxCurvatureFlow}};
+constexpr std::pair<const char*, ContourMethod> kContours[] = {
+    {"marching_squares", ContourMethod::MarchingSquares}, {"edge_tracking", ContourMethod::EdgeTracking}};
+
+template <class Enum, size_t N>
+const char* nameOf(Enum value, const std::pair<const char*, Enum> (&choices)[N]) {
+  for (const auto& [name, v] : choices)
+    if (v == value) return name;
+  return "?";
+}
+
+Status checkRange(const HuRange& range, const char* key) {
+  if (range.lower > range.upper)
+    return badInput(std::string("segmentation.") + key + "_lower_hu: " + std::to_string(range.lower) +
+                    " is above the upper bound " + std::to_string(range.upper));
+  return {};
+}
+
+}  // namespace
+
+const char* toString(SmoothingMode mode) { return nameOf(mode, kModes); }
+const char* toString(SmoothingFilter filter) { return nameOf(filter, kFilters); }
+const char* toString(ContourMethod method) { return nameOf(method, kContours); }
+Expected<SmoothingMode> parseSmoothingMode(const std::string& text) {
+  return parseChoice(text, kModes, "segmentation.smoothing.mode");
+}
+Expected<SmoothingFilter> parseSmoothingFilter(const std::string& text) {
+  return parseChoice(text, kFilters, "segmentation.smoothing.filter");
+}
+Expected<ContourMethod> parseContourMethod(const std::string& text) {
+  return parseChoice(text, kContours, "segmentation.contour_method");
+}
+
+std::ostream& operator<<(std::ostream& out, const SegmentationParams& p) {
+  const SmoothingParams& s = p.smoothing;
+  out << "smoothing " << toString(s.mode);
+  if (s.mode != SmoothingMode::None)
+    out << " (" << toString(s.filter) << ", " << s.iterations << " iterations, time step " << s.time_step << ")";
+  out << "; bone " << p.bone_hu.lower << ".." << p.bone_hu.upper << " HU, cortical seeds " << p.cortical_hu.lower
+      << ".." << p.cortical_hu.upper << " HU, seed regions >= " << p.seed_min_area_mm2 << " mm2; propagation window "
+      << p.propagation_window << "x" << p.propagation_window << "; contours " << toString(p.contour_method)
+      << "; auto bones >= " << p.auto_min_bone_volume_ml << " mL, split up to " << p.auto_split_max_hu << " HU in steps of "
+      << p.auto_split_step_hu;
+  if (p.restrict_to_body) out << "; body above " << p.body_threshold_hu << " HU";
+  return out;
+}
+
+Status validate(const SegmentationParams& p) {
+  const SmoothingParams& s = p.smoothing;
+  if (s.iterations < 0) return badInput("segmentation.smoothing.iterations: must not be negative");
+  const double stable = s.mode == SmoothingMode::Volume ? 0.125 : 0.25;
+  if (s.mode != SmoothingMode::None && (s.time_step <= 0 || s.time_step > stable))
+    return badInput("segmentation.smoothing.time_step: " + std::to_string(s.time_step) + " is outside (0, " +
+                    std::to_string(stable) + "], where curvature flow is stable for mode " + toString(s.mode));
+  if (Status st = checkRange(p.bone_hu, "bone"); !st) return st;
+  if (Status st = checkRange(p.cortical_hu, "cortical"); !st) return st;
+  if (p.propagation_window < 1 || p.propagation_window % 2 == 0)
+    return badInput("segmentation.propagation_window: must be an odd number of pixels, got " +
+                    std::to_string(p.propagation_window));
+  if (p.auto_split_step_hu < 1) return badInput("segmentation.auto_split_step_hu: must be at least 1");
+  if (p.cortical_hu.lower < p.bone_hu.lower)
+    return badInput("segmentation.cortical_lower_hu: must not be below segmentation.bone_lower_hu (cortical seeds "
+                    "have to lie on bone)");
+  return {};
+}
+
+}  // namespace osteon::segmentation

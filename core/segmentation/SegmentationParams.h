@@ -1,0 +1,73 @@
+#pragma once
+// Every parameter of CT → labelled bones, with units, defaults and inclusivity.
+
+#include <iosfwd>
+#include <string>
+
+#include "common/Expected.h"
+
+namespace osteon::segmentation {
+
+enum class SmoothingMode { None, PerSlice, Volume };
+enum class SmoothingFilter { CurvatureFlow, MinMaxCurvatureFlow };
+enum class ContourMethod { MarchingSquares, EdgeTracking };
+
+// An inclusive HU interval: lower <= value <= upper.
+struct HuRange {
+  int lower = 0;
+  int upper = 0;
+  bool contains(int hu) const { return hu >= lower && hu <= upper; }
+};
+
+struct SmoothingParams {
+  SmoothingMode mode = SmoothingMode::PerSlice;  // per slice as in the paper, or in 3D
+  SmoothingFilter filter = SmoothingFilter::CurvatureFlow;
+  int iterations = 3;        // curvature-flow steps; 0 = no smoothing
+  double time_step = 0.1;    // per step; stable up to 0.25 per slice, 0.125 in 3D
+  int min_max_radius = 1;    // stencil radius of the min-max variant, voxels
+};
+
+struct SegmentationParams {
+  SmoothingParams smoothing;
+  // Region growing and the bone outline: smoothed voxels within this range,
+  // inclusive, are bone. The lower bound is also the contour level.
+  HuRange bone_hu{500, 3071};
+  // Automatic seed search: voxels within this range, inclusive, are cortical
+  // bone and can start a seed; their regions are grown within it too.
+  HuRange cortical_hu{700, 3071};
+  // Automatic seeds whose region covers less than this in its slice are dropped, mm².
+  double seed_min_area_mm2 = 6.0;
+  // Propagation looks at an n×n window of the next slice around every pixel of a
+  // region for new seeds; odd, in pixels.
+  int propagation_window = 3;
+  ContourMethod contour_method = ContourMethod::MarchingSquares;
+  // --auto: groups of seeds whose regions are smaller than this are dropped, mL.
+  double auto_min_bone_volume_ml = 1.0;
+  // --auto, bones that touch: a group is also looked at with its cortical range's
+  // lower bound raised in steps of auto_split_step_hu up to auto_split_max_hu; at
+  // the first level where it falls apart into two or more pieces of at least
+  // auto_min_bone_volume_ml, each piece becomes a bone of its own. Lower than the
+  // cortical lower bound = never split.
+  int auto_split_step_hu = 100;
+  int auto_split_max_hu = 1000;
+  // Only voxels inside the patient's body can be bone: the body is, per slice, the
+  // largest connected area above this HU with its holes filled.
+  bool restrict_to_body = true;
+  int body_threshold_hu = -300;
+  // A seed off bone snaps to the brightest in-range voxel within this distance, mm.
+  double seed_snap_mm = 2.0;
+};
+
+std::ostream& operator<<(std::ostream& out, const SegmentationParams& params);
+
+// Errors name the parameter at fault ("segmentation.bone_lower_hu: …").
+Status validate(const SegmentationParams& params);
+
+const char* toString(SmoothingMode mode);
+const char* toString(SmoothingFilter filter);
+const char* toString(ContourMethod method);
+Expected<SmoothingMode> parseSmoothingMode(const std::string& text);
+Expected<SmoothingFilter> parseSmoothingFilter(const std::string& text);
+Expected<ContourMethod> parseContourMethod(const std::string& text);
+
+}  // namespace osteon::segmentation

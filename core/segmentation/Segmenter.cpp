@@ -1,0 +1,338 @@
+#include "segmentation/Segmenter.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <limits>
+#include <cmath>
+#include <mutex>
+#include <numeric>
+#include <sstream>
+
+#include "common/Parallel.h"
+#include "segmentation/BodyMask.h"
+#include "segmentation/ContourFilling.h"
+#include "segmentation/LabelCleanup.h"
+#include "segmentation/SeedGrouping.h"
+#include "segmentation/SeedPropagation.h"
+#include "segmentation/Smoothing.h"
+#include "segmentation/TouchingBones.h"
+
+namespace osteon::segmentation {
+namespace {
+
+constexpr size_t kMaxBones = 255;  // label values of a uint8 label image
+
+class StageClock {
+ public:
+  explicit StageClock(std::vector<StageTiming>& timings) : timings_(timings) {}
+  void finish(const std::string& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    timings_.push_back({stage, std::chrono::duration<double>(now - start_).count()});
+    start_ = now;
+  }
+
+ private:
+  std::vector<StageTiming>& timings_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+struct BoneInput {
+  std::string name;
+  std::optional<Rgb> color;
+  std::vector<int64_t> seeds;  // voxel offsets
+};
+
+std::string formatPoint(const Vec3& p) {
+  std::ostringstream out;
+  out.precision(1);
+  out << std::fixed << "(" << p[0] << ", " << p[1] << ", " << p[2] << ") mm";
+  return out.str();
+}
+
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+GrowthDomain boneDomain(const PreparedCt& ct, const SegmentationParams& params) {
+  GrowthDomain d;
+  d.hu = &ct.smoothed;
+  d.allowed = ct.body ? &*ct.body : nullptr;
+  d.range = params.bone_hu;
+  d.window = params.propagation_window;
+  return d;
+}
+
+// The brightest voxel within `radius_mm` of `centre` that growth may start from.
+std::optional<int64_t> snapToBone(const GrowthDomain& domain, const Index3& centre, double radius_mm) {
+  const VolumeGeometry& g = domain.hu->geometry;
+  Index3 reach;
+  for (int a = 0; a < 3; ++a) reach[a] = static_cast<int64_t>(std::floor(radius_mm / g.spacing_mm[a]));
+  std::optional<int64_t> best;
+  int best_hu = 0;
+  for (int64_t z = centre[2] - reach[2]; z <= centre[2] + reach[2]; ++z)
+    for (int64_t y = centre[1] - reach[1]; y <= centre[1] + reach[1]; ++y)
+      for (int64_t x = centre[0] - reach[0]; x <= centre[0] + reach[0]; ++x) {
+        if (!g.contains({x, y, z})) continue;
+        const double dx = (x - centre[0]) * g.spacing_mm[0], dy = (y - centre[1]) * g.spacing_mm[1],
+                     dz = (z - centre[2]) * g.spacing_mm[2];
+        if (dx * dx + dy * dy + dz * dz > radius_mm * radius_mm) continue;
+        const int64_t v = g.offset(x, y, z);
+        const int hu = domain.hu->voxels[static_cast<size_t>(v)];
+        if (domain.qualifies(v) && (!best || hu > best_hu)) {
+          best = v;
+          best_hu = hu;
+        }
+      }
+  return best;
+}
+
+// Union-find over region ids, to gather bones whose seeds reached one region.
+class BoneGroups {
+ public:
+  explicit BoneGroups(size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), size_t{0}); }
+  size_t find(size_t a) { return parent_[a] == a ? a : parent_[a] = find(parent_[a]); }
+  void join(size_t a, size_t b) { parent_[find(a)] = find(b); }
+
+ private:
+  std::vector<size_t> parent_;
+};
+
+std::vector<BoneSummary> summarize(const LabelledVolume& labels) {
+  const LabelImage& image = labels.image;
+  const VolumeGeometry& g = image.geometry;
+  struct Extent {
+    int64_t voxels = 0;
+    Index3 lo{INT64_MAX, INT64_MAX, INT64_MAX}, hi{-1, -1, -1};
+    std::vector<bool> slices;
+  };
+  std::vector<Extent> extents(256);
+  for (int64_t z = 0; z < g.size[2]; ++z)
+    for (int64_t y = 0; y < g.size[1]; ++y)
+      for (int64_t x = 0; x < g.size[0]; ++x) {
+        const uint8_t l = image.voxels[static_cast<size_t>(g.offset(x, y, z))];
+        if (l == 0) continue;
+        Extent& e = extents[l];
+        if (e.slices.empty()) e.slices.assign(static_cast<size_t>(g.size[2]), false);
+        ++e.voxels;
+        const Index3 v{x, y, z};
+        for (int a = 0; a < 3; ++a) e.lo[a] = std::min(e.lo[a], v[a]), e.hi[a] = std::max(e.hi[a], v[a]);
+        e.slices[static_cast<size_t>(z)] = true;
+      }
+  std::vector<BoneSummary> bones;
+  for (const LabelInfo& info : labels.table.labels) {
+    const Extent& e = extents[info.value];
+    BoneSummary s;
+    s.label = info.value;
+    s.name = info.name;
+    s.voxels = e.voxels;
+    s.volume_ml = static_cast<double>(e.voxels) * g.voxelVolumeMm3() / 1000.0;
+    if (e.voxels > 0) {
+      s.min_lps_mm = {1e300, 1e300, 1e300};
+      s.max_lps_mm = {-1e300, -1e300, -1e300};
+      for (int corner = 0; corner < 8; ++corner) {
+        const Vec3 index{static_cast<double>(corner & 1 ? e.hi[0] : e.lo[0]),
+                         static_cast<double>(corner & 2 ? e.hi[1] : e.lo[1]),
+                         static_cast<double>(corner & 4 ? e.hi[2] : e.lo[2])};
+        const Vec3 p = g.indexToLps(index);
+        for (int a = 0; a < 3; ++a)
+          s.min_lps_mm[a] = std::min(s.min_lps_mm[a], p[a]), s.max_lps_mm[a] = std::max(s.max_lps_mm[a], p[a]);
+      }
+      s.first_slice = e.lo[2];
+      s.last_slice = e.hi[2];
+      s.slices = std::count(e.slices.begin(), e.slices.end(), true);
+    }
+    bones.push_back(s);
+  }
+  return bones;
+}
+
+// Growth, splitting, filling and clean-up for bones given as seed voxels; bone n
+// grows as region id n + 1. With `rank_by_volume` the labels are renumbered by
+// decreasing volume and named bone-1, bone-2, …; empty bones are dropped.
+SegmentationResult labelBones(const PreparedCt& ct, const std::vector<BoneInput>& bones,
+                              const SegmentationParams& params, const ProgressFn& progress, bool rank_by_volume,
+                              SegmentationResult result) {
+  StageClock clock(result.timings);
+  const GrowthDomain domain = boneDomain(ct, params);
+  const VolumeGeometry& g = ct.smoothed.geometry;
+
+  RegionVolume claim(g);
+  BoneGroups groups(bones.size() + 1);
+  for (size_t b = 0; b < bones.size(); ++b) {
+    const RegionId id = static_cast<RegionId>(b + 1);
+    const PropagationResult grown = propagateSeeds(domain, claim, bones[b].seeds, id);
+    for (RegionId other : grown.seeds_met) groups.join(id, other);
+    report(progress, "growing", static_cast<double>(b + 1) / static_cast<double>(bones.size()));
+  }
+  clock.finish("region growing and propagation");
+
+  std::vector<std::vector<BoneMarkers>> touching(bones.size() + 1);
+  for (size_t b = 0; b < bones.size(); ++b)
+    touching[groups.find(b + 1)].push_back({static_cast<RegionId>(b + 1), bones[b].seeds});
+  for (const std::vector<BoneMarkers>& group : touching) {
+    if (group.size() < 2) continue;
+    ++result.touching_groups;
+    result.voxels_reassigned += splitTouchingBones(domain, claim, group);
+  }
+  report(progress, "splitting", 1.0);
+  clock.finish("splitting touching bones");
+
+  FillOptions fill;
+  fill.method = params.contour_method;
+  fill.level = static_cast<float>(params.bone_hu.lower);
+  RegionVolume filled = fillExternalContours(claim, ct.smoothed, fill, progress);
+  claim = RegionVolume();
+  clock.finish("contours and filling");
+
+  keepLargestPieceAndFillCavities(filled);
+  report(progress, "clean-up", 1.0);
+  clock.finish("one piece per bone");
+
+  std::vector<int64_t> counts(bones.size() + 1, 0);
+  for (RegionId id : filled.voxels) ++counts[id];
+  std::vector<size_t> order;
+  for (size_t b = 0; b < bones.size(); ++b)
+    if (!rank_by_volume || counts[b + 1] > 0) order.push_back(b);
+  if (rank_by_volume)
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return counts[a + 1] > counts[b + 1]; });
+  if (order.size() > kMaxBones) {
+    result.warnings.push_back("found " + std::to_string(order.size()) + " bones; kept the " +
+                              std::to_string(kMaxBones) + " largest, a label volume holds no more");
+    order.resize(kMaxBones);
+  }
+  std::vector<uint8_t> value_of(bones.size() + 1, 0);
+  LabelledVolume& labels = result.labels;
+  for (size_t n = 0; n < order.size(); ++n) {
+    const BoneInput& bone = bones[order[n]];
+    LabelInfo info;
+    info.value = static_cast<uint8_t>(n + 1);
+    info.name = rank_by_volume ? "bone-" + std::to_string(n + 1) : bone.name;
+    info.color = bone.color ? *bone.color : defaultLabelColor(n);
+    labels.table.labels.push_back(info);
+    value_of[order[n] + 1] = info.value;
+  }
+  labels.image = LabelImage(g);
+  for (size_t v = 0; v < filled.voxels.size(); ++v) labels.image.voxels[v] = value_of[filled.voxels[v]];
+  result.bones = summarize(labels);
+  for (size_t n = 0; n < order.size(); ++n) {
+    result.bones[n].seeds = static_cast<int64_t>(bones[order[n]].seeds.size());
+    if (result.bones[n].voxels == 0)
+      result.warnings.push_back("bone '" + result.bones[n].name + "': nothing grew from its seeds");
+  }
+  clock.finish("labels and summary");
+  return result;
+}
+
+}  // namespace
+
+Expected<PreparedCt> prepareCt(const CtVolume& ct, const SegmentationParams& params, const ProgressFn& progress) {
+  if (Status s = validate(params); !s) return s.error();
+  if (ct.geometry.voxelCount() == 0) return badInput("the CT volume is empty");
+  PreparedCt prepared;
+  StageClock clock(prepared.timings);
+  auto smoothed = smoothCt(ct, params.smoothing, progress);
+  if (!smoothed) return smoothed.error();
+  prepared.smoothed = std::move(*smoothed);
+  clock.finish("smoothing");
+  if (params.restrict_to_body) {
+    prepared.body = bodyMask(prepared.smoothed, params.body_threshold_hu, progress);
+    clock.finish("body mask");
+  }
+  return prepared;
+}
+
+std::vector<CandidateSeed> findAllSeeds(const PreparedCt& ct, const SegmentationParams& params,
+                                        Volume<uint8_t>* kept_regions, const ProgressFn& progress) {
+  const VolumeGeometry& g = ct.smoothed.geometry;
+  const int64_t slice_pixels = g.size[0] * g.size[1];
+  if (kept_regions) *kept_regions = Volume<uint8_t>(g, 0);
+  std::vector<std::vector<CandidateSeed>> per_slice(static_cast<size_t>(g.size[2]));
+  std::atomic<int64_t> done{0};
+  std::mutex progress_mutex;
+  parallelFor(0, g.size[2], [&](int64_t k) {
+    per_slice[static_cast<size_t>(k)] =
+        findSeedsInSlice(ct.smoothed, ct.body ? &*ct.body : nullptr, k, params,
+                         kept_regions ? kept_regions->voxels.data() + k * slice_pixels : nullptr);
+    const int64_t finished = ++done;
+    if (finished % 8 == 0 || finished == g.size[2]) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      report(progress, "seed search", static_cast<double>(finished) / static_cast<double>(g.size[2]));
+    }
+  });
+  std::vector<CandidateSeed> all;
+  for (std::vector<CandidateSeed>& s : per_slice) all.insert(all.end(), s.begin(), s.end());
+  return all;
+}
+
+Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::vector<BoneSeeds>& bones,
+                                              const SegmentationParams& params, const ProgressFn& progress) {
+  if (Status s = validate(params); !s) return s.error();
+  if (bones.empty()) return badInput("no seeds given: name at least one bone with a seed, or use automatic seeds");
+  if (bones.size() > kMaxBones)
+    return badInput(std::to_string(bones.size()) + " bones given; a label volume holds at most 255");
+  SegmentationResult result;
+  result.timings = ct.timings;
+  const GrowthDomain domain = boneDomain(ct, params);
+  const VolumeGeometry& g = ct.smoothed.geometry;
+  std::vector<BoneInput> inputs;
+  for (const BoneSeeds& bone : bones) {
+    BoneInput input{bone.name, bone.color, {}};
+    for (const Vec3& p : bone.points_lps_mm) {
+      const Index3 voxel = nearestVoxel(g, p);
+      if (!g.contains(voxel))
+        return badInput("bone '" + bone.name + "': seed at " + formatPoint(p) + " lies outside the CT volume");
+      const int64_t v = g.offset(voxel[0], voxel[1], voxel[2]);
+      if (domain.qualifies(v)) {
+        input.seeds.push_back(v);
+      } else if (auto snapped = snapToBone(domain, voxel, params.seed_snap_mm)) {
+        input.seeds.push_back(*snapped);
+      } else {
+        result.warnings.push_back("bone '" + bone.name + "': seed at " + formatPoint(p) + " is not on bone (" +
+                                  std::to_string(ct.smoothed.voxels[static_cast<size_t>(v)]) +
+                                  " HU after smoothing); ignored");
+      }
+    }
+    if (input.seeds.empty())
+      return badInput("bone '" + bone.name + "': none of its " + std::to_string(bone.points_lps_mm.size()) +
+                      " seeds lies on bone (" + std::to_string(params.bone_hu.lower) + ".." +
+                      std::to_string(params.bone_hu.upper) + " HU within " + formatNumber(params.seed_snap_mm) +
+                      " mm)");
+    inputs.push_back(std::move(input));
+  }
+  return labelBones(ct, inputs, params, progress, false, std::move(result));
+}
+
+Expected<SegmentationResult> segmentAutomatically(const PreparedCt& ct, const SegmentationParams& params,
+                                                  const ProgressFn& progress) {
+  if (Status s = validate(params); !s) return s.error();
+  SegmentationResult result;
+  result.timings = ct.timings;
+  StageClock clock(result.timings);
+  Volume<uint8_t> kept_regions;
+  const std::vector<CandidateSeed> seeds = findAllSeeds(ct, params, &kept_regions, progress);
+  result.candidate_seeds = static_cast<int64_t>(seeds.size());
+  clock.finish("seed search");
+
+  const SeedGrouping grouping =
+      groupSeedsIntoBones(ct.smoothed, seeds, kept_regions, params);
+  kept_regions = Volume<uint8_t>();
+  report(progress, "grouping", 1.0);
+  clock.finish("grouping seeds into bones");
+  if (grouping.bones.empty())
+    return badInput("automatic seeds: no bone found (no cortical region of " +
+                    formatNumber(params.auto_min_bone_volume_ml) + " mL or more within " +
+                    std::to_string(params.cortical_hu.lower) + ".." + std::to_string(params.cortical_hu.upper) +
+                    " HU)");
+  if (grouping.dropped > 0)
+    result.warnings.push_back("automatic seeds: dropped " + std::to_string(grouping.dropped) +
+                              " group(s) smaller than " + formatNumber(params.auto_min_bone_volume_ml) + " mL");
+  result.split_groups = grouping.split;
+  std::vector<BoneInput> bones;
+  for (const SeedGroup& group : grouping.bones) bones.push_back({"", std::nullopt, group.markers});
+  return labelBones(ct, bones, params, progress, true, std::move(result));
+}
+
+}  // namespace osteon::segmentation

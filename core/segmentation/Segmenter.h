@@ -1,0 +1,73 @@
+#pragma once
+// CT → labelled volume of separate, filled bones: the whole pipeline.
+//
+//   smoothing → body mask → [--auto: seed search → grouping] → region growing
+//   with seed propagation → splitting of bones that touch → contours and filling
+//   of external contours → one piece per bone, cavities filled → labels
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/BoneSeeds.h"
+#include "common/Expected.h"
+#include "common/LabelTable.h"
+#include "common/Progress.h"
+#include "segmentation/SeedSearch.h"
+#include "segmentation/SegmentationParams.h"
+
+namespace osteon::segmentation {
+
+struct StageTiming {
+  std::string stage;
+  double seconds = 0;
+};
+
+// The CT made ready for seeds and growth.
+struct PreparedCt {
+  CtVolume smoothed;
+  std::optional<Volume<uint8_t>> body;  // when params.restrict_to_body
+  std::vector<StageTiming> timings;
+};
+
+struct BoneSummary {
+  uint8_t label = 0;
+  std::string name;
+  int64_t voxels = 0;
+  double volume_ml = 0;
+  Vec3 min_lps_mm{0, 0, 0}, max_lps_mm{0, 0, 0};  // bounding box of its voxel centres
+  int64_t first_slice = 0, last_slice = 0;        // k range
+  int64_t slices = 0;                             // slices holding at least one voxel
+  int64_t seeds = 0;                              // seeds it grew from
+};
+
+struct SegmentationResult {
+  LabelledVolume labels;
+  std::vector<BoneSummary> bones;    // in label order
+  std::vector<std::string> warnings;
+  std::vector<StageTiming> timings;  // every stage run, in order
+  int64_t candidate_seeds = 0;       // --auto: seeds the search found
+  int64_t split_groups = 0;         // --auto: seed groups taken apart into several bones
+  int64_t touching_groups = 0;       // groups of bones whose seeds reached one region
+  int64_t voxels_reassigned = 0;     // voxels the split moved to another bone
+};
+
+Expected<PreparedCt> prepareCt(const CtVolume& ct, const SegmentationParams& params, const ProgressFn& progress = {});
+
+// Bones from the user's seeds (LPS mm), one label per entry in `bones`, in order.
+// A seed off bone snaps to the brightest bone voxel within params.seed_snap_mm, or
+// is ignored with a warning; a bone none of whose seeds lies on bone is an error.
+Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::vector<BoneSeeds>& bones,
+                                              const SegmentationParams& params, const ProgressFn& progress = {});
+
+// Bones from automatic seeds: seeds are grouped into bones by the 3D connectivity
+// of their regions, groups smaller than params.auto_min_bone_volume_ml dropped,
+// bones named bone-1, bone-2, … by decreasing volume.
+Expected<SegmentationResult> segmentAutomatically(const PreparedCt& ct, const SegmentationParams& params,
+                                                  const ProgressFn& progress = {});
+
+// Every candidate seed of every slice (Algorithm 2), slices in parallel.
+std::vector<CandidateSeed> findAllSeeds(const PreparedCt& ct, const SegmentationParams& params,
+                                        Volume<uint8_t>* kept_regions = nullptr, const ProgressFn& progress = {});
+
+}  // namespace osteon::segmentation

@@ -1,0 +1,71 @@
+#include "segmentation/ContourFilling.h"
+
+#include <gtest/gtest.h>
+
+#include "SyntheticCt.h"
+
+namespace osteon::segmentation {
+namespace {
+
+using test::distance2d;
+using test::makeCt;
+
+// A bone of cortex between radius 5 and 8 with a marrow hole, in 3 slices.
+CtVolume boneWithHole() {
+  return makeCt({24, 24, 3}, [](int64_t i, int64_t j, int64_t) {
+    const double r = distance2d(i, j, 12, 12);
+    return r >= 5 && r <= 8 ? 1200 : r < 5 ? 20 : -50;
+  });
+}
+
+RegionVolume thresholded(const CtVolume& ct, RegionId id) {
+  RegionVolume regions(ct.geometry);
+  for (size_t v = 0; v < ct.voxels.size(); ++v) regions.voxels[v] = ct.voxels[v] >= 500 ? id : 0;
+  return regions;
+}
+
+class FillBothMethods : public testing::TestWithParam<ContourMethod> {};
+
+TEST_P(FillBothMethods, BoneWithAHoleIsFilled) {
+  const CtVolume ct = boneWithHole();
+  const RegionVolume filled = fillExternalContours(thresholded(ct, 3), ct, {GetParam(), 500});
+  for (int64_t k = 0; k < 3; ++k)
+    for (int64_t j = 0; j < 24; ++j)
+      for (int64_t i = 0; i < 24; ++i)
+        EXPECT_EQ(filled.at(i, j, k), distance2d(i, j, 12, 12) <= 8 ? 3 : 0) << i << "," << j << "," << k;
+}
+
+TEST_P(FillBothMethods, AnotherBoneInsideTheHoleKeepsItsPixels) {
+  CtVolume ct = boneWithHole();
+  RegionVolume regions = thresholded(ct, 1);
+  for (int64_t k = 0; k < 3; ++k) {
+    ct.at(12, 12, k) = 1000;
+    regions.at(12, 12, k) = 2;
+  }
+  const RegionVolume filled = fillExternalContours(regions, ct, {GetParam(), 500});
+  EXPECT_EQ(filled.at(12, 12, 1), 2);
+  EXPECT_EQ(filled.at(12, 10, 1), 1);  // hole around the other bone: filled
+  EXPECT_EQ(filled.at(12, 4, 1), 1);   // cortex
+}
+
+INSTANTIATE_TEST_SUITE_P(Filling, FillBothMethods,
+                         testing::Values(ContourMethod::MarchingSquares, ContourMethod::EdgeTracking),
+                         [](const testing::TestParamInfo<ContourMethod>& param) {
+                           return std::string(param.param == ContourMethod::MarchingSquares ? "MarchingSquares"
+                                                                                            : "EdgeTracking");
+                         });
+
+TEST(FillPolygon, FillsPixelCentresInside) {
+  Contour square;
+  square.points = {{0.5, 0.5}, {3.5, 0.5}, {3.5, 2.5}, {0.5, 2.5}};
+  square.min = {0.5, 0.5};
+  square.max = {3.5, 2.5};
+  std::vector<RegionId> fill(5 * 4, 0);
+  fillPolygon(square, 5, 4, 9, fill.data());
+  for (int64_t y = 0; y < 4; ++y)
+    for (int64_t x = 0; x < 5; ++x)
+      EXPECT_EQ(fill[static_cast<size_t>(y * 5 + x)], (x >= 1 && x <= 3 && y >= 1 && y <= 2) ? 9 : 0) << x << "," << y;
+}
+
+}  // namespace
+}  // namespace osteon::segmentation

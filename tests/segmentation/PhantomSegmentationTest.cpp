@@ -1,0 +1,120 @@
+// The done-when checks on the default knee phantom (512×512×156), seeded and automatic.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "phantom/KneePhantom.h"
+#include "segmentation/Segmenter.h"
+#include "support/VolumeChecks.h"
+
+namespace osteon::segmentation {
+namespace {
+
+using phantom::Tissue;
+
+void expectOnePieceWithoutCavities(const LabelImage& labels, uint8_t label, const std::string& name) {
+  const LabelImage crop = test::cropAroundLabel(labels, label);
+  EXPECT_EQ(test::countComponents(crop, [](uint8_t v) { return v == 1; }), 1) << name;
+  EXPECT_EQ(test::countCavities(crop, 1), 0) << name;
+}
+
+// Labelled voxels outside every truth bone must lie within 1.5 mm of one: the
+// partial-volume rim (three times the phantom's 0.5 mm blur), where noise can
+// also pinch off small pockets that the cavity filling then closes. Soft tissue
+// beyond it, the table and the specks stay unlabelled.
+void expectNothingLabelledAwayFromBone(const phantom::KneePhantom& ph, const LabelImage& labels) {
+  const VolumeGeometry& g = labels.geometry;
+  constexpr double kRimMm = 1.5;
+  Index3 reach;
+  for (int a = 0; a < 3; ++a) reach[a] = static_cast<int64_t>(std::ceil(kRimMm / g.spacing_mm[a]));
+  int64_t table = 0, specks = 0, away = 0;
+  for (int64_t k = 0; k < g.size[2]; ++k)
+    for (int64_t j = 0; j < g.size[1]; ++j)
+      for (int64_t i = 0; i < g.size[0]; ++i) {
+        if (labels.at(i, j, k) == 0 || ph.truth.image.at(i, j, k) != 0) continue;
+        const Tissue t = static_cast<Tissue>(ph.tissue.at(i, j, k));
+        table += t == Tissue::Table;
+        specks += t == Tissue::Speck;
+        bool near_bone = false;
+        for (int64_t dk = -reach[2]; dk <= reach[2] && !near_bone; ++dk)
+          for (int64_t dj = -reach[1]; dj <= reach[1] && !near_bone; ++dj)
+            for (int64_t di = -reach[0]; di <= reach[0] && !near_bone; ++di) {
+              const double d2 = std::pow(di * g.spacing_mm[0], 2) + std::pow(dj * g.spacing_mm[1], 2) +
+                                std::pow(dk * g.spacing_mm[2], 2);
+              near_bone = d2 <= kRimMm * kRimMm && g.contains({i + di, j + dj, k + dk}) &&
+                          ph.truth.image.at(i + di, j + dj, k + dk) != 0;
+            }
+        if (!near_bone && away++ < 5)
+          ADD_FAILURE() << "voxel (" << i << ", " << j << ", " << k << ") of tissue " << phantom::tissueName(t)
+                        << " is labelled " << int(labels.at(i, j, k)) << " but lies over 1.5 mm from any bone";
+      }
+  EXPECT_EQ(table, 0);
+  EXPECT_EQ(specks, 0);
+  EXPECT_EQ(away, 0);
+}
+
+struct Fixture {
+  phantom::KneePhantom phantom;
+  PreparedCt prepared;
+};
+
+Fixture makeFixture(const SegmentationParams& params) {
+  auto ph = phantom::makeKneePhantom(phantom::PhantomParams{});
+  EXPECT_TRUE(ph.ok());
+  auto prepared = prepareCt(ph->ct, params);
+  EXPECT_TRUE(prepared.ok());
+  return {std::move(*ph), std::move(*prepared)};
+}
+
+TEST(PhantomSegmentation, ItsOwnSeedsGiveEveryBoneWithinTolerance) {
+  const SegmentationParams params;  // the defaults, as in config/osteon.yaml
+  const Fixture f = makeFixture(params);
+  auto result = segmentFromSeeds(f.prepared, f.phantom.seeds, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  const LabelledVolume& out = result->labels;
+  ASSERT_EQ(out.table.labels.size(), 4u);
+  for (const LabelInfo& truth : f.phantom.truth.table.labels) {
+    const LabelInfo* mine = out.table.findByName(truth.name);
+    ASSERT_NE(mine, nullptr) << truth.name;
+    const double dice = test::dice(out.image, mine->value, f.phantom.truth.image, truth.value);
+    const bool big = truth.name == "femur" || truth.name == "tibia";
+    EXPECT_GE(dice, big ? 0.97 : 0.95) << truth.name;
+    RecordProperty("dice_" + truth.name, std::to_string(dice));
+    int64_t in_truth = 0, other_label = 0;
+    for (size_t v = 0; v < out.image.voxels.size(); ++v) {
+      if (f.phantom.truth.image.voxels[v] != truth.value) continue;
+      ++in_truth;
+      other_label += out.image.voxels[v] != 0 && out.image.voxels[v] != mine->value;
+    }
+    EXPECT_LT(static_cast<double>(other_label), 0.005 * static_cast<double>(in_truth)) << truth.name;
+    expectOnePieceWithoutCavities(out.image, mine->value, truth.name);
+  }
+  expectNothingLabelledAwayFromBone(f.phantom, out.image);
+}
+
+TEST(PhantomSegmentation, AutomaticSeedsFindExactlyTheFourBones) {
+  const SegmentationParams params;
+  const Fixture f = makeFixture(params);
+  auto result = segmentAutomatically(f.prepared, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  const LabelledVolume& out = result->labels;
+  ASSERT_EQ(out.table.labels.size(), 4u);
+  std::vector<uint8_t> matched;
+  for (const LabelInfo& truth : f.phantom.truth.table.labels) {
+    double best = 0;
+    uint8_t best_label = 0;
+    for (const LabelInfo& mine : out.table.labels) {
+      const double d = test::dice(out.image, mine.value, f.phantom.truth.image, truth.value);
+      if (d > best) best = d, best_label = mine.value;
+    }
+    EXPECT_GE(best, 0.95) << truth.name;
+    RecordProperty("auto_dice_" + truth.name, std::to_string(best));
+    EXPECT_EQ(std::count(matched.begin(), matched.end(), best_label), 0) << truth.name << " shares a label";
+    matched.push_back(best_label);
+    expectOnePieceWithoutCavities(out.image, best_label, truth.name);
+  }
+  expectNothingLabelledAwayFromBone(f.phantom, out.image);
+}
+
+}  // namespace
+}  // namespace osteon::segmentation

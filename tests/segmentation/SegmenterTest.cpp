@@ -1,0 +1,163 @@
+// The whole pipeline on small hand-made volumes.
+#include "segmentation/Segmenter.h"
+
+#include <gtest/gtest.h>
+
+#include "SyntheticCt.h"
+#include "segmentation/SeedSession.h"
+
+namespace osteon::segmentation {
+namespace {
+
+using test::distance2d;
+using test::makeCt;
+
+// Two bones side by side in 8 slices: cortex (1300 HU) between radius 4 and 7
+// around a marrow hole (30 HU), their cortices touching through a 700 HU neck.
+CtVolume twoTouchingBones() {
+  return makeCt({44, 24, 8}, [](int64_t i, int64_t j, int64_t) {
+    const double a = distance2d(i, j, 11, 12), b = distance2d(i, j, 31, 12);
+    if (a <= 4 || b <= 4) return 30;
+    if (a <= 7 || b <= 7) return 1300;
+    if (i >= 18 && i <= 24 && std::abs(j - 12) <= 1) return 700;
+    return -50;
+  });
+}
+
+SegmentationParams plainParams() {
+  SegmentationParams p;
+  p.smoothing.mode = SmoothingMode::None;
+  p.restrict_to_body = false;
+  p.seed_min_area_mm2 = 2;
+  p.auto_min_bone_volume_ml = 0.05;
+  return p;
+}
+
+void expectTwoFilledBones(const LabelImage& labels, uint8_t left, uint8_t right) {
+  for (int64_t k = 0; k < 8; ++k)
+    for (int64_t j = 0; j < 24; ++j)
+      for (int64_t i = 0; i < 44; ++i) {
+        const uint8_t l = labels.at(i, j, k);
+        if (distance2d(i, j, 11, 12) <= 7) {
+          EXPECT_EQ(l, left) << i << "," << j << "," << k;
+        } else if (distance2d(i, j, 31, 12) <= 7) {
+          EXPECT_EQ(l, right) << i << "," << j << "," << k;
+        } else if (i < 18 || i > 24) {
+          EXPECT_EQ(l, 0) << i << "," << j << "," << k;
+        }
+      }
+}
+
+TEST(Segmenter, SeededBonesThatTouchComeOutSeparateAndFilled) {
+  const SegmentationParams params = plainParams();
+  auto ct = prepareCt(twoTouchingBones(), params);
+  ASSERT_TRUE(ct.ok());
+  const Rgb red{1, 0, 0};
+  auto result = segmentFromSeeds(*ct, {{"left", {{11, 6, 3}}, red}, {"right", {{31, 18, 4}}, std::nullopt}}, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  const LabelledVolume& labels = result->labels;
+  ASSERT_EQ(labels.table.labels.size(), 2u);
+  EXPECT_EQ(labels.table.labels[0].name, "left");
+  EXPECT_EQ(labels.table.labels[0].color, red);
+  EXPECT_EQ(labels.table.labels[1].name, "right");
+  EXPECT_EQ(result->touching_groups, 1);
+  expectTwoFilledBones(labels.image, 1, 2);
+  ASSERT_EQ(result->bones.size(), 2u);
+  EXPECT_EQ(result->bones[0].slices, 8);
+  EXPECT_EQ(result->bones[0].first_slice, 0);
+  EXPECT_EQ(result->bones[0].last_slice, 7);
+  EXPECT_NEAR(result->bones[0].min_lps_mm[0], 4, 1e-9);
+  EXPECT_NEAR(result->bones[0].volume_ml, static_cast<double>(result->bones[0].voxels) / 1000.0, 1e-12);
+}
+
+TEST(Segmenter, AutomaticSeedsFindBothTouchingBones) {
+  const SegmentationParams params = plainParams();
+  auto ct = prepareCt(twoTouchingBones(), params);
+  ASSERT_TRUE(ct.ok());
+  auto result = segmentAutomatically(*ct, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  ASSERT_EQ(result->labels.table.labels.size(), 2u);
+  EXPECT_EQ(result->labels.table.labels[0].name, "bone-1");
+  EXPECT_EQ(result->split_groups, 1);
+  // Both bones are the same size; whichever is bone-1, each is whole and filled.
+  const uint8_t left = result->labels.image.at(11, 12, 3);
+  ASSERT_NE(left, 0);
+  expectTwoFilledBones(result->labels.image, left, left == 1 ? 2 : 1);
+}
+
+TEST(Segmenter, WithoutSplittingAutomaticSeedsMergeTouchingBones) {
+  SegmentationParams params = plainParams();
+  params.auto_split_max_hu = params.cortical_hu.lower;  // never split
+  auto ct = prepareCt(twoTouchingBones(), params);
+  ASSERT_TRUE(ct.ok());
+  auto result = segmentAutomatically(*ct, params);
+  ASSERT_TRUE(result.ok());
+  EXPECT_EQ(result->labels.table.labels.size(), 1u);
+}
+
+TEST(Segmenter, SeedOffBoneSnapsOrIsRefused) {
+  const SegmentationParams params = plainParams();
+  auto ct = prepareCt(twoTouchingBones(), params);
+  ASSERT_TRUE(ct.ok());
+  // (11, 12) is marrow, 4 mm from cortex: beyond the 2 mm snap distance.
+  auto far = segmentFromSeeds(*ct, {{"left", {{11, 12, 3}}, std::nullopt}}, params);
+  ASSERT_FALSE(far.ok());
+  EXPECT_NE(far.error().message.find("bone 'left': none of its 1 seeds lies on bone"), std::string::npos)
+      << far.error().message;
+  // (11, 8.6) lies in voxel (11, 9), 2 mm from the cortex voxel (11, 7): it snaps.
+  auto near = segmentFromSeeds(*ct, {{"left", {{11, 8.6, 3}, {11, 12, 3}}, std::nullopt}}, params);
+  ASSERT_TRUE(near.ok()) << near.error().message;
+  EXPECT_EQ(near->warnings.size(), 1u);  // the marrow seed, ignored
+  EXPECT_EQ(near->labels.image.at(11, 12, 3), 1);
+  auto outside = segmentFromSeeds(*ct, {{"left", {{11, 12, 30}}, std::nullopt}}, params);
+  ASSERT_FALSE(outside.ok());
+  EXPECT_EQ(outside.error().kind, ErrorKind::BadInput);
+  EXPECT_NE(outside.error().message.find("outside the CT volume"), std::string::npos);
+}
+
+TEST(Segmenter, RejectsBadParameters) {
+  SegmentationParams params = plainParams();
+  params.bone_hu = {900, 400};
+  auto ct = prepareCt(twoTouchingBones(), params);
+  ASSERT_FALSE(ct.ok());
+  EXPECT_NE(ct.error().message.find("segmentation.bone_lower_hu"), std::string::npos);
+  params = plainParams();
+  params.propagation_window = 4;
+  EXPECT_FALSE(validate(params).ok());
+}
+
+TEST(SeedSession, CandidatesAcceptedDiscardedAndAssignedToBones) {
+  const SegmentationParams params = plainParams();
+  auto ct = prepareCt(twoTouchingBones(), params);
+  ASSERT_TRUE(ct.ok());
+  SeedSession session(*ct, params);
+  auto slice3 = session.candidatesInSlice(3);
+  ASSERT_TRUE(slice3.ok());
+  ASSERT_EQ(slice3->size(), 1u);  // both cortices and the neck are one cortical region in a slice
+  auto slice5 = session.candidatesInSlice(5);
+  ASSERT_TRUE(slice5.ok());
+  ASSERT_EQ(slice5->size(), 1u);
+  EXPECT_NE((*slice3)[0], (*slice5)[0]);
+  EXPECT_EQ(session.candidatesInSlice(3)->front(), (*slice3)[0]);  // ids are stable
+  EXPECT_FALSE(session.candidatesInSlice(8).ok());
+
+  ASSERT_TRUE(session.accept((*slice3)[0], "tibia").ok());
+  ASSERT_TRUE(session.accept((*slice5)[0], "tibia").ok());
+  EXPECT_EQ(session.acceptedBones().size(), 1u);
+  EXPECT_EQ(session.acceptedBones()[0].points_lps_mm.size(), 2u);
+  ASSERT_TRUE(session.assign((*slice5)[0], "fibula").ok());
+  ASSERT_EQ(session.acceptedBones().size(), 2u);
+  EXPECT_EQ(session.acceptedBones()[1].name, "fibula");
+  ASSERT_TRUE(session.discard((*slice3)[0]).ok());
+  ASSERT_EQ(session.acceptedBones().size(), 1u);
+  EXPECT_EQ(session.seed((*slice3)[0])->state, SeedState::Discarded);
+  EXPECT_FALSE(session.accept(999, "x").ok());
+  EXPECT_FALSE(session.accept((*slice3)[0], "").ok());
+
+  auto result = segmentFromSeeds(*ct, session.acceptedBones(), params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  EXPECT_EQ(result->labels.table.labels[0].name, "fibula");
+}
+
+}  // namespace
+}  // namespace osteon::segmentation

@@ -1,0 +1,72 @@
+#include "segmentation/TouchingBones.h"
+
+#include <gtest/gtest.h>
+
+#include "SyntheticCt.h"
+
+namespace osteon::segmentation {
+namespace {
+
+using test::distance2d;
+using test::makeCt;
+
+// Two cortical discs (radius 5, 1200 HU) joined by a 3-pixel-wide neck of
+// 700 HU at x = 16..18, the same in 3 slices.
+CtVolume touchingDiscs() {
+  return makeCt({34, 24, 3}, [](int64_t i, int64_t j, int64_t) {
+    if (distance2d(i, j, 10, 12) <= 5 || distance2d(i, j, 24, 12) <= 5) return 1200;
+    if (i >= 16 && i <= 18 && std::abs(j - 12) <= 1) return 700;
+    return 0;
+  });
+}
+
+TEST(TouchingBones, TwoTouchingDiscsAreSplitAlongTheNeck) {
+  const CtVolume ct = touchingDiscs();
+  const GrowthDomain domain{&ct, nullptr, {500, 3071}, 3};
+  RegionVolume claim(ct.geometry);
+  const int64_t left_seed = ct.geometry.offset(10, 12, 1), right_seed = ct.geometry.offset(24, 12, 1);
+  // Plain growth: the first bone takes both discs and meets the second's seed.
+  const PropagationResult first = propagateSeeds(domain, claim, {left_seed}, 1);
+  const PropagationResult second = propagateSeeds(domain, claim, {right_seed}, 2);
+  ASSERT_EQ(second.seeds_met, (std::vector<RegionId>{1}));
+  EXPECT_EQ(claim.at(24, 12, 1), 1);
+
+  const int64_t moved = splitTouchingBones(domain, claim, {{1, {left_seed}}, {2, {right_seed}}});
+  EXPECT_GT(moved, 0);
+  for (int64_t k = 0; k < 3; ++k)
+    for (int64_t j = 0; j < 24; ++j)
+      for (int64_t i = 0; i < 34; ++i) {
+        if (ct.at(i, j, k) < 500) {
+          EXPECT_EQ(claim.at(i, j, k), 0);
+          continue;
+        }
+        if (i <= 16) {
+          EXPECT_EQ(claim.at(i, j, k), 1) << i << "," << j << "," << k;
+        } else if (i >= 18) {
+          EXPECT_EQ(claim.at(i, j, k), 2) << i << "," << j << "," << k;
+        } else {
+          EXPECT_NE(claim.at(i, j, k), 0);  // the middle of the neck goes to either
+        }
+      }
+  int64_t total = 0;
+  for (RegionId id : claim.voxels) total += id != 0;
+  EXPECT_EQ(total, first.voxels);
+}
+
+TEST(TouchingBones, TheSplitFollowsTheDarkestLineNotTheMiddle) {
+  // A single bright bar 4..29 with one dark column at x = 9 (near the left
+  // seed): the boundary must fall on that column, not halfway between the seeds.
+  const CtVolume ct = makeCt({34, 5, 1}, [](int64_t i, int64_t j, int64_t) {
+    if (j < 1 || j > 3 || i < 4 || i > 29) return 0;
+    return i == 9 ? 600 : 1300;
+  });
+  const GrowthDomain domain{&ct, nullptr, {500, 3071}, 3};
+  RegionVolume claim(ct.geometry);
+  propagateSeeds(domain, claim, {ct.geometry.offset(5, 2, 0)}, 1);
+  splitTouchingBones(domain, claim, {{1, {ct.geometry.offset(5, 2, 0)}}, {2, {ct.geometry.offset(28, 2, 0)}}});
+  for (int64_t i = 4; i <= 8; ++i) EXPECT_EQ(claim.at(i, 2, 0), 1) << i;
+  for (int64_t i = 10; i <= 29; ++i) EXPECT_EQ(claim.at(i, 2, 0), 2) << i;
+}
+
+}  // namespace
+}  // namespace osteon::segmentation
