@@ -22,6 +22,8 @@ step() {
 step phantom  phantom -o "$out"
 step info     info "$out/knee.nrrd"
 step labels   convert "$out/knee-truth.seg.nrrd" -o "$out/knee-truth.nii.gz"
+step segment  segment "$out/knee.nrrd" --seeds "$out/knee-seeds.mrk.json" -o "$out/knee-bones.seg.nrrd"
+step auto     segment "$out/knee.nrrd" --auto -o "$out/knee-auto.seg.nrrd"
 
 echo "== summary: files in $out"
 ls -l "$out" | awk 'NR > 1 {printf "   %-28s %10d bytes\n", $9, $5}'
