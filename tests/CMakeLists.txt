@@ -30,4 +30,4 @@ add_dependencies(app_tests osteon)
 osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmentation/SeedSearchTest.cpp
             segmentation/SeedPropagationTest.cpp segmentation/ContoursTest.cpp segmentation/ContourFillingTest.cpp
             segmentation/TouchingBonesTest.cpp segmentation/LabelCleanupTest.cpp segmentation/BodyMaskTest.cpp
-            segmentation/SegmenterTest.cpp segmentation/PhantomSegmentationTest.cpp LIBS osteon_segmentation osteon_phantom)
+            segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp LIBS osteon_segmentation osteon_phantom)
