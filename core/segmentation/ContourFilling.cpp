@@ -85,8 +85,7 @@ std::vector<bool> classifyExternal(const std::vector<Contour>& contours) {
   return external;
 }
 
-void fillPolygon(const Contour& polygon, int64_t width, int64_t height, RegionId value, RegionId* fill,
-                 const RegionId* may_fill_only_over) {
+void fillPolygon(const Contour& polygon, int64_t width, int64_t height, RegionId value, RegionId* fill) {
   const std::vector<Point2>& v = polygon.points;
   const int64_t y_first = std::max<int64_t>(0, static_cast<int64_t>(std::ceil(polygon.min.y)));
   const int64_t y_last = std::min<int64_t>(height - 1, static_cast<int64_t>(std::floor(polygon.max.y)));
@@ -101,11 +100,7 @@ void fillPolygon(const Contour& polygon, int64_t width, int64_t height, RegionId
     for (size_t c = 0; c + 1 < crossings.size(); c += 2) {
       const int64_t x_from = std::max<int64_t>(0, static_cast<int64_t>(std::ceil(crossings[c])));
       const int64_t x_to = std::min<int64_t>(width - 1, static_cast<int64_t>(std::ceil(crossings[c + 1])) - 1);
-      for (int64_t x = x_from; x <= x_to; ++x) {
-        const int64_t p = y * width + x;
-        if (may_fill_only_over && may_fill_only_over[p] != 0 && may_fill_only_over[p] != value) continue;
-        fill[p] = value;
-      }
+      for (int64_t x = x_from; x <= x_to; ++x) fill[y * width + x] = value;
     }
   }
 }

@@ -21,10 +21,8 @@ bool insidePolygon(const Contour& polygon, Point2 p);
 std::vector<bool> classifyExternal(const std::vector<Contour>& contours);
 
 // Sets fill[x + y * width] = value for every pixel whose centre lies inside the
-// polygon (scanline even-odd over its edges), where `may_fill` allows it
-// (nullptr = everywhere).
-void fillPolygon(const Contour& polygon, int64_t width, int64_t height, RegionId value, RegionId* fill,
-                 const RegionId* may_fill_only_over = nullptr);
+// polygon (scanline even-odd over its edges).
+void fillPolygon(const Contour& polygon, int64_t width, int64_t height, RegionId value, RegionId* fill);
 
 struct FillOptions {
   ContourMethod method = ContourMethod::MarchingSquares;
