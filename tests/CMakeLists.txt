@@ -31,3 +31,4 @@ osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmen
             segmentation/SeedPropagationTest.cpp segmentation/ContoursTest.cpp segmentation/ContourFillingTest.cpp
             segmentation/TouchingBonesTest.cpp segmentation/LabelCleanupTest.cpp segmentation/BodyMaskTest.cpp
             segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp LIBS osteon_segmentation osteon_phantom)
+osteon_test(mesh_tests SOURCES mesh/MarchingCubesTest.cpp mesh/MeshProcessingTest.cpp mesh/PhantomMeshTest.cpp LIBS osteon_mesh osteon_phantom)

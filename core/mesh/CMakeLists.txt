@@ -1,0 +1,5 @@
+# Label volume → closed, smooth, simplified meshes, and mesh files. Standard
+# library and meshoptimizer only: no ITK, no OSG.
+find_package(meshoptimizer REQUIRED)
+osteon_module(mesh MarchingCubes.cpp MeshDistance.cpp MeshExport.cpp MeshMetrics.cpp MeshSmoothing.cpp Simplification.cpp)
+target_link_libraries(osteon_mesh PUBLIC osteon_common PRIVATE meshoptimizer::meshoptimizer)
