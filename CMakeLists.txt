@@ -13,6 +13,9 @@ option(OSTEON_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OSTEON_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(OSTEON_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
+# The OSG plugin is a shared module built from the static core libraries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 include(cmake/OsteonWarnings.cmake)
 include(cmake/OsteonDependencies.cmake)
 
@@ -22,6 +25,7 @@ set(OSTEON_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder holding the read-only shared data sets (the real CT series)")
 
 add_subdirectory(core)
+add_subdirectory(osgplugins)
 add_subdirectory(app)
 
 if(OSTEON_BUILD_TESTS)

@@ -63,6 +63,28 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "the body: the largest area above this HU per slice, holes filled");
   r.add("segmentation.seed_snap_mm", &sg.seed_snap_mm, 0.0, 50.0,
         "a seed off bone moves to the brightest bone voxel within this distance, mm");
+
+  mesh::BoneMeshParams& m = p.mesh;
+  r.add("mesh.smoothing", &p.mesh_smoothing, {"taubin", "laplacian", "none"},
+        "mesh smoothing: Taubin (keeps the volume), Laplacian (as in the paper, shrinks) or none");
+  r.add("mesh.iterations", &m.smoothing.iterations, 0, 1000, "smoothing iterations (Taubin: lambda|mu pairs)");
+  r.add("mesh.lambda", &m.smoothing.lambda, 0.0, 1.0, "smoothing step towards the neighbours' mean");
+  r.add("mesh.mu", &m.smoothing.mu, -1.0, 0.0, "Taubin's inflating step; negative, |mu| > lambda");
+  r.add("mesh.simplify_ratio", &m.simplification.target_ratio, 0.0, 1.0,
+        "keep this fraction of the triangles; 1 = no simplification");
+  r.add("mesh.simplify_error_mm", &m.simplification.max_error_mm, 0.0, 100.0,
+        "simplification stops before a deviation larger than this, mm; 0 = no limit");
+  r.add("report.direct_iso_hu", &p.report_iso_hu, -1024.0, 4000.0,
+        "HU at which the raw CT is isosurfaced directly, for the comparison in the report");
+}
+
+Expected<mesh::BoneMeshParams> meshParams(const OsteonParameters& params) {
+  mesh::BoneMeshParams out = params.mesh;
+  if (params.mesh_smoothing == "taubin") out.smoothing.method = mesh::SmoothingMethod::Taubin;
+  else if (params.mesh_smoothing == "laplacian") out.smoothing.method = mesh::SmoothingMethod::Laplacian;
+  else out.smoothing.method = mesh::SmoothingMethod::None;
+  if (Status s = mesh::validate(out); !s) return s.error();
+  return out;
 }
 
 Expected<segmentation::SegmentationParams> segmentationParams(const OsteonParameters& params) {

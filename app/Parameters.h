@@ -6,6 +6,7 @@
 
 #include "config/ParameterRegistry.h"
 #include "io/VolumeIO.h"
+#include "mesh/BoneMeshing.h"
 #include "phantom/KneePhantom.h"
 #include "segmentation/SegmentationParams.h"
 
@@ -18,7 +19,13 @@ struct OsteonParameters {
   std::string smoothing_mode = "slice";
   std::string smoothing_filter = "curvature_flow";
   std::string contour_method = "marching_squares";
+  mesh::BoneMeshParams mesh;           // its smoothing method is set from the text below
+  std::string mesh_smoothing = "taubin";
+  double report_iso_hu = 500;          // direct isosurfacing of the raw CT, for the report
 };
+
+// The meshing parameters with the smoothing method parsed.
+Expected<mesh::BoneMeshParams> meshParams(const OsteonParameters& params);
 
 // The segmentation parameters with their choice keys parsed.
 Expected<segmentation::SegmentationParams> segmentationParams(const OsteonParameters& params);

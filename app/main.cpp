@@ -33,6 +33,8 @@ int run(int argc, char** argv) {
   addInfoCommand(cli, context, body);
   addConvertCommand(cli, context, body);
   addSegmentCommand(cli, context, body);
+  addMeshCommand(cli, context, body);
+  addReportCommand(cli, context, body);
 
   try {
     cli.parse(argc, argv);

@@ -39,3 +39,14 @@ segmentation:
   restrict_to_body: true         # never label the table or anything outside the patient
   body_threshold_hu: -300        # the body: largest area above this per slice, holes filled
   seed_snap_mm: 2.0              # a seed off bone moves to the brightest bone voxel this near
+
+mesh:
+  smoothing: taubin         # taubin (keeps the volume), laplacian (the paper's; shrinks) or none
+  iterations: 20            # Taubin: lambda|mu pairs
+  lambda: 0.5
+  mu: -0.53
+  simplify_ratio: 0.2       # keep this fraction of the triangles; 1 = no simplification
+  simplify_error_mm: 0.0    # 0 = no limit
+
+report:
+  direct_iso_hu: 500        # the raw CT isosurfaced directly at this HU, for Table 1

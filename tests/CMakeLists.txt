@@ -23,7 +23,7 @@ osteon_test(config_tests SOURCES config/ParameterRegistryTest.cpp LIBS osteon_co
 osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp
             io/MarkupsJsonTest.cpp io/RealCtTest.cpp LIBS osteon_io)
 osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io)
-osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp LIBS osteon_cli)
+osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp LIBS osteon_cli)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
                                              OSTEON_CONFIG_FILE="${OSTEON_CONFIG_DIR}/osteon.yaml")
 add_dependencies(app_tests osteon)
@@ -31,4 +31,12 @@ osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmen
             segmentation/SeedPropagationTest.cpp segmentation/ContoursTest.cpp segmentation/ContourFillingTest.cpp
             segmentation/TouchingBonesTest.cpp segmentation/LabelCleanupTest.cpp segmentation/BodyMaskTest.cpp
             segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp LIBS osteon_segmentation osteon_phantom)
-osteon_test(mesh_tests SOURCES mesh/MarchingCubesTest.cpp mesh/MeshProcessingTest.cpp mesh/PhantomMeshTest.cpp LIBS osteon_mesh osteon_phantom)
+osteon_test(mesh_tests SOURCES mesh/MarchingCubesTest.cpp mesh/MeshProcessingTest.cpp mesh/PhantomMeshTest.cpp
+            mesh/ReconstructionReportTest.cpp LIBS osteon_mesh osteon_phantom osteon_segmentation)
+
+# The stock osgconv converting a phantom label file through the osgdb_bones plugin.
+add_test(NAME OsgPlugin.OsgconvConvertsBonesAndReportsErrors
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/osgplugins/osgconv-bones.sh" "$<TARGET_FILE:osteon>"
+                 "${CMAKE_BINARY_DIR}/osgplugins")
+set_tests_properties(OsgPlugin.OsgconvConvertsBonesAndReportsErrors PROPERTIES
+                     ENVIRONMENT "OSTEON_CONFIG=${OSTEON_CONFIG_DIR}/osteon.yaml")

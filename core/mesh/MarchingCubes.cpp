@@ -224,7 +224,7 @@ struct Box {
 
 // Bounding boxes of every label value, in one pass over the volume: slices in
 // parallel, runs of eight background voxels skipped a word at a time.
-std::vector<Box> labelBoxes(const LabelImage& labels) {
+std::vector<Box> labelBoxes(const LabelImage& labels, unsigned threads = 0) {
   const VolumeGeometry& g = labels.geometry;
   const Box none{{g.size[0], g.size[1], g.size[2]}, {-1, -1, -1}};
   std::vector<std::vector<Box>> per_slice(static_cast<size_t>(g.size[2]));
@@ -248,7 +248,7 @@ std::vector<Box> labelBoxes(const LabelImage& labels) {
         b.hi = {std::max(b.hi[0], i), std::max(b.hi[1], j), k};
       }
     }
-  });
+  }, threads);
   std::vector<Box> boxes(256, none);
   for (const std::vector<Box>& slice : per_slice)
     for (size_t v = 0; v < 256; ++v) {
@@ -283,14 +283,18 @@ TriangleMesh meshLabel(const LabelImage& labels, const LabelInfo& info) {
   return meshInBox(labels, info, labelBoxes(labels)[info.value]);
 }
 
-std::vector<TriangleMesh> meshLabels(const LabelledVolume& labels, unsigned threads) {
-  const std::vector<Box> boxes = labelBoxes(labels.image);
-  std::vector<TriangleMesh> meshes(labels.table.labels.size());
+std::vector<TriangleMesh> meshLabels(const LabelImage& image, const std::vector<LabelInfo>& labels, unsigned threads) {
+  const std::vector<Box> boxes = labelBoxes(image, threads);
+  std::vector<TriangleMesh> meshes(labels.size());
   parallelFor(0, static_cast<int64_t>(meshes.size()), [&](int64_t n) {
-    const LabelInfo& info = labels.table.labels[static_cast<size_t>(n)];
-    meshes[static_cast<size_t>(n)] = meshInBox(labels.image, info, boxes[info.value]);
+    const LabelInfo& info = labels[static_cast<size_t>(n)];
+    meshes[static_cast<size_t>(n)] = meshInBox(image, info, boxes[info.value]);
   }, threads);
   return meshes;
+}
+
+std::vector<TriangleMesh> meshLabels(const LabelledVolume& labels, unsigned threads) {
+  return meshLabels(labels.image, labels.table.labels, threads);
 }
 
 TriangleMesh isosurface(const CtVolume& ct, float iso_hu) {

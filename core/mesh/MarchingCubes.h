@@ -28,6 +28,8 @@ TriangleMesh meshLabel(const LabelImage& labels, const LabelInfo& info);
 // meshLabel for every label of the table, labels spread over `threads` workers
 // (0 = one per core); result in table order.
 std::vector<TriangleMesh> meshLabels(const LabelledVolume& labels, unsigned threads = 0);
+std::vector<TriangleMesh> meshLabels(const LabelImage& image, const std::vector<LabelInfo>& labels,
+                                     unsigned threads = 0);
 
 // Direct isosurfacing of the CT at `iso_hu` (voxels >= iso_hu inside), over the
 // whole volume, with linear interpolation along the edges. Closed as above.

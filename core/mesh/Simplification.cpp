@@ -9,6 +9,8 @@
 
 #include <meshoptimizer.h>
 
+#include "mesh/MeshMetrics.h"
+
 namespace osteon::mesh {
 namespace {
 
@@ -135,17 +137,35 @@ SimplificationResult simplifyMesh(TriangleMesh& mesh, const SimplificationParams
   const float scale = meshopt_simplifyScale(positions, mesh.positions.size(), stride);
   const float target_error =
       params.max_error_mm > 0 ? static_cast<float>(params.max_error_mm) / scale : std::numeric_limits<float>::max();
-  const size_t target_indices =
-      params.target_ratio >= 1.0 ? mesh.indices.size()
-                                 : static_cast<size_t>(std::llround(params.target_ratio * static_cast<double>(mesh.triangleCount()))) * 3;
-  std::vector<uint32_t> simplified(mesh.indices.size());
+  // Where the bone is thinner than the triangles about to be made (a scapula or an
+  // iliac wing at 3 mm slices), a collapse can join the two sides into a
+  // non-manifold edge. A result that is no longer closed is refused and the
+  // reduction halved, up to five times; if none stays closed, the mesh is kept.
+  const bool was_closed = measure(mesh).watertight();
+  double ratio = params.target_ratio;
+  std::vector<uint32_t> simplified;
   float relative_error = 0;
-  const size_t count = meshopt_simplify(simplified.data(), mesh.indices.data(), mesh.indices.size(), positions,
-                                        mesh.positions.size(), stride, target_indices, target_error, 0, &relative_error);
-  simplified.resize(count);
-  removeFoldedPairs(simplified);
-  result.fragments_removed = removePinchedFragments(simplified, mesh.positions.size());
-  flipSlivers(simplified, mesh.positions);
+  for (int attempt = 0; attempt < 5; ++attempt, ratio = 1.0 - (1.0 - ratio) / 2) {
+    const size_t target_indices =
+        ratio >= 1.0 ? mesh.indices.size()
+                     : static_cast<size_t>(std::llround(ratio * static_cast<double>(mesh.triangleCount()))) * 3;
+    simplified.assign(mesh.indices.size(), 0);
+    const size_t count = meshopt_simplify(simplified.data(), mesh.indices.data(), mesh.indices.size(), positions,
+                                          mesh.positions.size(), stride, target_indices, target_error, 0, &relative_error);
+    simplified.resize(count);
+    removeFoldedPairs(simplified);
+    result.fragments_removed = removePinchedFragments(simplified, mesh.positions.size());
+    flipSlivers(simplified, mesh.positions);
+    TriangleMesh candidate;
+    candidate.positions = mesh.positions;
+    candidate.indices = simplified;
+    if (!was_closed || measure(candidate).watertight()) break;
+    ++result.retries;
+    if (attempt == 4) {
+      simplified = mesh.indices;
+      relative_error = 0;
+    }
+  }
   // Keep only the vertices still in use, in their order of first use.
   std::vector<uint32_t> remap(mesh.positions.size());
   const size_t vertices = meshopt_optimizeVertexFetchRemap(remap.data(), simplified.data(), simplified.size(),

@@ -14,12 +14,14 @@ struct SimplificationResult {
   size_t triangles_before = 0, triangles_after = 0;
   double error_mm = 0;  // meshoptimizer's estimate of the largest deviation
   size_t fragments_removed = 0;  // tiny closed pieces the collapses pinched off
+  int retries = 0;               // results refused because they were no longer closed
 };
 
 // Simplifies in place and drops vertices no triangle uses any more. A closed mesh
 // has no border for the collapses to move, and the two artefacts they can leave
 // (triangle pairs folded back to back, tiny pinched-off bubbles) are removed, so
-// watertight stays watertight.
+// watertight stays watertight: a result that is not closed is refused and a
+// milder reduction tried (see `retries`).
 SimplificationResult simplifyMesh(TriangleMesh& mesh, const SimplificationParams& params);
 
 }  // namespace osteon::mesh

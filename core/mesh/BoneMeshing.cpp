@@ -1,0 +1,55 @@
+#include "mesh/BoneMeshing.h"
+
+#include <algorithm>
+
+#include "mesh/MarchingCubes.h"
+#include "mesh/MeshMetrics.h"
+
+namespace osteon::mesh {
+
+Status validate(const BoneMeshParams& p) {
+  const MeshSmoothingParams& s = p.smoothing;
+  if (s.iterations < 0) return badInput("mesh smoothing: iterations must not be negative");
+  if (s.method != SmoothingMethod::None && (s.lambda <= 0 || s.lambda > 1))
+    return badInput("mesh smoothing: lambda must be in (0, 1], got " + std::to_string(s.lambda));
+  if (s.method == SmoothingMethod::Taubin && (s.mu >= 0 || -s.mu < s.lambda))
+    return badInput("mesh smoothing: Taubin needs mu < 0 with |mu| > lambda, got mu " + std::to_string(s.mu));
+  if (p.simplification.target_ratio <= 0 || p.simplification.target_ratio > 1)
+    return badInput("mesh simplification: the triangle ratio must be in (0, 1], got " +
+                    std::to_string(p.simplification.target_ratio));
+  if (p.simplification.max_error_mm < 0) return badInput("mesh simplification: the error must not be negative");
+  return {};
+}
+
+Expected<BoneMeshes> meshBones(const LabelledVolume& labels, const BoneMeshParams& params) {
+  if (Status s = validate(params); !s) return s.error();
+  for (const std::string& name : params.labels)
+    if (!labels.table.findByName(name)) {
+      std::string names;
+      for (const LabelInfo& l : labels.table.labels) names += (names.empty() ? "" : ", ") + l.name;
+      return badInput("no bone named '" + name + "' (the labels are: " + names + ")");
+    }
+  LabelTable table;
+  for (const LabelInfo& l : labels.table.labels)
+    if (params.labels.empty() || std::count(params.labels.begin(), params.labels.end(), l.name))
+      table.labels.push_back(l);
+  BoneMeshes out;
+  out.meshes = meshLabels(labels.image, table.labels);
+  const std::vector<int64_t> counts = countLabels(labels.image);
+  for (size_t n = 0; n < out.meshes.size(); ++n) {
+    TriangleMesh& m = out.meshes[n];
+    BoneMeshStats st;
+    st.name = m.name;
+    st.marching_cubes_triangles = m.triangleCount();
+    st.voxel_volume_ml =
+        static_cast<double>(counts[table.labels[n].value]) * labels.image.geometry.voxelVolumeMm3() / 1000.0;
+    st.volume_before_smoothing_ml = enclosedVolumeMl(m);
+    smoothMesh(m, params.smoothing);
+    st.volume_after_smoothing_ml = enclosedVolumeMl(m);
+    st.simplification = simplifyMesh(m, params.simplification);
+    out.stats.push_back(st);
+  }
+  return out;
+}
+
+}  // namespace osteon::mesh

@@ -1,0 +1,42 @@
+#pragma once
+// Label volume → one finished mesh per bone: marching cubes, smoothing,
+// simplification. What `osteon mesh`, `osteon report` and the OSG plugin share.
+
+#include <string>
+#include <vector>
+
+#include "common/Expected.h"
+#include "common/LabelTable.h"
+#include "common/TriangleMesh.h"
+#include "mesh/MeshSmoothing.h"
+#include "mesh/Simplification.h"
+
+namespace osteon::mesh {
+
+struct BoneMeshParams {
+  MeshSmoothingParams smoothing;        // default Taubin, 20 λ|μ iterations
+  SimplificationParams simplification{0.2, 0.0};  // keep 20 % of the triangles
+  std::vector<std::string> labels;      // bone names to mesh; empty = all
+};
+
+struct BoneMeshStats {
+  std::string name;
+  size_t marching_cubes_triangles = 0;
+  double voxel_volume_ml = 0;
+  double volume_before_smoothing_ml = 0;
+  double volume_after_smoothing_ml = 0;
+  SimplificationResult simplification;
+};
+
+struct BoneMeshes {
+  std::vector<TriangleMesh> meshes;  // in label order, only the bones asked for
+  std::vector<BoneMeshStats> stats;
+};
+
+// Errors: a bone name in params.labels that the table lacks (naming it and the
+// names there are), bad smoothing or simplification values.
+Expected<BoneMeshes> meshBones(const LabelledVolume& labels, const BoneMeshParams& params);
+
+Status validate(const BoneMeshParams& params);
+
+}  // namespace osteon::mesh
