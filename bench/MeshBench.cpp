@@ -62,19 +62,21 @@ void meshAll(benchmark::State& state, const LabelledVolume& labels) {
 void phantomMeshing(benchmark::State& state) { meshAll(state, phantomLabels()); }
 void realCtMeshing(benchmark::State& state) { meshAll(state, realCtLabels()); }
 
-// All of the real CT's ten bones as one mesh (about the size the README compares).
-TriangleMesh realCtSurface() {
+// About 0.9 M triangles: the phantom's four bones, twice over (the size of the
+// VTK measurement in the README).
+TriangleMesh phantomBonesTwice() {
   TriangleMesh all;
-  for (const TriangleMesh& m : meshLabels(realCtLabels())) {
-    const uint32_t base = static_cast<uint32_t>(all.positions.size());
-    all.positions.insert(all.positions.end(), m.positions.begin(), m.positions.end());
-    for (uint32_t i : m.indices) all.indices.push_back(base + i);
-  }
+  for (int copy = 0; copy < 2; ++copy)
+    for (const TriangleMesh& m : meshLabels(phantomLabels())) {
+      const uint32_t base = static_cast<uint32_t>(all.positions.size());
+      all.positions.insert(all.positions.end(), m.positions.begin(), m.positions.end());
+      for (uint32_t i : m.indices) all.indices.push_back(base + i);
+    }
   return all;
 }
 
 void smoothing(benchmark::State& state, SmoothingMethod method) {
-  const TriangleMesh surface = realCtLabels().table.labels.empty() ? meshLabels(phantomLabels())[0] : realCtSurface();
+  const TriangleMesh surface = phantomBonesTwice();
   MeshSmoothingParams params;
   params.method = method;
   params.iterations = 20;
@@ -88,6 +90,13 @@ void smoothing(benchmark::State& state, SmoothingMethod method) {
 }
 void taubin20(benchmark::State& state) { smoothing(state, SmoothingMethod::Taubin); }
 void laplacian20(benchmark::State& state) { smoothing(state, SmoothingMethod::Laplacian); }
+
+void isosurfaceRawCt(benchmark::State& state) {
+  static const CtVolume ct = std::move(phantom::makeKneePhantom(phantom::PhantomParams{})->ct);
+  size_t n = 0;
+  for (auto _ : state) n = isosurface(ct, 500.0f).triangleCount();
+  state.counters["triangles"] = static_cast<double>(n);
+}
 
 void simplifyTo20Percent(benchmark::State& state) {
   const TriangleMesh femur = meshLabels(phantomLabels())[0];
@@ -106,6 +115,7 @@ BENCHMARK(phantomMeshing)->Name("mesh phantom labels/threads")->Arg(1)->Arg(0)->
 BENCHMARK(realCtMeshing)->Name("mesh real-CT 10 bones/threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(taubin20)->Name("taubin 20 iterations")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(laplacian20)->Name("laplacian 20 iterations")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(isosurfaceRawCt)->Name("direct isosurface of the phantom CT at 500 HU")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(simplifyTo20Percent)->Name("simplify femur to 20%")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

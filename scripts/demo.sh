@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, generates the built-in knee
-# phantom and runs every pipeline stage that exists on it, writing into
-# osteon-out/ (or the folder given as $1), then prints a summary.
+# phantom and runs the pipeline on it (phantom → segment → mesh → report),
+# writing into osteon-out/ (or the folder given as $1), then prints a summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh > /tmp/osteon-build.log 2>&1 || { tail -30 /tmp/osteon-build.log; exit 1; }
@@ -20,11 +20,13 @@ step() {
 }
 
 step phantom  phantom -o "$out"
-step info     info "$out/knee.nrrd"
-step labels   convert "$out/knee-truth.seg.nrrd" -o "$out/knee-truth.nii.gz"
 step segment  segment "$out/knee.nrrd" --seeds "$out/knee-seeds.mrk.json" -o "$out/knee-bones.seg.nrrd"
 step auto     segment "$out/knee.nrrd" --auto -o "$out/knee-auto.seg.nrrd"
+step mesh     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format stl
+step osgb     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format osgb
+step report   report "$out/knee.nrrd" "$out/knee-bones.seg.nrrd" -o "$out/report.md" --json "$out/report.json"
 
 echo "== summary: files in $out"
-ls -l "$out" | awk 'NR > 1 {printf "   %-28s %10d bytes\n", $9, $5}'
+(cd "$out" && find . -type f | sort | xargs ls -l) | awk '{printf "   %-32s %10d bytes\n", $9, $5}'
 echo "   total $(elapsed "$start") s"
+echo "   view the bones: OSG_LIBRARY_PATH=build/osgplugins osgviewer $out/knee-bones.seg.nrrd.bones"

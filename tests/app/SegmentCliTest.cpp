@@ -1,10 +1,14 @@
-// osteon segment as a user meets it, on a small phantom and on the real CT.
+// osteon segment as a user meets it, on a small phantom and on the real CT (whose
+// bones are then meshed by osteon report).
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "CliRunner.h"
+#include "common/TextFile.h"
 #include "io/LabelVolumeIO.h"
 #include "io/MarkupsJson.h"
 #include "io/VolumeIO.h"
@@ -138,6 +142,21 @@ TEST(SegmentCli, RealCtAutomaticBones) {
   EXPECT_GT(right_ilium_ml, 20.0);
   EXPECT_GT(left_ilium_ml, 20.0);
   RecordProperty("spine_ml", std::to_string(spine_ml));
+
+  // And its bones meshed: every one closed and in one piece; Table 1's figures kept.
+  const std::string json = dir.path().string() + "/report.json";
+  const CommandResult report = osteon("report " + folder.string() + " " + out + " --json " + json);
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  auto text = readTextFile(json);
+  ASSERT_TRUE(text.ok());
+  const nlohmann::json j = nlohmann::json::parse(*text);
+  ASSERT_EQ(j["bones"].size(), labels->table.labels.size());
+  for (const auto& b : j["bones"]) {
+    EXPECT_TRUE(b["watertight"].get<bool>()) << b["name"];
+    EXPECT_EQ(b["components"].get<int>(), 1) << b["name"];
+  }
+  EXPECT_GT(j["finished"]["reduction_pct"].get<double>(), 50.0);
+  RecordProperty("real_ct_reduction_pct", std::to_string(j["finished"]["reduction_pct"].get<double>()));
   RecordProperty("ilium_ml", std::to_string(right_ilium_ml) + "," + std::to_string(left_ilium_ml));
 }
 
