@@ -7,3 +7,6 @@ target_link_libraries(segmentation_bench PRIVATE osteon_segmentation osteon_phan
 add_executable(mesh_bench MeshBench.cpp)
 target_link_libraries(mesh_bench PRIVATE osteon_mesh osteon_segmentation osteon_phantom osteon_io benchmark::benchmark osteon_warnings)
 target_compile_definitions(mesh_bench PRIVATE OSTEON_SHARED_DATA_DIR="${OSTEON_SHARED_DATA_DIR}")
+
+add_executable(collision_bench CollisionBench.cpp)
+target_link_libraries(collision_bench PRIVATE osteon_collision osteon_mesh osteon_phantom benchmark::benchmark osteon_warnings)

@@ -40,3 +40,4 @@ add_test(NAME OsgPlugin.OsgconvConvertsBonesAndReportsErrors
                  "${CMAKE_BINARY_DIR}/osgplugins")
 set_tests_properties(OsgPlugin.OsgconvConvertsBonesAndReportsErrors PROPERTIES
                      ENVIRONMENT "OSTEON_CONFIG=${OSTEON_CONFIG_DIR}/osteon.yaml")
+osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp LIBS osteon_collision)

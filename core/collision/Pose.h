@@ -1,0 +1,15 @@
+#pragma once
+// A rigid placement of a bone: world = rotation · p + translation, in LPS mm.
+
+#include "common/Vec3.h"
+
+namespace osteon::collision {
+
+struct Pose {
+  Mat3 rotation = kIdentity3;
+  Vec3 translation_mm{0, 0, 0};
+
+  Vec3 apply(const Vec3& p) const { return rotation * p + translation_mm; }
+};
+
+}  // namespace osteon::collision

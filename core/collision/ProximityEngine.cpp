@@ -1,0 +1,199 @@
+// The only translation unit that includes FCL.
+#include "collision/ProximityEngine.h"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+#include "common/Parallel.h"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+namespace osteon::collision {
+namespace {
+
+using Model = fcl::BVHModel<fcl::OBBRSSd>;
+
+fcl::Vector3d toFcl(const Vec3& v) { return {v[0], v[1], v[2]}; }
+Vec3 fromFcl(const fcl::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+fcl::Transform3d toFcl(const Pose& pose) {
+  fcl::Matrix3d r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = pose.rotation[i][j];
+  fcl::Transform3d t = fcl::Transform3d::Identity();
+  t.linear() = r;
+  t.translation() = toFcl(pose.translation_mm);
+  return t;
+}
+
+Mat3 inverseRotation(const Mat3& r) { return transposed(r); }
+
+}  // namespace
+
+struct ProximityEngine::Impl {
+  struct Bone {
+    std::shared_ptr<Model> model;
+    std::unique_ptr<fcl::CollisionObjectd> object;
+    Pose pose;
+    std::vector<Vec3> vertices;                    // local, for the containment test
+    std::vector<std::array<uint32_t, 3>> triangles;
+    size_t index = 0;
+  };
+  std::vector<Bone> bones;
+  mutable fcl::DynamicAABBTreeCollisionManagerd manager;
+
+  // Whether world point p lies inside bone b's closed surface (ray parity along +x
+  // in b's own frame).
+  bool contains(const Bone& b, const Vec3& p_world) const {
+    const Vec3 p = inverseRotation(b.pose.rotation) * (p_world - b.pose.translation_mm);
+    int crossings = 0;
+    for (const auto& t : b.triangles) {
+      const Vec3 &v0 = b.vertices[t[0]], &v1 = b.vertices[t[1]], &v2 = b.vertices[t[2]];
+      // Intersect the ray p + s·x (s > 0) with the triangle: solve in the y-z plane.
+      const double d = (v1[1] - v0[1]) * (v2[2] - v0[2]) - (v2[1] - v0[1]) * (v1[2] - v0[2]);
+      if (d == 0) continue;
+      const double u = ((p[1] - v0[1]) * (v2[2] - v0[2]) - (v2[1] - v0[1]) * (p[2] - v0[2])) / d;
+      const double w = ((v1[1] - v0[1]) * (p[2] - v0[2]) - (p[1] - v0[1]) * (v1[2] - v0[2])) / d;
+      if (u < 0 || w < 0 || u + w > 1) continue;
+      const double x = v0[0] + u * (v1[0] - v0[0]) + w * (v2[0] - v0[0]);
+      crossings += x > p[0];
+    }
+    return crossings % 2 == 1;
+  }
+
+  void narrowPhase(PairProximity& pair, bool boxes_touch) const {
+    const Bone &a = bones[pair.a], &b = bones[pair.b];
+    if (boxes_touch) {
+      fcl::CollisionRequestd request;
+      request.num_max_contacts = std::numeric_limits<size_t>::max();
+      request.enable_contact = true;  // also the point where the triangles cross
+      fcl::CollisionResultd result;
+      fcl::collide(a.object.get(), b.object.get(), request, result);
+      for (size_t c = 0; c < result.numContacts(); ++c) {
+        const fcl::Contactd& contact = result.getContact(c);
+        pair.overlapping_triangles.emplace_back(static_cast<uint32_t>(contact.b1), static_cast<uint32_t>(contact.b2));
+      }
+      std::sort(pair.overlapping_triangles.begin(), pair.overlapping_triangles.end());
+      if (!pair.overlapping_triangles.empty()) {
+        pair.intersecting = true;
+        pair.distance_mm = 0;
+        pair.nearest_a = pair.nearest_b = fromFcl(result.getContact(0).pos);
+        return;
+      }
+    }
+    fcl::DistanceRequestd request;
+    request.enable_nearest_points = true;
+    fcl::DistanceResultd result;
+    fcl::distance(a.object.get(), b.object.get(), request, result);
+    pair.distance_mm = std::max(0.0, result.min_distance);
+    pair.nearest_a = fromFcl(result.nearest_points[0]);
+    pair.nearest_b = fromFcl(result.nearest_points[1]);
+    // A bone can only lie inside another whose box holds its box.
+    const fcl::AABBd &box_a = a.object->getAABB(), &box_b = b.object->getAABB();
+    if (boxes_touch && box_b.contain(box_a)) pair.inside = contains(b, a.pose.apply(a.vertices.front()));
+    if (boxes_touch && !pair.inside && box_a.contain(box_b)) pair.inside = contains(a, b.pose.apply(b.vertices.front()));
+  }
+};
+
+ProximityEngine::ProximityEngine(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ProximityEngine::~ProximityEngine() = default;
+
+Expected<std::unique_ptr<ProximityEngine>> ProximityEngine::create(const std::vector<TriangleMesh>& meshes) {
+  auto impl = std::make_unique<Impl>();
+  for (size_t n = 0; n < meshes.size(); ++n) {
+    const TriangleMesh& m = meshes[n];
+    if (m.indices.empty()) return badInput("bone '" + m.name + "': its mesh has no triangles");
+    Impl::Bone bone;
+    bone.index = n;
+    std::vector<fcl::Vector3d> vertices;
+    vertices.reserve(m.positions.size());
+    for (const Point3f& p : m.positions) {
+      vertices.emplace_back(p[0], p[1], p[2]);
+      bone.vertices.push_back({p[0], p[1], p[2]});
+    }
+    std::vector<fcl::Triangle> triangles;
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+      if (std::max({m.indices[t], m.indices[t + 1], m.indices[t + 2]}) >= m.positions.size())
+        return badInput("bone '" + m.name + "': triangle " + std::to_string(t / 3) + " names a vertex that is not there");
+      triangles.emplace_back(m.indices[t], m.indices[t + 1], m.indices[t + 2]);
+      bone.triangles.push_back({m.indices[t], m.indices[t + 1], m.indices[t + 2]});
+    }
+    bone.model = std::make_shared<Model>();
+    if (bone.model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size())) != fcl::BVH_OK ||
+        bone.model->addSubModel(vertices, triangles) != fcl::BVH_OK || bone.model->endModel() != fcl::BVH_OK)
+      return internalError("bone '" + m.name + "': FCL could not build its bounding-volume hierarchy");
+    bone.object = std::make_unique<fcl::CollisionObjectd>(bone.model, fcl::Transform3d::Identity());
+    bone.object->setUserData(reinterpret_cast<void*>(n));
+    impl->bones.push_back(std::move(bone));
+  }
+  for (Impl::Bone& b : impl->bones) impl->manager.registerObject(b.object.get());
+  impl->manager.setup();
+  return std::unique_ptr<ProximityEngine>(new ProximityEngine(std::move(impl)));
+}
+
+size_t ProximityEngine::boneCount() const { return impl_->bones.size(); }
+const Pose& ProximityEngine::pose(size_t bone) const { return impl_->bones.at(bone).pose; }
+
+void ProximityEngine::setPose(size_t bone, const Pose& pose) {
+  Impl::Bone& b = impl_->bones.at(bone);
+  b.pose = pose;
+  b.object->setTransform(toFcl(pose));
+  b.object->computeAABB();
+}
+
+ProximityReport ProximityEngine::query() const {
+  impl_->manager.update();
+  const size_t n = impl_->bones.size();
+  std::vector<bool> boxes_touch(n * n, false);
+  struct Candidates {
+    std::vector<bool>* touch;
+    size_t n;
+    int64_t count = 0;
+  } candidates{&boxes_touch, n};
+  impl_->manager.collide(&candidates, [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
+    auto* c = static_cast<Candidates*>(data);
+    const size_t a = reinterpret_cast<size_t>(o1->getUserData()), b = reinterpret_cast<size_t>(o2->getUserData());
+    (*c->touch)[std::min(a, b) * c->n + std::max(a, b)] = true;
+    ++c->count;
+    return false;  // keep going: every candidate pair
+  });
+  ProximityReport report;
+  report.broad_phase_candidates = candidates.count;
+  for (size_t a = 0; a < n; ++a)
+    for (size_t b = a + 1; b < n; ++b) {
+      report.pairs.emplace_back();
+      report.pairs.back().a = a;
+      report.pairs.back().b = b;
+    }
+  // Pairs only read the shared models and transforms, so they run on all cores.
+  parallelFor(0, static_cast<int64_t>(report.pairs.size()), [&](int64_t i) {
+    PairProximity& pair = report.pairs[static_cast<size_t>(i)];
+    impl_->narrowPhase(pair, boxes_touch[pair.a * n + pair.b]);
+  });
+  return report;
+}
+
+std::vector<std::pair<size_t, size_t>> ProximityEngine::pairsCloserThan(double tolerance_mm) const {
+  impl_->manager.update();
+  std::vector<std::pair<size_t, size_t>> close;
+  const size_t n = impl_->bones.size();
+  for (size_t a = 0; a < n; ++a)
+    for (size_t b = a + 1; b < n; ++b) {
+      const fcl::AABBd& ba = impl_->bones[a].object->getAABB();
+      fcl::AABBd bb = impl_->bones[b].object->getAABB();
+      bb.expand(fcl::Vector3d::Constant(tolerance_mm));
+      if (!ba.overlap(bb)) continue;  // the boxes alone keep this pair apart
+      PairProximity pair;
+      pair.a = a;
+      pair.b = b;
+      impl_->narrowPhase(pair, true);
+      if (pair.overlapping() || pair.distance_mm < tolerance_mm) close.emplace_back(a, b);
+    }
+  return close;
+}
+
+}  // namespace osteon::collision

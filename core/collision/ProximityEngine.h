@@ -1,0 +1,59 @@
+#pragma once
+// Distances, nearest points and overlapping triangles between bones (FCL).
+// FCL's types stay inside ProximityEngine.cpp.
+
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "collision/Pose.h"
+#include "common/Expected.h"
+#include "common/TriangleMesh.h"
+
+namespace osteon::collision {
+
+struct PairProximity {
+  size_t a = 0, b = 0;          // bone indices, a < b
+  double distance_mm = 0;       // between the surfaces; 0 when they intersect
+  Vec3 nearest_a{0, 0, 0};      // world (LPS mm): the closest points, or a point of contact
+  Vec3 nearest_b{0, 0, 0};
+  bool intersecting = false;    // the surfaces cross
+  bool inside = false;          // no crossing, but one bone lies wholly inside the other
+  // Every pair of crossing triangles: (triangle index in bone a, in bone b).
+  std::vector<std::pair<uint32_t, uint32_t>> overlapping_triangles;
+
+  bool overlapping() const { return intersecting || inside; }
+};
+
+struct ProximityReport {
+  std::vector<PairProximity> pairs;  // every pair (a, b), a < b, in order
+  int64_t broad_phase_candidates = 0;  // pairs whose bounding boxes touched
+};
+
+class ProximityEngine {
+ public:
+  // Builds one OBBRSS bounding-volume hierarchy per bone, once. Errors name the
+  // bone whose mesh FCL refuses (empty, bad indices).
+  static Expected<std::unique_ptr<ProximityEngine>> create(const std::vector<TriangleMesh>& bones);
+  ~ProximityEngine();
+
+  size_t boneCount() const;
+  void setPose(size_t bone, const Pose& pose);
+  const Pose& pose(size_t bone) const;
+
+  // All pairs: distance and nearest points; for pairs whose boxes overlap (the
+  // broad phase, FCL's dynamic AABB tree), the complete list of crossing triangles.
+  ProximityReport query() const;
+
+  // Pairs whose surfaces are closer than `tolerance_mm` (or overlap); the broad
+  // phase prunes pairs whose inflated boxes stay apart.
+  std::vector<std::pair<size_t, size_t>> pairsCloserThan(double tolerance_mm) const;
+
+ private:
+  struct Impl;
+  explicit ProximityEngine(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace osteon::collision

@@ -1,0 +1,50 @@
+#pragma once
+// Proximity queries off the render thread: the viewer hands in the newest poses
+// and always reads the newest finished report, never waiting for one.
+
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "collision/ProximityEngine.h"
+
+namespace osteon::collision {
+
+struct TimedReport {
+  ProximityReport report;
+  uint64_t generation = 0;  // of the poses it was computed for
+  double seconds = 0;       // how long the query took
+};
+
+class ProximityWorker {
+ public:
+  explicit ProximityWorker(std::unique_ptr<ProximityEngine> engine);
+  ~ProximityWorker();  // stops and joins the thread
+  ProximityWorker(const ProximityWorker&) = delete;
+  ProximityWorker& operator=(const ProximityWorker&) = delete;
+
+  // Queues the poses (one per bone) and returns their generation; poses queued
+  // before and not yet started are dropped.
+  uint64_t submit(std::vector<Pose> poses);
+  // The newest finished report; null before the first.
+  std::shared_ptr<const TimedReport> latest() const;
+  // Blocks until a report for `generation` or later is done (for tests and
+  // headless runs).
+  std::shared_ptr<const TimedReport> waitFor(uint64_t generation) const;
+
+ private:
+  void run();
+
+  std::unique_ptr<ProximityEngine> engine_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  std::vector<Pose> pending_;
+  uint64_t pending_generation_ = 0, submitted_ = 0;
+  bool stop_ = false;
+  std::shared_ptr<const TimedReport> latest_;
+  std::thread thread_;
+};
+
+}  // namespace osteon::collision
