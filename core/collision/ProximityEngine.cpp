@@ -10,6 +10,9 @@
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/detail/primitive_shape_algorithm/triangle_distance.h>
+#include <fcl/narrowphase/detail/traversal/collision_node.h>
+#include <fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node.h>
 #include <fcl/narrowphase/distance.h>
 
 namespace osteon::collision {
@@ -45,6 +48,11 @@ struct ProximityEngine::Impl {
   };
   std::vector<Bone> bones;
   mutable fcl::DynamicAABBTreeCollisionManagerd manager;
+  // Per pair (a · n + b), the triangles found nearest last time: the next query
+  // starts from them (PQP's trick), so after a small motion the traversal prunes
+  // almost everything at once. FCL's public distance() always starts from
+  // triangles 0 and 0, hence the traversal node is driven by hand below.
+  mutable std::vector<std::pair<int, int>> last_nearest;
 
   // Whether world point p lies inside bone b's closed surface (ray parity along +x
   // in b's own frame).
@@ -88,7 +96,25 @@ struct ProximityEngine::Impl {
     fcl::DistanceRequestd request;
     request.enable_nearest_points = true;
     fcl::DistanceResultd result;
-    fcl::distance(a.object.get(), b.object.get(), request, result);
+    const fcl::Transform3d& tf_a = a.object->getTransform();
+    const fcl::Transform3d& tf_b = b.object->getTransform();
+    fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> node;
+    if (!fcl::detail::initialize(node, *a.model, tf_a, *b.model, tf_b, request, result)) {
+      fcl::distance(a.object.get(), b.object.get(), request, result);
+    } else {
+      std::pair<int, int>& seed = last_nearest[pair.a * bones.size() + pair.b];
+      const fcl::Transform3d relative = tf_a.inverse(Eigen::Isometry) * tf_b;
+      fcl::Vector3d ta[3], tb[3], pa, pb;
+      for (int e = 0; e < 3; ++e) {
+        ta[e] = toFcl(a.vertices[a.triangles[static_cast<size_t>(seed.first)][static_cast<size_t>(e)]]);
+        tb[e] = toFcl(b.vertices[b.triangles[static_cast<size_t>(seed.second)][static_cast<size_t>(e)]]);
+      }
+      // Points in a's frame, as the traversal keeps them until it turns them into world.
+      const double d = fcl::detail::TriangleDistance<double>::triDistance(ta, tb, relative, pa, pb);
+      result.update(d, a.model.get(), b.model.get(), seed.first, seed.second, pa, pb);
+      fcl::detail::distance(&node);
+      seed = {static_cast<int>(result.b1), static_cast<int>(result.b2)};
+    }
     pair.distance_mm = std::max(0.0, result.min_distance);
     pair.nearest_a = fromFcl(result.nearest_points[0]);
     pair.nearest_b = fromFcl(result.nearest_points[1]);
@@ -130,6 +156,7 @@ Expected<std::unique_ptr<ProximityEngine>> ProximityEngine::create(const std::ve
     bone.object->setUserData(reinterpret_cast<void*>(n));
     impl->bones.push_back(std::move(bone));
   }
+  impl->last_nearest.assign(meshes.size() * meshes.size(), {0, 0});
   for (Impl::Bone& b : impl->bones) impl->manager.registerObject(b.object.get());
   impl->manager.setup();
   return std::unique_ptr<ProximityEngine>(new ProximityEngine(std::move(impl)));
