@@ -55,7 +55,9 @@ Pose jiggle(std::mt19937& rng, const Vec3& offset) {
   return p;
 }
 
-// state.range(0): % of triangles kept; range(1): 1 = push the patella 1.5 mm into the femur.
+// state.range(0): % of triangles kept; range(1): 1 = push the patella 1.5 mm into
+// the femur; range(2): 1 = only one bone moves per update (a user dragging it),
+// 0 = all four do.
 void update(benchmark::State& state) {
   const auto& bones = phantomBones(state.range(0) / 100.0);
   std::unique_ptr<ProximityEngine> engine = std::move(ProximityEngine::create(bones).value());
@@ -64,7 +66,9 @@ void update(benchmark::State& state) {
   size_t contacts = 0;
   double min_distance = 1e9;
   for (auto _ : state) {
-    for (size_t b = 0; b < engine->boneCount(); ++b) engine->setPose(b, jiggle(rng, b == 3 ? patella_offset : Vec3{0, 0, 0}));
+    const size_t dragged = static_cast<size_t>(rng() % engine->boneCount());
+    for (size_t b = 0; b < engine->boneCount(); ++b)
+      if (!state.range(2) || b == dragged) engine->setPose(b, jiggle(rng, b == 3 ? patella_offset : Vec3{0, 0, 0}));
     const ProximityReport r = engine->query();
     contacts = 0;
     for (const PairProximity& p : r.pairs) contacts += p.overlapping_triangles.size(), min_distance = std::min(min_distance, p.distance_mm);
@@ -74,11 +78,13 @@ void update(benchmark::State& state) {
 }
 
 BENCHMARK(build)->Name("BVH build/percent")->Arg(100)->Arg(20)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(update)->Name("all pairs, apart/percent")->Args({100, 0})->Args({20, 0})->Unit(benchmark::kMillisecond)
+BENCHMARK(update)->Name("all pairs, apart/percent")->Args({100, 0, 0})->Args({20, 0, 0})->Unit(benchmark::kMillisecond)
     ->UseRealTime()->Repetitions(10)->ReportAggregatesOnly(true)->ComputeStatistics("max", [](const std::vector<double>& v) {
       return *std::max_element(v.begin(), v.end());
     });
-BENCHMARK(update)->Name("all pairs, patella in femur/percent")->Args({100, 1})->Args({20, 1})
+BENCHMARK(update)->Name("all pairs, patella in femur/percent")->Args({100, 1, 0})->Args({20, 1, 0})
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(10)->ReportAggregatesOnly(true);
+BENCHMARK(update)->Name("one bone dragged, patella in femur/percent")->Args({100, 1, 1})->Args({20, 1, 1})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(10)->ReportAggregatesOnly(true);
 
 }  // namespace

@@ -45,6 +45,7 @@ struct ProximityEngine::Impl {
     std::vector<Vec3> vertices;                    // local, for the containment test
     std::vector<std::array<uint32_t, 3>> triangles;
     size_t index = 0;
+    uint64_t pose_version = 0;  // bumped by every setPose
   };
   std::vector<Bone> bones;
   mutable fcl::DynamicAABBTreeCollisionManagerd manager;
@@ -53,6 +54,11 @@ struct ProximityEngine::Impl {
   // almost everything at once. FCL's public distance() always starts from
   // triangles 0 and 0, hence the traversal node is driven by hand below.
   mutable std::vector<std::pair<int, int>> last_nearest;
+  // The last report's pairs and the pose versions they were computed for: a pair
+  // whose two bones have not moved since is not computed again (while a user drags
+  // one bone, only its pairs change).
+  mutable std::vector<PairProximity> cached;
+  mutable std::vector<std::pair<uint64_t, uint64_t>> cached_versions;
 
   // Whether world point p lies inside bone b's closed surface (ray parity along +x
   // in b's own frame).
@@ -168,6 +174,7 @@ const Pose& ProximityEngine::pose(size_t bone) const { return impl_->bones.at(bo
 void ProximityEngine::setPose(size_t bone, const Pose& pose) {
   Impl::Bone& b = impl_->bones.at(bone);
   b.pose = pose;
+  ++b.pose_version;
   b.object->setTransform(toFcl(pose));
   b.object->computeAABB();
 }
@@ -196,11 +203,26 @@ ProximityReport ProximityEngine::query() const {
       report.pairs.back().a = a;
       report.pairs.back().b = b;
     }
+  std::vector<size_t> stale;
+  impl_->cached.resize(report.pairs.size());
+  impl_->cached_versions.resize(report.pairs.size(), {UINT64_MAX, UINT64_MAX});
+  for (size_t i = 0; i < report.pairs.size(); ++i) {
+    const PairProximity& p = report.pairs[i];
+    const std::pair<uint64_t, uint64_t> versions{impl_->bones[p.a].pose_version, impl_->bones[p.b].pose_version};
+    if (impl_->cached_versions[i] == versions) {
+      report.pairs[i] = impl_->cached[i];
+    } else {
+      stale.push_back(i);
+      impl_->cached_versions[i] = versions;
+    }
+  }
   // Pairs only read the shared models and transforms, so they run on all cores.
-  parallelFor(0, static_cast<int64_t>(report.pairs.size()), [&](int64_t i) {
-    PairProximity& pair = report.pairs[static_cast<size_t>(i)];
+  parallelFor(0, static_cast<int64_t>(stale.size()), [&](int64_t s) {
+    PairProximity& pair = report.pairs[stale[static_cast<size_t>(s)]];
     impl_->narrowPhase(pair, boxes_touch[pair.a * n + pair.b]);
   });
+  for (size_t i : stale) impl_->cached[i] = report.pairs[i];
+  report.pairs_computed = static_cast<int64_t>(stale.size());
   return report;
 }
 

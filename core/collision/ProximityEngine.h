@@ -29,6 +29,7 @@ struct PairProximity {
 struct ProximityReport {
   std::vector<PairProximity> pairs;  // every pair (a, b), a < b, in order
   int64_t broad_phase_candidates = 0;  // pairs whose bounding boxes touched
+  int64_t pairs_computed = 0;          // the rest were unchanged since the last query
 };
 
 class ProximityEngine {
@@ -44,6 +45,7 @@ class ProximityEngine {
 
   // All pairs: distance and nearest points; for pairs whose boxes overlap (the
   // broad phase, FCL's dynamic AABB tree), the complete list of crossing triangles.
+  // Pairs of bones that have not moved since the last query are reused, not recomputed.
   ProximityReport query() const;
 
   // Pairs whose surfaces are closer than `tolerance_mm` (or overlap); the broad

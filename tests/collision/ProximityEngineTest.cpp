@@ -158,6 +158,19 @@ TEST(ProximityEngine, BroadPhaseSkipsFarPairsAndToleranceFindsTheCloseOne) {
   EXPECT_EQ(engine->query().broad_phase_candidates, 1);
 }
 
+TEST(ProximityEngine, OnlyPairsOfMovedBonesAreComputedAgain) {
+  auto engine = engineFor({cube("a", 1), cube("b", 1), cube("c", 1)});
+  engine->setPose(1, {kIdentity3, {5, 0, 0}});
+  engine->setPose(2, {kIdentity3, {0, 9, 0}});
+  EXPECT_EQ(engine->query().pairs_computed, 3);
+  EXPECT_EQ(engine->query().pairs_computed, 0);
+  engine->setPose(2, {kIdentity3, {0, 7, 0}});
+  const ProximityReport r = engine->query();
+  EXPECT_EQ(r.pairs_computed, 2);  // (a, c) and (b, c)
+  EXPECT_NEAR(r.pairs[0].distance_mm, 3, 1e-9);  // (a, b), reused
+  EXPECT_NEAR(r.pairs[1].distance_mm, 5, 1e-9);  // (a, c), new
+}
+
 TEST(ProximityEngine, RefusesAnEmptyMesh) {
   TriangleMesh empty;
   empty.name = "nothing";
