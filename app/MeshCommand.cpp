@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "BoneScene.h"
+#include "common/AtomicFile.h"
 #include "Command.h"
 #include "VolumeLoading.h"
 #include "mesh/MeshExport.h"
@@ -31,13 +32,15 @@ Status runMesh(RunContext& context, const MeshOptions& options) {
   std::stringstream names(options.labels);
   for (std::string name; std::getline(names, name, ',');)
     if (!name.empty()) params->labels.push_back(name);
+  const std::filesystem::path dir(options.output_dir);
+  const std::filesystem::path scene = dir / ("bones." + options.format);
+  if (Status st = prepareOutputFolder(scene); !st) return st;  // before any long work
   Stopwatch clock;
   auto labels = loadLabels(context, options.input);
   if (!labels) return labels.error();
   auto bones = mesh::meshBones(*labels, *params);
   if (!bones) return bones.error();
   const double mesh_seconds = clock.seconds();
-  const std::filesystem::path dir(options.output_dir);
   c.info("bones (marching cubes → " + std::string(mesh::toString(params->smoothing.method)) + " smoothing" +
          (params->simplification.target_ratio < 1 ? ", simplified" : "") + "):");
   for (size_t n = 0; n < bones->meshes.size(); ++n) {
@@ -56,7 +59,6 @@ Status runMesh(RunContext& context, const MeshOptions& options) {
     const std::filesystem::path path = dir / (m.name + "." + options.format);
     if (Status st = writeOne({m}, path, options.format); !st) return st;
   }
-  const std::filesystem::path scene = dir / ("bones." + options.format);
   if (Status st = writeOne(bones->meshes, scene, options.format); !st) return st;
   c.info("meshed in " + formatSeconds(mesh_seconds) + "; wrote " + std::to_string(bones->meshes.size()) +
          " bone files and " + describeWrittenFile(scene));
