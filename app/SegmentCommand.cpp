@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <algorithm>
 #include <sstream>
 
 #include "Command.h"
@@ -30,15 +30,11 @@ Status addSeedOption(const std::string& text, std::vector<BoneSeeds>& bones) {
   const size_t colon = text.rfind(':');
   if (colon == std::string::npos || colon == 0) return bad();
   const std::string name = text.substr(0, colon);
-  std::vector<double> xyz;
-  std::stringstream coordinates(text.substr(colon + 1));
-  for (std::string part; std::getline(coordinates, part, ',');) {
-    char* end = nullptr;
-    const double value = std::strtod(part.c_str(), &end);
-    if (part.empty() || end == part.c_str() || *end != '\0' || !std::isfinite(value)) return bad();
-    xyz.push_back(value);
-  }
-  if (xyz.size() != 3) return bad();
+  const auto numbers = parseNumbers(text.substr(colon + 1), ',');
+  if (!numbers || numbers->size() != 3 ||
+      !std::all_of(numbers->begin(), numbers->end(), [](double v) { return std::isfinite(v); }))
+    return bad();
+  const std::vector<double>& xyz = *numbers;
   for (BoneSeeds& b : bones)
     if (b.name == name) {
       b.points_lps_mm.push_back({xyz[0], xyz[1], xyz[2]});

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdlib>
+#include <sstream>
 
 namespace osteon {
 
@@ -56,6 +57,12 @@ std::optional<std::vector<double>> parseNumbers(std::string_view s, char separat
     values.push_back(v);
   }
   return values;
+}
+
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
 }
 
 std::string compoundExtension(const std::filesystem::path& path) {

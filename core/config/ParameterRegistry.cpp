@@ -12,12 +12,6 @@
 namespace osteon::config {
 namespace {
 
-std::string formatDouble(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 bool parseInteger(const std::string& text, long long& out) {
   const std::string t = trim(text);
   if (t.empty()) return false;
@@ -129,7 +123,7 @@ void ParameterRegistry::add(const std::string& key, double* target, double min, 
                         *target = v;
                         return {};
                       },
-                      [=] { return formatDouble(*target); }});
+                      [=] { return formatNumber(*target); }});
 }
 
 void ParameterRegistry::add(const std::string& key, Index3* target, int64_t min, int64_t max,
@@ -167,8 +161,8 @@ void ParameterRegistry::add(const std::string& key, Vec3* target, double min, do
                         return {};
                       },
                       [=] {
-                        return formatDouble((*target)[0]) + "," + formatDouble((*target)[1]) + "," +
-                               formatDouble((*target)[2]);
+                        return formatNumber((*target)[0]) + "," + formatNumber((*target)[1]) + "," +
+                               formatNumber((*target)[2]);
                       }});
 }
 

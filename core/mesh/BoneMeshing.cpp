@@ -1,31 +1,23 @@
 #include "mesh/BoneMeshing.h"
 
 #include <algorithm>
-#include <sstream>
 
+#include "common/Text.h"
 #include "mesh/MarchingCubes.h"
 #include "mesh/MeshMetrics.h"
 
 namespace osteon::mesh {
 
-namespace {
-std::string number(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-}  // namespace
-
 Status validate(const BoneMeshParams& p) {
   const MeshSmoothingParams& s = p.smoothing;
   if (s.iterations < 0) return badInput("mesh smoothing: iterations must not be negative");
   if (s.method != SmoothingMethod::None && (s.lambda <= 0 || s.lambda > 1))
-    return badInput("mesh smoothing: lambda must be in (0, 1], got " + number(s.lambda));
+    return badInput("mesh smoothing: lambda must be in (0, 1], got " + formatNumber(s.lambda));
   if (s.method == SmoothingMethod::Taubin && (s.mu >= 0 || -s.mu < s.lambda))
-    return badInput("mesh smoothing: Taubin needs mu < 0 with |mu| > lambda, got mu " + number(s.mu));
+    return badInput("mesh smoothing: Taubin needs mu < 0 with |mu| > lambda, got mu " + formatNumber(s.mu));
   if (p.simplification.target_ratio <= 0 || p.simplification.target_ratio > 1)
     return badInput("mesh simplification: the triangle ratio must be in (0, 1], got " +
-                    number(p.simplification.target_ratio));
+                    formatNumber(p.simplification.target_ratio));
   if (p.simplification.max_error_mm < 0) return badInput("mesh simplification: the error must not be negative");
   return {};
 }

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <numeric>
 #include <sstream>
 
 #include "common/Parallel.h"
+#include "common/Text.h"
 #include "segmentation/BodyMask.h"
 #include "segmentation/ContourFilling.h"
 #include "segmentation/LabelCleanup.h"
@@ -47,12 +48,6 @@ std::string formatPoint(const Vec3& p) {
   std::ostringstream out;
   out.precision(1);
   out << std::fixed << "(" << p[0] << ", " << p[1] << ", " << p[2] << ") mm";
-  return out.str();
-}
-
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out << value;
   return out.str();
 }
 

@@ -8,6 +8,7 @@
 #include <osgDB/WriteFile>
 
 #include "common/AtomicFile.h"
+#include "common/Text.h"
 
 namespace osteon::osgbridge {
 namespace {
@@ -56,10 +57,9 @@ Expected<mesh::SmoothingMethod> smoothingMethod(const std::string& name) {
 }
 
 Expected<double> number(const std::string& key, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') return badInput("option " + key + ": '" + text + "' is not a number");
-  return v;
+  const auto v = parseNumbers(text, ',');
+  if (!v || v->size() != 1) return badInput("option " + key + ": '" + text + "' is not a number");
+  return v->front();
 }
 
 }  // namespace
