@@ -22,7 +22,7 @@ Status validate(const BoneMeshParams& p) {
   return {};
 }
 
-Expected<BoneMeshes> meshBones(const LabelledVolume& labels, const BoneMeshParams& params) {
+Expected<BoneMeshes> marchBones(const LabelledVolume& labels, const BoneMeshParams& params) {
   if (Status s = validate(params); !s) return s.error();
   for (const std::string& name : params.labels)
     if (!labels.table.findByName(name)) {
@@ -38,19 +38,28 @@ Expected<BoneMeshes> meshBones(const LabelledVolume& labels, const BoneMeshParam
   out.meshes = meshLabels(labels.image, table.labels);
   const std::vector<int64_t> counts = countLabels(labels.image);
   for (size_t n = 0; n < out.meshes.size(); ++n) {
-    TriangleMesh& m = out.meshes[n];
     BoneMeshStats st;
-    st.name = m.name;
-    st.marching_cubes_triangles = m.triangleCount();
+    st.name = out.meshes[n].name;
+    st.marching_cubes_triangles = out.meshes[n].triangleCount();
     st.voxel_volume_ml =
         static_cast<double>(counts[table.labels[n].value]) * labels.image.geometry.voxelVolumeMm3() / 1000.0;
-    st.volume_before_smoothing_ml = enclosedVolumeMl(m);
-    smoothMesh(m, params.smoothing);
-    st.volume_after_smoothing_ml = enclosedVolumeMl(m);
-    st.simplification = simplifyMesh(m, params.simplification);
     out.stats.push_back(st);
   }
   return out;
+}
+
+void finishBoneMesh(TriangleMesh& mesh, BoneMeshStats& stats, const BoneMeshParams& params) {
+  stats.volume_before_smoothing_ml = enclosedVolumeMl(mesh);
+  smoothMesh(mesh, params.smoothing);
+  stats.volume_after_smoothing_ml = enclosedVolumeMl(mesh);
+  stats.simplification = simplifyMesh(mesh, params.simplification);
+}
+
+Expected<BoneMeshes> meshBones(const LabelledVolume& labels, const BoneMeshParams& params) {
+  auto bones = marchBones(labels, params);
+  if (!bones) return bones.error();
+  for (size_t n = 0; n < bones->meshes.size(); ++n) finishBoneMesh(bones->meshes[n], bones->stats[n], params);
+  return bones;
 }
 
 }  // namespace osteon::mesh

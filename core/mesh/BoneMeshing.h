@@ -37,6 +37,13 @@ struct BoneMeshes {
 // names there are), bad smoothing or simplification values.
 Expected<BoneMeshes> meshBones(const LabelledVolume& labels, const BoneMeshParams& params);
 
+// The two halves of meshBones, for callers that also want the meshes in between
+// (the report). marchBones: marching cubes of the bones params.labels names, with
+// each one's voxel volume in stats; finishBoneMesh: smoothing and simplification
+// of one of them, in place, completing its stats.
+Expected<BoneMeshes> marchBones(const LabelledVolume& labels, const BoneMeshParams& params);
+void finishBoneMesh(TriangleMesh& mesh, BoneMeshStats& stats, const BoneMeshParams& params);
+
 Status validate(const BoneMeshParams& params);
 
 }  // namespace osteon::mesh

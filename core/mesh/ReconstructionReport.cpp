@@ -5,6 +5,7 @@
 
 #include "mesh/MarchingCubes.h"
 
+
 namespace osteon::mesh {
 namespace {
 
@@ -56,12 +57,13 @@ Expected<ReconstructionReport> makeReconstructionReport(const CtVolume& ct, cons
   r.direct_triangles_off_bone = trianglesOffBone(direct, labels.image);
 
   start = std::chrono::steady_clock::now();
-  const std::vector<TriangleMesh> raw = meshLabels(labels);
-  auto finished = meshBones(labels, params);
-  if (!finished) return finished.error();
+  auto bones = marchBones(labels, params);
+  if (!bones) return bones.error();
+  const std::vector<TriangleMesh> raw = bones->meshes;
+  for (size_t n = 0; n < bones->meshes.size(); ++n) finishBoneMesh(bones->meshes[n], bones->stats[n], params);
   r.seconds_bones = secondsSince(start);
   r.segmented = count(raw);
-  r.finished = count(finished->meshes);
+  r.finished = count(bones->meshes);
   const auto reduction = [&](const SurfaceCount& c) {
     return r.direct.triangles == 0 ? 0.0 : 100.0 * (1.0 - static_cast<double>(c.triangles) / static_cast<double>(r.direct.triangles));
   };
@@ -71,8 +73,8 @@ Expected<ReconstructionReport> makeReconstructionReport(const CtVolume& ct, cons
     BoneReport b;
     b.name = raw[n].name;
     b.raw = measure(raw[n]);
-    b.finished = measure(finished->meshes[n]);
-    b.voxel_volume_ml = finished->stats[n].voxel_volume_ml;
+    b.finished = measure(bones->meshes[n]);
+    b.voxel_volume_ml = bones->stats[n].voxel_volume_ml;
     r.bones.push_back(b);
   }
   return r;
