@@ -21,6 +21,30 @@ uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t a) {
 
 }  // namespace
 
+EdgeTopology edgeTopology(const std::vector<uint32_t>& indices) {
+  std::vector<DirectedEdge> edges;
+  edges.reserve(indices.size());
+  for (size_t t = 0; t + 2 < indices.size(); t += 3)
+    for (int e = 0; e < 3; ++e) {
+      const uint32_t p = indices[t + static_cast<size_t>(e)], q = indices[t + static_cast<size_t>((e + 1) % 3)];
+      edges.push_back({std::min(p, q), std::max(p, q), p < q});
+    }
+  std::sort(edges.begin(), edges.end());
+  EdgeTopology topology;
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    int forward = 0;
+    while (j < edges.size() && edges[j].low == edges[i].low && edges[j].high == edges[i].high) forward += edges[j++].forward;
+    const size_t count = j - i;
+    ++topology.edges;
+    if (count == 1) ++topology.boundary_edges;
+    else if (count > 2) ++topology.non_manifold_edges;
+    else if (forward != 1) ++topology.misoriented_edges;
+    i = j;
+  }
+  return topology;
+}
+
 double enclosedVolumeMl(const TriangleMesh& mesh) {
   double six_volume = 0;
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -37,8 +61,6 @@ double enclosedVolumeMl(const TriangleMesh& mesh) {
 MeshMetrics measure(const TriangleMesh& mesh) {
   MeshMetrics m;
   m.triangles = static_cast<int64_t>(mesh.triangleCount());
-  std::vector<DirectedEdge> edges;
-  edges.reserve(mesh.indices.size());
   std::vector<uint32_t> parent(mesh.positions.size());
   std::iota(parent.begin(), parent.end(), 0u);
   std::vector<bool> used(mesh.positions.size(), false);
@@ -52,23 +74,15 @@ MeshMetrics measure(const TriangleMesh& mesh) {
     if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2] || area <= 1e-12) ++m.degenerate_triangles;
     for (int e = 0; e < 3; ++e) {
       const uint32_t p = v[e], q = v[(e + 1) % 3];
-      edges.push_back({std::min(p, q), std::max(p, q), p < q});
       parent[findRoot(parent, p)] = findRoot(parent, q);
       used[p] = true;
     }
   }
-  std::sort(edges.begin(), edges.end());
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    int forward = 0;
-    while (j < edges.size() && edges[j].low == edges[i].low && edges[j].high == edges[i].high) forward += edges[j++].forward;
-    const size_t count = j - i;
-    ++m.edges;
-    if (count == 1) ++m.boundary_edges;
-    else if (count > 2) ++m.non_manifold_edges;
-    else if (forward != 1) ++m.misoriented_edges;
-    i = j;
-  }
+  const EdgeTopology topology = edgeTopology(mesh.indices);
+  m.edges = topology.edges;
+  m.boundary_edges = topology.boundary_edges;
+  m.non_manifold_edges = topology.non_manifold_edges;
+  m.misoriented_edges = topology.misoriented_edges;
   for (uint32_t v = 0; v < parent.size(); ++v)
     if (used[v]) {
       ++m.vertices;

@@ -2,6 +2,7 @@
 // What a mesh is: closed or not, how many pieces, its volume and area.
 
 #include <cstdint>
+#include <vector>
 
 #include "common/TriangleMesh.h"
 
@@ -25,6 +26,13 @@ struct MeshMetrics {
 };
 
 MeshMetrics measure(const TriangleMesh& mesh);
+
+// The edge counts of measure() from the triangles alone (no positions needed).
+struct EdgeTopology {
+  int64_t edges = 0, boundary_edges = 0, non_manifold_edges = 0, misoriented_edges = 0;
+  bool watertight() const { return boundary_edges == 0 && non_manifold_edges == 0 && misoriented_edges == 0; }
+};
+EdgeTopology edgeTopology(const std::vector<uint32_t>& indices);
 
 // Signed enclosed volume in mL (mm³ / 1000).
 double enclosedVolumeMl(const TriangleMesh& mesh);

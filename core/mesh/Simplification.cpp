@@ -141,7 +141,7 @@ SimplificationResult simplifyMesh(TriangleMesh& mesh, const SimplificationParams
   // iliac wing at 3 mm slices), a collapse can join the two sides into a
   // non-manifold edge. A result that is no longer closed is refused and the
   // reduction halved, up to five times; if none stays closed, the mesh is kept.
-  const bool was_closed = measure(mesh).watertight();
+  const bool was_closed = edgeTopology(mesh.indices).watertight();
   double ratio = params.target_ratio;
   std::vector<uint32_t> simplified;
   float relative_error = 0;
@@ -156,10 +156,7 @@ SimplificationResult simplifyMesh(TriangleMesh& mesh, const SimplificationParams
     removeFoldedPairs(simplified);
     result.fragments_removed = removePinchedFragments(simplified, mesh.positions.size());
     flipSlivers(simplified, mesh.positions);
-    TriangleMesh candidate;
-    candidate.positions = mesh.positions;
-    candidate.indices = simplified;
-    if (!was_closed || measure(candidate).watertight()) break;
+    if (!was_closed || edgeTopology(simplified).watertight()) break;
     ++result.retries;
     if (attempt == 4) {
       simplified = mesh.indices;
