@@ -33,8 +33,6 @@ fcl::Transform3d toFcl(const Pose& pose) {
   return t;
 }
 
-Mat3 inverseRotation(const Mat3& r) { return transposed(r); }
-
 }  // namespace
 
 struct ProximityEngine::Impl {
@@ -44,7 +42,6 @@ struct ProximityEngine::Impl {
     Pose pose;
     std::vector<Vec3> vertices;                    // local, for the containment test
     std::vector<std::array<uint32_t, 3>> triangles;
-    size_t index = 0;
     uint64_t pose_version = 0;  // bumped by every setPose
   };
   std::vector<Bone> bones;
@@ -63,7 +60,7 @@ struct ProximityEngine::Impl {
   // Whether world point p lies inside bone b's closed surface (ray parity along +x
   // in b's own frame).
   bool contains(const Bone& b, const Vec3& p_world) const {
-    const Vec3 p = inverseRotation(b.pose.rotation) * (p_world - b.pose.translation_mm);
+    const Vec3 p = transposed(b.pose.rotation) * (p_world - b.pose.translation_mm);
     int crossings = 0;
     for (const auto& t : b.triangles) {
       const Vec3 &v0 = b.vertices[t[0]], &v1 = b.vertices[t[1]], &v2 = b.vertices[t[2]];
@@ -140,7 +137,6 @@ Expected<std::unique_ptr<ProximityEngine>> ProximityEngine::create(const std::ve
     const TriangleMesh& m = meshes[n];
     if (m.indices.empty()) return badInput("bone '" + m.name + "': its mesh has no triangles");
     Impl::Bone bone;
-    bone.index = n;
     std::vector<fcl::Vector3d> vertices;
     vertices.reserve(m.positions.size());
     for (const Point3f& p : m.positions) {
