@@ -35,6 +35,7 @@ int run(int argc, char** argv) {
   addSegmentCommand(cli, context, body);
   addMeshCommand(cli, context, body);
   addReportCommand(cli, context, body);
+  addViewCommand(cli, context, body);
 
   try {
     cli.parse(argc, argv);

@@ -1,7 +1,7 @@
 # OpenSceneGraph side: the bridge (core types ↔ osg) and the osgdb_bones plugin.
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB)
 
-add_library(osteon_osgbridge STATIC bridge/BoneScene.cpp)
+add_library(osteon_osgbridge STATIC bridge/BoneScene.cpp bridge/SceneMeshes.cpp)
 target_include_directories(osteon_osgbridge PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/bridge")
 target_include_directories(osteon_osgbridge SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})
 target_link_libraries(osteon_osgbridge PUBLIC osteon_common osteon_mesh ${OPENSCENEGRAPH_LIBRARIES} PRIVATE osteon_warnings)

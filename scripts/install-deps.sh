@@ -16,6 +16,7 @@ packages=(
   libmeshoptimizer-dev                        # mesh simplification
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri                  # headless render tests (llvmpipe)
+  fonts-dejavu-core                           # the viewer's overlay text
   bsdutils                                    # `script`: a pseudo-terminal for the progress-bar test
 )
 

@@ -21,7 +21,7 @@ osteon_test(common_tests SOURCES common/VolumeTest.cpp common/TextTest.cpp commo
             LIBS osteon_common)
 osteon_test(config_tests SOURCES config/ParameterRegistryTest.cpp LIBS osteon_config)
 osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp
-            io/MarkupsJsonTest.cpp io/RealCtTest.cpp LIBS osteon_io)
+            io/MarkupsJsonTest.cpp io/RealCtTest.cpp io/SceneFileTest.cpp LIBS osteon_io)
 osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp LIBS osteon_cli)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
@@ -41,3 +41,5 @@ add_test(NAME OsgPlugin.OsgconvConvertsBonesAndReportsErrors
 set_tests_properties(OsgPlugin.OsgconvConvertsBonesAndReportsErrors PROPERTIES
                      ENVIRONMENT "OSTEON_CONFIG=${OSTEON_CONFIG_DIR}/osteon.yaml")
 osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp LIBS osteon_collision)
+osteon_test(viewer_tests SOURCES viewer/PoseHistoryTest.cpp viewer/BoneDragTest.cpp viewer/BonePickingTest.cpp
+            viewer/BoneInteractionTest.cpp LIBS osteon_viewer)

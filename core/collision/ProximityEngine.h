@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "collision/Pose.h"
+#include "common/Pose.h"
 #include "common/Expected.h"
 #include "common/TriangleMesh.h"
 

@@ -38,5 +38,19 @@ inline Mat3 transposed(const Mat3& m) {
   return t;
 }
 inline Vec3 column(const Mat3& m, int c) { return {m[0][c], m[1][c], m[2][c]}; }
+inline Mat3 operator*(const Mat3& a, const Mat3& b) {
+  Mat3 m{};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m[r][c] = a[r][0] * b[0][c] + a[r][1] * b[1][c] + a[r][2] * b[2][c];
+  return m;
+}
+// The right-handed rotation by `radians` about `axis` (any length but zero).
+inline Mat3 axisAngleRotation(const Vec3& axis, double radians) {
+  const Vec3 u = normalized(axis);
+  const double c = std::cos(radians), s = std::sin(radians), t = 1 - c;
+  return {{{t * u[0] * u[0] + c, t * u[0] * u[1] - s * u[2], t * u[0] * u[2] + s * u[1]},
+           {t * u[0] * u[1] + s * u[2], t * u[1] * u[1] + c, t * u[1] * u[2] - s * u[0]},
+           {t * u[0] * u[2] - s * u[1], t * u[1] * u[2] + s * u[0], t * u[2] * u[2] + c}}};
+}
 
 }  // namespace osteon

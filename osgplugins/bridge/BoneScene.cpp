@@ -108,6 +108,19 @@ Expected<mesh::BoneMeshParams> parseBoneOptions(const std::string& options) {
   return p;
 }
 
+std::string formatBoneOptions(const mesh::BoneMeshParams& params) {
+  std::string options = "smooth=" + std::string(mesh::toString(params.smoothing.method)) + ":" +
+                        std::to_string(params.smoothing.iterations) +
+                        " simplify=" + formatNumber(params.simplification.target_ratio);
+  if (params.simplification.max_error_mm > 0)
+    options += " simplify_error=" + formatNumber(params.simplification.max_error_mm);
+  if (!params.labels.empty()) {
+    options += " labels=";
+    for (size_t n = 0; n < params.labels.size(); ++n) options += (n ? "," : "") + params.labels[n];
+  }
+  return options;
+}
+
 std::vector<std::pair<std::string, std::string>> boneOptionHelp() {
   return {{"smooth=<taubin|laplacian|none>[:N]", "mesh smoothing and its iterations (default taubin:20)"},
           {"simplify=<ratio>", "keep this fraction of the triangles, (0, 1] (default 0.2)"},

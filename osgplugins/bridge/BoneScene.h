@@ -27,6 +27,9 @@ osg::ref_ptr<osg::Group> makeBoneScene(const std::vector<TriangleMesh>& meshes);
 // Errors name the option.
 Expected<mesh::BoneMeshParams> parseBoneOptions(const std::string& options);
 
+// The option string that parseBoneOptions reads back as `params`.
+std::string formatBoneOptions(const mesh::BoneMeshParams& params);
+
 // The option descriptions the plugin declares (osgconv --formats lists them).
 std::vector<std::pair<std::string, std::string>> boneOptionHelp();
 

@@ -7,40 +7,17 @@
 #include <set>
 
 #include "collision/ProximityWorker.h"
+#include "support/AnalyticMeshes.h"
 
 namespace osteon::collision {
 namespace {
 
-// A cube of half-size h centred at the origin: 8 vertices, 12 outward triangles.
-TriangleMesh cube(const std::string& name, float h) {
-  TriangleMesh m;
-  m.name = name;
-  for (int c = 0; c < 8; ++c) m.positions.push_back({c & 1 ? h : -h, c & 2 ? h : -h, c & 4 ? h : -h});
-  m.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
-               2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
-  return m;
-}
+TriangleMesh cube(const std::string& name, float h) { return test::cubeMesh(name, h); }
 
-Mat3 rotation(Vec3 axis, double angle) {
-  const double n = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-  for (double& x : axis) x /= n;
-  const double c = std::cos(angle), s = std::sin(angle), t = 1 - c;
-  const double x = axis[0], y = axis[1], z = axis[2];
-  return {{{t * x * x + c, t * x * y - s * z, t * x * z + s * y},
-           {t * x * y + s * z, t * y * y + c, t * y * z - s * x},
-           {t * x * z - s * y, t * y * z + s * x, t * z * z + c}}};
-}
-
-Mat3 multiply(const Mat3& a, const Mat3& b) {
-  Mat3 r{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k) r[i][j] += a[i][k] * b[k][j];
-  return r;
-}
+Mat3 rotation(const Vec3& axis, double angle) { return axisAngleRotation(axis, angle); }
 
 Pose compose(const Pose& outer, const Pose& inner) {
-  return {multiply(outer.rotation, inner.rotation), outer.apply(inner.translation_mm)};
+  return {outer.rotation * inner.rotation, outer.apply(inner.translation_mm)};
 }
 
 void expectNear(const Vec3& a, const Vec3& b, double tolerance) {

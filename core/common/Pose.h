@@ -3,7 +3,7 @@
 
 #include "common/Vec3.h"
 
-namespace osteon::collision {
+namespace osteon {
 
 struct Pose {
   Mat3 rotation = kIdentity3;
@@ -12,4 +12,4 @@ struct Pose {
   Vec3 apply(const Vec3& p) const { return rotation * p + translation_mm; }
 };
 
-}  // namespace osteon::collision
+}  // namespace osteon

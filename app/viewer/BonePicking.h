@@ -1,0 +1,22 @@
+#pragma once
+// Picking: the bone under the cursor, by a ray from the eye through it
+// (osgUtil's line-segment intersector over the pickable bone nodes).
+
+#include <optional>
+
+#include <osg/Camera>
+
+#include "InteractiveScene.h"
+
+namespace osteon::viewer {
+
+struct Pick {
+  size_t bone = 0;
+  Vec3 point_world{0, 0, 0};  // where the ray first meets the bone, LPS mm
+};
+
+// Through `camera`'s view and projection; x, y are normalised device
+// coordinates. The nearest bone hit, if any.
+std::optional<Pick> pickBone(osg::Camera& camera, const InteractiveScene& scene, double x_ndc, double y_ndc);
+
+}  // namespace osteon::viewer

@@ -1,0 +1,42 @@
+#pragma once
+// The on-screen overlay: help (keys and mouse), the table of pairwise distances,
+// and a status line. Drawn by its own orthographic camera, one unit per pixel.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <osg/Camera>
+#include <osgText/Text>
+
+#include "collision/ProximityWorker.h"
+
+namespace osteon::viewer {
+
+class Hud {
+ public:
+  explicit Hud(std::vector<std::string> bone_names);
+
+  osg::Camera* camera() const { return camera_.get(); }
+  void resize(int width, int height);
+  void setHelpVisible(bool visible);
+  bool helpVisible() const { return help_visible_; }
+
+  void showDistances(const collision::TimedReport& report);
+  void showStatus(const std::string& status);
+
+  // The table as text, one line per pair (also printed by `osteon view --screenshot`).
+  static std::string distanceTable(const collision::ProximityReport& report, const std::vector<std::string>& names);
+
+ private:
+  std::vector<std::string> names_;
+  osg::ref_ptr<osg::Camera> camera_;
+  osg::ref_ptr<osgText::Text> help_, table_, status_;
+  bool help_visible_ = true;
+  int width_ = 1, height_ = 1;
+};
+
+// The keys and mouse bindings, as the help overlay and --help list them.
+const std::string& viewerHelpText();
+
+}  // namespace osteon::viewer

@@ -1,0 +1,28 @@
+#include "ScreenCapture.h"
+
+#include <osgDB/WriteFile>
+
+#include "common/AtomicFile.h"
+
+namespace osteon::viewer {
+
+void ScreenCapture::operator()(osg::RenderInfo& info) const {
+  if (!armed_) return;
+  armed_ = false;
+  const osg::Viewport* viewport = info.getCurrentCamera()->getViewport();
+  osg::ref_ptr<osg::Image> image = new osg::Image;
+  image->readPixels(static_cast<int>(viewport->x()), static_cast<int>(viewport->y()),
+                    static_cast<int>(viewport->width()), static_cast<int>(viewport->height()), GL_RGB,
+                    GL_UNSIGNED_BYTE);
+  image_ = image;
+}
+
+Status writeImage(const osg::Image& image, const std::filesystem::path& path) {
+  if (Status s = prepareOutputFolder(path); !s) return s;
+  AtomicOutput output(path);
+  if (!osgDB::writeImageFile(image, output.tempPath().string()))
+    return badInput(path.string() + ": OpenSceneGraph could not write an image in this format");
+  return output.commit();
+}
+
+}  // namespace osteon::viewer

@@ -1,0 +1,80 @@
+#include "ViewerInput.h"
+
+#include <algorithm>
+#include <set>
+
+#include <osgDB/Registry>
+
+#include "BoneScene.h"
+#include "SceneMeshes.h"
+#include "common/Text.h"
+
+namespace osteon::viewer {
+namespace {
+
+const std::set<std::string> kMeshExtensions = {".stl", ".obj", ".ply", ".osgb", ".osgt", ".osg"};
+
+Expected<osg::ref_ptr<osg::Node>> readNode(const std::string& file, const std::string& option_string) {
+  osg::ref_ptr<osgDB::Options> options = new osgDB::Options(option_string);
+  osgDB::ReaderWriter::ReadResult result = osgDB::Registry::instance()->readNode(file, options.get());
+  if (result.validNode()) return osg::ref_ptr<osg::Node>(result.getNode());
+  if (!result.message().empty()) return badInput(result.message());
+  return badInput(file + ": OpenSceneGraph has no plugin that reads it");
+}
+
+Expected<std::vector<TriangleMesh>> bonesOfFolder(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::filesystem::path& p = entry.path();
+    // bones.<format> is `osteon mesh`'s file of all bones together: the same bones again.
+    if (entry.is_regular_file() && kMeshExtensions.count(toLower(p.extension().string())) &&
+        p.stem().string() != "bones")
+      files.push_back(p);
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty())
+    return badInput(folder.string() + ": holds no mesh files (.stl, .obj, .ply, .osgb, .osgt, .osg)");
+  std::vector<TriangleMesh> bones;
+  std::set<std::string> names;
+  for (const std::filesystem::path& file : files) {
+    auto node = readNode(file.string(), "");
+    if (!node) return badInput(file.string() + ": " + node.error().message);
+    bool has_colour = false;
+    TriangleMesh mesh = osgbridge::meshOfNode(**node, file.stem().string(), &has_colour);
+    if (mesh.indices.empty()) return badInput(file.string() + ": holds no triangles");
+    if (!names.insert(mesh.name).second)
+      return badInput(file.string() + ": another file already gives bone '" + mesh.name + "'");
+    if (!has_colour) mesh.color = defaultLabelColor(bones.size());
+    bones.push_back(std::move(mesh));
+  }
+  return bones;
+}
+
+}  // namespace
+
+void registerOsteonPluginPath() {
+  osgDB::FilePathList& paths = osgDB::Registry::instance()->getLibraryFilePathList();
+  if (std::find(paths.begin(), paths.end(), OSTEON_OSG_PLUGIN_PARENT) == paths.end())
+    paths.push_back(OSTEON_OSG_PLUGIN_PARENT);
+}
+
+Expected<std::vector<TriangleMesh>> loadViewerBones(const std::filesystem::path& input,
+                                                    const mesh::BoneMeshParams& params) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(input, ec)) return bonesOfFolder(input);
+  if (!std::filesystem::exists(input, ec)) return badInput(input.string() + ": no such file or folder");
+  registerOsteonPluginPath();
+  auto node = readNode(input.string() + ".bones", osgbridge::formatBoneOptions(params));
+  if (!node) {
+    const std::string& why = node.error().message;
+    if (why.find("no plugin") != std::string::npos)
+      return badInput(input.string() + ": the osgdb_bones plugin was not found (looked in " +
+                      std::string(OSTEON_OSG_PLUGIN_PARENT) + " and OSG_LIBRARY_PATH)");
+    return node.error();
+  }
+  std::vector<TriangleMesh> bones = osgbridge::meshesOfBoneScene(**node);
+  if (bones.empty()) return badInput(input.string() + ": holds no bones");
+  return bones;
+}
+
+}  // namespace osteon::viewer

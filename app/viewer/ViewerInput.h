@@ -1,0 +1,23 @@
+#pragma once
+// What `osteon view` shows: the bones of a label volume, meshed by the osgdb_bones
+// reader plugin, or every mesh file in a folder (one bone per file, read by
+// osgDB's own STL/OBJ/PLY/.osgb plugins).
+
+#include <filesystem>
+#include <vector>
+
+#include "common/Expected.h"
+#include "common/TriangleMesh.h"
+#include "mesh/BoneMeshing.h"
+
+namespace osteon::viewer {
+
+// Lets osgDB find Osteon's own plugins (osgdb_bones) beside the executable's build.
+void registerOsteonPluginPath();
+
+// Bones in LPS mm, each with a unique name and a colour (the file's own, else
+// the label palette's). Errors name the file and the problem.
+Expected<std::vector<TriangleMesh>> loadViewerBones(const std::filesystem::path& input,
+                                                    const mesh::BoneMeshParams& params);
+
+}  // namespace osteon::viewer

@@ -1,0 +1,33 @@
+#pragma once
+// Runs the viewer over loaded bones: interactively in a window, or headless for
+// one screenshot (render, read back, write, exit).
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/Expected.h"
+#include "common/TriangleMesh.h"
+
+namespace osteon::viewer {
+
+enum class ViewDirection { Anterior, Posterior, Left, Right, Superior, Inferior };
+Expected<ViewDirection> parseViewDirection(const std::string& name);
+
+struct ViewerOptions {
+  std::filesystem::path scene_file;      // Ctrl+S / Ctrl+L; loaded at start when load_scene
+  bool load_scene = false;
+  std::filesystem::path screenshot;      // non-empty: render once, write this image, exit
+  int width = 1280, height = 800;        // window (and screenshot) size in pixels
+  std::optional<std::string> select;     // bone selected at start
+  ViewDirection view = ViewDirection::Anterior;  // where the camera looks from
+  bool show_help = true;
+};
+
+// `info` receives lines for the user (timings, the distance table of a screenshot).
+Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& options,
+                 const std::function<void(const std::string&)>& info);
+
+}  // namespace osteon::viewer

@@ -1,0 +1,158 @@
+// The viewer's event handler driven by synthetic mouse and key events.
+#include <gtest/gtest.h>
+
+#include "BoneInteraction.h"
+#include "ViewerFixtures.h"
+#include "io/SceneFile.h"
+#include "support/AnalyticMeshes.h"
+#include "support/TempDir.h"
+
+namespace osteon::viewer {
+namespace {
+
+using osgGA::GUIEventAdapter;
+constexpr int kCtrl = GUIEventAdapter::MODKEY_LEFT_CTRL;
+constexpr int kShift = GUIEventAdapter::MODKEY_LEFT_SHIFT;
+
+std::unique_ptr<collision::ProximityEngine> engineFor(const std::vector<TriangleMesh>& bones) {
+  auto engine = collision::ProximityEngine::create(bones);
+  EXPECT_TRUE(engine);
+  return std::move(*engine);
+}
+
+class BoneInteractionTest : public ::testing::Test {
+ protected:
+  // Two cubes of 20 mm, their facing sides 10 mm apart along x.
+  std::vector<TriangleMesh> bones{test::cubeMesh("left", 10, {-15, 0, 0}), test::cubeMesh("right", 10, {15, 0, 0})};
+  test::TempDir dir;
+  InteractiveScene scene{bones};
+  Hud hud{{"left", "right"}};
+  collision::ProximityWorker worker{engineFor(bones)};
+  osg::ref_ptr<osg::Camera> camera = test::anteriorCamera();
+  osg::ref_ptr<BoneInteraction> interaction =
+      new BoneInteraction(scene, hud, worker, *camera, dir / "cubes.scene.json");
+  test::NoAction action;
+
+  bool send(const osg::ref_ptr<GUIEventAdapter>& event) { return interaction->handle(*event, action); }
+  Vec3 ndc(const Vec3& world) { return projectToNdc(world, test::frameOf(*camera)); }
+  void click(const Vec3& world) {
+    const Vec3 p = ndc(world);
+    send(test::mouseEvent(GUIEventAdapter::PUSH, p[0], p[1]));
+    send(test::mouseEvent(GUIEventAdapter::RELEASE, p[0], p[1]));
+  }
+  // Drags with a modifier from one world point to another at the same depth.
+  void drag(const Vec3& from, const Vec3& to, int modifiers,
+            int button = GUIEventAdapter::LEFT_MOUSE_BUTTON) {
+    const Vec3 a = ndc(from), b = ndc(to);
+    EXPECT_TRUE(send(test::mouseEvent(GUIEventAdapter::PUSH, a[0], a[1], button, modifiers)));
+    for (double s : {0.25, 0.5, 1.0})
+      send(test::mouseEvent(GUIEventAdapter::DRAG, a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), button,
+                            modifiers));
+    EXPECT_TRUE(send(test::mouseEvent(GUIEventAdapter::RELEASE, b[0], b[1], button, modifiers)));
+  }
+  const collision::PairProximity& pair() { return interaction->waitForProximity()->report.pairs.at(0); }
+};
+
+TEST_F(BoneInteractionTest, ClickingSelectsTheBoneUnderTheCursorAndTheBackgroundNone) {
+  click({15, -10, 0});
+  EXPECT_EQ(interaction->selected(), std::optional<size_t>(1));
+  click({0, 0, 50});
+  EXPECT_EQ(interaction->selected(), std::nullopt);
+  EXPECT_TRUE(send(test::keyEvent(GUIEventAdapter::KEY_Tab)));
+  EXPECT_EQ(interaction->selected(), std::optional<size_t>(0));
+  send(test::keyEvent(GUIEventAdapter::KEY_Tab));
+  send(test::keyEvent(GUIEventAdapter::KEY_Tab));
+  EXPECT_EQ(interaction->selected(), std::optional<size_t>(0));  // wraps around
+}
+
+TEST_F(BoneInteractionTest, CtrlDragMovesTheGrabbedBoneWithTheCursorAndUndoRedoRestore) {
+  // Grab the left cube's front face (off its diagonal, where a ray may slip between triangles).
+  drag({-13, -10, -3}, {-8, -10, 0}, kCtrl);
+  EXPECT_EQ(interaction->selected(), std::optional<size_t>(0));
+  const Vec3 t = interaction->poses()[0].translation_mm;
+  EXPECT_NEAR(t[0], 5, 1e-4);  // events carry float coordinates
+  EXPECT_NEAR(t[1], 0, 1e-4);
+  EXPECT_NEAR(t[2], 3, 1e-4);
+  EXPECT_NEAR(pair().distance_mm, 5, 1e-4);  // the gap closed from 10 to 5 mm
+  EXPECT_EQ(interaction->history().undoCount(), 1u);  // the whole drag is one step
+
+  EXPECT_TRUE(send(test::keyEvent('z', kCtrl)));
+  EXPECT_EQ(interaction->poses()[0].translation_mm, (Vec3{0, 0, 0}));
+  EXPECT_NEAR(pair().distance_mm, 10, 1e-6);
+  EXPECT_TRUE(send(test::keyEvent('y', kCtrl)));
+  EXPECT_NEAR(interaction->poses()[0].translation_mm[0], 5, 1e-4);
+  send(test::keyEvent('z', kCtrl));
+  send(test::keyEvent('z', kCtrl | kShift));  // Ctrl+Shift+Z redoes too
+  EXPECT_NEAR(interaction->poses()[0].translation_mm[0], 5, 1e-4);
+}
+
+TEST_F(BoneInteractionTest, OverlapIsHighlightedOnBothBonesExactlyWhileTheyOverlap) {
+  click({15, -10, 0});
+  drag({17, -10, -3}, {5, -10, -3}, kCtrl);  // 12 mm to the left: 2 mm into the left cube
+  EXPECT_TRUE(pair().intersecting);
+  EXPECT_GT(scene.highlightedTriangles(0), 0u);
+  EXPECT_GT(scene.highlightedTriangles(1), 0u);
+  send(test::keyEvent('z', kCtrl));
+  EXPECT_FALSE(pair().overlapping());
+  EXPECT_EQ(scene.highlightedTriangles(0), 0u);
+  EXPECT_EQ(scene.highlightedTriangles(1), 0u);
+}
+
+TEST_F(BoneInteractionTest, ShiftDragRotatesAboutTheBonesCentre) {
+  click({-15, -10, 0});
+  const Vec3 before = interaction->poses()[0].apply({-15, 0, 0});
+  drag({-13, -10, -3}, {-3, -10, -3}, kShift);
+  const Pose& p = interaction->poses()[0];
+  const Vec3 after = p.apply({-15, 0, 0});
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(after[i], before[i], 1e-6);
+  EXPECT_LT(p.rotation[0][0], 0.999);  // it did turn
+  EXPECT_NEAR(p.rotation[2][2], 1, 1e-9);  // about the screen's vertical (z)
+}
+
+TEST_F(BoneInteractionTest, KeysNudgeAndResetTheSelectedBone) {
+  click({15, -10, 0});
+  send(test::keyEvent(GUIEventAdapter::KEY_Right));
+  send(test::keyEvent(GUIEventAdapter::KEY_Up, kShift));
+  send(test::keyEvent(GUIEventAdapter::KEY_Page_Up));
+  const Vec3 t = interaction->poses()[1].translation_mm;
+  EXPECT_NEAR(t[0], 1, 1e-12);
+  EXPECT_NEAR(t[2], 0.1, 1e-12);
+  EXPECT_NEAR(t[1], -1, 1e-12);  // towards the eye
+  send(test::keyEvent('r'));
+  EXPECT_EQ(interaction->poses()[1].translation_mm, (Vec3{0, 0, 0}));
+  send(test::keyEvent('z', kCtrl));  // a reset is undoable
+  EXPECT_NEAR(interaction->poses()[1].translation_mm[0], 1, 1e-12);
+}
+
+TEST_F(BoneInteractionTest, WithoutASelectionModifiedDragsOnBackgroundLeaveTheCameraAlone) {
+  EXPECT_FALSE(send(test::mouseEvent(GUIEventAdapter::PUSH, 0, 0.9, GUIEventAdapter::LEFT_MOUSE_BUTTON, kCtrl)));
+  EXPECT_FALSE(send(test::mouseEvent(GUIEventAdapter::DRAG, 0.2, 0.9, GUIEventAdapter::LEFT_MOUSE_BUTTON, kCtrl)));
+  EXPECT_EQ(interaction->history().undoCount(), 0u);
+}
+
+TEST_F(BoneInteractionTest, SaveAndLoadTheSceneFileRoundTripAndABadFileChangesNothing) {
+  click({15, -10, 0});
+  send(test::keyEvent(GUIEventAdapter::KEY_Left));
+  send(test::keyEvent(']'));
+  const Pose saved = interaction->poses()[1];
+  EXPECT_TRUE(send(test::keyEvent('s', kCtrl)));
+  auto written = io::readScene(dir / "cubes.scene.json");
+  ASSERT_TRUE(written) << written.error().message;
+  ASSERT_EQ(written->size(), 2u);
+  EXPECT_EQ((*written)[1].name, "right");
+
+  send(test::keyEvent('R'));  // every bone back as segmented
+  EXPECT_EQ(interaction->poses()[1].translation_mm, (Vec3{0, 0, 0}));
+  EXPECT_TRUE(send(test::keyEvent('l', kCtrl)));
+  EXPECT_EQ(interaction->poses()[1].translation_mm, saved.translation_mm);
+  EXPECT_EQ(interaction->poses()[1].rotation, saved.rotation);
+
+  ASSERT_TRUE(io::writeScene({{"nosuchbone", {}}}, dir / "cubes.scene.json"));
+  const Status refused = interaction->loadScene();
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("'nosuchbone' is not in this scene"), std::string::npos);
+  EXPECT_EQ(interaction->poses()[1].translation_mm, saved.translation_mm);
+}
+
+}  // namespace
+}  // namespace osteon::viewer
