@@ -23,7 +23,8 @@ osteon_test(config_tests SOURCES config/ParameterRegistryTest.cpp LIBS osteon_co
 osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp
             io/MarkupsJsonTest.cpp io/RealCtTest.cpp io/SceneFileTest.cpp LIBS osteon_io)
 osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io)
-osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp LIBS osteon_cli)
+osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp
+            app/ViewRenderTest.cpp LIBS osteon_cli)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
                                              OSTEON_CONFIG_FILE="${OSTEON_CONFIG_DIR}/osteon.yaml")
 add_dependencies(app_tests osteon)
@@ -42,4 +43,4 @@ set_tests_properties(OsgPlugin.OsgconvConvertsBonesAndReportsErrors PROPERTIES
                      ENVIRONMENT "OSTEON_CONFIG=${OSTEON_CONFIG_DIR}/osteon.yaml")
 osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp LIBS osteon_collision)
 osteon_test(viewer_tests SOURCES viewer/PoseHistoryTest.cpp viewer/BoneDragTest.cpp viewer/BonePickingTest.cpp
-            viewer/BoneInteractionTest.cpp LIBS osteon_viewer)
+            viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp LIBS osteon_viewer osteon_io)

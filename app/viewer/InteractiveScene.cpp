@@ -118,10 +118,9 @@ std::optional<size_t> InteractiveScene::boneOf(const osg::NodePath& path) const 
 void InteractiveScene::setSelected(std::optional<size_t> bone) {
   for (size_t b = 0; b < bones_.size(); ++b) {
     const bool on = bone && *bone == b;
-    // A warm glow, and a lighter diffuse so the selected bone stands out in any colour.
-    bones_[b].material->setEmission(osg::Material::FRONT_AND_BACK, on ? osg::Vec4(0.25f, 0.22f, 0.05f, 1) : osg::Vec4(0, 0, 0, 1));
-    bones_[b].material->setDiffuse(osg::Material::FRONT_AND_BACK,
-                                   on ? bones_[b].colour * 0.7f + osg::Vec4(0.3f, 0.3f, 0.3f, 0.3f) : bones_[b].colour);
+    // The bone glows in its own colour: brighter, still recognisable.
+    bones_[b].material->setEmission(osg::Material::FRONT_AND_BACK,
+                                    on ? bones_[b].colour * 0.35f : osg::Vec4(0, 0, 0, 1));
   }
 }
 

@@ -76,13 +76,15 @@ class TriangleGatherer : public osg::NodeVisitor {
     if (vertices && !vertices->empty()) {
       osg::TriangleIndexFunctor<TriangleCollector> triangles;
       geometry.accept(triangles);
+      // Weld in the array's order, so a mesh without duplicates keeps its numbering.
+      std::vector<bool> used(vertices->size(), false);
+      for (unsigned v : triangles.indices)
+        if (v < vertices->size()) used[v] = true;
       std::vector<uint32_t> welded(vertices->size(), UINT32_MAX);
-      for (unsigned v : triangles.indices) {
-        if (v >= vertices->size()) continue;
-        if (welded[v] == UINT32_MAX) {
-          const osg::Vec3 p = (*vertices)[v] * matrices_.back();
-          welded[v] = welder_.add({p.x(), p.y(), p.z()});
-        }
+      for (size_t v = 0; v < vertices->size(); ++v) {
+        if (!used[v]) continue;
+        const osg::Vec3 p = (*vertices)[v] * matrices_.back();
+        welded[v] = welder_.add({p.x(), p.y(), p.z()});
       }
       for (size_t t = 0; t + 2 < triangles.indices.size(); t += 3) {
         const unsigned a = triangles.indices[t], b = triangles.indices[t + 1], c = triangles.indices[t + 2];

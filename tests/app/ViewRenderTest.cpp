@@ -1,0 +1,145 @@
+// osteon view rendering headless (Xvfb + Mesa): screenshots of two boxes moved
+// into and out of contact, checked pixel by pixel.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <regex>
+
+#include <osgDB/ReadFile>
+
+#include "CliRunner.h"
+#include "io/LabelVolumeIO.h"
+#include "io/SceneFile.h"
+#include "support/LabelBlocks.h"
+#include "support/TempDir.h"
+
+namespace osteon {
+namespace {
+
+using test::CommandResult;
+using test::osteon;
+
+// In a test body: render tests need an X display (test.sh runs ctest under
+// xvfb-run); without one they skip, but fail when CI is set.
+#define OSTEON_REQUIRE_DISPLAY()                                                          \
+  if (!std::getenv("DISPLAY")) {                                                          \
+    if (std::getenv("CI")) FAIL() << "no X display for the render test, and CI is set";   \
+    GTEST_SKIP() << "no X display (run under xvfb-run)";                                  \
+  }
+
+struct PixelCensus {
+  int red = 0;           // the overlap highlight: pure red
+  int yellow = 0;        // the nearest-points line and its label
+  int left = 0, right = 0;  // lit bone surfaces: ivory (R > B) and blue (B > R)
+  double red_x = 0, left_x = 0, right_x = 0;  // mean column of each
+};
+
+PixelCensus census(const std::filesystem::path& png) {
+  PixelCensus c;
+  osg::ref_ptr<osg::Image> image = osgDB::readRefImageFile(png.string());
+  EXPECT_TRUE(image) << png;
+  if (!image) return c;
+  EXPECT_EQ(image->getPixelFormat(), static_cast<GLenum>(GL_RGB));
+  for (int y = 0; y < image->t(); ++y)
+    for (int x = 0; x < image->s(); ++x) {
+      const unsigned char* p = image->data(x, y);
+      const int r = p[0], g = p[1], b = p[2];
+      if (r >= 250 && g <= 5 && b <= 5) {
+        ++c.red;
+        c.red_x += x;
+      } else if (r >= 250 && g >= 250 && b <= 5) {
+        ++c.yellow;
+      } else if (std::max({r, g, b}) > 60 && r - b > 40) {
+        ++c.left;
+        c.left_x += x;
+      } else if (std::max({r, g, b}) > 60 && b - r > 40) {
+        ++c.right;
+        c.right_x += x;
+      }
+    }
+  if (c.red) c.red_x /= c.red;
+  if (c.left) c.left_x /= c.left;
+  if (c.right) c.right_x /= c.right;
+  return c;
+}
+
+class ViewRender : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(io::writeLabelVolume(test::twoLabelBlocks(), dir / "blocks.seg.nrrd")); }
+
+  // Moves the right box by dx mm along x and takes a screenshot.
+  CommandResult shoot(double dx, const std::string& name) {
+    const auto scene = dir / (name + ".scene.json");
+    EXPECT_TRUE(io::writeScene({{"right", {kIdentity3, {dx, 0, 0}}}}, scene));
+    return osteon("view " + (dir / "blocks.seg.nrrd").string() + " --scene " + scene.string() + " --screenshot " +
+                  (dir / (name + ".png")).string() + " --size 480x360 --no-help --select right");
+  }
+  // The distance the table printed for the pair, or -1 for an overlap.
+  static double printedDistance(const std::string& output) {
+    std::smatch m;
+    if (std::regex_search(output, m, std::regex(R"(left - right\s+overlap)"))) return -1;
+    if (std::regex_search(output, m, std::regex(R"(left - right\s+([0-9.]+) mm)"))) return std::stod(m[1]);
+    ADD_FAILURE() << "no distance for left - right in:\n" << output;
+    return -2;
+  }
+  test::TempDir dir;
+};
+
+TEST_F(ViewRender, OverlapTurnsRedExactlyWhileTheBoxesOverlap) {
+  OSTEON_REQUIRE_DISPLAY();
+  // The boxes' faces are 6 mm apart: 4.5 mm leaves 1.5 mm, 7.5 mm overlaps by 1.5 mm.
+  const std::pair<double, bool> steps[] = {{0, false}, {-4.5, false}, {-7.5, true}, {-4.5, false}};
+  int n = 0;
+  double apart_mm = 0;  // the distance as meshed, unmoved: near 6 mm
+  for (const auto& [dx, overlapping] : steps) {
+    const std::string name = "step" + std::to_string(n++);
+    CommandResult r = shoot(dx, name);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const PixelCensus c = census(dir / (name + ".png"));
+    ASSERT_GT(c.left, 1000) << name;  // both boxes are in the picture
+    ASSERT_GT(c.right, 1000) << name;
+    EXPECT_LT(c.left_x, c.right_x) << name;  // from the front, +x (where "right" lies) is on screen right
+    const double distance = printedDistance(r.output);
+    if (overlapping) {
+      EXPECT_EQ(distance, -1) << r.output;
+      EXPECT_GT(c.red, 50) << name;
+      // The highlight sits where the boxes meet, between their two centres on screen.
+      EXPECT_GT(c.red_x, c.left_x) << name;
+      EXPECT_LT(c.red_x, c.right_x) << name;
+    } else {
+      EXPECT_EQ(c.red, 0) << name << " at " << dx << " mm";
+      if (dx == 0) apart_mm = distance;
+      EXPECT_NEAR(apart_mm, 6, 0.5) << r.output;
+      EXPECT_NEAR(distance, apart_mm + dx, 0.01) << r.output;  // flat faces: the gap shrinks by the move
+      EXPECT_GT(c.yellow, 20) << name;  // the nearest-points line and its label
+    }
+  }
+}
+
+TEST_F(ViewRender, BadRequestsExitWithOneLineAndWriteNothing) {
+  const std::string labels = (dir / "blocks.seg.nrrd").string();
+  const std::string shot = " --screenshot " + (dir / "x.png").string();
+  ASSERT_TRUE(io::writeScene({{"femur", {}}}, dir / "wrong.scene.json"));
+  test::writeBytes(dir / "broken.scene.json", "{\"osteon_scene\": 1, \"bones\": [");
+  const std::pair<std::string, std::string> cases[] = {
+      {"view " + (dir / "missing.seg.nrrd").string() + shot, "no such file or folder"},
+      {"view " + labels + " --scene " + (dir / "wrong.scene.json").string() + shot, "'femur' is not in this scene"},
+      {"view " + labels + " --scene " + (dir / "broken.scene.json").string() + shot, "not valid JSON"},
+      {"view " + labels + " --scene " + (dir / "none.scene.json").string() + shot, "none.scene.json"},
+      {"view " + labels + " --select femur" + shot, "no bone named 'femur'"},
+      {"view " + labels + " --size 12x5000" + shot, "--size"},
+      {"view " + labels + " --view sideways" + shot, "unknown direction 'sideways'"},
+  };
+  for (const auto& [arguments, why] : cases) {
+    CommandResult r = osteon("-q " + arguments);
+    EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(why), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.png")) << arguments;
+  }
+}
+
+}  // namespace
+}  // namespace osteon

@@ -1,0 +1,138 @@
+// What `osteon view` loads: label volumes through the osgdb_bones plugin, folders
+// of mesh files through osgDB's readers; and the OSG → core mesh bridge under it.
+#include <gtest/gtest.h>
+
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/MatrixTransform>
+
+#include "BoneScene.h"
+#include "SceneMeshes.h"
+#include "ViewerInput.h"
+#include "io/LabelVolumeIO.h"
+#include "mesh/MeshExport.h"
+#include "mesh/MeshMetrics.h"
+#include "support/AnalyticMeshes.h"
+#include "support/LabelBlocks.h"
+#include "support/TempDir.h"
+
+namespace osteon::viewer {
+namespace {
+
+osg::ref_ptr<osg::Vec3Array> points(const std::vector<osg::Vec3>& p) { return new osg::Vec3Array(p.begin(), p.end()); }
+
+TEST(SceneMeshes, StripsUnderATransformComeBackAsWeldedWorldTriangles) {
+  // A unit square as a 4-vertex strip, moved by (10, 0, 0), plus the same square
+  // again as two separate triangles (6 vertices) that must weld onto it.
+  osg::ref_ptr<osg::Geometry> strip = new osg::Geometry;
+  strip->setVertexArray(points({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}));
+  strip->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLE_STRIP, 0, 4));
+  osg::ref_ptr<osg::Geometry> soup = new osg::Geometry;
+  soup->setVertexArray(points({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}));
+  soup->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, 6));
+  auto colour = new osg::Vec4Array(1);
+  (*colour)[0].set(0.25f, 0.5f, 0.75f, 1);
+  soup->setColorArray(colour, osg::Array::BIND_OVERALL);
+  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+  geode->addDrawable(strip);
+  geode->addDrawable(soup);
+  osg::ref_ptr<osg::MatrixTransform> moved = new osg::MatrixTransform(osg::Matrix::translate(10, 0, 0));
+  moved->addChild(geode);
+
+  bool has_colour = false;
+  const TriangleMesh mesh = osgbridge::meshOfNode(*moved, "square", &has_colour);
+  EXPECT_EQ(mesh.name, "square");
+  EXPECT_EQ(mesh.triangleCount(), 4u);
+  EXPECT_EQ(mesh.positions.size(), 4u);  // all six soup vertices welded onto the strip's four
+  for (const Point3f& p : mesh.positions) EXPECT_TRUE(p[0] == 10 || p[0] == 11);
+  EXPECT_TRUE(has_colour);
+  EXPECT_FLOAT_EQ(static_cast<float>(mesh.color[1]), 0.5f);
+}
+
+TEST(SceneMeshes, ABoneSceneRoundTripsItsMeshesExactly) {
+  const std::vector<TriangleMesh> bones = {test::cubeMesh("a", 3), test::cubeMesh("b", 2, {10, 0, 0})};
+  const auto back = osgbridge::meshesOfBoneScene(*osgbridge::makeBoneScene(bones));
+  ASSERT_EQ(back.size(), 2u);
+  for (size_t n = 0; n < 2; ++n) {
+    EXPECT_EQ(back[n].name, bones[n].name);
+    EXPECT_EQ(back[n].positions, bones[n].positions);
+    EXPECT_EQ(back[n].indices, bones[n].indices);
+  }
+}
+
+TEST(SceneMeshes, PluginOptionsRoundTrip) {
+  mesh::BoneMeshParams p;
+  p.smoothing.method = mesh::SmoothingMethod::Laplacian;
+  p.smoothing.iterations = 7;
+  p.simplification = {0.35, 0.25};
+  p.labels = {"femur", "tibia"};
+  auto back = osgbridge::parseBoneOptions(osgbridge::formatBoneOptions(p));
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back->smoothing.method, p.smoothing.method);
+  EXPECT_EQ(back->smoothing.iterations, 7);
+  EXPECT_DOUBLE_EQ(back->simplification.target_ratio, 0.35);
+  EXPECT_DOUBLE_EQ(back->simplification.max_error_mm, 0.25);
+  EXPECT_EQ(back->labels, p.labels);
+}
+
+TEST(ViewerInput, ALabelVolumeIsMeshedThroughTheBonesPlugin) {
+  test::TempDir dir;
+  ASSERT_TRUE(io::writeLabelVolume(test::twoLabelBlocks(), dir / "blocks.seg.nrrd"));
+  auto bones = loadViewerBones(dir / "blocks.seg.nrrd", mesh::BoneMeshParams{});
+  ASSERT_TRUE(bones) << bones.error().message;
+  ASSERT_EQ(bones->size(), 2u);
+  EXPECT_EQ((*bones)[0].name, "left");
+  EXPECT_EQ((*bones)[1].name, "right");
+  EXPECT_NEAR((*bones)[1].color[0], 0.435, 1e-6);
+  for (const TriangleMesh& b : *bones) {
+    const mesh::MeshMetrics m = mesh::measure(b);
+    EXPECT_TRUE(m.watertight()) << b.name;  // the bridge kept every shared vertex
+    EXPECT_NEAR(m.volume_ml, 8.0, 0.4) << b.name;  // 20 mm cubes, corners rounded by smoothing
+  }
+}
+
+TEST(ViewerInput, AFolderGivesOneBonePerMeshFileNamedByTheFile) {
+  test::TempDir dir;
+  TriangleMesh red = test::cubeMesh("ignored", 5, {20, 0, 0});
+  red.color = {1, 0, 0};
+  ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 5)}, dir / "alpha.stl"));
+  ASSERT_TRUE(mesh::writeMeshes({red}, dir / "beta.ply"));
+  ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 5), red}, dir / "bones.stl"));  // the all-in-one file: skipped
+  test::writeBytes(dir / "notes.txt", "not a mesh");
+  auto bones = loadViewerBones(dir.path(), mesh::BoneMeshParams{});
+  ASSERT_TRUE(bones) << bones.error().message;
+  ASSERT_EQ(bones->size(), 2u);
+  EXPECT_EQ((*bones)[0].name, "alpha");
+  EXPECT_EQ((*bones)[1].name, "beta");
+  for (const TriangleMesh& b : *bones) {
+    EXPECT_EQ(b.triangleCount(), 12u) << b.name;
+    EXPECT_EQ(b.positions.size(), 8u) << b.name;  // STL's per-triangle vertices welded
+    EXPECT_TRUE(mesh::measure(b).watertight()) << b.name;
+    EXPECT_NEAR(mesh::measure(b).volume_ml, 1.0, 1e-6) << b.name;
+  }
+  EXPECT_EQ((*bones)[1].color, (Rgb{1, 0, 0}));           // PLY brings its colour
+  EXPECT_EQ((*bones)[0].color, defaultLabelColor(0));     // STL has none: the palette's
+}
+
+TEST(ViewerInput, BadInputsAreRefusedNamingTheFile) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir / "empty");
+  std::filesystem::create_directories(dir / "corrupt");
+  test::writeBytes(dir / "corrupt" / "femur.stl", std::string("solid femur\n  facet normal 0 0 1\n    outer lo"));
+  test::writeBytes(dir / "broken.seg.nrrd", "NRRD0004\ntype: what\n");
+  const std::pair<std::filesystem::path, std::string> cases[] = {
+      {dir / "missing.seg.nrrd", "no such file or folder"},
+      {dir / "empty", "holds no mesh files"},
+      {dir / "corrupt", "femur.stl"},
+      {dir / "broken.seg.nrrd", "broken.seg.nrrd"},
+  };
+  for (const auto& [path, why] : cases) {
+    auto bones = loadViewerBones(path, mesh::BoneMeshParams{});
+    ASSERT_FALSE(bones) << path;
+    EXPECT_EQ(bones.error().kind, ErrorKind::BadInput) << path;
+    EXPECT_NE(bones.error().message.find(why), std::string::npos) << bones.error().message;
+  }
+}
+
+}  // namespace
+}  // namespace osteon::viewer
