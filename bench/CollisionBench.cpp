@@ -1,11 +1,15 @@
 // Proximity queries on the default phantom's four bones (Taubin-smoothed), at full
-// resolution and simplified to 20 %: BVH build, all-pairs distance with nearest
-// points, and contact enumeration with two bones overlapping, over many small
-// random motions (median and spread). Run: build/bench/collision_bench
+// resolution and simplified to 20 %: BVH build; all-pairs distance with nearest
+// points; contact enumeration with the patella pushed into the femur. Each update
+// moves bones by a small random step (a random walk of ≤ 0.2 mm and ≤ 0.2° about
+// each bone's centre, pulled back towards its start), as a drag does frame by
+// frame; the counters give the median, 90th percentile and maximum per update.
+// Run: build/bench/collision_bench
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <random>
@@ -35,57 +39,81 @@ double triangles(const std::vector<TriangleMesh>& bones) {
   return n;
 }
 
+Vec3 centroid(const TriangleMesh& m) {
+  Vec3 sum{0, 0, 0};
+  for (const Point3f& p : m.positions) sum = sum + Vec3{p[0], p[1], p[2]};
+  return (1.0 / static_cast<double>(m.positions.size())) * sum;
+}
+
 void build(benchmark::State& state) {
   const auto& bones = phantomBones(state.range(0) / 100.0);
   for (auto _ : state) benchmark::DoNotOptimize(ProximityEngine::create(bones));
   state.counters["triangles"] = triangles(bones);
 }
 
-// A small random rigid motion: up to 0.5 mm and 0.5° about a random axis.
-Pose jiggle(std::mt19937& rng, const Vec3& offset) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  const double angle = 0.5 * M_PI / 180 * u(rng);
-  const double x = u(rng), y = u(rng), z = u(rng), n = std::sqrt(x * x + y * y + z * z) + 1e-12;
-  const double c = std::cos(angle), s = std::sin(angle), t = 1 - c, ax = x / n, ay = y / n, az = z / n;
-  Pose p;
-  p.rotation = {{{t * ax * ax + c, t * ax * ay - s * az, t * ax * az + s * ay},
-                 {t * ax * ay + s * az, t * ay * ay + c, t * ay * az - s * ax},
-                 {t * ax * az - s * ay, t * ay * az + s * ax, t * az * az + c}}};
-  p.translation_mm = {offset[0] + 0.5 * u(rng), offset[1] + 0.5 * u(rng), offset[2] + 0.5 * u(rng)};
-  return p;
-}
+// One bone's random walk: a small step about its centre, pulled back to its start.
+struct Walk {
+  Vec3 centre{0, 0, 0}, offset_mm{0, 0, 0};
+  Pose pose;
 
-// state.range(0): % of triangles kept; range(1): 1 = push the patella 1.5 mm into
-// the femur; range(2): 1 = only one bone moves per update (a user dragging it),
-// 0 = all four do.
+  void step(std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    const Vec3 axis{u(rng), u(rng), u(rng)};
+    const Mat3 turn = axisAngleRotation(axis, 0.2 * M_PI / 180 * u(rng));
+    const Vec3 shift = Vec3{0.2 * u(rng), 0.2 * u(rng), 0.2 * u(rng)} - 0.1 * (pose.apply(centre) - centre - offset_mm);
+    const Vec3 c = pose.apply(centre);  // turn about where the centre is now
+    pose.rotation = turn * pose.rotation;
+    pose.translation_mm = turn * (pose.translation_mm - c) + c + shift;
+  }
+};
+
+// state.range(0): % of triangles kept; range(1): 1 = the patella starts 1.5 mm
+// inside the femur; range(2): 1 = one bone (at random) moves per update, as when
+// a user drags it; 0 = all four do.
 void update(benchmark::State& state) {
   const auto& bones = phantomBones(state.range(0) / 100.0);
   std::unique_ptr<ProximityEngine> engine = std::move(ProximityEngine::create(bones).value());
-  std::mt19937 rng(7);
-  const Vec3 patella_offset = state.range(1) ? Vec3{0, 4.5, 0} : Vec3{0, -3, 0};  // the patella sits in front (−y)
-  size_t contacts = 0;
-  double min_distance = 1e9;
-  for (auto _ : state) {
-    const size_t dragged = static_cast<size_t>(rng() % engine->boneCount());
-    for (size_t b = 0; b < engine->boneCount(); ++b)
-      if (!state.range(2) || b == dragged) engine->setPose(b, jiggle(rng, b == 3 ? patella_offset : Vec3{0, 0, 0}));
-    const ProximityReport r = engine->query();
-    contacts = 0;
-    for (const PairProximity& p : r.pairs) contacts += p.overlapping_triangles.size(), min_distance = std::min(min_distance, p.distance_mm);
+  std::vector<Walk> walks(bones.size());
+  for (size_t b = 0; b < bones.size(); ++b) {
+    walks[b].centre = centroid(bones[b]);
+    // The patella sits in front of the femur (−y): +4.5 mm pushes it 1.5 mm in.
+    if (bones[b].name == "patella") walks[b].offset_mm = state.range(1) ? Vec3{0, 4.5, 0} : Vec3{0, -3, 0};
+    walks[b].pose.translation_mm = walks[b].offset_mm;
+    engine->setPose(b, walks[b].pose);
   }
+  engine->query();  // the first query has no warm start
+  std::mt19937 rng(7);
+  std::vector<double> ms;
+  size_t contacts = 0;
+  for (auto _ : state) {
+    const size_t dragged = rng() % bones.size();
+    for (size_t b = 0; b < bones.size(); ++b)
+      if (!state.range(2) || b == dragged) {
+        walks[b].step(rng);
+        engine->setPose(b, walks[b].pose);
+      }
+    const auto start = std::chrono::steady_clock::now();
+    const ProximityReport r = engine->query();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    contacts = 0;
+    for (const PairProximity& p : r.pairs) contacts += p.overlapping_triangles.size();
+  }
+  std::sort(ms.begin(), ms.end());
+  state.counters["median_ms"] = ms[ms.size() / 2];
+  state.counters["p90_ms"] = ms[ms.size() * 9 / 10];
+  state.counters["max_ms"] = ms.back();
   state.counters["triangles"] = triangles(bones);
   state.counters["contacts"] = static_cast<double>(contacts);
 }
 
+constexpr int kUpdates = 2000;
 BENCHMARK(build)->Name("BVH build/percent")->Arg(100)->Arg(20)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(update)->Name("all pairs, apart/percent")->Args({100, 0, 0})->Args({20, 0, 0})->Unit(benchmark::kMillisecond)
-    ->UseRealTime()->Repetitions(10)->ReportAggregatesOnly(true)->ComputeStatistics("max", [](const std::vector<double>& v) {
-      return *std::max_element(v.begin(), v.end());
-    });
-BENCHMARK(update)->Name("all pairs, patella in femur/percent")->Args({100, 1, 0})->Args({20, 1, 0})
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(10)->ReportAggregatesOnly(true);
+BENCHMARK(update)->Name("all bones move, apart/percent")->Args({100, 0, 0})->Args({20, 0, 0})
+    ->Iterations(kUpdates)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(update)->Name("all bones move, patella in femur/percent")->Args({100, 1, 0})->Args({20, 1, 0})
+    ->Iterations(kUpdates)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(update)->Name("one bone dragged, patella in femur/percent")->Args({100, 1, 1})->Args({20, 1, 1})
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(10)->ReportAggregatesOnly(true);
+    ->Iterations(kUpdates)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace osteon::collision

@@ -20,6 +20,9 @@ namespace {
 
 using Model = fcl::BVHModel<fcl::OBBRSSd>;
 
+// Surfaces closer than this may touch or cross: only then are crossing triangles listed.
+constexpr double kContactDistanceMm = 1e-9;
+
 fcl::Vector3d toFcl(const Vec3& v) { return {v[0], v[1], v[2]}; }
 Vec3 fromFcl(const fcl::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -78,24 +81,8 @@ struct ProximityEngine::Impl {
 
   void narrowPhase(PairProximity& pair, bool boxes_touch) const {
     const Bone &a = bones[pair.a], &b = bones[pair.b];
-    if (boxes_touch) {
-      fcl::CollisionRequestd request;
-      request.num_max_contacts = std::numeric_limits<size_t>::max();
-      request.enable_contact = true;  // also the point where the triangles cross
-      fcl::CollisionResultd result;
-      fcl::collide(a.object.get(), b.object.get(), request, result);
-      for (size_t c = 0; c < result.numContacts(); ++c) {
-        const fcl::Contactd& contact = result.getContact(c);
-        pair.overlapping_triangles.emplace_back(static_cast<uint32_t>(contact.b1), static_cast<uint32_t>(contact.b2));
-      }
-      std::sort(pair.overlapping_triangles.begin(), pair.overlapping_triangles.end());
-      if (!pair.overlapping_triangles.empty()) {
-        pair.intersecting = true;
-        pair.distance_mm = 0;
-        pair.nearest_a = pair.nearest_b = fromFcl(result.getContact(0).pos);
-        return;
-      }
-    }
+    // Distance first: it is cheap from the warm start, and surfaces apart cannot
+    // cross, so the costly enumeration of crossing triangles runs only at contact.
     fcl::DistanceRequestd request;
     request.enable_nearest_points = true;
     fcl::DistanceResultd result;
@@ -121,6 +108,25 @@ struct ProximityEngine::Impl {
     pair.distance_mm = std::max(0.0, result.min_distance);
     pair.nearest_a = fromFcl(result.nearest_points[0]);
     pair.nearest_b = fromFcl(result.nearest_points[1]);
+
+    if (boxes_touch && pair.distance_mm <= kContactDistanceMm) {
+      fcl::CollisionRequestd contact_request;
+      contact_request.num_max_contacts = std::numeric_limits<size_t>::max();
+      contact_request.enable_contact = true;  // also the point where the triangles cross
+      fcl::CollisionResultd contacts;
+      fcl::collide(a.object.get(), b.object.get(), contact_request, contacts);
+      for (size_t c = 0; c < contacts.numContacts(); ++c) {
+        const fcl::Contactd& contact = contacts.getContact(c);
+        pair.overlapping_triangles.emplace_back(static_cast<uint32_t>(contact.b1), static_cast<uint32_t>(contact.b2));
+      }
+      std::sort(pair.overlapping_triangles.begin(), pair.overlapping_triangles.end());
+      if (!pair.overlapping_triangles.empty()) {
+        pair.intersecting = true;
+        pair.distance_mm = 0;
+        pair.nearest_a = pair.nearest_b = fromFcl(contacts.getContact(0).pos);
+        return;
+      }
+    }
     // A bone can only lie inside another whose box holds its box.
     const fcl::AABBd &box_a = a.object->getAABB(), &box_b = b.object->getAABB();
     if (boxes_touch && box_b.contain(box_a)) pair.inside = contains(b, a.pose.apply(a.vertices.front()));
