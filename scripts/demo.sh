@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, generates the built-in knee
-# phantom and runs the pipeline on it (phantom → segment → mesh → report),
+# phantom and runs the pipeline on it (phantom → segment → mesh → report → view),
 # writing into osteon-out/ (or the folder given as $1), then prints a summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,7 +26,19 @@ step mesh     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format stl
 step osgb     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format osgb
 step report   report "$out/knee.nrrd" "$out/knee-bones.seg.nrrd" -o "$out/report.md" --json "$out/report.json"
 
+# The viewer, headless: one screenshot as segmented, one with the patella pushed
+# 1.5 mm into the femur (overlapping triangles red, distances table on screen).
+if [[ -z "${DISPLAY:-}" ]]; then osteon="xvfb-run -a -s '-screen 0 1280x1024x24' build/app/osteon"; fi
+cat > "$out/knee-contact.scene.json" <<'JSON'
+{"osteon_scene": 1, "frame": "LPS", "units": "mm",
+ "bones": [{"name": "patella", "translation_mm": [0, 4.5, 0]}]}
+JSON
+view() { local name=$1; shift; echo "== $name: osteon $*"; local t0=$EPOCHREALTIME; eval "$osteon" '"$@"'; echo "   ($name: $(elapsed "$t0") s)"; echo; }
+view view     view "$out/knee-bones.seg.nrrd" --select femur --screenshot "$out/knee-view.png"
+view contact  view "$out/meshes" --scene "$out/knee-contact.scene.json" --select patella --view right --no-help \
+                   --screenshot "$out/knee-contact.png"
+
 echo "== summary: files in $out"
 (cd "$out" && find . -type f | sort | xargs ls -l) | awk '{printf "   %-32s %10d bytes\n", $9, $5}'
 echo "   total $(elapsed "$start") s"
-echo "   view the bones: OSG_LIBRARY_PATH=build/osgplugins osgviewer $out/knee-bones.seg.nrrd.bones"
+echo "   handle the bones: build/app/osteon view $out/knee-bones.seg.nrrd   (h: keys and mouse)"

@@ -1,7 +1,7 @@
 #include "ViewerInput.h"
 
 #include <algorithm>
-#include <set>
+#include <map>
 
 #include <osgDB/Registry>
 
@@ -12,7 +12,14 @@
 namespace osteon::viewer {
 namespace {
 
-const std::set<std::string> kMeshExtensions = {".stl", ".obj", ".ply", ".osgb", ".osgt", ".osg"};
+// When a folder holds one bone in several formats (`osteon mesh` run twice), the
+// first of these is read: formats that carry the bone's colour first.
+const std::vector<std::string> kMeshExtensions = {".osgb", ".osgt", ".osg", ".ply", ".obj", ".stl"};
+
+size_t formatRank(const std::filesystem::path& p) {
+  const auto it = std::find(kMeshExtensions.begin(), kMeshExtensions.end(), toLower(p.extension().string()));
+  return static_cast<size_t>(it - kMeshExtensions.begin());
+}
 
 Expected<osg::ref_ptr<osg::Node>> readNode(const std::string& file, const std::string& option_string) {
   osg::ref_ptr<osgDB::Options> options = new osgDB::Options(option_string);
@@ -23,27 +30,23 @@ Expected<osg::ref_ptr<osg::Node>> readNode(const std::string& file, const std::s
 }
 
 Expected<std::vector<TriangleMesh>> bonesOfFolder(const std::filesystem::path& folder) {
-  std::vector<std::filesystem::path> files;
+  std::map<std::string, std::filesystem::path> files;  // bone name (file stem) → its preferred file
   for (const auto& entry : std::filesystem::directory_iterator(folder)) {
     const std::filesystem::path& p = entry.path();
     // bones.<format> is `osteon mesh`'s file of all bones together: the same bones again.
-    if (entry.is_regular_file() && kMeshExtensions.count(toLower(p.extension().string())) &&
-        p.stem().string() != "bones")
-      files.push_back(p);
+    if (!entry.is_regular_file() || formatRank(p) == kMeshExtensions.size() || p.stem().string() == "bones") continue;
+    auto [it, inserted] = files.try_emplace(p.stem().string(), p);
+    if (!inserted && formatRank(p) < formatRank(it->second)) it->second = p;
   }
-  std::sort(files.begin(), files.end());
   if (files.empty())
     return badInput(folder.string() + ": holds no mesh files (.stl, .obj, .ply, .osgb, .osgt, .osg)");
   std::vector<TriangleMesh> bones;
-  std::set<std::string> names;
-  for (const std::filesystem::path& file : files) {
+  for (const auto& [name, file] : files) {
     auto node = readNode(file.string(), "");
     if (!node) return badInput(file.string() + ": " + node.error().message);
     bool has_colour = false;
-    TriangleMesh mesh = osgbridge::meshOfNode(**node, file.stem().string(), &has_colour);
+    TriangleMesh mesh = osgbridge::meshOfNode(**node, name, &has_colour);
     if (mesh.indices.empty()) return badInput(file.string() + ": holds no triangles");
-    if (!names.insert(mesh.name).second)
-      return badInput(file.string() + ": another file already gives bone '" + mesh.name + "'");
     if (!has_colour) mesh.color = defaultLabelColor(bones.size());
     bones.push_back(std::move(mesh));
   }

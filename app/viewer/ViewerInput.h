@@ -1,7 +1,8 @@
 #pragma once
 // What `osteon view` shows: the bones of a label volume, meshed by the osgdb_bones
 // reader plugin, or every mesh file in a folder (one bone per file, read by
-// osgDB's own STL/OBJ/PLY/.osgb plugins).
+// osgDB's own STL/OBJ/PLY/.osgb plugins; a bone in several formats is read from
+// the one that carries its colour: .osgb, .osgt, .osg, .ply, .obj, then .stl).
 
 #include <filesystem>
 #include <vector>

@@ -98,8 +98,12 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   osgViewer::Viewer viewer;
   viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
   auto interaction = new BoneInteraction(scene, hud, worker, *viewer.getCamera(), options.scene_file);
-  if (options.load_scene)
+  std::error_code ec;
+  if (options.load_scene && options.screenshot.empty() && !std::filesystem::exists(options.scene_file, ec)) {
+    info(options.scene_file.string() + " does not exist yet: the bones start as segmented, Ctrl+S creates it");
+  } else if (options.load_scene) {
     if (Status s = interaction->loadScene(); !s) return s;
+  }
   interaction->select(selected);
 
   auto context = openWindow(options);

@@ -17,8 +17,8 @@ enum class ViewDirection { Anterior, Posterior, Left, Right, Superior, Inferior 
 Expected<ViewDirection> parseViewDirection(const std::string& name);
 
 struct ViewerOptions {
-  std::filesystem::path scene_file;      // Ctrl+S / Ctrl+L; loaded at start when load_scene
-  bool load_scene = false;
+  std::filesystem::path scene_file;      // Ctrl+S / Ctrl+L
+  bool load_scene = false;               // at start; interactively a missing file is created by Ctrl+S
   std::filesystem::path screenshot;      // non-empty: render once, write this image, exit
   int width = 1280, height = 800;        // window (and screenshot) size in pixels
   std::optional<std::string> select;     // bone selected at start

@@ -97,6 +97,7 @@ TEST(ViewerInput, AFolderGivesOneBonePerMeshFileNamedByTheFile) {
   red.color = {1, 0, 0};
   ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 5)}, dir / "alpha.stl"));
   ASSERT_TRUE(mesh::writeMeshes({red}, dir / "beta.ply"));
+  ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 9)}, dir / "beta.stl"));  // beta again: the PLY wins
   ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 5), red}, dir / "bones.stl"));  // the all-in-one file: skipped
   test::writeBytes(dir / "notes.txt", "not a mesh");
   auto bones = loadViewerBones(dir.path(), mesh::BoneMeshParams{});
