@@ -72,7 +72,6 @@ void Hud::resize(int width, int height) {
 void Hud::setHelpVisible(bool visible) {
   help_visible_ = visible;
   help_->setNodeMask(visible ? ~0u : 0u);
-  help_->setText(visible ? viewerHelpText() : "");
 }
 
 std::string Hud::distanceTable(const collision::ProximityReport& report, const std::vector<std::string>& names) {
