@@ -97,7 +97,8 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   hud.setHelpVisible(options.show_help);
   osgViewer::Viewer viewer;
   viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
-  auto interaction = new BoneInteraction(scene, hud, worker, *viewer.getCamera(), options.scene_file);
+  osg::ref_ptr<BoneInteraction> interaction =
+      new BoneInteraction(scene, hud, worker, *viewer.getCamera(), options.scene_file);
   std::error_code ec;
   if (options.load_scene && options.screenshot.empty() && !std::filesystem::exists(options.scene_file, ec)) {
     info(options.scene_file.string() + " does not exist yet: the bones start as segmented, Ctrl+S creates it");
