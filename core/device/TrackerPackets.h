@@ -1,0 +1,55 @@
+#pragma once
+// Parsers for network trackers' packets: pure functions over the bytes of one
+// UDP datagram. Bad or truncated packets give an error (the receiver counts and
+// drops them); nothing here reads a socket or keeps state.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/Expected.h"
+#include "common/Vec3.h"
+
+namespace osteon::device {
+
+// A rigid pose in tracker space: position in mm, rotation from the body's own
+// axes to tracker axes (its columns are the body's axes).
+struct TrackedPose {
+  Vec3 position_mm{0, 0, 0};
+  Mat3 rotation = kIdentity3;
+};
+
+// --- ART DTrack2 ASCII output (the common tracker of CAVEs) ------------------
+struct DTrackBody {
+  int id = 0;
+  double quality = 0;               // 0..1; negative when the body is not tracked
+  std::optional<TrackedPose> pose;  // none when not tracked
+};
+
+struct DTrackFlystick {
+  int id = 0;
+  double quality = 0;
+  std::optional<TrackedPose> pose;
+  std::vector<bool> buttons;        // button n pressed; n = 0 is the trigger
+  std::vector<double> controllers;  // joystick axes, −1..1
+};
+
+struct DTrackFrame {
+  uint64_t frame = 0;                  // "fr": DTrack's frame counter
+  std::optional<double> timestamp_s;   // "ts": seconds since midnight (UTC)
+  std::vector<DTrackBody> bodies;      // "6d"
+  std::vector<DTrackFlystick> flysticks;  // "6df2"
+};
+
+// One datagram: lines "fr", "ts", "6d", "6df2" are read; other line types (3d,
+// 6dcal, 6dmt, gl, …) are skipped. Errors name the line and what is wrong.
+Expected<DTrackFrame> parseDTrackPacket(std::string_view packet);
+
+// --- opentrack "UDP over network" output (webcam and IR head trackers) ---------
+// 48 bytes: six little-endian doubles x, y, z (cm), yaw, pitch, roll (degrees).
+// Tracker space: x right, y up, z towards the viewer; rotation = Ry(yaw) · Rx(pitch) · Rz(roll).
+Expected<TrackedPose> parseOpentrackPacket(const uint8_t* data, size_t size);
+
+}  // namespace osteon::device
