@@ -1,3 +1,4 @@
-# Tracker back-ends and head-tracked projection math. Standard library only.
-osteon_module(device OffAxisProjection.cpp TrackerPackets.cpp)
-target_link_libraries(osteon_device PUBLIC osteon_common)
+# The device layer: tracker back-ends, their packet parsers and timelines, and
+# head-tracked projection math. No OSG; nlohmann_json for timelines.
+osteon_module(device OffAxisProjection.cpp SimulatedTracker.cpp TrackerPackets.cpp)
+target_link_libraries(osteon_device PUBLIC osteon_common PRIVATE nlohmann_json::nlohmann_json)
