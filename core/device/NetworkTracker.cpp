@@ -1,0 +1,106 @@
+#include "device/NetworkTracker.h"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+
+namespace osteon::device {
+namespace {
+
+constexpr size_t kMaxDatagram = 65536;
+
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+const char* protocolName(NetworkProtocol p) { return p == NetworkProtocol::DTrack2 ? "DTrack2" : "opentrack"; }
+
+}  // namespace
+
+Expected<std::unique_ptr<NetworkTracker>> NetworkTracker::open(const NetworkTrackerParams& params) {
+  const std::string what = std::string(protocolName(params.protocol)) + " tracker on UDP port " +
+                           std::to_string(params.port);
+  const int s = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (s < 0) return badInput(what + ": cannot create a socket (" + std::strerror(errno) + ")");
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(params.port);
+  address.sin_addr.s_addr = htonl(params.loopback_only ? INADDR_LOOPBACK : INADDR_ANY);
+  if (::bind(s, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
+    const std::string why = std::strerror(errno);
+    ::close(s);
+    return badInput(what + ": cannot listen (" + why + ")");
+  }
+  // Wake up regularly to notice stop_, without a second descriptor.
+  timeval timeout{0, 100000};
+  ::setsockopt(s, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+  socklen_t length = sizeof address;
+  ::getsockname(s, reinterpret_cast<sockaddr*>(&address), &length);
+  return std::unique_ptr<NetworkTracker>(new NetworkTracker(params, s, ntohs(address.sin_port)));
+}
+
+NetworkTracker::NetworkTracker(const NetworkTrackerParams& params, int socket, uint16_t port)
+    : params_(params), socket_(socket), port_(port), thread_([this] { receive(); }) {}
+
+NetworkTracker::~NetworkTracker() {
+  stop_ = true;
+  thread_.join();
+  ::close(socket_);
+}
+
+void NetworkTracker::receive() {
+  std::vector<uint8_t> buffer(kMaxDatagram);
+  while (!stop_) {
+    const ssize_t n = ::recv(socket_, buffer.data(), buffer.size(), 0);
+    if (n >= 0) accept(buffer.data(), static_cast<size_t>(n));
+  }
+}
+
+void NetworkTracker::accept(const uint8_t* data, size_t size) {
+  DeviceState sample;
+  bool good = false;
+  if (params_.protocol == NetworkProtocol::Opentrack) {
+    if (auto head = parseOpentrackPacket(data, size)) {
+      sample.head = calibrated(params_.tracker_to_display, *head);
+      good = true;
+    }
+  } else if (auto frame = parseDTrackPacket(std::string_view(reinterpret_cast<const char*>(data), size))) {
+    good = true;
+    sample.time_s = frame->timestamp_s.value_or(0);
+    for (const DTrackBody& body : frame->bodies)
+      if (body.id == params_.head_body_id && body.pose) sample.head = calibrated(params_.tracker_to_display, *body.pose);
+    for (const DTrackFlystick& stick : frame->flysticks) {
+      if (stick.id != params_.stylus_flystick_id) continue;
+      if (stick.pose) sample.stylus = calibrated(params_.tracker_to_display, *stick.pose);
+      sample.big_button = !stick.buttons.empty() && stick.buttons[0] ? 1.0 : 0.0;
+      sample.small_button = stick.buttons.size() > 1 && stick.buttons[1];
+    }
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!good) {
+    ++state_.dropped;
+    return;
+  }
+  sample.packets = state_.packets + 1;
+  sample.dropped = state_.dropped;
+  state_ = sample;
+  last_packet_s_ = steadySeconds();
+}
+
+DeviceState NetworkTracker::poll(double /*now_s*/) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  DeviceState state = state_;
+  state.connected = steadySeconds() - last_packet_s_ <= params_.lost_after_s;
+  return state;
+}
+
+std::string NetworkTracker::describe() const {
+  return std::string(protocolName(params_.protocol)) + " on UDP port " + std::to_string(port_);
+}
+
+}  // namespace osteon::device

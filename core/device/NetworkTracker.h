@@ -1,0 +1,58 @@
+#pragma once
+// Network back-ends: a thread receives UDP datagrams from a tracker, parses each
+// (TrackerPackets.h), counts and drops the bad ones, and keeps the newest state.
+// poll() never blocks. A tracker that sends nothing for `lost_after_s` is
+// reported lost (connected = false) until it sends again.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "common/Expected.h"
+#include "device/TrackerDevice.h"
+
+namespace osteon::device {
+
+enum class NetworkProtocol { DTrack2, Opentrack };
+
+struct NetworkTrackerParams {
+  NetworkProtocol protocol = NetworkProtocol::DTrack2;
+  uint16_t port = 5000;               // UDP port to listen on; 0 = any free port (tests)
+  bool loopback_only = false;         // listen on 127.0.0.1 only
+  double lost_after_s = 0.5;          // no datagram for this long: reported lost
+  Pose tracker_to_display;            // calibration: tracker space → display space (mm)
+  // DTrack2: which body is the glasses and which Flystick the stylus (its button 0,
+  // the trigger, is the big button; button 1 the small one).
+  int head_body_id = 0;
+  int stylus_flystick_id = 0;
+};
+
+class NetworkTracker : public TrackerDevice {
+ public:
+  // Errors: the port cannot be bound (in use, no permission), naming it.
+  static Expected<std::unique_ptr<NetworkTracker>> open(const NetworkTrackerParams& params);
+  ~NetworkTracker() override;  // stops and joins the receiving thread
+
+  DeviceState poll(double now_s) override;
+  std::string describe() const override;
+  uint16_t port() const { return port_; }
+
+ private:
+  NetworkTracker(const NetworkTrackerParams& params, int socket, uint16_t port);
+  void receive();
+  void accept(const uint8_t* data, size_t size);
+
+  NetworkTrackerParams params_;
+  int socket_;
+  uint16_t port_;
+  std::atomic<bool> stop_{false};
+  mutable std::mutex mutex_;
+  DeviceState state_;       // the newest accepted sample (connected is decided in poll)
+  double last_packet_s_ = -1e300;
+  std::thread thread_;
+};
+
+}  // namespace osteon::device
