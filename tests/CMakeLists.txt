@@ -17,11 +17,11 @@ function(osteon_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OSTEON_CONFIG=${OSTEON_CONFIG_DIR}/osteon.yaml")
 endfunction()
 
-osteon_test(common_tests SOURCES common/VolumeTest.cpp common/TextTest.cpp common/AtomicFileTest.cpp
+osteon_test(common_tests SOURCES common/VolumeTest.cpp common/TextTest.cpp common/AtomicFileTest.cpp common/PoseTest.cpp
             LIBS osteon_common)
 osteon_test(config_tests SOURCES config/ParameterRegistryTest.cpp LIBS osteon_config)
 osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp
-            io/MarkupsJsonTest.cpp io/RealCtTest.cpp io/SceneFileTest.cpp LIBS osteon_io)
+            io/MarkupsJsonTest.cpp io/RealCtTest.cpp io/SceneFileTest.cpp io/TimelineFileTest.cpp LIBS osteon_io)
 osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp
             app/ViewRenderTest.cpp LIBS osteon_cli)
@@ -44,4 +44,4 @@ set_tests_properties(OsgPlugin.OsgconvConvertsBonesAndReportsErrors PROPERTIES
 osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp LIBS osteon_collision)
 osteon_test(viewer_tests SOURCES viewer/PoseHistoryTest.cpp viewer/BoneDragTest.cpp viewer/BonePickingTest.cpp
             viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp LIBS osteon_viewer osteon_io)
-osteon_test(device_tests SOURCES device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp LIBS osteon_device)
+osteon_test(device_tests SOURCES device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp LIBS osteon_device osteon_io)

@@ -12,4 +12,9 @@ struct Pose {
   Vec3 apply(const Vec3& p) const { return rotation * p + translation_mm; }
 };
 
+// The placement `inner` followed by `outer`: (outer · inner).apply(p) = outer.apply(inner.apply(p)).
+inline Pose operator*(const Pose& outer, const Pose& inner) {
+  return {outer.rotation * inner.rotation, outer.apply(inner.translation_mm)};
+}
+
 }  // namespace osteon

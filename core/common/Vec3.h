@@ -44,6 +44,13 @@ inline Mat3 operator*(const Mat3& a, const Mat3& b) {
     for (int c = 0; c < 3; ++c) m[r][c] = a[r][0] * b[0][c] + a[r][1] * b[1][c] + a[r][2] * b[2][c];
   return m;
 }
+// Whether m is a proper rotation: orthonormal with determinant +1, to `tolerance`.
+inline bool isRotation(const Mat3& m, double tolerance = 1e-6) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (std::abs(dot(m[i], m[j]) - (i == j ? 1.0 : 0.0)) > tolerance) return false;
+  return std::abs(dot(m[0], cross(m[1], m[2])) - 1.0) < tolerance;
+}
 // The right-handed rotation by `radians` about `axis` (any length but zero).
 inline Mat3 axisAngleRotation(const Vec3& axis, double radians) {
   const Vec3 u = normalized(axis);

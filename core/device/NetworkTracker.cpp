@@ -66,17 +66,17 @@ void NetworkTracker::accept(const uint8_t* data, size_t size) {
   bool good = false;
   if (params_.protocol == NetworkProtocol::Opentrack) {
     if (auto head = parseOpentrackPacket(data, size)) {
-      sample.head = calibrated(params_.tracker_to_display, *head);
+      sample.head = params_.tracker_to_display * *head;
       good = true;
     }
   } else if (auto frame = parseDTrackPacket(std::string_view(reinterpret_cast<const char*>(data), size))) {
     good = true;
     sample.time_s = frame->timestamp_s.value_or(0);
     for (const DTrackBody& body : frame->bodies)
-      if (body.id == params_.head_body_id && body.pose) sample.head = calibrated(params_.tracker_to_display, *body.pose);
+      if (body.id == params_.head_body_id && body.pose) sample.head = params_.tracker_to_display * *body.pose;
     for (const DTrackFlystick& stick : frame->flysticks) {
       if (stick.id != params_.stylus_flystick_id) continue;
-      if (stick.pose) sample.stylus = calibrated(params_.tracker_to_display, *stick.pose);
+      if (stick.pose) sample.stylus = params_.tracker_to_display * *stick.pose;
       sample.big_button = !stick.buttons.empty() && stick.buttons[0] ? 1.0 : 0.0;
       sample.small_button = stick.buttons.size() > 1 && stick.buttons[1];
     }

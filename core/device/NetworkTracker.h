@@ -23,7 +23,7 @@ struct NetworkTrackerParams {
   uint16_t port = 5000;               // UDP port to listen on; 0 = any free port (tests)
   bool loopback_only = false;         // listen on 127.0.0.1 only
   double lost_after_s = 0.5;          // no datagram for this long: reported lost
-  Pose tracker_to_display;            // calibration: tracker space → display space (mm)
+  Pose tracker_to_display;            // calibration, measured at set-up: tracker space → display space (mm)
   // DTrack2: which body is the glasses and which Flystick the stylus (its button 0,
   // the trigger, is the big button; button 1 the small one).
   int head_body_id = 0;

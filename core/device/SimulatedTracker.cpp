@@ -3,41 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include <nlohmann/json.hpp>
-
-#include "common/TextFile.h"
 
 namespace osteon::device {
 namespace {
-
-using nlohmann::json;
-
-bool readNumbers(const json& value, size_t count, double* out) {
-  if (!value.is_array() || value.size() != count) return false;
-  for (size_t i = 0; i < count; ++i) {
-    if (!value[i].is_number()) return false;
-    out[i] = value[i].get<double>();
-  }
-  return true;
-}
-
-Expected<TrackedPose> readPose(const json& value, const std::string& where) {
-  if (!value.is_object()) return badInput(where + " is not an object");
-  TrackedPose pose;
-  if (!value.contains("position_mm") || !readNumbers(value["position_mm"], 3, pose.position_mm.data()))
-    return badInput(where + ": position_mm is not a list of three numbers");
-  if (value.contains("rotation")) {
-    const json& rows = value["rotation"];
-    bool ok = rows.is_array() && rows.size() == 3;
-    for (size_t r = 0; ok && r < 3; ++r) ok = readNumbers(rows[r], 3, pose.rotation[r].data());
-    if (!ok) return badInput(where + ": rotation is not 3 rows of 3 numbers");
-    const Mat3 should_be_identity = transposed(pose.rotation) * pose.rotation;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        if (std::abs(should_be_identity[i][j] - (i == j)) > 1e-6) return badInput(where + ": rotation is not a rotation");
-  }
-  return pose;
-}
 
 // The rotation taking `a` towards `b` by the fraction s, along the shortest arc.
 Mat3 interpolate(const Mat3& a, const Mat3& b, double s) {
@@ -56,60 +24,15 @@ Mat3 interpolate(const Mat3& a, const Mat3& b, double s) {
   return a * axisAngleRotation(axis, s * angle);
 }
 
-std::optional<TrackedPose> between(const std::optional<TrackedPose>& a, const std::optional<TrackedPose>& b, double s) {
+std::optional<Pose> between(const std::optional<Pose>& a, const std::optional<Pose>& b, double s) {
   if (!a || !b) return s < 1 ? a : b;
-  TrackedPose p;
-  p.position_mm = a->position_mm + s * (b->position_mm - a->position_mm);
+  Pose p;
+  p.translation_mm = a->translation_mm + s * (b->translation_mm - a->translation_mm);
   p.rotation = interpolate(a->rotation, b->rotation, s);
   return p;
 }
 
 }  // namespace
-
-Expected<std::vector<TimelineKey>> parseTimeline(const std::string& json_text, const std::string& file) {
-  json root;
-  try {
-    root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    return badInput(file + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
-  }
-  if (!root.is_object() || root.value("osteon_timeline", 0) != 1 || !root.contains("keys") || !root["keys"].is_array() ||
-      root["keys"].empty())
-    return badInput(file + ": not an Osteon timeline (needs \"osteon_timeline\": 1 and a list of keys)");
-  std::vector<TimelineKey> keys;
-  size_t index = 0;
-  for (const json& entry : root["keys"]) {
-    const std::string where = file + ": key " + std::to_string(++index);
-    if (!entry.is_object() || !entry.contains("t") || !entry["t"].is_number()) return badInput(where + " has no time t");
-    TimelineKey key;
-    key.t_s = entry["t"].get<double>();
-    if (!std::isfinite(key.t_s) || (!keys.empty() && key.t_s <= keys.back().t_s))
-      return badInput(where + ": times must increase");
-    for (const char* device : {"stylus", "head"}) {
-      if (!entry.contains(device)) continue;
-      auto pose = readPose(entry[device], where + " " + device);
-      if (!pose) return pose.error();
-      (std::string(device) == "stylus" ? key.stylus : key.head) = *pose;
-    }
-    if (entry.contains("big_button")) {
-      if (!entry["big_button"].is_number()) return badInput(where + ": big_button is not a number");
-      key.big_button = entry["big_button"].get<double>();
-      if (key.big_button < 0 || key.big_button > 1) return badInput(where + ": big_button must be within 0 … 1");
-    }
-    if (entry.contains("small_button")) {
-      if (!entry["small_button"].is_boolean()) return badInput(where + ": small_button is not true or false");
-      key.small_button = entry["small_button"].get<bool>();
-    }
-    keys.push_back(std::move(key));
-  }
-  return keys;
-}
-
-Expected<std::vector<TimelineKey>> readTimeline(const std::filesystem::path& path) {
-  auto text = readTextFile(path);
-  if (!text) return text.error();
-  return parseTimeline(*text, path.string());
-}
 
 SimulatedTracker::SimulatedTracker(std::vector<TimelineKey> keys, double start_s)
     : keys_(std::move(keys)), start_s_(start_s) {}
@@ -143,8 +66,5 @@ std::string SimulatedTracker::describe() const {
          std::to_string(keys_.empty() ? 0.0 : keys_.back().t_s) + " s";
 }
 
-TrackedPose calibrated(const Pose& tracker_to_display, const TrackedPose& in_tracker) {
-  return {tracker_to_display.apply(in_tracker.position_mm), tracker_to_display.rotation * in_tracker.rotation};
-}
 
 }  // namespace osteon::device

@@ -16,8 +16,8 @@ namespace osteon::device {
 struct DeviceState {
   double time_s = 0;                 // when the newest sample was taken, on the device's clock
   bool connected = false;            // a sample arrived within the back-end's timeout
-  std::optional<TrackedPose> stylus; // display space (after calibration), mm
-  std::optional<TrackedPose> head;   // the glasses: the point between the eyes, display space
+  std::optional<Pose> stylus; // display space (after calibration), mm
+  std::optional<Pose> head;   // the glasses: the point between the eyes, display space
   double big_button = 0;             // pressure, 0 (released) … 1 (fully pressed)
   bool small_button = false;
   uint64_t packets = 0;              // network back-ends: datagrams accepted …
@@ -36,9 +36,5 @@ class TrackerDevice {
   // One line for the overlay and logs, e.g. "DTrack2 on UDP port 5000".
   virtual std::string describe() const = 0;
 };
-
-// Tracker space → display space: the transform measured when the tracker was set
-// up (config: tracker.calibration).
-TrackedPose calibrated(const Pose& tracker_to_display, const TrackedPose& in_tracker);
 
 }  // namespace osteon::device

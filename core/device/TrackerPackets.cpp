@@ -43,9 +43,9 @@ bool readCount(std::string_view line, size_t& pos, long& count) {
 }
 
 // DTrack sends the rotation column by column: b0 b1 b2 is the body's x axis.
-TrackedPose poseFrom(const std::vector<double>& position, const std::vector<double>& b) {
-  TrackedPose pose;
-  pose.position_mm = {position[0], position[1], position[2]};
+Pose poseFrom(const std::vector<double>& position, const std::vector<double>& b) {
+  Pose pose;
+  pose.translation_mm = {position[0], position[1], position[2]};
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) pose.rotation[r][c] = b[static_cast<size_t>(3 * c + r)];
   return pose;
@@ -149,7 +149,7 @@ Expected<DTrackFrame> parseDTrackPacket(std::string_view packet) {
   return frame;
 }
 
-Expected<TrackedPose> parseOpentrackPacket(const uint8_t* data, size_t size) {
+Expected<Pose> parseOpentrackPacket(const uint8_t* data, size_t size) {
   if (size != kOpentrackPacketBytes)
     return badInput("opentrack packet of " + std::to_string(size) + " bytes; expected 48 (six doubles)");
   double v[6];
@@ -157,8 +157,8 @@ Expected<TrackedPose> parseOpentrackPacket(const uint8_t* data, size_t size) {
     v[i] = littleEndianDouble(data + 8 * i);
     if (!std::isfinite(v[i])) return badInput("opentrack packet: value " + std::to_string(i + 1) + " is not finite");
   }
-  TrackedPose pose;
-  pose.position_mm = {v[0] * 10, v[1] * 10, v[2] * 10};
+  Pose pose;
+  pose.translation_mm = {v[0] * 10, v[1] * 10, v[2] * 10};
   pose.rotation = rotationAbout(1, v[3]) * rotationAbout(0, v[4]) * rotationAbout(2, v[5]);
   return pose;
 }

@@ -10,28 +10,24 @@
 #include <vector>
 
 #include "common/Expected.h"
-#include "common/Vec3.h"
+#include "common/Pose.h"
 
 namespace osteon::device {
 
-// A rigid pose in tracker space: position in mm, rotation from the body's own
-// axes to tracker axes (its columns are the body's axes).
-struct TrackedPose {
-  Vec3 position_mm{0, 0, 0};
-  Mat3 rotation = kIdentity3;
-};
+// Poses are in tracker space: translation_mm is the body's position (mm), and the
+// rotation's columns are the body's axes.
 
 // --- ART DTrack2 ASCII output (the common tracker of CAVEs) ------------------
 struct DTrackBody {
   int id = 0;
   double quality = 0;               // 0..1; negative when the body is not tracked
-  std::optional<TrackedPose> pose;  // none when not tracked
+  std::optional<Pose> pose;  // none when not tracked
 };
 
 struct DTrackFlystick {
   int id = 0;
   double quality = 0;
-  std::optional<TrackedPose> pose;
+  std::optional<Pose> pose;
   std::vector<bool> buttons;        // button n pressed; n = 0 is the trigger
   std::vector<double> controllers;  // joystick axes, −1..1
 };
@@ -50,6 +46,6 @@ Expected<DTrackFrame> parseDTrackPacket(std::string_view packet);
 // --- opentrack "UDP over network" output (webcam and IR head trackers) ---------
 // 48 bytes: six little-endian doubles x, y, z (cm), yaw, pitch, roll (degrees).
 // Tracker space: x right, y up, z towards the viewer; rotation = Ry(yaw) · Rx(pitch) · Rz(roll).
-Expected<TrackedPose> parseOpentrackPacket(const uint8_t* data, size_t size);
+Expected<Pose> parseOpentrackPacket(const uint8_t* data, size_t size);
 
 }  // namespace osteon::device

@@ -6,6 +6,7 @@
 
 #include "common/Text.h"
 #include "common/TextFile.h"
+#include "io/JsonValues.h"
 
 namespace osteon::io {
 namespace {
@@ -17,25 +18,12 @@ constexpr const char* kMarkupsSchema =
     "https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/Markups/Resources/Schema/"
     "markups-schema-v1.0.3.json#";
 
-Expected<Vec3> readVec3(const json& value, const std::string& where) {
-  if (!value.is_array() || value.size() != 3) return badInput(where + " is not a list of three numbers");
-  Vec3 v{};
-  for (size_t i = 0; i < 3; ++i) {
-    if (!value[i].is_number()) return badInput(where + " is not a list of three numbers");
-    v[i] = value[i].get<double>();
-  }
-  return v;
-}
-
 }  // namespace
 
 Expected<std::vector<BoneSeeds>> parseSeeds(const std::string& json_text, const std::string& file) {
-  json root;
-  try {
-    root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    return badInput(file + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
-  }
+  auto parsed = parseJson(json_text, file);
+  if (!parsed) return parsed.error();
+  json& root = *parsed;
   if (!root.is_object() || !root.contains("markups") || !root["markups"].is_array())
     return badInput(file + ": not a 3D Slicer Markups file (no 'markups' list)");
 

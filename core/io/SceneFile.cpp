@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/TextFile.h"
+#include "io/JsonValues.h"
 
 namespace osteon::io {
 namespace {
@@ -13,33 +14,12 @@ namespace {
 using nlohmann::json;
 
 constexpr int kSceneVersion = 1;
-constexpr double kRotationTolerance = 1e-6;
-
-bool readNumbers(const json& value, size_t count, double* out) {
-  if (!value.is_array() || value.size() != count) return false;
-  for (size_t i = 0; i < count; ++i) {
-    if (!value[i].is_number()) return false;
-    out[i] = value[i].get<double>();
-  }
-  return true;
-}
-
-bool isRotation(const Mat3& r) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (std::abs(dot(r[i], r[j]) - (i == j ? 1.0 : 0.0)) > kRotationTolerance) return false;
-  return std::abs(dot(r[0], cross(r[1], r[2])) - 1.0) < kRotationTolerance;
-}
-
 }  // namespace
 
 Expected<std::vector<BonePlacement>> parseScene(const std::string& json_text, const std::string& file) {
-  json root;
-  try {
-    root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    return badInput(file + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
-  }
+  auto parsed = parseJson(json_text, file);
+  if (!parsed) return parsed.error();
+  json& root = *parsed;
   if (!root.is_object() || !root.contains("osteon_scene") || !root.contains("bones") || !root["bones"].is_array())
     return badInput(file + ": not an Osteon scene file (needs 'osteon_scene' and a 'bones' list)");
   if (root["osteon_scene"] != kSceneVersion)
@@ -59,16 +39,15 @@ Expected<std::vector<BonePlacement>> parseScene(const std::string& json_text, co
     if (!names.insert(bone.name).second) return badInput(file + ": bone '" + bone.name + "' is placed twice");
     const std::string named = where + " ('" + bone.name + "')";
     if (entry.contains("rotation")) {
-      const json& rows = entry["rotation"];
-      bool ok = rows.is_array() && rows.size() == 3;
-      for (size_t r = 0; ok && r < 3; ++r) ok = readNumbers(rows[r], 3, bone.pose.rotation[r].data());
-      if (!ok) return badInput(named + ": rotation is not 3 rows of 3 numbers");
-      if (!isRotation(bone.pose.rotation)) return badInput(named + ": rotation is not a proper rotation matrix");
+      auto rotation = readRotation(entry["rotation"], named);
+      if (!rotation) return rotation.error();
+      bone.pose.rotation = *rotation;
     }
-    if (entry.contains("translation_mm") && !readNumbers(entry["translation_mm"], 3, bone.pose.translation_mm.data()))
-      return badInput(named + ": translation_mm is not a list of three numbers");
-    for (double t : bone.pose.translation_mm)
-      if (!std::isfinite(t)) return badInput(named + ": translation_mm is not finite");
+    if (entry.contains("translation_mm")) {
+      auto t = readVec3(entry["translation_mm"], named + ": translation_mm");
+      if (!t) return t.error();
+      bone.pose.translation_mm = *t;
+    }
     bones.push_back(std::move(bone));
   }
   return bones;

@@ -16,9 +16,6 @@ TriangleMesh cube(const std::string& name, float h) { return test::cubeMesh(name
 
 Mat3 rotation(const Vec3& axis, double angle) { return axisAngleRotation(axis, angle); }
 
-Pose compose(const Pose& outer, const Pose& inner) {
-  return {outer.rotation * inner.rotation, outer.apply(inner.translation_mm)};
-}
 
 void expectNear(const Vec3& a, const Vec3& b, double tolerance) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], tolerance) << "component " << i;
@@ -42,7 +39,7 @@ TEST(ProximityEngine, VertexToFaceDistanceAndNearestPointsInWorldCoordinates) {
   for (const Pose& world : {Pose{}, Pose{rotation({0.3, -1, 2}, 1.1), {12.5, -40, 7}},
                             Pose{rotation({1, 1, 0}, -2.4), {-3, 0.25, 100}}}) {
     engine->setPose(0, world);
-    engine->setPose(1, compose(world, {turn, {1 + gap + std::sqrt(3.0), 0, 0}}));
+    engine->setPose(1, world * Pose{turn, {1 + gap + std::sqrt(3.0), 0, 0}});
     const ProximityReport r = engine->query();
     ASSERT_EQ(r.pairs.size(), 1u);
     const PairProximity& p = r.pairs[0];

@@ -73,9 +73,9 @@ TEST(NetworkTracker, DTrackGlassesAndFlystickArriveBadPacketsAreCountedAndDroppe
   EXPECT_EQ(s.dropped, 2u);
   EXPECT_TRUE(s.connected);
   ASSERT_TRUE(s.head);
-  EXPECT_EQ(s.head->position_mm, (Vec3{10, 20, 600}));  // calibrated into display space
+  EXPECT_EQ(s.head->translation_mm, (Vec3{10, 20, 600}));  // calibrated into display space
   ASSERT_TRUE(s.stylus);
-  EXPECT_EQ(s.stylus->position_mm, (Vec3{5, 6, 300}));
+  EXPECT_EQ(s.stylus->translation_mm, (Vec3{5, 6, 300}));
   EXPECT_EQ(s.big_button, 1.0);  // the trigger
   EXPECT_FALSE(s.small_button);
   EXPECT_DOUBLE_EQ(s.time_s, 10.5);
@@ -98,7 +98,7 @@ TEST(NetworkTracker, OpentrackHeadPoseArrives) {
   const DeviceState s = pollUntil(*tracker, [](const DeviceState& d) { return d.packets == 1 && d.dropped == 1; });
   EXPECT_EQ(s.dropped, 1u);
   ASSERT_TRUE(s.head);
-  EXPECT_EQ(s.head->position_mm, (Vec3{10, 20, 600}));
+  EXPECT_EQ(s.head->translation_mm, (Vec3{10, 20, 600}));
   EXPECT_FALSE(s.stylus);
 }
 

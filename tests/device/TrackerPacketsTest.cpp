@@ -29,7 +29,7 @@ TEST(DTrackPacket, BodiesAndFlysticksWithPosesButtonsAndControllers) {
   ASSERT_EQ(f->bodies.size(), 2u);
   const DTrackBody& body = f->bodies[0];
   ASSERT_TRUE(body.pose);
-  EXPECT_EQ(body.pose->position_mm, (Vec3{326.848, -187.216, -109.503}));
+  EXPECT_EQ(body.pose->translation_mm, (Vec3{326.848, -187.216, -109.503}));
   // Sent column by column: the body's x axis is (0, 1, 0), its y axis (−1, 0, 0).
   EXPECT_EQ(column(body.pose->rotation, 0), (Vec3{0, 1, 0}));
   EXPECT_EQ(column(body.pose->rotation, 1), (Vec3{-1, 0, 0}));
@@ -40,7 +40,7 @@ TEST(DTrackPacket, BodiesAndFlysticksWithPosesButtonsAndControllers) {
   const DTrackFlystick& stick = f->flysticks[0];
   EXPECT_DOUBLE_EQ(stick.quality, 0.95);
   ASSERT_TRUE(stick.pose);
-  EXPECT_EQ(stick.pose->position_mm, (Vec3{332.36, -124.47, -21.31}));
+  EXPECT_EQ(stick.pose->translation_mm, (Vec3{332.36, -124.47, -21.31}));
   EXPECT_EQ(stick.buttons, (std::vector<bool>{true, true, false, false, false, false}));
   EXPECT_EQ(stick.controllers, (std::vector<double>{0.75, -0.25}));
 }
@@ -93,7 +93,7 @@ TEST(OpentrackPacket, CentimetresAndDegreesBecomeMillimetresAndARotation) {
   const auto bytes = opentrackBytes({1.5, -2, 60, 90, 0, 0});
   auto pose = parseOpentrackPacket(bytes.data(), bytes.size());
   ASSERT_TRUE(pose) << pose.error().message;
-  EXPECT_EQ(pose->position_mm, (Vec3{15, -20, 600}));
+  EXPECT_EQ(pose->translation_mm, (Vec3{15, -20, 600}));
   // Yaw 90° about the vertical (y): the head's forward (−z) turns to −x.
   const Vec3 forward = pose->rotation * Vec3{0, 0, -1};
   EXPECT_NEAR(forward[0], -1, 1e-12);
