@@ -4,12 +4,12 @@ find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgGA osgText osgUtil 
 # The viewer: OpenSceneGraph scene, picking, manipulation, overlays, screenshots.
 add_library(osteon_viewer STATIC viewer/BoneDrag.cpp viewer/BoneInteraction.cpp viewer/BonePicking.cpp viewer/Hud.cpp
                                  viewer/InteractiveScene.cpp viewer/PoseHistory.cpp viewer/ScreenCapture.cpp
-                                 viewer/ViewerFont.cpp viewer/ViewerInput.cpp viewer/ViewerRun.cpp)
+                                 viewer/ViewerFont.cpp viewer/ViewerInput.cpp viewer/ViewerRun.cpp viewer/HeadTrackedDisplay.cpp)
 target_include_directories(osteon_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/viewer")
 target_include_directories(osteon_viewer SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})
 # osgDB finds osgdb_bones under this folder (osgPlugins-<version>/).
 target_compile_definitions(osteon_viewer PRIVATE OSTEON_OSG_PLUGIN_PARENT="${CMAKE_BINARY_DIR}/osgplugins")
-target_link_libraries(osteon_viewer PUBLIC osteon_common osteon_io osteon_collision osteon_mesh osteon_osgbridge
+target_link_libraries(osteon_viewer PUBLIC osteon_common osteon_io osteon_collision osteon_device osteon_mesh osteon_osgbridge
                                            ${OPENSCENEGRAPH_LIBRARIES} PRIVATE osteon_warnings)
 
 add_library(osteon_cli STATIC Command.cpp Console.cpp ConvertCommand.cpp InfoCommand.cpp Parameters.cpp MeshCommand.cpp PhantomCommand.cpp ReportCommand.cpp SegmentCommand.cpp

@@ -17,6 +17,12 @@ struct ViewCliOptions {
   std::string select;
   std::string view = "anterior";
   bool no_help = false;
+  std::string stereo = "mono";
+  std::string screen_mm = "520x325";
+  double distance_mm = 600;
+  double ipd_mm = 64;
+  std::string tracker = "none";
+  std::optional<double> at_s;
 };
 
 // Where Ctrl+S saves when no --scene is given: beside the input.
@@ -27,21 +33,37 @@ std::filesystem::path defaultSceneFile(const std::filesystem::path& input) {
   return input.parent_path() / (name.substr(0, name.find('.')) + ".scene.json");
 }
 
-Expected<std::pair<int, int>> parseSize(const std::string& text) {
+// "WIDTHxHEIGHT" with both within [low, high]; errors name the option.
+Expected<std::pair<double, double>> parseExtent(const std::string& text, const std::string& option, double low,
+                                               double high, const std::string& unit) {
   const auto parts = split(toLower(text), 'x');
   const auto w = parts.size() == 2 ? parseNumbers(parts[0], ',') : std::nullopt;
   const auto h = parts.size() == 2 ? parseNumbers(parts[1], ',') : std::nullopt;
-  if (!w || !h || w->size() != 1 || h->size() != 1 || w->front() < 64 || h->front() < 64 || w->front() > 8192 ||
-      h->front() > 8192)
-    return badInput("--size: '" + text + "' is not WIDTHxHEIGHT in pixels (64 to 8192 each)");
-  return std::pair<int, int>(static_cast<int>(w->front()), static_cast<int>(h->front()));
+  if (!w || !h || w->size() != 1 || h->size() != 1 || w->front() < low || h->front() < low || w->front() > high ||
+      h->front() > high)
+    return badInput(option + ": '" + text + "' is not WIDTHxHEIGHT in " + unit + " (" + formatNumber(low) + " to " +
+                    formatNumber(high) + " each)");
+  return std::pair<double, double>(w->front(), h->front());
 }
 
 Status runView(RunContext& context, const ViewCliOptions& cli) {
   viewer::ViewerOptions options;
-  auto size = parseSize(cli.size);
+  auto size = parseExtent(cli.size, "--size", 64, 8192, "pixels");
   if (!size) return size.error();
-  std::tie(options.width, options.height) = *size;
+  options.width = static_cast<int>(size->first);
+  options.height = static_cast<int>(size->second);
+  auto stereo = viewer::parseStereoMode(cli.stereo);
+  if (!stereo) return stereo.error();
+  options.stereo = *stereo;
+  auto screen = parseExtent(cli.screen_mm, "--screen", 50, 20000, "mm");
+  if (!screen) return screen.error();
+  std::tie(options.display.screen_width_mm, options.display.screen_height_mm) = *screen;
+  if (cli.distance_mm < 100 || cli.distance_mm > 20000) return badInput("--distance: must be within 100 … 20000 mm");
+  if (cli.ipd_mm < 40 || cli.ipd_mm > 90) return badInput("--ipd: must be within 40 … 90 mm");
+  options.display.viewing_distance_mm = cli.distance_mm;
+  options.display.interpupillary_mm = cli.ipd_mm;
+  options.tracker = cli.tracker;
+  options.tracker_time_s = cli.at_s;
   auto view = viewer::parseViewDirection(cli.view);
   if (!view) return view.error();
   options.view = *view;
@@ -79,6 +101,16 @@ void addViewCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_option("--view", options->view, "camera from: anterior, posterior, left, right, superior, inferior")
       ->capture_default_str();
   command->add_flag("--no-help", options->no_help, "start with the help overlay hidden");
+  command->add_option("--stereo", options->stereo, std::string("stereo mode: ") + viewer::stereoModeNames())
+      ->capture_default_str();
+  command->add_option("--screen", options->screen_mm, "stereo / tracked: the image's size on the screen, WIDTHxHEIGHT mm")
+      ->capture_default_str();
+  command->add_option("--distance", options->distance_mm, "stereo / tracked: the untracked head's distance from the screen, mm")
+      ->capture_default_str();
+  command->add_option("--ipd", options->ipd_mm, "interpupillary distance, mm")->capture_default_str();
+  command->add_option("--tracker", options->tracker, "head tracker: none, simulated:TIMELINE.json, dtrack:PORT, opentrack:PORT")
+      ->capture_default_str();
+  command->add_option("--at", options->at_s, "poll the tracker at this time in seconds (screenshots of a timeline)");
   addKeyOption(*command, context, "--smooth", "mesh.smoothing", "taubin, laplacian or none (label volumes)");
   addKeyOption(*command, context, "--simplify", "mesh.simplify_ratio", "keep this fraction of the triangles (label volumes)");
   command->callback([&body, options] { body = [options](RunContext& c) { return runView(c, *options); }; });

@@ -1,6 +1,7 @@
 #include "ViewerRun.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 
 #include <osgGA/TrackballManipulator>
@@ -12,6 +13,9 @@
 #include "InteractiveScene.h"
 #include "ScreenCapture.h"
 #include "common/Text.h"
+#include "device/NetworkTracker.h"
+#include "device/SimulatedTracker.h"
+#include "io/TimelineFile.h"
 
 namespace osteon::viewer {
 namespace {
@@ -23,8 +27,10 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The home camera: from `view`, the whole scene in sight.
-void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere& bounds, ViewDirection view) {
+// The home camera: from `view`, the whole scene in sight, or its centre at
+// `distance_mm` (a life-size display puts it on the screen plane).
+void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere& bounds, ViewDirection view,
+             std::optional<double> distance_mm) {
   osg::Vec3d towards_scene(0, 1, 0), up(0, 0, 1);  // LPS: anterior view looks along +y (posterior), head up
   switch (view) {
     case ViewDirection::Anterior: break;
@@ -34,7 +40,8 @@ void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere
     case ViewDirection::Superior: towards_scene = {0, 0, -1}; up = {0, -1, 0}; break;
     case ViewDirection::Inferior: towards_scene = {0, 0, 1}; up = {0, -1, 0}; break;
   }
-  const double distance = bounds.radius() / std::sin(osg::DegreesToRadians(kFieldOfViewDegrees / 2)) * 1.05;
+  const double distance =
+      distance_mm ? *distance_mm : bounds.radius() / std::sin(osg::DegreesToRadians(kFieldOfViewDegrees / 2)) * 1.05;
   manipulator.setHomePosition(bounds.center() - towards_scene * distance, bounds.center(), up);
 }
 
@@ -47,6 +54,8 @@ Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const ViewerOptions& opt
   traits->windowDecoration = options.screenshot.empty();
   traits->doubleBuffer = true;
   traits->windowName = "Osteon";
+  traits->quadBufferStereo = options.stereo == StereoMode::QuadBuffer;
+  traits->stencil = 8;  // the interleaved and checkerboard modes mask eyes with the stencil
   traits->readDISPLAY();
   if (traits->displayNum < 0) traits->displayNum = 0;
   osg::ref_ptr<osg::GraphicsContext> context = osg::GraphicsContext::createGraphicsContext(traits.get());
@@ -59,6 +68,29 @@ Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const ViewerOptions& opt
 }
 
 }  // namespace
+
+Expected<std::unique_ptr<device::TrackerDevice>> openTracker(const std::string& spec) {
+  const size_t colon = spec.find(':');
+  const std::string kind = toLower(spec.substr(0, colon)), arg = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  if (kind == "none") return std::unique_ptr<device::TrackerDevice>();
+  if (kind == "simulated") {
+    auto keys = io::readTimeline(arg);
+    if (!keys) return keys.error();
+    return std::unique_ptr<device::TrackerDevice>(new device::SimulatedTracker(std::move(*keys)));
+  }
+  if (kind == "dtrack" || kind == "opentrack") {
+    const auto port = parseNumbers(arg, ',');
+    if (!port || port->size() != 1 || port->front() < 1 || port->front() > 65535 || port->front() != std::floor(port->front()))
+      return badInput("--tracker " + spec + ": the port must be a number from 1 to 65535");
+    device::NetworkTrackerParams p;
+    p.protocol = kind == "dtrack" ? device::NetworkProtocol::DTrack2 : device::NetworkProtocol::Opentrack;
+    p.port = static_cast<uint16_t>(port->front());
+    auto tracker = device::NetworkTracker::open(p);
+    if (!tracker) return tracker.error();
+    return std::unique_ptr<device::TrackerDevice>(std::move(*tracker));
+  }
+  return badInput("--tracker: unknown tracker '" + spec + "' (none, simulated:FILE, dtrack:PORT, opentrack:PORT)");
+}
 
 Expected<ViewDirection> parseViewDirection(const std::string& name) {
   const std::string n = toLower(name);
@@ -81,6 +113,12 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
       if (names[b] == *options.select) selected = b;
     if (!selected) return badInput("--select: no bone named '" + *options.select + "' here");
   }
+
+  auto tracker = openTracker(options.tracker);
+  if (!tracker) return tracker.error();
+  const bool physical_display = options.stereo != StereoMode::Mono || *tracker;
+  osg::ref_ptr<HeadTrackedDisplay> display = new HeadTrackedDisplay(options.display, std::move(*tracker));
+  if (options.tracker_time_s) display->pollAt(*options.tracker_time_s);
 
   auto start = std::chrono::steady_clock::now();
   auto engine = collision::ProximityEngine::create(bones);
@@ -123,8 +161,11 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   root->addChild(scene.root());
   root->addChild(hud.camera());
   viewer.setSceneData(root);
-  osg::ref_ptr<osgGA::TrackballManipulator> manipulator = new osgGA::TrackballManipulator;
-  setHome(*manipulator, scene.bounds(), options.view);
+  osg::ref_ptr<osgGA::TrackballManipulator> manipulator =
+      physical_display ? new HeadTrackedManipulator(*display) : new osgGA::TrackballManipulator;
+  setHome(*manipulator, scene.bounds(), options.view,
+          physical_display ? std::optional<double>(options.display.viewing_distance_mm) : std::nullopt);
+  if (physical_display) configureStereo(*camera, options.stereo, *display);
   viewer.setCameraManipulator(manipulator);
   viewer.addEventHandler(interaction);
   viewer.addEventHandler(new osgViewer::WindowSizeHandler);

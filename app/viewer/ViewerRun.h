@@ -10,6 +10,7 @@
 
 #include "common/Expected.h"
 #include "common/TriangleMesh.h"
+#include "HeadTrackedDisplay.h"
 
 namespace osteon::viewer {
 
@@ -24,7 +25,16 @@ struct ViewerOptions {
   std::optional<std::string> select;     // bone selected at start
   ViewDirection view = ViewDirection::Anterior;  // where the camera looks from
   bool show_help = true;
+  // Stereo and head tracking: with mono and no tracker the camera is a plain 30°
+  // perspective; otherwise the display is life size on a screen of this geometry.
+  StereoMode stereo = StereoMode::Mono;
+  DisplayGeometry display;
+  std::string tracker = "none";          // none, simulated:TIMELINE.json, dtrack:PORT, opentrack:PORT
+  std::optional<double> tracker_time_s;  // poll the tracker at this time (headless timelines)
 };
+
+// The tracker a --tracker spec names, or null for "none". Errors name the spec.
+Expected<std::unique_ptr<device::TrackerDevice>> openTracker(const std::string& spec);
 
 // `info` receives lines for the user (timings, the distance table of a screenshot).
 Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& options,
