@@ -24,7 +24,7 @@ osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io
             io/MarkupsJsonTest.cpp io/RealCtTest.cpp io/SceneFileTest.cpp io/TimelineFileTest.cpp LIBS osteon_io)
 osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp
-            app/ViewRenderTest.cpp LIBS osteon_cli)
+            app/ViewRenderTest.cpp app/StereoRenderTest.cpp LIBS osteon_cli)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
                                              OSTEON_CONFIG_FILE="${OSTEON_CONFIG_DIR}/osteon.yaml")
 add_dependencies(app_tests osteon)
