@@ -23,6 +23,8 @@ struct ViewCliOptions {
   double ipd_mm = 64;
   std::string tracker = "none";
   std::optional<double> at_s;
+  std::optional<double> replay_s;
+  std::string write_scene;
 };
 
 // Where Ctrl+S saves when no --scene is given: beside the input.
@@ -64,6 +66,10 @@ Status runView(RunContext& context, const ViewCliOptions& cli) {
   options.display.interpupillary_mm = cli.ipd_mm;
   options.tracker = cli.tracker;
   options.tracker_time_s = cli.at_s;
+  options.replay_s = cli.replay_s;
+  options.write_scene = cli.write_scene;
+  if ((cli.replay_s || !cli.write_scene.empty()) && cli.screenshot.empty())
+    return badInput("--replay and --write-scene go with --screenshot");
   auto view = viewer::parseViewDirection(cli.view);
   if (!view) return view.error();
   options.view = *view;
@@ -111,6 +117,8 @@ void addViewCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_option("--tracker", options->tracker, "head tracker: none, simulated:TIMELINE.json, dtrack:PORT, opentrack:PORT")
       ->capture_default_str();
   command->add_option("--at", options->at_s, "poll the tracker at this time in seconds (screenshots of a timeline)");
+  command->add_option("--replay", options->replay_s, "with --screenshot: play the tracker from 0 to this time first (60 Hz)");
+  command->add_option("--write-scene", options->write_scene, "with --screenshot: save the bones' poses here afterwards");
   addKeyOption(*command, context, "--smooth", "mesh.smoothing", "taubin, laplacian or none (label volumes)");
   addKeyOption(*command, context, "--simplify", "mesh.simplify_ratio", "keep this fraction of the triangles (label volumes)");
   command->callback([&body, options] { body = [options](RunContext& c) { return runView(c, *options); }; });

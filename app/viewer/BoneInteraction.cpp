@@ -53,6 +53,21 @@ void BoneInteraction::select(std::optional<size_t> bone) {
   refreshStatus();
 }
 
+void BoneInteraction::selectNext() {
+  if (scene_.boneCount() == 0) return;
+  select(selected_ ? (*selected_ + 1) % scene_.boneCount() : 0);
+}
+
+void BoneInteraction::placeBone(size_t bone, const Pose& pose) {
+  setPose(bone, pose);
+  refreshStatus();
+}
+
+void BoneInteraction::recordMove(size_t bone, const Pose& before) {
+  history_.record({{bone, before, poses_[bone]}});
+  refreshStatus();
+}
+
 void BoneInteraction::applyStep(const PoseStep& step, bool use_after) {
   for (const BoneMove& m : step) setPose(m.bone, use_after ? m.after : m.before);
 }
@@ -191,8 +206,7 @@ bool BoneInteraction::handleKey(const GUIEventAdapter& event) {
   }
   switch (event.getKey()) {
     case GUIEventAdapter::KEY_Tab:
-      select(scene_.boneCount() == 0 ? std::nullopt
-                                     : std::optional<size_t>(selected_ ? (*selected_ + 1) % scene_.boneCount() : 0));
+      selectNext();
       return true;
     case 'h': hud_.setHelpVisible(!hud_.helpVisible()); return true;
     case 'r': resetSelected(); return true;
@@ -257,8 +271,7 @@ bool BoneInteraction::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapt
     case GUIEventAdapter::RELEASE: {
       if (drag_ != Drag::None) {
         drag_ = Drag::None;
-        if (selected_) history_.record({{*selected_, drag_start_pose_, poses_[*selected_]}});
-        refreshStatus();
+        if (selected_) recordMove(*selected_, drag_start_pose_);
         return true;
       }
       const bool click = pressed_plain_ && std::hypot(event.getXnormalized() - press_x_,

@@ -36,6 +36,11 @@ class BoneInteraction : public osgGA::GUIEventHandler {
   void select(std::optional<size_t> bone);
   // Places bones as one undoable step.
   void applyStep(const PoseStep& step, bool use_after);
+  void selectNext();
+  // Moves a bone without recording (a drag in progress), and records the whole
+  // move from `before` as one step when it ends.
+  void placeBone(size_t bone, const Pose& pose);
+  void recordMove(size_t bone, const Pose& before);
   void undo();
   void redo();
   void resetSelected();

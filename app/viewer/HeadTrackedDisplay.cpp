@@ -76,6 +76,14 @@ osg::Matrixd HeadTrackedDisplay::projectionFrom(const Vec3& e) const {
   return osg::Matrixd::frustum(f.left, f.right, f.bottom, f.top, f.near_mm, f.far_mm);
 }
 
+std::string HeadTrackedDisplay::trackerStatus() const {
+  if (!tracker_) return "";
+  std::string line = tracker_->describe() + (state_.connected ? ": connected" : ": LOST (no data)");
+  if (state_.packets || state_.dropped)
+    line += ", " + std::to_string(state_.packets) + " packets, " + std::to_string(state_.dropped) + " dropped";
+  return line;
+}
+
 osg::Matrixd HeadTrackedDisplay::eyeView(int which) const { return viewFrom(eye(which)); }
 osg::Matrixd HeadTrackedDisplay::eyeProjection(int which) const { return projectionFrom(eye(which)); }
 

@@ -44,6 +44,11 @@ class HeadTrackedDisplay : public osg::Referenced {
   osg::Matrixd eyeProjection(int eye) const;
 
   const device::DeviceState& deviceState() const { return state_; }
+  bool tracked() const { return tracker_ != nullptr; }
+  // "DTrack2 on UDP port 5000: connected, 120 packets, 2 dropped" (or LOST).
+  std::string trackerStatus() const;
+  // Display space (mm) → world (LPS mm), as of the last updateCamera.
+  osg::Matrixd displayToWorld() const { return osg::Matrixd::inverse(world_to_display_); }
   const Vec3& headMm() const { return head_.translation_mm; }
   // Fixes the time the tracker is polled at (headless screenshots of a timeline).
   void pollAt(double time_s) { fixed_time_s_ = time_s; has_fixed_time_ = true; }

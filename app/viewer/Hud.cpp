@@ -54,8 +54,11 @@ Hud::Hud(std::vector<std::string> bone_names) : names_(std::move(bone_names)), c
   status_ = makeText(16, osg::Vec4(0.8f, 0.9f, 1, 1));
   status_->setAlignment(osgText::Text::LEFT_BOTTOM);
   status_->setBackdropType(osgText::Text::OUTLINE);
+  tracker_ = makeText(16, osg::Vec4(0.8f, 0.9f, 1, 1));
+  tracker_->setAlignment(osgText::Text::RIGHT_BOTTOM);
+  tracker_->setBackdropType(osgText::Text::OUTLINE);
   osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-  for (osgText::Text* t : {help_.get(), table_.get(), status_.get()}) geode->addDrawable(t);
+  for (osgText::Text* t : {help_.get(), table_.get(), status_.get(), tracker_.get()}) geode->addDrawable(t);
   camera_->addChild(geode);
   resize(1280, 800);
 }
@@ -67,6 +70,7 @@ void Hud::resize(int width, int height) {
   help_->setPosition({kMargin, height - kMargin, 0});
   table_->setPosition({width - kMargin, height - kMargin, 0});
   status_->setPosition({kMargin, kMargin, 0});
+  tracker_->setPosition({width - kMargin, kMargin, 0});
 }
 
 void Hud::setHelpVisible(bool visible) {
@@ -98,5 +102,11 @@ void Hud::showDistances(const collision::TimedReport& timed) {
 }
 
 void Hud::showStatus(const std::string& status) { status_->setText(status); }
+
+void Hud::showTracker(const std::string& line) {
+  tracker_->setText(line);
+  // Lost is the one state the user must notice.
+  tracker_->setColor(line.find("LOST") != std::string::npos ? osg::Vec4(1, 0.6f, 0.2f, 1) : osg::Vec4(0.8f, 0.9f, 1, 1));
+}
 
 }  // namespace osteon::viewer

@@ -24,6 +24,8 @@ class Hud {
 
   void showDistances(const collision::TimedReport& report);
   void showStatus(const std::string& status);
+  // The tracker's line (bottom right): what it is, connected or LOST, packets.
+  void showTracker(const std::string& line);
 
   // The table as text, one line per pair (also printed by `osteon view --screenshot`).
   static std::string distanceTable(const collision::ProximityReport& report, const std::vector<std::string>& names);
@@ -31,7 +33,7 @@ class Hud {
  private:
   std::vector<std::string> names_;
   osg::ref_ptr<osg::Camera> camera_;
-  osg::ref_ptr<osgText::Text> help_, table_, status_;
+  osg::ref_ptr<osgText::Text> help_, table_, status_, tracker_;
   bool help_visible_ = true;
   int width_ = 1, height_ = 1;
 };

@@ -56,6 +56,14 @@ osg::Matrixd toMatrix(const Pose& pose) {
                       t[1], t[2], 1);
 }
 
+Pose fromMatrix(const osg::Matrixd& m) {
+  Pose pose;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) pose.rotation[r][c] = m(c, r);
+  pose.translation_mm = {m(3, 0), m(3, 1), m(3, 2)};
+  return pose;
+}
+
 InteractiveScene::InteractiveScene(const std::vector<TriangleMesh>& bones) : root_(new osg::Group) {
   root_->setName("osteon-view");
   osg::ref_ptr<osg::Group> plain = osgbridge::makeBoneScene(bones);

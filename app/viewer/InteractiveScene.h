@@ -29,6 +29,7 @@ inline const osg::Vec4 kOverlapRed(1, 0, 0, 1);
 inline const osg::Vec4 kNearestLineColour(1, 1, 0, 1);
 
 osg::Matrixd toMatrix(const Pose& pose);
+Pose fromMatrix(const osg::Matrixd& matrix);  // its rotation part must be a rotation
 
 class InteractiveScene {
  public:

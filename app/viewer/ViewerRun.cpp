@@ -12,6 +12,8 @@
 #include "Hud.h"
 #include "InteractiveScene.h"
 #include "ScreenCapture.h"
+#include "StylusInteraction.h"
+#include "io/SceneFile.h"
 #include "common/Text.h"
 #include "device/NetworkTracker.h"
 #include "device/SimulatedTracker.h"
@@ -168,6 +170,12 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   if (physical_display) configureStereo(*camera, options.stereo, *display);
   viewer.setCameraManipulator(manipulator);
   viewer.addEventHandler(interaction);
+  osg::ref_ptr<StylusInteraction> stylus;
+  if (display->tracked()) {
+    stylus = new StylusInteraction(scene, *interaction, *display, hud);
+    root->addChild(stylus->cursor());
+    viewer.addEventHandler(stylus);
+  }
   viewer.addEventHandler(new osgViewer::WindowSizeHandler);
   viewer.realize();
   if (!viewer.isRealized()) return badInput("cannot start OpenGL rendering in the window");
@@ -178,6 +186,14 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
     return {};
   }
 
+  if (options.replay_s) {
+    constexpr double kStep = 1.0 / 60;
+    for (double t = 0; t <= *options.replay_s + kStep / 2; t += kStep) {
+      display->pollAt(t);
+      viewer.frame();
+    }
+    viewer.frame();  // the stylus reads the state the last frame polled
+  }
   auto report = interaction->waitForProximity();
   osg::ref_ptr<ScreenCapture> capture = new ScreenCapture;
   camera->setFinalDrawCallback(capture);
@@ -187,6 +203,11 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   if (!capture->captured()) return internalError("the rendered frame could not be read back");
   if (Status s = writeImage(*capture->image(), options.screenshot); !s) return s;
   info(Hud::distanceTable(report->report, names) + "wrote " + options.screenshot.string());
+  if (!options.write_scene.empty()) {
+    std::vector<io::BonePlacement> placements;
+    for (size_t b = 0; b < names.size(); ++b) placements.push_back({names[b], interaction->poses()[b]});
+    if (Status s = io::writeScene(placements, options.write_scene); !s) return s;
+  }
   return {};
 }
 

@@ -31,6 +31,8 @@ struct ViewerOptions {
   DisplayGeometry display;
   std::string tracker = "none";          // none, simulated:TIMELINE.json, dtrack:PORT, opentrack:PORT
   std::optional<double> tracker_time_s;  // poll the tracker at this time (headless timelines)
+  std::optional<double> replay_s;        // screenshot: first play the tracker from 0 to this time, 60 Hz
+  std::filesystem::path write_scene;     // screenshot: then save the bones' poses here
 };
 
 // The tracker a --tracker spec names, or null for "none". Errors name the spec.

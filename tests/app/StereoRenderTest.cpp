@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <regex>
 
 #include <osgDB/ReadFile>
 
@@ -127,6 +128,47 @@ TEST_F(StereoRender, MovingTheTrackedHeadShiftsNearAndFarAsTheOffAxisFrustumPred
   const double near_shift = h * (1 - kDistanceMm / (kDistanceMm - kDepthMm));  // −33 mm: against it
   EXPECT_NEAR(b.green_left - a.green_left, far_shift * px_per_mm, 3);
   EXPECT_NEAR(b.green_right - a.green_right, near_shift * px_per_mm, 4);
+}
+
+}  // namespace
+}  // namespace osteon
+
+namespace osteon {
+namespace {
+
+TEST(StylusReplay, TheStylusGrabsABoneWithTheBigButtonAndCarriesIt) {
+  OSTEON_REQUIRE_DISPLAY();
+  test::TempDir dir;
+  ASSERT_TRUE(io::writeLabelVolume(test::twoLabelBlocks(), dir / "blocks.seg.nrrd"));
+  // Display space: the scene's centre (28, 15, 15) LPS on the screen, so "left" sits at
+  // x = −13 mm. The stylus, 200 mm in front, points at it (−z), presses the big
+  // button, rises 30 mm (display y = LPS +z) and lets go.
+  const auto timeline = dir / "grab.timeline.json";
+  test::writeBytes(timeline, R"({"osteon_timeline": 1, "keys": [
+      {"t": 0.0, "stylus": {"position_mm": [-13, 0, 200]}, "big_button": 0},
+      {"t": 0.5, "stylus": {"position_mm": [-13, 0, 200]}, "big_button": 1},
+      {"t": 1.5, "stylus": {"position_mm": [-13, 30, 200]}, "big_button": 1},
+      {"t": 2.0, "stylus": {"position_mm": [-13, 30, 200]}, "big_button": 0}]})");
+  CommandResult r = osteon("view " + (dir / "blocks.seg.nrrd").string() + " --tracker simulated:" + timeline.string() +
+                           " --replay 2.2 --no-help --size 480x300 --screenshot " + (dir / "grab.png").string() +
+                           " --write-scene " + (dir / "after.scene.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto placed = io::readScene(dir / "after.scene.json");
+  ASSERT_TRUE(placed) << placed.error().message;
+  ASSERT_EQ(placed->size(), 2u);
+  const Vec3 moved = (*placed)[0].pose.translation_mm;
+  EXPECT_NEAR(moved[0], 0, 1e-3);
+  EXPECT_NEAR(moved[1], 0, 1e-3);
+  EXPECT_NEAR(moved[2], 30, 1e-3);  // carried up with the stylus
+  EXPECT_EQ((*placed)[0].pose.rotation, kIdentity3);
+  EXPECT_EQ((*placed)[1].pose.translation_mm, (Vec3{0, 0, 0}));  // the other box stayed
+  // The proximity report followed: 30 mm up, the 20 mm boxes no longer face each
+  // other across the 5.6 mm gap; edge to edge sqrt(5.6² + 10²) ≈ 11.5 mm, a little
+  // more where smoothing rounded the edges.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"(left - right\s+([0-9.]+) mm)"))) << r.output;
+  EXPECT_GT(std::stod(m[1]), 11.4) << r.output;
+  EXPECT_LT(std::stod(m[1]), 13.5) << r.output;
 }
 
 }  // namespace

@@ -1,0 +1,90 @@
+#include "StylusInteraction.h"
+
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/LineWidth>
+#include <osg/ShapeDrawable>
+#include <osgUtil/IntersectionVisitor>
+#include <osgUtil/LineSegmentIntersector>
+
+namespace osteon::viewer {
+namespace {
+
+constexpr double kRayLengthMm = 2000;
+
+osg::ref_ptr<osg::MatrixTransform> stylusModel() {
+  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+  // The body: 8 mm thick, 120 mm long, behind the tip (+z).
+  osg::ref_ptr<osg::ShapeDrawable> body = new osg::ShapeDrawable(new osg::Cylinder(osg::Vec3(0, 0, 60), 4, 120));
+  body->setColor(osg::Vec4(0.85f, 0.85f, 0.9f, 1));
+  geode->addDrawable(body);
+  osg::ref_ptr<osg::Geometry> ray = new osg::Geometry;
+  auto ends = new osg::Vec3Array(2);
+  (*ends)[1].set(0, 0, -static_cast<float>(kRayLengthMm));
+  ray->setVertexArray(ends);
+  auto colour = new osg::Vec4Array(1);
+  (*colour)[0].set(0.3f, 0.9f, 1, 1);
+  ray->setColorArray(colour, osg::Array::BIND_OVERALL);
+  ray->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, 2));
+  ray->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  ray->getOrCreateStateSet()->setAttributeAndModes(new osg::LineWidth(2));
+  geode->addDrawable(ray);
+  osg::ref_ptr<osg::MatrixTransform> cursor = new osg::MatrixTransform;
+  cursor->setName("stylus");
+  cursor->addChild(geode);
+  cursor->setNodeMask(0);  // shown once a stylus is tracked
+  return cursor;
+}
+
+}  // namespace
+
+StylusInteraction::StylusInteraction(InteractiveScene& scene, BoneInteraction& bones, HeadTrackedDisplay& display,
+                                     Hud& hud)
+    : scene_(scene), bones_(bones), display_(&display), hud_(hud), cursor_(stylusModel()) {}
+
+void StylusInteraction::update(const device::DeviceState& state, const osg::Matrixd& display_to_world) {
+  const bool tracked = state.connected && state.stylus;
+  cursor_->setNodeMask(tracked ? kOverlayMask : 0u);
+  if (!tracked) return;  // a lost stylus holds whatever it holds until it returns
+  const osg::Matrixd stylus = toMatrix(*state.stylus) * display_to_world;
+  cursor_->setMatrix(stylus);
+
+  const bool small_down = state.small_button;
+  if (small_down && !small_was_down_) bones_.selectNext();
+  small_was_down_ = small_down;
+
+  const bool big_held = state.big_button >= device::kBigButtonHeld;
+  if (big_held && !big_was_held_) {
+    const osg::Vec3d tip = stylus.getTrans();
+    const osg::Vec3d direction = osg::Matrixd::transform3x3(osg::Vec3d(0, 0, -1), stylus);
+    osg::ref_ptr<osgUtil::LineSegmentIntersector> ray =
+        new osgUtil::LineSegmentIntersector(osgUtil::Intersector::MODEL, tip, tip + direction * kRayLengthMm);
+    osgUtil::IntersectionVisitor visitor(ray.get());
+    visitor.setTraversalMask(kPickableMask);
+    scene_.root()->accept(visitor);
+    for (const auto& hit : ray->getIntersections())
+      if (auto bone = scene_.boneOf(hit.nodePath)) {
+        grabbed_ = bone;
+        grab_start_ = bones_.poses()[*bone];
+        grab_offset_ = toMatrix(grab_start_) * osg::Matrixd::inverse(stylus);
+        bones_.select(bone);
+        break;
+      }
+  } else if (big_held && grabbed_) {
+    bones_.placeBone(*grabbed_, fromMatrix(grab_offset_ * stylus));
+  } else if (!big_held && grabbed_) {
+    bones_.recordMove(*grabbed_, grab_start_);
+    grabbed_.reset();
+  }
+  big_was_held_ = big_held;
+}
+
+bool StylusInteraction::handle(const osgGA::GUIEventAdapter& event, osgGA::GUIActionAdapter&) {
+  if (event.getEventType() == osgGA::GUIEventAdapter::FRAME) {
+    update(display_->deviceState(), display_->displayToWorld());
+    hud_.showTracker(display_->trackerStatus());
+  }
+  return false;
+}
+
+}  // namespace osteon::viewer
