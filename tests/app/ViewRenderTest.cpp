@@ -130,6 +130,13 @@ TEST_F(ViewRender, BadRequestsExitWithOneLineAndWriteNothing) {
       {"view " + labels + " --select femur" + shot, "no bone named 'femur'"},
       {"view " + labels + " --size 12x5000" + shot, "--size"},
       {"view " + labels + " --view sideways" + shot, "unknown direction 'sideways'"},
+      {"view " + labels + " --stereo wobble" + shot, "--stereo: unknown mode 'wobble'"},
+      {"view " + labels + " --tracker dtrack:abc" + shot, "the port must be a number"},
+      {"view " + labels + " --tracker simulated:" + (dir / "none.timeline.json").string() + shot, "none.timeline.json"},
+      {"view " + labels + " --tracker carrier:1" + shot, "unknown tracker 'carrier:1'"},
+      {"view " + labels + " --ipd 10" + shot, "--ipd"},
+      {"view " + labels + " --screen 5x5" + shot, "--screen"},
+      {"view " + labels + " --replay 2", "go with --screenshot"},
   };
   for (const auto& [arguments, why] : cases) {
     CommandResult r = osteon("-q " + arguments);
