@@ -114,7 +114,7 @@ void addViewCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_option("--distance", options->distance_mm, "stereo / tracked: the untracked head's distance from the screen, mm")
       ->capture_default_str();
   command->add_option("--ipd", options->ipd_mm, "interpupillary distance, mm")->capture_default_str();
-  command->add_option("--tracker", options->tracker, "head tracker: none, simulated:TIMELINE.json, dtrack:PORT, opentrack:PORT")
+  command->add_option("--tracker", options->tracker, "tracker: none, desktop (the mouse is the stylus), simulated:TIMELINE.json, dtrack:PORT, opentrack:PORT")
       ->capture_default_str();
   command->add_option("--at", options->at_s, "poll the tracker at this time in seconds (screenshots of a timeline)");
   command->add_option("--replay", options->replay_s, "with --screenshot: play the tracker from 0 to this time first (60 Hz)");

@@ -43,5 +43,5 @@ set_tests_properties(OsgPlugin.OsgconvConvertsBonesAndReportsErrors PROPERTIES
                      ENVIRONMENT "OSTEON_CONFIG=${OSTEON_CONFIG_DIR}/osteon.yaml")
 osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp LIBS osteon_collision)
 osteon_test(viewer_tests SOURCES viewer/PoseHistoryTest.cpp viewer/BoneDragTest.cpp viewer/BonePickingTest.cpp
-            viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp LIBS osteon_viewer osteon_io)
+            viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp viewer/DesktopTrackerTest.cpp LIBS osteon_viewer osteon_io)
 osteon_test(device_tests SOURCES device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp LIBS osteon_device osteon_io)

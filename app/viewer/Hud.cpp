@@ -30,6 +30,7 @@ const std::string& viewerHelpText() {
       "  Ctrl+Z / Ctrl+Y     undo / redo\n"
       "  r / R               reset the selected bone / all bones\n"
       "  Ctrl+S / Ctrl+L     save / load the scene file (bone transforms)\n"
+      "  G (hold) / N        the stylus (--tracker desktop: the mouse): grab / next bone\n"
       "  Space               home camera     h  this help     Esc  quit";
   return text;
 }

@@ -12,6 +12,7 @@
 #include "Hud.h"
 #include "InteractiveScene.h"
 #include "ScreenCapture.h"
+#include "DesktopTracker.h"
 #include "StylusInteraction.h"
 #include "io/SceneFile.h"
 #include "common/Text.h"
@@ -71,10 +72,11 @@ Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const ViewerOptions& opt
 
 }  // namespace
 
-Expected<std::unique_ptr<device::TrackerDevice>> openTracker(const std::string& spec) {
+Expected<std::unique_ptr<device::TrackerDevice>> openTracker(const std::string& spec, const DisplayGeometry& display) {
   const size_t colon = spec.find(':');
   const std::string kind = toLower(spec.substr(0, colon)), arg = colon == std::string::npos ? "" : spec.substr(colon + 1);
   if (kind == "none") return std::unique_ptr<device::TrackerDevice>();
+  if (kind == "desktop") return std::unique_ptr<device::TrackerDevice>(new DesktopTracker(display));
   if (kind == "simulated") {
     auto keys = io::readTimeline(arg);
     if (!keys) return keys.error();
@@ -91,7 +93,7 @@ Expected<std::unique_ptr<device::TrackerDevice>> openTracker(const std::string& 
     if (!tracker) return tracker.error();
     return std::unique_ptr<device::TrackerDevice>(std::move(*tracker));
   }
-  return badInput("--tracker: unknown tracker '" + spec + "' (none, simulated:FILE, dtrack:PORT, opentrack:PORT)");
+  return badInput("--tracker: unknown tracker '" + spec + "' (none, desktop, simulated:FILE, dtrack:PORT, opentrack:PORT)");
 }
 
 Expected<ViewDirection> parseViewDirection(const std::string& name) {
@@ -116,8 +118,9 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
     if (!selected) return badInput("--select: no bone named '" + *options.select + "' here");
   }
 
-  auto tracker = openTracker(options.tracker);
+  auto tracker = openTracker(options.tracker, options.display);
   if (!tracker) return tracker.error();
+  auto* desktop = dynamic_cast<DesktopTracker*>(tracker->get());  // owned by the display below
   const bool physical_display = options.stereo != StereoMode::Mono || *tracker;
   osg::ref_ptr<HeadTrackedDisplay> display = new HeadTrackedDisplay(options.display, std::move(*tracker));
   if (options.tracker_time_s) display->pollAt(*options.tracker_time_s);
@@ -176,6 +179,7 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
     root->addChild(stylus->cursor());
     viewer.addEventHandler(stylus);
   }
+  if (desktop) viewer.addEventHandler(new DesktopTrackerInput(*desktop));
   viewer.addEventHandler(new osgViewer::WindowSizeHandler);
   viewer.realize();
   if (!viewer.isRealized()) return badInput("cannot start OpenGL rendering in the window");

@@ -29,14 +29,14 @@ struct ViewerOptions {
   // perspective; otherwise the display is life size on a screen of this geometry.
   StereoMode stereo = StereoMode::Mono;
   DisplayGeometry display;
-  std::string tracker = "none";          // none, simulated:TIMELINE.json, dtrack:PORT, opentrack:PORT
+  std::string tracker = "none";          // none, desktop, simulated:TIMELINE.json, dtrack:PORT, opentrack:PORT
   std::optional<double> tracker_time_s;  // poll the tracker at this time (headless timelines)
   std::optional<double> replay_s;        // screenshot: first play the tracker from 0 to this time, 60 Hz
   std::filesystem::path write_scene;     // screenshot: then save the bones' poses here
 };
 
 // The tracker a --tracker spec names, or null for "none". Errors name the spec.
-Expected<std::unique_ptr<device::TrackerDevice>> openTracker(const std::string& spec);
+Expected<std::unique_ptr<device::TrackerDevice>> openTracker(const std::string& spec, const DisplayGeometry& display);
 
 // `info` receives lines for the user (timings, the distance table of a screenshot).
 Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& options,

@@ -1,0 +1,69 @@
+#include <gtest/gtest.h>
+
+#include "DesktopTracker.h"
+#include "ViewerFixtures.h"
+
+namespace osteon::viewer {
+namespace {
+
+using osgGA::GUIEventAdapter;
+
+DisplayGeometry monitor() {
+  DisplayGeometry g;
+  g.screen_width_mm = 520;
+  g.screen_height_mm = 320;
+  g.viewing_distance_mm = 600;
+  return g;
+}
+
+TEST(DesktopTracker, TheStylusTipStaysUnderTheCursorSeenFromTheHead) {
+  DesktopTracker tracker(monitor(), 100);
+  tracker.moveTo(0.5, -0.25);
+  const device::DeviceState s = tracker.poll(3.0);
+  ASSERT_TRUE(s.connected);
+  ASSERT_TRUE(s.stylus && s.head);
+  EXPECT_EQ(s.head->translation_mm, (Vec3{0, 0, 600}));
+  const Vec3 tip = s.stylus->translation_mm;
+  EXPECT_EQ(tip[2], 100);
+  // The ray from the head through the tip meets the screen (z = 0) at the cursor:
+  // x = 0.5 · 260 mm, y = −0.25 · 160 mm.
+  const Vec3 head = s.head->translation_mm, d = tip - head;
+  const double k = -head[2] / d[2];
+  EXPECT_NEAR(head[0] + k * d[0], 130, 1e-9);
+  EXPECT_NEAR(head[1] + k * d[1], -40, 1e-9);
+  EXPECT_EQ(s.stylus->rotation, kIdentity3);  // pointing into the screen (−z)
+}
+
+TEST(DesktopTracker, KeysAreTheButtonsAndAltWheelMovesTheStylusInDepth) {
+  DesktopTracker tracker(monitor(), 100);
+  DesktopTrackerInput input(tracker);
+  test::NoAction action;
+  auto key = [&](int k, bool down) {
+    auto e = test::keyEvent(k);
+    if (!down) e->setEventType(GUIEventAdapter::KEYUP);
+    return input.handle(*e, action);
+  };
+  EXPECT_TRUE(key('g', true));
+  EXPECT_EQ(tracker.poll(0).big_button, 1.0);
+  EXPECT_TRUE(key('n', true));
+  EXPECT_TRUE(tracker.poll(0).small_button);
+  key('g', false);
+  key('n', false);
+  EXPECT_EQ(tracker.poll(0).big_button, 0.0);
+  EXPECT_FALSE(tracker.poll(0).small_button);
+  EXPECT_FALSE(key('x', true));  // not ours: the viewer's other handlers get it
+
+  osg::ref_ptr<GUIEventAdapter> wheel = new GUIEventAdapter;
+  wheel->setEventType(GUIEventAdapter::SCROLL);
+  wheel->setScrollingMotion(GUIEventAdapter::SCROLL_UP);
+  wheel->setModKeyMask(GUIEventAdapter::MODKEY_LEFT_ALT);
+  EXPECT_TRUE(input.handle(*wheel, action));
+  EXPECT_EQ(tracker.poll(0).stylus->translation_mm[2], 110);
+  EXPECT_FALSE(input.handle(*test::mouseEvent(GUIEventAdapter::MOVE, -1, 1), action));  // the camera may use it too
+  const Vec3 corner = tracker.poll(0).stylus->translation_mm;
+  EXPECT_NEAR(corner[0], -260.0 * 490 / 600, 1e-9);
+  EXPECT_NEAR(corner[1], 160.0 * 490 / 600, 1e-9);
+}
+
+}  // namespace
+}  // namespace osteon::viewer
