@@ -15,6 +15,9 @@ struct Pick {
   Vec3 point_world{0, 0, 0};  // where the ray first meets the bone, LPS mm
 };
 
+// The nearest bone the segment from `from` to `to` (world, mm) meets, if any.
+std::optional<Pick> pickAlongSegment(const InteractiveScene& scene, const Vec3& from, const Vec3& to);
+
 // Through `camera`'s view and projection; x, y are normalised device
 // coordinates. The nearest bone hit, if any.
 std::optional<Pick> pickBone(osg::Camera& camera, const InteractiveScene& scene, double x_ndc, double y_ndc);

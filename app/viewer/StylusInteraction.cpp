@@ -4,8 +4,8 @@
 #include <osg/Geometry>
 #include <osg/LineWidth>
 #include <osg/ShapeDrawable>
-#include <osgUtil/IntersectionVisitor>
-#include <osgUtil/LineSegmentIntersector>
+
+#include "BonePicking.h"
 
 namespace osteon::viewer {
 namespace {
@@ -56,20 +56,13 @@ void StylusInteraction::update(const device::DeviceState& state, const osg::Matr
   const bool big_held = state.big_button >= device::kBigButtonHeld;
   if (big_held && !big_was_held_) {
     const osg::Vec3d tip = stylus.getTrans();
-    const osg::Vec3d direction = osg::Matrixd::transform3x3(osg::Vec3d(0, 0, -1), stylus);
-    osg::ref_ptr<osgUtil::LineSegmentIntersector> ray =
-        new osgUtil::LineSegmentIntersector(osgUtil::Intersector::MODEL, tip, tip + direction * kRayLengthMm);
-    osgUtil::IntersectionVisitor visitor(ray.get());
-    visitor.setTraversalMask(kPickableMask);
-    scene_.root()->accept(visitor);
-    for (const auto& hit : ray->getIntersections())
-      if (auto bone = scene_.boneOf(hit.nodePath)) {
-        grabbed_ = bone;
-        grab_start_ = bones_.poses()[*bone];
-        grab_offset_ = toMatrix(grab_start_) * osg::Matrixd::inverse(stylus);
-        bones_.select(bone);
-        break;
-      }
+    const osg::Vec3d end = tip + osg::Matrixd::transform3x3(osg::Vec3d(0, 0, -1), stylus) * kRayLengthMm;
+    if (auto pick = pickAlongSegment(scene_, {tip.x(), tip.y(), tip.z()}, {end.x(), end.y(), end.z()})) {
+      grabbed_ = pick->bone;
+      grab_start_ = bones_.poses()[pick->bone];
+      grab_offset_ = toMatrix(grab_start_) * osg::Matrixd::inverse(stylus);
+      bones_.select(pick->bone);
+    }
   } else if (big_held && grabbed_) {
     bones_.placeBone(*grabbed_, fromMatrix(grab_offset_ * stylus));
   } else if (!big_held && grabbed_) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/Text.h"
+
 
 namespace osteon::device {
 namespace {
@@ -63,7 +65,7 @@ DeviceState SimulatedTracker::poll(double now_s) {
 
 std::string SimulatedTracker::describe() const {
   return "simulated tracker: " + std::to_string(keys_.size()) + " keys over " +
-         std::to_string(keys_.empty() ? 0.0 : keys_.back().t_s) + " s";
+         formatNumber(keys_.empty() ? 0.0 : keys_.back().t_s) + " s";
 }
 
 

@@ -1,6 +1,5 @@
 #include "io/SceneFile.h"
 
-#include <cmath>
 #include <set>
 
 #include <nlohmann/json.hpp>
