@@ -27,7 +27,8 @@ step osgb     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format osgb
 step report   report "$out/knee.nrrd" "$out/knee-bones.seg.nrrd" -o "$out/report.md" --json "$out/report.json"
 
 # The viewer, headless: one screenshot as segmented, one with the patella pushed
-# 1.5 mm into the femur (overlapping triangles red, distances table on screen).
+# 1.5 mm into the femur (overlapping triangles red, distances table on screen), one
+# of the CAVE's walls.
 if [[ -z "${DISPLAY:-}" ]]; then osteon="xvfb-run -a -s '-screen 0 1280x1024x24' build/app/osteon"; fi
 cat > "$out/knee-contact.scene.json" <<'JSON'
 {"osteon_scene": 1, "frame": "LPS", "units": "mm",
@@ -37,6 +38,10 @@ view() { local name=$1; shift; echo "== $name: osteon $*"; local t0=$EPOCHREALTI
 view view     view "$out/knee-bones.seg.nrrd" --select femur --screenshot "$out/knee-view.png"
 view contact  view "$out/meshes" --scene "$out/knee-contact.scene.json" --select patella --view right --no-help \
                    --screenshot "$out/knee-contact.png"
+# The shipped four-wall CAVE config, its walls side by side in one small window, in
+# anaglyph, the head at rest (no tracker): what each wall's projector would show.
+view cave     view "$out/meshes" --display config/displays/cave.yaml --size 2000x375 --stereo anaglyph --tracker none \
+                   --no-help --screenshot "$out/knee-cave.png"
 
 echo "== summary: files in $out"
 (cd "$out" && find . -type f | sort | xargs ls -l) | awk '{printf "   %-32s %10d bytes\n", $9, $5}'

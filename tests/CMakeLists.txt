@@ -21,12 +21,15 @@ osteon_test(common_tests SOURCES common/VolumeTest.cpp common/TextTest.cpp commo
             LIBS osteon_common)
 osteon_test(config_tests SOURCES config/ParameterRegistryTest.cpp LIBS osteon_config)
 osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp
-            io/MarkupsJsonTest.cpp io/RealCtTest.cpp io/SceneFileTest.cpp io/TimelineFileTest.cpp LIBS osteon_io)
+            io/MarkupsJsonTest.cpp io/RealCtTest.cpp io/SceneFileTest.cpp io/TimelineFileTest.cpp io/DisplayConfigFileTest.cpp
+            LIBS osteon_io)
+target_compile_definitions(io_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
 osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp
-            app/ViewRenderTest.cpp app/StereoRenderTest.cpp LIBS osteon_cli)
+            app/ViewRenderTest.cpp app/StereoRenderTest.cpp app/CaveRenderTest.cpp LIBS osteon_cli)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
-                                             OSTEON_CONFIG_FILE="${OSTEON_CONFIG_DIR}/osteon.yaml")
+                                             OSTEON_CONFIG_FILE="${OSTEON_CONFIG_DIR}/osteon.yaml"
+                                             OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
 add_dependencies(app_tests osteon)
 osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmentation/SeedSearchTest.cpp
             segmentation/SeedPropagationTest.cpp segmentation/ContoursTest.cpp segmentation/ContourFillingTest.cpp
@@ -43,5 +46,7 @@ set_tests_properties(OsgPlugin.OsgconvConvertsBonesAndReportsErrors PROPERTIES
                      ENVIRONMENT "OSTEON_CONFIG=${OSTEON_CONFIG_DIR}/osteon.yaml")
 osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp LIBS osteon_collision)
 osteon_test(viewer_tests SOURCES viewer/PoseHistoryTest.cpp viewer/BoneDragTest.cpp viewer/BonePickingTest.cpp
-            viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp viewer/DesktopTrackerTest.cpp LIBS osteon_viewer osteon_io)
+            viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp viewer/DesktopTrackerTest.cpp
+            viewer/HeadTrackedDisplayTest.cpp LIBS osteon_viewer osteon_io)
+target_compile_definitions(viewer_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
 osteon_test(device_tests SOURCES device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp LIBS osteon_device osteon_io)

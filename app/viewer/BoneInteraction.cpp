@@ -35,7 +35,8 @@ BoneInteraction::BoneInteraction(InteractiveScene& scene, Hud& hud, collision::P
 }
 
 CameraFrame BoneInteraction::cameraFrame() const {
-  return {camera_->getViewMatrix(), camera_->getProjectionMatrix()};
+  const osg::Camera& camera = drag_camera_ ? *drag_camera_ : *camera_;
+  return {camera.getViewMatrix(), camera.getProjectionMatrix()};
 }
 
 Vec3 BoneInteraction::centreWorld(size_t bone) const { return poses_[bone].apply(scene_.localCentre(bone)); }
@@ -176,8 +177,24 @@ void BoneInteraction::refreshStatus() {
   hud_.showStatus(status);
 }
 
+BoneInteraction::Pointer BoneInteraction::pointerOf(const GUIEventAdapter& event, const osg::Camera* on) const {
+  // osgViewer lists the window, then the camera under the mouse, then (for a slave)
+  // the master camera with the mouse carried over into its coordinates.
+  std::optional<Pointer> under;
+  for (unsigned i = 0; i < event.getNumPointerData(); ++i) {
+    const osgGA::PointerData* data = event.getPointerData(i);
+    auto* camera = dynamic_cast<osg::Camera*>(data->object.get());
+    if (!camera) continue;
+    const Pointer pointer{camera, data->getXnormalized(), data->getYnormalized()};
+    if (camera == on) return pointer;
+    if (!under) under = pointer;
+  }
+  return under ? *under : Pointer{camera_.get(), event.getXnormalized(), event.getYnormalized()};
+}
+
 bool BoneInteraction::startDrag(Drag mode, const GUIEventAdapter& event) {
-  const auto pick = pickBone(*camera_, scene_, event.getXnormalized(), event.getYnormalized());
+  const Pointer pointer = pointerOf(event);
+  const auto pick = pickBone(*pointer.camera, scene_, pointer.x, pointer.y);
   if (pick) {
     if (selected_ != pick->bone) select(pick->bone);
     drag_anchor_ = pick->point_world;
@@ -187,9 +204,10 @@ bool BoneInteraction::startDrag(Drag mode, const GUIEventAdapter& event) {
     return false;  // nothing to move: the camera may have the event
   }
   drag_ = mode;
+  drag_camera_ = pointer.camera;
   drag_start_pose_ = poses_[*selected_];
-  press_x_ = event.getXnormalized();
-  press_y_ = last_y_ = event.getYnormalized();
+  press_x_ = pointer.x;
+  press_y_ = last_y_ = pointer.y;
   return true;
 }
 
@@ -238,14 +256,17 @@ bool BoneInteraction::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapt
       update();
       return false;
     case GUIEventAdapter::RESIZE:
-      hud_.resize(event.getWindowWidth(), event.getWindowHeight());
+      // The overlay covers the first screen, which may be a part of its window.
+      if (const osg::Viewport* v = camera_->getViewport())
+        hud_.resize(static_cast<int>(v->width()), static_cast<int>(v->height()));
       return false;
     case GUIEventAdapter::PUSH: {
       const bool left = event.getButton() == GUIEventAdapter::LEFT_MOUSE_BUTTON;
       const bool right = event.getButton() == GUIEventAdapter::RIGHT_MOUSE_BUTTON;
       pressed_plain_ = left && !ctrlHeld(event) && !shiftHeld(event);
-      press_x_ = event.getXnormalized();
-      press_y_ = event.getYnormalized();
+      const Pointer pointer = pointerOf(event);
+      press_x_ = pointer.x;
+      press_y_ = pointer.y;
       if (left && ctrlHeld(event)) return startDrag(Drag::InViewPlane, event);
       if (left && shiftHeld(event)) return startDrag(Drag::Rotate, event);
       if (right && ctrlHeld(event)) return startDrag(Drag::AlongView, event);
@@ -253,7 +274,8 @@ bool BoneInteraction::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapt
     }
     case GUIEventAdapter::DRAG: {
       if (drag_ == Drag::None || !selected_) return false;
-      const double x = event.getXnormalized(), y = event.getYnormalized();
+      const Pointer pointer = pointerOf(event, drag_camera_.get());
+      const double x = pointer.x, y = pointer.y;
       const CameraFrame camera = cameraFrame();
       Pose to = drag_start_pose_;
       if (drag_ == Drag::InViewPlane) {
@@ -274,11 +296,11 @@ bool BoneInteraction::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapt
         if (selected_) recordMove(*selected_, drag_start_pose_);
         return true;
       }
-      const bool click = pressed_plain_ && std::hypot(event.getXnormalized() - press_x_,
-                                                      event.getYnormalized() - press_y_) < kClickTolerance;
+      const Pointer pointer = pointerOf(event);
+      const bool click = pressed_plain_ && std::hypot(pointer.x - press_x_, pointer.y - press_y_) < kClickTolerance;
       pressed_plain_ = false;
       if (click) {
-        const auto pick = pickBone(*camera_, scene_, event.getXnormalized(), event.getYnormalized());
+        const auto pick = pickBone(*pointer.camera, scene_, pointer.x, pointer.y);
         select(pick ? std::optional<size_t>(pick->bone) : std::nullopt);
       }
       return false;

@@ -25,7 +25,9 @@ namespace osteon::viewer {
 class BoneInteraction : public osgGA::GUIEventHandler {
  public:
   // `camera` is the one the user looks through (its matrices drive picking and
-  // dragging); `scene_file` is where Ctrl+S saves and Ctrl+L loads.
+  // dragging); with several screens, the mouse works through the camera of the
+  // screen it is on (the event's pointer data), else through this one.
+  // `scene_file` is where Ctrl+S saves and Ctrl+L loads.
   BoneInteraction(InteractiveScene& scene, Hud& hud, collision::ProximityWorker& worker, osg::Camera& camera,
                   std::filesystem::path scene_file);
 
@@ -60,7 +62,14 @@ class BoneInteraction : public osgGA::GUIEventHandler {
  private:
   enum class Drag { None, InViewPlane, AlongView, Rotate };
 
-  CameraFrame cameraFrame() const;
+  // The camera under the mouse (or `on`, when the event lists it) and the mouse in
+  // its normalised coordinates; events without pointer data: camera_.
+  struct Pointer {
+    osg::Camera* camera;
+    double x, y;
+  };
+  Pointer pointerOf(const osgGA::GUIEventAdapter& event, const osg::Camera* on = nullptr) const;
+  CameraFrame cameraFrame() const;  // of the camera the current or last drag started on
   Vec3 centreWorld(size_t bone) const;
   void setPose(size_t bone, const Pose& pose);
   void move(const Pose& to);  // the selected bone, as one step
@@ -73,6 +82,7 @@ class BoneInteraction : public osgGA::GUIEventHandler {
   Hud& hud_;
   collision::ProximityWorker& worker_;
   osg::ref_ptr<osg::Camera> camera_;
+  osg::ref_ptr<osg::Camera> drag_camera_;
   std::filesystem::path scene_file_;
   std::vector<Pose> poses_;
   std::optional<size_t> selected_;

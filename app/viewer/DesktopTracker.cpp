@@ -11,10 +11,10 @@ constexpr double kWheelStepMm = 10;
 
 }  // namespace
 
-DesktopTracker::DesktopTracker(const DisplayGeometry& geometry, double depth_mm)
-    : geometry_(geometry), depth_mm_(depth_mm) {
+DesktopTracker::DesktopTracker(const device::DisplayConfig& display)
+    : screen_(display.screens.front().corners), head_mm_(display.head_mm), depth_mm_(display.tracker.stylus_depth_mm) {
   state_.connected = true;
-  state_.head = Pose{kIdentity3, {0, 0, geometry.viewing_distance_mm}};
+  state_.head = Pose{kIdentity3, head_mm_};
 }
 
 device::DeviceState DesktopTracker::poll(double now_s) {
@@ -22,9 +22,13 @@ device::DeviceState DesktopTracker::poll(double now_s) {
   state_.time_s = now_s;
   // Where the ray from the head through the cursor's point on the screen meets the
   // stylus plane: the tip stays under the cursor from the viewer's eye.
-  const double sx = x_ndc_ * geometry_.screen_width_mm / 2, sy = y_ndc_ * geometry_.screen_height_mm / 2;
-  const double shrink = (geometry_.viewing_distance_mm - depth_mm_) / geometry_.viewing_distance_mm;
-  state_.stylus = Pose{kIdentity3, {sx * shrink, sy * shrink, depth_mm_}};
+  const Vec3 right = screen_.lower_right - screen_.lower_left, up = screen_.upper_left - screen_.lower_left;
+  const Vec3 on_screen = screen_.lower_left + (x_ndc_ + 1) / 2 * right + (y_ndc_ + 1) / 2 * up;
+  const double distance = device::distanceToScreen(screen_, head_mm_);
+  const Vec3 tip = head_mm_ + ((distance - depth_mm_) / distance) * (on_screen - head_mm_);
+  // Columns: the screen's right, up and normal, so the stylus's −z points into it.
+  const Vec3 x = normalized(right), y = normalized(up), z = cross(x, y);
+  state_.stylus = Pose{Mat3{Vec3{x[0], y[0], z[0]}, Vec3{x[1], y[1], z[1]}, Vec3{x[2], y[2], z[2]}}, tip};
   return state_;
 }
 
@@ -46,7 +50,8 @@ void DesktopTracker::setSmallButton(bool down) {
 
 void DesktopTracker::changeDepth(double mm) {
   std::lock_guard<std::mutex> lock(mutex_);
-  depth_mm_ = std::clamp(depth_mm_ + mm, -geometry_.viewing_distance_mm, geometry_.viewing_distance_mm * 0.9);
+  const double distance = device::distanceToScreen(screen_, head_mm_);
+  depth_mm_ = std::clamp(depth_mm_ + mm, -distance, distance * 0.9);
 }
 
 bool DesktopTrackerInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter&) {

@@ -1,9 +1,9 @@
 #pragma once
 // The desktop back-end: the mouse and keys stand in for the stylus when there is
-// no tracker. The stylus tip follows the cursor on a plane `depth_mm` in front of
-// the screen, pointing into it; holding G is the big button (full pressure), N the
-// small button; Alt + wheel moves the plane nearer or further. The head stays at
-// the display's viewing position.
+// no tracker. The stylus tip follows the cursor on a plane `stylus_depth_mm` in
+// front of the first screen, pointing into it; holding G is the big button (full
+// pressure), N the small button; Alt + wheel moves the plane nearer or further.
+// The head stays at the config's head_mm.
 
 #include <mutex>
 
@@ -15,18 +15,19 @@ namespace osteon::viewer {
 
 class DesktopTracker : public device::TrackerDevice {
  public:
-  DesktopTracker(const DisplayGeometry& geometry, double depth_mm = 100);
+  explicit DesktopTracker(const device::DisplayConfig& display);
   device::DeviceState poll(double now_s) override;
   std::string describe() const override { return "desktop stylus (mouse; hold G to grab, N: next bone)"; }
 
-  // The cursor in normalised device coordinates of a window showing the whole screen.
+  // The cursor in normalised device coordinates of the first screen's viewport.
   void moveTo(double x_ndc, double y_ndc);
   void setBigButton(bool held);
   void setSmallButton(bool down);
   void changeDepth(double mm);
 
  private:
-  DisplayGeometry geometry_;
+  device::ScreenRect screen_;
+  Vec3 head_mm_;
   mutable std::mutex mutex_;
   device::DeviceState state_;
   double x_ndc_ = 0, y_ndc_ = 0, depth_mm_;

@@ -1,78 +1,94 @@
 #include "HeadTrackedDisplay.h"
 
+#include <algorithm>
+
 #include <osg/DisplaySettings>
 #include <osg/View>
+#include <osgUtil/SceneView>
 #include <osgViewer/Renderer>
 
-#include "common/Text.h"
 #include "device/OffAxisProjection.h"
 
 namespace osteon::viewer {
 namespace {
 
 constexpr double kNearMm = 20;
-constexpr double kFarFactor = 20;  // far plane at this many viewing distances
+constexpr double kFarFactor = 20;  // far plane at this many times the furthest screen or scene distance
 
 struct StereoMatrices : osgUtil::SceneView::ComputeStereoMatricesCallback {
-  explicit StereoMatrices(HeadTrackedDisplay& d) : display(&d) {}
-  osg::Matrixd computeLeftEyeProjection(const osg::Matrixd&) const override { return display->eyeProjection(-1); }
-  osg::Matrixd computeLeftEyeView(const osg::Matrixd&) const override { return display->eyeView(-1); }
-  osg::Matrixd computeRightEyeProjection(const osg::Matrixd&) const override { return display->eyeProjection(1); }
-  osg::Matrixd computeRightEyeView(const osg::Matrixd&) const override { return display->eyeView(1); }
+  StereoMatrices(HeadTrackedDisplay& d, size_t s) : display(&d), screen(s) {}
+  osg::Matrixd computeLeftEyeProjection(const osg::Matrixd&) const override { return display->eyeProjection(screen, -1); }
+  osg::Matrixd computeLeftEyeView(const osg::Matrixd&) const override { return display->eyeView(screen, -1); }
+  osg::Matrixd computeRightEyeProjection(const osg::Matrixd&) const override { return display->eyeProjection(screen, 1); }
+  osg::Matrixd computeRightEyeView(const osg::Matrixd&) const override { return display->eyeView(screen, 1); }
   osg::ref_ptr<HeadTrackedDisplay> display;
+  size_t screen;
 };
+
+osg::DisplaySettings::StereoMode osgStereoMode(StereoMode mode) {
+  switch (mode) {
+    case StereoMode::QuadBuffer: return osg::DisplaySettings::QUAD_BUFFER;
+    case StereoMode::SideBySide: return osg::DisplaySettings::HORIZONTAL_SPLIT;
+    case StereoMode::TopBottom: return osg::DisplaySettings::VERTICAL_SPLIT;
+    case StereoMode::RowInterleaved: return osg::DisplaySettings::HORIZONTAL_INTERLACE;
+    case StereoMode::ColumnInterleaved: return osg::DisplaySettings::VERTICAL_INTERLACE;
+    case StereoMode::Checkerboard: return osg::DisplaySettings::CHECKERBOARD;
+    case StereoMode::Mono:
+    case StereoMode::Anaglyph: break;
+  }
+  return osg::DisplaySettings::ANAGLYPHIC;
+}
 
 }  // namespace
 
-Expected<StereoMode> parseStereoMode(const std::string& name) {
-  const std::string n = toLower(name);
-  if (n == "mono" || n == "off") return StereoMode::Mono;
-  if (n == "quad-buffer" || n == "quad") return StereoMode::QuadBuffer;
-  if (n == "anaglyph") return StereoMode::Anaglyph;
-  if (n == "side-by-side") return StereoMode::SideBySide;
-  if (n == "top-bottom") return StereoMode::TopBottom;
-  if (n == "row-interleaved") return StereoMode::RowInterleaved;
-  if (n == "column-interleaved") return StereoMode::ColumnInterleaved;
-  if (n == "checkerboard") return StereoMode::Checkerboard;
-  return badInput(std::string("--stereo: unknown mode '") + name + "' (" + stereoModeNames() + ")");
+HeadTrackedDisplay::HeadTrackedDisplay(device::DisplayConfig config, std::unique_ptr<device::TrackerDevice> tracker)
+    : config_(std::move(config)), tracker_(std::move(tracker)) {
+  head_.translation_mm = config_.head_mm;
+  double furthest = config_.sceneDistance();
+  for (const device::ScreenConfig& s : config_.screens)
+    furthest = std::max(furthest, device::distanceToScreen(s.corners, config_.head_mm));
+  far_mm_ = kFarFactor * furthest;
 }
 
-const char* stereoModeNames() {
-  return "mono, quad-buffer, anaglyph, side-by-side, top-bottom, row-interleaved, column-interleaved, checkerboard";
-}
-
-HeadTrackedDisplay::HeadTrackedDisplay(const DisplayGeometry& geometry, std::unique_ptr<device::TrackerDevice> tracker)
-    : geometry_(geometry), tracker_(std::move(tracker)) {
-  head_.translation_mm = {0, 0, geometry.viewing_distance_mm};
-}
-
-void HeadTrackedDisplay::updateCamera(osg::Camera& camera, const osg::Matrixd& trackball_view, double time_s) {
+void HeadTrackedDisplay::update(const osg::Matrixd& trackball_view, double time_s) {
   if (tracker_) {
     state_ = tracker_->poll(has_fixed_time_ ? fixed_time_s_ : time_s);
-    if (state_.connected && state_.head && state_.head->translation_mm[2] > 1) head_ = *state_.head;
+    // A head behind any screen (a glitch, a body swap) would turn its frustum inside out.
+    if (state_.connected && state_.head) {
+      bool in_front = true;
+      for (const device::ScreenConfig& s : config_.screens)
+        in_front = in_front && device::distanceToScreen(s.corners, state_.head->translation_mm) > 1;
+      if (in_front) head_ = *state_.head;
+    }
   }
-  // The trackball's eye sits at the viewing position: display = its eye space moved
-  // back by the viewing distance (row vectors: the translation comes last).
-  world_to_display_ = trackball_view * osg::Matrixd::translate(0, 0, geometry_.viewing_distance_mm);
-  camera.setViewMatrix(viewFrom(head_.translation_mm));
-  camera.setProjectionMatrix(projectionFrom(head_.translation_mm));
+  // The trackball's eye is the un-tracked head looking along −z: display = its eye
+  // space moved to head_mm (row vectors: the translation comes last).
+  const Vec3& h = config_.head_mm;
+  world_to_display_ = trackball_view * osg::Matrixd::translate(h[0], h[1], h[2]);
+}
+
+void HeadTrackedDisplay::applyTo(osg::Camera& camera, size_t screen) const {
+  camera.setViewMatrix(eyeView(screen, 0));
+  camera.setProjectionMatrix(eyeProjection(screen, 0));
 }
 
 Vec3 HeadTrackedDisplay::eye(int which) const {
-  const device::EyePair eyes = device::eyesOf(head_.translation_mm, head_.rotation, geometry_.interpupillary_mm);
+  if (which == 0) return head_.translation_mm;
+  const device::EyePair eyes = device::eyesOf(head_.translation_mm, head_.rotation, config_.interpupillary_mm);
   return which < 0 ? eyes.left_mm : eyes.right_mm;
 }
 
-osg::Matrixd HeadTrackedDisplay::viewFrom(const Vec3& e) const {
-  // The screen faces +z in display space, so each eye looks along −z, unrotated.
-  return world_to_display_ * osg::Matrixd::translate(-e[0], -e[1], -e[2]);
+osg::Matrixd HeadTrackedDisplay::eyeView(size_t screen, int which) const {
+  const Vec3 e = eye(which);
+  const Mat3 r = device::offAxisView(config_.screens[screen].corners, e, kNearMm, far_mm_).rotation;
+  // Eye space = r · (p − e); as a row-vector matrix that is r transposed.
+  const osg::Matrixd rotate(r[0][0], r[1][0], r[2][0], 0, r[0][1], r[1][1], r[2][1], 0, r[0][2], r[1][2], r[2][2], 0, 0,
+                            0, 0, 1);
+  return world_to_display_ * osg::Matrixd::translate(-e[0], -e[1], -e[2]) * rotate;
 }
 
-osg::Matrixd HeadTrackedDisplay::projectionFrom(const Vec3& e) const {
-  const double w = geometry_.screen_width_mm / 2, h = geometry_.screen_height_mm / 2;
-  const device::ScreenRect screen{{-w, -h, 0}, {w, -h, 0}, {-w, h, 0}};
-  const device::Frustum f =
-      device::offAxisView(screen, e, kNearMm, kFarFactor * geometry_.viewing_distance_mm).frustum;
+osg::Matrixd HeadTrackedDisplay::eyeProjection(size_t screen, int which) const {
+  const device::Frustum f = device::offAxisView(config_.screens[screen].corners, eye(which), kNearMm, far_mm_).frustum;
   return osg::Matrixd::frustum(f.left, f.right, f.bottom, f.top, f.near_mm, f.far_mm);
 }
 
@@ -84,40 +100,34 @@ std::string HeadTrackedDisplay::trackerStatus() const {
   return line;
 }
 
-osg::Matrixd HeadTrackedDisplay::eyeView(int which) const { return viewFrom(eye(which)); }
-osg::Matrixd HeadTrackedDisplay::eyeProjection(int which) const { return projectionFrom(eye(which)); }
-
 void HeadTrackedManipulator::updateCamera(osg::Camera& camera) {
   const osg::View* view = camera.getView();
   const double t = view && view->getFrameStamp() ? view->getFrameStamp()->getReferenceTime() : 0;
-  display_->updateCamera(camera, getInverseMatrix(), t);
+  display_->update(getInverseMatrix(), t);
+  display_->applyTo(camera, 0);
 }
 
-void configureStereo(osg::Camera& camera, StereoMode mode, HeadTrackedDisplay& display) {
-  osg::ref_ptr<osg::DisplaySettings> ds = new osg::DisplaySettings(*osg::DisplaySettings::instance());
-  ds->setStereo(mode != StereoMode::Mono);
-  ds->setEyeSeparation(static_cast<float>(display.geometry().interpupillary_mm));
-  ds->setScreenWidth(static_cast<float>(display.geometry().screen_width_mm));
-  ds->setScreenHeight(static_cast<float>(display.geometry().screen_height_mm));
-  ds->setScreenDistance(static_cast<float>(display.geometry().viewing_distance_mm));
+void configureStereo(osg::Camera& camera, HeadTrackedDisplay& display, size_t screen) {
+  const device::DisplayConfig& config = display.config();
+  // The process-wide settings, not a copy on the camera or view: a copy hides the
+  // nested overlay camera (the text), even in mono. One viewer runs per process.
+  osg::DisplaySettings* ds = osg::DisplaySettings::instance().get();
+  ds->setStereo(config.stereo != StereoMode::Mono);
+  ds->setStereoMode(osgStereoMode(config.stereo));
+  // OSG's own stereo maths is replaced by StereoMatrices; these only keep its
+  // fusion settings sane, from the first screen.
+  const device::ScreenRect& first = config.screens.front().corners;
+  ds->setEyeSeparation(static_cast<float>(config.interpupillary_mm));
+  ds->setScreenWidth(static_cast<float>(norm(first.lower_right - first.lower_left)));
+  ds->setScreenHeight(static_cast<float>(norm(first.upper_left - first.lower_left)));
+  ds->setScreenDistance(static_cast<float>(device::distanceToScreen(first, config.head_mm)));
   ds->setUseSceneViewForStereoHint(true);
-  switch (mode) {
-    case StereoMode::Mono: break;
-    case StereoMode::QuadBuffer: ds->setStereoMode(osg::DisplaySettings::QUAD_BUFFER); break;
-    case StereoMode::Anaglyph: ds->setStereoMode(osg::DisplaySettings::ANAGLYPHIC); break;
-    case StereoMode::SideBySide: ds->setStereoMode(osg::DisplaySettings::HORIZONTAL_SPLIT); break;
-    case StereoMode::TopBottom: ds->setStereoMode(osg::DisplaySettings::VERTICAL_SPLIT); break;
-    case StereoMode::RowInterleaved: ds->setStereoMode(osg::DisplaySettings::HORIZONTAL_INTERLACE); break;
-    case StereoMode::ColumnInterleaved: ds->setStereoMode(osg::DisplaySettings::VERTICAL_INTERLACE); break;
-    case StereoMode::Checkerboard: ds->setStereoMode(osg::DisplaySettings::CHECKERBOARD); break;
-  }
   ds->setSplitStereoAutoAdjustAspectRatio(false);
-  camera.setDisplaySettings(ds);
   if (auto* renderer = dynamic_cast<osgViewer::Renderer*>(camera.getRenderer()))
     for (unsigned i = 0; i < 2; ++i)
       if (osgUtil::SceneView* sv = renderer->getSceneView(i)) {
         sv->setDisplaySettings(ds);
-        sv->setComputeStereoMatricesCallback(new StereoMatrices(display));
+        sv->setComputeStereoMatricesCallback(new StereoMatrices(display, screen));
       }
 }
 

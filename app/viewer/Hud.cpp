@@ -41,7 +41,7 @@ Hud::Hud(std::vector<std::string> bone_names) : names_(std::move(bone_names)), c
   camera_->setClearMask(GL_DEPTH_BUFFER_BIT);
   camera_->setAllowEventFocus(false);
   camera_->setViewMatrix(osg::Matrix::identity());
-  camera_->setNodeMask(kOverlayMask);
+  camera_->setNodeMask(kHudMask);
   camera_->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
   camera_->getOrCreateStateSet()->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
 

@@ -22,6 +22,7 @@ namespace osteon::viewer {
 // Node masks: intersections (picking) only traverse kPickableMask.
 inline constexpr unsigned kPickableMask = 0x1;
 inline constexpr unsigned kOverlayMask = 0x2;
+inline constexpr unsigned kHudMask = 0x4;  // the text overlay: drawn on the first screen only
 
 // The colour overlapping triangles are drawn in: unlit, so a rendered pixel is
 // exactly this red wherever one is visible.

@@ -9,11 +9,10 @@ namespace osteon::viewer {
 void ScreenCapture::operator()(osg::RenderInfo& info) const {
   if (!armed_) return;
   armed_ = false;
-  const osg::Viewport* viewport = info.getCurrentCamera()->getViewport();
+  // The whole window: its other screens' cameras have drawn by now.
+  const osg::GraphicsContext::Traits* window = info.getState()->getGraphicsContext()->getTraits();
   osg::ref_ptr<osg::Image> image = new osg::Image;
-  image->readPixels(static_cast<int>(viewport->x()), static_cast<int>(viewport->y()),
-                    static_cast<int>(viewport->width()), static_cast<int>(viewport->height()), GL_RGB,
-                    GL_UNSIGNED_BYTE);
+  image->readPixels(0, 0, window->width, window->height, GL_RGB, GL_UNSIGNED_BYTE);
   image_ = image;
 }
 

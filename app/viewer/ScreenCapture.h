@@ -1,5 +1,5 @@
 #pragma once
-// Reads back what a camera rendered, after its last draw, for --screenshot.
+// Reads back a window, after the last of its cameras has drawn, for --screenshot.
 
 #include <filesystem>
 
@@ -12,7 +12,7 @@ namespace osteon::viewer {
 
 class ScreenCapture : public osg::Camera::DrawCallback {
  public:
-  // The next frame the camera draws is read back.
+  // The next frame the camera draws, the whole window is read back.
   void arm() { armed_ = true; }
   bool captured() const { return image_.valid(); }
   const osg::Image* image() const { return image_.get(); }

@@ -1,24 +1,23 @@
 #include "ViewerRun.h"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/Viewer>
 #include <osgViewer/ViewerEventHandlers>
 
 #include "BoneInteraction.h"
+#include "DesktopTracker.h"
+#include "DisplayWindows.h"
 #include "Hud.h"
 #include "InteractiveScene.h"
-#include "ScreenCapture.h"
-#include "DesktopTracker.h"
 #include "StylusInteraction.h"
-#include "io/SceneFile.h"
+#include "TrackerSetup.h"
 #include "common/Text.h"
-#include "device/NetworkTracker.h"
-#include "device/SimulatedTracker.h"
-#include "io/TimelineFile.h"
+#include "io/SceneFile.h"
 
 namespace osteon::viewer {
 namespace {
@@ -48,52 +47,14 @@ void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere
   manipulator.setHomePosition(bounds.center() - towards_scene * distance, bounds.center(), up);
 }
 
-Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const ViewerOptions& options) {
-  osg::ref_ptr<osg::GraphicsContext::Traits> traits = new osg::GraphicsContext::Traits;
-  traits->x = 40;
-  traits->y = 40;
-  traits->width = options.width;
-  traits->height = options.height;
-  traits->windowDecoration = options.screenshot.empty();
-  traits->doubleBuffer = true;
-  traits->windowName = "Osteon";
-  traits->quadBufferStereo = options.stereo == StereoMode::QuadBuffer;
-  traits->stencil = 8;  // the interleaved and checkerboard modes mask eyes with the stencil
-  traits->readDISPLAY();
-  if (traits->displayNum < 0) traits->displayNum = 0;
-  osg::ref_ptr<osg::GraphicsContext> context = osg::GraphicsContext::createGraphicsContext(traits.get());
-  if (!context) {
-    const char* display = std::getenv("DISPLAY");
-    return badInput(std::string("cannot open an OpenGL window on display '") + (display ? display : "") +
-                    "' (no X server? run under xvfb-run for headless use)");
-  }
-  return context;
-}
-
 }  // namespace
 
-Expected<std::unique_ptr<device::TrackerDevice>> openTracker(const std::string& spec, const DisplayGeometry& display) {
-  const size_t colon = spec.find(':');
-  const std::string kind = toLower(spec.substr(0, colon)), arg = colon == std::string::npos ? "" : spec.substr(colon + 1);
-  if (kind == "none") return std::unique_ptr<device::TrackerDevice>();
-  if (kind == "desktop") return std::unique_ptr<device::TrackerDevice>(new DesktopTracker(display));
-  if (kind == "simulated") {
-    auto keys = io::readTimeline(arg);
-    if (!keys) return keys.error();
-    return std::unique_ptr<device::TrackerDevice>(new device::SimulatedTracker(std::move(*keys)));
-  }
-  if (kind == "dtrack" || kind == "opentrack") {
-    const auto port = parseNumbers(arg, ',');
-    if (!port || port->size() != 1 || port->front() < 1 || port->front() > 65535 || port->front() != std::floor(port->front()))
-      return badInput("--tracker " + spec + ": the port must be a number from 1 to 65535");
-    device::NetworkTrackerParams p;
-    p.protocol = kind == "dtrack" ? device::NetworkProtocol::DTrack2 : device::NetworkProtocol::Opentrack;
-    p.port = static_cast<uint16_t>(port->front());
-    auto tracker = device::NetworkTracker::open(p);
-    if (!tracker) return tracker.error();
-    return std::unique_ptr<device::TrackerDevice>(std::move(*tracker));
-  }
-  return badInput("--tracker: unknown tracker '" + spec + "' (none, desktop, simulated:FILE, dtrack:PORT, opentrack:PORT)");
+std::filesystem::path screenshotPath(const std::filesystem::path& screenshot, const std::string& window,
+                                     size_t window_count) {
+  if (window_count <= 1) return screenshot;
+  std::string name = window;  // a file name part: no folders, no spaces
+  std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)) && c != '-'; }, '_');
+  return screenshot.parent_path() / (screenshot.stem().string() + "-" + name + screenshot.extension().string());
 }
 
 Expected<ViewDirection> parseViewDirection(const std::string& name) {
@@ -118,10 +79,10 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
     if (!selected) return badInput("--select: no bone named '" + *options.select + "' here");
   }
 
-  auto tracker = openTracker(options.tracker, options.display);
+  auto tracker = openTracker(options.display);
   if (!tracker) return tracker.error();
   auto* desktop = dynamic_cast<DesktopTracker*>(tracker->get());  // owned by the display below
-  const bool physical_display = options.stereo != StereoMode::Mono || *tracker;
+  const bool life_size = options.life_size || *tracker || options.display.stereo != StereoMode::Mono;
   osg::ref_ptr<HeadTrackedDisplay> display = new HeadTrackedDisplay(options.display, std::move(*tracker));
   if (options.tracker_time_s) display->pollAt(*options.tracker_time_s);
 
@@ -150,27 +111,22 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   }
   interaction->select(selected);
 
-  auto context = openWindow(options);
-  if (!context) return context.error();
+  auto windows = openDisplayWindows(viewer, *display, {life_size, !options.screenshot.empty()});
+  if (!windows) return windows.error();
   osg::Camera* camera = viewer.getCamera();
-  camera->setGraphicsContext(context->get());
-  camera->setViewport(new osg::Viewport(0, 0, options.width, options.height));
-  camera->setProjectionMatrixAsPerspective(kFieldOfViewDegrees, double(options.width) / options.height, 1, 10000);
-  camera->setClearColor(osg::Vec4(0.12f, 0.13f, 0.16f, 1));
-  const GLenum buffer = context->get()->getTraits()->doubleBuffer ? GL_BACK : GL_FRONT;
-  camera->setDrawBuffer(buffer);
-  camera->setReadBuffer(buffer);
-  hud.resize(options.width, options.height);
+  const osg::Viewport* first_screen = camera->getViewport();
+  camera->setProjectionMatrixAsPerspective(kFieldOfViewDegrees, first_screen->width() / first_screen->height(), 1,
+                                           10000);
+  hud.resize(static_cast<int>(first_screen->width()), static_cast<int>(first_screen->height()));
 
   osg::ref_ptr<osg::Group> root = new osg::Group;
   root->addChild(scene.root());
   root->addChild(hud.camera());
   viewer.setSceneData(root);
   osg::ref_ptr<osgGA::TrackballManipulator> manipulator =
-      physical_display ? new HeadTrackedManipulator(*display) : new osgGA::TrackballManipulator;
+      life_size ? new HeadTrackedManipulator(*display) : new osgGA::TrackballManipulator;
   setHome(*manipulator, scene.bounds(), options.view,
-          physical_display ? std::optional<double>(options.display.viewing_distance_mm) : std::nullopt);
-  if (physical_display) configureStereo(*camera, options.stereo, *display);
+          life_size ? std::optional<double>(options.display.sceneDistance()) : std::nullopt);
   viewer.setCameraManipulator(manipulator);
   viewer.addEventHandler(interaction);
   osg::ref_ptr<StylusInteraction> stylus;
@@ -199,14 +155,17 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
     viewer.frame();  // the stylus reads the state the last frame polled
   }
   auto report = interaction->waitForProximity();
-  osg::ref_ptr<ScreenCapture> capture = new ScreenCapture;
-  camera->setFinalDrawCallback(capture);
   for (int f = 0; f < kWarmUpFrames; ++f) viewer.frame();
-  capture->arm();
+  for (DisplayWindow& w : *windows) w.capture->arm();
   viewer.frame();
-  if (!capture->captured()) return internalError("the rendered frame could not be read back");
-  if (Status s = writeImage(*capture->image(), options.screenshot); !s) return s;
-  info(Hud::distanceTable(report->report, names) + "wrote " + options.screenshot.string());
+  std::string wrote;
+  for (const DisplayWindow& w : *windows) {
+    if (!w.capture->captured()) return internalError("window '" + w.name + "': the rendered frame could not be read back");
+    const auto path = screenshotPath(options.screenshot, w.name, windows->size());
+    if (Status s = writeImage(*w.capture->image(), path); !s) return s;
+    wrote += (wrote.empty() ? "" : ", ") + path.string();
+  }
+  info(Hud::distanceTable(report->report, names) + "wrote " + wrote);
   if (!options.write_scene.empty()) {
     std::vector<io::BonePlacement> placements;
     for (size_t b = 0; b < names.size(); ++b) placements.push_back({names[b], interaction->poses()[b]});

@@ -21,22 +21,23 @@ struct ViewerOptions {
   std::filesystem::path scene_file;      // Ctrl+S / Ctrl+L
   bool load_scene = false;               // at start; interactively a missing file is created by Ctrl+S
   std::filesystem::path screenshot;      // non-empty: render once, write this image, exit
-  int width = 1280, height = 800;        // window (and screenshot) size in pixels
   std::optional<std::string> select;     // bone selected at start
   ViewDirection view = ViewDirection::Anterior;  // where the camera looks from
   bool show_help = true;
-  // Stereo and head tracking: with mono and no tracker the camera is a plain 30°
-  // perspective; otherwise the display is life size on a screen of this geometry.
-  StereoMode stereo = StereoMode::Mono;
-  DisplayGeometry display;
-  std::string tracker = "none";          // none, desktop, simulated:TIMELINE.json, dtrack:PORT, opentrack:PORT
+  // Screens, windows, stereo, eyes and tracker. Life size: each screen shows the
+  // scene at its true size for the head's eyes; otherwise (mono, no tracker, no
+  // display config) one window and a plain 30° perspective camera.
+  device::DisplayConfig display = device::singleScreenDisplay(520, 325, 600, 64, 1280, 800);
+  bool life_size = false;
   std::optional<double> tracker_time_s;  // poll the tracker at this time (headless timelines)
   std::optional<double> replay_s;        // screenshot: first play the tracker from 0 to this time, 60 Hz
   std::filesystem::path write_scene;     // screenshot: then save the bones' poses here
 };
 
-// The tracker a --tracker spec names, or null for "none". Errors name the spec.
-Expected<std::unique_ptr<device::TrackerDevice>> openTracker(const std::string& spec, const DisplayGeometry& display);
+// Where a screenshot of `window` goes: `screenshot` itself with one window, else
+// "<stem>-<window name><extension>" beside it.
+std::filesystem::path screenshotPath(const std::filesystem::path& screenshot, const std::string& window,
+                                     size_t window_count);
 
 // `info` receives lines for the user (timings, the distance table of a screenshot).
 Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& options,

@@ -122,6 +122,9 @@ TEST_F(ViewRender, BadRequestsExitWithOneLineAndWriteNothing) {
   const std::string shot = " --screenshot " + (dir / "x.png").string();
   ASSERT_TRUE(io::writeScene({{"femur", {}}}, dir / "wrong.scene.json"));
   test::writeBytes(dir / "broken.scene.json", "{\"osteon_scene\": 1, \"bones\": [");
+  test::writeBytes(dir / "typo.display.yaml", "osteon_display: 1\nstreo: anaglyph\nscreens: [{lower_left_mm: [-1, -1, 0], "
+                                              "lower_right_mm: [1, -1, 0], upper_left_mm: [-1, 1, 0]}]\n");
+  const std::string cave = " --display " + std::string(OSTEON_CONFIG_DIR) + "/displays/cave.yaml";
   const std::pair<std::string, std::string> cases[] = {
       {"view " + (dir / "missing.seg.nrrd").string() + shot, "no such file or folder"},
       {"view " + labels + " --scene " + (dir / "wrong.scene.json").string() + shot, "'femur' is not in this scene"},
@@ -137,6 +140,10 @@ TEST_F(ViewRender, BadRequestsExitWithOneLineAndWriteNothing) {
       {"view " + labels + " --ipd 10" + shot, "--ipd"},
       {"view " + labels + " --screen 5x5" + shot, "--screen"},
       {"view " + labels + " --replay 2", "go with --screenshot"},
+      {"view " + labels + " --display " + (dir / "none.display.yaml").string() + shot, "none.display.yaml: no such file"},
+      {"view " + labels + " --display " + (dir / "typo.display.yaml").string() + shot, "typo.display.yaml:2: streo: unknown key"},
+      {"view " + labels + cave + " --screen 500x300" + shot, "--screen and --distance describe one monitor"},
+      {"view " + labels + cave + " --tracker none" + shot, "quad-buffer"},  // Xvfb offers no quad-buffer visual
   };
   for (const auto& [arguments, why] : cases) {
     CommandResult r = osteon("-q " + arguments);

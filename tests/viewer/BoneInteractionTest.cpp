@@ -156,3 +156,52 @@ TEST_F(BoneInteractionTest, SaveAndLoadTheSceneFileRoundTripAndABadFileChangesNo
 
 }  // namespace
 }  // namespace osteon::viewer
+
+namespace osteon::viewer {
+namespace {
+
+// With several screens, osgViewer lists the camera under the mouse in the event's
+// pointer data; picking and dragging go through that camera.
+class SecondScreenTest : public BoneInteractionTest {
+ protected:
+  void SetUp() override {
+    // Looking from the patient's left (+x) at the origin, head up: screen right is +y.
+    side->setViewMatrixAsLookAt({200, 0, 0}, {0, 0, 0}, {0, 0, 1});
+    side->setProjectionMatrixAsPerspective(30, 1, 1, 1000);
+    side->setViewport(400, 0, 400, 400);
+  }
+  osg::ref_ptr<GUIEventAdapter> onSide(GUIEventAdapter::EventType type, const Vec3& world, int modifiers = 0) {
+    const Vec3 p = projectToNdc(world, test::frameOf(*side));
+    osg::ref_ptr<GUIEventAdapter> e = test::mouseEvent(type, p[0], p[1], GUIEventAdapter::LEFT_MOUSE_BUTTON, modifiers);
+    // As osgViewer lists them: the window, the camera under the mouse, then the
+    // master camera with the mouse carried into its coordinates (here off its screen).
+    e->addPointerData(new osgGA::PointerData(nullptr, 500, 0, 800, 200, 0, 400));
+    e->addPointerData(new osgGA::PointerData(side.get(), static_cast<float>(p[0]), -1, 1, static_cast<float>(p[1]), -1, 1));
+    e->addPointerData(new osgGA::PointerData(camera.get(), -6, -1, 1, 0.2f, -1, 1));
+    return e;
+  }
+  osg::ref_ptr<osg::Camera> side = new osg::Camera;
+};
+
+TEST_F(SecondScreenTest, AClickPicksThroughTheCameraOfTheScreenUnderTheMouse) {
+  // From the side, straight at the origin, the right cube (x 5 … 25) is in front;
+  // from the front that ray would pass between the cubes.
+  send(onSide(GUIEventAdapter::PUSH, {25, 0, 0}));
+  send(onSide(GUIEventAdapter::RELEASE, {25, 0, 0}));
+  EXPECT_EQ(interaction->selected(), std::optional<size_t>(1));
+}
+
+TEST_F(SecondScreenTest, ACtrlDragMovesTheBoneInThatScreensPlane) {
+  // Grab the right cube's outer face (x = 25) and drag 6 mm to the screen's right (+y).
+  EXPECT_TRUE(send(onSide(GUIEventAdapter::PUSH, {25, -2, 3}, kCtrl)));
+  for (double y : {0.0, 2.0, 4.0}) send(onSide(GUIEventAdapter::DRAG, {25, y, 3}, kCtrl));
+  EXPECT_TRUE(send(onSide(GUIEventAdapter::RELEASE, {25, 4, 3}, kCtrl)));
+  EXPECT_EQ(interaction->selected(), std::optional<size_t>(1));
+  const Vec3 t = interaction->poses()[1].translation_mm;
+  EXPECT_NEAR(t[0], 0, 1e-4);
+  EXPECT_NEAR(t[1], 6, 1e-4);
+  EXPECT_NEAR(t[2], 0, 1e-4);
+}
+
+}  // namespace
+}  // namespace osteon::viewer

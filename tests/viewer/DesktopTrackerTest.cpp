@@ -8,16 +8,10 @@ namespace {
 
 using osgGA::GUIEventAdapter;
 
-DisplayGeometry monitor() {
-  DisplayGeometry g;
-  g.screen_width_mm = 520;
-  g.screen_height_mm = 320;
-  g.viewing_distance_mm = 600;
-  return g;
-}
+device::DisplayConfig monitor() { return device::singleScreenDisplay(520, 320, 600, 64, 1280, 800); }
 
 TEST(DesktopTracker, TheStylusTipStaysUnderTheCursorSeenFromTheHead) {
-  DesktopTracker tracker(monitor(), 100);
+  DesktopTracker tracker(monitor());
   tracker.moveTo(0.5, -0.25);
   const device::DeviceState s = tracker.poll(3.0);
   ASSERT_TRUE(s.connected);
@@ -34,8 +28,25 @@ TEST(DesktopTracker, TheStylusTipStaysUnderTheCursorSeenFromTheHead) {
   EXPECT_EQ(s.stylus->rotation, kIdentity3);  // pointing into the screen (−z)
 }
 
+TEST(DesktopTracker, OnAWallAwayFromTheOriginTheTipStaysOnTheRayThroughTheCursor) {
+  // A CAVE's front wall: 3000 × 2250 mm at z = −1125, its lower edge on the floor;
+  // the head 1650 mm up in the middle.
+  device::DisplayConfig cave = device::singleScreenDisplay(3000, 2250, 1125, 64, 800, 600);
+  cave.screens[0].corners = {{-1500, 0, -1125}, {1500, 0, -1125}, {-1500, 2250, -1125}};
+  cave.head_mm = {0, 1650, 0};
+  cave.tracker.stylus_depth_mm = 500;
+  DesktopTracker tracker(cave);
+  tracker.moveTo(-0.5, 0.5);  // a quarter from the left, three quarters up: (−750, 1687.5) on the wall
+  const Vec3 tip = tracker.poll(0).stylus->translation_mm;
+  EXPECT_NEAR(tip[2], -1125 + 500, 1e-9);  // 500 mm in front of the wall
+  const Vec3 d = tip - cave.head_mm;
+  const double k = -1125 / d[2];
+  EXPECT_NEAR(k * d[0], -750, 1e-9);
+  EXPECT_NEAR(1650 + k * d[1], 1687.5, 1e-9);
+}
+
 TEST(DesktopTracker, KeysAreTheButtonsAndAltWheelMovesTheStylusInDepth) {
-  DesktopTracker tracker(monitor(), 100);
+  DesktopTracker tracker(monitor());
   DesktopTrackerInput input(tracker);
   test::NoAction action;
   auto key = [&](int k, bool down) {

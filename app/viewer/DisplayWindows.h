@@ -1,0 +1,38 @@
+#pragma once
+// The windows of a display config, and one camera per screen in them. The
+// viewer's own camera shows the first screen (mouse picking and the text overlay
+// use it); each further screen gets a slave camera that shares the scene and, each
+// frame, takes its view and off-axis projection from the same head. Several
+// screens may share a window (each in its viewport) or have windows of their own,
+// on any X screen.
+
+#include <string>
+#include <vector>
+
+#include <osgViewer/Viewer>
+
+#include "HeadTrackedDisplay.h"
+#include "ScreenCapture.h"
+#include "common/Expected.h"
+
+namespace osteon::viewer {
+
+struct DisplayWindow {
+  std::string name;
+  osg::ref_ptr<osg::GraphicsContext> context;
+  int width = 0, height = 0;               // pixels
+  osg::ref_ptr<ScreenCapture> capture;     // on the camera drawn last in this window
+};
+
+struct DisplayOptions {
+  bool life_size = true;  // false: one screen, a plain perspective camera (no head, no stereo)
+  bool headless = false;  // a screenshot: no decorations
+  osg::Vec4 background{0.12f, 0.13f, 0.16f, 1};
+};
+
+// Opens every window and sets up the cameras; call before viewer.realize().
+// Errors name the window ("cannot open window 'left' on X display ':0.1' …").
+Expected<std::vector<DisplayWindow>> openDisplayWindows(osgViewer::Viewer& viewer, HeadTrackedDisplay& display,
+                                                        const DisplayOptions& options);
+
+}  // namespace osteon::viewer

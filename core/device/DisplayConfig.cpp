@@ -1,0 +1,106 @@
+#include "device/DisplayConfig.h"
+
+#include <cmath>
+
+#include "common/Text.h"
+
+namespace osteon::device {
+namespace {
+
+constexpr double kRightAngleTolerance = 1e-3;  // |cos| of the corner angle
+constexpr double kMinEyeToScreenMm = 50;
+
+std::string screenName(const DisplayConfig& c, size_t s) {
+  return "screens[" + std::to_string(s) + "]" + (c.screens[s].name.empty() ? "" : " (" + c.screens[s].name + ")");
+}
+
+Status checkScreen(const DisplayConfig& c, size_t s) {
+  const ScreenConfig& screen = c.screens[s];
+  const std::string where = screenName(c, s);
+  const Vec3 right = screen.corners.lower_right - screen.corners.lower_left;
+  const Vec3 up = screen.corners.upper_left - screen.corners.lower_left;
+  if (norm(right) < 1 || norm(up) < 1) return badInput(where + ": its corners are less than 1 mm apart");
+  if (std::abs(dot(right, up)) > kRightAngleTolerance * norm(right) * norm(up))
+    return badInput(where + ": lower_left → lower_right and lower_left → upper_left are not at a right angle");
+  if (screen.window >= c.windows.size()) return badInput(where + ": no such window");
+  const ViewportFraction& v = screen.viewport;
+  if (v.width <= 0 || v.height <= 0 || v.x < 0 || v.y < 0 || v.x + v.width > 1 + 1e-9 || v.y + v.height > 1 + 1e-9)
+    return badInput(where + ": viewport must lie within its window (fractions 0 … 1: x, y, width, height)");
+  if (distanceToScreen(screen.corners, c.head_mm) < kMinEyeToScreenMm)
+    return badInput(where + ": head_mm is not in front of it (its front is the side right × up points to; "
+                    "list the corners as seen from the viewer)");
+  return {};
+}
+
+}  // namespace
+
+std::optional<StereoMode> parseStereoMode(const std::string& name) {
+  const std::string n = toLower(name);
+  if (n == "mono" || n == "off") return StereoMode::Mono;
+  if (n == "quad-buffer" || n == "quad") return StereoMode::QuadBuffer;
+  if (n == "anaglyph") return StereoMode::Anaglyph;
+  if (n == "side-by-side") return StereoMode::SideBySide;
+  if (n == "top-bottom") return StereoMode::TopBottom;
+  if (n == "row-interleaved") return StereoMode::RowInterleaved;
+  if (n == "column-interleaved") return StereoMode::ColumnInterleaved;
+  if (n == "checkerboard") return StereoMode::Checkerboard;
+  return std::nullopt;
+}
+
+const char* stereoModeNames() {
+  return "mono, quad-buffer, anaglyph, side-by-side, top-bottom, row-interleaved, column-interleaved, checkerboard";
+}
+
+std::optional<TrackerKind> parseTrackerKind(const std::string& name) {
+  const std::string n = toLower(name);
+  if (n == "none") return TrackerKind::None;
+  if (n == "desktop") return TrackerKind::Desktop;
+  if (n == "simulated") return TrackerKind::Simulated;
+  if (n == "dtrack" || n == "dtrack2") return TrackerKind::DTrack2;
+  if (n == "opentrack") return TrackerKind::Opentrack;
+  return std::nullopt;
+}
+
+double DisplayConfig::sceneDistance() const {
+  if (scene_distance_mm) return *scene_distance_mm;
+  return screens.empty() ? head_mm[2] : distanceToScreen(screens.front().corners, head_mm);
+}
+
+DisplayConfig singleScreenDisplay(double width_mm, double height_mm, double distance_mm, double interpupillary_mm,
+                                  int width_px, int height_px) {
+  DisplayConfig c;
+  c.interpupillary_mm = interpupillary_mm;
+  c.head_mm = {0, 0, distance_mm};
+  WindowConfig window;
+  window.name = "monitor";
+  window.width = width_px;
+  window.height = height_px;
+  c.windows.push_back(window);
+  const double w = width_mm / 2, h = height_mm / 2;
+  c.screens.push_back({"monitor", {{-w, -h, 0}, {w, -h, 0}, {-w, h, 0}}, 0, {}});
+  return c;
+}
+
+Status validateDisplay(const DisplayConfig& c) {
+  if (c.screens.empty()) return badInput("screens: at least one screen is needed");
+  if (c.windows.empty()) return badInput("windows: at least one window is needed");
+  if (c.interpupillary_mm < 40 || c.interpupillary_mm > 90) return badInput("interpupillary_mm: must be within 40 … 90");
+  for (size_t w = 0; w < c.windows.size(); ++w) {
+    const WindowConfig& win = c.windows[w];
+    if (win.screen < 0 || win.screen > 63) return badInput("windows[" + std::to_string(w) + "]: screen must be 0 … 63");
+    if (!win.fullscreen && (win.width < 64 || win.height < 64 || win.width > 16384 || win.height > 16384))
+      return badInput("windows[" + std::to_string(w) + "]: width and height must be 64 … 16384 pixels");
+  }
+  for (size_t s = 0; s < c.screens.size(); ++s)
+    if (Status status = checkScreen(c, s); !status) return status;
+  if (c.scene_distance_mm && (*c.scene_distance_mm < 50 || *c.scene_distance_mm > 20000))
+    return badInput("scene_distance_mm: must be within 50 … 20000");
+  if (c.tracker.lost_after_s <= 0 || c.tracker.lost_after_s > 60) return badInput("tracker.lost_after_s: must be within 0 … 60 s");
+  if (c.tracker.kind == TrackerKind::Simulated && c.tracker.timeline.empty())
+    return badInput("tracker: a simulated tracker needs its timeline");
+  if ((c.tracker.kind == TrackerKind::DTrack2 || c.tracker.kind == TrackerKind::Opentrack) && c.tracker.port == 0)
+    return badInput("tracker.port: must be 1 … 65535");
+  return {};
+}
+
+}  // namespace osteon::device
