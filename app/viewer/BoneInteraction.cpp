@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "BonePicking.h"
+#include "MousePointer.h"
 #include "io/SceneFile.h"
 
 namespace osteon::viewer {
@@ -177,23 +178,8 @@ void BoneInteraction::refreshStatus() {
   hud_.showStatus(status);
 }
 
-BoneInteraction::Pointer BoneInteraction::pointerOf(const GUIEventAdapter& event, const osg::Camera* on) const {
-  // osgViewer lists the window, then the camera under the mouse, then (for a slave)
-  // the master camera with the mouse carried over into its coordinates.
-  std::optional<Pointer> under;
-  for (unsigned i = 0; i < event.getNumPointerData(); ++i) {
-    const osgGA::PointerData* data = event.getPointerData(i);
-    auto* camera = dynamic_cast<osg::Camera*>(data->object.get());
-    if (!camera) continue;
-    const Pointer pointer{camera, data->getXnormalized(), data->getYnormalized()};
-    if (camera == on) return pointer;
-    if (!under) under = pointer;
-  }
-  return under ? *under : Pointer{camera_.get(), event.getXnormalized(), event.getYnormalized()};
-}
-
 bool BoneInteraction::startDrag(Drag mode, const GUIEventAdapter& event) {
-  const Pointer pointer = pointerOf(event);
+  const MousePointer pointer = mousePointer(event, camera_.get());
   const auto pick = pickBone(*pointer.camera, scene_, pointer.x, pointer.y);
   if (pick) {
     if (selected_ != pick->bone) select(pick->bone);
@@ -264,7 +250,7 @@ bool BoneInteraction::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapt
       const bool left = event.getButton() == GUIEventAdapter::LEFT_MOUSE_BUTTON;
       const bool right = event.getButton() == GUIEventAdapter::RIGHT_MOUSE_BUTTON;
       pressed_plain_ = left && !ctrlHeld(event) && !shiftHeld(event);
-      const Pointer pointer = pointerOf(event);
+      const MousePointer pointer = mousePointer(event, camera_.get());
       press_x_ = pointer.x;
       press_y_ = pointer.y;
       if (left && ctrlHeld(event)) return startDrag(Drag::InViewPlane, event);
@@ -274,7 +260,7 @@ bool BoneInteraction::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapt
     }
     case GUIEventAdapter::DRAG: {
       if (drag_ == Drag::None || !selected_) return false;
-      const Pointer pointer = pointerOf(event, drag_camera_.get());
+      const MousePointer pointer = mousePointer(event, camera_.get(), drag_camera_.get());
       const double x = pointer.x, y = pointer.y;
       const CameraFrame camera = cameraFrame();
       Pose to = drag_start_pose_;
@@ -296,7 +282,7 @@ bool BoneInteraction::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapt
         if (selected_) recordMove(*selected_, drag_start_pose_);
         return true;
       }
-      const Pointer pointer = pointerOf(event);
+      const MousePointer pointer = mousePointer(event, camera_.get());
       const bool click = pressed_plain_ && std::hypot(pointer.x - press_x_, pointer.y - press_y_) < kClickTolerance;
       pressed_plain_ = false;
       if (click) {

@@ -62,13 +62,6 @@ class BoneInteraction : public osgGA::GUIEventHandler {
  private:
   enum class Drag { None, InViewPlane, AlongView, Rotate };
 
-  // The camera under the mouse (or `on`, when the event lists it) and the mouse in
-  // its normalised coordinates; events without pointer data: camera_.
-  struct Pointer {
-    osg::Camera* camera;
-    double x, y;
-  };
-  Pointer pointerOf(const osgGA::GUIEventAdapter& event, const osg::Camera* on = nullptr) const;
   CameraFrame cameraFrame() const;  // of the camera the current or last drag started on
   Vec3 centreWorld(size_t bone) const;
   void setPose(size_t bone, const Pose& pose);

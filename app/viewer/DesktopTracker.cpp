@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "MousePointer.h"
+
 namespace osteon::viewer {
 namespace {
 
@@ -12,7 +14,7 @@ constexpr double kWheelStepMm = 10;
 }  // namespace
 
 DesktopTracker::DesktopTracker(const device::DisplayConfig& display)
-    : screen_(display.screens.front().corners), head_mm_(display.head_mm), depth_mm_(display.tracker.stylus_depth_mm) {
+    : screen_(display.screens.front().corners), head_mm_(display.head_mm), depth_mm_(display.stylusDepth()) {
   state_.connected = true;
   state_.head = Pose{kIdentity3, head_mm_};
 }
@@ -26,8 +28,9 @@ device::DeviceState DesktopTracker::poll(double now_s) {
   const Vec3 on_screen = screen_.lower_left + (x_ndc_ + 1) / 2 * right + (y_ndc_ + 1) / 2 * up;
   const double distance = device::distanceToScreen(screen_, head_mm_);
   const Vec3 tip = head_mm_ + ((distance - depth_mm_) / distance) * (on_screen - head_mm_);
-  // Columns: the screen's right, up and normal, so the stylus's −z points into it.
-  const Vec3 x = normalized(right), y = normalized(up), z = cross(x, y);
+  // Columns: its x, y and z axes. −z runs from the eye through the tip; x stays
+  // level with the screen's rows.
+  const Vec3 z = normalized(head_mm_ - tip), x = normalized(cross(normalized(up), z)), y = cross(z, x);
   state_.stylus = Pose{Mat3{Vec3{x[0], y[0], z[0]}, Vec3{x[1], y[1], z[1]}, Vec3{x[2], y[2], z[2]}}, tip};
   return state_;
 }
@@ -57,9 +60,11 @@ void DesktopTracker::changeDepth(double mm) {
 bool DesktopTrackerInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter&) {
   switch (event.getEventType()) {
     case GUIEventAdapter::MOVE:
-    case GUIEventAdapter::DRAG:
-      tracker_.moveTo(event.getXnormalized(), event.getYnormalized());
+    case GUIEventAdapter::DRAG: {
+      const MousePointer pointer = mousePointer(event, first_screen_.get(), first_screen_.get());
+      tracker_.moveTo(pointer.x, pointer.y);
       return false;
+    }
     case GUIEventAdapter::KEYDOWN:
     case GUIEventAdapter::KEYUP: {
       const bool down = event.getEventType() == GUIEventAdapter::KEYDOWN;

@@ -1,12 +1,15 @@
 #pragma once
 // The desktop back-end: the mouse and keys stand in for the stylus when there is
-// no tracker. The stylus tip follows the cursor on a plane `stylus_depth_mm` in
-// front of the first screen, pointing into it; holding G is the big button (full
+// no tracker. The stylus tip follows the cursor on a plane stylusDepth() in front
+// of the first screen, pointing away from the eye, so its ray meets what lies
+// under the cursor; holding G is the big button (full
 // pressure), N the small button; Alt + wheel moves the plane nearer or further.
 // The head stays at the config's head_mm.
 
 #include <mutex>
 
+#include <osg/Camera>
+#include <osg/observer_ptr>
 #include <osgGA/GUIEventHandler>
 
 #include "HeadTrackedDisplay.h"
@@ -34,13 +37,16 @@ class DesktopTracker : public device::TrackerDevice {
 };
 
 // Feeds a DesktopTracker from the window's events; consumes only its own keys.
+// `first_screen` is the camera of the first screen, whose coordinates the mouse is
+// taken in wherever it is.
 class DesktopTrackerInput : public osgGA::GUIEventHandler {
  public:
-  explicit DesktopTrackerInput(DesktopTracker& tracker) : tracker_(tracker) {}
+  DesktopTrackerInput(DesktopTracker& tracker, osg::Camera* first_screen) : tracker_(tracker), first_screen_(first_screen) {}
   bool handle(const osgGA::GUIEventAdapter& event, osgGA::GUIActionAdapter& action) override;
 
  private:
   DesktopTracker& tracker_;
+  osg::observer_ptr<osg::Camera> first_screen_;
 };
 
 }  // namespace osteon::viewer

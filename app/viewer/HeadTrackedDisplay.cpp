@@ -50,17 +50,19 @@ HeadTrackedDisplay::HeadTrackedDisplay(device::DisplayConfig config, std::unique
   far_mm_ = kFarFactor * furthest;
 }
 
-void HeadTrackedDisplay::update(const osg::Matrixd& trackball_view, double time_s) {
-  if (tracker_) {
-    state_ = tracker_->poll(has_fixed_time_ ? fixed_time_s_ : time_s);
-    // A head behind any screen (a glitch, a body swap) would turn its frustum inside out.
-    if (state_.connected && state_.head) {
-      bool in_front = true;
-      for (const device::ScreenConfig& s : config_.screens)
-        in_front = in_front && device::distanceToScreen(s.corners, state_.head->translation_mm) > 1;
-      if (in_front) head_ = *state_.head;
-    }
+void HeadTrackedDisplay::poll(double time_s) {
+  if (!tracker_) return;
+  state_ = tracker_->poll(has_fixed_time_ ? fixed_time_s_ : time_s);
+  // A head behind any screen (a glitch, a body swap) would turn its frustum inside out.
+  if (state_.connected && state_.head) {
+    bool in_front = true;
+    for (const device::ScreenConfig& s : config_.screens)
+      in_front = in_front && device::distanceToScreen(s.corners, state_.head->translation_mm) > 1;
+    if (in_front) head_ = *state_.head;
   }
+}
+
+void HeadTrackedDisplay::place(const osg::Matrixd& trackball_view) {
   // The trackball's eye is the un-tracked head looking along −z: display = its eye
   // space moved to head_mm (row vectors: the translation comes last).
   const Vec3& h = config_.head_mm;
@@ -101,9 +103,7 @@ std::string HeadTrackedDisplay::trackerStatus() const {
 }
 
 void HeadTrackedManipulator::updateCamera(osg::Camera& camera) {
-  const osg::View* view = camera.getView();
-  const double t = view && view->getFrameStamp() ? view->getFrameStamp()->getReferenceTime() : 0;
-  display_->update(getInverseMatrix(), t);
+  display_->place(getInverseMatrix());
   display_->applyTo(camera, 0);
 }
 

@@ -27,10 +27,12 @@ class HeadTrackedDisplay : public osg::Referenced {
 
   const device::DisplayConfig& config() const { return config_; }
   size_t screenCount() const { return config_.screens.size(); }
-  // Polls the tracker at `time_s` (or the pollAt time) and places the scene by the
-  // trackball's view (world → the un-tracked head's eye space).
-  void update(const osg::Matrixd& trackball_view, double time_s);
-  // The centre eye's view and projection of `screen`, as of the last update.
+  // Reads the tracker at `time_s` (or the pollAt time): the head moves the eyes.
+  // The device node calls it once per frame, before the cameras are placed.
+  void poll(double time_s);
+  // Places the scene by the trackball's view (world → the un-tracked head's eye space).
+  void place(const osg::Matrixd& trackball_view);
+  // The centre eye's view and projection of `screen`, as of the last poll and place.
   void applyTo(osg::Camera& camera, size_t screen) const;
   // Eye −1 (left), 0 (centre) or +1 (right).
   osg::Matrixd eyeView(size_t screen, int eye) const;
@@ -40,7 +42,7 @@ class HeadTrackedDisplay : public osg::Referenced {
   bool tracked() const { return tracker_ != nullptr; }
   // "DTrack2 on UDP port 5000: connected, 120 packets, 2 dropped" (or LOST).
   std::string trackerStatus() const;
-  // Display space (mm) → world (LPS mm), as of the last update.
+  // Display space (mm) → world (LPS mm), as of the last place.
   osg::Matrixd displayToWorld() const { return osg::Matrixd::inverse(world_to_display_); }
   const Vec3& headMm() const { return head_.translation_mm; }
   // Fixes the time the tracker is polled at (headless screenshots of a timeline).
@@ -59,7 +61,7 @@ class HeadTrackedDisplay : public osg::Referenced {
   bool has_fixed_time_ = false;
 };
 
-// The trackball, with the head-tracked display applied after it each frame; the
+// The trackball, with the head-tracked display placed after it each frame; the
 // camera it drives shows the first screen.
 class HeadTrackedManipulator : public osgGA::TrackballManipulator {
  public:

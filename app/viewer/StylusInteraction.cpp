@@ -38,9 +38,8 @@ osg::ref_ptr<osg::MatrixTransform> stylusModel() {
 
 }  // namespace
 
-StylusInteraction::StylusInteraction(InteractiveScene& scene, BoneInteraction& bones, HeadTrackedDisplay& display,
-                                     Hud& hud)
-    : scene_(scene), bones_(bones), display_(&display), hud_(hud), cursor_(stylusModel()) {}
+StylusInteraction::StylusInteraction(InteractiveScene& scene, BoneInteraction& bones)
+    : scene_(scene), bones_(bones), cursor_(stylusModel()) {}
 
 void StylusInteraction::update(const device::DeviceState& state, const osg::Matrixd& display_to_world) {
   const bool tracked = state.connected && state.stylus;
@@ -70,14 +69,6 @@ void StylusInteraction::update(const device::DeviceState& state, const osg::Matr
     grabbed_.reset();
   }
   big_was_held_ = big_held;
-}
-
-bool StylusInteraction::handle(const osgGA::GUIEventAdapter& event, osgGA::GUIActionAdapter&) {
-  if (event.getEventType() == osgGA::GUIEventAdapter::FRAME) {
-    update(display_->deviceState(), display_->displayToWorld());
-    hud_.showTracker(display_->trackerStatus());
-  }
-  return false;
 }
 
 }  // namespace osteon::viewer

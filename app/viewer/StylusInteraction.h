@@ -1,36 +1,31 @@
 #pragma once
-// The device node's stylus half: each frame it places the 3D cursor (a stylus
-// with its ray) where the tracked stylus is, and handles its buttons. Holding the
-// big button grabs the bone the ray points at, which then follows the stylus
-// rigidly until release (one undo step); the small button selects the next bone.
-// The stylus points along its own −z axis.
+// The device node's stylus half (TrackerNode drives it each frame): it places
+// the 3D cursor (a stylus with its ray) where the tracked stylus is, and handles
+// its buttons. Holding the big button grabs the bone the ray points at, which then
+// follows the stylus rigidly until release (one undo step); the small button
+// selects the next bone. The stylus points along its own −z axis.
 
 #include <optional>
 
 #include <osg/MatrixTransform>
-#include <osgGA/GUIEventHandler>
 
 #include "BoneInteraction.h"
 #include "HeadTrackedDisplay.h"
 
 namespace osteon::viewer {
 
-class StylusInteraction : public osgGA::GUIEventHandler {
+class StylusInteraction {
  public:
-  StylusInteraction(InteractiveScene& scene, BoneInteraction& bones, HeadTrackedDisplay& display, Hud& hud);
+  StylusInteraction(InteractiveScene& scene, BoneInteraction& bones);
 
   osg::Node* cursor() const { return cursor_.get(); }
   std::optional<size_t> grabbed() const { return grabbed_; }
   // With the device's state (display space) and display → world.
   void update(const device::DeviceState& state, const osg::Matrixd& display_to_world);
 
-  bool handle(const osgGA::GUIEventAdapter& event, osgGA::GUIActionAdapter& action) override;
-
  private:
   InteractiveScene& scene_;
   BoneInteraction& bones_;
-  osg::ref_ptr<HeadTrackedDisplay> display_;
-  Hud& hud_;
   osg::ref_ptr<osg::MatrixTransform> cursor_;
   std::optional<size_t> grabbed_;
   osg::Matrixd grab_offset_;  // bone = offset · stylus while held (OSG row vectors)

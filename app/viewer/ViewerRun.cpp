@@ -14,7 +14,7 @@
 #include "DisplayWindows.h"
 #include "Hud.h"
 #include "InteractiveScene.h"
-#include "StylusInteraction.h"
+#include "TrackerNode.h"
 #include "TrackerSetup.h"
 #include "common/Text.h"
 #include "io/SceneFile.h"
@@ -129,13 +129,8 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
           life_size ? std::optional<double>(options.display.sceneDistance()) : std::nullopt);
   viewer.setCameraManipulator(manipulator);
   viewer.addEventHandler(interaction);
-  osg::ref_ptr<StylusInteraction> stylus;
-  if (display->tracked()) {
-    stylus = new StylusInteraction(scene, *interaction, *display, hud);
-    root->addChild(stylus->cursor());
-    viewer.addEventHandler(stylus);
-  }
-  if (desktop) viewer.addEventHandler(new DesktopTrackerInput(*desktop));
+  if (display->tracked()) root->addChild(new TrackerNode(*display, scene, *interaction, hud));
+  if (desktop) viewer.addEventHandler(new DesktopTrackerInput(*desktop, camera));
   viewer.addEventHandler(new osgViewer::WindowSizeHandler);
   viewer.realize();
   if (!viewer.isRealized()) return badInput("cannot start OpenGL rendering in the window");
@@ -152,7 +147,6 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
       display->pollAt(t);
       viewer.frame();
     }
-    viewer.frame();  // the stylus reads the state the last frame polled
   }
   auto report = interaction->waitForProximity();
   for (int f = 0; f < kWarmUpFrames; ++f) viewer.frame();

@@ -11,7 +11,8 @@ interpupillary_mm: 64
 head_mm: [0, 0, 600]       # your eyes' midpoint: centred, 60 cm from the screen
 tracker:
   type: desktop
-  stylus_depth_mm: 100     # the mouse stylus moves on a plane this far in front of the screen
+  # stylus_depth_mm: 150    # the mouse stylus moves on a plane this far in front of the
+                           # screen; default 150 mm nearer than the scene's centre
 windows:
   - name: desktop
     width: 1600

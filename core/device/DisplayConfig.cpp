@@ -66,6 +66,13 @@ double DisplayConfig::sceneDistance() const {
   return screens.empty() ? head_mm[2] : distanceToScreen(screens.front().corners, head_mm);
 }
 
+double DisplayConfig::stylusDepth() const {
+  constexpr double kInFrontOfSceneMm = 150;
+  if (tracker.stylus_depth_mm) return *tracker.stylus_depth_mm;
+  const double to_screen = screens.empty() ? head_mm[2] : distanceToScreen(screens.front().corners, head_mm);
+  return to_screen - sceneDistance() + kInFrontOfSceneMm;
+}
+
 DisplayConfig singleScreenDisplay(double width_mm, double height_mm, double distance_mm, double interpupillary_mm,
                                   int width_px, int height_px) {
   DisplayConfig c;

@@ -32,7 +32,9 @@ struct TrackerConfig {
   Pose tracker_to_display;         // network: calibration, tracker space → display space
   int head_body_id = 0;            // dtrack: the glasses' body …
   int stylus_flystick_id = 0;      // … and the Flystick that is the stylus
-  double stylus_depth_mm = 100;    // desktop: the stylus plane, this far in front of the first screen
+  // desktop: the stylus plane, this far in front of the first screen; unset: 150 mm
+  // nearer than the scene's centre, so the ray reaches the bones from in front.
+  std::optional<double> stylus_depth_mm;
 };
 
 struct WindowConfig {
@@ -67,6 +69,7 @@ struct DisplayConfig {
   std::vector<ScreenConfig> screens;  // the first one is where the mouse works and the overlay is drawn
 
   double sceneDistance() const;
+  double stylusDepth() const;  // tracker.stylus_depth_mm or its default
 };
 
 // One monitor of this image size, centred on the origin in the z = 0 plane, the

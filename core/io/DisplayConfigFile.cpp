@@ -150,7 +150,11 @@ Status readTracker(MapReader map, const std::filesystem::path& folder, device::T
   map.integer("head_body_id", t.head_body_id, 0, 1000);
   map.integer("stylus_flystick_id", t.stylus_flystick_id, 0, 1000);
   map.range("lost_after_s", t.lost_after_s, 0.01, 60);
-  map.range("stylus_depth_mm", t.stylus_depth_mm, -2000, 2000);
+  if (map.has("stylus_depth_mm")) {
+    double depth = 0;
+    map.range("stylus_depth_mm", depth, -2000, 2000);
+    t.stylus_depth_mm = depth;
+  }
   if (map.has("tracker_to_display")) {
     MapReader calibration = map.child("tracker_to_display");
     calibration.rotation("rotation", t.tracker_to_display.rotation);

@@ -91,6 +91,8 @@ TEST_F(StereoRender, AnaglyphParallaxIsCrossedInFrontAndUncrossedBehind) {
   const double px_per_mm = kWidth / kScreenWidthMm;
   // Red is the left eye, green the right eye.
   const double behind = c.red_left - c.green_left, in_front = c.red_right - c.green_right;
+  RecordProperty("far_parallax_px", std::to_string(behind));
+  RecordProperty("near_parallax_px", std::to_string(in_front));
   EXPECT_LT(behind, 0);
   EXPECT_GT(in_front, 0);
   EXPECT_NEAR(behind, crossedParallaxMm(-kDepthMm) * px_per_mm, 3);    // −12.8 mm ≈ −11.8 px
@@ -106,6 +108,8 @@ TEST_F(StereoRender, SideBySideGivesEachEyeItsHalfWithTheSameParallax) {
   const Centroids right_eye = centroids(dir / "sbs.png", kWidth / 2, kWidth);
   const double px_per_mm = kWidth / 2 / kScreenWidthMm;
   const double behind = left_eye.green_left - right_eye.green_left, in_front = left_eye.green_right - right_eye.green_right;
+  RecordProperty("far_parallax_px", std::to_string(behind));
+  RecordProperty("near_parallax_px", std::to_string(in_front));
   EXPECT_NEAR(behind, crossedParallaxMm(-kDepthMm) * px_per_mm, 2);
   EXPECT_NEAR(in_front, crossedParallaxMm(kDepthMm) * px_per_mm, 2.5);
 }
@@ -126,6 +130,8 @@ TEST_F(StereoRender, MovingTheTrackedHeadShiftsNearAndFarAsTheOffAxisFrustumPred
   const double h = 100;
   const double far_shift = h * (1 - kDistanceMm / (kDistanceMm + kDepthMm));   // +20 mm: with the head
   const double near_shift = h * (1 - kDistanceMm / (kDistanceMm - kDepthMm));  // −33 mm: against it
+  RecordProperty("far_shift_px", std::to_string(b.green_left - a.green_left));
+  RecordProperty("near_shift_px", std::to_string(b.green_right - a.green_right));
   EXPECT_NEAR(b.green_left - a.green_left, far_shift * px_per_mm, 3);
   EXPECT_NEAR(b.green_right - a.green_right, near_shift * px_per_mm, 4);
 }

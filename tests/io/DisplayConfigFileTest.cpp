@@ -27,7 +27,8 @@ TEST(DisplayConfigFile, TheDesktopExampleIsOneMonitorWithTheMouseStylus) {
   ASSERT_EQ(c.screens.size(), 1u);
   EXPECT_EQ(c.stereo, device::StereoMode::Mono);
   EXPECT_EQ(c.tracker.kind, device::TrackerKind::Desktop);
-  EXPECT_EQ(c.tracker.stylus_depth_mm, 100);
+  EXPECT_EQ(c.tracker.stylus_depth_mm, std::nullopt);
+  EXPECT_DOUBLE_EQ(c.stylusDepth(), 150);  // 150 mm in front of the scene's centre, here on the screen
   EXPECT_EQ(c.windows.front().width, 1600);
   EXPECT_EQ(normalOf(c.screens[0].corners), (Vec3{0, 0, 1}));
   EXPECT_DOUBLE_EQ(c.sceneDistance(), 600);  // unset: on the screen's plane
@@ -65,6 +66,9 @@ TEST(DisplayConfigFile, TheCaveExampleHasFourWallsFacingItsInside) {
   // DTrack's z-up room turned into display space: tracker z (up) → display y.
   EXPECT_EQ(c.tracker.tracker_to_display.rotation * (Vec3{0, 0, 1}), (Vec3{0, 1, 0}));
   EXPECT_DOUBLE_EQ(c.sceneDistance(), 500);
+  // The mouse stylus (--tracker desktop) on a plane 150 mm nearer than the bones:
+  // the front wall is 1125 mm from the head, the bones 500 mm.
+  EXPECT_DOUBLE_EQ(c.stylusDepth(), 1125 - 500 + 150);
 }
 
 TEST(DisplayConfigFile, ASimulatedTimelineIsFoundBesideTheFile) {

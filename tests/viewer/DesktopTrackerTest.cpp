@@ -8,7 +8,11 @@ namespace {
 
 using osgGA::GUIEventAdapter;
 
-device::DisplayConfig monitor() { return device::singleScreenDisplay(520, 320, 600, 64, 1280, 800); }
+device::DisplayConfig monitor() {
+  device::DisplayConfig c = device::singleScreenDisplay(520, 320, 600, 64, 1280, 800);
+  c.tracker.stylus_depth_mm = 100;
+  return c;
+}
 
 TEST(DesktopTracker, TheStylusTipStaysUnderTheCursorSeenFromTheHead) {
   DesktopTracker tracker(monitor());
@@ -25,7 +29,13 @@ TEST(DesktopTracker, TheStylusTipStaysUnderTheCursorSeenFromTheHead) {
   const double k = -head[2] / d[2];
   EXPECT_NEAR(head[0] + k * d[0], 130, 1e-9);
   EXPECT_NEAR(head[1] + k * d[1], -40, 1e-9);
-  EXPECT_EQ(s.stylus->rotation, kIdentity3);  // pointing into the screen (−z)
+  // It points away from the eye (its −z axis along head → tip), so its ray meets
+  // what lies under the cursor, and it is a proper rotation.
+  const Mat3& r = s.stylus->rotation;
+  EXPECT_TRUE(isRotation(r));
+  const Vec3 minus_z{-r[0][2], -r[1][2], -r[2][2]}, along = normalized(d);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(minus_z[i], along[i], 1e-12);
+  EXPECT_NEAR(r[1][0], 0, 1e-12);  // its x axis level with the screen's rows
 }
 
 TEST(DesktopTracker, OnAWallAwayFromTheOriginTheTipStaysOnTheRayThroughTheCursor) {
@@ -45,9 +55,14 @@ TEST(DesktopTracker, OnAWallAwayFromTheOriginTheTipStaysOnTheRayThroughTheCursor
   EXPECT_NEAR(1650 + k * d[1], 1687.5, 1e-9);
 }
 
+TEST(DesktopTracker, WithTheCursorCentredTheStylusPointsStraightIntoTheScreen) {
+  DesktopTracker tracker(monitor());
+  EXPECT_EQ(tracker.poll(0).stylus->rotation, kIdentity3);
+}
+
 TEST(DesktopTracker, KeysAreTheButtonsAndAltWheelMovesTheStylusInDepth) {
   DesktopTracker tracker(monitor());
-  DesktopTrackerInput input(tracker);
+  DesktopTrackerInput input(tracker, nullptr);
   test::NoAction action;
   auto key = [&](int k, bool down) {
     auto e = test::keyEvent(k);

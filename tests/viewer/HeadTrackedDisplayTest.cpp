@@ -28,7 +28,8 @@ osg::ref_ptr<HeadTrackedDisplay> caveWithHeadAt(const Vec3& head_mm, const Mat3&
   key.head = Pose{head_rotation, head_mm};
   osg::ref_ptr<HeadTrackedDisplay> display = new HeadTrackedDisplay(
       *config, std::make_unique<device::SimulatedTracker>(std::vector<TimelineKey>{key}));
-  display->update(osg::Matrixd::identity(), 0);
+  display->poll(0);
+  display->place(osg::Matrixd::identity());
   return display;
 }
 
@@ -85,9 +86,9 @@ TEST(HeadTrackedDisplay, AHeadBehindAWallIsIgnoredAndTheLastGoodOneKept) {
   behind.head = Pose{kIdentity3, {0, 1600, -1300}};  // beyond the front wall (z = −1125)
   osg::ref_ptr<HeadTrackedDisplay> display = new HeadTrackedDisplay(
       *config, std::make_unique<device::SimulatedTracker>(std::vector<TimelineKey>{good, behind}));
-  display->update(osg::Matrixd::identity(), 0);
+  display->poll(0);
   EXPECT_EQ(display->headMm(), (Vec3{100, 1600, 200}));
-  display->update(osg::Matrixd::identity(), 1);
+  display->poll(1);
   EXPECT_EQ(display->headMm(), (Vec3{100, 1600, 200}));
 }
 

@@ -1,0 +1,33 @@
+#pragma once
+// The device node: a node in the scene graph that, each frame in the update
+// traversal, reads the tracker (HeadTrackedDisplay::poll) and drives what hangs on
+// it. The head moves the eyes of every screen's camera (placed after the
+// traversal by HeadTrackedManipulator); the stylus moves the 3D cursor, its child,
+// and grabs and carries bones (StylusInteraction); the overlay shows the tracker's
+// state, LOST included.
+
+#include <memory>
+
+#include <osg/Group>
+
+#include "HeadTrackedDisplay.h"
+#include "Hud.h"
+#include "StylusInteraction.h"
+
+namespace osteon::viewer {
+
+class TrackerNode : public osg::Group {
+ public:
+  TrackerNode(HeadTrackedDisplay& display, InteractiveScene& scene, BoneInteraction& bones, Hud& hud);
+
+  StylusInteraction& stylus() { return stylus_; }
+  // One frame's work, at time `time_s` on the viewer's clock.
+  void readDevice(double time_s);
+
+ private:
+  osg::ref_ptr<HeadTrackedDisplay> display_;
+  Hud& hud_;
+  StylusInteraction stylus_;
+};
+
+}  // namespace osteon::viewer
