@@ -68,9 +68,12 @@ bool DesktopTrackerInput::handle(const GUIEventAdapter& event, osgGA::GUIActionA
     case GUIEventAdapter::KEYDOWN:
     case GUIEventAdapter::KEYUP: {
       const bool down = event.getEventType() == GUIEventAdapter::KEYDOWN;
-      if (event.getKey() == 'g') tracker_.setBigButton(down);
-      else if (event.getKey() == 'n') tracker_.setSmallButton(down);
-      else return false;
+      if (event.getKey() == 'g')
+        tracker_.setBigButton(down);
+      else if (event.getKey() == 'n')
+        tracker_.setSmallButton(down);
+      else
+        return false;
       return true;
     }
     case GUIEventAdapter::SCROLL:

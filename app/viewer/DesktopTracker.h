@@ -41,7 +41,8 @@ class DesktopTracker : public device::TrackerDevice {
 // taken in wherever it is.
 class DesktopTrackerInput : public osgGA::GUIEventHandler {
  public:
-  DesktopTrackerInput(DesktopTracker& tracker, osg::Camera* first_screen) : tracker_(tracker), first_screen_(first_screen) {}
+  DesktopTrackerInput(DesktopTracker& tracker, osg::Camera* first_screen)
+      : tracker_(tracker), first_screen_(first_screen) {}
   bool handle(const osgGA::GUIEventAdapter& event, osgGA::GUIActionAdapter& action) override;
 
  private:

@@ -19,7 +19,7 @@ struct ScreenCameraUpdate : osg::View::Slave::UpdateSlaveCallback {
 };
 
 Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const device::WindowConfig& window, bool quad_buffer,
-                                                       bool headless) {
+                                                        bool headless) {
   osg::ref_ptr<osg::GraphicsContext::Traits> traits = new osg::GraphicsContext::Traits;
   traits->readDISPLAY();
   if (traits->displayNum < 0) traits->displayNum = 0;
@@ -29,7 +29,8 @@ Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const device::WindowConf
   traits->width = window.width;
   traits->height = window.height;
   traits->windowDecoration = window.decoration && !headless;
-  const std::string x_display = traits->hostName + ":" + std::to_string(traits->displayNum) + "." + std::to_string(window.screen);
+  const std::string x_display =
+      traits->hostName + ":" + std::to_string(traits->displayNum) + "." + std::to_string(window.screen);
   if (window.fullscreen) {
     osg::GraphicsContext::WindowingSystemInterface* wsi = osg::GraphicsContext::getWindowingSystemInterface();
     unsigned width = 0, height = 0;
@@ -52,9 +53,11 @@ Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const device::WindowConf
   osg::ref_ptr<osg::GraphicsContext> context = osg::GraphicsContext::createGraphicsContext(traits.get());
   osg::setNotifyLevel(level);
   if (!context)
-    return badInput("cannot open window '" + window.name + "' on X display '" + x_display + "'" +
-                    (std::getenv("DISPLAY") ? std::string(quad_buffer ? " (it offers no quad-buffer stereo visual: choose another --stereo mode)" : "")
-                                            : " (no X server? run under xvfb-run for headless use)"));
+    return badInput(
+        "cannot open window '" + window.name + "' on X display '" + x_display + "'" +
+        (std::getenv("DISPLAY")
+             ? std::string(quad_buffer ? " (it offers no quad-buffer stereo visual: choose another --stereo mode)" : "")
+             : " (no X server? run under xvfb-run for headless use)"));
   return context;
 }
 
@@ -77,7 +80,8 @@ Expected<std::vector<DisplayWindow>> openDisplayWindows(osgViewer::Viewer& viewe
     osg::ref_ptr<osg::Camera> camera = s == 0 ? viewer.getCamera() : new osg::Camera;
     camera->setGraphicsContext(window.context.get());
     const device::ViewportFraction& v = screen.viewport;
-    const int x = static_cast<int>(std::lround(v.x * window.width)), y = static_cast<int>(std::lround(v.y * window.height));
+    const int x = static_cast<int>(std::lround(v.x * window.width)),
+              y = static_cast<int>(std::lround(v.y * window.height));
     camera->setViewport(new osg::Viewport(x, y, std::lround((v.x + v.width) * window.width) - x,
                                           std::lround((v.y + v.height) * window.height) - y));
     camera->setClearColor(options.background);

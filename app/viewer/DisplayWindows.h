@@ -20,8 +20,8 @@ namespace osteon::viewer {
 struct DisplayWindow {
   std::string name;
   osg::ref_ptr<osg::GraphicsContext> context;
-  int width = 0, height = 0;               // pixels
-  osg::ref_ptr<ScreenCapture> capture;     // on the camera drawn last in this window
+  int width = 0, height = 0;            // pixels
+  osg::ref_ptr<ScreenCapture> capture;  // on the camera drawn last in this window
 };
 
 struct DisplayOptions {

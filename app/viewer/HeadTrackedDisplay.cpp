@@ -17,9 +17,13 @@ constexpr double kFarFactor = 20;  // far plane at this many times the furthest 
 
 struct StereoMatrices : osgUtil::SceneView::ComputeStereoMatricesCallback {
   StereoMatrices(HeadTrackedDisplay& d, size_t s) : display(&d), screen(s) {}
-  osg::Matrixd computeLeftEyeProjection(const osg::Matrixd&) const override { return display->eyeProjection(screen, -1); }
+  osg::Matrixd computeLeftEyeProjection(const osg::Matrixd&) const override {
+    return display->eyeProjection(screen, -1);
+  }
   osg::Matrixd computeLeftEyeView(const osg::Matrixd&) const override { return display->eyeView(screen, -1); }
-  osg::Matrixd computeRightEyeProjection(const osg::Matrixd&) const override { return display->eyeProjection(screen, 1); }
+  osg::Matrixd computeRightEyeProjection(const osg::Matrixd&) const override {
+    return display->eyeProjection(screen, 1);
+  }
   osg::Matrixd computeRightEyeView(const osg::Matrixd&) const override { return display->eyeView(screen, 1); }
   osg::ref_ptr<HeadTrackedDisplay> display;
   size_t screen;
@@ -27,14 +31,21 @@ struct StereoMatrices : osgUtil::SceneView::ComputeStereoMatricesCallback {
 
 osg::DisplaySettings::StereoMode osgStereoMode(StereoMode mode) {
   switch (mode) {
-    case StereoMode::QuadBuffer: return osg::DisplaySettings::QUAD_BUFFER;
-    case StereoMode::SideBySide: return osg::DisplaySettings::HORIZONTAL_SPLIT;
-    case StereoMode::TopBottom: return osg::DisplaySettings::VERTICAL_SPLIT;
-    case StereoMode::RowInterleaved: return osg::DisplaySettings::HORIZONTAL_INTERLACE;
-    case StereoMode::ColumnInterleaved: return osg::DisplaySettings::VERTICAL_INTERLACE;
-    case StereoMode::Checkerboard: return osg::DisplaySettings::CHECKERBOARD;
+    case StereoMode::QuadBuffer:
+      return osg::DisplaySettings::QUAD_BUFFER;
+    case StereoMode::SideBySide:
+      return osg::DisplaySettings::HORIZONTAL_SPLIT;
+    case StereoMode::TopBottom:
+      return osg::DisplaySettings::VERTICAL_SPLIT;
+    case StereoMode::RowInterleaved:
+      return osg::DisplaySettings::HORIZONTAL_INTERLACE;
+    case StereoMode::ColumnInterleaved:
+      return osg::DisplaySettings::VERTICAL_INTERLACE;
+    case StereoMode::Checkerboard:
+      return osg::DisplaySettings::CHECKERBOARD;
     case StereoMode::Mono:
-    case StereoMode::Anaglyph: break;
+    case StereoMode::Anaglyph:
+      break;
   }
   return osg::DisplaySettings::ANAGLYPHIC;
 }

@@ -46,7 +46,10 @@ class HeadTrackedDisplay : public osg::Referenced {
   osg::Matrixd displayToWorld() const { return osg::Matrixd::inverse(world_to_display_); }
   const Vec3& headMm() const { return head_.translation_mm; }
   // Fixes the time the tracker is polled at (headless screenshots of a timeline).
-  void pollAt(double time_s) { fixed_time_s_ = time_s; has_fixed_time_ = true; }
+  void pollAt(double time_s) {
+    fixed_time_s_ = time_s;
+    has_fixed_time_ = true;
+  }
 
  private:
   Vec3 eye(int which) const;

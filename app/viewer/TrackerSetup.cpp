@@ -15,7 +15,8 @@ Expected<device::TrackerConfig> parseTrackerSpec(const std::string& spec, const 
   const std::string name = spec.substr(0, colon), arg = colon == std::string::npos ? "" : spec.substr(colon + 1);
   const auto kind = device::parseTrackerKind(name);
   if (!kind)
-    return badInput("--tracker: unknown tracker '" + spec + "' (none, desktop, simulated:FILE, dtrack:PORT, opentrack:PORT)");
+    return badInput("--tracker: unknown tracker '" + spec +
+                    "' (none, desktop, simulated:FILE, dtrack:PORT, opentrack:PORT)");
   device::TrackerConfig t = base;
   t.kind = *kind;
   if (t.kind == device::TrackerKind::Simulated) {
@@ -24,7 +25,8 @@ Expected<device::TrackerConfig> parseTrackerSpec(const std::string& spec, const 
   }
   if (t.kind == device::TrackerKind::DTrack2 || t.kind == device::TrackerKind::Opentrack) {
     const auto port = parseNumbers(arg, ',');
-    if (!port || port->size() != 1 || port->front() < 1 || port->front() > 65535 || port->front() != std::floor(port->front()))
+    if (!port || port->size() != 1 || port->front() < 1 || port->front() > 65535 ||
+        port->front() != std::floor(port->front()))
       return badInput("--tracker " + spec + ": the port must be a number from 1 to 65535");
     t.port = static_cast<uint16_t>(port->front());
   }
@@ -34,8 +36,10 @@ Expected<device::TrackerConfig> parseTrackerSpec(const std::string& spec, const 
 Expected<std::unique_ptr<device::TrackerDevice>> openTracker(const device::DisplayConfig& display) {
   const device::TrackerConfig& t = display.tracker;
   switch (t.kind) {
-    case device::TrackerKind::None: return std::unique_ptr<device::TrackerDevice>();
-    case device::TrackerKind::Desktop: return std::unique_ptr<device::TrackerDevice>(new DesktopTracker(display));
+    case device::TrackerKind::None:
+      return std::unique_ptr<device::TrackerDevice>();
+    case device::TrackerKind::Desktop:
+      return std::unique_ptr<device::TrackerDevice>(new DesktopTracker(display));
     case device::TrackerKind::Simulated: {
       auto keys = io::readTimeline(t.timeline);
       if (!keys) return keys.error();
@@ -44,7 +48,8 @@ Expected<std::unique_ptr<device::TrackerDevice>> openTracker(const device::Displ
     case device::TrackerKind::DTrack2:
     case device::TrackerKind::Opentrack: {
       device::NetworkTrackerParams p;
-      p.protocol = t.kind == device::TrackerKind::DTrack2 ? device::NetworkProtocol::DTrack2 : device::NetworkProtocol::Opentrack;
+      p.protocol = t.kind == device::TrackerKind::DTrack2 ? device::NetworkProtocol::DTrack2
+                                                          : device::NetworkProtocol::Opentrack;
       p.port = t.port;
       p.lost_after_s = t.lost_after_s;
       p.tracker_to_display = t.tracker_to_display;

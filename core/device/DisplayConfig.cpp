@@ -27,7 +27,8 @@ Status checkScreen(const DisplayConfig& c, size_t s) {
   if (v.width <= 0 || v.height <= 0 || v.x < 0 || v.y < 0 || v.x + v.width > 1 + 1e-9 || v.y + v.height > 1 + 1e-9)
     return badInput(where + ": viewport must lie within its window (fractions 0 … 1: x, y, width, height)");
   if (distanceToScreen(screen.corners, c.head_mm) < kMinEyeToScreenMm)
-    return badInput(where + ": head_mm is not in front of it (its front is the side right × up points to; "
+    return badInput(where +
+                    ": head_mm is not in front of it (its front is the side right × up points to; "
                     "list the corners as seen from the viewer)");
   return {};
 }
@@ -91,7 +92,8 @@ DisplayConfig singleScreenDisplay(double width_mm, double height_mm, double dist
 Status validateDisplay(const DisplayConfig& c) {
   if (c.screens.empty()) return badInput("screens: at least one screen is needed");
   if (c.windows.empty()) return badInput("windows: at least one window is needed");
-  if (c.interpupillary_mm < 40 || c.interpupillary_mm > 90) return badInput("interpupillary_mm: must be within 40 … 90");
+  if (c.interpupillary_mm < 40 || c.interpupillary_mm > 90)
+    return badInput("interpupillary_mm: must be within 40 … 90");
   for (size_t w = 0; w < c.windows.size(); ++w) {
     const WindowConfig& win = c.windows[w];
     if (win.screen < 0 || win.screen > 63) return badInput("windows[" + std::to_string(w) + "]: screen must be 0 … 63");
@@ -102,7 +104,8 @@ Status validateDisplay(const DisplayConfig& c) {
     if (Status status = checkScreen(c, s); !status) return status;
   if (c.scene_distance_mm && (*c.scene_distance_mm < 50 || *c.scene_distance_mm > 20000))
     return badInput("scene_distance_mm: must be within 50 … 20000");
-  if (c.tracker.lost_after_s <= 0 || c.tracker.lost_after_s > 60) return badInput("tracker.lost_after_s: must be within 0 … 60 s");
+  if (c.tracker.lost_after_s <= 0 || c.tracker.lost_after_s > 60)
+    return badInput("tracker.lost_after_s: must be within 0 … 60 s");
   if (c.tracker.kind == TrackerKind::Simulated && c.tracker.timeline.empty())
     return badInput("tracker: a simulated tracker needs its timeline");
   if ((c.tracker.kind == TrackerKind::DTrack2 || c.tracker.kind == TrackerKind::Opentrack) && c.tracker.port == 0)

@@ -17,7 +17,16 @@
 
 namespace osteon::device {
 
-enum class StereoMode { Mono, QuadBuffer, Anaglyph, SideBySide, TopBottom, RowInterleaved, ColumnInterleaved, Checkerboard };
+enum class StereoMode {
+  Mono,
+  QuadBuffer,
+  Anaglyph,
+  SideBySide,
+  TopBottom,
+  RowInterleaved,
+  ColumnInterleaved,
+  Checkerboard
+};
 std::optional<StereoMode> parseStereoMode(const std::string& name);
 const char* stereoModeNames();  // "mono, quad-buffer, …" for help and errors
 

@@ -24,7 +24,7 @@ using test::CommandResult;
 using test::osteon;
 
 constexpr int kWallPx = 400, kHeightPx = 300;  // each wall's viewport: 4:3, as its 3000 × 2250 mm image
-constexpr float kHalfMm = 100;                  // 200 mm cubes
+constexpr float kHalfMm = 100;                 // 200 mm cubes
 // The first screen carries the text overlay: its status line ends below this row,
 // and the distance table begins above this one.
 constexpr int kTextBelowPx = 30, kTextAbovePx = 252;
@@ -43,7 +43,8 @@ PixelBox drawnPixels(const osg::Image& image, int x0, int x1, int y0 = 0, int y1
   for (int y = std::max(y0, 0); y < std::min(y1, image.t()); ++y)
     for (int x = std::max(x0, 0); x < std::min(x1, image.s()); ++x) {
       const unsigned char* p = image.data(x, y);
-      if (std::abs(p[0] - background[0]) + std::abs(p[1] - background[1]) + std::abs(p[2] - background[2]) < 24) continue;
+      if (std::abs(p[0] - background[0]) + std::abs(p[1] - background[1]) + std::abs(p[2] - background[2]) < 24)
+        continue;
       ++box.count;
       box.x0 = std::min<double>(box.x0, x - x0);
       box.x1 = std::max<double>(box.x1, x + 1 - x0);
@@ -60,7 +61,8 @@ PixelBox predictedBox(const device::ScreenRect& wall, const Vec3& head, const Ve
   const Vec3 normal = normalized(cross(right, up));
   PixelBox box;
   for (int c = 0; c < 8; ++c) {
-    const Vec3 corner = centre + Vec3{c & 1 ? kHalfMm : -kHalfMm, c & 2 ? kHalfMm : -kHalfMm, c & 4 ? kHalfMm : -kHalfMm};
+    const Vec3 corner =
+        centre + Vec3{c & 1 ? kHalfMm : -kHalfMm, c & 2 ? kHalfMm : -kHalfMm, c & 4 ? kHalfMm : -kHalfMm};
     const double t = dot(wall.lower_left - head, normal) / dot(corner - head, normal);
     const Vec3 on_wall = head + t * (corner - head) - wall.lower_left;
     const double x = dot(on_wall, right) / dot(right, right) * kWallPx, y = dot(on_wall, up) / dot(up, up) * kHeightPx;
@@ -79,10 +81,11 @@ void expectSameBox(const PixelBox& got, const PixelBox& want, const std::string&
   EXPECT_NEAR(got.y0, want.y0, 1.5) << what;
   EXPECT_NEAR(got.y1, want.y1, 1.5) << what;
   // The largest edge error, for the record (--gtest_output=json).
-  const double error = std::max({std::abs(got.x0 - want.x0), std::abs(got.x1 - want.x1), std::abs(got.y0 - want.y0),
-                                 std::abs(got.y1 - want.y1)});
+  const double error = std::max(
+      {std::abs(got.x0 - want.x0), std::abs(got.x1 - want.x1), std::abs(got.y0 - want.y0), std::abs(got.y1 - want.y1)});
   std::string key = what;
-  std::replace_if(key.begin(), key.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+  std::replace_if(
+      key.begin(), key.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
   ::testing::Test::RecordProperty(key + "_edge_error_px", std::to_string(error));
 }
 
@@ -92,10 +95,10 @@ osg::ref_ptr<osg::Image> readImage(const std::filesystem::path& png) {
   return image;
 }
 
-#define OSTEON_REQUIRE_DISPLAY()                                                         \
-  if (!std::getenv("DISPLAY")) {                                                         \
-    if (std::getenv("CI")) FAIL() << "no X display for the render test, and CI is set";  \
-    GTEST_SKIP() << "no X display (run under xvfb-run)";                                 \
+#define OSTEON_REQUIRE_DISPLAY()                                                        \
+  if (!std::getenv("DISPLAY")) {                                                        \
+    if (std::getenv("CI")) FAIL() << "no X display for the render test, and CI is set"; \
+    GTEST_SKIP() << "no X display (run under xvfb-run)";                                \
   }
 
 class CaveRender : public ::testing::Test {
@@ -170,13 +173,15 @@ TEST_F(CaveRender, WallsInWindowsOfTheirOwnShowTheSameAsInViewports) {
     auto list = [](const Vec3& v) {
       return "[" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) + "]";
     };
-    return "  - {name: " + cave.screens[s].name + ", window: " + cave.screens[s].name + ", lower_left_mm: " +
-           list(r.lower_left) + ", lower_right_mm: " + list(r.lower_right) + ", upper_left_mm: " + list(r.upper_left) + "}\n";
+    return "  - {name: " + cave.screens[s].name + ", window: " + cave.screens[s].name +
+           ", lower_left_mm: " + list(r.lower_left) + ", lower_right_mm: " + list(r.lower_right) +
+           ", upper_left_mm: " + list(r.upper_left) + "}\n";
   };
-  test::writeBytes(dir / "two.yaml", "osteon_display: 1\nhead_mm: [0, 1650, 0]\nscene_distance_mm: 500\n"
-                                     "windows:\n  - {name: front, width: 400, height: 300}\n"
-                                     "  - {name: left, x: 420, width: 400, height: 300}\nscreens:\n" +
-                                         wall(0) + wall(1));
+  test::writeBytes(dir / "two.yaml",
+                   "osteon_display: 1\nhead_mm: [0, 1650, 0]\nscene_distance_mm: 500\n"
+                   "windows:\n  - {name: front, width: 400, height: 300}\n"
+                   "  - {name: left, x: 420, width: 400, height: 300}\nscreens:\n" +
+                       wall(0) + wall(1));
   CommandResult r = view((dir / "two.yaml").string(), "two.png", "");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto front = readImage(dir / "two-front.png");

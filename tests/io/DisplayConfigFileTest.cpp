@@ -94,11 +94,13 @@ TEST(DisplayConfigFile, BadConfigsAreRefusedNamingTheFileLineAndKey) {
       {"osteon_display: 1\ninterpupillary_mm: 120\n" + screen, "interpupillary_mm: must be within 40 … 90"},
       {"osteon_display: 1\nhead_mm: [0, 0]\n" + screen, "head_mm: must be a list of 3 numbers"},
       {"osteon_display: 1\nhead_mm: [0, 0, -600]\n" + screen, "screens[0]: head_mm is not in front of it"},
-      {"osteon_display: 1\nscreens: [{lower_left_mm: [0, 0, 0], lower_right_mm: [100, 0, 0], upper_left_mm: [30, 50, 0]}]\n",
+      {"osteon_display: 1\nscreens: [{lower_left_mm: [0, 0, 0], lower_right_mm: [100, 0, 0], upper_left_mm: [30, 50, "
+       "0]}]\n",
        "screens[0]: lower_left → lower_right and lower_left → upper_left are not at a right angle"},
       {"osteon_display: 1\nscreens: [{lower_left_mm: [0, 0, 0], upper_left_mm: [0, 50, 0]}]\n",
        "screens[0].lower_right_mm: must be a list of 3 numbers"},
-      {"osteon_display: 1\nscreens: [{lower_left_mm: [-100, -50, 0], lower_right_mm: [100, -50, 0], upper_left_mm: [-100, 50, 0], "
+      {"osteon_display: 1\nscreens: [{lower_left_mm: [-100, -50, 0], lower_right_mm: [100, -50, 0], upper_left_mm: "
+       "[-100, 50, 0], "
        "viewport: [0.5, 0, 0.75, 1]}]\n",
        "screens[0]: viewport must lie within its window"},
       {"osteon_display: 1\nwindows: [{name: a}, {name: b}]\n" + screen, "screens[0].window: which window shows it?"},
@@ -106,10 +108,14 @@ TEST(DisplayConfigFile, BadConfigsAreRefusedNamingTheFileLineAndKey) {
        "lower_right_mm: [100, -50, 0], upper_left_mm: [-100, 50, 0]}]\n",
        "screens[0].window: no window named 'c'"},
       {"osteon_display: 1\nwindows: [{width: 10}]\n" + screen, "windows[0].width: must be a whole number from 64"},
-      {"osteon_display: 1\nwindows: [{fullscreen: perhaps}]\n" + screen, "windows[0].fullscreen: must be true or false"},
+      {"osteon_display: 1\nwindows: [{fullscreen: perhaps}]\n" + screen,
+       "windows[0].fullscreen: must be true or false"},
       {"osteon_display: 1\ntracker: {type: vicon}\n" + screen, "tracker.type: unknown tracker 'vicon'"},
-      {"osteon_display: 1\ntracker: {type: dtrack, port: 70000}\n" + screen, "tracker.port: must be a whole number from 1 to 65535"},
-      {"osteon_display: 1\ntracker: {type: dtrack, tracker_to_display: {rotation: [[2, 0, 0], [0, 1, 0], [0, 0, 1]]}}\n" + screen,
+      {"osteon_display: 1\ntracker: {type: dtrack, port: 70000}\n" + screen,
+       "tracker.port: must be a whole number from 1 to 65535"},
+      {"osteon_display: 1\ntracker: {type: dtrack, tracker_to_display: {rotation: [[2, 0, 0], [0, 1, 0], [0, 0, "
+       "1]]}}\n" +
+           screen,
        "tracker.tracker_to_display.rotation: not a proper rotation matrix"},
       {"osteon_display: 1\ntracker: {type: dtrack, tracker_to_display: {shift: [0, 0, 0]}}\n" + screen,
        "tracker.tracker_to_display.shift: unknown key"},

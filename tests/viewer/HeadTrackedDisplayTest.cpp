@@ -26,8 +26,8 @@ osg::ref_ptr<HeadTrackedDisplay> caveWithHeadAt(const Vec3& head_mm, const Mat3&
   EXPECT_TRUE(config) << config.error().message;
   TimelineKey key;
   key.head = Pose{head_rotation, head_mm};
-  osg::ref_ptr<HeadTrackedDisplay> display = new HeadTrackedDisplay(
-      *config, std::make_unique<device::SimulatedTracker>(std::vector<TimelineKey>{key}));
+  osg::ref_ptr<HeadTrackedDisplay> display =
+      new HeadTrackedDisplay(*config, std::make_unique<device::SimulatedTracker>(std::vector<TimelineKey>{key}));
   display->poll(0);
   display->place(osg::Matrixd::identity());
   return display;
