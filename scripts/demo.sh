@@ -38,8 +38,11 @@ view() { local name=$1; shift; echo "== $name: osteon $*"; local t0=$EPOCHREALTI
 view view     view "$out/knee-bones.seg.nrrd" --select femur --screenshot "$out/knee-view.png"
 view contact  view "$out/meshes" --scene "$out/knee-contact.scene.json" --select patella --view right --no-help \
                    --screenshot "$out/knee-contact.png"
-# The shipped four-wall CAVE config, its walls side by side in one small window, in
-# anaglyph, the head at rest (no tracker): what each wall's projector would show.
+# The shipped display configs: the stereo monitor in anaglyph (the knee life size on
+# a 27" screen), and the four-wall CAVE, its walls side by side in one small window;
+# the head at rest (no tracker).
+view monitor  view "$out/meshes" --display config/displays/stereo-monitor.yaml --size 1600x900 --stereo anaglyph \
+                   --tracker none --no-help --screenshot "$out/knee-stereo-monitor.png"
 view cave     view "$out/meshes" --display config/displays/cave.yaml --size 2000x375 --stereo anaglyph --tracker none \
                    --no-help --screenshot "$out/knee-cave.png"
 
