@@ -100,10 +100,8 @@ Expected<std::vector<DisplayWindow>> openDisplayWindows(osgViewer::Viewer& viewe
     if (options.life_size) configureStereo(*camera, display, s);
     last_in_window[screen.window] = camera.get();
   }
-  for (size_t w = 0; w < windows.size(); ++w) {
-    if (!last_in_window[w]) return badInput("window '" + windows[w].name + "' shows no screen");
+  for (size_t w = 0; w < windows.size(); ++w)  // validateDisplay: every window shows a screen
     last_in_window[w]->setFinalDrawCallback(windows[w].capture);
-  }
   return windows;
 }
 

@@ -102,6 +102,11 @@ Status validateDisplay(const DisplayConfig& c) {
   }
   for (size_t s = 0; s < c.screens.size(); ++s)
     if (Status status = checkScreen(c, s); !status) return status;
+  for (size_t w = 0; w < c.windows.size(); ++w) {
+    bool shown = false;
+    for (const ScreenConfig& s : c.screens) shown = shown || s.window == w;
+    if (!shown) return badInput("windows[" + std::to_string(w) + "] (" + c.windows[w].name + "): shows no screen");
+  }
   if (c.scene_distance_mm && (*c.scene_distance_mm < 50 || *c.scene_distance_mm > 20000))
     return badInput("scene_distance_mm: must be within 50 … 20000");
   if (c.tracker.lost_after_s <= 0 || c.tracker.lost_after_s > 60)

@@ -49,7 +49,7 @@ struct TrackerConfig {
 struct WindowConfig {
   std::string name;
   int screen = 0;  // X screen number (DISPLAY :0.N)
-  int x = 0, y = 0, width = 1280, height = 800;
+  int x = 40, y = 40, width = 1280, height = 800;
   bool fullscreen = false;  // cover the whole X screen; x, y, width and height are then ignored
   bool decoration = true;
 };

@@ -12,6 +12,7 @@
 #include <osgDB/ReadFile>
 
 #include "CliRunner.h"
+#include "RenderTestSupport.h"
 #include "io/DisplayConfigFile.h"
 #include "mesh/MeshExport.h"
 #include "support/AnalyticMeshes.h"
@@ -95,12 +96,6 @@ osg::ref_ptr<osg::Image> readImage(const std::filesystem::path& png) {
   return image;
 }
 
-#define OSTEON_REQUIRE_DISPLAY()                                                        \
-  if (!std::getenv("DISPLAY")) {                                                        \
-    if (std::getenv("CI")) FAIL() << "no X display for the render test, and CI is set"; \
-    GTEST_SKIP() << "no X display (run under xvfb-run)";                                \
-  }
-
 class CaveRender : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -180,7 +175,7 @@ TEST_F(CaveRender, WallsInWindowsOfTheirOwnShowTheSameAsInViewports) {
   test::writeBytes(dir / "two.yaml",
                    "osteon_display: 1\nhead_mm: [0, 1650, 0]\nscene_distance_mm: 500\n"
                    "windows:\n  - {name: front, width: 400, height: 300}\n"
-                   "  - {name: left, x: 420, width: 400, height: 300}\nscreens:\n" +
+                   "  - {name: left, x: 460, width: 400, height: 300}\nscreens:\n" +
                        wall(0) + wall(1));
   CommandResult r = view((dir / "two.yaml").string(), "two.png", "");
   ASSERT_EQ(r.exit_code, 0) << r.output;

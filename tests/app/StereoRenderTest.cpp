@@ -10,6 +10,7 @@
 #include <osgDB/ReadFile>
 
 #include "CliRunner.h"
+#include "RenderTestSupport.h"
 #include "io/LabelVolumeIO.h"
 #include "io/SceneFile.h"
 #include "support/LabelBlocks.h"
@@ -52,12 +53,6 @@ Centroids centroids(const std::filesystem::path& png, int x0 = 0, int x1 = kWidt
   c.green_right = sums[3] / counts[3];
   return c;
 }
-
-#define OSTEON_REQUIRE_DISPLAY()                                                         \
-  if (!std::getenv("DISPLAY")) {                                                         \
-    if (std::getenv("CI")) FAIL() << "no X display for the render test, and CI is set";  \
-    GTEST_SKIP() << "no X display (run under xvfb-run)";                                 \
-  }
 
 class StereoRender : public ::testing::Test {
  protected:

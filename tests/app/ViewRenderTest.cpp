@@ -9,6 +9,7 @@
 #include <osgDB/ReadFile>
 
 #include "CliRunner.h"
+#include "RenderTestSupport.h"
 #include "io/LabelVolumeIO.h"
 #include "io/SceneFile.h"
 #include "support/LabelBlocks.h"
@@ -22,12 +23,6 @@ using test::osteon;
 
 // In a test body: render tests need an X display (test.sh runs ctest under
 // xvfb-run); without one they skip, but fail when CI is set.
-#define OSTEON_REQUIRE_DISPLAY()                                                          \
-  if (!std::getenv("DISPLAY")) {                                                          \
-    if (std::getenv("CI")) FAIL() << "no X display for the render test, and CI is set";   \
-    GTEST_SKIP() << "no X display (run under xvfb-run)";                                  \
-  }
-
 struct PixelCensus {
   int red = 0;           // the overlap highlight: pure red
   int yellow = 0;        // the nearest-points line and its label

@@ -108,6 +108,9 @@ TEST(DisplayConfigFile, BadConfigsAreRefusedNamingTheFileLineAndKey) {
        "lower_right_mm: [100, -50, 0], upper_left_mm: [-100, 50, 0]}]\n",
        "screens[0].window: no window named 'c'"},
       {"osteon_display: 1\nwindows: [{width: 10}]\n" + screen, "windows[0].width: must be a whole number from 64"},
+      {"osteon_display: 1\nwindows: [{name: a}, {name: b}]\nscreens: [{window: a, lower_left_mm: [-100, -50, 0], "
+       "lower_right_mm: [100, -50, 0], upper_left_mm: [-100, 50, 0]}]\n",
+       "windows[1] (b): shows no screen"},
       {"osteon_display: 1\nwindows: [{fullscreen: perhaps}]\n" + screen,
        "windows[0].fullscreen: must be true or false"},
       {"osteon_display: 1\ntracker: {type: vicon}\n" + screen, "tracker.type: unknown tracker 'vicon'"},
