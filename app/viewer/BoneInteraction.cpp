@@ -1,6 +1,6 @@
 #include "BoneInteraction.h"
 
-#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -20,11 +20,6 @@ constexpr double kWheelStepMm = 2;
 
 bool ctrlHeld(const GUIEventAdapter& e) { return e.getModKeyMask() & GUIEventAdapter::MODKEY_CTRL; }
 bool shiftHeld(const GUIEventAdapter& e) { return e.getModKeyMask() & GUIEventAdapter::MODKEY_SHIFT; }
-
-double rotationDegrees(const Mat3& r) {
-  const double c = std::clamp((r[0][0] + r[1][1] + r[2][2] - 1) / 2, -1.0, 1.0);
-  return std::acos(c) * 180 / M_PI;
-}
 
 }  // namespace
 
@@ -74,12 +69,14 @@ void BoneInteraction::applyStep(const PoseStep& step, bool use_after) {
   for (const BoneMove& m : step) setPose(m.bone, use_after ? m.after : m.before);
 }
 
-void BoneInteraction::move(const Pose& to) {
-  if (!selected_) return;
-  const PoseStep step{{*selected_, poses_[*selected_], to}};
+void BoneInteraction::perform(const PoseStep& step) {
   applyStep(step, true);
   history_.record(step);
   refreshStatus();
+}
+
+void BoneInteraction::move(const Pose& to) {
+  if (selected_) perform({{*selected_, poses_[*selected_], to}});
 }
 
 void BoneInteraction::undo() {
@@ -99,15 +96,17 @@ void BoneInteraction::resetSelected() { move(Pose{}); }
 void BoneInteraction::resetAll() {
   PoseStep step;
   for (size_t b = 0; b < poses_.size(); ++b) step.push_back({b, poses_[b], Pose{}});
-  applyStep(step, true);
-  history_.record(step);
-  refreshStatus();
+  perform(step);
+}
+
+std::vector<io::BonePlacement> BoneInteraction::placements() const {
+  std::vector<io::BonePlacement> placements;
+  for (size_t b = 0; b < poses_.size(); ++b) placements.push_back({scene_.name(b), poses_[b]});
+  return placements;
 }
 
 Status BoneInteraction::saveScene() {
-  std::vector<io::BonePlacement> placements;
-  for (size_t b = 0; b < poses_.size(); ++b) placements.push_back({scene_.name(b), poses_[b]});
-  Status status = io::writeScene(placements, scene_file_);
+  Status status = io::writeScene(placements(), scene_file_);
   say(status ? "saved " + scene_file_.string() : status.error().message);
   return status;
 }
@@ -130,9 +129,8 @@ Status BoneInteraction::loadScene() {
     }
     step[b].after = p.pose;
   }
-  applyStep(step, true);
-  history_.record(step);
-  say("loaded " + scene_file_.string());
+  message_ = "loaded " + scene_file_.string();
+  perform(step);
   return {};
 }
 
@@ -168,7 +166,7 @@ void BoneInteraction::refreshStatus() {
     const double moved = norm(centreWorld(b) - scene_.localCentre(b));
     char line[200];
     std::snprintf(line, sizeof line, "selected: %s (moved %.1f mm, turned %.1f deg)", scene_.name(b).c_str(), moved,
-                  rotationDegrees(poses_[b].rotation));
+                  rotationAngle(poses_[b].rotation) * 180 / M_PI);
     status = line;
   } else {
     status = "no bone selected: click one";

@@ -18,6 +18,7 @@
 #include "InteractiveScene.h"
 #include "PoseHistory.h"
 #include "collision/ProximityWorker.h"
+#include "io/SceneFile.h"
 #include "common/Expected.h"
 
 namespace osteon::viewer {
@@ -47,6 +48,7 @@ class BoneInteraction : public osgGA::GUIEventHandler {
   void redo();
   void resetSelected();
   void resetAll();
+  std::vector<io::BonePlacement> placements() const;  // every bone by name, as placed now
   Status saveScene();
   // Bones the file does not list go back to their pose as segmented. Nothing
   // changes when the file is refused.
@@ -65,7 +67,8 @@ class BoneInteraction : public osgGA::GUIEventHandler {
   CameraFrame cameraFrame() const;  // of the camera the current or last drag started on
   Vec3 centreWorld(size_t bone) const;
   void setPose(size_t bone, const Pose& pose);
-  void move(const Pose& to);  // the selected bone, as one step
+  void perform(const PoseStep& step);  // applies it as one undoable step
+  void move(const Pose& to);           // the selected bone, as one step
   bool startDrag(Drag mode, const osgGA::GUIEventAdapter& event);
   bool handleKey(const osgGA::GUIEventAdapter& event);
   void refreshStatus();

@@ -73,6 +73,7 @@ Expected<std::vector<DisplayWindow>> openDisplayWindows(osgViewer::Viewer& viewe
     const osg::GraphicsContext::Traits* traits = (*context)->getTraits();
     windows.push_back({w.name, *context, traits->width, traits->height, new ScreenCapture});
   }
+  if (options.life_size) configureStereo(config);
   std::vector<osg::Camera*> last_in_window(windows.size(), nullptr);
   for (size_t s = 0; s < config.screens.size(); ++s) {
     const device::ScreenConfig& screen = config.screens[s];
@@ -97,7 +98,7 @@ Expected<std::vector<DisplayWindow>> openDisplayWindows(osgViewer::Viewer& viewe
       viewer.addSlave(camera.get(), osg::Matrixd(), osg::Matrixd(), true);
       viewer.getSlave(viewer.getNumSlaves() - 1)._updateSlaveCallback = new ScreenCameraUpdate(display, s);
     }
-    if (options.life_size) configureStereo(*camera, display, s);
+    if (options.life_size) useTrackedEyes(*camera, display, s);
     last_in_window[screen.window] = camera.get();
   }
   for (size_t w = 0; w < windows.size(); ++w)  // validateDisplay: every window shows a screen

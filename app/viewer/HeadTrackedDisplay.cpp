@@ -7,6 +7,7 @@
 #include <osgUtil/SceneView>
 #include <osgViewer/Renderer>
 
+#include "InteractiveScene.h"
 #include "device/OffAxisProjection.h"
 
 namespace osteon::viewer {
@@ -56,8 +57,13 @@ HeadTrackedDisplay::HeadTrackedDisplay(device::DisplayConfig config, std::unique
     : config_(std::move(config)), tracker_(std::move(tracker)) {
   head_.translation_mm = config_.head_mm;
   double furthest = config_.sceneDistance();
-  for (const device::ScreenConfig& s : config_.screens)
+  for (const device::ScreenConfig& s : config_.screens) {
     furthest = std::max(furthest, device::distanceToScreen(s.corners, config_.head_mm));
+    // Eye space = r · (p − eye), r's rows the screen's right, up and normal: it
+    // depends on the screen alone.
+    const Mat3 r = device::offAxisView(s.corners, config_.head_mm, kNearMm, kNearMm * 2).rotation;
+    screen_rotations_.push_back(toMatrix(Pose{r, {0, 0, 0}}));
+  }
   far_mm_ = kFarFactor * furthest;
 }
 
@@ -93,11 +99,7 @@ Vec3 HeadTrackedDisplay::eye(int which) const {
 
 osg::Matrixd HeadTrackedDisplay::eyeView(size_t screen, int which) const {
   const Vec3 e = eye(which);
-  const Mat3 r = device::offAxisView(config_.screens[screen].corners, e, kNearMm, far_mm_).rotation;
-  // Eye space = r · (p − e); as a row-vector matrix that is r transposed.
-  const osg::Matrixd rotate(r[0][0], r[1][0], r[2][0], 0, r[0][1], r[1][1], r[2][1], 0, r[0][2], r[1][2], r[2][2], 0, 0,
-                            0, 0, 1);
-  return world_to_display_ * osg::Matrixd::translate(-e[0], -e[1], -e[2]) * rotate;
+  return world_to_display_ * osg::Matrixd::translate(-e[0], -e[1], -e[2]) * screen_rotations_[screen];
 }
 
 osg::Matrixd HeadTrackedDisplay::eyeProjection(size_t screen, int which) const {
@@ -118,8 +120,7 @@ void HeadTrackedManipulator::updateCamera(osg::Camera& camera) {
   display_->applyTo(camera, 0);
 }
 
-void configureStereo(osg::Camera& camera, HeadTrackedDisplay& display, size_t screen) {
-  const device::DisplayConfig& config = display.config();
+void configureStereo(const device::DisplayConfig& config) {
   // The process-wide settings, not a copy on the camera or view: a copy hides the
   // nested overlay camera (the text), even in mono. One viewer runs per process.
   osg::DisplaySettings* ds = osg::DisplaySettings::instance().get();
@@ -134,10 +135,13 @@ void configureStereo(osg::Camera& camera, HeadTrackedDisplay& display, size_t sc
   ds->setScreenDistance(static_cast<float>(device::distanceToScreen(first, config.head_mm)));
   ds->setUseSceneViewForStereoHint(true);
   ds->setSplitStereoAutoAdjustAspectRatio(false);
+}
+
+void useTrackedEyes(osg::Camera& camera, HeadTrackedDisplay& display, size_t screen) {
   if (auto* renderer = dynamic_cast<osgViewer::Renderer*>(camera.getRenderer()))
     for (unsigned i = 0; i < 2; ++i)
       if (osgUtil::SceneView* sv = renderer->getSceneView(i)) {
-        sv->setDisplaySettings(ds);
+        sv->setDisplaySettings(osg::DisplaySettings::instance().get());
         sv->setComputeStereoMatricesCallback(new StereoMatrices(display, screen));
       }
 }

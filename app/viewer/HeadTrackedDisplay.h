@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <osg/Camera>
 #include <osgGA/TrackballManipulator>
@@ -59,6 +60,7 @@ class HeadTrackedDisplay : public osg::Referenced {
   device::DeviceState state_;
   Pose head_;
   osg::Matrixd world_to_display_;
+  std::vector<osg::Matrixd> screen_rotations_;  // display space → each screen's eye axes
   double far_mm_;
   double fixed_time_s_ = 0;
   bool has_fixed_time_ = false;
@@ -75,10 +77,11 @@ class HeadTrackedManipulator : public osgGA::TrackballManipulator {
   osg::ref_ptr<HeadTrackedDisplay> display_;
 };
 
-// Sets OSG's display settings for the config's stereo mode on `camera`, which
-// shows `screen`, and hands each eye's matrices to its scene views. Call before
+// Sets OSG's display settings for the config's stereo mode, once, before
 // realize(); quad-buffer and the interleaved modes also need their window traits
 // (quadBufferStereo, stencil).
-void configureStereo(osg::Camera& camera, HeadTrackedDisplay& display, size_t screen);
+void configureStereo(const device::DisplayConfig& config);
+// Hands each eye's matrices for `screen` to the scene views of `camera`, which shows it.
+void useTrackedEyes(osg::Camera& camera, HeadTrackedDisplay& display, size_t screen);
 
 }  // namespace osteon::viewer

@@ -160,11 +160,8 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
     wrote += (wrote.empty() ? "" : ", ") + path.string();
   }
   info(Hud::distanceTable(report->report, names) + "wrote " + wrote);
-  if (!options.write_scene.empty()) {
-    std::vector<io::BonePlacement> placements;
-    for (size_t b = 0; b < names.size(); ++b) placements.push_back({names[b], interaction->poses()[b]});
-    if (Status s = io::writeScene(placements, options.write_scene); !s) return s;
-  }
+  if (!options.write_scene.empty())
+    if (Status s = io::writeScene(interaction->placements(), options.write_scene); !s) return s;
   return {};
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Small fixed-size vector math for positions in LPS millimetres and voxel indices.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -58,6 +59,10 @@ inline Mat3 axisAngleRotation(const Vec3& axis, double radians) {
   return {{{t * u[0] * u[0] + c, t * u[0] * u[1] - s * u[2], t * u[0] * u[2] + s * u[1]},
            {t * u[0] * u[1] + s * u[2], t * u[1] * u[1] + c, t * u[1] * u[2] - s * u[0]},
            {t * u[0] * u[2] - s * u[1], t * u[1] * u[2] + s * u[0], t * u[2] * u[2] + c}}};
+}
+// The angle a rotation turns by, 0 … π radians (from its trace).
+inline double rotationAngle(const Mat3& r) {
+  return std::acos(std::clamp((r[0][0] + r[1][1] + r[2][2] - 1) / 2, -1.0, 1.0));
 }
 
 }  // namespace osteon

@@ -62,16 +62,15 @@ std::optional<TrackerKind> parseTrackerKind(const std::string& name) {
   return std::nullopt;
 }
 
-double DisplayConfig::sceneDistance() const {
-  if (scene_distance_mm) return *scene_distance_mm;
+double DisplayConfig::headToFirstScreen() const {
   return screens.empty() ? head_mm[2] : distanceToScreen(screens.front().corners, head_mm);
 }
 
+double DisplayConfig::sceneDistance() const { return scene_distance_mm.value_or(headToFirstScreen()); }
+
 double DisplayConfig::stylusDepth() const {
   constexpr double kInFrontOfSceneMm = 150;
-  if (tracker.stylus_depth_mm) return *tracker.stylus_depth_mm;
-  const double to_screen = screens.empty() ? head_mm[2] : distanceToScreen(screens.front().corners, head_mm);
-  return to_screen - sceneDistance() + kInFrontOfSceneMm;
+  return tracker.stylus_depth_mm.value_or(headToFirstScreen() - sceneDistance() + kInFrontOfSceneMm);
 }
 
 DisplayConfig singleScreenDisplay(double width_mm, double height_mm, double distance_mm, double interpupillary_mm,
@@ -92,14 +91,6 @@ DisplayConfig singleScreenDisplay(double width_mm, double height_mm, double dist
 Status validateDisplay(const DisplayConfig& c) {
   if (c.screens.empty()) return badInput("screens: at least one screen is needed");
   if (c.windows.empty()) return badInput("windows: at least one window is needed");
-  if (c.interpupillary_mm < 40 || c.interpupillary_mm > 90)
-    return badInput("interpupillary_mm: must be within 40 … 90");
-  for (size_t w = 0; w < c.windows.size(); ++w) {
-    const WindowConfig& win = c.windows[w];
-    if (win.screen < 0 || win.screen > 63) return badInput("windows[" + std::to_string(w) + "]: screen must be 0 … 63");
-    if (!win.fullscreen && (win.width < 64 || win.height < 64 || win.width > 16384 || win.height > 16384))
-      return badInput("windows[" + std::to_string(w) + "]: width and height must be 64 … 16384 pixels");
-  }
   for (size_t s = 0; s < c.screens.size(); ++s)
     if (Status status = checkScreen(c, s); !status) return status;
   for (size_t w = 0; w < c.windows.size(); ++w) {
@@ -107,14 +98,8 @@ Status validateDisplay(const DisplayConfig& c) {
     for (const ScreenConfig& s : c.screens) shown = shown || s.window == w;
     if (!shown) return badInput("windows[" + std::to_string(w) + "] (" + c.windows[w].name + "): shows no screen");
   }
-  if (c.scene_distance_mm && (*c.scene_distance_mm < 50 || *c.scene_distance_mm > 20000))
-    return badInput("scene_distance_mm: must be within 50 … 20000");
-  if (c.tracker.lost_after_s <= 0 || c.tracker.lost_after_s > 60)
-    return badInput("tracker.lost_after_s: must be within 0 … 60 s");
   if (c.tracker.kind == TrackerKind::Simulated && c.tracker.timeline.empty())
     return badInput("tracker: a simulated tracker needs its timeline");
-  if ((c.tracker.kind == TrackerKind::DTrack2 || c.tracker.kind == TrackerKind::Opentrack) && c.tracker.port == 0)
-    return badInput("tracker.port: must be 1 … 65535");
   return {};
 }
 

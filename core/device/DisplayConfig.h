@@ -77,6 +77,7 @@ struct DisplayConfig {
   std::vector<WindowConfig> windows;
   std::vector<ScreenConfig> screens;  // the first one is where the mouse works and the overlay is drawn
 
+  double headToFirstScreen() const;  // mm, from head_mm to the first screen's plane
   double sceneDistance() const;
   double stylusDepth() const;  // tracker.stylus_depth_mm or its default
 };
@@ -87,7 +88,8 @@ DisplayConfig singleScreenDisplay(double width_mm, double height_mm, double dist
                                   int width_px, int height_px);
 
 // "screens[1] (left): …": a problem that makes the set-up unusable, or ok. Checks
-// rectangles, windows and viewports, the head in front of every screen, ranges.
+// how the parts fit: rectangles, windows and viewports, the head in front of every
+// screen, a simulated tracker's timeline. Value ranges are the reader's (with lines).
 Status validateDisplay(const DisplayConfig& config);
 
 }  // namespace osteon::device

@@ -5,15 +5,13 @@
 
 #include "common/Text.h"
 
-
 namespace osteon::device {
 namespace {
 
 // The rotation taking `a` towards `b` by the fraction s, along the shortest arc.
 Mat3 interpolate(const Mat3& a, const Mat3& b, double s) {
   const Mat3 relative = transposed(a) * b;
-  const double cos_angle = std::clamp((relative[0][0] + relative[1][1] + relative[2][2] - 1) / 2, -1.0, 1.0);
-  const double angle = std::acos(cos_angle);
+  const double angle = rotationAngle(relative);
   if (angle < 1e-12) return a;
   Vec3 axis{relative[2][1] - relative[1][2], relative[0][2] - relative[2][0], relative[1][0] - relative[0][1]};
   if (norm(axis) < 1e-9) {
@@ -67,6 +65,5 @@ std::string SimulatedTracker::describe() const {
   return "simulated tracker: " + std::to_string(keys_.size()) + " keys over " +
          formatNumber(keys_.empty() ? 0.0 : keys_.back().t_s) + " s";
 }
-
 
 }  // namespace osteon::device

@@ -13,9 +13,10 @@ using device::DisplayConfig;
 Status readTracker(MapReader map, const std::filesystem::path& folder, device::TrackerConfig& t) {
   std::string type = "none", timeline;
   map.text("type", type);
-  if (map.ok() && !device::parseTrackerKind(type))
+  if (const auto kind = device::parseTrackerKind(type))
+    t.kind = *kind;
+  else
     map.fail(map.where("type") + ": unknown tracker '" + type + "' (none, desktop, simulated, dtrack, opentrack)");
-  if (map.ok()) t.kind = *device::parseTrackerKind(type);
   map.text("timeline", timeline);
   if (!timeline.empty())
     t.timeline = std::filesystem::path(timeline).is_absolute() ? std::filesystem::path(timeline) : folder / timeline;
@@ -25,11 +26,7 @@ Status readTracker(MapReader map, const std::filesystem::path& folder, device::T
   map.integer("head_body_id", t.head_body_id, 0, 1000);
   map.integer("stylus_flystick_id", t.stylus_flystick_id, 0, 1000);
   map.range("lost_after_s", t.lost_after_s, 0.01, 60);
-  if (map.has("stylus_depth_mm")) {
-    double depth = 0;
-    map.range("stylus_depth_mm", depth, -2000, 2000);
-    t.stylus_depth_mm = depth;
-  }
+  map.range("stylus_depth_mm", t.stylus_depth_mm, -2000, 2000);
   if (map.has("tracker_to_display")) {
     MapReader calibration = map.child("tracker_to_display");
     calibration.rotation("rotation", t.tracker_to_display.rotation);
@@ -103,16 +100,13 @@ Expected<DisplayConfig> parseDisplayConfig(const std::string& yaml_text, const s
   DisplayConfig c;
   std::string stereo = "mono";
   root.text("stereo", stereo);
-  if (root.ok() && !device::parseStereoMode(stereo))
+  if (const auto mode = device::parseStereoMode(stereo))
+    c.stereo = *mode;
+  else
     root.fail(root.where("stereo") + ": unknown mode '" + stereo + "' (" + device::stereoModeNames() + ")");
-  if (root.ok()) c.stereo = *device::parseStereoMode(stereo);
   root.range("interpupillary_mm", c.interpupillary_mm, 40, 90);
   root.vec3("head_mm", c.head_mm, false);
-  if (root.has("scene_distance_mm")) {
-    double d = 0;
-    root.range("scene_distance_mm", d, 50, 20000);
-    c.scene_distance_mm = d;
-  }
+  root.range("scene_distance_mm", c.scene_distance_mm, 50, 20000);
   if (root.has("tracker"))
     if (Status s = readTracker(root.child("tracker"), folder, c.tracker); !s) return s.error();
   if (!root.has("windows"))

@@ -3,6 +3,7 @@
 // path.key: problem". For the io module's YAML formats (display configs).
 
 #include <cmath>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -50,6 +51,12 @@ class MapReader {
     number(key, target);
     if (ok() && has(key) && (target < low || target > high))
       fail(where(key) + ": must be within " + formatNumber(low) + " … " + formatNumber(high));
+  }
+  void range(const std::string& key, std::optional<double>& target, double low, double high) {
+    if (!has(key)) return;
+    double value = 0;
+    range(key, value, low, high);
+    if (ok()) target = value;
   }
   void integer(const std::string& key, int& target, int low, int high) {
     double value = target;
