@@ -55,6 +55,29 @@ bool readExplicitVrAndLength(Cursor& c, char vr[2], uint32_t& length) {
   return true;
 }
 
+// Storage SOP classes whose instances are images (PS3.4 B.5): CR, DX, MG, CT,
+// enhanced CT, US, US multi-frame, MR, enhanced MR, secondary capture, XA, RF, NM,
+// PET, enhanced PET, RT image. A file of these without pixel data is cut short.
+bool isImageStorageClass(const std::string& uid) {
+  static const char* kImageClasses[] = {
+      "1.2.840.10008.5.1.4.1.1.1",     "1.2.840.10008.5.1.4.1.1.1.1",   "1.2.840.10008.5.1.4.1.1.1.2",
+      "1.2.840.10008.5.1.4.1.1.2",     "1.2.840.10008.5.1.4.1.1.2.1",   "1.2.840.10008.5.1.4.1.1.6.1",
+      "1.2.840.10008.5.1.4.1.1.3.1",   "1.2.840.10008.5.1.4.1.1.4",     "1.2.840.10008.5.1.4.1.1.4.1",
+      "1.2.840.10008.5.1.4.1.1.7",     "1.2.840.10008.5.1.4.1.1.12.1",  "1.2.840.10008.5.1.4.1.1.12.2",
+      "1.2.840.10008.5.1.4.1.1.20",    "1.2.840.10008.5.1.4.1.1.128",   "1.2.840.10008.5.1.4.1.1.130",
+      "1.2.840.10008.5.1.4.1.1.481.1"};
+  for (const char* c : kImageClasses)
+    if (uid == c) return true;
+  return false;
+}
+
+// A value as text without DICOM's padding (NUL for UIDs, spaces otherwise).
+std::string unpadded(const char* data, size_t length) {
+  std::string text(data, length);
+  while (!text.empty() && (text.back() == '\0' || text.back() == ' ')) text.pop_back();
+  return text;
+}
+
 std::string tagText(uint16_t group, uint16_t element) {
   char text[16];
   std::snprintf(text, sizeof text, "(%04x,%04x)", group, element);
@@ -93,6 +116,7 @@ class Walker {
         sequence = length == kUndefinedLength;
       }
       if (depth == 0 && group == 0x7fe0 && element == 0x0010) has_pixel_data_ = true;
+      if (depth == 0 && group == 0x0028 && element == 0x0010) has_rows_ = true;
       if (std::string e = value(length, sequence || length == kUndefinedLength, depth); !e.empty())
         return tagText(group, element) + ": " + e;
     }
@@ -100,6 +124,7 @@ class Walker {
   }
 
   bool hasPixelData() const { return has_pixel_data_; }
+  bool hasRows() const { return has_rows_; }
 
  private:
   std::string value(uint32_t length, bool nested, int depth) {
@@ -117,6 +142,7 @@ class Walker {
   Cursor c_;
   bool explicit_vr_;
   bool has_pixel_data_ = false;
+  bool has_rows_ = false;  // (0028,0010): the data set describes an image
 };
 
 }  // namespace
@@ -130,7 +156,7 @@ Expected<DicomProbe> probeDicomFile(const std::filesystem::path& path) {
 
   // File meta information: group 0002, always explicit VR little endian.
   Cursor scan{bytes, 132};
-  std::string transfer_syntax;
+  std::string transfer_syntax, sop_class;
   const std::string truncated_meta = name + ": truncated DICOM file (ends in the file meta information)";
   while (scan.has(8)) {
     const size_t element_start = scan.pos;
@@ -142,11 +168,8 @@ Expected<DicomProbe> probeDicomFile(const std::filesystem::path& path) {
     char vr[2];
     uint32_t length = 0;
     if (!readExplicitVrAndLength(scan, vr, length) || !scan.has(length)) return badInput(truncated_meta);
-    if (element == 0x0010) {
-      transfer_syntax.assign(&bytes[scan.pos], length);
-      while (!transfer_syntax.empty() && (transfer_syntax.back() == '\0' || transfer_syntax.back() == ' '))
-        transfer_syntax.pop_back();
-    }
+    if (element == 0x0010) transfer_syntax = unpadded(&bytes[scan.pos], length);
+    if (element == 0x0002) sop_class = unpadded(&bytes[scan.pos], length);
     scan.pos += length;
   }
   if (!scan.has(8)) return badInput(name + ": truncated DICOM file (no data set after the file meta information)");
@@ -157,7 +180,12 @@ Expected<DicomProbe> probeDicomFile(const std::filesystem::path& path) {
   Walker dataset(bytes, dataset_start, !implicit_vr, big_endian);
   if (std::string why = dataset.walk(bytes.size(), false, 0); !why.empty())
     return badInput(name + ": truncated or corrupt DICOM file: " + why);
-  return dataset.hasPixelData() ? DicomProbe::WellFormed : DicomProbe::NoImage;
+  if (dataset.hasPixelData()) return DicomProbe::WellFormed;
+  // Cut exactly between two elements before its pixels, an image file still parses.
+  if (isImageStorageClass(sop_class) || dataset.hasRows())
+    return badInput(name + ": truncated DICOM file: an image (" + (sop_class.empty() ? "with Rows" : sop_class) +
+                    ") without pixel data");
+  return DicomProbe::NoImage;
 }
 
 }  // namespace osteon::io

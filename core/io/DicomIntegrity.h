@@ -13,10 +13,11 @@ namespace osteon::io {
 enum class DicomProbe { NotDicom, NoImage, WellFormed };
 
 // NotDicom: no "DICM" magic at byte 128 (a text file, a thumbnail). NoImage: a
-// sound DICOM file without pixel data (DICOMDIR, a report; or a file cut exactly
-// between two elements before its pixels). WellFormed: every element's length fits
-// in the file, nested sequences are closed, and there is pixel data. An error
-// names the file and where it breaks (a truncated or corrupt file).
+// sound DICOM file that is not an image (DICOMDIR, a report). WellFormed: every
+// element's length fits in the file, nested sequences are closed, and there is
+// pixel data. An error names the file and where it breaks: a truncated or corrupt
+// file, including an image (an image storage class, or Rows) cut exactly between
+// two elements before its pixels.
 Expected<DicomProbe> probeDicomFile(const std::filesystem::path& path);
 
 }  // namespace osteon::io

@@ -29,9 +29,10 @@ TEST(DicomIntegrity, FilesWithoutTheMarkerAreNotDicom) {
 }
 
 // Regression: GDCM aborts (an assertion) on some truncated files; every cut of a
-// valid file must be caught here first: as an error naming the file, or, when the
-// cut falls exactly between two elements before the pixels, as a file without an
-// image (which the series reader leaves out).
+// valid file must be caught here first, as an error naming the file. That includes
+// a cut exactly between two elements before the pixels: such a file still parses,
+// but it is an image without its pixels, not a file to leave out (its SOP Instance
+// UID's random length once put the CLI test's cut there).
 TEST(DicomIntegrity, EveryTruncationIsAnErrorNamingTheFile) {
   test::TempDir dir;
   for (bool compressed : {false, true}) {
@@ -42,13 +43,30 @@ TEST(DicomIntegrity, EveryTruncationIsAnErrorNamingTheFile) {
     for (size_t n = 132; n < bytes.size(); ++n) {
       test::writeBytes(dir / "cut.dcm", bytes.substr(0, n));
       auto r = probeDicomFile(dir / "cut.dcm");
-      if (r) {
-        EXPECT_EQ(*r, DicomProbe::NoImage) << (compressed ? "JPEG 2000" : "plain") << " file cut at " << n;
-        continue;
-      }
+      ASSERT_FALSE(r) << (compressed ? "JPEG 2000" : "plain") << " file cut at " << n << " of " << bytes.size()
+                      << " passed as " << static_cast<int>(*r);
       EXPECT_NE(r.error().message.find("cut.dcm"), std::string::npos);
     }
   }
+}
+
+TEST(DicomIntegrity, ADicomFileThatIsNoImageIsToldApartFromACutImage) {
+  test::TempDir dir;
+  test::writeDicomReport(dir / "report.dcm");
+  auto report = probeDicomFile(dir / "report.dcm");
+  ASSERT_TRUE(report) << report.error().message;
+  EXPECT_EQ(*report, DicomProbe::NoImage);
+
+  // The same slice cut just before its pixel data element: it parses, but is an image.
+  test::writeDicomSlice(dir / "whole.dcm", test::DicomSliceSpec{});
+  const std::string bytes = test::readBytes(dir / "whole.dcm");
+  const size_t pixels = bytes.rfind(std::string("\xe0\x7f\x10\x00", 4));
+  ASSERT_NE(pixels, std::string::npos);
+  test::writeBytes(dir / "cut.dcm", bytes.substr(0, pixels));
+  auto cut = probeDicomFile(dir / "cut.dcm");
+  ASSERT_FALSE(cut);
+  EXPECT_NE(cut.error().message.find("cut.dcm: truncated DICOM file: an image"), std::string::npos)
+      << cut.error().message;
 }
 
 }  // namespace

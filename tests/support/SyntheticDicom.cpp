@@ -64,6 +64,28 @@ void writeDicomSlice(const std::filesystem::path& path, const DicomSliceSpec& sp
   if (!writer.Write()) throw std::runtime_error("GDCM cannot write " + path.string());
 }
 
+void writeDicomReport(const std::filesystem::path& path) {
+  gdcm::Writer writer;
+  gdcm::DataSet& ds = writer.GetFile().GetDataSet();
+  gdcm::UIDGenerator uids;
+  const auto put = [&ds](uint16_t g, uint16_t e, std::string v, gdcm::VR vr) {
+    gdcm::DataElement de(gdcm::Tag(g, e));
+    de.SetVR(vr);
+    if (v.size() % 2) v += (vr == gdcm::VR::UI ? '\0' : ' ');
+    de.SetByteValue(v.data(), static_cast<uint32_t>(v.size()));
+    ds.Replace(de);
+  };
+  put(0x0008, 0x0016, "1.2.840.10008.5.1.4.1.1.88.11", gdcm::VR::UI);  // Basic Text SR
+  put(0x0008, 0x0018, uids.Generate(), gdcm::VR::UI);
+  put(0x0008, 0x0060, "SR", gdcm::VR::CS);
+  put(0x0020, 0x000d, "1.2.826.0.1.3680043.9.7777.0", gdcm::VR::UI);
+  put(0x0020, 0x000e, "1.2.826.0.1.3680043.9.7777.99", gdcm::VR::UI);
+  writer.GetFile().GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+  writer.GetFile().GetHeader().FillFromDataSet(ds);
+  writer.SetFileName(path.string().c_str());
+  if (!writer.Write()) throw std::runtime_error("GDCM cannot write " + path.string());
+}
+
 void overrideDicomTag(const std::filesystem::path& path, uint16_t group, uint16_t element, const std::string& value) {
   gdcm::Reader reader;
   reader.SetFileName(path.string().c_str());

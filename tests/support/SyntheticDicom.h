@@ -25,6 +25,10 @@ struct DicomSliceSpec {
 
 void writeDicomSlice(const std::filesystem::path& path, const DicomSliceSpec& spec);
 
+// A DICOM file that is not an image: a basic text structured report (no Rows, no
+// pixel data), as found beside image series.
+void writeDicomReport(const std::filesystem::path& path);
+
 // Replaces one tag's value in an existing file, e.g. (0x0028, 0x0030) "0\0".
 void overrideDicomTag(const std::filesystem::path& path, uint16_t group, uint16_t element, const std::string& value);
 
