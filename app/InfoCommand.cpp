@@ -37,6 +37,9 @@ Status runInfo(RunContext& context, const InfoOptions& options) {
   char line[160];
   std::snprintf(line, sizeof line, "HU min %d, max %d, mean %.1f", int(*lo), int(*hi), sum / v.voxels.size());
   c.info(line);
+  if (!loaded->series_uid.empty())
+    c.info("series " + loaded->series_uid + ", " + std::to_string(v.geometry.size[2]) + " slices, grouped by " +
+           loaded->series_grouping);
   if (loaded->series.size() > 1) {
     c.info("series in this folder (largest first):");
     for (const io::DicomSeriesSummary& s : loaded->series)

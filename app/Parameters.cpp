@@ -21,6 +21,8 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
   r.add("phantom.blur_sigma_mm", &ph.blur_sigma_mm, 0.0, 10.0, "sigma of the partial-volume blur, mm");
   r.add("phantom.seeds_per_bone", &ph.seeds_per_bone, 1, 100, "seeds written per bone");
   r.add("phantom.speck_count", &ph.speck_count, 0, 100, "bright noise specks placed in the muscle");
+  r.add("phantom.legs", &ph.legs, 1, 2,
+        "1: a right knee; 2: both knees side by side on one table (size and field of view in x are per leg)");
   r.add("phantom.femur_tibia_gap_mm", &ph.anatomy.femur_tibia_gap_mm, 0.5, 20.0,
         "narrowest joint space between femoral condyles and tibial plateau, mm");
   r.add("phantom.femur_patella_gap_mm", &ph.anatomy.femur_patella_gap_mm, 0.5, 20.0,
@@ -60,9 +62,15 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
   r.add("segmentation.restrict_to_body", &sg.restrict_to_body,
         "look for bone only inside the patient's body (excludes the table)");
   r.add("segmentation.body_threshold_hu", &sg.body_threshold_hu, -1024, 1000,
-        "the body: the largest area above this HU per slice, holes filled");
+        "the body: every sizeable area above this HU per slice, holes filled");
+  r.add("segmentation.body_min_area_mm2", &sg.body_min_area_mm2, 0.0, 1e6,
+        "an area above the body threshold smaller than this in its slice is not body, mm2");
+  r.add("segmentation.body_min_thickness_mm", &sg.body_min_thickness_mm, 0.0, 500.0,
+        "an area above the body threshold that holds no disc this wide is not body (the table's shell), mm");
   r.add("segmentation.seed_snap_mm", &sg.seed_snap_mm, 0.0, 50.0,
         "a seed off bone moves to the brightest bone voxel within this distance, mm");
+  r.add("segmentation.seed_enclosure_mm", &sg.seed_enclosure_mm, 1.0, 500.0,
+        "a seed inside a bone grows from the cortex that rays from it meet within this distance, mm");
 
   mesh::BoneMeshParams& m = p.mesh;
   r.add("mesh.smoothing", &p.mesh_smoothing, {"taubin", "laplacian", "none"},

@@ -32,10 +32,12 @@ Status runPhantom(RunContext& context, const PhantomOptions& options) {
   const std::filesystem::path ct_path = dir / (options.name + ".nrrd");
   const std::filesystem::path truth_path = dir / (options.name + "-truth.seg.nrrd");
   const std::filesystem::path seeds_path = dir / (options.name + "-seeds.mrk.json");
+  const std::filesystem::path interior_path = dir / (options.name + "-seeds-interior.mrk.json");
   Stopwatch write_clock;
   if (Status s = io::writeCtVolume(made->ct, ct_path); !s) return s;
   if (Status s = io::writeLabelVolume(made->truth, truth_path); !s) return s;
   if (Status s = io::writeSeeds(made->seeds, seeds_path); !s) return s;
+  if (Status s = io::writeSeeds(made->interior_seeds, interior_path); !s) return s;
 
   Console& c = context.console;
   c.info("knee phantom: " + describeGeometry(made->ct.geometry));
@@ -45,7 +47,8 @@ Status runPhantom(RunContext& context, const PhantomOptions& options) {
   c.info("wrote " + describeWrittenFile(truth_path));
   size_t seed_count = 0;
   for (const BoneSeeds& b : made->seeds) seed_count += b.points_lps_mm.size();
-  c.info("wrote " + describeWrittenFile(seeds_path) + ", " + std::to_string(seed_count) + " seeds");
+  c.info("wrote " + describeWrittenFile(seeds_path) + ", " + std::to_string(seed_count) + " seeds on the cortex");
+  c.info("wrote " + describeWrittenFile(interior_path) + ", one seed per bone at its deepest point");
   return {};
 }
 
@@ -54,13 +57,15 @@ Status runPhantom(RunContext& context, const PhantomOptions& options) {
 void addPhantomCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   auto options = std::make_shared<PhantomOptions>();
   CLI::App* command = cli.add_subcommand(
-      "phantom", "Write the built-in synthetic knee CT (.nrrd), its truth labels (.seg.nrrd) and seeds (.mrk.json)");
+      "phantom", "Write the built-in synthetic knee CT (.nrrd), its truth labels (.seg.nrrd) and seeds (.mrk.json: on the "
+      "cortex, and one per bone at its deepest point)");
   command->add_option("-o,--output", options->output_dir, "output folder")->capture_default_str();
   command->add_option("--name", options->name, "file name prefix")->capture_default_str();
   addKeyOption(*command, context, "--seed", "phantom.seed", "random seed");
   addKeyOption(*command, context, "--size", "phantom.size", "voxels X,Y,Z");
   addKeyOption(*command, context, "--spacing", "phantom.spacing_mm", "voxel spacing X,Y,Z in mm");
   addKeyOption(*command, context, "--noise", "phantom.noise_sigma_hu", "noise sigma in HU");
+  addKeyOption(*command, context, "--legs", "phantom.legs", "1: a right knee; 2: both knees side by side");
   command->callback([&body, options] { body = [options](RunContext& c) { return runPhantom(c, *options); }; });
 }
 

@@ -93,6 +93,7 @@ Status runSegment(RunContext& context, const SegmentOptions& options) {
                                   : segmentation::segmentFromSeeds(*prepared, *seeds, *params, c.progressBar());
   c.endProgress();
   if (!result) return result.error();
+  for (const std::string& n : result->notes) c.info(n);
   for (const std::string& w : result->warnings) c.warning(w);
   for (const segmentation::StageTiming& t : result->timings) c.info("  " + t.stage + ": " + formatSeconds(t.seconds));
   if (options.automatic)

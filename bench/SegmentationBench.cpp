@@ -38,7 +38,7 @@ void smoothing(benchmark::State& state) {
 
 void bodyMaskStage(benchmark::State& state) {
   const CtVolume& smoothed = preparedPhantom().smoothed;
-  for (auto _ : state) benchmark::DoNotOptimize(bodyMask(smoothed, SegmentationParams{}.body_threshold_hu));
+  for (auto _ : state) benchmark::DoNotOptimize(bodyMask(smoothed, bodyMaskOptions(SegmentationParams{})));
   reportPeakMemory(state);
 }
 

@@ -15,6 +15,7 @@ phantom:
   blur_sigma_mm: 0.5                   # partial-volume blur (scanner point-spread), mm
   seeds_per_bone: 3
   speck_count: 8                       # bright noise specks in the muscle
+  legs: 1                              # 2: both knees side by side (x size and field of view per leg)
   femur_tibia_gap_mm: 3.0              # narrowest cartilage space, condyles to plateau
   femur_patella_gap_mm: 3.5            # narrowest space behind the patella
   tibia_fibula_gap_mm: 1.0             # proximal tibiofibular joint: a plain threshold bridges it
@@ -30,15 +31,18 @@ segmentation:
   bone_upper_hu: 3071
   cortical_lower_hu: 700         # automatic seeds start on cortical bone
   cortical_upper_hu: 3071
-  seed_min_area_mm2: 6.0         # automatic seeds: smaller regions in a slice are dropped
+  seed_min_area_mm2: 6.0         # seeds (automatic or placed): bone regions smaller than this in a slice are noise
   propagation_window: 3          # n x n window searched in the next slice, pixels (odd)
   contour_method: marching_squares   # or edge_tracking
   auto_min_bone_volume_ml: 1.0   # automatic seeds: smaller groups are not bones
   auto_split_step_hu: 100        # touching bones: raise the cortical threshold in these steps...
   auto_split_max_hu: 1000        # ...up to here, until a group falls apart into bones
   restrict_to_body: true         # never label the table or anything outside the patient
-  body_threshold_hu: -300        # the body: largest area above this per slice, holes filled
+  body_threshold_hu: -300        # the body: every sizeable area above this per slice, holes filled
+  body_min_area_mm2: 300         # smaller areas are not body (cables, tubes)
+  body_min_thickness_mm: 10      # areas that hold no disc this wide are not body (the table's shell)
   seed_snap_mm: 2.0              # a seed off bone moves to the brightest bone voxel this near
+  seed_enclosure_mm: 40.0        # a seed inside a bone grows from the cortex rays meet within this
 
 mesh:
   smoothing: taubin         # taubin (keeps the volume), laplacian (the paper's; shrinks) or none

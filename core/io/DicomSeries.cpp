@@ -37,6 +37,10 @@ const gdcm::Tag kRows(0x0028, 0x0010);
 const gdcm::Tag kColumns(0x0028, 0x0011);
 const gdcm::Tag kPixelSpacing(0x0028, 0x0030);
 const gdcm::Tag kNumberOfFrames(0x0028, 0x0008);
+const gdcm::Tag kFrameOfReferenceUid(0x0020, 0x0052);
+
+// Gantry tilt above this is refused: the slices are not stacked along their normal.
+constexpr double kMaxTiltDegrees = 0.5;
 
 struct SliceHeader {
   std::filesystem::path file;
@@ -51,6 +55,7 @@ struct SliceHeader {
 struct FolderScan {
   std::map<std::string, std::vector<std::filesystem::path>> files_by_series;
   std::map<std::string, DicomSeriesSummary> summaries;
+  std::map<std::string, std::string> geometry_ids;  // geometry key → "geometry-N"
   int64_t ignored_files = 0;
   gdcm::Scanner scanner;
 };
@@ -63,6 +68,15 @@ bool hasDicomExtension(const std::filesystem::path& p) {
 std::string valueOf(const gdcm::Scanner& scanner, const std::string& file, const gdcm::Tag& tag) {
   const char* v = scanner.GetValue(file.c_str(), tag);
   return v ? trim(v) : std::string();
+}
+
+// What the slices of one series share: frame of reference, orientation, pixel
+// spacing and size. The position along the normal then orders them.
+std::string geometryKey(const gdcm::Scanner& scanner, const std::string& file) {
+  const std::string frame = valueOf(scanner, file, kFrameOfReferenceUid);
+  return "frame of reference " + (frame.empty() ? std::string("none") : frame) + ", orientation " +
+         valueOf(scanner, file, kImageOrientation) + ", pixel spacing " + valueOf(scanner, file, kPixelSpacing) +
+         ", " + valueOf(scanner, file, kColumns) + "x" + valueOf(scanner, file, kRows);
 }
 
 Status scanFolder(const std::filesystem::path& folder, FolderScan& scan) {
@@ -93,7 +107,7 @@ Status scanFolder(const std::filesystem::path& folder, FolderScan& scan) {
     }
   }
   for (const gdcm::Tag& t : {kSeriesUid, kSeriesDescription, kModality, kImagePosition, kImageOrientation, kRows,
-                             kColumns, kPixelSpacing, kNumberOfFrames})
+                             kColumns, kPixelSpacing, kNumberOfFrames, kFrameOfReferenceUid})
     scan.scanner.AddTag(t);
   if (!dicom_files.empty() && !scan.scanner.Scan(dicom_files))
     return internalError(name + ": scanning the DICOM headers failed");
@@ -102,15 +116,26 @@ Status scanFolder(const std::filesystem::path& folder, FolderScan& scan) {
     const std::filesystem::path p(file);
     const bool readable = scan.scanner.IsKey(file.c_str());
     if (!readable) return badInput(file + ": corrupt DICOM file (its header cannot be parsed)");
-    const std::string uid = valueOf(scan.scanner, file, kSeriesUid);
-    if (uid.empty()) {  // DICOMDIR, structured reports: no image series
-      ++scan.ignored_files;
-      continue;
+    std::string uid = valueOf(scan.scanner, file, kSeriesUid);
+    std::string grouped_by = "SeriesInstanceUID";
+    if (uid.empty()) {
+      // Anonymisers blank or remove the UIDs; an image without one joins the images
+      // of the same geometry. A file without Rows is no image (DICOMDIR, a report).
+      if (valueOf(scan.scanner, file, kRows).empty()) {
+        ++scan.ignored_files;
+        continue;
+      }
+      const std::string geometry = geometryKey(scan.scanner, file);
+      auto [it, fresh] = scan.geometry_ids.try_emplace(geometry, "");
+      if (fresh) it->second = "geometry-" + std::to_string(scan.geometry_ids.size());
+      uid = it->second;
+      grouped_by = "geometry, no SeriesInstanceUID (" + geometry + ")";
     }
     scan.files_by_series[uid].push_back(p);
     DicomSeriesSummary& s = scan.summaries[uid];
     if (s.slice_count == 0) {
       s.uid = uid;
+      s.grouped_by = grouped_by;
       s.description = valueOf(scan.scanner, file, kSeriesDescription);
       s.modality = valueOf(scan.scanner, file, kModality);
       s.rows = std::atoll(valueOf(scan.scanner, file, kRows).c_str());
@@ -198,6 +223,22 @@ Expected<VolumeGeometry> orderAndValidate(const std::filesystem::path& folder, s
   }
   std::sort(slices.begin(), slices.end(),
             [](const SliceHeader& a, const SliceHeader& b) { return a.along_normal < b.along_normal; });
+
+  for (size_t i = 1; i < slices.size(); ++i) {
+    const Vec3 step = slices[i].position - slices[i - 1].position;
+    const double along = dot(step, normal);
+    const double sideways = norm(step - along * normal);
+    const double degrees = std::atan2(sideways, std::abs(along)) * 180.0 / 3.14159265358979323846;
+    if (along > 1e-3 && degrees > kMaxTiltDegrees) {
+      std::ostringstream m;
+      m.precision(3);
+      m << name << ": gantry tilt: " << fileName(slices[i].file) << " lies " << sideways << " mm sideways of "
+        << fileName(slices[i - 1].file) << " for " << along << " mm along the slice normal (" << degrees
+        << " degrees); resample the series onto an orthogonal grid first (e.g. 3D Slicer's acquisition "
+           "geometry regularization)";
+      return badInput(m.str());
+    }
+  }
 
   double gap = 1.0;
   if (slices.size() > 1) {
@@ -293,6 +334,8 @@ Expected<LoadedCt> readDicomFolder(const std::filesystem::path& folder, const Re
                               " file(s) that are not DICOM images");
   const DicomSeriesSummary& summary = scan.summaries.at(uid);
   loaded.modality = summary.modality;
+  loaded.series_uid = uid;
+  loaded.series_grouping = summary.grouped_by;
   if (toLower(summary.modality) != "ct")
     loaded.warnings.push_back(name + ": modality is '" + summary.modality +
                               "', not CT: values may not be Hounsfield units");

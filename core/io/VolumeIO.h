@@ -27,7 +27,8 @@ struct ReadOptions {
 };
 
 struct DicomSeriesSummary {
-  std::string uid;          // SeriesInstanceUID (0020,000E)
+  std::string uid;          // SeriesInstanceUID (0020,000E), or "geometry-N" for files without one
+  std::string grouped_by;   // how its files were gathered, in words
   std::string description;  // SeriesDescription (0008,103E), may be empty
   std::string modality;     // Modality (0008,0060)
   int64_t slice_count = 0;
@@ -39,6 +40,8 @@ struct LoadedCt {
   std::string format;                   // "DICOM", "NRRD", "NIfTI" or "MetaImage"
   std::string modality;                 // from DICOM; empty for other formats
   std::vector<DicomSeriesSummary> series;  // every series found in a DICOM folder
+  std::string series_uid;               // the one read
+  std::string series_grouping;          // how its files were gathered (DicomSeriesSummary::grouped_by)
   std::vector<std::string> warnings;    // things the user should know; reading succeeded
 };
 

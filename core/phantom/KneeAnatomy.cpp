@@ -196,14 +196,20 @@ bool KneeAnatomy::inFatPad(const Vec3& p) const {
   return sdf::ellipsoid(p, {0, -20, plateau_top_z_ + 2}, {14, 6, 7}) < 0;
 }
 
-double KneeAnatomy::tableSdf(const Vec3& p) const {
-  // A cradle: a 4 mm shell of a cylinder of radius 150 mm whose lowest line is
-  // 6 mm below the skin, 170 mm wide.
-  constexpr double kRadius = 150, kThickness = 4, kHalfWidth = 85;
-  constexpr double kTopY = 2 + 64 + 6;
-  const double r = std::hypot(p[0], p[1] - (kTopY - kRadius));
-  const double shell = std::abs(r - (kRadius + 0.5 * kThickness)) - 0.5 * kThickness;
-  return std::max(shell, std::abs(p[0]) - kHalfWidth);
+double KneeAnatomy::legOffsetMm() { return 84.0; }  // skin half-width 72 mm: 24 mm between the legs
+
+double KneeAnatomy::tableSdf(const Vec3& p, int legs) const {
+  // A cradle: a 4 mm shell of a cylinder whose lowest line is 6 mm below the skin.
+  // One leg: radius 150 mm, 170 mm wide. Two legs: radius 600 mm, 340 mm wide, and
+  // lowered so that it stays 6 mm below each leg where the legs are lowest.
+  constexpr double kThickness = 4, kSkinBottomY = 2 + 64, kClearance = 6;
+  const double radius = legs == 2 ? 600 : 150, half_width = legs == 2 ? 170 : 85;
+  const double x = legs == 2 ? legOffsetMm() : 0;
+  const double rise = radius - std::sqrt(radius * radius - x * x);
+  const double top_y = kSkinBottomY + kClearance + rise;
+  const double r = std::hypot(p[0], p[1] - (top_y - radius));
+  const double shell = std::abs(r - (radius + 0.5 * kThickness)) - 0.5 * kThickness;
+  return std::max(shell, std::abs(p[0]) - half_width);
 }
 
 }  // namespace osteon::phantom

@@ -44,8 +44,11 @@ class KneeAnatomy {
   double muscleSdf(const Vec3& p) const;
   // Whether p lies in the infrapatellar (Hoffa's) fat pad.
   bool inFatPad(const Vec3& p) const;
-  // Signed distance to the curved scanner table below the leg.
-  double tableSdf(const Vec3& p) const;
+  // Signed distance to the curved scanner table below the leg; with `legs` 2, a
+  // flatter, wider table under two legs centred at x = ±legOffsetMm().
+  double tableSdf(const Vec3& p, int legs = 1) const;
+  // Where the knees' centres lie (x = ±this) when the phantom holds both legs.
+  static double legOffsetMm();
 
   static const char* boneName(Bone bone);
   static Rgb boneColor(Bone bone);

@@ -6,7 +6,9 @@
 #include <mutex>
 #include <ostream>
 #include <random>
+#include <string>
 
+#include "common/DistanceTransform.h"
 #include "common/Parallel.h"
 #include "phantom/GaussianBlur.h"
 #include "phantom/ValueNoise.h"
@@ -26,13 +28,26 @@ struct Sample {
 // Classifies one point of the noise-free phantom and gives its HU before blur.
 class Rasterizer {
  public:
-  Rasterizer(const KneeAnatomy& anatomy, const std::vector<Vec3>& specks, uint64_t seed)
-      : anatomy_(anatomy), specks_(specks), texture_(splitMix64(seed)), coarse_(splitMix64(seed + 1)) {}
+  Rasterizer(const KneeAnatomy& anatomy, const std::vector<Vec3>& specks, uint64_t seed, int legs)
+      : anatomy_(anatomy), specks_(specks), texture_(splitMix64(seed)), coarse_(splitMix64(seed + 1)), legs_(legs) {}
 
-  Sample at(const Vec3& p) const {
+  // With two legs the right knee lies at x < 0 and the left one, its mirror image,
+  // at x > 0; each is sampled in its own knee's coordinates, the table in the room's.
+  Sample at(const Vec3& room) const {
+    if (legs_ == 1) return atKnee(room, room);
+    const double offset = KneeAnatomy::legOffsetMm();
+    const bool left = room[0] > 0;
+    const Vec3 knee{left ? offset - room[0] : room[0] + offset, room[1], room[2]};
+    Sample s = atKnee(knee, room);
+    if (left && s.label != 0) s.label = static_cast<uint8_t>(s.label + kBoneCount);
+    return s;
+  }
+
+ private:
+  Sample atKnee(const Vec3& p, const Vec3& room) const {
     Sample s;
     if (anatomy_.skinSdf(p) > 0) {
-      if (anatomy_.tableSdf(p) <= 0) {
+      if (anatomy_.tableSdf(room, legs_) <= 0) {
         s.tissue = Tissue::Table;
         s.hu = static_cast<float>(450 + 260 * (texture_.fractal(p, 2.0) - 0.5));
       }
@@ -79,11 +94,16 @@ class Rasterizer {
     return s;
   }
 
- private:
   const KneeAnatomy& anatomy_;
   const std::vector<Vec3>& specks_;
   ValueNoise texture_, coarse_;
+  int legs_;
 };
+
+std::string boneLabelName(int label_index) {
+  const std::string name = KneeAnatomy::boneName(static_cast<Bone>(label_index % kBoneCount));
+  return label_index < kBoneCount ? name : name + "-left";
+}
 
 // Bright specks in muscle, well away from bone and fat, and from each other.
 std::vector<Vec3> placeSpecks(const KneeAnatomy& anatomy, const VolumeGeometry& g, int count, uint64_t seed) {
@@ -105,14 +125,14 @@ std::vector<Vec3> placeSpecks(const KneeAnatomy& anatomy, const VolumeGeometry& 
 
 // `per_bone` seeds per bone on voxel centres well inside the cortical shell, on
 // slices spread over the bone's extent.
-std::vector<BoneSeeds> pickSeeds(const Volume<uint8_t>& tissue, const LabelImage& labels, int per_bone,
-                                 uint64_t seed) {
+std::vector<BoneSeeds> pickSeeds(const Volume<uint8_t>& tissue, const LabelImage& labels, const LabelTable& names,
+                                 int per_bone, uint64_t seed) {
   const VolumeGeometry& g = labels.geometry;
   std::mt19937_64 rng(splitMix64(seed + 3));
   std::vector<BoneSeeds> out;
-  for (int b = 0; b < kBoneCount; ++b) {
-    const uint8_t label = static_cast<uint8_t>(b + 1);
-    BoneSeeds bone{KneeAnatomy::boneName(static_cast<Bone>(b)), {}, KneeAnatomy::boneColor(static_cast<Bone>(b))};
+  for (const LabelInfo& info : names.labels) {
+    const uint8_t label = info.value;
+    BoneSeeds bone{info.name, {}, info.color};
     std::vector<int64_t> slices;
     for (int64_t k = 0; k < g.size[2]; ++k) {
       bool has = false;
@@ -140,11 +160,38 @@ std::vector<BoneSeeds> pickSeeds(const Volume<uint8_t>& tissue, const LabelImage
   return out;
 }
 
+// One seed per bone at the voxel farthest from anything that is not bone: where a
+// user clicks "in the middle of the bone".
+std::vector<BoneSeeds> deepestPoints(const LabelImage& labels, const LabelTable& names) {
+  Volume<uint8_t> bone(labels.geometry, 0);
+  for (size_t v = 0; v < bone.voxels.size(); ++v) bone.voxels[v] = labels.voxels[v] != 0;
+  const std::vector<float> depth = squaredDistanceToOutside(bone);
+  std::vector<float> best(256, -1.0f);
+  std::vector<int64_t> where(256, -1);
+  for (size_t v = 0; v < depth.size(); ++v) {
+    const uint8_t l = labels.voxels[v];
+    if (l != 0 && depth[v] > best[l]) best[l] = depth[v], where[l] = static_cast<int64_t>(v);
+  }
+  const VolumeGeometry& g = labels.geometry;
+  std::vector<BoneSeeds> out;
+  for (const LabelInfo& info : names.labels) {
+    BoneSeeds seeds{info.name, {}, info.color};
+    if (const int64_t v = where[info.value]; v >= 0) {
+      const double i = static_cast<double>(v % g.size[0]), j = static_cast<double>((v / g.size[0]) % g.size[1]),
+                   k = static_cast<double>(v / (g.size[0] * g.size[1]));
+      seeds.points_lps_mm.push_back(g.indexToLps({i, j, k}));
+    }
+    out.push_back(std::move(seeds));
+  }
+  return out;
+}
+
 }  // namespace
 
 VolumeGeometry PhantomParams::geometry() const {
   VolumeGeometry g;
   g.size = size;
+  g.size[0] *= legs;
   for (int a = 0; a < 3; ++a) {
     g.spacing_mm[a] = spacing_mm[a] > 0 ? spacing_mm[a] : field_of_view_mm[a] / static_cast<double>(size[a]);
     // Centre the grid on the knee: voxel centres symmetric about the origin.
@@ -157,7 +204,7 @@ std::ostream& operator<<(std::ostream& out, const PhantomParams& p) {
   const VolumeGeometry g = p.geometry();
   return out << "phantom: size " << p.size[0] << "x" << p.size[1] << "x" << p.size[2] << ", spacing "
              << g.spacing_mm[0] << "x" << g.spacing_mm[1] << "x" << g.spacing_mm[2] << " mm, seed " << p.seed
-             << ", noise " << p.noise_sigma_hu << " HU, blur " << p.blur_sigma_mm << " mm, " << p.seeds_per_bone
+             << ", " << p.legs << (p.legs == 1 ? " leg" : " legs") << ", noise " << p.noise_sigma_hu << " HU, blur " << p.blur_sigma_mm << " mm, " << p.seeds_per_bone
              << " seeds/bone, " << p.speck_count << " specks, gaps femur-tibia "
              << p.anatomy.femur_tibia_gap_mm << " / femur-patella " << p.anatomy.femur_patella_gap_mm
              << " / tibia-fibula " << p.anatomy.tibia_fibula_gap_mm << " mm";
@@ -179,6 +226,7 @@ Status validate(const PhantomParams& p) {
   if (p.blur_sigma_mm < 0) return badInput("phantom.blur_sigma_mm: must not be negative");
   if (p.seeds_per_bone < 1) return badInput("phantom.seeds_per_bone: must be at least 1");
   if (p.speck_count < 0) return badInput("phantom.speck_count: must not be negative");
+  if (p.legs != 1 && p.legs != 2) return badInput("phantom.legs: must be 1 or 2");
   return {};
 }
 
@@ -189,7 +237,7 @@ Expected<KneePhantom> makeKneePhantom(const PhantomParams& params, const Progres
 
   KneePhantom phantom;
   phantom.speck_centres_lps_mm = placeSpecks(anatomy, g, params.speck_count, params.seed);
-  const Rasterizer rasterizer(anatomy, phantom.speck_centres_lps_mm, params.seed);
+  const Rasterizer rasterizer(anatomy, phantom.speck_centres_lps_mm, params.seed, params.legs);
 
   std::vector<float> hu(static_cast<size_t>(g.voxelCount()));
   phantom.tissue = Volume<uint8_t>(g);
@@ -226,10 +274,21 @@ Expected<KneePhantom> makeKneePhantom(const PhantomParams& params, const Progres
     }
   });
 
-  for (int b = 0; b < kBoneCount; ++b)
-    phantom.truth.table.labels.push_back({static_cast<uint8_t>(b + 1), KneeAnatomy::boneName(static_cast<Bone>(b)),
-                                          KneeAnatomy::boneColor(static_cast<Bone>(b))});
-  phantom.seeds = pickSeeds(phantom.tissue, phantom.truth.image, params.seeds_per_bone, params.seed);
+  for (int b = 0; b < kBoneCount * params.legs; ++b)
+    phantom.truth.table.labels.push_back({static_cast<uint8_t>(b + 1), boneLabelName(b),
+                                          KneeAnatomy::boneColor(static_cast<Bone>(b % kBoneCount))});
+  phantom.seeds = pickSeeds(phantom.tissue, phantom.truth.image, phantom.truth.table, params.seeds_per_bone,
+                            params.seed);
+  phantom.interior_seeds = deepestPoints(phantom.truth.image, phantom.truth.table);
+  if (params.legs == 2) {  // the specks lie in both knees, mirrored
+    std::vector<Vec3> both;
+    const double offset = KneeAnatomy::legOffsetMm();
+    for (const Vec3& c : phantom.speck_centres_lps_mm) {
+      both.push_back({c[0] - offset, c[1], c[2]});
+      both.push_back({offset - c[0], c[1], c[2]});
+    }
+    phantom.speck_centres_lps_mm = both;
+  }
   report(progress, "phantom: done", 1.0);
   return phantom;
 }

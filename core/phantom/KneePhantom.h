@@ -25,6 +25,9 @@ struct PhantomParams {
   double blur_sigma_mm = 0.5;                 // partial-volume blur (scanner PSF), mm; 0 = none
   int seeds_per_bone = 3;                     // seeds written per bone, spread over its slices
   int speck_count = 8;                        // bright noise specks in the muscle
+  // 1: one right knee. 2: both knees side by side (the right one and its mirror
+  // image), one table under both; size[0] and field_of_view_mm[0] are then per leg.
+  int legs = 1;
   AnatomyParams anatomy;
 
   VolumeGeometry geometry() const;  // centred on the knee, identity direction
@@ -38,9 +41,10 @@ const char* tissueName(Tissue tissue);
 
 struct KneePhantom {
   CtVolume ct;                 // int16 HU, blurred and noisy
-  LabelledVolume truth;        // femur = 1, tibia = 2, fibula = 3, patella = 4
+  LabelledVolume truth;        // femur = 1, tibia = 2, fibula = 3, patella = 4; the left knee 5–8
   Volume<uint8_t> tissue;      // a Tissue per voxel
   std::vector<BoneSeeds> seeds;             // voxel centres in mid-cortex, per bone
+  std::vector<BoneSeeds> interior_seeds;    // one per bone at its deepest point (marrow or trabecular bone)
   std::vector<Vec3> speck_centres_lps_mm;
 };
 

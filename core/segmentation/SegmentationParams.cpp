@@ -61,7 +61,9 @@ std::ostream& operator<<(std::ostream& out, const SegmentationParams& p) {
       << p.propagation_window << "x" << p.propagation_window << "; contours " << toString(p.contour_method)
       << "; auto bones >= " << p.auto_min_bone_volume_ml << " mL, split up to " << p.auto_split_max_hu << " HU in steps of "
       << p.auto_split_step_hu;
-  if (p.restrict_to_body) out << "; body above " << p.body_threshold_hu << " HU";
+  if (p.restrict_to_body)
+    out << "; body above " << p.body_threshold_hu << " HU, areas >= " << p.body_min_area_mm2 << " mm2 and "
+        << p.body_min_thickness_mm << " mm thick";
   return out;
 }
 

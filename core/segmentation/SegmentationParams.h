@@ -50,12 +50,18 @@ struct SegmentationParams {
   // cortical lower bound = never split.
   int auto_split_step_hu = 100;
   int auto_split_max_hu = 1000;
-  // Only voxels inside the patient's body can be bone: the body is, per slice, the
-  // largest connected area above this HU with its holes filled.
+  // Only voxels inside the patient's body can be bone: the body is, per slice,
+  // every connected area above body_threshold_hu of at least body_min_area_mm2
+  // that holds a disc body_min_thickness_mm wide, with its holes filled.
   bool restrict_to_body = true;
   int body_threshold_hu = -300;
+  double body_min_area_mm2 = 300;
+  double body_min_thickness_mm = 10;
   // A seed off bone snaps to the brightest in-range voxel within this distance, mm.
   double seed_snap_mm = 2.0;
+  // A seed inside a bone is grown from the cortex that rays from it meet within
+  // this distance, mm (SeedPlacement.h).
+  double seed_enclosure_mm = 40.0;
 };
 
 std::ostream& operator<<(std::ostream& out, const SegmentationParams& params);

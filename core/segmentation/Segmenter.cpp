@@ -15,6 +15,7 @@
 #include "segmentation/ContourFilling.h"
 #include "segmentation/LabelCleanup.h"
 #include "segmentation/SeedGrouping.h"
+#include "segmentation/SeedPlacement.h"
 #include "segmentation/SeedPropagation.h"
 #include "segmentation/Smoothing.h"
 #include "segmentation/TouchingBones.h"
@@ -42,7 +43,35 @@ struct BoneInput {
   std::string name;
   std::optional<Rgb> color;
   std::vector<int64_t> seeds;  // voxel offsets
+  std::string refusal;         // why the last refused seed was refused
 };
+
+std::string formatMm(double mm) {
+  std::ostringstream out;
+  out.precision(1);
+  out << std::fixed << mm << " mm";
+  return out.str();
+}
+
+SeedPlacementOptions seedPlacementOptions(const SegmentationParams& params) {
+  SeedPlacementOptions o;
+  o.snap_mm = params.seed_snap_mm;
+  o.enclosure_mm = params.seed_enclosure_mm;
+  o.min_area_mm2 = params.seed_min_area_mm2;
+  return o;
+}
+
+std::string describeRefusal(const SeedRefusal& refusal, const SegmentationParams& params,
+                            const SeedPlacementOptions& placement) {
+  std::string text = std::to_string(refusal.hu) + " HU there after smoothing, ";
+  const std::string range = std::to_string(params.bone_hu.lower) + ".." + std::to_string(params.bone_hu.upper) + " HU";
+  if (refusal.nearest_bone_mm)
+    text += "the nearest bone (" + range + ") " + formatMm(*refusal.nearest_bone_mm) + " away";
+  else
+    text += "no bone (" + range + ") within " + formatNumber(placement.enclosure_mm) + " mm";
+  return text + ", and no cortex around it (" + std::to_string(refusal.rays_hit) + " of " +
+         std::to_string(placement.rays) + " rays met bone)";
+}
 
 std::string formatPoint(const Vec3& p) {
   std::ostringstream out;
@@ -51,37 +80,15 @@ std::string formatPoint(const Vec3& p) {
   return out.str();
 }
 
-GrowthDomain boneDomain(const PreparedCt& ct, const SegmentationParams& params) {
+// With `inside_body` false, growth ignores the body mask: a user's seed outside
+// it (a limb the mask missed) is grown rather than dropped.
+GrowthDomain boneDomain(const PreparedCt& ct, const SegmentationParams& params, bool inside_body = true) {
   GrowthDomain d;
   d.hu = &ct.smoothed;
-  d.allowed = ct.body ? &*ct.body : nullptr;
+  d.allowed = ct.body && inside_body ? &*ct.body : nullptr;
   d.range = params.bone_hu;
   d.window = params.propagation_window;
   return d;
-}
-
-// The brightest voxel within `radius_mm` of `centre` that growth may start from.
-std::optional<int64_t> snapToBone(const GrowthDomain& domain, const Index3& centre, double radius_mm) {
-  const VolumeGeometry& g = domain.hu->geometry;
-  Index3 reach;
-  for (int a = 0; a < 3; ++a) reach[a] = static_cast<int64_t>(std::floor(radius_mm / g.spacing_mm[a]));
-  std::optional<int64_t> best;
-  int best_hu = 0;
-  for (int64_t z = centre[2] - reach[2]; z <= centre[2] + reach[2]; ++z)
-    for (int64_t y = centre[1] - reach[1]; y <= centre[1] + reach[1]; ++y)
-      for (int64_t x = centre[0] - reach[0]; x <= centre[0] + reach[0]; ++x) {
-        if (!g.contains({x, y, z})) continue;
-        const double dx = (x - centre[0]) * g.spacing_mm[0], dy = (y - centre[1]) * g.spacing_mm[1],
-                     dz = (z - centre[2]) * g.spacing_mm[2];
-        if (dx * dx + dy * dy + dz * dz > radius_mm * radius_mm) continue;
-        const int64_t v = g.offset(x, y, z);
-        const int hu = domain.hu->voxels[static_cast<size_t>(v)];
-        if (domain.qualifies(v) && (!best || hu > best_hu)) {
-          best = v;
-          best_hu = hu;
-        }
-      }
-  return best;
 }
 
 // Union-find over region ids, to gather bones whose seeds reached one region.
@@ -149,9 +156,9 @@ std::vector<BoneSummary> summarize(const LabelledVolume& labels) {
 // decreasing volume and named bone-1, bone-2, …; empty bones are dropped.
 SegmentationResult labelBones(const PreparedCt& ct, const std::vector<BoneInput>& bones,
                               const SegmentationParams& params, const ProgressFn& progress, bool rank_by_volume,
-                              SegmentationResult result) {
+                              SegmentationResult result, bool inside_body = true) {
   StageClock clock(result.timings);
-  const GrowthDomain domain = boneDomain(ct, params);
+  const GrowthDomain domain = boneDomain(ct, params, inside_body);
   const VolumeGeometry& g = ct.smoothed.geometry;
 
   RegionVolume claim(g);
@@ -233,7 +240,7 @@ Expected<PreparedCt> prepareCt(const CtVolume& ct, const SegmentationParams& par
   prepared.smoothed = std::move(*smoothed);
   clock.finish("smoothing");
   if (params.restrict_to_body) {
-    prepared.body = bodyMask(prepared.smoothed, params.body_threshold_hu, progress);
+    prepared.body = bodyMask(prepared.smoothed, bodyMaskOptions(params), progress);
     clock.finish("body mask");
   }
   return prepared;
@@ -270,34 +277,53 @@ Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::v
     return badInput(std::to_string(bones.size()) + " bones given; a label volume holds at most 255");
   SegmentationResult result;
   result.timings = ct.timings;
-  const GrowthDomain domain = boneDomain(ct, params);
   const VolumeGeometry& g = ct.smoothed.geometry;
+  // A seed outside the body mask is the user's word that there is bone there.
+  bool inside_body = true;
+  for (const BoneSeeds& bone : bones)
+    for (const Vec3& p : bone.points_lps_mm) {
+      const Index3 voxel = nearestVoxel(g, p);
+      if (!g.contains(voxel))
+        return badInput("bone '" + bone.name + "': seed at " + formatPoint(p) + " lies outside the CT volume");
+      if (inside_body && ct.body && ct.body->at(voxel[0], voxel[1], voxel[2]) == 0) {
+        inside_body = false;
+        result.warnings.push_back("bone '" + bone.name + "': seed at " + formatPoint(p) +
+                                  " lies outside the body mask; bones are grown without the mask");
+      }
+    }
+  const GrowthDomain domain = boneDomain(ct, params, inside_body);
+  const SeedPlacementOptions placement = seedPlacementOptions(params);
   std::vector<BoneInput> inputs;
   for (const BoneSeeds& bone : bones) {
     BoneInput input{bone.name, bone.color, {}};
     for (const Vec3& p : bone.points_lps_mm) {
       const Index3 voxel = nearestVoxel(g, p);
-      if (!g.contains(voxel))
-        return badInput("bone '" + bone.name + "': seed at " + formatPoint(p) + " lies outside the CT volume");
       const int64_t v = g.offset(voxel[0], voxel[1], voxel[2]);
-      if (domain.qualifies(v)) {
-        input.seeds.push_back(v);
-      } else if (auto snapped = snapToBone(domain, voxel, params.seed_snap_mm)) {
-        input.seeds.push_back(*snapped);
-      } else {
-        result.warnings.push_back("bone '" + bone.name + "': seed at " + formatPoint(p) + " is not on bone (" +
-                                  std::to_string(ct.smoothed.voxels[static_cast<size_t>(v)]) +
-                                  " HU after smoothing); ignored");
+      SeedRefusal refusal;
+      const std::optional<PlacedSeed> placed = placeSeed(domain, v, placement, &refusal);
+      if (!placed) {
+        result.warnings.push_back("bone '" + bone.name + "': seed at " + formatPoint(p) + " ignored: " +
+                                  describeRefusal(refusal, params, placement));
+        input.refusal = describeRefusal(refusal, params, placement);
+        continue;
       }
+      if (placed->how == PlacedSeed::How::InsideCortex)
+        result.notes.push_back("bone '" + bone.name + "': seed at " + formatPoint(p) + " lies inside the bone (" +
+                               std::to_string(ct.smoothed.voxels[static_cast<size_t>(v)]) + " HU); grown from " +
+                               std::to_string(placed->voxels.size()) + " points of its cortex, the nearest " +
+                               formatMm(placed->moved_mm) + " away at " + formatPoint(placed->moved_to_lps_mm));
+      input.seeds.insert(input.seeds.end(), placed->voxels.begin(), placed->voxels.end());
     }
-    if (input.seeds.empty())
+    if (input.seeds.empty()) {
+      if (bone.points_lps_mm.size() == 1)
+        return badInput("bone '" + bone.name + "': its seed at " + formatPoint(bone.points_lps_mm.front()) +
+                        " is not in or on a bone: " + input.refusal);
       return badInput("bone '" + bone.name + "': none of its " + std::to_string(bone.points_lps_mm.size()) +
-                      " seeds lies on bone (" + std::to_string(params.bone_hu.lower) + ".." +
-                      std::to_string(params.bone_hu.upper) + " HU within " + formatNumber(params.seed_snap_mm) +
-                      " mm)");
+                      " seeds is in or on a bone; the last: " + input.refusal);
+    }
     inputs.push_back(std::move(input));
   }
-  return labelBones(ct, inputs, params, progress, false, std::move(result));
+  return labelBones(ct, inputs, params, progress, false, std::move(result), inside_body);
 }
 
 Expected<SegmentationResult> segmentAutomatically(const PreparedCt& ct, const SegmentationParams& params,

@@ -45,6 +45,7 @@ struct SegmentationResult {
   LabelledVolume labels;
   std::vector<BoneSummary> bones;    // in label order
   std::vector<std::string> warnings;
+  std::vector<std::string> notes;    // what was decided for the user's input (a seed moved onto its cortex)
   std::vector<StageTiming> timings;  // every stage run, in order
   int64_t candidate_seeds = 0;       // --auto: seeds the search found
   int64_t split_groups = 0;         // --auto: seed groups taken apart into several bones
@@ -55,8 +56,11 @@ struct SegmentationResult {
 Expected<PreparedCt> prepareCt(const CtVolume& ct, const SegmentationParams& params, const ProgressFn& progress = {});
 
 // Bones from the user's seeds (LPS mm), one label per entry in `bones`, in order.
-// A seed off bone snaps to the brightest bone voxel within params.seed_snap_mm, or
-// is ignored with a warning; a bone none of whose seeds lies on bone is an error.
+// A seed off bone snaps to the brightest bone voxel within params.seed_snap_mm; a
+// seed inside a bone (marrow, trabecular bone) starts from the cortex around it
+// (SeedPlacement.h, noted in the result); any other seed is ignored with a
+// warning, and a bone none of whose seeds is in or on bone is an error. A seed
+// outside the body mask switches the mask off, with a warning.
 Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::vector<BoneSeeds>& bones,
                                               const SegmentationParams& params, const ProgressFn& progress = {});
 

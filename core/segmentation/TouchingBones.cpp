@@ -64,8 +64,10 @@ int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, cons
     for (int64_t s : b.seeds) {
       if (s < 0 || s >= static_cast<int64_t>(claim.voxels.size()) || claim.voxels[static_cast<size_t>(s)] != kUnassigned)
         continue;
+      // A seed enters at the top: its own HU does not cap its paths, so a seed on
+      // the dim inner edge of a cortex competes as well as one on its brightest part.
       claim.voxels[static_cast<size_t>(s)] = b.id;
-      queue.push(hu.voxels[static_cast<size_t>(s)], s);
+      queue.push(domain.range.upper, s);
     }
 
   int64_t voxel = 0;

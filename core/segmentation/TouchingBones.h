@@ -19,6 +19,8 @@ struct BoneMarkers {
 // marker watershed on the inverted CT). A voxel thus goes to the bone that
 // reaches it through the brightest path, and the bones meet along the darkest
 // line between them: the joint space, or the partial-volume bridge across it.
+// Seeds start at the top of the range, whatever their own HU: the brightest seed
+// does not win just by being brightest.
 // Voxels no front reaches are released (id 0). Returns the number of voxels
 // whose id changed.
 int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, const std::vector<BoneMarkers>& bones);

@@ -72,7 +72,7 @@ TEST(SegmentCli, BadRequestsExitTwoWithOneLineAndNoOutput) {
       {"segment " + ct + " --auto --seeds " + knee + "-seeds.mrk.json -o " + out, "use only one of"},
       {"segment " + ct + " --seed tibia:1,2 -o " + out, "--seed 'tibia:1,2': expected NAME:X,Y,Z"},
       {"segment " + ct + " --seed tibia:0,0,900 -o " + out, "bone 'tibia': seed at (0.0, 0.0, 900.0) mm lies outside"},
-      {"segment " + ct + " --seed air:0,-80,0 -o " + out, "bone 'air': none of its 1 seeds lies on bone"},
+      {"segment " + ct + " --seed air:0,-80,0 -o " + out, "bone 'air': its seed at (0.0, -80.0, 0.0) mm is not in or on a bone: -999 HU there"},
       {"segment " + ct + " --auto -o " + dir.path().string() + "/x.mha", "label volumes are written as .seg.nrrd"},
       {"segment " + ct + " --auto --set segmentation.propagation_window=4 -o " + out, "must be an odd number"},
       {"segment /nonexistent.nrrd --auto -o " + out, "/nonexistent.nrrd"},

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "phantom/KneePhantom.h"
 #include "segmentation/Segmenter.h"
@@ -66,30 +67,52 @@ Fixture makeFixture(const SegmentationParams& params) {
   return {std::move(*ph), std::move(*prepared)};
 }
 
-TEST(PhantomSegmentation, ItsOwnSeedsGiveEveryBoneWithinTolerance) {
-  const SegmentationParams params;  // the defaults, as in config/osteon.yaml
-  const Fixture f = makeFixture(params);
-  auto result = segmentFromSeeds(f.prepared, f.phantom.seeds, params);
-  ASSERT_TRUE(result.ok()) << result.error().message;
-  const LabelledVolume& out = result->labels;
-  ASSERT_EQ(out.table.labels.size(), 4u);
-  for (const LabelInfo& truth : f.phantom.truth.table.labels) {
+// Every truth bone is found under its own name, at the Dice the issue asks for,
+// whole, and without taking voxels of the other bones.
+void expectSeededBonesMatchTruth(const phantom::KneePhantom& phantom, const SegmentationResult& result,
+                                 const std::string& property_prefix) {
+  const LabelledVolume& out = result.labels;
+  ASSERT_EQ(out.table.labels.size(), phantom.truth.table.labels.size());
+  for (const LabelInfo& truth : phantom.truth.table.labels) {
     const LabelInfo* mine = out.table.findByName(truth.name);
     ASSERT_NE(mine, nullptr) << truth.name;
-    const double dice = test::dice(out.image, mine->value, f.phantom.truth.image, truth.value);
-    const bool big = truth.name == "femur" || truth.name == "tibia";
+    const double dice = test::dice(out.image, mine->value, phantom.truth.image, truth.value);
+    const bool big = truth.name.rfind("femur", 0) == 0 || truth.name.rfind("tibia", 0) == 0;
     EXPECT_GE(dice, big ? 0.97 : 0.95) << truth.name;
-    RecordProperty("dice_" + truth.name, std::to_string(dice));
+    ::testing::Test::RecordProperty(property_prefix + truth.name, std::to_string(dice));
+    std::printf("%s%s: Dice %.4f\n", property_prefix.c_str(), truth.name.c_str(), dice);
     int64_t in_truth = 0, other_label = 0;
     for (size_t v = 0; v < out.image.voxels.size(); ++v) {
-      if (f.phantom.truth.image.voxels[v] != truth.value) continue;
+      if (phantom.truth.image.voxels[v] != truth.value) continue;
       ++in_truth;
       other_label += out.image.voxels[v] != 0 && out.image.voxels[v] != mine->value;
     }
     EXPECT_LT(static_cast<double>(other_label), 0.005 * static_cast<double>(in_truth)) << truth.name;
     expectOnePieceWithoutCavities(out.image, mine->value, truth.name);
   }
-  expectNothingLabelledAwayFromBone(f.phantom, out.image);
+  expectNothingLabelledAwayFromBone(phantom, out.image);
+}
+
+TEST(PhantomSegmentation, ItsOwnSeedsGiveEveryBoneWithinTolerance) {
+  const SegmentationParams params;  // the defaults, as in config/osteon.yaml
+  const Fixture f = makeFixture(params);
+  auto result = segmentFromSeeds(f.prepared, f.phantom.seeds, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  expectSeededBonesMatchTruth(f.phantom, *result, "dice_");
+}
+
+TEST(PhantomSegmentation, OneSeedPerBoneAtItsDeepestPointDoesAsWell) {
+  const SegmentationParams params;
+  const Fixture f = makeFixture(params);
+  auto result = segmentFromSeeds(f.prepared, f.phantom.interior_seeds, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  EXPECT_TRUE(result->warnings.empty());
+  // The tibia's deepest point lies in trabecular bone far from any cortex: it is
+  // moved onto the cortex around it, and says so.
+  bool tibia_moved = false;
+  for (const std::string& note : result->notes) tibia_moved |= note.find("bone 'tibia': seed at") == 0;
+  EXPECT_TRUE(tibia_moved);
+  expectSeededBonesMatchTruth(f.phantom, *result, "interior_dice_");
 }
 
 TEST(PhantomSegmentation, AutomaticSeedsFindExactlyTheFourBones) {

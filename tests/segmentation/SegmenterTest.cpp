@@ -95,24 +95,83 @@ TEST(Segmenter, WithoutSplittingAutomaticSeedsMergeTouchingBones) {
   EXPECT_EQ(result->labels.table.labels.size(), 1u);
 }
 
-TEST(Segmenter, SeedOffBoneSnapsOrIsRefused) {
+TEST(Segmenter, SeedNearBoneSnapsOntoIt) {
   const SegmentationParams params = plainParams();
   auto ct = prepareCt(twoTouchingBones(), params);
   ASSERT_TRUE(ct.ok());
-  // (11, 12) is marrow, 4 mm from cortex: beyond the 2 mm snap distance.
-  auto far = segmentFromSeeds(*ct, {{"left", {{11, 12, 3}}, std::nullopt}}, params);
-  ASSERT_FALSE(far.ok());
-  EXPECT_NE(far.error().message.find("bone 'left': none of its 1 seeds lies on bone"), std::string::npos)
-      << far.error().message;
   // (11, 8.6) lies in voxel (11, 9), 2 mm from the cortex voxel (11, 7): it snaps.
-  auto near = segmentFromSeeds(*ct, {{"left", {{11, 8.6, 3}, {11, 12, 3}}, std::nullopt}}, params);
+  auto near = segmentFromSeeds(*ct, {{"left", {{11, 8.6, 3}}, std::nullopt}}, params);
   ASSERT_TRUE(near.ok()) << near.error().message;
-  EXPECT_EQ(near->warnings.size(), 1u);  // the marrow seed, ignored
+  EXPECT_TRUE(near->warnings.empty());
+  EXPECT_TRUE(near->notes.empty());
   EXPECT_EQ(near->labels.image.at(11, 12, 3), 1);
   auto outside = segmentFromSeeds(*ct, {{"left", {{11, 12, 30}}, std::nullopt}}, params);
   ASSERT_FALSE(outside.ok());
   EXPECT_EQ(outside.error().kind, ErrorKind::BadInput);
   EXPECT_NE(outside.error().message.find("outside the CT volume"), std::string::npos);
+}
+
+TEST(Segmenter, SeedInTheMarrowGrowsTheBoneAroundIt) {
+  const SegmentationParams params = plainParams();
+  auto ct = prepareCt(twoTouchingBones(), params);
+  ASSERT_TRUE(ct.ok());
+  // The very centre of each bone: marrow at 30 HU, 4 mm from the cortex, beyond
+  // the snap distance. Each is inside its bone's cortex, so each grows its bone.
+  auto result =
+      segmentFromSeeds(*ct, {{"left", {{11, 12, 3}}, std::nullopt}, {"right", {{31, 12, 5}}, std::nullopt}}, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  expectTwoFilledBones(result->labels.image, 1, 2);
+  ASSERT_EQ(result->notes.size(), 2u);
+  EXPECT_NE(result->notes[0].find("bone 'left': seed at (11.0, 12.0, 3.0) mm lies inside the bone (30 HU)"),
+            std::string::npos)
+      << result->notes[0];
+  EXPECT_NE(result->notes[0].find("grown from 16 points of its cortex, the nearest 4.2 mm away at (14.0, 15.0, 3.0) mm"), std::string::npos) << result->notes[0];
+}
+
+TEST(Segmenter, SeedOutsideEveryBoneIsRefusedSayingWhatIsThere) {
+  const SegmentationParams params = plainParams();
+  auto ct = prepareCt(twoTouchingBones(), params);
+  ASSERT_TRUE(ct.ok());
+  // (40, 3): soft tissue at -50 HU, 6.4 mm from the right bone's cortex; most rays
+  // from it leave the volume without meeting bone.
+  auto far = segmentFromSeeds(*ct, {{"left", {{40, 3, 3}}, std::nullopt}}, params);
+  ASSERT_FALSE(far.ok());
+  EXPECT_EQ(far.error().kind, ErrorKind::BadInput);
+  const std::string& m = far.error().message;
+  EXPECT_NE(m.find("bone 'left': its seed at (40.0, 3.0, 3.0) mm is not in or on a bone: -50 HU there after "
+                   "smoothing, the nearest bone (500..3071 HU) 6.4 mm away"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("of 16 rays met bone"), std::string::npos) << m;
+  // With a second seed that is on bone, the first is ignored with a warning.
+  auto mixed = segmentFromSeeds(*ct, {{"left", {{40, 3, 3}, {11, 6, 3}}, std::nullopt}}, params);
+  ASSERT_TRUE(mixed.ok()) << mixed.error().message;
+  ASSERT_EQ(mixed->warnings.size(), 1u);
+  EXPECT_NE(mixed->warnings[0].find("ignored: -50 HU there"), std::string::npos) << mixed->warnings[0];
+}
+
+TEST(Segmenter, SeedOutsideTheBodyMaskIsGrownNotDropped) {
+  // A small limb (a disc of radius 5: too small to count as body) with its own
+  // bone beside a large body: the mask leaves it out, the user's seed brings it in.
+  const CtVolume volume = makeCt({60, 40, 4}, [](int64_t i, int64_t j, int64_t) {
+    const double trunk = distance2d(i, j, 18, 20), limb = distance2d(i, j, 50, 20);
+    if (limb <= 2.5) return 1200;
+    if (limb <= 5) return 40;
+    if (trunk <= 3) return 1200;
+    if (trunk <= 15) return 40;
+    return -1000;
+  });
+  SegmentationParams params = plainParams();
+  params.restrict_to_body = true;
+  auto ct = prepareCt(volume, params);
+  ASSERT_TRUE(ct.ok());
+  ASSERT_EQ(ct->body->at(50, 20, 1), 0);
+  auto result = segmentFromSeeds(*ct, {{"limb", {{50, 20, 1}}, std::nullopt}}, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  ASSERT_EQ(result->warnings.size(), 1u);
+  EXPECT_NE(result->warnings[0].find("lies outside the body mask"), std::string::npos) << result->warnings[0];
+  EXPECT_EQ(result->labels.image.at(50, 20, 2), 1);
+  EXPECT_EQ(result->labels.image.at(18, 20, 2), 0);
 }
 
 TEST(Segmenter, RejectsBadParameters) {

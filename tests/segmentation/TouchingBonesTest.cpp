@@ -68,5 +68,22 @@ TEST(TouchingBones, TheSplitFollowsTheDarkestLineNotTheMiddle) {
   for (int64_t i = 10; i <= 29; ++i) EXPECT_EQ(claim.at(i, 2, 0), 2) << i;
 }
 
+TEST(TouchingBones, ADimSeedHoldsItsBoneAgainstABrightOne) {
+  // Two bars, 1300 HU, joined at x = 16 by a 700 HU bridge; the left seed sits on
+  // a dim 550 HU voxel at the bar's end (the inner edge of a cortex), the right
+  // one on the bright bar. The left bar still goes to the left seed.
+  const CtVolume ct = makeCt({34, 5, 1}, [](int64_t i, int64_t j, int64_t) {
+    if (j < 1 || j > 3 || i < 4 || i > 29) return 0;
+    if (i == 4) return 550;
+    return i == 16 ? 700 : 1300;
+  });
+  const GrowthDomain domain{&ct, nullptr, {500, 3071}, 3};
+  RegionVolume claim(ct.geometry);
+  propagateSeeds(domain, claim, {ct.geometry.offset(4, 2, 0)}, 1);
+  splitTouchingBones(domain, claim, {{1, {ct.geometry.offset(4, 2, 0)}}, {2, {ct.geometry.offset(28, 2, 0)}}});
+  for (int64_t i = 4; i <= 15; ++i) EXPECT_EQ(claim.at(i, 2, 0), 1) << i;
+  for (int64_t i = 17; i <= 29; ++i) EXPECT_EQ(claim.at(i, 2, 0), 2) << i;
+}
+
 }  // namespace
 }  // namespace osteon::segmentation

@@ -1,0 +1,17 @@
+#pragma once
+// Exact Euclidean distance transform (Felzenszwalb & Huttenlocher's lower envelope
+// of parabolas, one axis at a time), in millimetres on anisotropic grids.
+
+#include <cstdint>
+#include <vector>
+
+#include "common/Volume.h"
+
+namespace osteon {
+
+// For every voxel where `inside` is non-zero, the squared distance in mm² from its
+// centre to the nearest voxel centre where it is zero; 0 elsewhere. Beyond the
+// volume's border counts as inside (a shape cut by the border is not thinned there).
+std::vector<float> squaredDistanceToOutside(const Volume<uint8_t>& inside);
+
+}  // namespace osteon
