@@ -59,6 +59,9 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "automatic seeds, touching bones: steps in which the cortical threshold is raised, HU");
   r.add("segmentation.auto_split_max_hu", &sg.auto_split_max_hu, -1024, 4000,
         "automatic seeds, touching bones: highest threshold tried; at or below cortical_lower_hu = never split");
+  r.add("segmentation.auto_split_depth_mm", &sg.auto_split_depth_mm, 0.0, 50.0,
+        "automatic seeds, touching bones: a group whose filled shape has two or more cores this deep is split at "
+        "its thin contacts, mm; 0 = never");
   r.add("segmentation.restrict_to_body", &sg.restrict_to_body,
         "look for bone only inside the patient's body (excludes the table)");
   r.add("segmentation.body_threshold_hu", &sg.body_threshold_hu, -1024, 1000,

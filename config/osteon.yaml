@@ -37,6 +37,7 @@ segmentation:
   auto_min_bone_volume_ml: 1.0   # automatic seeds: smaller groups are not bones
   auto_split_step_hu: 100        # touching bones: raise the cortical threshold in these steps...
   auto_split_max_hu: 1000        # ...up to here, until a group falls apart into bones
+  auto_split_depth_mm: 2.5       # ...or, failing that, at contacts thinner than twice this, mm
   restrict_to_body: true         # never label the table or anything outside the patient
   body_threshold_hu: -300        # the body: every sizeable area above this per slice, holes filled
   body_min_area_mm2: 300         # smaller areas are not body (cables, tubes)

@@ -195,7 +195,7 @@ VolumeGeometry PhantomParams::geometry() const {
   for (int a = 0; a < 3; ++a) {
     g.spacing_mm[a] = spacing_mm[a] > 0 ? spacing_mm[a] : field_of_view_mm[a] / static_cast<double>(size[a]);
     // Centre the grid on the knee: voxel centres symmetric about the origin.
-    g.origin_lps_mm[a] = -0.5 * static_cast<double>(size[a] - 1) * g.spacing_mm[a];
+    g.origin_lps_mm[a] = -0.5 * static_cast<double>(g.size[a] - 1) * g.spacing_mm[a];
   }
   return g;
 }

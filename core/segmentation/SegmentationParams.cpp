@@ -60,7 +60,7 @@ std::ostream& operator<<(std::ostream& out, const SegmentationParams& p) {
       << ".." << p.cortical_hu.upper << " HU, seed regions >= " << p.seed_min_area_mm2 << " mm2; propagation window "
       << p.propagation_window << "x" << p.propagation_window << "; contours " << toString(p.contour_method)
       << "; auto bones >= " << p.auto_min_bone_volume_ml << " mL, split up to " << p.auto_split_max_hu << " HU in steps of "
-      << p.auto_split_step_hu;
+      << p.auto_split_step_hu << " or at contacts thinner than " << 2 * p.auto_split_depth_mm << " mm";
   if (p.restrict_to_body)
     out << "; body above " << p.body_threshold_hu << " HU, areas >= " << p.body_min_area_mm2 << " mm2 and "
         << p.body_min_thickness_mm << " mm thick";

@@ -50,6 +50,10 @@ struct SegmentationParams {
   // cortical lower bound = never split.
   int auto_split_step_hu = 100;
   int auto_split_max_hu = 1000;
+  // --auto, bones that touch through a thin contact: a group whose filled shape
+  // has two or more cores of auto_min_bone_volume_ml deeper than this inside it
+  // is split at the contacts, mm; 0 = never.
+  double auto_split_depth_mm = 2.5;
   // Only voxels inside the patient's body can be bone: the body is, per slice,
   // every connected area above body_threshold_hu of at least body_min_area_mm2
   // that holds a disc body_min_thickness_mm wide, with its holes filled.

@@ -196,8 +196,19 @@ SegmentationResult labelBones(const PreparedCt& ct, const std::vector<BoneInput>
   std::vector<int64_t> counts(bones.size() + 1, 0);
   for (RegionId id : filled.voxels) ++counts[id];
   std::vector<size_t> order;
-  for (size_t b = 0; b < bones.size(); ++b)
-    if (!rank_by_volume || counts[b + 1] > 0) order.push_back(b);
+  // --auto: a candidate that lost its voxels to its neighbours in the split is no bone.
+  const double min_voxels = params.auto_min_bone_volume_ml * 1000.0 / g.voxelVolumeMm3();
+  int64_t lost = 0;
+  for (size_t b = 0; b < bones.size(); ++b) {
+    if (rank_by_volume && static_cast<double>(counts[b + 1]) < min_voxels) {
+      lost += counts[b + 1] > 0 || !bones[b].seeds.empty();
+      continue;
+    }
+    order.push_back(b);
+  }
+  if (lost > 0)
+    result.warnings.push_back("automatic seeds: dropped " + std::to_string(lost) + " candidate bone(s) left under " +
+                              formatNumber(params.auto_min_bone_volume_ml) + " mL once touching bones were split");
   if (rank_by_volume)
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return counts[a + 1] > counts[b + 1]; });
   if (order.size() > kMaxBones) {

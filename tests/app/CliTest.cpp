@@ -70,7 +70,7 @@ TEST(Cli, PhantomWritesCtTruthAndSeedsThatInfoAndConvertRead) {
   CommandResult r = osteon("phantom --size 64,64,24 --seed 5 -o " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(test::listFolder(dir.path()),
-            (std::vector<std::string>{"knee-seeds.mrk.json", "knee-truth.seg.nrrd", "knee.nrrd"}));
+            (std::vector<std::string>{"knee-seeds-interior.mrk.json", "knee-seeds.mrk.json", "knee-truth.seg.nrrd", "knee.nrrd"}));
   EXPECT_NE(r.output.find("femur"), std::string::npos);
 
   r = osteon("info " + out + "/knee.nrrd");
@@ -86,6 +86,21 @@ TEST(Cli, PhantomWritesCtTruthAndSeedsThatInfoAndConvertRead) {
   r = osteon("info " + out + "/truth.nii.gz");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("tibia"), std::string::npos) << "names survive through the colour table";
+}
+
+TEST(Cli, PhantomWithBothLegsHoldsEightBones) {
+  test::TempDir dir;
+  const std::string out = dir.path().string();
+  CommandResult r = osteon("phantom --legs 2 --size 64,64,24 -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = osteon("info " + out + "/knee.nrrd");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("size 128 x 64 x 24"), std::string::npos) << "x size is per leg: " << r.output;
+  r = osteon("info " + out + "/knee-truth.seg.nrrd");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* bone : {"femur", "patella", "femur-left", "tibia-left", "fibula-left", "patella-left"})
+    EXPECT_NE(r.output.find(bone), std::string::npos) << bone << ": " << r.output;
+  EXPECT_EQ(osteon("phantom --legs 3 -o " + out).exit_code, 2);
 }
 
 TEST(Cli, QuietPrintsNothingOnSuccess) {

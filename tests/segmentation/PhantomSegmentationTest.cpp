@@ -1,4 +1,5 @@
-// The done-when checks on the default knee phantom (512×512×156), seeded and automatic.
+// The done-when checks on the default knee phantom (512×512×156), seeded (on the
+// cortex and at each bone's deepest point) and automatic, with one leg and with both.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,8 +60,8 @@ struct Fixture {
   PreparedCt prepared;
 };
 
-Fixture makeFixture(const SegmentationParams& params) {
-  auto ph = phantom::makeKneePhantom(phantom::PhantomParams{});
+Fixture makeFixture(const SegmentationParams& params, const phantom::PhantomParams& phantom_params = {}) {
+  auto ph = phantom::makeKneePhantom(phantom_params);
   EXPECT_TRUE(ph.ok());
   auto prepared = prepareCt(ph->ct, params);
   EXPECT_TRUE(prepared.ok());
@@ -115,28 +116,60 @@ TEST(PhantomSegmentation, OneSeedPerBoneAtItsDeepestPointDoesAsWell) {
   expectSeededBonesMatchTruth(f.phantom, *result, "interior_dice_");
 }
 
+// Each truth bone has its own automatic label at Dice >= 0.95, one piece.
+void expectAutomaticBonesMatchTruth(const phantom::KneePhantom& phantom, const SegmentationResult& result,
+                                    const std::string& property_prefix) {
+  const LabelledVolume& out = result.labels;
+  ASSERT_EQ(out.table.labels.size(), phantom.truth.table.labels.size());
+  std::vector<uint8_t> matched;
+  for (const LabelInfo& truth : phantom.truth.table.labels) {
+    double best = 0;
+    uint8_t best_label = 0;
+    for (const LabelInfo& mine : out.table.labels) {
+      const double d = test::dice(out.image, mine.value, phantom.truth.image, truth.value);
+      if (d > best) best = d, best_label = mine.value;
+    }
+    EXPECT_GE(best, 0.95) << truth.name;
+    ::testing::Test::RecordProperty(property_prefix + truth.name, std::to_string(best));
+    std::printf("%s%s: Dice %.4f\n", property_prefix.c_str(), truth.name.c_str(), best);
+    EXPECT_EQ(std::count(matched.begin(), matched.end(), best_label), 0) << truth.name << " shares a label";
+    matched.push_back(best_label);
+    expectOnePieceWithoutCavities(out.image, best_label, truth.name);
+  }
+  expectNothingLabelledAwayFromBone(phantom, out.image);
+}
+
 TEST(PhantomSegmentation, AutomaticSeedsFindExactlyTheFourBones) {
   const SegmentationParams params;
   const Fixture f = makeFixture(params);
   auto result = segmentAutomatically(f.prepared, params);
   ASSERT_TRUE(result.ok()) << result.error().message;
-  const LabelledVolume& out = result->labels;
-  ASSERT_EQ(out.table.labels.size(), 4u);
-  std::vector<uint8_t> matched;
-  for (const LabelInfo& truth : f.phantom.truth.table.labels) {
-    double best = 0;
-    uint8_t best_label = 0;
-    for (const LabelInfo& mine : out.table.labels) {
-      const double d = test::dice(out.image, mine.value, f.phantom.truth.image, truth.value);
-      if (d > best) best = d, best_label = mine.value;
-    }
-    EXPECT_GE(best, 0.95) << truth.name;
-    RecordProperty("auto_dice_" + truth.name, std::to_string(best));
-    EXPECT_EQ(std::count(matched.begin(), matched.end(), best_label), 0) << truth.name << " shares a label";
-    matched.push_back(best_label);
-    expectOnePieceWithoutCavities(out.image, best_label, truth.name);
-  }
-  expectNothingLabelledAwayFromBone(f.phantom, out.image);
+  expectAutomaticBonesMatchTruth(f.phantom, *result, "auto_dice_");
+}
+
+// Both knees side by side on one table, the commonest lower-limb CT.
+Fixture makeBothLegsFixture(const SegmentationParams& params) {
+  phantom::PhantomParams both;
+  both.legs = 2;
+  return makeFixture(params, both);
+}
+
+TEST(BothLegsSegmentation, OneSeedPerBoneOnBothKneesGivesAllEightBones) {
+  const SegmentationParams params;
+  const Fixture f = makeBothLegsFixture(params);
+  ASSERT_EQ(f.phantom.interior_seeds.size(), 8u);
+  auto result = segmentFromSeeds(f.prepared, f.phantom.interior_seeds, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  EXPECT_TRUE(result->warnings.empty());
+  expectSeededBonesMatchTruth(f.phantom, *result, "both_legs_dice_");
+}
+
+TEST(BothLegsSegmentation, AutomaticSeedsFindAllEightBones) {
+  const SegmentationParams params;
+  const Fixture f = makeBothLegsFixture(params);
+  auto result = segmentAutomatically(f.prepared, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  expectAutomaticBonesMatchTruth(f.phantom, *result, "both_legs_auto_dice_");
 }
 
 }  // namespace

@@ -87,7 +87,8 @@ TEST(Segmenter, AutomaticSeedsFindBothTouchingBones) {
 
 TEST(Segmenter, WithoutSplittingAutomaticSeedsMergeTouchingBones) {
   SegmentationParams params = plainParams();
-  params.auto_split_max_hu = params.cortical_hu.lower;  // never split
+  params.auto_split_max_hu = params.cortical_hu.lower;  // never split by threshold
+  params.auto_split_depth_mm = 0;                       // nor at thin contacts
   auto ct = prepareCt(twoTouchingBones(), params);
   ASSERT_TRUE(ct.ok());
   auto result = segmentAutomatically(*ct, params);

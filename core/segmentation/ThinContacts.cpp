@@ -1,0 +1,150 @@
+#include "segmentation/ThinContacts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "common/DistanceTransform.h"
+
+namespace osteon::segmentation {
+namespace {
+
+struct Box {
+  Index3 lo, hi;  // inclusive
+};
+
+Box boundingBox(const VolumeGeometry& g, const std::vector<int64_t>& voxels) {
+  Box b{{INT64_MAX, INT64_MAX, INT64_MAX}, {-1, -1, -1}};
+  for (int64_t v : voxels) {
+    const Index3 p{v % g.size[0], (v / g.size[0]) % g.size[1], v / (g.size[0] * g.size[1])};
+    for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], p[a]), b.hi[a] = std::max(b.hi[a], p[a]);
+  }
+  return b;
+}
+
+// Every hole of every slice of `mask` across `axis` (what the box's border cannot
+// reach in that slice, 4-connected), set to 1 in `filled`.
+void fillHolesAcross(const Volume<uint8_t>& mask, int axis, Volume<uint8_t>& filled) {
+  const VolumeGeometry& g = mask.geometry;
+  const int u_axis = axis == 0 ? 1 : 0, v_axis = axis == 2 ? 1 : 2;
+  const int64_t w = g.size[u_axis], h = g.size[v_axis];
+  std::vector<uint8_t> outside(static_cast<size_t>(w * h));
+  std::vector<int64_t> queue;
+  for (int64_t s = 0; s < g.size[axis]; ++s) {
+    auto voxel = [&](int64_t p) {
+      Index3 i;
+      i[axis] = s, i[u_axis] = p % w, i[v_axis] = p / w;
+      return static_cast<size_t>(g.offset(i[0], i[1], i[2]));
+    };
+    std::fill(outside.begin(), outside.end(), 0);
+    queue.clear();
+    auto visit = [&](int64_t p) {
+      if (mask.voxels[voxel(p)] || outside[static_cast<size_t>(p)]) return;
+      outside[static_cast<size_t>(p)] = 1;
+      queue.push_back(p);
+    };
+    for (int64_t x = 0; x < w; ++x) visit(x), visit((h - 1) * w + x);
+    for (int64_t y = 0; y < h; ++y) visit(y * w), visit(y * w + w - 1);
+    for (size_t next = 0; next < queue.size(); ++next) {
+      const int64_t p = queue[next], x = p % w, y = p / w;
+      if (x > 0) visit(p - 1);
+      if (x + 1 < w) visit(p + 1);
+      if (y > 0) visit(p - w);
+      if (y + 1 < h) visit(p + w);
+    }
+    for (int64_t p = 0; p < w * h; ++p)
+      if (!outside[static_cast<size_t>(p)]) filled.voxels[voxel(p)] = 1;
+  }
+}
+
+}  // namespace
+
+std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& g, const std::vector<int64_t>& group,
+                                                          double depth_mm, double min_core_voxels) {
+  if (group.empty()) return {};
+  // Work in the group's box with a one-voxel margin, so that its outside is outside.
+  const Box box = boundingBox(g, group);
+  VolumeGeometry local = g;
+  Index3 lo;
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = box.lo[a] - 1;
+    local.size[a] = box.hi[a] - box.lo[a] + 3;
+  }
+  auto localOffset = [&](int64_t v) {
+    const Index3 p{v % g.size[0] - lo[0], (v / g.size[0]) % g.size[1] - lo[1], v / (g.size[0] * g.size[1]) - lo[2]};
+    return local.offset(p[0], p[1], p[2]);
+  };
+  Volume<uint8_t> mask(local, 0);
+  for (int64_t v : group) mask.voxels[static_cast<size_t>(localOffset(v))] = 1;
+  // Filled across all three axes: a cortex broken in an axial slice is usually
+  // whole in the coronal and sagittal ones.
+  Volume<uint8_t> filled = mask;
+  for (int axis = 0; axis < 3; ++axis) fillHolesAcross(mask, axis, filled);
+  mask = std::move(filled);
+  const std::vector<float> depth = squaredDistanceToOutside(mask);
+  const float min_depth2 = static_cast<float>(depth_mm * depth_mm);
+
+  // 6-connected cores.
+  std::vector<int32_t> core(depth.size(), 0);
+  std::vector<int64_t> core_size{0};
+  std::vector<int64_t> stack;
+  const int64_t nx = local.size[0], ny = local.size[1], nz = local.size[2];
+  for (int64_t start = 0; start < static_cast<int64_t>(depth.size()); ++start) {
+    if (core[static_cast<size_t>(start)] != 0 || depth[static_cast<size_t>(start)] < min_depth2) continue;
+    const int32_t id = static_cast<int32_t>(core_size.size());
+    core_size.push_back(0);
+    core[static_cast<size_t>(start)] = id;
+    stack.assign(1, start);
+    while (!stack.empty()) {
+      const int64_t v = stack.back();
+      stack.pop_back();
+      ++core_size[static_cast<size_t>(id)];
+      const int64_t x = v % nx, y = (v / nx) % ny, z = v / (nx * ny);
+      const int64_t next[6][3] = {{x - 1, y, z}, {x + 1, y, z}, {x, y - 1, z}, {x, y + 1, z}, {x, y, z - 1}, {x, y, z + 1}};
+      for (const auto& n : next) {
+        if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[0] >= nx || n[1] >= ny || n[2] >= nz) continue;
+        const int64_t q = local.offset(n[0], n[1], n[2]);
+        if (core[static_cast<size_t>(q)] != 0 || depth[static_cast<size_t>(q)] < min_depth2) continue;
+        core[static_cast<size_t>(q)] = id;
+        stack.push_back(q);
+      }
+    }
+  }
+  // Small cores are no bones.
+  for (int32_t& id : core)
+    if (id != 0 && static_cast<double>(core_size[static_cast<size_t>(id)]) < min_core_voxels) id = 0;
+  // The cores reach out through the filled shape, all at once and one voxel per
+  // step, as far as the surface (depth_mm); the group's voxels each reaches mark
+  // its bone. The cortex around a marrow cavity is reached, the far side of a
+  // thin contact is not.
+  const double spacing = std::min({g.spacing_mm[0], g.spacing_mm[1], g.spacing_mm[2]});
+  const int steps = static_cast<int>(std::ceil(depth_mm / spacing)) + 1;
+  std::vector<int64_t> front, next_front;
+  for (int64_t v = 0; v < static_cast<int64_t>(core.size()); ++v)
+    if (core[static_cast<size_t>(v)] != 0) front.push_back(v);
+  for (int step = 0; step < steps && !front.empty(); ++step) {
+    next_front.clear();
+    for (int64_t v : front) {
+      const int64_t x = v % nx, y = (v / nx) % ny, z = v / (nx * ny);
+      const int64_t next[6][3] = {{x - 1, y, z}, {x + 1, y, z}, {x, y - 1, z}, {x, y + 1, z}, {x, y, z - 1}, {x, y, z + 1}};
+      for (const auto& n : next) {
+        if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[0] >= nx || n[1] >= ny || n[2] >= nz) continue;
+        const int64_t q = local.offset(n[0], n[1], n[2]);
+        if (core[static_cast<size_t>(q)] != 0 || !mask.voxels[static_cast<size_t>(q)]) continue;
+        core[static_cast<size_t>(q)] = core[static_cast<size_t>(v)];
+        next_front.push_back(q);
+      }
+    }
+    front.swap(next_front);
+  }
+  std::vector<std::vector<int64_t>> markers(core_size.size());
+  for (int64_t v : group)
+    if (const int32_t id = core[static_cast<size_t>(localOffset(v))]; id != 0) markers[static_cast<size_t>(id)].push_back(v);
+  std::vector<std::vector<int64_t>> cores;
+  for (std::vector<int64_t>& m : markers)
+    if (!m.empty()) cores.push_back(std::move(m));
+  if (cores.size() < 2) return {};
+  return cores;
+}
+
+}  // namespace osteon::segmentation
