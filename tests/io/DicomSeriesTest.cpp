@@ -161,6 +161,86 @@ TEST(DicomSeries, NonCtModalityIsAWarningNotAnError) {
   EXPECT_NE(r->warnings[0].find("modality is 'MR'"), std::string::npos);
 }
 
+// Anonymised series: no UIDs to group by, and often no file extension either.
+TEST(DicomSeries, SeriesWithRemovedUidsAndNoExtensionIsGroupedByGeometry) {
+  TempDir dir;
+  for (int k = 0; k < 5; ++k) {
+    const std::filesystem::path file = dir.path() / ("IM" + std::to_string(k));
+    test::writeDicomSlice(file, sliceAt(10.0 + 2.0 * (4 - k), 4 - k));
+    test::anonymiseDicomUids(file, test::UidTreatment::Removed);
+  }
+  auto r = readCtVolume(dir.path());
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->volume.geometry.size, (Index3{8, 6, 5}));
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(r->volume.at(3, 2, k), 100 * (k + 1) + 3 - 1024) << "slice " << k;
+  EXPECT_TRUE(r->warnings.empty());
+  EXPECT_EQ(r->series_uid, "geometry-1");
+  EXPECT_EQ(r->series_grouping.rfind("geometry, no SeriesInstanceUID (frame of reference none, orientation", 0), 0)
+      << r->series_grouping;
+}
+
+TEST(DicomSeries, BlankUidsAreGroupedByGeometryToo) {
+  TempDir dir;
+  writeAxialSeries(dir.path(), 4);
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+    test::anonymiseDicomUids(entry.path(), test::UidTreatment::Blank);
+  auto r = readCtVolume(dir.path());
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->volume.geometry.size[2], 4);
+  EXPECT_EQ(r->series_uid, "geometry-1");
+}
+
+TEST(DicomSeries, AnonymisedSeriesOfDifferentGeometryStayApart) {
+  // Five axial slices and three coronal ones, all without UIDs: two series, the
+  // larger read, the other named in a warning and readable with --series.
+  TempDir dir;
+  for (int k = 0; k < 5; ++k) {
+    const std::filesystem::path file = dir.path() / ("a" + std::to_string(k));
+    test::writeDicomSlice(file, sliceAt(10.0 + 2.0 * k, k));
+    test::anonymiseDicomUids(file, test::UidTreatment::Removed);
+  }
+  for (int k = 0; k < 3; ++k) {
+    DicomSliceSpec s = sliceAt(0, k);
+    s.orientation = {1, 0, 0, 0, 0, -1};
+    s.position = {-5, 2.0 * k, 20};
+    const std::filesystem::path file = dir.path() / ("c" + std::to_string(k));
+    test::writeDicomSlice(file, s);
+    test::anonymiseDicomUids(file, test::UidTreatment::Removed);
+  }
+  auto r = readCtVolume(dir.path());
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->volume.geometry.size[2], 5);
+  ASSERT_EQ(r->series.size(), 2u);
+  ASSERT_EQ(r->warnings.size(), 1u);
+  EXPECT_NE(r->warnings[0].find("holds 2 series"), std::string::npos) << r->warnings[0];
+  ReadOptions other;
+  other.series_uid = r->series[1].uid;
+  auto coronal = readCtVolume(dir.path(), other);
+  ASSERT_TRUE(coronal) << coronal.error().message;
+  EXPECT_EQ(coronal->volume.geometry.size[2], 3);
+}
+
+TEST(DicomSeries, FilesWithAUidKeepItsGrouping) {
+  TempDir dir;
+  writeAxialSeries(dir.path(), 3);
+  auto r = readCtVolume(dir.path());
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->series_uid, DicomSliceSpec{}.series_uid);
+  EXPECT_EQ(r->series_grouping, "SeriesInstanceUID");
+}
+
+TEST(DicomSeriesErrors, GantryTiltIsRefusedByName) {
+  // Each slice steps 0.5 mm posterior per 2 mm along its normal: a 14 degree tilt.
+  TempDir dir;
+  for (int k = 0; k < 4; ++k) {
+    DicomSliceSpec s = sliceAt(10.0 + 2.0 * k, k);
+    s.position[1] += 0.5 * k;
+    test::writeDicomSlice(dir.path() / ("s" + std::to_string(k) + ".dcm"), s);
+  }
+  expectBadInputMentioning(readCtVolume(dir.path()), "gantry tilt");
+  expectBadInputMentioning(readCtVolume(dir.path()), "(14 degrees)");
+}
+
 TEST(DicomSeriesErrors, MissingPath) {
   TempDir dir;
   expectBadInputMentioning(readCtVolume(dir / "nowhere"), "nowhere: no such file or folder");

@@ -7,6 +7,8 @@
 
 #include "io/VolumeIO.h"
 #include "support/SharedData.h"
+#include "support/SyntheticDicom.h"
+#include "support/TempDir.h"
 
 namespace osteon::io {
 namespace {
@@ -51,6 +53,38 @@ TEST(RealCt, ReadsAs512x512x134WithHounsfieldUnitsInPositionOrder) {
   ASSERT_EQ(r->warnings.size(), 1u);
   EXPECT_NE(r->warnings[0].find("left out 2"), std::string::npos) << r->warnings[0];
 }
+
+// The same series as an anonymiser hands it over: UIDs removed (or blank) and the
+// files renamed without an extension, in a scratch copy.
+void expectAnonymisedCopyReadsAsOneSeries(test::UidTreatment treatment) {
+  OSTEON_REQUIRE_REAL_CT(folder);
+  test::TempDir copy;
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    if (entry.path().extension() != ".dcm") continue;
+    const std::filesystem::path target = copy.path() / ("IMG" + std::to_string(n++));
+    std::filesystem::copy_file(entry.path(), target);
+    std::filesystem::permissions(target, std::filesystem::perms::owner_write, std::filesystem::perm_options::add);
+    test::anonymiseDicomUids(target, treatment);
+  }
+  ASSERT_EQ(n, 134);
+  auto r = readCtVolume(copy.path());
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->volume.geometry.size, (Index3{512, 512, 134}));
+  EXPECT_EQ(r->series.size(), 1u);
+  EXPECT_TRUE(r->warnings.empty());
+  EXPECT_EQ(r->series_grouping.rfind("geometry", 0), 0) << r->series_grouping;
+  auto original = readCtVolume(folder);
+  ASSERT_TRUE(original) << original.error().message;
+  EXPECT_EQ(r->volume.voxels, original->volume.voxels);
+  EXPECT_TRUE(r->volume.geometry.sameGrid(original->volume.geometry));
+}
+
+TEST(RealCt, WithItsUidsRemovedAndNoFileExtensionsItIsStillOneSeries) {
+  expectAnonymisedCopyReadsAsOneSeries(test::UidTreatment::Removed);
+}
+
+TEST(RealCt, WithBlankUidsItIsStillOneSeries) { expectAnonymisedCopyReadsAsOneSeries(test::UidTreatment::Blank); }
 
 }  // namespace
 }  // namespace osteon::io

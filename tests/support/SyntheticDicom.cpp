@@ -103,6 +103,40 @@ void overrideDicomTag(const std::filesystem::path& path, uint16_t group, uint16_
   if (!writer.Write()) throw std::runtime_error("GDCM cannot rewrite " + path.string());
 }
 
+void anonymiseDicomUids(const std::filesystem::path& path, UidTreatment treatment) {
+  gdcm::Reader reader;
+  reader.SetFileName(path.string().c_str());
+  if (!reader.Read()) throw std::runtime_error("GDCM cannot read " + path.string());
+  gdcm::File& file = reader.GetFile();
+  const gdcm::Tag uids[] = {{0x0020, 0x000d}, {0x0020, 0x000e}, {0x0008, 0x0018}, {0x0020, 0x0052}};
+  for (const gdcm::Tag& tag : uids) {
+    gdcm::DataSet& ds = file.GetDataSet();
+    if (treatment == UidTreatment::Removed) {
+      ds.Remove(tag);
+    } else {
+      gdcm::DataElement de(tag);
+      de.SetVR(gdcm::VR::UI);
+      de.SetByteValue("", 0);
+      ds.Replace(de);
+    }
+  }
+  gdcm::FileMetaInformation& meta = file.GetHeader();
+  const gdcm::Tag media_sop(0x0002, 0x0003);
+  if (treatment == UidTreatment::Removed) {
+    meta.Remove(media_sop);
+  } else {
+    gdcm::DataElement de(media_sop);
+    de.SetVR(gdcm::VR::UI);
+    de.SetByteValue("", 0);
+    meta.Replace(de);
+  }
+  gdcm::Writer writer;
+  writer.SetFile(file);
+  writer.SetFileName(path.string().c_str());
+  writer.CheckFileMetaInformationOff();  // keep the meta header as the anonymiser left it
+  if (!writer.Write()) throw std::runtime_error("GDCM cannot rewrite " + path.string());
+}
+
 void truncateFile(const std::filesystem::path& path, double fraction) {
   const auto size = std::filesystem::file_size(path);
   std::filesystem::resize_file(path, static_cast<uintmax_t>(size * fraction));

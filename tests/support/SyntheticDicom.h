@@ -32,6 +32,12 @@ void writeDicomReport(const std::filesystem::path& path);
 // Replaces one tag's value in an existing file, e.g. (0x0028, 0x0030) "0\0".
 void overrideDicomTag(const std::filesystem::path& path, uint16_t group, uint16_t element, const std::string& value);
 
+// What an anonymiser does to a file's identifiers: the Study, Series, SOP Instance
+// (and its meta-header copy) and Frame of Reference UIDs removed, or left present
+// but empty.
+enum class UidTreatment { Removed, Blank };
+void anonymiseDicomUids(const std::filesystem::path& path, UidTreatment treatment);
+
 // Cuts a file to `fraction` of its length.
 void truncateFile(const std::filesystem::path& path, double fraction);
 
