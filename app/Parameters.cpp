@@ -62,6 +62,9 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
   r.add("segmentation.auto_split_depth_mm", &sg.auto_split_depth_mm, 0.0, 50.0,
         "automatic seeds, touching bones: a group whose filled shape has two or more cores this deep is split at "
         "its thin contacts, mm; 0 = never");
+  r.add("segmentation.thresholds", &p.threshold_mode, {"fixed", "scan", "auto"},
+        "bone and cortical lower bounds: fixed (the values above), scan (estimated from the scan's histogram), "
+        "or auto (fixed unless they find no bone at the seeds, or none with --auto)");
   r.add("segmentation.restrict_to_body", &sg.restrict_to_body,
         "look for bone only inside the patient's body (excludes the table)");
   r.add("segmentation.body_threshold_hu", &sg.body_threshold_hu, -1024, 1000,
@@ -106,6 +109,9 @@ Expected<segmentation::SegmentationParams> segmentationParams(const OsteonParame
   if (!filter) return filter.error();
   auto contours = segmentation::parseContourMethod(params.contour_method);
   if (!contours) return contours.error();
+  auto thresholds = segmentation::parseThresholdMode(params.threshold_mode);
+  if (!thresholds) return thresholds.error();
+  out.thresholds = *thresholds;
   out.smoothing.mode = *mode;
   out.smoothing.filter = *filter;
   out.contour_method = *contours;

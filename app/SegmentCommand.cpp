@@ -93,6 +93,8 @@ Status runSegment(RunContext& context, const SegmentOptions& options) {
                                   : segmentation::segmentFromSeeds(*prepared, *seeds, *params, c.progressBar());
   c.endProgress();
   if (!result) return result.error();
+  c.info("thresholds: bone " + std::to_string(result->bone_hu.lower) + ".." + std::to_string(result->bone_hu.upper) +
+         " HU, cortical seeds from " + std::to_string(result->cortical_hu.lower) + " HU");
   for (const std::string& n : result->notes) c.info(n);
   for (const std::string& w : result->warnings) c.warning(w);
   for (const segmentation::StageTiming& t : result->timings) c.info("  " + t.stage + ": " + formatSeconds(t.seconds));
@@ -120,7 +122,14 @@ void addSegmentCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_option("--seed", options->seeds, "a seed NAME:X,Y,Z in LPS mm; repeat for more seeds and bones");
   command->add_flag("--auto", options->automatic, "find seeds automatically and group them into bones");
   command->add_option("--series", options->series, "SeriesInstanceUID to read from a folder with several series");
-  addKeyOption(*command, context, "--bone-hu", "segmentation.bone_lower_hu", "lower bone threshold, HU");
+  command->add_option_function<std::string>(
+      "--bone-hu",
+      [&context](const std::string& value) {
+        context.option_overrides.emplace_back("segmentation.bone_lower_hu", value, "--bone-hu");
+        context.option_overrides.emplace_back("segmentation.thresholds", "fixed", "--bone-hu");
+      },
+      "lower bone threshold, HU, instead of the one estimated from the scan (config key segmentation.bone_lower_hu, "
+      "with segmentation.thresholds fixed)");
   addKeyOption(*command, context, "--smoothing", "segmentation.smoothing.mode", "slice, volume or none");
   command->callback([&body, options] { body = [options](RunContext& c) { return runSegment(c, *options); }; });
 }

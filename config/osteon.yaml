@@ -38,6 +38,7 @@ segmentation:
   auto_split_step_hu: 100        # touching bones: raise the cortical threshold in these steps...
   auto_split_max_hu: 1000        # ...up to here, until a group falls apart into bones
   auto_split_depth_mm: 2.5       # ...or, failing that, at contacts thinner than twice this, mm
+  thresholds: auto               # fixed: the bounds above; scan: from the histogram; auto: fixed unless they find no bone
   restrict_to_body: true         # never label the table or anything outside the patient
   body_threshold_hu: -300        # the body: every sizeable area above this per slice, holes filled
   body_min_area_mm2: 300         # smaller areas are not body (cables, tubes)

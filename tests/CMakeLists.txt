@@ -34,7 +34,8 @@ add_dependencies(app_tests osteon)
 osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmentation/SeedSearchTest.cpp
             segmentation/SeedPropagationTest.cpp segmentation/ContoursTest.cpp segmentation/ContourFillingTest.cpp
             segmentation/TouchingBonesTest.cpp segmentation/ThinContactsTest.cpp segmentation/LabelCleanupTest.cpp segmentation/BodyMaskTest.cpp
-            segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp LIBS osteon_segmentation osteon_phantom)
+            segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp
+            segmentation/ReferenceCtSegmentationTest.cpp LIBS osteon_segmentation osteon_phantom osteon_io)
 osteon_test(mesh_tests SOURCES mesh/MarchingCubesTest.cpp mesh/MeshProcessingTest.cpp mesh/PhantomMeshTest.cpp
             mesh/ReconstructionReportTest.cpp LIBS osteon_mesh osteon_phantom osteon_segmentation)
 

@@ -21,6 +21,8 @@ constexpr std::pair<const char*, SmoothingFilter> kFilters[] = {
     {"curvature_flow", SmoothingFilter::CurvatureFlow}, {"min_max_curvature_flow", SmoothingFilter::MinMaxCurvatureFlow}};
 constexpr std::pair<const char*, ContourMethod> kContours[] = {
     {"marching_squares", ContourMethod::MarchingSquares}, {"edge_tracking", ContourMethod::EdgeTracking}};
+constexpr std::pair<const char*, ThresholdMode> kThresholdModes[] = {
+    {"fixed", ThresholdMode::Fixed}, {"scan", ThresholdMode::Scan}, {"auto", ThresholdMode::Automatic}};
 
 template <class Enum, size_t N>
 const char* nameOf(Enum value, const std::pair<const char*, Enum> (&choices)[N]) {
@@ -41,6 +43,10 @@ Status checkRange(const HuRange& range, const char* key) {
 const char* toString(SmoothingMode mode) { return nameOf(mode, kModes); }
 const char* toString(SmoothingFilter filter) { return nameOf(filter, kFilters); }
 const char* toString(ContourMethod method) { return nameOf(method, kContours); }
+const char* toString(ThresholdMode mode) { return nameOf(mode, kThresholdModes); }
+Expected<ThresholdMode> parseThresholdMode(const std::string& text) {
+  return parseChoice(text, kThresholdModes, "segmentation.thresholds");
+}
 Expected<SmoothingMode> parseSmoothingMode(const std::string& text) {
   return parseChoice(text, kModes, "segmentation.smoothing.mode");
 }
@@ -56,7 +62,7 @@ std::ostream& operator<<(std::ostream& out, const SegmentationParams& p) {
   out << "smoothing " << toString(s.mode);
   if (s.mode != SmoothingMode::None)
     out << " (" << toString(s.filter) << ", " << s.iterations << " iterations, time step " << s.time_step << ")";
-  out << "; bone " << p.bone_hu.lower << ".." << p.bone_hu.upper << " HU, cortical seeds " << p.cortical_hu.lower
+  out << "; thresholds " << toString(p.thresholds) << ", bone " << p.bone_hu.lower << ".." << p.bone_hu.upper << " HU, cortical seeds " << p.cortical_hu.lower
       << ".." << p.cortical_hu.upper << " HU, seed regions >= " << p.seed_min_area_mm2 << " mm2; propagation window "
       << p.propagation_window << "x" << p.propagation_window << "; contours " << toString(p.contour_method)
       << "; auto bones >= " << p.auto_min_bone_volume_ml << " mL, split up to " << p.auto_split_max_hu << " HU in steps of "

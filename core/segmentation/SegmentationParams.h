@@ -11,6 +11,10 @@ namespace osteon::segmentation {
 enum class SmoothingMode { None, PerSlice, Volume };
 enum class SmoothingFilter { CurvatureFlow, MinMaxCurvatureFlow };
 enum class ContourMethod { MarchingSquares, EdgeTracking };
+// Fixed: bone_hu and cortical_hu as given. Scan: their lower bounds from the
+// scan (ScanThresholds.h). Automatic: fixed, unless they find no bone (no seed
+// of a bone in or on bone, or --auto finding nothing); then the scan's.
+enum class ThresholdMode { Fixed, Scan, Automatic };
 
 // An inclusive HU interval: lower <= value <= upper.
 struct HuRange {
@@ -54,6 +58,7 @@ struct SegmentationParams {
   // has two or more cores of auto_min_bone_volume_ml deeper than this inside it
   // is split at the contacts, mm; 0 = never.
   double auto_split_depth_mm = 2.5;
+  ThresholdMode thresholds = ThresholdMode::Automatic;
   // Only voxels inside the patient's body can be bone: the body is, per slice,
   // every connected area above body_threshold_hu of at least body_min_area_mm2
   // that holds a disc body_min_thickness_mm wide, with its holes filled.
@@ -76,8 +81,10 @@ Status validate(const SegmentationParams& params);
 const char* toString(SmoothingMode mode);
 const char* toString(SmoothingFilter filter);
 const char* toString(ContourMethod method);
+const char* toString(ThresholdMode mode);
 Expected<SmoothingMode> parseSmoothingMode(const std::string& text);
 Expected<SmoothingFilter> parseSmoothingFilter(const std::string& text);
 Expected<ContourMethod> parseContourMethod(const std::string& text);
+Expected<ThresholdMode> parseThresholdMode(const std::string& text);
 
 }  // namespace osteon::segmentation

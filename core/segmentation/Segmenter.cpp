@@ -241,6 +241,15 @@ SegmentationResult labelBones(const PreparedCt& ct, const std::vector<BoneInput>
 
 }  // namespace
 
+SegmentationParams withScanThresholds(const PreparedCt& ct, const SegmentationParams& params) {
+  SegmentationParams p = params;
+  if (ct.thresholds) {
+    p.bone_hu.lower = ct.thresholds->bone_lower_hu;
+    p.cortical_hu.lower = ct.thresholds->cortical_lower_hu;
+  }
+  return p;
+}
+
 Expected<PreparedCt> prepareCt(const CtVolume& ct, const SegmentationParams& params, const ProgressFn& progress) {
   if (Status s = validate(params); !s) return s.error();
   if (ct.geometry.voxelCount() == 0) return badInput("the CT volume is empty");
@@ -253,6 +262,10 @@ Expected<PreparedCt> prepareCt(const CtVolume& ct, const SegmentationParams& par
   if (params.restrict_to_body) {
     prepared.body = bodyMask(prepared.smoothed, bodyMaskOptions(params), progress);
     clock.finish("body mask");
+  }
+  if (params.thresholds != ThresholdMode::Fixed) {
+    prepared.thresholds = estimateThresholds(prepared.smoothed, prepared.body ? &*prepared.body : nullptr);
+    clock.finish("thresholds from the scan");
   }
   return prepared;
 }
@@ -280,9 +293,58 @@ std::vector<CandidateSeed> findAllSeeds(const PreparedCt& ct, const Segmentation
   return all;
 }
 
+namespace {
+
+// Where each bone's growth starts (SeedPlacement.h), or the error for the first
+// bone none of whose seeds is in or on bone. Notes and warnings go to `result`.
+Expected<std::vector<BoneInput>> placeBoneSeeds(const PreparedCt& ct, const std::vector<BoneSeeds>& bones,
+                                                const SegmentationParams& params, bool inside_body,
+                                                SegmentationResult& result) {
+  const VolumeGeometry& g = ct.smoothed.geometry;
+  const GrowthDomain domain = boneDomain(ct, params, inside_body);
+  const SeedPlacementOptions placement = seedPlacementOptions(params);
+  std::vector<BoneInput> inputs;
+  for (const BoneSeeds& bone : bones) {
+    BoneInput input{bone.name, bone.color, {}, {}};
+    for (const Vec3& p : bone.points_lps_mm) {
+      const Index3 voxel = nearestVoxel(g, p);
+      const int64_t v = g.offset(voxel[0], voxel[1], voxel[2]);
+      SeedRefusal refusal;
+      const std::optional<PlacedSeed> placed = placeSeed(domain, v, placement, &refusal);
+      if (!placed) {
+        input.refusal = describeRefusal(refusal, params, placement);
+        result.warnings.push_back("bone '" + bone.name + "': seed at " + formatPoint(p) + " ignored: " + input.refusal);
+        continue;
+      }
+      if (placed->how == PlacedSeed::How::InsideCortex)
+        result.notes.push_back("bone '" + bone.name + "': seed at " + formatPoint(p) + " lies inside the bone (" +
+                               std::to_string(ct.smoothed.voxels[static_cast<size_t>(v)]) + " HU); grown from " +
+                               std::to_string(placed->voxels.size()) + " points of its cortex, the nearest " +
+                               formatMm(placed->moved_mm) + " away at " + formatPoint(placed->moved_to_lps_mm));
+      input.seeds.insert(input.seeds.end(), placed->voxels.begin(), placed->voxels.end());
+    }
+    if (input.seeds.empty()) {
+      if (bone.points_lps_mm.size() == 1)
+        return badInput("bone '" + bone.name + "': its seed at " + formatPoint(bone.points_lps_mm.front()) +
+                        " is not in or on a bone: " + input.refusal);
+      return badInput("bone '" + bone.name + "': none of its " + std::to_string(bone.points_lps_mm.size()) +
+                      " seeds is in or on a bone; the last: " + input.refusal);
+    }
+    inputs.push_back(std::move(input));
+  }
+  return inputs;
+}
+
+std::string describeThresholds(const SegmentationParams& params) {
+  return "bone from " + std::to_string(params.bone_hu.lower) + " HU, cortical seeds from " +
+         std::to_string(params.cortical_hu.lower) + " HU";
+}
+
+}  // namespace
+
 Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::vector<BoneSeeds>& bones,
-                                              const SegmentationParams& params, const ProgressFn& progress) {
-  if (Status s = validate(params); !s) return s.error();
+                                              const SegmentationParams& given, const ProgressFn& progress) {
+  if (Status s = validate(given); !s) return s.error();
   if (bones.empty()) return badInput("no seeds given: name at least one bone with a seed, or use automatic seeds");
   if (bones.size() > kMaxBones)
     return badInput(std::to_string(bones.size()) + " bones given; a label volume holds at most 255");
@@ -302,57 +364,48 @@ Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::v
                                   " lies outside the body mask; bones are grown without the mask");
       }
     }
-  const GrowthDomain domain = boneDomain(ct, params, inside_body);
-  const SeedPlacementOptions placement = seedPlacementOptions(params);
-  std::vector<BoneInput> inputs;
-  for (const BoneSeeds& bone : bones) {
-    BoneInput input{bone.name, bone.color, {}};
-    for (const Vec3& p : bone.points_lps_mm) {
-      const Index3 voxel = nearestVoxel(g, p);
-      const int64_t v = g.offset(voxel[0], voxel[1], voxel[2]);
-      SeedRefusal refusal;
-      const std::optional<PlacedSeed> placed = placeSeed(domain, v, placement, &refusal);
-      if (!placed) {
-        result.warnings.push_back("bone '" + bone.name + "': seed at " + formatPoint(p) + " ignored: " +
-                                  describeRefusal(refusal, params, placement));
-        input.refusal = describeRefusal(refusal, params, placement);
-        continue;
-      }
-      if (placed->how == PlacedSeed::How::InsideCortex)
-        result.notes.push_back("bone '" + bone.name + "': seed at " + formatPoint(p) + " lies inside the bone (" +
-                               std::to_string(ct.smoothed.voxels[static_cast<size_t>(v)]) + " HU); grown from " +
-                               std::to_string(placed->voxels.size()) + " points of its cortex, the nearest " +
-                               formatMm(placed->moved_mm) + " away at " + formatPoint(placed->moved_to_lps_mm));
-      input.seeds.insert(input.seeds.end(), placed->voxels.begin(), placed->voxels.end());
-    }
-    if (input.seeds.empty()) {
-      if (bone.points_lps_mm.size() == 1)
-        return badInput("bone '" + bone.name + "': its seed at " + formatPoint(bone.points_lps_mm.front()) +
-                        " is not in or on a bone: " + input.refusal);
-      return badInput("bone '" + bone.name + "': none of its " + std::to_string(bone.points_lps_mm.size()) +
-                      " seeds is in or on a bone; the last: " + input.refusal);
-    }
-    inputs.push_back(std::move(input));
+  SegmentationParams params = given.thresholds == ThresholdMode::Scan ? withScanThresholds(ct, given) : given;
+  SegmentationResult attempt = result;
+  auto inputs = placeBoneSeeds(ct, bones, params, inside_body, attempt);
+  if (!inputs && given.thresholds == ThresholdMode::Automatic && ct.thresholds) {
+    // Dim bone (low dose, thick slices, osteoporosis): the fixed thresholds miss it.
+    const std::string why = inputs.error().message;
+    params = withScanThresholds(ct, given);
+    attempt = result;
+    attempt.notes.push_back("no bone at the fixed thresholds (" + why + "); using the scan's own: " +
+                            ct.thresholds->describe());
+    inputs = placeBoneSeeds(ct, bones, params, inside_body, attempt);
   }
-  return labelBones(ct, inputs, params, progress, false, std::move(result), inside_body);
+  if (!inputs) return inputs.error();
+  attempt.bone_hu = params.bone_hu;
+  attempt.cortical_hu = params.cortical_hu;
+  return labelBones(ct, *inputs, params, progress, false, std::move(attempt), inside_body);
 }
 
-Expected<SegmentationResult> segmentAutomatically(const PreparedCt& ct, const SegmentationParams& params,
+Expected<SegmentationResult> segmentAutomatically(const PreparedCt& ct, const SegmentationParams& given,
                                                   const ProgressFn& progress) {
-  if (Status s = validate(params); !s) return s.error();
+  if (Status s = validate(given); !s) return s.error();
+  SegmentationParams params = given.thresholds == ThresholdMode::Scan ? withScanThresholds(ct, given) : given;
   SegmentationResult result;
   result.timings = ct.timings;
   StageClock clock(result.timings);
-  Volume<uint8_t> kept_regions;
-  const std::vector<CandidateSeed> seeds = findAllSeeds(ct, params, &kept_regions, progress);
-  result.candidate_seeds = static_cast<int64_t>(seeds.size());
-  clock.finish("seed search");
-
-  const SeedGrouping grouping =
-      groupSeedsIntoBones(ct.smoothed, seeds, kept_regions, params);
-  kept_regions = Volume<uint8_t>();
-  report(progress, "grouping", 1.0);
-  clock.finish("grouping seeds into bones");
+  auto searchAndGroup = [&](const SegmentationParams& p) {
+    Volume<uint8_t> kept_regions;
+    const std::vector<CandidateSeed> seeds = findAllSeeds(ct, p, &kept_regions, progress);
+    result.candidate_seeds = static_cast<int64_t>(seeds.size());
+    clock.finish("seed search");
+    SeedGrouping grouping = groupSeedsIntoBones(ct.smoothed, seeds, kept_regions, p);
+    report(progress, "grouping", 1.0);
+    clock.finish("grouping seeds into bones");
+    return grouping;
+  };
+  SeedGrouping grouping = searchAndGroup(params);
+  if (grouping.bones.empty() && given.thresholds == ThresholdMode::Automatic && ct.thresholds) {
+    result.notes.push_back("no bone at the fixed thresholds (" + describeThresholds(params) +
+                           "); using the scan's own: " + ct.thresholds->describe());
+    params = withScanThresholds(ct, given);
+    grouping = searchAndGroup(params);
+  }
   if (grouping.bones.empty())
     return badInput("automatic seeds: no bone found (no cortical region of " +
                     formatNumber(params.auto_min_bone_volume_ml) + " mL or more within " +
@@ -360,10 +413,13 @@ Expected<SegmentationResult> segmentAutomatically(const PreparedCt& ct, const Se
                     " HU)");
   if (grouping.dropped > 0)
     result.warnings.push_back("automatic seeds: dropped " + std::to_string(grouping.dropped) +
-                              " group(s) smaller than " + formatNumber(params.auto_min_bone_volume_ml) + " mL");
+                              " candidate group(s) smaller than " + formatNumber(params.auto_min_bone_volume_ml) +
+                              " mL (specks, vessels with contrast)");
   result.split_groups = grouping.split;
+  result.bone_hu = params.bone_hu;
+  result.cortical_hu = params.cortical_hu;
   std::vector<BoneInput> bones;
-  for (const SeedGroup& group : grouping.bones) bones.push_back({"", std::nullopt, group.markers});
+  for (const SeedGroup& group : grouping.bones) bones.push_back({"", std::nullopt, group.markers, {}});
   return labelBones(ct, bones, params, progress, true, std::move(result));
 }
 

@@ -13,6 +13,7 @@
 #include "common/Expected.h"
 #include "common/LabelTable.h"
 #include "common/Progress.h"
+#include "segmentation/ScanThresholds.h"
 #include "segmentation/SeedSearch.h"
 #include "segmentation/SegmentationParams.h"
 
@@ -27,6 +28,7 @@ struct StageTiming {
 struct PreparedCt {
   CtVolume smoothed;
   std::optional<Volume<uint8_t>> body;  // when params.restrict_to_body
+  std::optional<ScanThresholds> thresholds;  // unless thresholds are fixed, when the scan shows bone
   std::vector<StageTiming> timings;
 };
 
@@ -51,7 +53,11 @@ struct SegmentationResult {
   int64_t split_groups = 0;         // --auto: seed groups taken apart into several bones
   int64_t touching_groups = 0;       // groups of bones whose seeds reached one region
   int64_t voxels_reassigned = 0;     // voxels the split moved to another bone
+  HuRange bone_hu, cortical_hu;      // the thresholds used
 };
+
+// The parameters with the scan's own thresholds in place, when it has them.
+SegmentationParams withScanThresholds(const PreparedCt& ct, const SegmentationParams& params);
 
 Expected<PreparedCt> prepareCt(const CtVolume& ct, const SegmentationParams& params, const ProgressFn& progress = {});
 

@@ -1,87 +1,129 @@
 #include "segmentation/TouchingBones.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <queue>
 
 namespace osteon::segmentation {
 namespace {
 
 constexpr RegionId kUnassigned = std::numeric_limits<RegionId>::max();
 
-// Buckets of voxel offsets by HU, visited from the brightest down. A voxel's
-// priority is the dimmest HU on the path that reached it, so the level only
-// ever decreases and one sweep down the buckets suffices.
-class DescendingBucketQueue {
- public:
-  explicit DescendingBucketQueue(HuRange range)
-      : lower_(range.lower), buckets_(static_cast<size_t>(range.upper - range.lower + 1)) {}
-
-  void push(int hu, int64_t voxel) {
-    const size_t b = static_cast<size_t>(std::clamp(hu, lower_, lower_ + static_cast<int>(buckets_.size()) - 1) - lower_);
-    buckets_[b].push_back(voxel);
-    top_ = std::max(top_, static_cast<int64_t>(b));
-  }
-  // Next voxel in order of decreasing priority, first in first out within a level.
-  bool pop(int64_t& voxel, int& level) {
-    for (; top_ >= 0; --top_) {
-      std::vector<int64_t>& bucket = buckets_[static_cast<size_t>(top_)];
-      size_t& head = heads_[static_cast<size_t>(top_)];
-      if (head < bucket.size()) {
-        voxel = bucket[head++];
-        level = lower_ + static_cast<int>(top_);
-        return true;
+// Grey-level max (or min) over a window of ±reach along one axis of a box
+// volume, with a monotonic deque per line: O(1) per voxel.
+void slidingExtremum(std::vector<int>& values, const Index3& size, int axis, int64_t reach, bool take_max) {
+  const int64_t n = size[axis];
+  const int64_t stride = axis == 0 ? 1 : axis == 1 ? size[0] : size[0] * size[1];
+  const int u = axis == 0 ? 1 : 0, w = axis == 2 ? 1 : 2;
+  std::vector<int> line(static_cast<size_t>(n)), out(static_cast<size_t>(n));
+  std::vector<int64_t> deque(static_cast<size_t>(n));
+  auto better = [&](int a, int b) { return take_max ? a >= b : a <= b; };
+  for (int64_t b = 0; b < size[w]; ++b)
+    for (int64_t a = 0; a < size[u]; ++a) {
+      Index3 start{0, 0, 0};
+      start[u] = a, start[w] = b;
+      const int64_t base = (start[2] * size[1] + start[1]) * size[0] + start[0];
+      for (int64_t i = 0; i < n; ++i) line[static_cast<size_t>(i)] = values[static_cast<size_t>(base + i * stride)];
+      int64_t head = 0, tail = 0, next = 0;
+      for (int64_t i = 0; i < n; ++i) {
+        for (; next < n && next <= i + reach; ++next) {
+          while (tail > head && better(line[static_cast<size_t>(next)], line[static_cast<size_t>(deque[static_cast<size_t>(tail - 1)])])) --tail;
+          deque[static_cast<size_t>(tail++)] = next;
+        }
+        while (deque[static_cast<size_t>(head)] < i - reach) ++head;
+        out[static_cast<size_t>(i)] = line[static_cast<size_t>(deque[static_cast<size_t>(head)])];
       }
-      std::vector<int64_t>().swap(bucket);
+      for (int64_t i = 0; i < n; ++i) values[static_cast<size_t>(base + i * stride)] = out[static_cast<size_t>(i)];
     }
-    return false;
-  }
-
- private:
-  int lower_;
-  std::vector<std::vector<int64_t>> buckets_;
-  std::vector<size_t> heads_ = std::vector<size_t>(buckets_.size(), 0);
-  int64_t top_ = -1;
-};
+}
 
 }  // namespace
 
-int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, const std::vector<BoneMarkers>& bones) {
+int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, const std::vector<BoneMarkers>& bones,
+                           const SplitOptions& options) {
   const CtVolume& hu = *domain.hu;
+  const VolumeGeometry& g = hu.geometry;
   std::vector<bool> in_group(size_t{kUnassigned} + 1, false);
   for (const BoneMarkers& b : bones) in_group[b.id] = true;
-
   std::vector<RegionId> before;
   std::vector<int64_t> members;
+  std::vector<int> values;
   for (size_t v = 0; v < claim.voxels.size(); ++v)
     if (claim.voxels[v] != 0 && in_group[claim.voxels[v]]) {
       members.push_back(static_cast<int64_t>(v));
       before.push_back(claim.voxels[v]);
+      values.push_back(hu.voxels[v]);
       claim.voxels[v] = kUnassigned;
     }
+  if (members.empty()) return 0;
+  // The group's median HU scales the valleys: a valley as deep as the median is
+  // above the bone threshold costs barrier_factor times its length extra.
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  const double depth_scale = std::max<double>(values[values.size() / 2] - domain.range.lower, 1.0);
+  // Dark valleys (joint spaces, discs, the partial-volume bridge across a gap):
+  // the black top-hat, closing minus HU, over the members' box.
+  Index3 lo{INT64_MAX, INT64_MAX, INT64_MAX}, hi{-1, -1, -1};
+  const int64_t gw = g.size[0], gh = g.size[1];
+  for (int64_t v : members) {
+    const Index3 p{v % gw, (v / gw) % gh, v / (gw * gh)};
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+  }
+  Index3 reach, box_lo, box_size;
+  for (int a = 0; a < 3; ++a) {
+    reach[a] = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(options.valley_radius_mm / g.spacing_mm[a])));
+    box_lo[a] = std::max<int64_t>(0, lo[a] - reach[a]);
+    box_size[a] = std::min<int64_t>(g.size[a] - 1, hi[a] + reach[a]) - box_lo[a] + 1;
+  }
+  auto boxOffset = [&](int64_t v) {
+    const int64_t x = v % gw - box_lo[0], y = (v / gw) % gh - box_lo[1], z = v / (gw * gh) - box_lo[2];
+    return static_cast<size_t>((z * box_size[1] + y) * box_size[0] + x);
+  };
+  std::vector<int> closing(static_cast<size_t>(box_size[0] * box_size[1] * box_size[2]));
+  for (int64_t z = 0; z < box_size[2]; ++z)
+    for (int64_t y = 0; y < box_size[1]; ++y)
+      for (int64_t x = 0; x < box_size[0]; ++x)
+        closing[static_cast<size_t>((z * box_size[1] + y) * box_size[0] + x)] =
+            hu.voxels[static_cast<size_t>(g.offset(x + box_lo[0], y + box_lo[1], z + box_lo[2]))];
+  for (int a = 0; a < 3; ++a) slidingExtremum(closing, box_size, a, reach[a], true);
+  for (int a = 0; a < 3; ++a) slidingExtremum(closing, box_size, a, reach[a], false);
+  auto cost = [&](int64_t v) {
+    const double tophat = std::max(0, closing[boxOffset(v)] - hu.voxels[static_cast<size_t>(v)]);
+    return 1.0 + options.barrier_factor * tophat / depth_scale;
+  };
 
-  DescendingBucketQueue queue(domain.range);
+  std::vector<float> arrival(claim.voxels.size(), std::numeric_limits<float>::infinity());
+  using Entry = std::pair<float, int64_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  std::vector<RegionId> owner(claim.voxels.size(), 0);
   for (const BoneMarkers& b : bones)
     for (int64_t s : b.seeds) {
       if (s < 0 || s >= static_cast<int64_t>(claim.voxels.size()) || claim.voxels[static_cast<size_t>(s)] != kUnassigned)
         continue;
-      // A seed enters at the top: its own HU does not cap its paths, so a seed on
-      // the dim inner edge of a cortex competes as well as one on its brightest part.
-      claim.voxels[static_cast<size_t>(s)] = b.id;
-      queue.push(domain.range.upper, s);
+      if (arrival[static_cast<size_t>(s)] == 0) continue;
+      arrival[static_cast<size_t>(s)] = 0;
+      owner[static_cast<size_t>(s)] = b.id;
+      queue.push({0.0f, s});
     }
-
-  int64_t voxel = 0;
-  int level = 0;
-  while (queue.pop(voxel, level)) {
-    const RegionId id = claim.voxels[static_cast<size_t>(voxel)];
-    forEachGrowthNeighbour(hu.geometry, domain.window, voxel, [&](int64_t n) {
-      RegionId& c = claim.voxels[static_cast<size_t>(n)];
-      if (c != kUnassigned) return;
-      c = id;
-      queue.push(std::min<int>(level, hu.voxels[static_cast<size_t>(n)]), n);
+  const int64_t w = g.size[0], h = g.size[1];
+  while (!queue.empty()) {
+    const auto [t, v] = queue.top();
+    queue.pop();
+    if (t > arrival[static_cast<size_t>(v)] || claim.voxels[static_cast<size_t>(v)] != kUnassigned) continue;
+    claim.voxels[static_cast<size_t>(v)] = owner[static_cast<size_t>(v)];
+    const int64_t x = v % w, y = (v / w) % h, z = v / (w * h);
+    forEachGrowthNeighbour(g, domain.window, v, [&](int64_t n) {
+      if (claim.voxels[static_cast<size_t>(n)] != kUnassigned) return;
+      const int64_t nx = n % w, ny = (n / w) % h, nz = n / (w * h);
+      const double dx = (nx - x) * g.spacing_mm[0], dy = (ny - y) * g.spacing_mm[1], dz = (nz - z) * g.spacing_mm[2];
+      const float tn = static_cast<float>(t + std::sqrt(dx * dx + dy * dy + dz * dz) * cost(n));
+      if (tn < arrival[static_cast<size_t>(n)]) {
+        arrival[static_cast<size_t>(n)] = tn;
+        owner[static_cast<size_t>(n)] = owner[static_cast<size_t>(v)];
+        queue.push({tn, n});
+      }
     });
   }
-
   int64_t changed = 0;
   for (size_t m = 0; m < members.size(); ++m) {
     RegionId& c = claim.voxels[static_cast<size_t>(members[m])];

@@ -13,16 +13,23 @@ struct BoneMarkers {
   std::vector<int64_t> seeds;  // linear voxel offsets
 };
 
+struct SplitOptions {
+  double valley_radius_mm = 1.5;  // dark valleys up to twice this wide slow the fronts
+  double barrier_factor = 20;     // how much: see splitTouchingBones
+};
+
 // Re-distributes every voxel of `claim` whose id is one of the bones' ids among
 // those bones: all bones grow at once from their seeds through the growth
-// connectivity, always taking next the brightest voxel any front touches (a
-// marker watershed on the inverted CT). A voxel thus goes to the bone that
-// reaches it through the brightest path, and the bones meet along the darkest
-// line between them: the joint space, or the partial-volume bridge across it.
-// Seeds start at the top of the range, whatever their own HU: the brightest seed
-// does not win just by being brightest.
-// Voxels no front reaches are released (id 0). Returns the number of voxels
-// whose id changed.
-int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, const std::vector<BoneMarkers>& bones);
+// connectivity, and each voxel goes to the bone whose front arrives first
+// (Dijkstra). A step costs its length in mm, times 1 + barrier_factor × the depth
+// of the dark valley it steps into (black top-hat of the CT over ±valley_radius_mm:
+// the joint space, a disc, the partial-volume bridge across a gap) over the
+// group's median HU above the bone threshold. So bones meet at the dark lines
+// between them, and where there is none, halfway between their seeds, whatever
+// the brightness of each seed: a seed in a dim vertebral body holds its own arch
+// against a neighbour's seed on bright posterior elements. Voxels no front
+// reaches are released (id 0). Returns the number of voxels whose id changed.
+int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, const std::vector<BoneMarkers>& bones,
+                           const SplitOptions& options = {});
 
 }  // namespace osteon::segmentation

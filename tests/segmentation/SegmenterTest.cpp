@@ -28,6 +28,7 @@ SegmentationParams plainParams() {
   SegmentationParams p;
   p.smoothing.mode = SmoothingMode::None;
   p.restrict_to_body = false;
+  p.thresholds = ThresholdMode::Fixed;  // these small volumes test the stages at fixed thresholds
   p.seed_min_area_mm2 = 2;
   p.auto_min_bone_volume_ml = 0.05;
   return p;

@@ -85,5 +85,31 @@ TEST(TouchingBones, ADimSeedHoldsItsBoneAgainstABrightOne) {
   for (int64_t i = 17; i <= 29; ++i) EXPECT_EQ(claim.at(i, 2, 0), 2) << i;
 }
 
+TEST(TouchingBones, ASeedInADimBodyKeepsItsOwnArch) {
+  // Two vertebrae side by side, as at 3 mm: dim bodies (150 HU) joined through a
+  // disc (120), each body carrying a bright arch (400) on a pedicle (300), the
+  // arches joined by a bright facet bridge (380). Seed A sits in its dim body,
+  // seed B on its bright arch. The brightest path from B reaches arch A before
+  // A's front leaves its body; arch A still goes to A, which is nearer.
+  const CtVolume ct = makeCt({29, 19, 1}, [](int64_t i, int64_t j, int64_t) {
+    if (j >= 1 && j <= 6 && i >= 1 && i <= 27) return i >= 10 && i <= 18 ? 120 : 150;
+    if (j >= 7 && j <= 12 && ((i >= 4 && i <= 6) || (i >= 22 && i <= 24))) return 300;
+    if (j >= 13 && j <= 17 && ((i >= 2 && i <= 8) || (i >= 20 && i <= 26))) return 400;
+    if (j >= 14 && j <= 16 && i >= 9 && i <= 19) return 380;
+    return 0;
+  });
+  const GrowthDomain domain{&ct, nullptr, {100, 3071}, 3};
+  RegionVolume claim(ct.geometry);
+  const int64_t a = ct.geometry.offset(5, 3, 0), b = ct.geometry.offset(23, 15, 0);
+  propagateSeeds(domain, claim, {a}, 1);
+  splitTouchingBones(domain, claim, {{1, {a}}, {2, {b}}});
+  for (int64_t j = 13; j <= 17; ++j)
+    for (int64_t i = 2; i <= 6; ++i) EXPECT_EQ(claim.at(i, j, 0), 1) << "arch A " << i << "," << j;
+  for (int64_t j = 1; j <= 6; ++j) {
+    EXPECT_EQ(claim.at(3, j, 0), 1) << "body A";
+    EXPECT_EQ(claim.at(25, j, 0), 2) << "body B";
+  }
+}
+
 }  // namespace
 }  // namespace osteon::segmentation

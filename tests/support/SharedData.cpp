@@ -5,13 +5,23 @@
 
 namespace osteon::test {
 
-std::optional<std::filesystem::path> realCtFolder() {
+namespace {
+
+std::optional<std::filesystem::path> sharedFolder(const char* name) {
   std::filesystem::path root = OSTEON_SHARED_DATA_DIR;
   if (const char* env = std::getenv("OSTEON_SHARED_DATA"); env && *env) root = env;
-  const std::filesystem::path folder = root / "ct-abdomen-pancreas-512x512x134";
+  const std::filesystem::path folder = root / name;
   std::error_code ec;
   if (!std::filesystem::is_directory(folder, ec)) return std::nullopt;
   return folder;
+}
+
+}  // namespace
+
+std::optional<std::filesystem::path> realCtFolder() { return sharedFolder("ct-abdomen-pancreas-512x512x134"); }
+
+std::optional<std::filesystem::path> referenceLabelsFolder() {
+  return sharedFolder("ct-abdomen-3mm-reference-labels");
 }
 
 }  // namespace osteon::test
