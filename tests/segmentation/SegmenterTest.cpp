@@ -176,6 +176,38 @@ TEST(Segmenter, SeedOutsideTheBodyMaskIsGrownNotDropped) {
   EXPECT_EQ(result->labels.image.at(18, 20, 2), 0);
 }
 
+TEST(Segmenter, DimBoneTheFixedThresholdsMissIsFoundWithTheScansOwn) {
+  // A low-dose bone: cortex at 260 HU around a 120 HU interior, in 40 HU tissue.
+  const CtVolume volume = makeCt({40, 40, 6}, [](int64_t i, int64_t j, int64_t k) {
+    const double r = distance2d(i, j, 20, 20);
+    if (r <= 4) return 120;
+    if (r <= 7) return 260;
+    if (r <= 18) return 40 + static_cast<int>((i + 2 * j + 3 * k) % 9) - 4;
+    return -1000;
+  });
+  SegmentationParams params = plainParams();
+  params.thresholds = ThresholdMode::Automatic;
+  auto ct = prepareCt(volume, params);
+  ASSERT_TRUE(ct.ok());
+  ASSERT_TRUE(ct->thresholds.has_value());
+  auto result = segmentFromSeeds(*ct, {{"dim", {{20, 20, 3}}, std::nullopt}}, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  ASSERT_FALSE(result->notes.empty());
+  EXPECT_NE(result->notes.front().find("no bone at the fixed thresholds"), std::string::npos) << result->notes.front();
+  EXPECT_EQ(result->bone_hu.lower, ct->thresholds->bone_lower_hu);
+  EXPECT_EQ(result->labels.image.at(20, 20, 3), 1);  // the interior, filled
+  EXPECT_EQ(result->labels.image.at(20, 26, 3), 1);  // the cortex
+  EXPECT_EQ(result->labels.image.at(20, 30, 3), 0);  // soft tissue
+  auto automatic = segmentAutomatically(*ct, params);
+  ASSERT_TRUE(automatic.ok()) << automatic.error().message;
+  EXPECT_EQ(automatic->labels.table.labels.size(), 1u);
+  // Fixed thresholds: the seed is refused, naming the 500 HU it was looked for at.
+  params.thresholds = ThresholdMode::Fixed;
+  auto fixed = segmentFromSeeds(*ct, {{"dim", {{20, 20, 3}}, std::nullopt}}, params);
+  ASSERT_FALSE(fixed.ok());
+  EXPECT_NE(fixed.error().message.find("(500..3071 HU)"), std::string::npos) << fixed.error().message;
+}
+
 TEST(Segmenter, RejectsBadParameters) {
   SegmentationParams params = plainParams();
   params.bone_hu = {900, 400};
