@@ -106,7 +106,14 @@ Status runSegment(RunContext& context, const SegmentOptions& options) {
            std::to_string(result->voxels_reassigned) + " voxels reassigned");
   if (Status s = io::writeLabelVolume(result->labels, options.output); !s) return s;
   c.info("bones:");
-  for (const segmentation::BoneSummary& b : result->bones) c.info(describeBone(b));
+  for (const segmentation::BoneSummary& b : result->bones) {
+    c.info(describeBone(b));
+    if (!b.flags.empty()) {
+      std::string flags;
+      for (const std::string& f : b.flags) flags += (flags.empty() ? "" : ", ") + f;
+      c.info("      flags: " + flags);
+    }
+  }
   c.info("wrote " + describeWrittenFile(options.output) + "; " + formatSeconds(total.seconds()) + " in all");
   return {};
 }

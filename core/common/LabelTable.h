@@ -2,6 +2,7 @@
 // Label values with their bone names and display colours.
 
 #include <array>
+#include <map>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -20,8 +21,13 @@ struct LabelInfo {
   Rgb color{1, 1, 1};
 };
 
+// Notes that travel with a label (3D Slicer segment tags), e.g.
+// {"Osteon.Flags", "reaches-border"}; keys and values without '|' or ':'.
+using LabelTags = std::vector<std::pair<std::string, std::string>>;
+
 struct LabelTable {
   std::vector<LabelInfo> labels;  // in ascending order of value
+  std::map<uint8_t, LabelTags> tags;  // by label value; labels without notes have none
 
   const LabelInfo* findByValue(uint8_t value) const;
   const LabelInfo* findByName(const std::string& name) const;

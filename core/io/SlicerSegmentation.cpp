@@ -62,7 +62,10 @@ MetaData segmentationMetaData(const LabelledVolume& labels) {
     m[p + "LabelValue"] = std::to_string(l.value);
     m[p + "Layer"] = "0";
     m[p + "Extent"] = extents[l.value];
-    m[p + "Tags"] = "Segmentation.Status:inprogress|";
+    std::string tags = "Segmentation.Status:inprogress|";
+    if (const auto t = labels.table.tags.find(l.value); t != labels.table.tags.end())
+      for (const auto& [key, value] : t->second) tags += key + ":" + value + "|";
+    m[p + "Tags"] = tags;
   }
   return m;
 }
@@ -91,6 +94,14 @@ Expected<LabelTable> labelTableFromMetaData(const MetaData& metadata, const std:
       if (!rgb || rgb->size() != 3)
         return badInput(file + ": segment '" + info.name + "' has a malformed colour '" + c->second + "'");
       info.color = {std::clamp((*rgb)[0], 0.0, 1.0), std::clamp((*rgb)[1], 0.0, 1.0), std::clamp((*rgb)[2], 0.0, 1.0)};
+    }
+    if (const auto t = metadata.find(p + "Tags"); t != metadata.end()) {
+      std::istringstream tags(t->second);
+      for (std::string tag; std::getline(tags, tag, '|');) {
+        const size_t colon = tag.find(':');
+        if (colon == std::string::npos || tag.compare(0, 7, "Osteon.") != 0) continue;
+        table.tags[info.value].emplace_back(tag.substr(0, colon), tag.substr(colon + 1));
+      }
     }
     if (table.findByValue(info.value))
       return badInput(file + ": two segments share label value " + std::to_string(value));

@@ -12,6 +12,7 @@
 #include "common/Parallel.h"
 #include "common/Text.h"
 #include "segmentation/BodyMask.h"
+#include "segmentation/BoneChecks.h"
 #include "segmentation/ContourFilling.h"
 #include "segmentation/LabelCleanup.h"
 #include "segmentation/SeedGrouping.h"
@@ -230,10 +231,22 @@ SegmentationResult labelBones(const PreparedCt& ct, const std::vector<BoneInput>
   labels.image = LabelImage(g);
   for (size_t v = 0; v < filled.voxels.size(); ++v) labels.image.voxels[v] = value_of[filled.voxels[v]];
   result.bones = summarize(labels);
+  const std::vector<BoneChecks> checks = checkBones(labels.image, ct.smoothed);
+  const std::string thresholds = std::to_string(params.bone_hu.lower) + ".." + std::to_string(params.bone_hu.upper) +
+                                 " HU" + (ct.thresholds && params.bone_hu.lower == ct.thresholds->bone_lower_hu &&
+                                                  params.cortical_hu.lower == ct.thresholds->cortical_lower_hu
+                                              ? " (from the scan)"
+                                              : " (fixed)");
   for (size_t n = 0; n < order.size(); ++n) {
-    result.bones[n].seeds = static_cast<int64_t>(bones[order[n]].seeds.size());
-    if (result.bones[n].voxels == 0)
-      result.warnings.push_back("bone '" + result.bones[n].name + "': nothing grew from its seeds");
+    BoneSummary& bone = result.bones[n];
+    bone.seeds = static_cast<int64_t>(bones[order[n]].seeds.size());
+    if (bone.voxels == 0) result.warnings.push_back("bone '" + bone.name + "': nothing grew from its seeds");
+    bone.flags = checks[bone.label].flags(labels.table);
+    LabelTags& tags = labels.table.tags[bone.label];
+    tags.emplace_back("Osteon.Thresholds", thresholds);
+    std::string joined;
+    for (const std::string& f : bone.flags) joined += (joined.empty() ? "" : ",") + f;
+    tags.emplace_back("Osteon.Flags", joined.empty() ? "none" : joined);
   }
   clock.finish("labels and summary");
   return result;

@@ -41,6 +41,7 @@ struct BoneSummary {
   int64_t first_slice = 0, last_slice = 0;        // k range
   int64_t slices = 0;                             // slices holding at least one voxel
   int64_t seeds = 0;                              // seeds it grew from
+  std::vector<std::string> flags;                 // what looks wrong (BoneChecks.h); empty = nothing
 };
 
 struct SegmentationResult {

@@ -53,7 +53,8 @@ TEST(LabelTable, FindsByValueAndNameAndCountsVoxels) {
   image.at(0, 0, 0) = 1;
   image.at(1, 1, 1) = 2;
   image.at(1, 0, 1) = 2;
-  LabelTable table{{{1, "femur", {1, 0, 0}}, {2, "tibia", {0, 1, 0}}}};
+  LabelTable table;
+  table.labels = {{1, "femur", {1, 0, 0}}, {2, "tibia", {0, 1, 0}}};
   ASSERT_NE(table.findByName("tibia"), nullptr);
   EXPECT_EQ(table.findByName("tibia")->value, 2);
   EXPECT_EQ(table.findByValue(1)->name, "femur");

@@ -46,6 +46,22 @@ TEST(SegNrrd, RoundTripKeepsNamesColoursAndValues) {
   EXPECT_EQ(r->table.labels[1].name, "left tibia");
 }
 
+TEST(SegNrrd, OsteonTagsTravelAsSegmentTagsAndReadBack) {
+  TempDir dir;
+  LabelledVolume original = twoBones();
+  original.table.tags[7] = {{"Osteon.Thresholds", "116..3071 HU (from the scan)"}, {"Osteon.Flags", "reaches-border"}};
+  ASSERT_TRUE(writeLabelVolume(original, dir / "bones.seg.nrrd"));
+  const std::string bytes = test::readBytes(dir / "bones.seg.nrrd");
+  EXPECT_NE(bytes.find("Segment1_Tags:=Segmentation.Status:inprogress|Osteon.Thresholds:116..3071 HU (from the "
+                       "scan)|Osteon.Flags:reaches-border|"),
+            std::string::npos);
+  auto r = readLabelVolume(dir / "bones.seg.nrrd");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->table.tags.count(1), 0u);
+  ASSERT_EQ(r->table.tags.count(7), 1u);
+  EXPECT_EQ(r->table.tags.at(7), original.table.tags.at(7));
+}
+
 TEST(SegNrrd, HeaderHasTheKeysThreeDSlicerReads) {
   TempDir dir;
   ASSERT_TRUE(writeLabelVolume(twoBones(), dir / "bones.seg.nrrd"));
