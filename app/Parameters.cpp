@@ -51,6 +51,9 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "automatic seeds: drop those whose region in its slice is smaller, mm2");
   r.add("segmentation.propagation_window", &sg.propagation_window, 1, 15,
         "seed propagation looks at an n x n window in the next slice; odd, pixels");
+  r.add("segmentation.fill_close_gaps_mm", &sg.fill_close_gaps_mm, 0.0, 30.0,
+        "broken cortex: gaps up to twice this are closed before filling, and the holes so enclosed filled when "
+        "their median HU is above halfway between soft tissue and bone, mm; 0 = off");
   r.add("segmentation.contour_method", &p.contour_method, {"marching_squares", "edge_tracking"},
         "how closed contours are extracted");
   r.add("segmentation.auto_min_bone_volume_ml", &sg.auto_min_bone_volume_ml, 0.0, 10000.0,

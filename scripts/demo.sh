@@ -22,6 +22,15 @@ step() {
 step phantom  phantom -o "$out"
 step segment  segment "$out/knee.nrrd" --seeds "$out/knee-seeds.mrk.json" -o "$out/knee-bones.seg.nrrd"
 step auto     segment "$out/knee.nrrd" --auto -o "$out/knee-auto.seg.nrrd"
+# One seed per bone at its deepest point (marrow, trabecular bone), as a user clicks.
+step interior segment "$out/knee.nrrd" --seeds "$out/knee-seeds-interior.mrk.json" -o "$out/knee-interior.seg.nrrd"
+# A real CT, when ../shared is there: 3 mm, dim vertebral bodies, its own interior
+# seeds (CC BY 4.0 data: see its LICENSE.txt and CITATION.txt).
+reference=../shared/data/ct-abdomen-3mm-reference-labels
+if [[ -d "$reference" ]]; then
+  step real-3mm segment "$reference/ct.nii.gz" --seeds "$reference/seeds-interior.mrk.json" \
+                        -o "$out/real-3mm-bones.seg.nrrd"
+fi
 step mesh     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format stl
 step osgb     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format osgb
 step report   report "$out/knee.nrrd" "$out/knee-bones.seg.nrrd" -o "$out/report.md" --json "$out/report.json"

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "common/Parallel.h"
+#include "segmentation/GreyMorphology.h"
 
 namespace osteon::segmentation {
 namespace {
@@ -21,12 +22,78 @@ struct Box {
   int64_t x0, y0, x1, y1;  // inclusive
 };
 
+// Holes that closing the id's pixels encloses and the contours did not: filled
+// into `filled` (box coordinates) when their median HU is above min_hole_hu,
+// with the closing's pixels around them (the gaps in the cortex).
+void fillHolesBehindGaps(RegionId id, const std::vector<uint8_t>& mask, int64_t w, int64_t h, const int16_t* hu,
+                         int64_t width, int64_t x0, int64_t y0, const FillOptions& options,
+                         std::vector<RegionId>& filled) {
+  std::vector<int> closed(mask.begin(), mask.end());
+  greyClosing(closed, {w, h, 1}, {options.close_gaps_px, options.close_gaps_px, 0});
+  // Outside the closed shape: reached from the box's border through open pixels.
+  std::vector<uint8_t> outside(mask.size(), 0);
+  std::vector<int64_t> queue;
+  auto reach = [&](int64_t p) {
+    if (closed[static_cast<size_t>(p)] || outside[static_cast<size_t>(p)]) return;
+    outside[static_cast<size_t>(p)] = 1;
+    queue.push_back(p);
+  };
+  for (int64_t x = 0; x < w; ++x) reach(x), reach((h - 1) * w + x);
+  for (int64_t y = 0; y < h; ++y) reach(y * w), reach(y * w + w - 1);
+  for (size_t n = 0; n < queue.size(); ++n) {
+    const int64_t p = queue[n], x = p % w, y = p / w;
+    if (x > 0) reach(p - 1);
+    if (x + 1 < w) reach(p + 1);
+    if (y > 0) reach(p - w);
+    if (y + 1 < h) reach(p + w);
+  }
+  std::vector<uint8_t> seen(mask.size(), 0);
+  std::vector<int64_t> hole;
+  std::vector<int> values;
+  for (int64_t start = 0; start < w * h; ++start) {
+    auto candidate = [&](int64_t p) {
+      return !closed[static_cast<size_t>(p)] && !outside[static_cast<size_t>(p)] && !seen[static_cast<size_t>(p)] &&
+             filled[static_cast<size_t>(p)] != id;
+    };
+    if (!candidate(start)) continue;
+    hole.assign(1, start);
+    seen[static_cast<size_t>(start)] = 1;
+    for (size_t n = 0; n < hole.size(); ++n) {
+      const int64_t p = hole[n], x = p % w, y = p / w;
+      const int64_t next[4] = {x > 0 ? p - 1 : -1, x + 1 < w ? p + 1 : -1, y > 0 ? p - w : -1, y + 1 < h ? p + w : -1};
+      for (int64_t q : next)
+        if (q >= 0 && candidate(q)) seen[static_cast<size_t>(q)] = 1, hole.push_back(q);
+    }
+    values.clear();
+    for (int64_t p : hole) values.push_back(hu[(y0 + p / w) * width + (x0 + p % w)]);
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    if (static_cast<float>(values[values.size() / 2]) <= options.min_hole_hu) continue;
+    // The hole, and the closing's own pixels that touch it: the gaps themselves.
+    std::vector<int64_t> grown = hole;
+    for (int64_t p : hole) filled[static_cast<size_t>(p)] = id;
+    for (size_t n = 0; n < grown.size(); ++n) {
+      const int64_t x = grown[n] % w, y = grown[n] / w;
+      for (int64_t dy = -1; dy <= 1; ++dy)
+        for (int64_t dx = -1; dx <= 1; ++dx) {
+          const int64_t nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          const size_t q = static_cast<size_t>(ny * w + nx);
+          if (!closed[q] || mask[q] || filled[q] == id) continue;
+          filled[q] = id;
+          grown.push_back(static_cast<int64_t>(q));
+        }
+    }
+  }
+}
+
 // Algorithm 3 for one id in one slice, within the id's bounding box plus a
-// one-pixel margin (so the interpolation sees the pixels around it).
+// margin (one pixel, so the interpolation sees the pixels around it, and the
+// gap closing's reach).
 void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const int16_t* hu, int64_t width,
                    int64_t height, const FillOptions& options, RegionId* out) {
-  const int64_t x0 = std::max<int64_t>(0, box.x0 - 1), y0 = std::max<int64_t>(0, box.y0 - 1);
-  const int64_t x1 = std::min(width - 1, box.x1 + 1), y1 = std::min(height - 1, box.y1 + 1);
+  const int64_t margin = 1 + options.close_gaps_px;
+  const int64_t x0 = std::max<int64_t>(0, box.x0 - margin), y0 = std::max<int64_t>(0, box.y0 - margin);
+  const int64_t x1 = std::min(width - 1, box.x1 + margin), y1 = std::min(height - 1, box.y1 + margin);
   const int64_t w = x1 - x0 + 1, h = y1 - y0 + 1;
   // The id's own pixels keep their HU; every other pixel is pushed below the level,
   // so the contours are this id's and nobody else's.
@@ -43,6 +110,12 @@ void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const int
   std::vector<RegionId> filled(values.size(), 0);
   for (size_t c = 0; c < contours.size(); ++c)
     if (external[c]) fillPolygon(contours[c], w, h, id, filled.data());
+  if (options.close_gaps_px > 0) {
+    std::vector<uint8_t> mask(values.size());
+    for (int64_t y = 0; y < h; ++y)
+      for (int64_t x = 0; x < w; ++x) mask[static_cast<size_t>(y * w + x)] = claim[(y0 + y) * width + (x0 + x)] == id;
+    fillHolesBehindGaps(id, mask, w, h, hu, width, x0, y0, options, filled);
+  }
   for (int64_t y = 0; y < h; ++y)
     for (int64_t x = 0; x < w; ++x) {
       const int64_t p = (y0 + y) * width + (x0 + x);

@@ -27,6 +27,12 @@ void fillPolygon(const Contour& polygon, int64_t width, int64_t height, RegionId
 struct FillOptions {
   ContourMethod method = ContourMethod::MarchingSquares;
   float level = 0;  // contour level, HU: the bone range's lower bound
+  // Broken cortex: a bone's pixels are also closed (a square of ±close_gaps_px),
+  // and a hole that only the closing encloses is filled when its median HU is
+  // above min_hole_hu: a vertebral body behind a ring with gaps is, the spinal
+  // canal (cord and fluid, soft-tissue HU) inside an arch is not. 0 = off.
+  int close_gaps_px = 0;
+  float min_hole_hu = 0;
 };
 
 // Algorithm 3 on a whole volume: for every slice and every region id in it, the

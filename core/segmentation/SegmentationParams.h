@@ -45,6 +45,11 @@ struct SegmentationParams {
   // region for new seeds; odd, in pixels.
   int propagation_window = 3;
   ContourMethod contour_method = ContourMethod::MarchingSquares;
+  // Broken cortex: before filling, each bone's pixels in a slice are closed over
+  // ±this (gaps up to twice as wide), and a hole only that encloses is filled when
+  // its median HU is above halfway between soft tissue and the scan's own bone
+  // threshold (ContourFilling.h), mm; 0 = off.
+  double fill_close_gaps_mm = 3.0;
   // --auto: groups of seeds whose regions are smaller than this are dropped, mL.
   double auto_min_bone_volume_ml = 1.0;
   // --auto, bones that touch: a group is also looked at with its cortical range's

@@ -186,6 +186,13 @@ SegmentationResult labelBones(const PreparedCt& ct, const std::vector<BoneInput>
   FillOptions fill;
   fill.method = params.contour_method;
   fill.level = static_cast<float>(params.bone_hu.lower);
+  fill.close_gaps_px = static_cast<int>(std::lround(params.fill_close_gaps_mm / std::min(g.spacing_mm[0], g.spacing_mm[1])));
+  // Halfway between soft tissue and the scan's own bone threshold (else muscle's
+  // typical 40 HU and the threshold in use): trabecular bone lies above, the
+  // canal's cord and fluid below, whatever the fixed threshold.
+  const double soft_tissue = ct.thresholds ? ct.thresholds->soft_tissue_hu : 40.0;
+  const double bone_level = ct.thresholds ? ct.thresholds->bone_lower_hu : params.bone_hu.lower;
+  fill.min_hole_hu = static_cast<float>(0.5 * (soft_tissue + bone_level));
   RegionVolume filled = fillExternalContours(claim, ct.smoothed, fill, progress);
   claim = RegionVolume();
   clock.finish("contours and filling");

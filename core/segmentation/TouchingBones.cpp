@@ -1,5 +1,7 @@
 #include "segmentation/TouchingBones.h"
 
+#include "segmentation/GreyMorphology.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,34 +11,6 @@ namespace osteon::segmentation {
 namespace {
 
 constexpr RegionId kUnassigned = std::numeric_limits<RegionId>::max();
-
-// Grey-level max (or min) over a window of ±reach along one axis of a box
-// volume, with a monotonic deque per line: O(1) per voxel.
-void slidingExtremum(std::vector<int>& values, const Index3& size, int axis, int64_t reach, bool take_max) {
-  const int64_t n = size[axis];
-  const int64_t stride = axis == 0 ? 1 : axis == 1 ? size[0] : size[0] * size[1];
-  const int u = axis == 0 ? 1 : 0, w = axis == 2 ? 1 : 2;
-  std::vector<int> line(static_cast<size_t>(n)), out(static_cast<size_t>(n));
-  std::vector<int64_t> deque(static_cast<size_t>(n));
-  auto better = [&](int a, int b) { return take_max ? a >= b : a <= b; };
-  for (int64_t b = 0; b < size[w]; ++b)
-    for (int64_t a = 0; a < size[u]; ++a) {
-      Index3 start{0, 0, 0};
-      start[u] = a, start[w] = b;
-      const int64_t base = (start[2] * size[1] + start[1]) * size[0] + start[0];
-      for (int64_t i = 0; i < n; ++i) line[static_cast<size_t>(i)] = values[static_cast<size_t>(base + i * stride)];
-      int64_t head = 0, tail = 0, next = 0;
-      for (int64_t i = 0; i < n; ++i) {
-        for (; next < n && next <= i + reach; ++next) {
-          while (tail > head && better(line[static_cast<size_t>(next)], line[static_cast<size_t>(deque[static_cast<size_t>(tail - 1)])])) --tail;
-          deque[static_cast<size_t>(tail++)] = next;
-        }
-        while (deque[static_cast<size_t>(head)] < i - reach) ++head;
-        out[static_cast<size_t>(i)] = line[static_cast<size_t>(deque[static_cast<size_t>(head)])];
-      }
-      for (int64_t i = 0; i < n; ++i) values[static_cast<size_t>(base + i * stride)] = out[static_cast<size_t>(i)];
-    }
-}
 
 }  // namespace
 
@@ -85,41 +59,41 @@ int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, cons
       for (int64_t x = 0; x < box_size[0]; ++x)
         closing[static_cast<size_t>((z * box_size[1] + y) * box_size[0] + x)] =
             hu.voxels[static_cast<size_t>(g.offset(x + box_lo[0], y + box_lo[1], z + box_lo[2]))];
-  for (int a = 0; a < 3; ++a) slidingExtremum(closing, box_size, a, reach[a], true);
-  for (int a = 0; a < 3; ++a) slidingExtremum(closing, box_size, a, reach[a], false);
+  greyClosing(closing, box_size, reach);
   auto cost = [&](int64_t v) {
     const double tophat = std::max(0, closing[boxOffset(v)] - hu.voxels[static_cast<size_t>(v)]);
     return 1.0 + options.barrier_factor * tophat / depth_scale;
   };
 
-  std::vector<float> arrival(claim.voxels.size(), std::numeric_limits<float>::infinity());
+  std::vector<float> arrival(closing.size(), std::numeric_limits<float>::infinity());  // by box offset
   using Entry = std::pair<float, int64_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  std::vector<RegionId> owner(claim.voxels.size(), 0);
+  std::vector<RegionId> owner(closing.size(), 0);
   for (const BoneMarkers& b : bones)
     for (int64_t s : b.seeds) {
       if (s < 0 || s >= static_cast<int64_t>(claim.voxels.size()) || claim.voxels[static_cast<size_t>(s)] != kUnassigned)
         continue;
-      if (arrival[static_cast<size_t>(s)] == 0) continue;
-      arrival[static_cast<size_t>(s)] = 0;
-      owner[static_cast<size_t>(s)] = b.id;
+      if (arrival[boxOffset(s)] == 0) continue;
+      arrival[boxOffset(s)] = 0;
+      owner[boxOffset(s)] = b.id;
       queue.push({0.0f, s});
     }
   const int64_t w = g.size[0], h = g.size[1];
   while (!queue.empty()) {
     const auto [t, v] = queue.top();
     queue.pop();
-    if (t > arrival[static_cast<size_t>(v)] || claim.voxels[static_cast<size_t>(v)] != kUnassigned) continue;
-    claim.voxels[static_cast<size_t>(v)] = owner[static_cast<size_t>(v)];
+    if (claim.voxels[static_cast<size_t>(v)] != kUnassigned || t > arrival[boxOffset(v)]) continue;
+    const RegionId id = owner[boxOffset(v)];
+    claim.voxels[static_cast<size_t>(v)] = id;
     const int64_t x = v % w, y = (v / w) % h, z = v / (w * h);
     forEachGrowthNeighbour(g, domain.window, v, [&](int64_t n) {
       if (claim.voxels[static_cast<size_t>(n)] != kUnassigned) return;
       const int64_t nx = n % w, ny = (n / w) % h, nz = n / (w * h);
       const double dx = (nx - x) * g.spacing_mm[0], dy = (ny - y) * g.spacing_mm[1], dz = (nz - z) * g.spacing_mm[2];
       const float tn = static_cast<float>(t + std::sqrt(dx * dx + dy * dy + dz * dz) * cost(n));
-      if (tn < arrival[static_cast<size_t>(n)]) {
-        arrival[static_cast<size_t>(n)] = tn;
-        owner[static_cast<size_t>(n)] = owner[static_cast<size_t>(v)];
+      if (tn < arrival[boxOffset(n)]) {
+        arrival[boxOffset(n)] = tn;
+        owner[boxOffset(n)] = id;
         queue.push({tn, n});
       }
     });

@@ -55,6 +55,40 @@ INSTANTIATE_TEST_SUITE_P(Filling, FillBothMethods,
                                                                                             : "EdgeTracking");
                          });
 
+// A vertebra, in a slice: a body (trabecular, 300 HU) inside a rim
+// (600 HU) broken by two 3-pixel gaps, and behind it an arch (600 HU) around the
+// spinal canal (cord, 30 HU), the arch also broken by a 3-pixel gap.
+CtVolume brokenVertebra() {
+  return makeCt({40, 44, 2}, [](int64_t i, int64_t j, int64_t) {
+    const double body = distance2d(i, j, 20, 12), canal = distance2d(i, j, 20, 30);
+    if (body <= 6) return 300;
+    if (body <= 8) return (std::abs(i - 20) <= 1 && j < 12) || (i > 26 && std::abs(j - 12) <= 1) ? 300 : 600;
+    if (canal <= 5) return 30;
+    if (canal <= 7) return j > 34 && std::abs(i - 20) <= 1 ? 30 : 600;
+    return -50;
+  });
+}
+
+TEST(FillBrokenCortex, ARingWithGapsIsFilledTheCanalInsideAnArchIsNot) {
+  const CtVolume ct = brokenVertebra();
+  const RegionVolume regions = thresholded(ct, 1);
+  FillOptions options{ContourMethod::MarchingSquares, 500};
+  // Without closing, the broken rings enclose nothing.
+  const RegionVolume plain = fillExternalContours(regions, ct, options);
+  EXPECT_EQ(plain.at(20, 12, 0), 0);
+  options.close_gaps_px = 2;
+  options.min_hole_hu = 0.5f * (40 + 500);  // halfway between soft tissue and the bone threshold
+  const RegionVolume closed = fillExternalContours(regions, ct, options);
+  for (int64_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(closed.at(20, 12, k), 1) << "the body's centre";
+    EXPECT_EQ(closed.at(17, 10, k), 1);
+    EXPECT_EQ(closed.at(20, 5, k), 1) << "the gap in the rim";
+    EXPECT_EQ(closed.at(20, 30, k), 0) << "the canal";
+    EXPECT_EQ(closed.at(22, 28, k), 0);
+    EXPECT_EQ(closed.at(2, 2, k), 0);
+  }
+}
+
 TEST(FillPolygon, FillsPixelCentresInside) {
   Contour square;
   square.points = {{0.5, 0.5}, {3.5, 0.5}, {3.5, 2.5}, {0.5, 2.5}};
