@@ -21,6 +21,14 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
   r.add("phantom.blur_sigma_mm", &ph.blur_sigma_mm, 0.0, 10.0, "sigma of the partial-volume blur, mm");
   r.add("phantom.seeds_per_bone", &ph.seeds_per_bone, 1, 100, "seeds written per bone");
   r.add("phantom.speck_count", &ph.speck_count, 0, 100, "bright noise specks placed in the muscle");
+  r.add("phantom.cortex_thickness_scale", &ph.cortex_thickness_scale, 0.05, 2.0,
+        "variant: the cortical shell's thickness times this (thin cortex)");
+  r.add("phantom.cortex_hu_scale", &ph.cortex_hu_scale, 0.05, 2.0,
+        "variant: the cortex's excess over muscle (50 HU) times this (dim cortex, low dose)");
+  r.add("phantom.cortex_gap_fraction", &ph.cortex_gap_fraction, 0.0, 0.9,
+        "variant: where 2 mm value noise is below this, the cortical shell is trabecular bone (broken cortex; 0.15 "
+        "opens about 2 % of it in 1-2 mm patches)");
+  r.add("phantom.contrast_vessel", &ph.contrast_vessel, "variant: a 350 HU popliteal artery against the femur's back");
   r.add("phantom.legs", &ph.legs, 1, 2,
         "1: a right knee; 2: both knees side by side on one table (size and field of view in x are per leg)");
   r.add("phantom.femur_tibia_gap_mm", &ph.anatomy.femur_tibia_gap_mm, 0.5, 20.0,

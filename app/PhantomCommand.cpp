@@ -11,6 +11,15 @@
 namespace osteon::app {
 namespace {
 
+// The config keys each --variant sets.
+std::vector<std::pair<std::string, std::string>> variantKeys(const std::string& variant) {
+  if (variant == "thin-cortex") return {{"phantom.cortex_thickness_scale", "0.4"}};
+  if (variant == "broken-cortex") return {{"phantom.cortex_gap_fraction", "0.15"}};
+  if (variant == "low-dose") return {{"phantom.cortex_hu_scale", "0.35"}, {"phantom.noise_sigma_hu", "60"}};
+  if (variant == "contrast-vessel") return {{"phantom.contrast_vessel", "true"}};
+  return {};
+}
+
 struct PhantomOptions {
   std::string output_dir = "osteon-out";
   std::string name = "knee";
@@ -66,6 +75,16 @@ void addPhantomCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   addKeyOption(*command, context, "--spacing", "phantom.spacing_mm", "voxel spacing X,Y,Z in mm");
   addKeyOption(*command, context, "--noise", "phantom.noise_sigma_hu", "noise sigma in HU");
   addKeyOption(*command, context, "--legs", "phantom.legs", "1: a right knee; 2: both knees side by side");
+  command
+      ->add_option_function<std::vector<std::string>>(
+          "--variant",
+          [&context](const std::vector<std::string>& variants) {
+            for (const std::string& v : variants)
+              for (const auto& [key, value] : variantKeys(v)) context.option_overrides.emplace_back(key, value, "--variant " + v);
+          },
+          "what real scans do to bone: thin-cortex, broken-cortex, low-dose, contrast-vessel (comma list)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"thin-cortex", "broken-cortex", "low-dose", "contrast-vessel"}));
   command->callback([&body, options] { body = [options](RunContext& c) { return runPhantom(c, *options); }; });
 }
 

@@ -16,6 +16,10 @@ phantom:
   seeds_per_bone: 3
   speck_count: 8                       # bright noise specks in the muscle
   legs: 1                              # 2: both knees side by side (x size and field of view per leg)
+  cortex_thickness_scale: 1.0          # variants (osteon phantom --variant): thin cortex
+  cortex_hu_scale: 1.0                 # dim cortex (low dose)
+  cortex_gap_fraction: 0.0             # broken cortex: 0.15 opens about 2 % of the shell in 1-2 mm gaps
+  contrast_vessel: false               # a contrast-filled artery against the femur
   femur_tibia_gap_mm: 3.0              # narrowest cartilage space, condyles to plateau
   femur_patella_gap_mm: 3.5            # narrowest space behind the patella
   tibia_fibula_gap_mm: 1.0             # proximal tibiofibular joint: a plain threshold bridges it

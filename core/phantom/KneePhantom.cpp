@@ -28,8 +28,9 @@ struct Sample {
 // Classifies one point of the noise-free phantom and gives its HU before blur.
 class Rasterizer {
  public:
-  Rasterizer(const KneeAnatomy& anatomy, const std::vector<Vec3>& specks, uint64_t seed, int legs)
-      : anatomy_(anatomy), specks_(specks), texture_(splitMix64(seed)), coarse_(splitMix64(seed + 1)), legs_(legs) {}
+  Rasterizer(const KneeAnatomy& anatomy, const std::vector<Vec3>& specks, uint64_t seed, const PhantomParams& params)
+      : anatomy_(anatomy), specks_(specks), texture_(splitMix64(seed)), coarse_(splitMix64(seed + 1)),
+        gaps_(splitMix64(seed + 4)), legs_(params.legs), params_(params) {}
 
   // With two legs the right knee lies at x < 0 and the left one, its mirror image,
   // at x > 0; each is sampled in its own knee's coordinates, the table in the room's.
@@ -59,9 +60,11 @@ class Rasterizer {
       nearest[b] = anatomy_.bounds(bone).contains(p) ? anatomy_.boneSdf(bone, p) : 1e3;
       if (nearest[b] > 0) continue;
       s.label = static_cast<uint8_t>(b + 1);
-      if (nearest[b] > -anatomy_.corticalThickness(bone, p)) {
+      const bool in_gap = params_.cortex_gap_fraction > 0 && gaps_.at(p, 2.0) < params_.cortex_gap_fraction;
+      if (nearest[b] > -anatomy_.corticalThickness(bone, p) * params_.cortex_thickness_scale && !in_gap) {
         s.tissue = Tissue::Cortical;
-        s.hu = static_cast<float>(std::clamp(1450 + 900 * (coarse_.fractal(p, 3.0) - 0.5), 1000.0, 1900.0));
+        const double hu = std::clamp(1450 + 900 * (coarse_.fractal(p, 3.0) - 0.5), 1000.0, 1900.0);
+        s.hu = static_cast<float>(50 + params_.cortex_hu_scale * (hu - 50));
       } else if (anatomy_.inMedullaryCanal(bone, p)) {
         s.tissue = Tissue::Marrow;
         s.hu = static_cast<float>(-20 + 60 * (texture_.at(p, 2.0) - 0.5));
@@ -80,6 +83,11 @@ class Rasterizer {
         s.hu = static_cast<float>(kSpeckHu);
         return s;
       }
+    if (params_.contrast_vessel && inPoplitealArtery(p)) {
+      s.tissue = Tissue::Vessel;
+      s.hu = static_cast<float>(350 + 20 * (texture_.at(p, 2.0) - 0.5));
+      return s;
+    }
     const double femur = nearest[0], tibia = nearest[1], patella = nearest[3];
     if (femur < 5.5 && (tibia < 5.5 || patella < 5.5)) {
       s.tissue = Tissue::Cartilage;  // the joint spaces
@@ -94,10 +102,14 @@ class Rasterizer {
     return s;
   }
 
+  // Behind the femoral shaft (axis (0, 2), radius 13 mm), touching its back.
+  static bool inPoplitealArtery(const Vec3& p) { return p[2] > 20 && std::hypot(p[0], p[1] - 18.0) <= 3.0; }
+
   const KneeAnatomy& anatomy_;
   const std::vector<Vec3>& specks_;
-  ValueNoise texture_, coarse_;
+  ValueNoise texture_, coarse_, gaps_;
   int legs_;
+  const PhantomParams& params_;
 };
 
 std::string boneLabelName(int label_index) {
@@ -211,8 +223,8 @@ std::ostream& operator<<(std::ostream& out, const PhantomParams& p) {
 }
 
 const char* tissueName(Tissue tissue) {
-  static constexpr const char* kNames[] = {"air",      "fat",        "muscle", "cartilage", "cortical",
-                                           "trabecular", "marrow", "table",  "speck"};
+  static constexpr const char* kNames[] = {"air",        "fat",    "muscle", "cartilage", "cortical",
+                                           "trabecular", "marrow", "table",  "speck",     "vessel"};
   return kNames[static_cast<int>(tissue)];
 }
 
@@ -227,6 +239,11 @@ Status validate(const PhantomParams& p) {
   if (p.seeds_per_bone < 1) return badInput("phantom.seeds_per_bone: must be at least 1");
   if (p.speck_count < 0) return badInput("phantom.speck_count: must not be negative");
   if (p.legs != 1 && p.legs != 2) return badInput("phantom.legs: must be 1 or 2");
+  if (!(p.cortex_thickness_scale > 0) || p.cortex_thickness_scale > 2)
+    return badInput("phantom.cortex_thickness_scale: must be in (0, 2]");
+  if (!(p.cortex_hu_scale > 0) || p.cortex_hu_scale > 2) return badInput("phantom.cortex_hu_scale: must be in (0, 2]");
+  if (p.cortex_gap_fraction < 0 || p.cortex_gap_fraction > 0.9)
+    return badInput("phantom.cortex_gap_fraction: must be in [0, 0.9]");
   return {};
 }
 
@@ -237,7 +254,7 @@ Expected<KneePhantom> makeKneePhantom(const PhantomParams& params, const Progres
 
   KneePhantom phantom;
   phantom.speck_centres_lps_mm = placeSpecks(anatomy, g, params.speck_count, params.seed);
-  const Rasterizer rasterizer(anatomy, phantom.speck_centres_lps_mm, params.seed, params.legs);
+  const Rasterizer rasterizer(anatomy, phantom.speck_centres_lps_mm, params.seed, params);
 
   std::vector<float> hu(static_cast<size_t>(g.voxelCount()));
   phantom.tissue = Volume<uint8_t>(g);

@@ -28,6 +28,11 @@ struct PhantomParams {
   // 1: one right knee. 2: both knees side by side (the right one and its mirror
   // image), one table under both; size[0] and field_of_view_mm[0] are then per leg.
   int legs = 1;
+  // Variants that reproduce what real scans do to bone (README: phantom variants).
+  double cortex_thickness_scale = 1.0;  // thin cortex: osteoporosis, epiphyses, 3 mm partial volume
+  double cortex_hu_scale = 1.0;         // dim cortex (low dose, thick slices): its excess over muscle scaled
+  double cortex_gap_fraction = 0.0;     // broken cortex: where 2 mm value noise is below this, the shell is trabecular
+  bool contrast_vessel = false;         // a 350 HU popliteal artery against the femur's back
   AnatomyParams anatomy;
 
   VolumeGeometry geometry() const;  // centred on the knee, identity direction
@@ -35,8 +40,8 @@ struct PhantomParams {
 std::ostream& operator<<(std::ostream& out, const PhantomParams& params);
 
 // Tissue classes of the noise-free phantom, one per voxel.
-enum class Tissue : uint8_t { Air, Fat, Muscle, Cartilage, Cortical, Trabecular, Marrow, Table, Speck };
-inline constexpr int kTissueCount = 9;
+enum class Tissue : uint8_t { Air, Fat, Muscle, Cartilage, Cortical, Trabecular, Marrow, Table, Speck, Vessel };
+inline constexpr int kTissueCount = 10;
 const char* tissueName(Tissue tissue);
 
 struct KneePhantom {

@@ -12,8 +12,8 @@ enum class SmoothingMode { None, PerSlice, Volume };
 enum class SmoothingFilter { CurvatureFlow, MinMaxCurvatureFlow };
 enum class ContourMethod { MarchingSquares, EdgeTracking };
 // Fixed: bone_hu and cortical_hu as given. Scan: their lower bounds from the
-// scan (ScanThresholds.h). Automatic: fixed, unless they find no bone (no seed
-// of a bone in or on bone, or --auto finding nothing); then the scan's.
+// scan (ScanThresholds.h). Automatic: fixed, unless they find no bone (no seed of
+// a bone in or on bone, or --auto finding nothing); then the scan's.
 enum class ThresholdMode { Fixed, Scan, Automatic };
 
 // An inclusive HU interval: lower <= value <= upper.

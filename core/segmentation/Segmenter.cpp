@@ -355,6 +355,14 @@ Expected<std::vector<BoneInput>> placeBoneSeeds(const PreparedCt& ct, const std:
   return inputs;
 }
 
+// The thresholds a run starts with: the scan's own with Scan, else the fixed ones.
+// (Growing from the scan's lower level while seeding on the fixed cortical range
+// fills the 134-slice CT's dim vertebral bodies, but also grows the contrast-filled
+// kidney and spleen from the excreted contrast in the collecting system.)
+SegmentationParams startingThresholds(const PreparedCt& ct, const SegmentationParams& given) {
+  return given.thresholds == ThresholdMode::Scan ? withScanThresholds(ct, given) : given;
+}
+
 std::string describeThresholds(const SegmentationParams& params) {
   return "bone from " + std::to_string(params.bone_hu.lower) + " HU, cortical seeds from " +
          std::to_string(params.cortical_hu.lower) + " HU";
@@ -384,8 +392,8 @@ Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::v
                                   " lies outside the body mask; bones are grown without the mask");
       }
     }
-  SegmentationParams params = given.thresholds == ThresholdMode::Scan ? withScanThresholds(ct, given) : given;
   SegmentationResult attempt = result;
+  SegmentationParams params = startingThresholds(ct, given);
   auto inputs = placeBoneSeeds(ct, bones, params, inside_body, attempt);
   if (!inputs && given.thresholds == ThresholdMode::Automatic && ct.thresholds) {
     // Dim bone (low dose, thick slices, osteoporosis): the fixed thresholds miss it.
@@ -405,9 +413,9 @@ Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::v
 Expected<SegmentationResult> segmentAutomatically(const PreparedCt& ct, const SegmentationParams& given,
                                                   const ProgressFn& progress) {
   if (Status s = validate(given); !s) return s.error();
-  SegmentationParams params = given.thresholds == ThresholdMode::Scan ? withScanThresholds(ct, given) : given;
   SegmentationResult result;
   result.timings = ct.timings;
+  SegmentationParams params = startingThresholds(ct, given);
   StageClock clock(result.timings);
   auto searchAndGroup = [&](const SegmentationParams& p) {
     Volume<uint8_t> kept_regions;

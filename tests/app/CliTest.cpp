@@ -103,6 +103,18 @@ TEST(Cli, PhantomWithBothLegsHoldsEightBones) {
   EXPECT_EQ(osteon("phantom --legs 3 -o " + out).exit_code, 2);
 }
 
+TEST(Cli, PhantomVariantsAreNamedAndCheckedOnTheCommandLine) {
+  test::TempDir dir;
+  const std::string out = dir.path().string();
+  CommandResult r = osteon("-v phantom --variant thin-cortex,contrast-vessel --size 64,64,24 -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("phantom.cortex_thickness_scale = 0.4"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("phantom.contrast_vessel = true"), std::string::npos) << r.output;
+  r = osteon("phantom --variant brittle -o " + out);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("brittle"), std::string::npos) << r.output;
+}
+
 TEST(Cli, QuietPrintsNothingOnSuccess) {
   test::TempDir dir;
   const CommandResult r = osteon("--quiet phantom --size 32,32,12 -o " + dir.path().string());

@@ -283,5 +283,54 @@ TEST(KneePhantom, FilesRoundTripThroughTheReaders) {
   EXPECT_EQ((*seeds)[3].name, "patella");
 }
 
+TEST(KneePhantomVariants, EachChangesWhatItSaysAndNothingElse) {
+  PhantomParams small;
+  small.size = {128, 128, 40};
+  auto plain = makeKneePhantom(small);
+  ASSERT_TRUE(plain.ok());
+  auto count = [](const KneePhantom& p, Tissue t) {
+    return std::count(p.tissue.voxels.begin(), p.tissue.voxels.end(), static_cast<uint8_t>(t));
+  };
+  PhantomParams thin = small;
+  thin.cortex_thickness_scale = 0.4;
+  auto thin_cortex = makeKneePhantom(thin);
+  ASSERT_TRUE(thin_cortex.ok());
+  EXPECT_LT(count(*thin_cortex, Tissue::Cortical), 0.6 * count(*plain, Tissue::Cortical));
+  EXPECT_EQ(thin_cortex->truth.image.voxels, plain->truth.image.voxels) << "the bones keep their outline";
+
+  PhantomParams broken = small;
+  broken.cortex_gap_fraction = 0.15;
+  auto broken_cortex = makeKneePhantom(broken);
+  ASSERT_TRUE(broken_cortex.ok());
+  const double kept = static_cast<double>(count(*broken_cortex, Tissue::Cortical)) / count(*plain, Tissue::Cortical);
+  EXPECT_GT(kept, 0.9);    // value noise below 0.15: about 2 % of the shell, in 1–2 mm patches
+  EXPECT_LT(kept, 0.995);
+
+  PhantomParams dim = small;
+  dim.cortex_hu_scale = 0.35;
+  dim.noise_sigma_hu = 0;
+  auto low_dose = makeKneePhantom(dim);
+  ASSERT_TRUE(low_dose.ok());
+  int max_hu = -1024;
+  for (int16_t v : low_dose->ct.voxels) max_hu = std::max<int>(max_hu, v);
+  EXPECT_LT(max_hu, 2300) << "only the specks stay bright";
+
+  PhantomParams vessel = small;
+  vessel.contrast_vessel = true;
+  auto artery = makeKneePhantom(vessel);
+  ASSERT_TRUE(artery.ok());
+  EXPECT_GT(count(*artery, Tissue::Vessel), 0);
+  EXPECT_EQ(count(*plain, Tissue::Vessel), 0);
+  // It lies against the femur: some vessel voxel has a femur voxel beside it.
+  const VolumeGeometry& g = artery->tissue.geometry;
+  bool touches = false;
+  for (int64_t k = 0; k < g.size[2] && !touches; ++k)
+    for (int64_t j = 1; j + 1 < g.size[1] && !touches; ++j)
+      for (int64_t i = 0; i < g.size[0] && !touches; ++i)
+        touches = artery->tissue.at(i, j, k) == static_cast<uint8_t>(Tissue::Vessel) &&
+                  (artery->truth.image.at(i, j - 1, k) == 1 || artery->truth.image.at(i, j + 1, k) == 1);
+  EXPECT_TRUE(touches);
+}
+
 }  // namespace
 }  // namespace osteon::phantom

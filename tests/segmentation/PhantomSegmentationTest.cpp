@@ -2,6 +2,7 @@
 // cortex and at each bone's deepest point) and automatic, with one leg and with both.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -171,6 +172,64 @@ TEST(BothLegsSegmentation, AutomaticSeedsFindAllEightBones) {
   ASSERT_TRUE(result.ok()) << result.error().message;
   expectAutomaticBonesMatchTruth(f.phantom, *result, "both_legs_auto_dice_");
 }
+
+// Phantom variants: what real scans do to bone, each with one seed per bone at
+// its deepest point and default parameters. The floors are what this version
+// reaches (README: phantom variants), not yet the 0.95 of the plain phantom;
+// `low-dose` is not here: the scan's thresholds are not found on it yet.
+struct Variant {
+  const char* name;
+  phantom::PhantomParams params;
+  double min_dice = 0.95;
+  double max_vessel_labelled = 0.0;  // share of the artery's voxels
+};
+
+Variant variant(const char* name) {
+  const phantom::PhantomParams p;
+  const std::string n = name;
+  Variant v{name, p};
+  if (n == "thin-cortex") v.params.cortex_thickness_scale = 0.4, v.min_dice = 0.85;
+  if (n == "broken-cortex") v.params.cortex_gap_fraction = 0.15, v.min_dice = 0.93;
+  if (n == "contrast-vessel") v.params.contrast_vessel = true, v.max_vessel_labelled = 0.15;
+  return v;
+}
+
+class PhantomVariants : public testing::TestWithParam<const char*> {};
+
+TEST_P(PhantomVariants, InteriorSeedsStillFindEveryBone) {
+  const Variant v = variant(GetParam());
+  const SegmentationParams params;
+  const Fixture f = makeFixture(params, v.params);
+  auto result = segmentFromSeeds(f.prepared, f.phantom.interior_seeds, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  const LabelledVolume& out = result->labels;
+  int64_t vessel = 0, vessel_labelled = 0;
+  for (size_t i = 0; i < out.image.voxels.size(); ++i)
+    if (f.phantom.tissue.voxels[i] == static_cast<uint8_t>(Tissue::Vessel)) ++vessel, vessel_labelled += out.image.voxels[i] != 0;
+  if (v.params.contrast_vessel) {
+    ASSERT_GT(vessel, 0);
+    const double share = static_cast<double>(vessel_labelled) / static_cast<double>(vessel);
+    std::printf("%s: %.1f %% of the artery labelled\n", v.name, 100 * share);
+    RecordProperty("vessel_labelled_percent", std::to_string(100 * share));
+    EXPECT_LE(share, v.max_vessel_labelled) << "the artery is no bone";
+  }
+  for (const LabelInfo& truth : f.phantom.truth.table.labels) {
+    const LabelInfo* mine = out.table.findByName(truth.name);
+    ASSERT_NE(mine, nullptr) << truth.name;
+    const double d = test::dice(out.image, mine->value, f.phantom.truth.image, truth.value);
+    std::printf("%s %s: Dice %.4f\n", v.name, truth.name.c_str(), d);
+    RecordProperty(std::string(v.name) + "_dice_" + truth.name, std::to_string(d));
+    EXPECT_GE(d, v.min_dice) << v.name << " " << truth.name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Phantom, PhantomVariants,
+                         testing::Values("thin-cortex", "broken-cortex", "contrast-vessel"),
+                         [](const testing::TestParamInfo<const char*>& param) {
+                           std::string n = param.param;
+                           n.erase(std::remove(n.begin(), n.end(), '-'), n.end());
+                           return n;
+                         });
 
 }  // namespace
 }  // namespace osteon::segmentation

@@ -88,7 +88,7 @@ TEST(ReferenceCtSegmentation, InteriorSeedsFindTheDimVertebraeAndTheRibs) {
   const SegmentationResult result = segment(r, &r.interior_seeds);
   // The fixed 500 HU finds no bone at these seeds; the scan's own thresholds do.
   ASSERT_FALSE(result.notes.empty());
-  EXPECT_NE(result.notes.front().find("using the scan's own"), std::string::npos) << result.notes.front();
+  EXPECT_NE(result.notes.front().find("the scan's own"), std::string::npos) << result.notes.front();
   EXPECT_LT(result.bone_hu.lower, 200);
   for (const char* name : kVertebrae) {
     const LabelInfo* mine = result.labels.table.findByName(name);

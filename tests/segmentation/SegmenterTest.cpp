@@ -193,7 +193,7 @@ TEST(Segmenter, DimBoneTheFixedThresholdsMissIsFoundWithTheScansOwn) {
   auto result = segmentFromSeeds(*ct, {{"dim", {{20, 20, 3}}, std::nullopt}}, params);
   ASSERT_TRUE(result.ok()) << result.error().message;
   ASSERT_FALSE(result->notes.empty());
-  EXPECT_NE(result->notes.front().find("no bone at the fixed thresholds"), std::string::npos) << result->notes.front();
+  EXPECT_NE(result->notes.front().find("the scan's own"), std::string::npos) << result->notes.front();
   EXPECT_EQ(result->bone_hu.lower, ct->thresholds->bone_lower_hu);
   EXPECT_EQ(result->labels.image.at(20, 20, 3), 1);  // the interior, filled
   EXPECT_EQ(result->labels.image.at(20, 26, 3), 1);  // the cortex
