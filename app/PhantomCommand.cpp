@@ -66,7 +66,8 @@ Status runPhantom(RunContext& context, const PhantomOptions& options) {
 void addPhantomCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   auto options = std::make_shared<PhantomOptions>();
   CLI::App* command = cli.add_subcommand(
-      "phantom", "Write the built-in synthetic knee CT (.nrrd), its truth labels (.seg.nrrd) and seeds (.mrk.json: on the "
+      "phantom",
+      "Write the built-in synthetic knee CT (.nrrd), its truth labels (.seg.nrrd) and seeds (.mrk.json: on the "
       "cortex, and one per bone at its deepest point)");
   command->add_option("-o,--output", options->output_dir, "output folder")->capture_default_str();
   command->add_option("--name", options->name, "file name prefix")->capture_default_str();
@@ -80,7 +81,8 @@ void addPhantomCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
           "--variant",
           [&context](const std::vector<std::string>& variants) {
             for (const std::string& v : variants)
-              for (const auto& [key, value] : variantKeys(v)) context.option_overrides.emplace_back(key, value, "--variant " + v);
+              for (const auto& [key, value] : variantKeys(v))
+                context.option_overrides.emplace_back(key, value, "--variant " + v);
           },
           "what real scans do to bone: thin-cortex, broken-cortex, low-dose, contrast-vessel (comma list)")
       ->delimiter(',')

@@ -1,8 +1,8 @@
 // osteon segment: a CT to a labelled volume of separate, filled bones.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <sstream>
 
 #include "Command.h"

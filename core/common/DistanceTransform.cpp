@@ -56,8 +56,10 @@ std::vector<float> squaredDistanceToOutside(const Volume<uint8_t>& inside) {
     std::vector<float> line;
     std::vector<int64_t> v;
     std::vector<double> z;
-    for (int64_t j = 0; j < ny; ++j) transformLine(&d[static_cast<size_t>(g.offset(0, j, k))], nx, 1, g.spacing_mm[0], line, v, z);
-    for (int64_t i = 0; i < nx; ++i) transformLine(&d[static_cast<size_t>(g.offset(i, 0, k))], ny, nx, g.spacing_mm[1], line, v, z);
+    for (int64_t j = 0; j < ny; ++j)
+      transformLine(&d[static_cast<size_t>(g.offset(0, j, k))], nx, 1, g.spacing_mm[0], line, v, z);
+    for (int64_t i = 0; i < nx; ++i)
+      transformLine(&d[static_cast<size_t>(g.offset(i, 0, k))], ny, nx, g.spacing_mm[1], line, v, z);
   });
   parallelFor(0, ny, [&](int64_t j) {
     std::vector<float> line;

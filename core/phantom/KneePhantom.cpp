@@ -29,8 +29,13 @@ struct Sample {
 class Rasterizer {
  public:
   Rasterizer(const KneeAnatomy& anatomy, const std::vector<Vec3>& specks, uint64_t seed, const PhantomParams& params)
-      : anatomy_(anatomy), specks_(specks), texture_(splitMix64(seed)), coarse_(splitMix64(seed + 1)),
-        gaps_(splitMix64(seed + 4)), legs_(params.legs), params_(params) {}
+      : anatomy_(anatomy),
+        specks_(specks),
+        texture_(splitMix64(seed)),
+        coarse_(splitMix64(seed + 1)),
+        gaps_(splitMix64(seed + 4)),
+        legs_(params.legs),
+        params_(params) {}
 
   // With two legs the right knee lies at x < 0 and the left one, its mirror image,
   // at x > 0; each is sampled in its own knee's coordinates, the table in the room's.
@@ -214,10 +219,10 @@ VolumeGeometry PhantomParams::geometry() const {
 
 std::ostream& operator<<(std::ostream& out, const PhantomParams& p) {
   const VolumeGeometry g = p.geometry();
-  return out << "phantom: size " << p.size[0] << "x" << p.size[1] << "x" << p.size[2] << ", spacing "
-             << g.spacing_mm[0] << "x" << g.spacing_mm[1] << "x" << g.spacing_mm[2] << " mm, seed " << p.seed
-             << ", " << p.legs << (p.legs == 1 ? " leg" : " legs") << ", noise " << p.noise_sigma_hu << " HU, blur " << p.blur_sigma_mm << " mm, " << p.seeds_per_bone
-             << " seeds/bone, " << p.speck_count << " specks, gaps femur-tibia "
+  return out << "phantom: size " << p.size[0] << "x" << p.size[1] << "x" << p.size[2] << ", spacing " << g.spacing_mm[0]
+             << "x" << g.spacing_mm[1] << "x" << g.spacing_mm[2] << " mm, seed " << p.seed << ", " << p.legs
+             << (p.legs == 1 ? " leg" : " legs") << ", noise " << p.noise_sigma_hu << " HU, blur " << p.blur_sigma_mm
+             << " mm, " << p.seeds_per_bone << " seeds/bone, " << p.speck_count << " specks, gaps femur-tibia "
              << p.anatomy.femur_tibia_gap_mm << " / femur-patella " << p.anatomy.femur_patella_gap_mm
              << " / tibia-fibula " << p.anatomy.tibia_fibula_gap_mm << " mm";
 }
@@ -292,10 +297,10 @@ Expected<KneePhantom> makeKneePhantom(const PhantomParams& params, const Progres
   });
 
   for (int b = 0; b < kBoneCount * params.legs; ++b)
-    phantom.truth.table.labels.push_back({static_cast<uint8_t>(b + 1), boneLabelName(b),
-                                          KneeAnatomy::boneColor(static_cast<Bone>(b % kBoneCount))});
-  phantom.seeds = pickSeeds(phantom.tissue, phantom.truth.image, phantom.truth.table, params.seeds_per_bone,
-                            params.seed);
+    phantom.truth.table.labels.push_back(
+        {static_cast<uint8_t>(b + 1), boneLabelName(b), KneeAnatomy::boneColor(static_cast<Bone>(b % kBoneCount))});
+  phantom.seeds =
+      pickSeeds(phantom.tissue, phantom.truth.image, phantom.truth.table, params.seeds_per_bone, params.seed);
   phantom.interior_seeds = deepestPoints(phantom.truth.image, phantom.truth.table);
   if (params.legs == 2) {  // the specks lie in both knees, mirrored
     std::vector<Vec3> both;

@@ -6,6 +6,7 @@
 
 #include "common/Parallel.h"
 #include "segmentation/RegionGrowing.h"
+#include "segmentation/SliceOutside.h"
 
 namespace osteon::segmentation {
 namespace {
@@ -37,8 +38,8 @@ std::vector<int32_t> insideDistance(const int16_t* hu, int64_t width, int64_t he
   return d;
 }
 
-void bodyInSlice(const int16_t* hu, int64_t width, int64_t height, const BodyMaskOptions& options,
-                 double pixel_mm, double pixel_area, uint8_t* body) {
+void bodyInSlice(const int16_t* hu, int64_t width, int64_t height, const BodyMaskOptions& options, double pixel_mm,
+                 double pixel_area, uint8_t* body) {
   const int64_t pixels = width * height;
   std::vector<RegionId> claim(static_cast<size_t>(pixels), 0);
   const SliceInputs slice{hu, nullptr, width, height};
@@ -58,23 +59,10 @@ void bodyInSlice(const int16_t* hu, int64_t width, int64_t height, const BodyMas
     for (int32_t q : region) kept[static_cast<size_t>(q)] = 1;
     any = true;
   }
-  // Everything the outside (4-connected, from the border) cannot reach is body.
-  std::vector<uint8_t> outside(static_cast<size_t>(pixels), 0);
-  std::vector<int64_t> queue;
-  auto visit = [&](int64_t p) {
-    if (kept[static_cast<size_t>(p)] || outside[static_cast<size_t>(p)]) return;
-    outside[static_cast<size_t>(p)] = 1;
-    queue.push_back(p);
-  };
-  for (int64_t x = 0; x < width; ++x) visit(x), visit((height - 1) * width + x);
-  for (int64_t y = 0; y < height; ++y) visit(y * width), visit(y * width + width - 1);
-  for (size_t next = 0; next < queue.size(); ++next) {
-    const int64_t p = queue[next], x = p % width, y = p / width;
-    if (x > 0) visit(p - 1);
-    if (x + 1 < width) visit(p + 1);
-    if (y > 0) visit(p - width);
-    if (y + 1 < height) visit(p + width);
-  }
+  // Everything the outside cannot reach is body.
+  std::vector<uint8_t> outside;
+  markOutside(
+      width, height, [&](int64_t p) { return kept[static_cast<size_t>(p)] != 0; }, outside);
   for (int64_t p = 0; p < pixels; ++p) body[p] = any && !outside[static_cast<size_t>(p)];
 }
 

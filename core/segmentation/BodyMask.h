@@ -9,9 +9,9 @@
 namespace osteon::segmentation {
 
 struct BodyMaskOptions {
-  int threshold_hu = -300;         // body tissue is above this
-  double min_area_mm2 = 300;       // smaller areas in a slice are not body (a cable, a tube)
-  double min_thickness_mm = 10;    // an area must hold a disc this wide: thin shells (table, cushion skins) are not body
+  int threshold_hu = -300;       // body tissue is above this
+  double min_area_mm2 = 300;     // smaller areas in a slice are not body (a cable, a tube)
+  double min_thickness_mm = 10;  // an area must hold a disc this wide: thin shells (table, cushion skins) are not body
 };
 
 // Per slice, every 8-connected area of pixels above the threshold that is large

@@ -38,9 +38,12 @@ std::vector<BoneChecks> checkBones(const LabelImage& labels, const CtVolume& smo
         if (j == 0 || j == ny - 1) c.border_area_mm2 += sx * sz;
         if (k == 0 || k == nz - 1) c.border_area_mm2 += sx * sy;
         // Faces shared with another bone, each counted once (towards +i, +j, +k).
-        if (i + 1 < nx && labels.at(i + 1, j, k) != 0 && labels.at(i + 1, j, k) != l) contact[l][labels.at(i + 1, j, k)] += sy * sz;
-        if (j + 1 < ny && labels.at(i, j + 1, k) != 0 && labels.at(i, j + 1, k) != l) contact[l][labels.at(i, j + 1, k)] += sx * sz;
-        if (k + 1 < nz && labels.at(i, j, k + 1) != 0 && labels.at(i, j, k + 1) != l) contact[l][labels.at(i, j, k + 1)] += sx * sy;
+        if (i + 1 < nx && labels.at(i + 1, j, k) != 0 && labels.at(i + 1, j, k) != l)
+          contact[l][labels.at(i + 1, j, k)] += sy * sz;
+        if (j + 1 < ny && labels.at(i, j + 1, k) != 0 && labels.at(i, j + 1, k) != l)
+          contact[l][labels.at(i, j + 1, k)] += sx * sz;
+        if (k + 1 < nz && labels.at(i, j, k + 1) != 0 && labels.at(i, j, k + 1) != l)
+          contact[l][labels.at(i, j, k + 1)] += sx * sy;
       }
   const double pixel_area = sx * sy;
   for (int l = 1; l < 256; ++l) {
@@ -70,7 +73,8 @@ std::vector<BoneChecks> checkBones(const LabelImage& labels, const CtVolume& smo
           c.max_hu = std::max<int>(c.max_hu, smoothed.at(i, j, k));
     c.metal_nearby = c.max_hu >= limits.metal_hu;
     for (int m = 1; m < 256; ++m) {
-      const double shared = contact[static_cast<size_t>(l)][static_cast<size_t>(m)] + contact[static_cast<size_t>(m)][static_cast<size_t>(l)];
+      const double shared = contact[static_cast<size_t>(l)][static_cast<size_t>(m)] +
+                            contact[static_cast<size_t>(m)][static_cast<size_t>(l)];
       if (m != l && shared > limits.wide_contact_mm2) c.contacts.push_back({static_cast<uint8_t>(m), shared});
     }
   }

@@ -9,6 +9,7 @@
 
 #include "common/Parallel.h"
 #include "segmentation/GreyMorphology.h"
+#include "segmentation/SliceOutside.h"
 
 namespace osteon::segmentation {
 namespace {
@@ -30,23 +31,9 @@ void fillHolesBehindGaps(RegionId id, const std::vector<uint8_t>& mask, int64_t 
                          std::vector<RegionId>& filled) {
   std::vector<int> closed(mask.begin(), mask.end());
   greyClosing(closed, {w, h, 1}, {options.close_gaps_px, options.close_gaps_px, 0});
-  // Outside the closed shape: reached from the box's border through open pixels.
-  std::vector<uint8_t> outside(mask.size(), 0);
-  std::vector<int64_t> queue;
-  auto reach = [&](int64_t p) {
-    if (closed[static_cast<size_t>(p)] || outside[static_cast<size_t>(p)]) return;
-    outside[static_cast<size_t>(p)] = 1;
-    queue.push_back(p);
-  };
-  for (int64_t x = 0; x < w; ++x) reach(x), reach((h - 1) * w + x);
-  for (int64_t y = 0; y < h; ++y) reach(y * w), reach(y * w + w - 1);
-  for (size_t n = 0; n < queue.size(); ++n) {
-    const int64_t p = queue[n], x = p % w, y = p / w;
-    if (x > 0) reach(p - 1);
-    if (x + 1 < w) reach(p + 1);
-    if (y > 0) reach(p - w);
-    if (y + 1 < h) reach(p + w);
-  }
+  std::vector<uint8_t> outside;
+  markOutside(
+      w, h, [&](int64_t p) { return closed[static_cast<size_t>(p)] != 0; }, outside);
   std::vector<uint8_t> seen(mask.size(), 0);
   std::vector<int64_t> hole;
   std::vector<int> values;
@@ -89,8 +76,8 @@ void fillHolesBehindGaps(RegionId id, const std::vector<uint8_t>& mask, int64_t 
 // Algorithm 3 for one id in one slice, within the id's bounding box plus a
 // margin (one pixel, so the interpolation sees the pixels around it, and the
 // gap closing's reach).
-void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const int16_t* hu, int64_t width,
-                   int64_t height, const FillOptions& options, RegionId* out) {
+void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const int16_t* hu, int64_t width, int64_t height,
+                   const FillOptions& options, RegionId* out) {
   const int64_t margin = 1 + options.close_gaps_px;
   const int64_t x0 = std::max<int64_t>(0, box.x0 - margin), y0 = std::max<int64_t>(0, box.y0 - margin);
   const int64_t x1 = std::min(width - 1, box.x1 + margin), y1 = std::min(height - 1, box.y1 + margin);
@@ -102,7 +89,8 @@ void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const int
     for (int64_t x = 0; x < w; ++x) {
       const int64_t p = (y0 + y) * width + (x0 + x);
       const float v = static_cast<float>(hu[p]);
-      values[static_cast<size_t>(y * w + x)] = claim[p] == id ? std::max(v, options.level) : std::min(v, options.level - 1);
+      values[static_cast<size_t>(y * w + x)] =
+          claim[p] == id ? std::max(v, options.level) : std::min(v, options.level - 1);
     }
   const ContourField field{values.data(), w, h, options.level};
   const std::vector<Contour> contours = extractContours(field, options.method);

@@ -18,7 +18,9 @@ void slidingExtremum(std::vector<int>& values, const Index3& size, int axis, int
       int64_t head = 0, tail = 0, next = 0;
       for (int64_t i = 0; i < n; ++i) {
         for (; next < n && next <= i + reach; ++next) {
-          while (tail > head && better(line[static_cast<size_t>(next)], line[static_cast<size_t>(deque[static_cast<size_t>(tail - 1)])])) --tail;
+          while (tail > head && better(line[static_cast<size_t>(next)],
+                                       line[static_cast<size_t>(deque[static_cast<size_t>(tail - 1)])]))
+            --tail;
           deque[static_cast<size_t>(tail++)] = next;
         }
         while (deque[static_cast<size_t>(head)] < i - reach) ++head;

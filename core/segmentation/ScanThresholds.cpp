@@ -17,9 +17,9 @@ constexpr double kClearlyAbove = 5.0;           // sigmas above the soft-tissue 
 std::string ScanThresholds::describe() const {
   std::ostringstream out;
   out.precision(0);
-  out << std::fixed << "soft tissue " << soft_tissue_hu << " HU (spread " << soft_tissue_spread_hu
-      << "), bright bone " << bright_bone_hu << " HU: bone from " << bone_lower_hu << " HU, cortical seeds from "
-      << cortical_lower_hu << " HU";
+  out << std::fixed << "soft tissue " << soft_tissue_hu << " HU (spread " << soft_tissue_spread_hu << "), bright bone "
+      << bright_bone_hu << " HU: bone from " << bone_lower_hu << " HU, cortical seeds from " << cortical_lower_hu
+      << " HU";
   return out.str();
 }
 
@@ -36,7 +36,8 @@ std::optional<ScanThresholds> estimateThresholds(const CtVolume& smoothed, const
   // The soft-tissue peak, on a histogram smoothed over ±5 HU.
   auto smoothedCount = [&](int hu) {
     int64_t sum = 0;
-    for (int d = -5; d <= 5; ++d) sum += histogram[static_cast<size_t>(std::clamp(hu + d, kLowest, kHighest) - kLowest)];
+    for (int d = -5; d <= 5; ++d)
+      sum += histogram[static_cast<size_t>(std::clamp(hu + d, kLowest, kHighest) - kLowest)];
     return sum;
   };
   int peak = kSoftLow;

@@ -1,5 +1,6 @@
 #include "segmentation/SeedPlacement.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -43,8 +44,8 @@ class BoneRegions {
     if (slice.claim[p] == 0) {
       if (slice.areas.size() + 1 >= std::numeric_limits<RegionId>::max()) return true;  // never in practice
       const RegionId id = static_cast<RegionId>(slice.areas.size() + 1);
-      slice.areas.push_back(growRegionInSlice(domain_.slice(k), slice.claim.data(), static_cast<int32_t>(p),
-                                              domain_.range, id).size());
+      slice.areas.push_back(
+          growRegionInSlice(domain_.slice(k), slice.claim.data(), static_cast<int32_t>(p), domain_.range, id).size());
     }
     return slice.areas[slice.claim[p] - 1] >= min_pixels_;
   }
@@ -59,25 +60,30 @@ class BoneRegions {
   std::map<int64_t, Slice> slices_;
 };
 
+// Calls visit(voxel, distance in mm) for every voxel within radius_mm of centre.
+template <class Visit>
+void forEachVoxelWithin(const VolumeGeometry& g, const Index3& centre, double radius_mm, Visit&& visit) {
+  Index3 lo, hi;
+  for (int a = 0; a < 3; ++a) {
+    const auto reach = static_cast<int64_t>(std::floor(radius_mm / g.spacing_mm[a]));
+    lo[a] = std::max<int64_t>(0, centre[a] - reach);
+    hi[a] = std::min(g.size[a] - 1, centre[a] + reach);
+  }
+  for (int64_t z = lo[2]; z <= hi[2]; ++z)
+    for (int64_t y = lo[1]; y <= hi[1]; ++y)
+      for (int64_t x = lo[0]; x <= hi[0]; ++x)
+        if (const double d = distanceMm(g, {x, y, z}, centre); d <= radius_mm) visit(g.offset(x, y, z), d);
+}
+
 // The brightest bone voxel within `radius_mm` of `centre`.
 std::optional<int64_t> brightestBoneNear(const GrowthDomain& domain, BoneRegions& bone, const Index3& centre,
                                          double radius_mm) {
-  const VolumeGeometry& g = domain.hu->geometry;
-  Index3 reach;
-  for (int a = 0; a < 3; ++a) reach[a] = static_cast<int64_t>(std::floor(radius_mm / g.spacing_mm[a]));
   std::optional<int64_t> best;
   int best_hu = 0;
-  for (int64_t z = centre[2] - reach[2]; z <= centre[2] + reach[2]; ++z)
-    for (int64_t y = centre[1] - reach[1]; y <= centre[1] + reach[1]; ++y)
-      for (int64_t x = centre[0] - reach[0]; x <= centre[0] + reach[0]; ++x) {
-        if (!g.contains({x, y, z}) || distanceMm(g, {x, y, z}, centre) > radius_mm) continue;
-        const int64_t v = g.offset(x, y, z);
-        const int hu = domain.hu->voxels[static_cast<size_t>(v)];
-        if ((!best || hu > best_hu) && bone.isBone(v)) {
-          best = v;
-          best_hu = hu;
-        }
-      }
+  forEachVoxelWithin(domain.hu->geometry, centre, radius_mm, [&](int64_t v, double) {
+    const int hu = domain.hu->voxels[static_cast<size_t>(v)];
+    if ((!best || hu > best_hu) && bone.isBone(v)) best = v, best_hu = hu;
+  });
   return best;
 }
 
@@ -105,21 +111,12 @@ std::vector<int64_t> castRaysInSlice(const GrowthDomain& domain, BoneRegions& bo
   return hits;
 }
 
-std::optional<double> nearestBoneMm(const GrowthDomain& domain, BoneRegions& bone, const Index3& centre,
+std::optional<double> nearestBoneMm(BoneRegions& bone, const VolumeGeometry& g, const Index3& centre,
                                     double radius_mm) {
-  const VolumeGeometry& g = domain.hu->geometry;
-  Index3 reach;
-  for (int a = 0; a < 3; ++a) reach[a] = static_cast<int64_t>(std::floor(radius_mm / g.spacing_mm[a]));
   std::optional<double> best;
-  for (int64_t z = std::max<int64_t>(0, centre[2] - reach[2]); z <= std::min(g.size[2] - 1, centre[2] + reach[2]); ++z)
-    for (int64_t y = std::max<int64_t>(0, centre[1] - reach[1]); y <= std::min(g.size[1] - 1, centre[1] + reach[1]);
-         ++y)
-      for (int64_t x = std::max<int64_t>(0, centre[0] - reach[0]);
-           x <= std::min(g.size[0] - 1, centre[0] + reach[0]); ++x) {
-        const double d = distanceMm(g, {x, y, z}, centre);
-        if (d > radius_mm || (best && d >= *best)) continue;
-        if (bone.isBone(g.offset(x, y, z))) best = d;
-      }
+  forEachVoxelWithin(g, centre, radius_mm, [&](int64_t v, double d) {
+    if ((!best || d < *best) && bone.isBone(v)) best = d;
+  });
   return best;
 }
 
@@ -155,14 +152,14 @@ std::optional<PlacedSeed> placeSeed(const GrowthDomain& domain, int64_t seed, co
   for (int64_t dk : {0, -1, 1}) {
     const int64_t k = at[2] + dk;
     if (k < 0 || k >= g.size[2]) continue;
-    std::vector<int64_t> hits = castRaysInSlice(domain, bone, static_cast<double>(at[0]), static_cast<double>(at[1]),
-                                                k, options.rays, options.enclosure_mm);
+    std::vector<int64_t> hits = castRaysInSlice(domain, bone, static_cast<double>(at[0]), static_cast<double>(at[1]), k,
+                                                options.rays, options.enclosure_mm);
     best_hits = std::max(best_hits, static_cast<int>(hits.size()));
     if (static_cast<int>(hits.size()) >= needed) return placedAt(g, PlacedSeed::How::InsideCortex, std::move(hits), at);
   }
   if (refusal) {
     refusal->hu = domain.hu->voxels[static_cast<size_t>(seed)];
-    refusal->nearest_bone_mm = nearestBoneMm(domain, bone, at, options.enclosure_mm);
+    refusal->nearest_bone_mm = nearestBoneMm(bone, g, at, options.enclosure_mm);
     refusal->rays_hit = best_hits;
   }
   return std::nullopt;

@@ -15,26 +15,26 @@
 namespace osteon::segmentation {
 
 struct SeedPlacementOptions {
-  double snap_mm = 2.0;          // a seed this near bone snaps to its brightest voxel
-  double enclosure_mm = 40.0;    // how far rays look for the enclosing cortex
-  int rays = 16;                 // rays cast in the seed's slice
-  int rays_may_miss = 3;         // rays that may escape through gaps in a broken cortex
-  double min_area_mm2 = 6.0;     // bone is a region of at least this area in its slice, not a speck of noise
+  double snap_mm = 2.0;        // a seed this near bone snaps to its brightest voxel
+  double enclosure_mm = 40.0;  // how far rays look for the enclosing cortex
+  int rays = 16;               // rays cast in the seed's slice
+  int rays_may_miss = 3;       // rays that may escape through gaps in a broken cortex
+  double min_area_mm2 = 6.0;   // bone is a region of at least this area in its slice, not a speck of noise
 };
 
 struct PlacedSeed {
   enum class How { OnBone, Snapped, InsideCortex };
   How how = How::OnBone;
-  std::vector<int64_t> voxels;   // where growth starts (linear offsets), never empty
-  double moved_mm = 0;           // from the seed to the nearest of them
+  std::vector<int64_t> voxels;  // where growth starts (linear offsets), never empty
+  double moved_mm = 0;          // from the seed to the nearest of them
   Vec3 moved_to_lps_mm{0, 0, 0};
 };
 
 // Why a seed was refused: what lies there and how far the nearest bone is.
 struct SeedRefusal {
-  int hu = 0;                               // smoothed HU at the seed
-  std::optional<double> nearest_bone_mm;    // within options.enclosure_mm
-  int rays_hit = 0;                         // of options.rays
+  int hu = 0;                             // smoothed HU at the seed
+  std::optional<double> nearest_bone_mm;  // within options.enclosure_mm
+  int rays_hit = 0;                       // of options.rays
 };
 
 // The seed at voxel `seed` (linear offset) placed as above, or why it cannot be.

@@ -18,9 +18,10 @@ Expected<Enum> parseChoice(const std::string& text, const std::pair<const char*,
 constexpr std::pair<const char*, SmoothingMode> kModes[] = {
     {"none", SmoothingMode::None}, {"slice", SmoothingMode::PerSlice}, {"volume", SmoothingMode::Volume}};
 constexpr std::pair<const char*, SmoothingFilter> kFilters[] = {
-    {"curvature_flow", SmoothingFilter::CurvatureFlow}, {"min_max_curvature_flow", SmoothingFilter::MinMaxCurvatureFlow}};
-constexpr std::pair<const char*, ContourMethod> kContours[] = {
-    {"marching_squares", ContourMethod::MarchingSquares}, {"edge_tracking", ContourMethod::EdgeTracking}};
+    {"curvature_flow", SmoothingFilter::CurvatureFlow},
+    {"min_max_curvature_flow", SmoothingFilter::MinMaxCurvatureFlow}};
+constexpr std::pair<const char*, ContourMethod> kContours[] = {{"marching_squares", ContourMethod::MarchingSquares},
+                                                               {"edge_tracking", ContourMethod::EdgeTracking}};
 constexpr std::pair<const char*, ThresholdMode> kThresholdModes[] = {
     {"fixed", ThresholdMode::Fixed}, {"scan", ThresholdMode::Scan}, {"auto", ThresholdMode::Automatic}};
 
@@ -62,11 +63,13 @@ std::ostream& operator<<(std::ostream& out, const SegmentationParams& p) {
   out << "smoothing " << toString(s.mode);
   if (s.mode != SmoothingMode::None)
     out << " (" << toString(s.filter) << ", " << s.iterations << " iterations, time step " << s.time_step << ")";
-  out << "; thresholds " << toString(p.thresholds) << ", bone " << p.bone_hu.lower << ".." << p.bone_hu.upper << " HU, cortical seeds " << p.cortical_hu.lower
-      << ".." << p.cortical_hu.upper << " HU, seed regions >= " << p.seed_min_area_mm2 << " mm2; propagation window "
-      << p.propagation_window << "x" << p.propagation_window << "; contours " << toString(p.contour_method)
-      << "; auto bones >= " << p.auto_min_bone_volume_ml << " mL, split up to " << p.auto_split_max_hu << " HU in steps of "
-      << p.auto_split_step_hu << " or at contacts thinner than " << 2 * p.auto_split_depth_mm << " mm";
+  out << "; thresholds " << toString(p.thresholds) << ", bone " << p.bone_hu.lower << ".." << p.bone_hu.upper
+      << " HU, cortical seeds " << p.cortical_hu.lower << ".." << p.cortical_hu.upper
+      << " HU, seed regions >= " << p.seed_min_area_mm2 << " mm2; propagation window " << p.propagation_window << "x"
+      << p.propagation_window << "; contours " << toString(p.contour_method)
+      << "; auto bones >= " << p.auto_min_bone_volume_ml << " mL, split up to " << p.auto_split_max_hu
+      << " HU in steps of " << p.auto_split_step_hu << " or at contacts thinner than " << 2 * p.auto_split_depth_mm
+      << " mm";
   if (p.restrict_to_body)
     out << "; body above " << p.body_threshold_hu << " HU, areas >= " << p.body_min_area_mm2 << " mm2 and "
         << p.body_min_thickness_mm << " mm thick";
@@ -87,8 +90,9 @@ Status validate(const SegmentationParams& p) {
                     std::to_string(p.propagation_window));
   if (p.auto_split_step_hu < 1) return badInput("segmentation.auto_split_step_hu: must be at least 1");
   if (p.cortical_hu.lower < p.bone_hu.lower)
-    return badInput("segmentation.cortical_lower_hu: must not be below segmentation.bone_lower_hu (cortical seeds "
-                    "have to lie on bone)");
+    return badInput(
+        "segmentation.cortical_lower_hu: must not be below segmentation.bone_lower_hu (cortical seeds "
+        "have to lie on bone)");
   return {};
 }
 

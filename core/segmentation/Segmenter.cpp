@@ -186,7 +186,8 @@ SegmentationResult labelBones(const PreparedCt& ct, const std::vector<BoneInput>
   FillOptions fill;
   fill.method = params.contour_method;
   fill.level = static_cast<float>(params.bone_hu.lower);
-  fill.close_gaps_px = static_cast<int>(std::lround(params.fill_close_gaps_mm / std::min(g.spacing_mm[0], g.spacing_mm[1])));
+  fill.close_gaps_px =
+      static_cast<int>(std::lround(params.fill_close_gaps_mm / std::min(g.spacing_mm[0], g.spacing_mm[1])));
   // Halfway between soft tissue and the scan's own bone threshold (else muscle's
   // typical 40 HU and the threshold in use): trabecular bone lies above, the
   // canal's cord and fluid below, whatever the fixed threshold.
@@ -240,10 +241,11 @@ SegmentationResult labelBones(const PreparedCt& ct, const std::vector<BoneInput>
   result.bones = summarize(labels);
   const std::vector<BoneChecks> checks = checkBones(labels.image, ct.smoothed);
   const std::string thresholds = std::to_string(params.bone_hu.lower) + ".." + std::to_string(params.bone_hu.upper) +
-                                 " HU" + (ct.thresholds && params.bone_hu.lower == ct.thresholds->bone_lower_hu &&
-                                                  params.cortical_hu.lower == ct.thresholds->cortical_lower_hu
-                                              ? " (from the scan)"
-                                              : " (fixed)");
+                                 " HU" +
+                                 (ct.thresholds && params.bone_hu.lower == ct.thresholds->bone_lower_hu &&
+                                          params.cortical_hu.lower == ct.thresholds->cortical_lower_hu
+                                      ? " (from the scan)"
+                                      : " (fixed)");
   for (size_t n = 0; n < order.size(); ++n) {
     BoneSummary& bone = result.bones[n];
     bone.seeds = static_cast<int64_t>(bones[order[n]].seeds.size());
@@ -400,8 +402,8 @@ Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::v
     const std::string why = inputs.error().message;
     params = withScanThresholds(ct, given);
     attempt = result;
-    attempt.notes.push_back("no bone at the fixed thresholds (" + why + "); using the scan's own: " +
-                            ct.thresholds->describe());
+    attempt.notes.push_back("no bone at the fixed thresholds (" + why +
+                            "); using the scan's own: " + ct.thresholds->describe());
     inputs = placeBoneSeeds(ct, bones, params, inside_body, attempt);
   }
   if (!inputs) return inputs.error();

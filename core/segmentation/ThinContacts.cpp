@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "common/DistanceTransform.h"
+#include "segmentation/SliceOutside.h"
 
 namespace osteon::segmentation {
 namespace {
@@ -28,30 +29,15 @@ void fillHolesAcross(const Volume<uint8_t>& mask, int axis, Volume<uint8_t>& fil
   const VolumeGeometry& g = mask.geometry;
   const int u_axis = axis == 0 ? 1 : 0, v_axis = axis == 2 ? 1 : 2;
   const int64_t w = g.size[u_axis], h = g.size[v_axis];
-  std::vector<uint8_t> outside(static_cast<size_t>(w * h));
-  std::vector<int64_t> queue;
+  std::vector<uint8_t> outside;
   for (int64_t s = 0; s < g.size[axis]; ++s) {
     auto voxel = [&](int64_t p) {
       Index3 i;
       i[axis] = s, i[u_axis] = p % w, i[v_axis] = p / w;
       return static_cast<size_t>(g.offset(i[0], i[1], i[2]));
     };
-    std::fill(outside.begin(), outside.end(), 0);
-    queue.clear();
-    auto visit = [&](int64_t p) {
-      if (mask.voxels[voxel(p)] || outside[static_cast<size_t>(p)]) return;
-      outside[static_cast<size_t>(p)] = 1;
-      queue.push_back(p);
-    };
-    for (int64_t x = 0; x < w; ++x) visit(x), visit((h - 1) * w + x);
-    for (int64_t y = 0; y < h; ++y) visit(y * w), visit(y * w + w - 1);
-    for (size_t next = 0; next < queue.size(); ++next) {
-      const int64_t p = queue[next], x = p % w, y = p / w;
-      if (x > 0) visit(p - 1);
-      if (x + 1 < w) visit(p + 1);
-      if (y > 0) visit(p - w);
-      if (y + 1 < h) visit(p + w);
-    }
+    markOutside(
+        w, h, [&](int64_t p) { return mask.voxels[voxel(p)] != 0; }, outside);
     for (int64_t p = 0; p < w * h; ++p)
       if (!outside[static_cast<size_t>(p)]) filled.voxels[voxel(p)] = 1;
   }
@@ -100,7 +86,8 @@ std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& 
       stack.pop_back();
       ++core_size[static_cast<size_t>(id)];
       const int64_t x = v % nx, y = (v / nx) % ny, z = v / (nx * ny);
-      const int64_t next[6][3] = {{x - 1, y, z}, {x + 1, y, z}, {x, y - 1, z}, {x, y + 1, z}, {x, y, z - 1}, {x, y, z + 1}};
+      const int64_t next[6][3] = {{x - 1, y, z}, {x + 1, y, z}, {x, y - 1, z},
+                                  {x, y + 1, z}, {x, y, z - 1}, {x, y, z + 1}};
       for (const auto& n : next) {
         if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[0] >= nx || n[1] >= ny || n[2] >= nz) continue;
         const int64_t q = local.offset(n[0], n[1], n[2]);
@@ -126,7 +113,8 @@ std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& 
     next_front.clear();
     for (int64_t v : front) {
       const int64_t x = v % nx, y = (v / nx) % ny, z = v / (nx * ny);
-      const int64_t next[6][3] = {{x - 1, y, z}, {x + 1, y, z}, {x, y - 1, z}, {x, y + 1, z}, {x, y, z - 1}, {x, y, z + 1}};
+      const int64_t next[6][3] = {{x - 1, y, z}, {x + 1, y, z}, {x, y - 1, z},
+                                  {x, y + 1, z}, {x, y, z - 1}, {x, y, z + 1}};
       for (const auto& n : next) {
         if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[0] >= nx || n[1] >= ny || n[2] >= nz) continue;
         const int64_t q = local.offset(n[0], n[1], n[2]);
@@ -139,7 +127,8 @@ std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& 
   }
   std::vector<std::vector<int64_t>> markers(core_size.size());
   for (int64_t v : group)
-    if (const int32_t id = core[static_cast<size_t>(localOffset(v))]; id != 0) markers[static_cast<size_t>(id)].push_back(v);
+    if (const int32_t id = core[static_cast<size_t>(localOffset(v))]; id != 0)
+      markers[static_cast<size_t>(id)].push_back(v);
   std::vector<std::vector<int64_t>> cores;
   for (std::vector<int64_t>& m : markers)
     if (!m.empty()) cores.push_back(std::move(m));

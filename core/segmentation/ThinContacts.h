@@ -13,11 +13,10 @@
 namespace osteon::segmentation {
 
 // `group`: the voxel offsets of one connected group. The holes of its slices
-// across each of the three axes are filled (a bone's interior is bone), then the voxels more than depth_mm from outside it
-// form cores; cores of at least min_core_voxels reach out through the filled shape
-// as far as its surface, and the group's voxels each reaches are returned as that
-// core's markers for competitive growth. Fewer than two cores: the group is one
-// bone, and nothing is returned.
+// across each of the three axes are filled (a bone's interior is bone), then the voxels more than depth_mm from outside
+// it form cores; cores of at least min_core_voxels reach out through the filled shape as far as its surface, and the
+// group's voxels each reaches are returned as that core's markers for competitive growth. Fewer than two cores: the
+// group is one bone, and nothing is returned.
 std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& g, const std::vector<int64_t>& group,
                                                           double depth_mm, double min_core_voxels);
 

@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
-#include <sys/wait.h>
 
 #include "CliRunner.h"
 #include "support/SyntheticDicom.h"
@@ -24,7 +24,8 @@ int countLines(const std::string& s) {
 }
 
 TEST(Cli, HelpOnEverySubcommandExitsZero) {
-  for (const char* args : {"--help", "phantom --help", "info --help", "convert --help", "segment --help", "mesh --help", "report --help"}) {
+  for (const char* args : {"--help", "phantom --help", "info --help", "convert --help", "segment --help", "mesh --help",
+                           "report --help"}) {
     const CommandResult r = osteon(args);
     EXPECT_EQ(r.exit_code, 0) << args;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << args;
@@ -70,7 +71,8 @@ TEST(Cli, PhantomWritesCtTruthAndSeedsThatInfoAndConvertRead) {
   CommandResult r = osteon("phantom --size 64,64,24 --seed 5 -o " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(test::listFolder(dir.path()),
-            (std::vector<std::string>{"knee-seeds-interior.mrk.json", "knee-seeds.mrk.json", "knee-truth.seg.nrrd", "knee.nrrd"}));
+            (std::vector<std::string>{"knee-seeds-interior.mrk.json", "knee-seeds.mrk.json", "knee-truth.seg.nrrd",
+                                      "knee.nrrd"}));
   EXPECT_NE(r.output.find("femur"), std::string::npos);
 
   r = osteon("info " + out + "/knee.nrrd");

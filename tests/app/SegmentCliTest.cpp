@@ -72,7 +72,8 @@ TEST(SegmentCli, BadRequestsExitTwoWithOneLineAndNoOutput) {
       {"segment " + ct + " --auto --seeds " + knee + "-seeds.mrk.json -o " + out, "use only one of"},
       {"segment " + ct + " --seed tibia:1,2 -o " + out, "--seed 'tibia:1,2': expected NAME:X,Y,Z"},
       {"segment " + ct + " --seed tibia:0,0,900 -o " + out, "bone 'tibia': seed at (0.0, 0.0, 900.0) mm lies outside"},
-      {"segment " + ct + " --seed air:0,-80,0 -o " + out, "bone 'air': its seed at (0.0, -80.0, 0.0) mm is not in or on a bone: -999 HU there"},
+      {"segment " + ct + " --seed air:0,-80,0 -o " + out,
+       "bone 'air': its seed at (0.0, -80.0, 0.0) mm is not in or on a bone: -999 HU there"},
       {"segment " + ct + " --auto -o " + dir.path().string() + "/x.mha", "label volumes are written as .seg.nrrd"},
       {"segment " + ct + " --auto --set segmentation.propagation_window=4 -o " + out, "must be an odd number"},
       {"segment /nonexistent.nrrd --auto -o " + out, "/nonexistent.nrrd"},
@@ -114,7 +115,8 @@ TEST(SegmentCli, RealCtAutomaticBones) {
   std::vector<int64_t> piece_size(static_cast<size_t>(pieces) + 1, 0);
   for (int32_t p : piece) ++piece_size[static_cast<size_t>(p)];
   piece_size[0] = 0;
-  const int32_t patient = static_cast<int32_t>(std::max_element(piece_size.begin(), piece_size.end()) - piece_size.begin());
+  const int32_t patient =
+      static_cast<int32_t>(std::max_element(piece_size.begin(), piece_size.end()) - piece_size.begin());
   int64_t outside = 0;
   for (size_t v = 0; v < image.voxels.size(); ++v) outside += image.voxels[v] != 0 && piece[v] != patient;
   EXPECT_EQ(outside, 0);

@@ -303,7 +303,7 @@ TEST(KneePhantomVariants, EachChangesWhatItSaysAndNothingElse) {
   auto broken_cortex = makeKneePhantom(broken);
   ASSERT_TRUE(broken_cortex.ok());
   const double kept = static_cast<double>(count(*broken_cortex, Tissue::Cortical)) / count(*plain, Tissue::Cortical);
-  EXPECT_GT(kept, 0.9);    // value noise below 0.15: about 2 % of the shell, in 1–2 mm patches
+  EXPECT_GT(kept, 0.9);  // value noise below 0.15: about 2 % of the shell, in 1–2 mm patches
   EXPECT_LT(kept, 0.995);
 
   PhantomParams dim = small;

@@ -46,7 +46,8 @@ TEST(BoneChecks, BorderLeakMetalAndWideContactAreFlagged) {
     if (k >= 1 && k <= 3 && i >= 10 && i <= 19 && j >= 10 && j <= 19) return 2;
     return 0;
   });
-  const CtVolume ct = makeCt({30, 30, 12}, [](int64_t i, int64_t j, int64_t k) { return i == 12 && j == 12 && k == 0 ? 3071 : 900; });
+  const CtVolume ct =
+      makeCt({30, 30, 12}, [](int64_t i, int64_t j, int64_t k) { return i == 12 && j == 12 && k == 0 ? 3071 : 900; });
   const std::vector<BoneChecks> checks = checkBones(labels, ct);
   EXPECT_EQ(checks[1].leak_slice, 6);
   EXPECT_GT(checks[1].border_area_mm2, 0);
@@ -60,7 +61,8 @@ TEST(BoneChecks, BorderLeakMetalAndWideContactAreFlagged) {
   EXPECT_EQ(strict[2].contacts[0].other, 1);
   EXPECT_DOUBLE_EQ(strict[2].contacts[0].area_mm2, 100);
   const std::vector<std::string> flags = strict[1].flags(names());
-  EXPECT_EQ(flags, (std::vector<std::string>{"reaches-border", "leak-suspected-at-slice-6", "wide-contact-with-tibia"}));
+  EXPECT_EQ(flags,
+            (std::vector<std::string>{"reaches-border", "leak-suspected-at-slice-6", "wide-contact-with-tibia"}));
   EXPECT_EQ(strict[2].flags(names()), (std::vector<std::string>{"metal-nearby", "wide-contact-with-femur"}));
 }
 

@@ -205,7 +205,8 @@ TEST_P(PhantomVariants, InteriorSeedsStillFindEveryBone) {
   const LabelledVolume& out = result->labels;
   int64_t vessel = 0, vessel_labelled = 0;
   for (size_t i = 0; i < out.image.voxels.size(); ++i)
-    if (f.phantom.tissue.voxels[i] == static_cast<uint8_t>(Tissue::Vessel)) ++vessel, vessel_labelled += out.image.voxels[i] != 0;
+    if (f.phantom.tissue.voxels[i] == static_cast<uint8_t>(Tissue::Vessel))
+      ++vessel, vessel_labelled += out.image.voxels[i] != 0;
   if (v.params.contrast_vessel) {
     ASSERT_GT(vessel, 0);
     const double share = static_cast<double>(vessel_labelled) / static_cast<double>(vessel);
@@ -223,8 +224,7 @@ TEST_P(PhantomVariants, InteriorSeedsStillFindEveryBone) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Phantom, PhantomVariants,
-                         testing::Values("thin-cortex", "broken-cortex", "contrast-vessel"),
+INSTANTIATE_TEST_SUITE_P(Phantom, PhantomVariants, testing::Values("thin-cortex", "broken-cortex", "contrast-vessel"),
                          [](const testing::TestParamInfo<const char*>& param) {
                            std::string n = param.param;
                            n.erase(std::remove(n.begin(), n.end(), '-'), n.end());

@@ -19,9 +19,9 @@ namespace {
 
 struct Reference {
   CtVolume ct;
-  Volume<int16_t> labels;             // reference values, as in labels.tsv
-  std::map<std::string, int> value;   // by structure name
-  std::map<int, bool> is_bone;        // by value
+  Volume<int16_t> labels;            // reference values, as in labels.tsv
+  std::map<std::string, int> value;  // by structure name
+  std::map<int, bool> is_bone;       // by value
   std::vector<BoneSeeds> interior_seeds;
 };
 

@@ -127,7 +127,10 @@ TEST(Segmenter, SeedInTheMarrowGrowsTheBoneAroundIt) {
   EXPECT_NE(result->notes[0].find("bone 'left': seed at (11.0, 12.0, 3.0) mm lies inside the bone (30 HU)"),
             std::string::npos)
       << result->notes[0];
-  EXPECT_NE(result->notes[0].find("grown from 16 points of its cortex, the nearest 4.2 mm away at (14.0, 15.0, 3.0) mm"), std::string::npos) << result->notes[0];
+  EXPECT_NE(
+      result->notes[0].find("grown from 16 points of its cortex, the nearest 4.2 mm away at (14.0, 15.0, 3.0) mm"),
+      std::string::npos)
+      << result->notes[0];
 }
 
 TEST(Segmenter, SeedOutsideEveryBoneIsRefusedSayingWhatIsThere) {

@@ -20,8 +20,6 @@ std::optional<std::filesystem::path> sharedFolder(const char* name) {
 
 std::optional<std::filesystem::path> realCtFolder() { return sharedFolder("ct-abdomen-pancreas-512x512x134"); }
 
-std::optional<std::filesystem::path> referenceLabelsFolder() {
-  return sharedFolder("ct-abdomen-3mm-reference-labels");
-}
+std::optional<std::filesystem::path> referenceLabelsFolder() { return sharedFolder("ct-abdomen-3mm-reference-labels"); }
 
 }  // namespace osteon::test

@@ -12,23 +12,19 @@ std::optional<std::filesystem::path> realCtFolder();
 // The real 3 mm CT with reference labels, or nullopt when it is not there.
 std::optional<std::filesystem::path> referenceLabelsFolder();
 
-// In a test body: skips when the real CT is missing, but fails when the CI
-// environment variable is set, so CI never passes by skipping.
-#define OSTEON_REQUIRE_REAL_CT(var)                                                              \
-  const auto var##_optional = ::osteon::test::realCtFolder();                                   \
-  if (!var##_optional) {                                                                        \
-    if (std::getenv("CI")) FAIL() << "the real CT in ../shared/data is missing, and CI is set"; \
-    GTEST_SKIP() << "the real CT in ../shared/data is not here";                                \
-  }                                                                                             \
+// In a test body: binds `var` to the folder `finder()` returns; skips when it is
+// missing, but fails when the CI environment variable is set, so CI never passes
+// by skipping.
+#define OSTEON_REQUIRE_SHARED_FOLDER(var, finder, what)                                          \
+  const auto var##_optional = finder();                                                          \
+  if (!var##_optional) {                                                                         \
+    if (std::getenv("CI")) FAIL() << "the " what " in ../shared/data is missing, and CI is set"; \
+    GTEST_SKIP() << "the " what " in ../shared/data is not here";                                \
+  }                                                                                              \
   const std::filesystem::path var = *var##_optional
 
-// The same for the 3 mm CT with reference labels.
-#define OSTEON_REQUIRE_REFERENCE_CT(var)                                                                   \
-  const auto var##_optional = ::osteon::test::referenceLabelsFolder();                                    \
-  if (!var##_optional) {                                                                                  \
-    if (std::getenv("CI")) FAIL() << "the reference-label CT in ../shared/data is missing, and CI is set"; \
-    GTEST_SKIP() << "the reference-label CT in ../shared/data is not here";                               \
-  }                                                                                                       \
-  const std::filesystem::path var = *var##_optional
+#define OSTEON_REQUIRE_REAL_CT(var) OSTEON_REQUIRE_SHARED_FOLDER(var, ::osteon::test::realCtFolder, "real CT")
+#define OSTEON_REQUIRE_REFERENCE_CT(var) \
+  OSTEON_REQUIRE_SHARED_FOLDER(var, ::osteon::test::referenceLabelsFolder, "reference-label CT")
 
 }  // namespace osteon::test
