@@ -135,8 +135,8 @@ void addSegmentCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
         context.option_overrides.emplace_back("segmentation.bone_lower_hu", value, "--bone-hu");
         context.option_overrides.emplace_back("segmentation.thresholds", "fixed", "--bone-hu");
       },
-      "lower bone threshold, HU, instead of the one estimated from the scan (config key segmentation.bone_lower_hu, "
-      "with segmentation.thresholds fixed)");
+      "lower bone threshold, HU, used as given, never replaced by the scan's own (config key "
+      "segmentation.bone_lower_hu, with segmentation.thresholds fixed)");
   addKeyOption(*command, context, "--smoothing", "segmentation.smoothing.mode", "slice, volume or none");
   command->callback([&body, options] { body = [options](RunContext& c) { return runSegment(c, *options); }; });
 }
