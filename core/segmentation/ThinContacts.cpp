@@ -43,6 +43,19 @@ void fillHolesAcross(const Volume<uint8_t>& mask, int axis, Volume<uint8_t>& fil
   }
 }
 
+// Calls visit(q) for each of the up to six face neighbours q of voxel v.
+template <class Visit>
+void forEachFaceNeighbour(const VolumeGeometry& g, int64_t v, Visit&& visit) {
+  const int64_t nx = g.size[0], ny = g.size[1], nz = g.size[2];
+  const int64_t x = v % nx, y = (v / nx) % ny, z = v / (nx * ny);
+  if (x > 0) visit(v - 1);
+  if (x + 1 < nx) visit(v + 1);
+  if (y > 0) visit(v - nx);
+  if (y + 1 < ny) visit(v + nx);
+  if (z > 0) visit(v - nx * ny);
+  if (z + 1 < nz) visit(v + nx * ny);
+}
+
 }  // namespace
 
 std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& g, const std::vector<int64_t>& group,
@@ -74,7 +87,6 @@ std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& 
   std::vector<int32_t> core(depth.size(), 0);
   std::vector<int64_t> core_size{0};
   std::vector<int64_t> stack;
-  const int64_t nx = local.size[0], ny = local.size[1], nz = local.size[2];
   for (int64_t start = 0; start < static_cast<int64_t>(depth.size()); ++start) {
     if (core[static_cast<size_t>(start)] != 0 || depth[static_cast<size_t>(start)] < min_depth2) continue;
     const int32_t id = static_cast<int32_t>(core_size.size());
@@ -85,16 +97,11 @@ std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& 
       const int64_t v = stack.back();
       stack.pop_back();
       ++core_size[static_cast<size_t>(id)];
-      const int64_t x = v % nx, y = (v / nx) % ny, z = v / (nx * ny);
-      const int64_t next[6][3] = {{x - 1, y, z}, {x + 1, y, z}, {x, y - 1, z},
-                                  {x, y + 1, z}, {x, y, z - 1}, {x, y, z + 1}};
-      for (const auto& n : next) {
-        if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[0] >= nx || n[1] >= ny || n[2] >= nz) continue;
-        const int64_t q = local.offset(n[0], n[1], n[2]);
-        if (core[static_cast<size_t>(q)] != 0 || depth[static_cast<size_t>(q)] < min_depth2) continue;
+      forEachFaceNeighbour(local, v, [&](int64_t q) {
+        if (core[static_cast<size_t>(q)] != 0 || depth[static_cast<size_t>(q)] < min_depth2) return;
         core[static_cast<size_t>(q)] = id;
         stack.push_back(q);
-      }
+      });
     }
   }
   // Small cores are no bones.
@@ -112,16 +119,11 @@ std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& 
   for (int step = 0; step < steps && !front.empty(); ++step) {
     next_front.clear();
     for (int64_t v : front) {
-      const int64_t x = v % nx, y = (v / nx) % ny, z = v / (nx * ny);
-      const int64_t next[6][3] = {{x - 1, y, z}, {x + 1, y, z}, {x, y - 1, z},
-                                  {x, y + 1, z}, {x, y, z - 1}, {x, y, z + 1}};
-      for (const auto& n : next) {
-        if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[0] >= nx || n[1] >= ny || n[2] >= nz) continue;
-        const int64_t q = local.offset(n[0], n[1], n[2]);
-        if (core[static_cast<size_t>(q)] != 0 || !mask.voxels[static_cast<size_t>(q)]) continue;
+      forEachFaceNeighbour(local, v, [&](int64_t q) {
+        if (core[static_cast<size_t>(q)] != 0 || !mask.voxels[static_cast<size_t>(q)]) return;
         core[static_cast<size_t>(q)] = core[static_cast<size_t>(v)];
         next_front.push_back(q);
-      }
+      });
     }
     front.swap(next_front);
   }
