@@ -44,8 +44,8 @@ constexpr double kMaxTiltDegrees = 0.5;
 
 struct SliceHeader {
   std::filesystem::path file;
-  Vec3 position{};       // ImagePositionPatient, LPS mm
-  Vec3 row_direction{};  // direction of increasing column index
+  Vec3 position{};        // ImagePositionPatient, LPS mm
+  Vec3 row_direction{};   // direction of increasing column index
   Vec3 column_direction{};
   double row_spacing = 0, column_spacing = 0;  // PixelSpacing: between rows, between columns
   int64_t rows = 0, columns = 0;
@@ -152,9 +152,8 @@ Status scanFolder(const std::filesystem::path& folder, FolderScan& scan) {
 std::vector<DicomSeriesSummary> sortedSummaries(const FolderScan& scan) {
   std::vector<DicomSeriesSummary> out;
   for (const auto& [uid, s] : scan.summaries) out.push_back(s);
-  std::stable_sort(out.begin(), out.end(), [](const DicomSeriesSummary& a, const DicomSeriesSummary& b) {
-    return a.slice_count > b.slice_count;
-  });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const DicomSeriesSummary& a, const DicomSeriesSummary& b) { return a.slice_count > b.slice_count; });
   return out;
 }
 
@@ -207,15 +206,15 @@ Expected<VolumeGeometry> orderAndValidate(const std::filesystem::path& folder, s
   const Vec3 normal = normalized(cross(first.row_direction, first.column_direction));
   for (SliceHeader& s : slices) {
     if (s.rows != first.rows || s.columns != first.columns)
-      return badInput(name + ": slices of mixed size: " + fileName(first.file) + " is " +
-                      std::to_string(first.columns) + "x" + std::to_string(first.rows) + ", " + fileName(s.file) +
-                      " is " + std::to_string(s.columns) + "x" + std::to_string(s.rows));
+      return badInput(name + ": slices of mixed size: " + fileName(first.file) + " is " + std::to_string(first.columns) +
+                      "x" + std::to_string(first.rows) + ", " + fileName(s.file) + " is " +
+                      std::to_string(s.columns) + "x" + std::to_string(s.rows));
     if (std::abs(s.row_spacing - first.row_spacing) > 1e-3 * first.row_spacing ||
         std::abs(s.column_spacing - first.column_spacing) > 1e-3 * first.column_spacing) {
       std::ostringstream m;
-      m << name << ": slices of mixed pixel spacing: " << fileName(first.file) << " has " << first.column_spacing << "x"
-        << first.row_spacing << " mm, " << fileName(s.file) << " has " << s.column_spacing << "x" << s.row_spacing
-        << " mm";
+      m << name << ": slices of mixed pixel spacing: " << fileName(first.file) << " has " << first.column_spacing
+        << "x" << first.row_spacing << " mm, " << fileName(s.file) << " has " << s.column_spacing << "x"
+        << s.row_spacing << " mm";
       return badInput(m.str());
     }
     if (norm(s.row_direction - first.row_direction) > 1e-3 || norm(s.column_direction - first.column_direction) > 1e-3)
@@ -287,10 +286,8 @@ Status readSlice(const SliceHeader& slice, int16_t* out) {
   try {
     reader->Update();
   } catch (const itk::ExceptionObject& e) {
-    return badInput(slice.file.string() +
-                    ": cannot decode the pixel data (corrupt, or an unsupported "
-                    "compression): " +
-                    mostSpecificLine(e.GetDescription()));
+    return badInput(slice.file.string() + ": cannot decode the pixel data (corrupt, or an unsupported "
+                    "compression): " + mostSpecificLine(e.GetDescription()));
   }
   const SliceImage* image = reader->GetOutput();
   const auto size = image->GetLargestPossibleRegion().GetSize();

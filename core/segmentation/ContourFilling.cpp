@@ -76,8 +76,8 @@ void fillHolesBehindGaps(RegionId id, const std::vector<uint8_t>& mask, int64_t 
 // Algorithm 3 for one id in one slice, within the id's bounding box plus a
 // margin (one pixel, so the interpolation sees the pixels around it, and the
 // gap closing's reach).
-void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const int16_t* hu, int64_t width, int64_t height,
-                   const FillOptions& options, RegionId* out) {
+void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const int16_t* hu, int64_t width,
+                   int64_t height, const FillOptions& options, RegionId* out) {
   const int64_t margin = 1 + options.close_gaps_px;
   const int64_t x0 = std::max<int64_t>(0, box.x0 - margin), y0 = std::max<int64_t>(0, box.y0 - margin);
   const int64_t x1 = std::min(width - 1, box.x1 + margin), y1 = std::min(height - 1, box.y1 + margin);
@@ -89,8 +89,7 @@ void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const int
     for (int64_t x = 0; x < w; ++x) {
       const int64_t p = (y0 + y) * width + (x0 + x);
       const float v = static_cast<float>(hu[p]);
-      values[static_cast<size_t>(y * w + x)] =
-          claim[p] == id ? std::max(v, options.level) : std::min(v, options.level - 1);
+      values[static_cast<size_t>(y * w + x)] = claim[p] == id ? std::max(v, options.level) : std::min(v, options.level - 1);
     }
   const ContourField field{values.data(), w, h, options.level};
   const std::vector<Contour> contours = extractContours(field, options.method);

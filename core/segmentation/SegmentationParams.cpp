@@ -18,10 +18,9 @@ Expected<Enum> parseChoice(const std::string& text, const std::pair<const char*,
 constexpr std::pair<const char*, SmoothingMode> kModes[] = {
     {"none", SmoothingMode::None}, {"slice", SmoothingMode::PerSlice}, {"volume", SmoothingMode::Volume}};
 constexpr std::pair<const char*, SmoothingFilter> kFilters[] = {
-    {"curvature_flow", SmoothingFilter::CurvatureFlow},
-    {"min_max_curvature_flow", SmoothingFilter::MinMaxCurvatureFlow}};
-constexpr std::pair<const char*, ContourMethod> kContours[] = {{"marching_squares", ContourMethod::MarchingSquares},
-                                                               {"edge_tracking", ContourMethod::EdgeTracking}};
+    {"curvature_flow", SmoothingFilter::CurvatureFlow}, {"min_max_curvature_flow", SmoothingFilter::MinMaxCurvatureFlow}};
+constexpr std::pair<const char*, ContourMethod> kContours[] = {
+    {"marching_squares", ContourMethod::MarchingSquares}, {"edge_tracking", ContourMethod::EdgeTracking}};
 constexpr std::pair<const char*, ThresholdMode> kThresholdModes[] = {
     {"fixed", ThresholdMode::Fixed}, {"scan", ThresholdMode::Scan}, {"auto", ThresholdMode::Automatic}};
 
@@ -90,9 +89,8 @@ Status validate(const SegmentationParams& p) {
                     std::to_string(p.propagation_window));
   if (p.auto_split_step_hu < 1) return badInput("segmentation.auto_split_step_hu: must be at least 1");
   if (p.cortical_hu.lower < p.bone_hu.lower)
-    return badInput(
-        "segmentation.cortical_lower_hu: must not be below segmentation.bone_lower_hu (cortical seeds "
-        "have to lie on bone)");
+    return badInput("segmentation.cortical_lower_hu: must not be below segmentation.bone_lower_hu (cortical seeds "
+                    "have to lie on bone)");
   return {};
 }
 

@@ -24,8 +24,7 @@ int countLines(const std::string& s) {
 }
 
 TEST(Cli, HelpOnEverySubcommandExitsZero) {
-  for (const char* args : {"--help", "phantom --help", "info --help", "convert --help", "segment --help", "mesh --help",
-                           "report --help"}) {
+  for (const char* args : {"--help", "phantom --help", "info --help", "convert --help", "segment --help", "mesh --help", "report --help"}) {
     const CommandResult r = osteon(args);
     EXPECT_EQ(r.exit_code, 0) << args;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << args;

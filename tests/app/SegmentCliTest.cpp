@@ -115,8 +115,7 @@ TEST(SegmentCli, RealCtAutomaticBones) {
   std::vector<int64_t> piece_size(static_cast<size_t>(pieces) + 1, 0);
   for (int32_t p : piece) ++piece_size[static_cast<size_t>(p)];
   piece_size[0] = 0;
-  const int32_t patient =
-      static_cast<int32_t>(std::max_element(piece_size.begin(), piece_size.end()) - piece_size.begin());
+  const int32_t patient = static_cast<int32_t>(std::max_element(piece_size.begin(), piece_size.end()) - piece_size.begin());
   int64_t outside = 0;
   for (size_t v = 0; v < image.voxels.size(); ++v) outside += image.voxels[v] != 0 && piece[v] != patient;
   EXPECT_EQ(outside, 0);
