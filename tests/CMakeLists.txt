@@ -17,7 +17,7 @@ function(osteon_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OSTEON_CONFIG=${OSTEON_CONFIG_DIR}/osteon.yaml")
 endfunction()
 
-osteon_test(common_tests SOURCES common/VolumeTest.cpp common/TextTest.cpp common/AtomicFileTest.cpp common/PoseTest.cpp
+osteon_test(common_tests SOURCES common/VolumeTest.cpp common/TextTest.cpp common/DistanceTransformTest.cpp common/AtomicFileTest.cpp common/PoseTest.cpp
             LIBS osteon_common)
 osteon_test(config_tests SOURCES config/ParameterRegistryTest.cpp LIBS osteon_config)
 osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp

@@ -1,5 +1,6 @@
 #include "common/DistanceTransform.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "common/Parallel.h"
@@ -9,10 +10,19 @@ namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
+struct LineScratch {
+  std::vector<float> line;
+  std::vector<int64_t> v;
+  std::vector<double> z;
+};
+
 // One line: f[n] (squared distances so far, +inf where unknown) becomes
-// min over m of f[m] + (spacing·(n − m))². `v` and `z` are scratch of size n and n+1.
-void transformLine(float* f, int64_t count, int64_t stride, double spacing, std::vector<float>& line,
-                   std::vector<int64_t>& v, std::vector<double>& z) {
+// min over m of f[m] + (spacing·(n − m))². With border_is_outside, the positions
+// just beyond both ends count as distance 0 too.
+void transformLine(float* f, int64_t count, int64_t stride, double spacing, bool border_is_outside, LineScratch& s) {
+  std::vector<float>& line = s.line;
+  std::vector<int64_t>& v = s.v;
+  std::vector<double>& z = s.z;
   line.resize(static_cast<size_t>(count));
   v.resize(static_cast<size_t>(count));
   z.resize(static_cast<size_t>(count + 1));
@@ -34,14 +44,27 @@ void transformLine(float* f, int64_t count, int64_t stride, double spacing, std:
     z[static_cast<size_t>(hull)] = hull == 0 ? -std::numeric_limits<double>::infinity() : cut;
     z[static_cast<size_t>(hull + 1)] = std::numeric_limits<double>::infinity();
   }
-  if (hull < 0) return;  // nothing known on this line yet
-  int64_t k = 0;
-  for (int64_t q = 0; q < count; ++q) {
-    while (z[static_cast<size_t>(k + 1)] < static_cast<double>(q)) ++k;
-    const int64_t p = v[static_cast<size_t>(k)];
-    const double d = static_cast<double>(q - p);
-    f[q * stride] = static_cast<float>(line[static_cast<size_t>(p)] + s2 * d * d);
+  if (hull >= 0) {
+    int64_t k = 0;
+    for (int64_t q = 0; q < count; ++q) {
+      while (z[static_cast<size_t>(k + 1)] < static_cast<double>(q)) ++k;
+      const int64_t p = v[static_cast<size_t>(k)];
+      const double d = static_cast<double>(q - p);
+      f[q * stride] = static_cast<float>(line[static_cast<size_t>(p)] + s2 * d * d);
+    }
   }
+  if (border_is_outside)
+    for (int64_t q = 0; q < count; ++q) {
+      const double to_border = static_cast<double>(std::min(q + 1, count - q));
+      f[q * stride] = std::min(f[q * stride], static_cast<float>(s2 * to_border * to_border));
+    }
+}
+
+// Both in-plane passes over one slice of width × height values, row-major.
+void transformSlice(float* d, int64_t width, int64_t height, double spacing_x, double spacing_y, bool border_is_outside,
+                    LineScratch& scratch) {
+  for (int64_t j = 0; j < height; ++j) transformLine(d + j * width, width, 1, spacing_x, border_is_outside, scratch);
+  for (int64_t i = 0; i < width; ++i) transformLine(d + i, height, width, spacing_y, border_is_outside, scratch);
 }
 
 }  // namespace
@@ -51,23 +74,26 @@ std::vector<float> squaredDistanceToOutside(const Volume<uint8_t>& inside) {
   const int64_t nx = g.size[0], ny = g.size[1], nz = g.size[2];
   std::vector<float> d(inside.voxels.size());
   for (size_t n = 0; n < d.size(); ++n) d[n] = inside.voxels[n] ? kInfinity : 0.0f;
-  // x lines, then y, then z; each pass over independent lines runs in parallel.
+  // x and y lines slice by slice, then z lines; each pass runs in parallel.
   parallelFor(0, nz, [&](int64_t k) {
-    std::vector<float> line;
-    std::vector<int64_t> v;
-    std::vector<double> z;
-    for (int64_t j = 0; j < ny; ++j)
-      transformLine(&d[static_cast<size_t>(g.offset(0, j, k))], nx, 1, g.spacing_mm[0], line, v, z);
-    for (int64_t i = 0; i < nx; ++i)
-      transformLine(&d[static_cast<size_t>(g.offset(i, 0, k))], ny, nx, g.spacing_mm[1], line, v, z);
+    LineScratch scratch;
+    transformSlice(&d[static_cast<size_t>(g.offset(0, 0, k))], nx, ny, g.spacing_mm[0], g.spacing_mm[1], false,
+                   scratch);
   });
   parallelFor(0, ny, [&](int64_t j) {
-    std::vector<float> line;
-    std::vector<int64_t> v;
-    std::vector<double> z;
+    LineScratch scratch;
     for (int64_t i = 0; i < nx; ++i)
-      transformLine(&d[static_cast<size_t>(g.offset(i, j, 0))], nz, nx * ny, g.spacing_mm[2], line, v, z);
+      transformLine(&d[static_cast<size_t>(g.offset(i, j, 0))], nz, nx * ny, g.spacing_mm[2], false, scratch);
   });
+  return d;
+}
+
+std::vector<float> squaredDistanceInSlice(const uint8_t* inside, int64_t width, int64_t height, double spacing_x,
+                                          double spacing_y) {
+  std::vector<float> d(static_cast<size_t>(width * height));
+  for (size_t n = 0; n < d.size(); ++n) d[n] = inside[n] ? kInfinity : 0.0f;
+  LineScratch scratch;
+  transformSlice(d.data(), width, height, spacing_x, spacing_y, true, scratch);
   return d;
 }
 

@@ -14,4 +14,9 @@ namespace osteon {
 // volume's border counts as inside (a shape cut by the border is not thinned there).
 std::vector<float> squaredDistanceToOutside(const Volume<uint8_t>& inside);
 
+// The same in one slice (width × height, row-major), on the calling thread; here
+// beyond the slice's border counts as outside (a region cut by it is thin there).
+std::vector<float> squaredDistanceInSlice(const uint8_t* inside, int64_t width, int64_t height, double spacing_x,
+                                          double spacing_y);
+
 }  // namespace osteon

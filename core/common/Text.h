@@ -10,6 +10,9 @@
 namespace osteon {
 
 std::string trim(std::string_view s);
+
+// The parts with `separator` between them.
+std::string join(const std::vector<std::string>& parts, std::string_view separator);
 std::string toLower(std::string_view s);
 std::string toUpper(std::string_view s);
 std::vector<std::string> split(std::string_view s, char separator);

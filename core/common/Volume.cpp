@@ -1,5 +1,6 @@
 #include "common/Volume.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace osteon {
@@ -19,6 +20,15 @@ Index3 nearestVoxel(const VolumeGeometry& geometry, const Vec3& lps_mm) {
   const Vec3 c = geometry.lpsToIndex(lps_mm);
   return {static_cast<int64_t>(std::lround(c[0])), static_cast<int64_t>(std::lround(c[1])),
           static_cast<int64_t>(std::lround(c[2]))};
+}
+
+IndexBox boundingBox(const VolumeGeometry& geometry, const std::vector<int64_t>& offsets) {
+  IndexBox box;
+  for (int64_t v : offsets) {
+    const Index3 p = geometry.indexOf(v);
+    for (int a = 0; a < 3; ++a) box.lo[a] = std::min(box.lo[a], p[a]), box.hi[a] = std::max(box.hi[a], p[a]);
+  }
+  return box;
 }
 
 }  // namespace osteon

@@ -33,6 +33,10 @@ struct VolumeGeometry {
   }
   // Linear offset of voxel (i, j, k); i varies fastest.
   int64_t offset(int64_t i, int64_t j, int64_t k) const { return (k * size[1] + j) * size[0] + i; }
+  // Voxel (i, j, k) of a linear offset: the inverse of offset().
+  Index3 indexOf(int64_t offset) const {
+    return {offset % size[0], (offset / size[0]) % size[1], offset / (size[0] * size[1])};
+  }
 
   bool sameGrid(const VolumeGeometry& o, double tolerance_mm = 1e-4) const;
 };
@@ -58,5 +62,12 @@ using CtVolume = Volume<int16_t>;
 using LabelImage = Volume<uint8_t>;
 
 Index3 nearestVoxel(const VolumeGeometry& geometry, const Vec3& lps_mm);
+
+// The smallest box of voxel indices (inclusive) holding every voxel of `offsets`;
+// lo > hi when there are none.
+struct IndexBox {
+  Index3 lo{INT64_MAX, INT64_MAX, INT64_MAX}, hi{-1, -1, -1};
+};
+IndexBox boundingBox(const VolumeGeometry& geometry, const std::vector<int64_t>& offsets);
 
 }  // namespace osteon

@@ -19,10 +19,6 @@ double distanceMm(const VolumeGeometry& g, const Index3& a, const Index3& b) {
   return std::sqrt(sum);
 }
 
-Index3 indexOf(const VolumeGeometry& g, int64_t v) {
-  return {v % g.size[0], (v / g.size[0]) % g.size[1], v / (g.size[0] * g.size[1])};
-}
-
 // Bone in the slices near a seed, as regions: a voxel counts as bone only when its
 // 8-connected region in its slice covers min_area_mm2, so that noise above the
 // threshold inside trabecular bone or marrow is neither a seed nor a cortex.
@@ -126,7 +122,7 @@ PlacedSeed placedAt(const VolumeGeometry& g, PlacedSeed::How how, std::vector<in
   placed.voxels = std::move(voxels);
   placed.moved_mm = std::numeric_limits<double>::max();
   for (int64_t v : placed.voxels) {
-    const Index3 at = indexOf(g, v);
+    const Index3 at = g.indexOf(v);
     const double d = distanceMm(g, at, seed);
     if (d < placed.moved_mm) {
       placed.moved_mm = d;
@@ -141,7 +137,7 @@ PlacedSeed placedAt(const VolumeGeometry& g, PlacedSeed::How how, std::vector<in
 std::optional<PlacedSeed> placeSeed(const GrowthDomain& domain, int64_t seed, const SeedPlacementOptions& options,
                                     SeedRefusal* refusal) {
   const VolumeGeometry& g = domain.hu->geometry;
-  const Index3 at = indexOf(g, seed);
+  const Index3 at = g.indexOf(seed);
   BoneRegions bone(domain, options.min_area_mm2);
   if (bone.isBone(seed)) return placedAt(g, PlacedSeed::How::OnBone, {seed}, at);
   if (auto snapped = brightestBoneNear(domain, bone, at, options.snap_mm))

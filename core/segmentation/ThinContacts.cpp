@@ -10,19 +10,6 @@
 namespace osteon::segmentation {
 namespace {
 
-struct Box {
-  Index3 lo, hi;  // inclusive
-};
-
-Box boundingBox(const VolumeGeometry& g, const std::vector<int64_t>& voxels) {
-  Box b{{INT64_MAX, INT64_MAX, INT64_MAX}, {-1, -1, -1}};
-  for (int64_t v : voxels) {
-    const Index3 p{v % g.size[0], (v / g.size[0]) % g.size[1], v / (g.size[0] * g.size[1])};
-    for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], p[a]), b.hi[a] = std::max(b.hi[a], p[a]);
-  }
-  return b;
-}
-
 // Every hole of every slice of `mask` across `axis` (what the box's border cannot
 // reach in that slice, 4-connected), set to 1 in `filled`.
 void fillHolesAcross(const Volume<uint8_t>& mask, int axis, Volume<uint8_t>& filled) {
@@ -47,7 +34,7 @@ void fillHolesAcross(const Volume<uint8_t>& mask, int axis, Volume<uint8_t>& fil
 template <class Visit>
 void forEachFaceNeighbour(const VolumeGeometry& g, int64_t v, Visit&& visit) {
   const int64_t nx = g.size[0], ny = g.size[1], nz = g.size[2];
-  const int64_t x = v % nx, y = (v / nx) % ny, z = v / (nx * ny);
+  const auto [x, y, z] = g.indexOf(v);
   if (x > 0) visit(v - 1);
   if (x + 1 < nx) visit(v + 1);
   if (y > 0) visit(v - nx);
@@ -62,7 +49,7 @@ std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& 
                                                           double depth_mm, double min_core_voxels) {
   if (group.empty()) return {};
   // Work in the group's box with a one-voxel margin, so that its outside is outside.
-  const Box box = boundingBox(g, group);
+  const IndexBox box = boundingBox(g, group);
   VolumeGeometry local = g;
   Index3 lo;
   for (int a = 0; a < 3; ++a) {
@@ -70,8 +57,8 @@ std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& 
     local.size[a] = box.hi[a] - box.lo[a] + 3;
   }
   auto localOffset = [&](int64_t v) {
-    const Index3 p{v % g.size[0] - lo[0], (v / g.size[0]) % g.size[1] - lo[1], v / (g.size[0] * g.size[1]) - lo[2]};
-    return local.offset(p[0], p[1], p[2]);
+    const Index3 p = g.indexOf(v);
+    return local.offset(p[0] - lo[0], p[1] - lo[1], p[2] - lo[2]);
   };
   Volume<uint8_t> mask(local, 0);
   for (int64_t v : group) mask.voxels[static_cast<size_t>(localOffset(v))] = 1;

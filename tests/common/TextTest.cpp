@@ -29,5 +29,11 @@ TEST(Text, TrimSplitAndCase) {
   EXPECT_FALSE(endsWith("nrrd", ".nrrd"));
 }
 
+TEST(Text, JoinPutsTheSeparatorBetweenParts) {
+  EXPECT_EQ(join({"a", "", "b"}, ", "), "a, , b");
+  EXPECT_EQ(join({"only"}, ","), "only");
+  EXPECT_EQ(join({}, ","), "");
+}
+
 }  // namespace
 }  // namespace osteon
