@@ -108,11 +108,7 @@ Status runSegment(RunContext& context, const SegmentOptions& options) {
   c.info("bones:");
   for (const segmentation::BoneSummary& b : result->bones) {
     c.info(describeBone(b));
-    if (!b.flags.empty()) {
-      std::string flags;
-      for (const std::string& f : b.flags) flags += (flags.empty() ? "" : ", ") + f;
-      c.info("      flags: " + flags);
-    }
+    if (!b.flags.empty()) c.info("      flags: " + join(b.flags, ", "));
   }
   c.info("wrote " + describeWrittenFile(options.output) + "; " + formatSeconds(total.seconds()) + " in all");
   return {};

@@ -34,13 +34,12 @@ class Rasterizer {
         texture_(splitMix64(seed)),
         coarse_(splitMix64(seed + 1)),
         gaps_(splitMix64(seed + 4)),
-        legs_(params.legs),
         params_(params) {}
 
   // With two legs the right knee lies at x < 0 and the left one, its mirror image,
   // at x > 0; each is sampled in its own knee's coordinates, the table in the room's.
   Sample at(const Vec3& room) const {
-    if (legs_ == 1) return atKnee(room, room);
+    if (params_.legs == 1) return atKnee(room, room);
     const double offset = KneeAnatomy::legOffsetMm();
     const bool left = room[0] > 0;
     const Vec3 knee{left ? offset - room[0] : room[0] + offset, room[1], room[2]};
@@ -53,7 +52,7 @@ class Rasterizer {
   Sample atKnee(const Vec3& p, const Vec3& room) const {
     Sample s;
     if (anatomy_.skinSdf(p) > 0) {
-      if (anatomy_.tableSdf(room, legs_) <= 0) {
+      if (anatomy_.tableSdf(room, params_.legs) <= 0) {
         s.tissue = Tissue::Table;
         s.hu = static_cast<float>(450 + 260 * (texture_.fractal(p, 2.0) - 0.5));
       }
@@ -113,7 +112,6 @@ class Rasterizer {
   const KneeAnatomy& anatomy_;
   const std::vector<Vec3>& specks_;
   ValueNoise texture_, coarse_, gaps_;
-  int legs_;
   const PhantomParams& params_;
 };
 
@@ -194,9 +192,8 @@ std::vector<BoneSeeds> deepestPoints(const LabelImage& labels, const LabelTable&
   for (const LabelInfo& info : names.labels) {
     BoneSeeds seeds{info.name, {}, info.color};
     if (const int64_t v = where[info.value]; v >= 0) {
-      const double i = static_cast<double>(v % g.size[0]), j = static_cast<double>((v / g.size[0]) % g.size[1]),
-                   k = static_cast<double>(v / (g.size[0] * g.size[1]));
-      seeds.points_lps_mm.push_back(g.indexToLps({i, j, k}));
+      const Index3 p = g.indexOf(v);
+      seeds.points_lps_mm.push_back(g.indexToLps({double(p[0]), double(p[1]), double(p[2])}));
     }
     out.push_back(std::move(seeds));
   }

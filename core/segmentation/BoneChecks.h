@@ -13,7 +13,7 @@ namespace osteon::segmentation {
 struct BoneChecks {
   double border_area_mm2 = 0;  // of the bone on the volume's faces: it may go on outside the scan
   int64_t leak_slice = -1;     // first slice whose area jumps (see checkBones), -1 = none
-  int max_hu = 0;              // brightest smoothed voxel in the bone and 2 mm around it
+  int max_hu = 0;              // brightest smoothed voxel in the bone's bounding box grown by 2 mm
   bool metal_nearby = false;   // max_hu at the top of the range (CheckLimits::metal_hu)
   struct Contact {
     uint8_t other = 0;

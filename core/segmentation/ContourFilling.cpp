@@ -37,11 +37,12 @@ void fillHolesBehindGaps(RegionId id, const std::vector<uint8_t>& mask, int64_t 
   std::vector<uint8_t> seen(mask.size(), 0);
   std::vector<int64_t> hole;
   std::vector<int> values;
+  // A pixel of a hole only the closing encloses, not yet looked at.
+  auto candidate = [&](int64_t p) {
+    return !closed[static_cast<size_t>(p)] && !outside[static_cast<size_t>(p)] && !seen[static_cast<size_t>(p)] &&
+           filled[static_cast<size_t>(p)] != id;
+  };
   for (int64_t start = 0; start < w * h; ++start) {
-    auto candidate = [&](int64_t p) {
-      return !closed[static_cast<size_t>(p)] && !outside[static_cast<size_t>(p)] && !seen[static_cast<size_t>(p)] &&
-             filled[static_cast<size_t>(p)] != id;
-    };
     if (!candidate(start)) continue;
     hole.assign(1, start);
     seen[static_cast<size_t>(start)] = 1;

@@ -33,19 +33,20 @@ std::optional<ScanThresholds> estimateThresholds(const CtVolume& smoothed, const
     ++total;
   }
   if (total == 0) return std::nullopt;
-  // The soft-tissue peak, on a histogram smoothed over ±5 HU.
-  auto smoothedCount = [&](int hu) {
-    int64_t sum = 0;
+  // The soft-tissue peak, on the histogram smoothed over ±5 HU.
+  std::vector<int64_t> smoothed_counts(histogram.size(), 0);
+  for (int hu = kLowest; hu <= kHighest; ++hu)
     for (int d = -5; d <= 5; ++d)
-      sum += histogram[static_cast<size_t>(std::clamp(hu + d, kLowest, kHighest) - kLowest)];
-    return sum;
-  };
+      smoothed_counts[static_cast<size_t>(hu - kLowest)] +=
+          histogram[static_cast<size_t>(std::clamp(hu + d, kLowest, kHighest) - kLowest)];
+  auto smoothedCount = [&](int hu) { return smoothed_counts[static_cast<size_t>(hu - kLowest)]; };
   int peak = kSoftLow;
   for (int hu = kSoftLow; hu <= kSoftHigh; ++hu)
     if (smoothedCount(hu) > smoothedCount(peak)) peak = hu;
-  if (smoothedCount(peak) == 0) return std::nullopt;
+  const int64_t peak_count = smoothedCount(peak);
+  if (peak_count == 0) return std::nullopt;
   int half = peak;
-  while (half < kHighest && smoothedCount(half) * 2 > smoothedCount(peak)) ++half;
+  while (half < kHighest && smoothedCount(half) * 2 > peak_count) ++half;
 
   ScanThresholds t;
   t.soft_tissue_hu = peak;

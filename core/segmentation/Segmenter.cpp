@@ -44,7 +44,6 @@ struct BoneInput {
   std::string name;
   std::optional<Rgb> color;
   std::vector<int64_t> seeds;  // voxel offsets
-  std::string refusal;         // why the last refused seed was refused
 };
 
 std::string formatMm(double mm) {
@@ -152,14 +151,13 @@ std::vector<BoneSummary> summarize(const LabelledVolume& labels) {
   return bones;
 }
 
-// Growth, splitting, filling and clean-up for bones given as seed voxels; bone n
-// grows as region id n + 1. With `rank_by_volume` the labels are renumbered by
-// decreasing volume and named bone-1, bone-2, …; empty bones are dropped.
-SegmentationResult labelBones(const PreparedCt& ct, const std::vector<BoneInput>& bones,
+// Growth (in `domain`), splitting, filling and clean-up for bones given as seed
+// voxels; bone n grows as region id n + 1. With `rank_by_volume` the labels are
+// renumbered by decreasing volume and named bone-1, bone-2, …; empty bones are dropped.
+SegmentationResult labelBones(const PreparedCt& ct, const GrowthDomain& domain, const std::vector<BoneInput>& bones,
                               const SegmentationParams& params, const ProgressFn& progress, bool rank_by_volume,
-                              SegmentationResult result, bool inside_body = true) {
+                              SegmentationResult result) {
   StageClock clock(result.timings);
-  const GrowthDomain domain = boneDomain(ct, params, inside_body);
   const VolumeGeometry& g = ct.smoothed.geometry;
 
   RegionVolume claim(g);
@@ -240,12 +238,10 @@ SegmentationResult labelBones(const PreparedCt& ct, const std::vector<BoneInput>
   for (size_t v = 0; v < filled.voxels.size(); ++v) labels.image.voxels[v] = value_of[filled.voxels[v]];
   result.bones = summarize(labels);
   const std::vector<BoneChecks> checks = checkBones(labels.image, ct.smoothed);
+  result.bone_hu = params.bone_hu;
+  result.cortical_hu = params.cortical_hu;
   const std::string thresholds = std::to_string(params.bone_hu.lower) + ".." + std::to_string(params.bone_hu.upper) +
-                                 " HU" +
-                                 (ct.thresholds && params.bone_hu.lower == ct.thresholds->bone_lower_hu &&
-                                          params.cortical_hu.lower == ct.thresholds->cortical_lower_hu
-                                      ? " (from the scan)"
-                                      : " (fixed)");
+                                 " HU" + (result.thresholds_from_scan ? " (from the scan)" : " (fixed)");
   for (size_t n = 0; n < order.size(); ++n) {
     BoneSummary& bone = result.bones[n];
     bone.seeds = static_cast<int64_t>(bones[order[n]].seeds.size());
@@ -253,9 +249,7 @@ SegmentationResult labelBones(const PreparedCt& ct, const std::vector<BoneInput>
     bone.flags = checks[bone.label].flags(labels.table);
     LabelTags& tags = labels.table.tags[bone.label];
     tags.emplace_back("Osteon.Thresholds", thresholds);
-    std::string joined;
-    for (const std::string& f : bone.flags) joined += (joined.empty() ? "" : ",") + f;
-    tags.emplace_back("Osteon.Flags", joined.empty() ? "none" : joined);
+    tags.emplace_back("Osteon.Flags", bone.flags.empty() ? "none" : join(bone.flags, ","));
   }
   clock.finish("labels and summary");
   return result;
@@ -319,23 +313,23 @@ namespace {
 
 // Where each bone's growth starts (SeedPlacement.h), or the error for the first
 // bone none of whose seeds is in or on bone. Notes and warnings go to `result`.
-Expected<std::vector<BoneInput>> placeBoneSeeds(const PreparedCt& ct, const std::vector<BoneSeeds>& bones,
-                                                const SegmentationParams& params, bool inside_body,
+Expected<std::vector<BoneInput>> placeBoneSeeds(const PreparedCt& ct, const GrowthDomain& domain,
+                                                const std::vector<BoneSeeds>& bones, const SegmentationParams& params,
                                                 SegmentationResult& result) {
   const VolumeGeometry& g = ct.smoothed.geometry;
-  const GrowthDomain domain = boneDomain(ct, params, inside_body);
   const SeedPlacementOptions placement = seedPlacementOptions(params);
   std::vector<BoneInput> inputs;
   for (const BoneSeeds& bone : bones) {
-    BoneInput input{bone.name, bone.color, {}, {}};
+    BoneInput input{bone.name, bone.color, {}};
+    std::string refusal_text;  // why the last refused seed was refused
     for (const Vec3& p : bone.points_lps_mm) {
       const Index3 voxel = nearestVoxel(g, p);
       const int64_t v = g.offset(voxel[0], voxel[1], voxel[2]);
       SeedRefusal refusal;
       const std::optional<PlacedSeed> placed = placeSeed(domain, v, placement, &refusal);
       if (!placed) {
-        input.refusal = describeRefusal(refusal, params, placement);
-        result.warnings.push_back("bone '" + bone.name + "': seed at " + formatPoint(p) + " ignored: " + input.refusal);
+        refusal_text = describeRefusal(refusal, params, placement);
+        result.warnings.push_back("bone '" + bone.name + "': seed at " + formatPoint(p) + " ignored: " + refusal_text);
         continue;
       }
       if (placed->how == PlacedSeed::How::InsideCortex)
@@ -348,21 +342,21 @@ Expected<std::vector<BoneInput>> placeBoneSeeds(const PreparedCt& ct, const std:
     if (input.seeds.empty()) {
       if (bone.points_lps_mm.size() == 1)
         return badInput("bone '" + bone.name + "': its seed at " + formatPoint(bone.points_lps_mm.front()) +
-                        " is not in or on a bone: " + input.refusal);
+                        " is not in or on a bone: " + refusal_text);
       return badInput("bone '" + bone.name + "': none of its " + std::to_string(bone.points_lps_mm.size()) +
-                      " seeds is in or on a bone; the last: " + input.refusal);
+                      " seeds is in or on a bone; the last: " + refusal_text);
     }
     inputs.push_back(std::move(input));
   }
   return inputs;
 }
 
-// The thresholds a run starts with: the scan's own with Scan, else the fixed ones.
-// (Growing from the scan's lower level while seeding on the fixed cortical range
-// fills the 134-slice CT's dim vertebral bodies, but also grows the contrast-filled
-// kidney and spleen from the excreted contrast in the collecting system.)
-SegmentationParams startingThresholds(const PreparedCt& ct, const SegmentationParams& given) {
-  return given.thresholds == ThresholdMode::Scan ? withScanThresholds(ct, given) : given;
+// The thresholds a run starts with: the scan's own with Scan, else the fixed
+// ones. Says in `result` which.
+SegmentationParams startingThresholds(const PreparedCt& ct, const SegmentationParams& given,
+                                      SegmentationResult& result) {
+  result.thresholds_from_scan = given.thresholds == ThresholdMode::Scan && ct.thresholds;
+  return result.thresholds_from_scan ? withScanThresholds(ct, given) : given;
 }
 
 std::string describeThresholds(const SegmentationParams& params) {
@@ -395,21 +389,22 @@ Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::v
       }
     }
   SegmentationResult attempt = result;
-  SegmentationParams params = startingThresholds(ct, given);
-  auto inputs = placeBoneSeeds(ct, bones, params, inside_body, attempt);
+  SegmentationParams params = startingThresholds(ct, given, attempt);
+  GrowthDomain domain = boneDomain(ct, params, inside_body);
+  auto inputs = placeBoneSeeds(ct, domain, bones, params, attempt);
   if (!inputs && given.thresholds == ThresholdMode::Automatic && ct.thresholds) {
     // Dim bone (low dose, thick slices, osteoporosis): the fixed thresholds miss it.
     const std::string why = inputs.error().message;
     params = withScanThresholds(ct, given);
     attempt = result;
+    attempt.thresholds_from_scan = true;
     attempt.notes.push_back("no bone at the fixed thresholds (" + why +
                             "); using the scan's own: " + ct.thresholds->describe());
-    inputs = placeBoneSeeds(ct, bones, params, inside_body, attempt);
+    domain = boneDomain(ct, params, inside_body);
+    inputs = placeBoneSeeds(ct, domain, bones, params, attempt);
   }
   if (!inputs) return inputs.error();
-  attempt.bone_hu = params.bone_hu;
-  attempt.cortical_hu = params.cortical_hu;
-  return labelBones(ct, *inputs, params, progress, false, std::move(attempt), inside_body);
+  return labelBones(ct, domain, *inputs, params, progress, false, std::move(attempt));
 }
 
 Expected<SegmentationResult> segmentAutomatically(const PreparedCt& ct, const SegmentationParams& given,
@@ -417,7 +412,7 @@ Expected<SegmentationResult> segmentAutomatically(const PreparedCt& ct, const Se
   if (Status s = validate(given); !s) return s.error();
   SegmentationResult result;
   result.timings = ct.timings;
-  SegmentationParams params = startingThresholds(ct, given);
+  SegmentationParams params = startingThresholds(ct, given, result);
   StageClock clock(result.timings);
   auto searchAndGroup = [&](const SegmentationParams& p) {
     Volume<uint8_t> kept_regions;
@@ -434,6 +429,7 @@ Expected<SegmentationResult> segmentAutomatically(const PreparedCt& ct, const Se
     result.notes.push_back("no bone at the fixed thresholds (" + describeThresholds(params) +
                            "); using the scan's own: " + ct.thresholds->describe());
     params = withScanThresholds(ct, given);
+    result.thresholds_from_scan = true;
     grouping = searchAndGroup(params);
   }
   if (grouping.bones.empty())
@@ -446,11 +442,9 @@ Expected<SegmentationResult> segmentAutomatically(const PreparedCt& ct, const Se
                               " candidate group(s) smaller than " + formatNumber(params.auto_min_bone_volume_ml) +
                               " mL (specks, vessels with contrast)");
   result.split_groups = grouping.split;
-  result.bone_hu = params.bone_hu;
-  result.cortical_hu = params.cortical_hu;
   std::vector<BoneInput> bones;
-  for (const SeedGroup& group : grouping.bones) bones.push_back({"", std::nullopt, group.markers, {}});
-  return labelBones(ct, bones, params, progress, true, std::move(result));
+  for (const SeedGroup& group : grouping.bones) bones.push_back({"", std::nullopt, group.markers});
+  return labelBones(ct, boneDomain(ct, params), bones, params, progress, true, std::move(result));
 }
 
 }  // namespace osteon::segmentation

@@ -55,6 +55,7 @@ struct SegmentationResult {
   int64_t touching_groups = 0;       // groups of bones whose seeds reached one region
   int64_t voxels_reassigned = 0;     // voxels the split moved to another bone
   HuRange bone_hu, cortical_hu;      // the thresholds used
+  bool thresholds_from_scan = false;  // whether they are the scan's own (ScanThresholds.h)
 };
 
 // The parameters with the scan's own thresholds in place, when it has them.
