@@ -69,6 +69,13 @@ Fixture makeFixture(const SegmentationParams& params, const phantom::PhantomPara
   return {std::move(*ph), std::move(*prepared)};
 }
 
+// A bone's Dice, recorded as the test property prefix + bone and printed.
+double recordDice(const std::string& prefix, const std::string& bone, double dice) {
+  ::testing::Test::RecordProperty(prefix + bone, std::to_string(dice));
+  std::printf("%s%s: Dice %.4f\n", prefix.c_str(), bone.c_str(), dice);
+  return dice;
+}
+
 // Every truth bone is found under its own name, at the Dice the issue asks for,
 // whole, and without taking voxels of the other bones.
 void expectSeededBonesMatchTruth(const phantom::KneePhantom& phantom, const SegmentationResult& result,
@@ -78,11 +85,10 @@ void expectSeededBonesMatchTruth(const phantom::KneePhantom& phantom, const Segm
   for (const LabelInfo& truth : phantom.truth.table.labels) {
     const LabelInfo* mine = out.table.findByName(truth.name);
     ASSERT_NE(mine, nullptr) << truth.name;
-    const double dice = test::dice(out.image, mine->value, phantom.truth.image, truth.value);
+    const double dice =
+        recordDice(property_prefix, truth.name, test::dice(out.image, mine->value, phantom.truth.image, truth.value));
     const bool big = truth.name.rfind("femur", 0) == 0 || truth.name.rfind("tibia", 0) == 0;
     EXPECT_GE(dice, big ? 0.97 : 0.95) << truth.name;
-    ::testing::Test::RecordProperty(property_prefix + truth.name, std::to_string(dice));
-    std::printf("%s%s: Dice %.4f\n", property_prefix.c_str(), truth.name.c_str(), dice);
     int64_t in_truth = 0, other_label = 0;
     for (size_t v = 0; v < out.image.voxels.size(); ++v) {
       if (phantom.truth.image.voxels[v] != truth.value) continue;
@@ -130,9 +136,7 @@ void expectAutomaticBonesMatchTruth(const phantom::KneePhantom& phantom, const S
       const double d = test::dice(out.image, mine.value, phantom.truth.image, truth.value);
       if (d > best) best = d, best_label = mine.value;
     }
-    EXPECT_GE(best, 0.95) << truth.name;
-    ::testing::Test::RecordProperty(property_prefix + truth.name, std::to_string(best));
-    std::printf("%s%s: Dice %.4f\n", property_prefix.c_str(), truth.name.c_str(), best);
+    EXPECT_GE(recordDice(property_prefix, truth.name, best), 0.95) << truth.name;
     EXPECT_EQ(std::count(matched.begin(), matched.end(), best_label), 0) << truth.name << " shares a label";
     matched.push_back(best_label);
     expectOnePieceWithoutCavities(out.image, best_label, truth.name);
@@ -218,9 +222,7 @@ TEST_P(PhantomVariants, InteriorSeedsStillFindEveryBone) {
     const LabelInfo* mine = out.table.findByName(truth.name);
     ASSERT_NE(mine, nullptr) << truth.name;
     const double d = test::dice(out.image, mine->value, f.phantom.truth.image, truth.value);
-    std::printf("%s %s: Dice %.4f\n", v.name, truth.name.c_str(), d);
-    RecordProperty(std::string(v.name) + "_dice_" + truth.name, std::to_string(d));
-    EXPECT_GE(d, v.min_dice) << v.name << " " << truth.name;
+    EXPECT_GE(recordDice(std::string(v.name) + "_dice_", truth.name, d), v.min_dice) << v.name << " " << truth.name;
   }
 }
 

@@ -108,28 +108,20 @@ void anonymiseDicomUids(const std::filesystem::path& path, UidTreatment treatmen
   reader.SetFileName(path.string().c_str());
   if (!reader.Read()) throw std::runtime_error("GDCM cannot read " + path.string());
   gdcm::File& file = reader.GetFile();
-  const gdcm::Tag uids[] = {{0x0020, 0x000d}, {0x0020, 0x000e}, {0x0008, 0x0018}, {0x0020, 0x0052}};
-  for (const gdcm::Tag& tag : uids) {
-    gdcm::DataSet& ds = file.GetDataSet();
+  auto anonymise = [treatment](gdcm::DataSet& ds, const gdcm::Tag& tag) {
     if (treatment == UidTreatment::Removed) {
       ds.Remove(tag);
-    } else {
-      gdcm::DataElement de(tag);
-      de.SetVR(gdcm::VR::UI);
-      de.SetByteValue("", 0);
-      ds.Replace(de);
+      return;
     }
-  }
-  gdcm::FileMetaInformation& meta = file.GetHeader();
-  const gdcm::Tag media_sop(0x0002, 0x0003);
-  if (treatment == UidTreatment::Removed) {
-    meta.Remove(media_sop);
-  } else {
-    gdcm::DataElement de(media_sop);
+    gdcm::DataElement de(tag);
     de.SetVR(gdcm::VR::UI);
     de.SetByteValue("", 0);
-    meta.Replace(de);
-  }
+    ds.Replace(de);
+  };
+  for (const gdcm::Tag& tag :
+       {gdcm::Tag(0x0020, 0x000d), gdcm::Tag(0x0020, 0x000e), gdcm::Tag(0x0008, 0x0018), gdcm::Tag(0x0020, 0x0052)})
+    anonymise(file.GetDataSet(), tag);
+  anonymise(file.GetHeader(), gdcm::Tag(0x0002, 0x0003));  // the meta header's copy of the SOP Instance UID
   gdcm::Writer writer;
   writer.SetFile(file);
   writer.SetFileName(path.string().c_str());
