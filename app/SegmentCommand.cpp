@@ -104,6 +104,8 @@ Status runSegment(RunContext& context, const SegmentOptions& options) {
   if (result->touching_groups > 0)
     c.info(std::to_string(result->touching_groups) + " group(s) of touching bones split, " +
            std::to_string(result->voxels_reassigned) + " voxels reassigned");
+  if (result->dim_edge_voxels > 0)
+    c.info(std::to_string(result->dim_edge_voxels) + " voxels below the bone threshold joined a bone at its dim edge");
   if (Status s = io::writeLabelVolume(result->labels, options.output); !s) return s;
   c.info("bones:");
   for (const segmentation::BoneSummary& b : result->bones) {

@@ -25,10 +25,15 @@ struct Box {
 
 // Holes that closing the id's pixels encloses and the contours did not: filled
 // into `filled` (box coordinates) when their median HU is above min_hole_hu,
-// with the closing's pixels around them (the gaps in the cortex).
+// with the closing's pixels around them (the gaps in the cortex). So are the
+// closing's other pixels above min_crease_hu that are the id's in the slices on
+// both sides (`beside`, full slices, null at the volume's ends): trabecular bone
+// in a crease of the cortex that opens onto the canal (the basivertebral
+// foramen) is enclosed by no contour but lies inside the bone in 3D, while a
+// vessel or soft tissue in a groove runs along the bone, outside it.
 void fillHolesBehindGaps(RegionId id, const std::vector<uint8_t>& mask, int64_t w, int64_t h, const int16_t* hu,
-                         int64_t width, int64_t x0, int64_t y0, const FillOptions& options,
-                         std::vector<RegionId>& filled) {
+                         const RegionId* const beside[2], int64_t width, int64_t x0, int64_t y0,
+                         const FillOptions& options, std::vector<RegionId>& filled) {
   std::vector<int> closed(mask.begin(), mask.end());
   greyClosing(closed, {w, h, 1}, {options.close_gaps_px, options.close_gaps_px, 0});
   std::vector<uint8_t> outside;
@@ -72,13 +77,21 @@ void fillHolesBehindGaps(RegionId id, const std::vector<uint8_t>& mask, int64_t 
         }
     }
   }
+  if (!beside[0] || !beside[1]) return;
+  for (int64_t p = 0; p < w * h; ++p) {
+    const size_t i = static_cast<size_t>(p);
+    const int64_t q = (y0 + p / w) * width + (x0 + p % w);
+    if (closed[i] && !mask[i] && beside[0][q] == id && beside[1][q] == id &&
+        static_cast<float>(hu[q]) > options.min_crease_hu)
+      filled[i] = id;
+  }
 }
 
 // Algorithm 3 for one id in one slice, within the id's bounding box plus a
 // margin (one pixel, so the interpolation sees the pixels around it, and the
 // gap closing's reach).
-void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const int16_t* hu, int64_t width,
-                   int64_t height, const FillOptions& options, RegionId* out) {
+void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const RegionId* const beside[2],
+                   const int16_t* hu, int64_t width, int64_t height, const FillOptions& options, RegionId* out) {
   const int64_t margin = 1 + options.close_gaps_px;
   const int64_t x0 = std::max<int64_t>(0, box.x0 - margin), y0 = std::max<int64_t>(0, box.y0 - margin);
   const int64_t x1 = std::min(width - 1, box.x1 + margin), y1 = std::min(height - 1, box.y1 + margin);
@@ -102,7 +115,7 @@ void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const int
     std::vector<uint8_t> mask(values.size());
     for (int64_t y = 0; y < h; ++y)
       for (int64_t x = 0; x < w; ++x) mask[static_cast<size_t>(y * w + x)] = claim[(y0 + y) * width + (x0 + x)] == id;
-    fillHolesBehindGaps(id, mask, w, h, hu, width, x0, y0, options, filled);
+    fillHolesBehindGaps(id, mask, w, h, hu, beside, width, x0, y0, options, filled);
   }
   for (int64_t y = 0; y < h; ++y)
     for (int64_t x = 0; x < w; ++x) {
@@ -186,8 +199,10 @@ RegionVolume fillExternalContours(const RegionVolume& regions, const CtVolume& s
           b = {std::min(b.x0, x), std::min(b.y0, y), std::max(b.x1, x), std::max(b.y1, y)};
         }
       }
+    const RegionId* const beside[2] = {k > 0 ? claim - slice_pixels : nullptr,
+                                       k + 1 < g.size[2] ? claim + slice_pixels : nullptr};
     for (const auto& [id, box] : boxes)
-      fillIdInSlice(id, box, claim, smoothed.voxels.data() + k * slice_pixels, width, height, options,
+      fillIdInSlice(id, box, claim, beside, smoothed.voxels.data() + k * slice_pixels, width, height, options,
                     out.voxels.data() + k * slice_pixels);
     const int64_t finished = ++done;
     if (finished % 8 == 0 || finished == g.size[2]) {

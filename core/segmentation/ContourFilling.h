@@ -33,6 +33,9 @@ struct FillOptions {
   // canal (cord and fluid, soft-tissue HU) inside an arch is not. 0 = off.
   int close_gaps_px = 0;
   float min_hole_hu = 0;
+  // And a pixel of a crease the closing covers, when the bone's in the slices on
+  // both sides, is filled above this (the scan's own bone level), HU.
+  float min_crease_hu = 0;
 };
 
 // Algorithm 3 on a whole volume: for every slice and every region id in it, the

@@ -50,6 +50,10 @@ struct SegmentationParams {
   // its median HU is above halfway between soft tissue and the scan's own bone
   // threshold (ContourFilling.h), mm; 0 = off.
   double fill_close_gaps_mm = 3.0;
+  // Dim cortex: a voxel below bone_hu touching a bone joins it when brighter than
+  // halfway between soft tissue and the brightest voxel within ±this, and above
+  // the same floor as the holes above (DimBoneEdges.h), mm; 0 = off.
+  double dim_edge_reach_mm = 3.0;
   // --auto: groups of seeds whose regions are smaller than this are dropped, mL.
   double auto_min_bone_volume_ml = 1.0;
   // --auto, bones that touch: a group is also looked at with its cortical range's

@@ -14,6 +14,7 @@
 #include "segmentation/BodyMask.h"
 #include "segmentation/BoneChecks.h"
 #include "segmentation/ContourFilling.h"
+#include "segmentation/DimBoneEdges.h"
 #include "segmentation/LabelCleanup.h"
 #include "segmentation/SeedGrouping.h"
 #include "segmentation/SeedPlacement.h"
@@ -181,17 +182,28 @@ SegmentationResult labelBones(const PreparedCt& ct, const GrowthDomain& domain, 
   report(progress, "splitting", 1.0);
   clock.finish("splitting touching bones");
 
-  FillOptions fill;
-  fill.method = params.contour_method;
-  fill.level = static_cast<float>(params.bone_hu.lower);
-  fill.close_gaps_px =
-      static_cast<int>(std::lround(params.fill_close_gaps_mm / std::min(g.spacing_mm[0], g.spacing_mm[1])));
   // Halfway between soft tissue and the scan's own bone threshold (else muscle's
   // typical 40 HU and the threshold in use): trabecular bone lies above, the
   // canal's cord and fluid below, whatever the fixed threshold.
   const double soft_tissue = ct.thresholds ? ct.thresholds->soft_tissue_hu : 40.0;
   const double bone_level = ct.thresholds ? ct.thresholds->bone_lower_hu : params.bone_hu.lower;
-  fill.min_hole_hu = static_cast<float>(0.5 * (soft_tissue + bone_level));
+  const double trabecular_floor = 0.5 * (soft_tissue + bone_level);
+  // The dim edge stops at the scan's own bone level: whatever the threshold in
+  // use, what the scan's histogram calls soft tissue (costal cartilage at 3 mm,
+  // organs with contrast) does not join a bone through it.
+  if (params.dim_edge_reach_mm > 0) {
+    result.dim_edge_voxels = growDimBoneEdges(domain, claim, {soft_tissue, bone_level, params.dim_edge_reach_mm});
+    report(progress, "dim edges", 1.0);
+    clock.finish("dim bone edges");
+  }
+
+  FillOptions fill;
+  fill.method = params.contour_method;
+  fill.level = static_cast<float>(params.bone_hu.lower);
+  fill.close_gaps_px =
+      static_cast<int>(std::lround(params.fill_close_gaps_mm / std::min(g.spacing_mm[0], g.spacing_mm[1])));
+  fill.min_hole_hu = static_cast<float>(trabecular_floor);
+  fill.min_crease_hu = static_cast<float>(bone_level);
   RegionVolume filled = fillExternalContours(claim, ct.smoothed, fill, progress);
   claim = RegionVolume();
   clock.finish("contours and filling");

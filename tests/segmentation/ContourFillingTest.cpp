@@ -89,6 +89,29 @@ TEST(FillBrokenCortex, ARingWithGapsIsFilledTheCanalInsideAnArchIsNot) {
   }
 }
 
+// A bone (claimed, 600 HU) in three slices. In the middle slice two creases
+// run from its centre out through the cortex, 2 pixels wide, unclaimed: one of
+// trabecular bone (260 HU) that is bone in the slices on both sides (a crease
+// that opens onto the canal), one a vessel (350 HU) running through all three
+// slices (a groove).
+TEST(FillBrokenCortex, ACreaseInsideTheBoneIsFilledAGrooveAlongItIsNot) {
+  auto crease = [](int64_t i, int64_t j) { return (i == 14 || i == 15) && j >= 15; };
+  auto groove = [](int64_t i, int64_t j) { return (j == 14 || j == 15) && i >= 16; };
+  const CtVolume ct = makeCt({30, 30, 3}, [&](int64_t i, int64_t j, int64_t k) {
+    if (distance2d(i, j, 15, 15) > 8) return -50;
+    if (groove(i, j)) return 350;
+    return k == 1 && crease(i, j) ? 260 : 600;
+  });
+  const RegionVolume regions = thresholded(ct, 1);
+  FillOptions options{ContourMethod::MarchingSquares, 500};
+  options.close_gaps_px = 2;
+  options.min_hole_hu = 150;
+  options.min_crease_hu = 200;
+  const RegionVolume filled = fillExternalContours(regions, ct, options);
+  for (int64_t j = 16; j <= 22; ++j) EXPECT_EQ(filled.at(14, j, 1), 1) << "the crease at " << j;
+  for (int64_t i = 17; i <= 22; ++i) EXPECT_EQ(filled.at(i, 14, 1), 0) << "the groove at " << i;
+}
+
 TEST(FillPolygon, FillsPixelCentresInside) {
   Contour square;
   square.points = {{0.5, 0.5}, {3.5, 0.5}, {3.5, 2.5}, {0.5, 2.5}};

@@ -1,0 +1,32 @@
+#pragma once
+// Stage 5b: a bone's dim edge. Where the cortex is dim (3 mm partial volume, low
+// dose, osteoporosis), a fixed threshold cuts the bone short: a vertebral body
+// whose rim reads 300–500 HU keeps only its arch. Each voxel below the bone
+// threshold is judged against its own neighbourhood, as a local adaptive
+// threshold does (Kang, Engelke, Kalender, IEEE TMI 22(5), 2003): it is on the
+// bone's side of the edge when it is brighter than halfway between soft tissue
+// and the brightest voxel within reach. Voxels so judged join the bone they
+// touch. Soft tissue beside bright cortex (a contrast vessel, cartilage, muscle)
+// is below its own half-maximum, so growth does not cross into it.
+
+#include <cstdint>
+
+#include "segmentation/SeedPropagation.h"
+
+namespace osteon::segmentation {
+
+struct DimEdgeOptions {
+  double soft_tissue_hu = 40;  // the body's soft-tissue level
+  double floor_hu = 270;       // never below this: fat, fluid and the canal stay out
+  double reach_mm = 3;         // the neighbourhood's half-width along every axis (at least one voxel)
+};
+
+// Grows every region of `claim` into the unclaimed voxels of the domain (the body
+// mask) at or above floor_hu that are either in domain.range (bright islands the
+// threshold growth could not reach) or at least halfway between soft tissue and
+// their neighbourhood's maximum; face-connected, breadth first from all regions
+// at once, so a voxel goes to the region that reaches it first. Returns the
+// voxels added.
+int64_t growDimBoneEdges(const GrowthDomain& domain, RegionVolume& claim, const DimEdgeOptions& options);
+
+}  // namespace osteon::segmentation

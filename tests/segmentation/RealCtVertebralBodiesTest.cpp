@@ -1,0 +1,162 @@
+// The shared 134-slice abdominal CT (../shared/data/ct-abdomen-pancreas-512x512x134,
+// CC BY 4.0; see its LICENSE and CITATION), --auto with default parameters: the
+// lumbar vertebral bodies are filled although their cortical rings read below
+// the 500 HU threshold, and the aorta beside them stays out.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include "common/DistanceTransform.h"
+#include "io/VolumeIO.h"
+#include "segmentation/Segmenter.h"
+#include "support/SharedData.h"
+#include "support/VolumeChecks.h"
+
+namespace osteon::segmentation {
+namespace {
+
+// Bone for this measurement: smoothed HU at or above 200 (the bodies' trabecular
+// bone reads 250–300 in this scan), connected to a label; each such voxel is
+// given to the label that reaches it first.
+constexpr int kBoneHu = 200;
+// A vertebral body: what an opening with a disc of this radius keeps of its
+// vertebra in a slice (the pedicles, laminae and processes are narrower), mm.
+constexpr double kBodyRadiusMm = 8.0;
+
+std::vector<uint8_t> boneOwners(const LabelImage& labels, const CtVolume& hu) {
+  const VolumeGeometry& g = labels.geometry;
+  std::vector<uint8_t> owner = labels.voxels;
+  std::vector<int64_t> front;
+  for (size_t v = 0; v < owner.size(); ++v)
+    if (owner[v] != 0) front.push_back(static_cast<int64_t>(v));
+  const int64_t w = g.size[0], h = g.size[1], slice = w * h;
+  for (size_t n = 0; n < front.size(); ++n) {
+    const int64_t v = front[n], x = v % w, y = (v / w) % h, z = v / slice;
+    const int64_t next[6] = {x > 0 ? v - 1 : -1,     x + 1 < w ? v + 1 : -1, y > 0 ? v - w : -1,
+                             y + 1 < h ? v + w : -1, z > 0 ? v - slice : -1, z + 1 < g.size[2] ? v + slice : -1};
+    for (int64_t q : next) {
+      if (q < 0 || owner[static_cast<size_t>(q)] != 0 || hu.voxels[static_cast<size_t>(q)] < kBoneHu) continue;
+      owner[static_cast<size_t>(q)] = owner[static_cast<size_t>(v)];
+      front.push_back(q);
+    }
+  }
+  return owner;
+}
+
+// The largest 4-connected piece of `mask` (w × h).
+std::vector<uint8_t> largestPiece(const std::vector<uint8_t>& mask, int64_t w, int64_t h) {
+  VolumeGeometry slice;
+  slice.size = {w, h, 1};
+  int32_t count = 0;
+  const std::vector<int32_t> piece = test::labelComponents(slice, std::vector<bool>(mask.begin(), mask.end()), count);
+  std::vector<int64_t> size(static_cast<size_t>(count) + 1, 0);
+  for (int32_t p : piece) ++size[static_cast<size_t>(p)];
+  size[0] = 0;
+  const int32_t largest = static_cast<int32_t>(std::max_element(size.begin(), size.end()) - size.begin());
+  std::vector<uint8_t> out(mask.size(), 0);
+  for (size_t p = 0; p < out.size(); ++p) out[p] = largest != 0 && piece[p] == largest;
+  return out;
+}
+
+struct BodyFill {
+  int64_t body = 0;    // voxels of the vertebral body, one voxel in from its outline
+  int64_t filled = 0;  // of them, labelled with the vertebra's label
+};
+
+// Per slice: the label's bone, opened with a disc of kBodyRadiusMm (its largest
+// piece), less its outline's voxels (partial volume).
+BodyFill measureBody(const LabelImage& labels, const std::vector<uint8_t>& owner, uint8_t label) {
+  const VolumeGeometry& g = labels.geometry;
+  const int64_t w = g.size[0], h = g.size[1];
+  const double r2 = kBodyRadiusMm * kBodyRadiusMm;
+  BodyFill fill;
+  for (int64_t k = 0; k < g.size[2]; ++k) {
+    std::vector<uint8_t> cell(static_cast<size_t>(w * h));
+    bool any = false;
+    for (int64_t p = 0; p < w * h; ++p) {
+      cell[static_cast<size_t>(p)] = owner[static_cast<size_t>(k * w * h + p)] == label;
+      any |= cell[static_cast<size_t>(p)] != 0;
+    }
+    if (!any) continue;
+    const std::vector<float> depth = squaredDistanceInSlice(cell.data(), w, h, g.spacing_mm[0], g.spacing_mm[1]);
+    std::vector<uint8_t> core(cell.size());
+    for (size_t p = 0; p < core.size(); ++p) core[p] = depth[p] >= r2;
+    const std::vector<uint8_t> big = largestPiece(core, w, h);
+    std::vector<uint8_t> away(cell.size());
+    for (size_t p = 0; p < away.size(); ++p) away[p] = !big[p];
+    const std::vector<float> to_core = squaredDistanceInSlice(away.data(), w, h, g.spacing_mm[0], g.spacing_mm[1]);
+    std::vector<uint8_t> body(cell.size());
+    for (size_t p = 0; p < body.size(); ++p) body[p] = cell[p] && to_core[p] < r2;
+    for (int64_t y = 1; y + 1 < h; ++y)
+      for (int64_t x = 1; x + 1 < w; ++x) {
+        const size_t p = static_cast<size_t>(y * w + x);
+        if (!body[p] || !body[p - 1] || !body[p + 1] || !body[p - static_cast<size_t>(w)] ||
+            !body[p + static_cast<size_t>(w)])
+          continue;
+        ++fill.body;
+        fill.filled += labels.voxels[static_cast<size_t>(k * w * h) + p] == label;
+      }
+  }
+  return fill;
+}
+
+TEST(RealCtVertebralBodies, AutomaticBonesFillTheLumbarBodiesAndLeaveTheAortaOut) {
+  OSTEON_REQUIRE_REAL_CT(folder);
+  auto ct = io::readCtVolume(folder);
+  ASSERT_TRUE(ct.ok()) << ct.error().message;
+  const SegmentationParams params;  // the defaults
+  auto prepared = prepareCt(ct->volume, params);
+  ASSERT_TRUE(prepared.ok());
+  auto result = segmentAutomatically(*prepared, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  const LabelImage& labels = result->labels.image;
+  const VolumeGeometry& g = labels.geometry;
+
+  // The lumbar vertebrae: labels centred within 27 mm of the spine's axis (x = 6 mm
+  // in this scan) between z = 165 and 330 mm (L5 to L1, read off its sagittal view).
+  std::map<uint8_t, Vec3> sum;
+  std::map<uint8_t, int64_t> count;
+  for (size_t v = 0; v < labels.voxels.size(); ++v) {
+    const uint8_t l = labels.voxels[v];
+    if (l == 0) continue;
+    const Index3 i = g.indexOf(static_cast<int64_t>(v));
+    sum[l] = sum[l] + g.indexToLps({static_cast<double>(i[0]), static_cast<double>(i[1]), static_cast<double>(i[2])});
+    ++count[l];
+  }
+  const std::vector<uint8_t> owner = boneOwners(labels, prepared->smoothed);
+  int lumbar = 0;
+  double lowest = 1;
+  for (const auto& [label, total] : sum) {
+    const Vec3 centre = (1.0 / static_cast<double>(count[label])) * total;
+    if (std::abs(centre[0] - 6) > 27 || centre[2] < 165 || centre[2] > 330) continue;
+    ++lumbar;
+    const BodyFill fill = measureBody(labels, owner, label);
+    ASSERT_GT(fill.body, 1000) << "label " << int(label);
+    const double fraction = static_cast<double>(fill.filled) / static_cast<double>(fill.body);
+    std::printf("vertebra at z = %.0f mm (label %d): body %.3f filled\n", centre[2], label, fraction);
+    RecordProperty("body_filled_z" + std::to_string(static_cast<int>(centre[2])), std::to_string(fraction));
+    lowest = std::min(lowest, fraction);
+  }
+  EXPECT_EQ(lumbar, 5) << "L1 to L5, each a label of its own";
+  EXPECT_GE(lowest, 0.93);  // goal 0.95 (README: the real CT)
+
+  // The abdominal aorta (contrast, 150–195 HU, 13–21 mm wide) in front of the spine:
+  // its centre, read off the CT every 4th slice from z = 218 to 302 mm.
+  const Vec3 aorta[] = {{12.5, 78.0, 217.9}, {13.9, 79.7, 229.9}, {16.0, 82.3, 241.9}, {17.6, 86.2, 253.9},
+                        {19.9, 90.4, 265.9}, {22.0, 94.3, 277.9}, {23.7, 92.3, 289.9}, {24.5, 98.7, 301.9}};
+  for (const Vec3& centre : aorta) {
+    const Index3 c = nearestVoxel(g, centre);
+    int64_t labelled = 0;
+    for (int64_t j = c[1] - 8; j <= c[1] + 8; ++j)
+      for (int64_t i = c[0] - 8; i <= c[0] + 8; ++i) {
+        const Vec3 p = g.indexToLps({static_cast<double>(i), static_cast<double>(j), static_cast<double>(c[2])});
+        if (std::hypot(p[0] - centre[0], p[1] - centre[1]) <= 6.0) labelled += labels.at(i, j, c[2]) != 0;
+      }
+    EXPECT_EQ(labelled, 0) << "the aorta at z = " << centre[2] << " mm";
+  }
+}
+
+}  // namespace
+}  // namespace osteon::segmentation
