@@ -65,6 +65,9 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
   r.add("segmentation.dim_edge_reach_mm", &sg.dim_edge_reach_mm, 0.0, 30.0,
         "dim cortex: a voxel below the bone threshold next to a bone joins it when brighter than halfway between "
         "soft tissue and the brightest voxel within this reach, mm; 0 = off");
+  r.add("segmentation.scan_bone_reach_mm", &sg.scan_bone_reach_mm, 0.0, 200.0,
+        "at the scan's own thresholds, bones grow only this near the scan's bright bone (cartilage and organs with "
+        "contrast stay out), mm; 0 = anywhere");
   r.add("segmentation.contour_method", &p.contour_method, {"marching_squares", "edge_tracking"},
         "how closed contours are extracted");
   r.add("segmentation.auto_min_bone_volume_ml", &sg.auto_min_bone_volume_ml, 0.0, 10000.0,

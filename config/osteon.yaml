@@ -40,6 +40,7 @@ segmentation:
   contour_method: marching_squares   # or edge_tracking
   fill_close_gaps_mm: 3.0        # broken cortex: gaps up to twice this closed before filling (not the canal)
   dim_edge_reach_mm: 3.0         # dim cortex: voxels brighter than half the local maximum within this join their bone
+  scan_bone_reach_mm: 15.0       # at the scan's own thresholds, bone only this near the scan's bright bone (not cartilage)
   auto_min_bone_volume_ml: 1.0   # automatic seeds: smaller groups are not bones
   auto_split_step_hu: 100        # touching bones: raise the cortical threshold in these steps...
   auto_split_max_hu: 1000        # ...up to here, until a group falls apart into bones

@@ -54,6 +54,9 @@ struct SegmentationParams {
   // halfway between soft tissue and the brightest voxel within ±this, and above
   // the same floor as the holes above (DimBoneEdges.h), mm; 0 = off.
   double dim_edge_reach_mm = 3.0;
+  // At the scan's own thresholds bones grow only within this distance of a voxel
+  // at the scan's bright-bone level (NearBrightBone.h), mm; 0 = anywhere.
+  double scan_bone_reach_mm = 15.0;
   // --auto: groups of seeds whose regions are smaller than this are dropped, mL.
   double auto_min_bone_volume_ml = 1.0;
   // --auto, bones that touch: a group is also looked at with its cortical range's

@@ -16,6 +16,7 @@
 #include "segmentation/ContourFilling.h"
 #include "segmentation/DimBoneEdges.h"
 #include "segmentation/LabelCleanup.h"
+#include "segmentation/NearBrightBone.h"
 #include "segmentation/SeedGrouping.h"
 #include "segmentation/SeedPlacement.h"
 #include "segmentation/SeedPropagation.h"
@@ -82,11 +83,18 @@ std::string formatPoint(const Vec3& p) {
 }
 
 // With `inside_body` false, growth ignores the body mask: a user's seed outside
-// it (a limb the mask missed) is grown rather than dropped.
-GrowthDomain boneDomain(const PreparedCt& ct, const SegmentationParams& params, bool inside_body = true) {
+// it (a limb the mask missed) is grown rather than dropped. At the scan's own
+// thresholds growth also stays near the scan's bright bone; that mask is kept in
+// `near_bright`, which must outlive the domain.
+GrowthDomain boneDomain(const PreparedCt& ct, const SegmentationParams& params, bool inside_body,
+                        bool scan_thresholds, Volume<uint8_t>& near_bright) {
   GrowthDomain d;
   d.hu = &ct.smoothed;
   d.allowed = ct.body && inside_body ? &*ct.body : nullptr;
+  if (scan_thresholds && ct.thresholds && params.scan_bone_reach_mm > 0) {
+    near_bright = nearBrightBone(ct.smoothed, ct.thresholds->bright_bone_hu, params.scan_bone_reach_mm, d.allowed);
+    d.allowed = &near_bright;
+  }
   d.range = params.bone_hu;
   d.window = params.propagation_window;
   return d;
@@ -402,7 +410,8 @@ Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::v
     }
   SegmentationResult attempt = result;
   SegmentationParams params = startingThresholds(ct, given, attempt);
-  GrowthDomain domain = boneDomain(ct, params, inside_body);
+  Volume<uint8_t> near_bright;
+  GrowthDomain domain = boneDomain(ct, params, inside_body, attempt.thresholds_from_scan, near_bright);
   auto inputs = placeBoneSeeds(ct, domain, bones, params, attempt);
   if (!inputs && given.thresholds == ThresholdMode::Automatic && ct.thresholds) {
     // Dim bone (low dose, thick slices, osteoporosis): the fixed thresholds miss it.
@@ -412,7 +421,7 @@ Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::v
     attempt.thresholds_from_scan = true;
     attempt.notes.push_back("no bone at the fixed thresholds (" + why +
                             "); using the scan's own: " + ct.thresholds->describe());
-    domain = boneDomain(ct, params, inside_body);
+    domain = boneDomain(ct, params, inside_body, true, near_bright);
     inputs = placeBoneSeeds(ct, domain, bones, params, attempt);
   }
   if (!inputs) return inputs.error();
@@ -456,7 +465,9 @@ Expected<SegmentationResult> segmentAutomatically(const PreparedCt& ct, const Se
   result.split_groups = grouping.split;
   std::vector<BoneInput> bones;
   for (const SeedGroup& group : grouping.bones) bones.push_back({"", std::nullopt, group.markers});
-  return labelBones(ct, boneDomain(ct, params), bones, params, progress, true, std::move(result));
+  Volume<uint8_t> near_bright;
+  const GrowthDomain domain = boneDomain(ct, params, true, result.thresholds_from_scan, near_bright);
+  return labelBones(ct, domain, bones, params, progress, true, std::move(result));
 }
 
 }  // namespace osteon::segmentation

@@ -114,7 +114,7 @@ TEST(ReferenceCtSegmentation, InteriorSeedsFindTheDimVertebraeAndTheRibs) {
   const double wrong = fractionInNonBone(r, result.labels.image);
   std::printf("labelled voxels in non-bone structures: %.2f %%\n", 100 * wrong);
   RecordProperty("non_bone_percent", std::to_string(100 * wrong));
-  EXPECT_LT(wrong, 0.05);
+  EXPECT_LT(wrong, 0.02) << "costal cartilage grows from the rib ends unless bone stays near bright bone";
 }
 
 TEST(ReferenceCtSegmentation, AutomaticSeedsGiveTheThreeVertebraeLabelsOfTheirOwn) {
