@@ -86,8 +86,8 @@ std::string formatPoint(const Vec3& p) {
 // it (a limb the mask missed) is grown rather than dropped. At the scan's own
 // thresholds growth also stays near the scan's bright bone; that mask is kept in
 // `near_bright`, which must outlive the domain.
-GrowthDomain boneDomain(const PreparedCt& ct, const SegmentationParams& params, bool inside_body,
-                        bool scan_thresholds, Volume<uint8_t>& near_bright) {
+GrowthDomain boneDomain(const PreparedCt& ct, const SegmentationParams& params, bool inside_body, bool scan_thresholds,
+                        Volume<uint8_t>& near_bright) {
   GrowthDomain d;
   d.hu = &ct.smoothed;
   d.allowed = ct.body && inside_body ? &*ct.body : nullptr;
