@@ -19,6 +19,9 @@ bool boxContains(const Contour& outer, const Contour& inner) {
          outer.max.y >= inner.max.y;
 }
 
+// A pixel of the box around one bone: unclaimed, the bone's, or another bone's.
+constexpr uint8_t kFree = 0, kMine = 1, kOther = 2;
+
 struct Box {
   int64_t x0, y0, x1, y1;  // inclusive
 };
@@ -34,29 +37,44 @@ struct Box {
 void fillHolesBehindGaps(RegionId id, const std::vector<uint8_t>& mask, int64_t w, int64_t h, const int16_t* hu,
                          const RegionId* const beside[2], int64_t width, int64_t x0, int64_t y0,
                          const FillOptions& options, std::vector<RegionId>& filled) {
-  std::vector<int> closed(mask.begin(), mask.end());
+  std::vector<int> closed(mask.size());
+  for (size_t p = 0; p < mask.size(); ++p) closed[p] = mask[p] == kMine;
   greyClosing(closed, {w, h, 1}, {options.close_gaps_px, options.close_gaps_px, 0});
+  // Another bone's pixels wall a hole in too: a neighbour's fragment in the rim
+  // (partial volume at 3 mm) does not open the body to the outside.
   std::vector<uint8_t> outside;
   markOutside(
-      w, h, [&](int64_t p) { return closed[static_cast<size_t>(p)] != 0; }, outside);
+      w, h, [&](int64_t p) { return closed[static_cast<size_t>(p)] != 0 || mask[static_cast<size_t>(p)] == kOther; },
+      outside);
   std::vector<uint8_t> seen(mask.size(), 0);
   std::vector<int64_t> hole;
   std::vector<int> values;
   // A pixel of a hole only the closing encloses, not yet looked at.
   auto candidate = [&](int64_t p) {
     return !closed[static_cast<size_t>(p)] && !outside[static_cast<size_t>(p)] && !seen[static_cast<size_t>(p)] &&
-           filled[static_cast<size_t>(p)] != id;
+           mask[static_cast<size_t>(p)] != kOther && filled[static_cast<size_t>(p)] != id;
   };
   for (int64_t start = 0; start < w * h; ++start) {
     if (!candidate(start)) continue;
     hole.assign(1, start);
     seen[static_cast<size_t>(start)] = 1;
+    int64_t walled_by_me = 0, walled_by_others = 0;
     for (size_t n = 0; n < hole.size(); ++n) {
       const int64_t p = hole[n], x = p % w, y = p / w;
       const int64_t next[4] = {x > 0 ? p - 1 : -1, x + 1 < w ? p + 1 : -1, y > 0 ? p - w : -1, y + 1 < h ? p + w : -1};
-      for (int64_t q : next)
-        if (q >= 0 && candidate(q)) seen[static_cast<size_t>(q)] = 1, hole.push_back(q);
+      for (int64_t q : next) {
+        if (q < 0) continue;
+        if (candidate(q)) {
+          seen[static_cast<size_t>(q)] = 1, hole.push_back(q);
+        } else if (mask[static_cast<size_t>(q)] == kOther) {
+          ++walled_by_others;
+        } else if (closed[static_cast<size_t>(q)]) {
+          ++walled_by_me;
+        }
+      }
     }
+    // A hole walled mostly by another bone is that bone's to fill.
+    if (walled_by_others > walled_by_me) continue;
     values.clear();
     for (int64_t p : hole) values.push_back(hu[(y0 + p / w) * width + (x0 + p % w)]);
     std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
@@ -81,7 +99,7 @@ void fillHolesBehindGaps(RegionId id, const std::vector<uint8_t>& mask, int64_t 
   for (int64_t p = 0; p < w * h; ++p) {
     const size_t i = static_cast<size_t>(p);
     const int64_t q = (y0 + p / w) * width + (x0 + p % w);
-    if (closed[i] && !mask[i] && beside[0][q] == id && beside[1][q] == id &&
+    if (closed[i] && mask[i] == kFree && beside[0][q] == id && beside[1][q] == id &&
         static_cast<float>(hu[q]) > options.min_crease_hu)
       filled[i] = id;
   }
@@ -114,7 +132,10 @@ void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const Reg
   if (options.close_gaps_px > 0) {
     std::vector<uint8_t> mask(values.size());
     for (int64_t y = 0; y < h; ++y)
-      for (int64_t x = 0; x < w; ++x) mask[static_cast<size_t>(y * w + x)] = claim[(y0 + y) * width + (x0 + x)] == id;
+      for (int64_t x = 0; x < w; ++x) {
+        const RegionId c = claim[(y0 + y) * width + (x0 + x)];
+        mask[static_cast<size_t>(y * w + x)] = c == id ? kMine : c != 0 ? kOther : kFree;
+      }
     fillHolesBehindGaps(id, mask, w, h, hu, beside, width, x0, y0, options, filled);
   }
   for (int64_t y = 0; y < h; ++y)

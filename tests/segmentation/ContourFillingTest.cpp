@@ -112,6 +112,29 @@ TEST(FillBrokenCortex, ACreaseInsideTheBoneIsFilledAGrooveAlongItIsNot) {
   for (int64_t i = 17; i <= 22; ++i) EXPECT_EQ(filled.at(i, 14, 1), 0) << "the groove at " << i;
 }
 
+// A vertebral body at 3 mm: a rim (bone 2, 600 HU) round a trabecular interior
+// (300 HU), with a 7-pixel stretch of the rim taken by the neighbour across the
+// disc (bone 1): too wide for the closing, but another bone's pixels wall the
+// body in too, and the body goes to the bone whose rim walls it.
+TEST(FillBrokenCortex, ARimPartlyTakenByANeighbourStillEnclosesItsBody) {
+  const CtVolume ct = makeCt({30, 30, 1}, [](int64_t i, int64_t j, int64_t) {
+    const double r = distance2d(i, j, 15, 15);
+    return r >= 5 && r <= 8 ? 600 : r < 5 ? 300 : -50;
+  });
+  RegionVolume regions = thresholded(ct, 2);
+  for (int64_t j = 0; j < 30; ++j)
+    for (int64_t i = 12; i <= 18; ++i)
+      if (j < 15 && regions.at(i, j, 0) == 2) regions.at(i, j, 0) = 1;
+  FillOptions options{ContourMethod::MarchingSquares, 500};
+  options.close_gaps_px = 2;
+  options.min_hole_hu = 150;
+  const RegionVolume filled = fillExternalContours(regions, ct, options);
+  EXPECT_EQ(filled.at(15, 15, 0), 2) << "the body's centre";
+  EXPECT_EQ(filled.at(13, 16, 0), 2);
+  EXPECT_EQ(filled.at(15, 8, 0), 1) << "the neighbour keeps its pixels";
+  EXPECT_EQ(filled.at(2, 2, 0), 0);
+}
+
 TEST(FillPolygon, FillsPixelCentresInside) {
   Contour square;
   square.points = {{0.5, 0.5}, {3.5, 0.5}, {3.5, 2.5}, {0.5, 2.5}};

@@ -96,7 +96,7 @@ TEST(ReferenceCtSegmentation, InteriorSeedsFindTheDimVertebraeAndTheRibs) {
     const double d = dice(result.labels.image, mine->value, r.labels, r.value.at(name));
     std::printf("%s: Dice %.3f\n", name, d);
     RecordProperty(std::string("dice_") + name, std::to_string(d));
-    EXPECT_GE(d, 0.70) << name;
+    EXPECT_GE(d, 0.80) << name;
   }
   double rib_sum = 0;
   int ribs = 0;
