@@ -38,6 +38,12 @@ struct FillOptions {
   float min_crease_hu = 0;
 };
 
+// After Algorithm 3: every unfilled voxel above min_hu that a bone encloses both in
+// its coronal and in its sagittal slice joins it (a cortex broken in an axial
+// slice is usually whole across the other two axes; a pocket in the bone's
+// surface is enclosed in one of them at most). Returns the voxels added.
+int64_t fillAcrossOtherAxes(RegionVolume& filled, const CtVolume& smoothed, float min_hu);
+
 // Algorithm 3 on a whole volume: for every slice and every region id in it, the
 // id's pixels' contours (the smoothed HU where the pixel carries the id, below the
 // level elsewhere) are classified and the external ones filled into the result.

@@ -213,6 +213,7 @@ SegmentationResult labelBones(const PreparedCt& ct, const GrowthDomain& domain, 
   fill.min_hole_hu = static_cast<float>(trabecular_floor);
   fill.min_crease_hu = static_cast<float>(bone_level);
   RegionVolume filled = fillExternalContours(claim, ct.smoothed, fill, progress);
+  if (params.fill_close_gaps_mm > 0) fillAcrossOtherAxes(filled, ct.smoothed, fill.min_hole_hu);
   claim = RegionVolume();
   clock.finish("contours and filling");
 

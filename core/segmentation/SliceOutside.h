@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/Volume.h"
+
 namespace osteon::segmentation {
 
 // Sets outside[p] = 1 for every pixel of a width × height slice reached from its
@@ -26,6 +28,26 @@ void markOutside(int64_t width, int64_t height, Blocked&& blocked, std::vector<u
     if (x + 1 < width) visit(p + 1);
     if (y > 0) visit(p - width);
     if (y + 1 < height) visit(p + width);
+  }
+}
+
+// Every hole of every slice of `mask` across `axis` (what the slice's border
+// cannot reach, 4-connected), set to 1 in `filled`.
+inline void fillHolesAcross(const Volume<uint8_t>& mask, int axis, Volume<uint8_t>& filled) {
+  const VolumeGeometry& g = mask.geometry;
+  const int u_axis = axis == 0 ? 1 : 0, v_axis = axis == 2 ? 1 : 2;
+  const int64_t w = g.size[u_axis], h = g.size[v_axis];
+  std::vector<uint8_t> outside;
+  for (int64_t s = 0; s < g.size[axis]; ++s) {
+    auto voxel = [&](int64_t p) {
+      Index3 i;
+      i[axis] = s, i[u_axis] = p % w, i[v_axis] = p / w;
+      return static_cast<size_t>(g.offset(i[0], i[1], i[2]));
+    };
+    markOutside(
+        w, h, [&](int64_t p) { return mask.voxels[voxel(p)] != 0; }, outside);
+    for (int64_t p = 0; p < w * h; ++p)
+      if (!outside[static_cast<size_t>(p)]) filled.voxels[voxel(p)] = 1;
   }
 }
 

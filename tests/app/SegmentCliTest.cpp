@@ -158,7 +158,7 @@ TEST(SegmentCli, RealCtAutomaticBones) {
   }
   // Fewer triangles than the direct isosurface at 500 HU, although the bones hold
   // more than it sees: the vertebral bodies and the ilia's dim parts, all below 500 HU.
-  EXPECT_GT(j["finished"]["reduction_pct"].get<double>(), 30.0);
+  EXPECT_GT(j["finished"]["reduction_pct"].get<double>(), 40.0);
   RecordProperty("real_ct_reduction_pct", std::to_string(j["finished"]["reduction_pct"].get<double>()));
   RecordProperty("ilium_ml", std::to_string(right_ilium_ml) + "," + std::to_string(left_ilium_ml));
 }

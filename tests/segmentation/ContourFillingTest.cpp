@@ -135,6 +135,31 @@ TEST(FillBrokenCortex, ARimPartlyTakenByANeighbourStillEnclosesItsBody) {
   EXPECT_EQ(filled.at(2, 2, 0), 0);
 }
 
+// A shaft (cortex 600 HU, radius 9–11, trabecular bone inside at 300 HU) whose
+// cortex has a gap 7 pixels wide in slices 4–6, too wide for the closing: those
+// slices are left open, but across the other two axes the cortex is whole.
+TEST(FillBrokenCortex, ASliceOpenedByAWideGapIsFilledAcrossTheOtherAxes) {
+  auto gap = [](int64_t i, int64_t j, int64_t k) { return k >= 4 && k <= 6 && i >= 20 && j >= 17 && j <= 23; };
+  const CtVolume ct = makeCt({40, 40, 11}, [&](int64_t i, int64_t j, int64_t k) {
+    const double r = distance2d(i, j, 20, 20);
+    if (r >= 9 && r <= 11) return gap(i, j, k) ? 40 : 600;
+    return r < 9 ? 300 : -50;
+  });
+  FillOptions options{ContourMethod::MarchingSquares, 500};
+  options.close_gaps_px = 2;
+  options.min_hole_hu = 150;
+  RegionVolume filled = fillExternalContours(thresholded(ct, 1), ct, options);
+  ASSERT_EQ(filled.at(15, 14, 5), 0) << "the gap opens the slice";
+  ASSERT_EQ(filled.at(15, 14, 2), 1);
+  EXPECT_GT(fillAcrossOtherAxes(filled, ct, options.min_hole_hu), 0);
+  for (int64_t k = 4; k <= 6; ++k) {
+    EXPECT_EQ(filled.at(15, 14, k), 1) << k;
+    EXPECT_EQ(filled.at(15, 26, k), 1) << k;
+    EXPECT_EQ(filled.at(2, 2, k), 0) << k;
+    EXPECT_EQ(filled.at(22, 20, k), 0) << "the gap itself reads 40 HU";
+  }
+}
+
 TEST(FillPolygon, FillsPixelCentresInside) {
   Contour square;
   square.points = {{0.5, 0.5}, {3.5, 0.5}, {3.5, 2.5}, {0.5, 2.5}};

@@ -178,9 +178,9 @@ TEST(BothLegsSegmentation, AutomaticSeedsFindAllEightBones) {
 }
 
 // Phantom variants: what real scans do to bone, each with one seed per bone at
-// its deepest point and default parameters. The floors are what this version
-// reaches (README: phantom variants), not yet the 0.95 of the plain phantom;
-// `low-dose` is not here: the scan's thresholds are not found on it yet.
+// its deepest point and default parameters, every bone at Dice 0.95 or more; the
+// contrast vessel's ceiling is what this version reaches (README: phantom
+// variants). `low-dose` is not here: the scan's thresholds are not found on it yet.
 struct Variant {
   const char* name;
   phantom::PhantomParams params;
@@ -192,8 +192,8 @@ Variant variant(const char* name) {
   const phantom::PhantomParams p;
   const std::string n = name;
   Variant v{name, p};
-  if (n == "thin-cortex") v.params.cortex_thickness_scale = 0.4, v.min_dice = 0.85;
-  if (n == "broken-cortex") v.params.cortex_gap_fraction = 0.15, v.min_dice = 0.93;
+  if (n == "thin-cortex") v.params.cortex_thickness_scale = 0.4;
+  if (n == "broken-cortex") v.params.cortex_gap_fraction = 0.15;
   if (n == "contrast-vessel") v.params.contrast_vessel = true, v.max_vessel_labelled = 0.15;
   return v;
 }

@@ -140,7 +140,7 @@ TEST(RealCtVertebralBodies, AutomaticBonesFillTheLumbarBodiesAndLeaveTheAortaOut
     lowest = std::min(lowest, fraction);
   }
   EXPECT_EQ(lumbar, 5) << "L1 to L5, each a label of its own";
-  EXPECT_GE(lowest, 0.93);  // goal 0.95 (README: the real CT)
+  EXPECT_GE(lowest, 0.95);
 
   // The abdominal aorta (contrast, 150–195 HU, 13–21 mm wide) in front of the spine:
   // its centre, read off the CT every 4th slice from z = 218 to 302 mm.
