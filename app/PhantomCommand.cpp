@@ -1,9 +1,11 @@
 // osteon phantom: writes the built-in knee CT phantom, its truth labels and seeds.
 
+#include <algorithm>
 #include <sstream>
 
 #include "Command.h"
 #include "VolumeLoading.h"
+#include "common/Text.h"
 #include "io/LabelVolumeIO.h"
 #include "io/MarkupsJson.h"
 #include "io/VolumeIO.h"
@@ -11,13 +13,18 @@
 namespace osteon::app {
 namespace {
 
-// The config keys each --variant sets.
-std::vector<std::pair<std::string, std::string>> variantKeys(const std::string& variant) {
-  if (variant == "thin-cortex") return {{"phantom.cortex_thickness_scale", "0.4"}};
-  if (variant == "broken-cortex") return {{"phantom.cortex_gap_fraction", "0.15"}};
-  if (variant == "low-dose") return {{"phantom.cortex_hu_scale", "0.35"}, {"phantom.noise_sigma_hu", "60"}};
-  if (variant == "contrast-vessel") return {{"phantom.contrast_vessel", "true"}};
-  return {};
+// What each --variant models, as the config keys it sets.
+struct Variant {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> keys;
+};
+const std::vector<Variant>& variants() {
+  static const std::vector<Variant> kVariants = {
+      {"thin-cortex", {{"phantom.cortex_thickness_scale", "0.4"}}},
+      {"broken-cortex", {{"phantom.cortex_gap_fraction", "0.15"}}},
+      {"low-dose", {{"phantom.cortex_hu_scale", "0.35"}, {"phantom.noise_sigma_hu", "60"}}},
+      {"contrast-vessel", {{"phantom.contrast_vessel", "true"}}}};
+  return kVariants;
 }
 
 struct PhantomOptions {
@@ -76,17 +83,23 @@ void addPhantomCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   addKeyOption(*command, context, "--spacing", "phantom.spacing_mm", "voxel spacing X,Y,Z in mm");
   addKeyOption(*command, context, "--noise", "phantom.noise_sigma_hu", "noise sigma in HU");
   addKeyOption(*command, context, "--legs", "phantom.legs", "1: a right knee; 2: both knees side by side");
+  std::vector<std::string> variant_names;
+  for (const Variant& v : variants()) variant_names.push_back(v.name);
   command
       ->add_option_function<std::vector<std::string>>(
           "--variant",
-          [&context](const std::vector<std::string>& variants) {
-            for (const std::string& v : variants)
-              for (const auto& [key, value] : variantKeys(v))
-                context.option_overrides.emplace_back(key, value, "--variant " + v);
+          [&context](const std::vector<std::string>& chosen) {
+            for (const std::string& name : chosen) {
+              const auto v = std::find_if(variants().begin(), variants().end(),
+                                          [&](const Variant& known) { return known.name == name; });
+              if (v == variants().end()) continue;  // refused by the check below
+              for (const auto& [key, value] : v->keys)
+                context.option_overrides.emplace_back(key, value, "--variant " + name);
+            }
           },
-          "what real scans do to bone: thin-cortex, broken-cortex, low-dose, contrast-vessel (comma list)")
+          "what real scans do to bone: " + join(variant_names, ", ") + " (comma list)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"thin-cortex", "broken-cortex", "low-dose", "contrast-vessel"}));
+      ->check(CLI::IsMember(variant_names));
   command->callback([&body, options] { body = [options](RunContext& c) { return runPhantom(c, *options); }; });
 }
 

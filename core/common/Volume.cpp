@@ -1,6 +1,5 @@
 #include "common/Volume.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace osteon {
@@ -24,10 +23,7 @@ Index3 nearestVoxel(const VolumeGeometry& geometry, const Vec3& lps_mm) {
 
 IndexBox boundingBox(const VolumeGeometry& geometry, const std::vector<int64_t>& offsets) {
   IndexBox box;
-  for (int64_t v : offsets) {
-    const Index3 p = geometry.indexOf(v);
-    for (int a = 0; a < 3; ++a) box.lo[a] = std::min(box.lo[a], p[a]), box.hi[a] = std::max(box.hi[a], p[a]);
-  }
+  for (int64_t v : offsets) box.include(geometry.indexOf(v));
   return box;
 }
 

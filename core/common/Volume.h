@@ -2,6 +2,7 @@
 // Volumes on a regular grid placed in LPS millimetres, as in ITK and DICOM:
 //   lps = origin + direction * (spacing ⊙ index)
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -67,6 +68,30 @@ Index3 nearestVoxel(const VolumeGeometry& geometry, const Vec3& lps_mm);
 // lo > hi when there are none.
 struct IndexBox {
   Index3 lo{INT64_MAX, INT64_MAX, INT64_MAX}, hi{-1, -1, -1};
+
+  bool empty() const { return hi[0] < lo[0]; }
+  void include(const Index3& voxel) {
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], voxel[a]), hi[a] = std::max(hi[a], voxel[a]);
+  }
+  bool contains(const Index3& voxel) const {
+    for (int a = 0; a < 3; ++a)
+      if (voxel[a] < lo[a] || voxel[a] > hi[a]) return false;
+    return true;
+  }
+  // Voxels along each axis.
+  Index3 extent() const { return {hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1}; }
+  // Grown by margin[a] voxels on both sides along each axis; it may then reach
+  // beyond the volume (see clippedTo).
+  IndexBox grownBy(const Index3& margin) const {
+    IndexBox b;
+    for (int a = 0; a < 3; ++a) b.lo[a] = lo[a] - margin[a], b.hi[a] = hi[a] + margin[a];
+    return b;
+  }
+  IndexBox clippedTo(const VolumeGeometry& g) const {
+    IndexBox b;
+    for (int a = 0; a < 3; ++a) b.lo[a] = std::max<int64_t>(0, lo[a]), b.hi[a] = std::min(g.size[a] - 1, hi[a]);
+    return b;
+  }
 };
 IndexBox boundingBox(const VolumeGeometry& geometry, const std::vector<int64_t>& offsets);
 

@@ -24,15 +24,14 @@ std::vector<BoneChecks> checkBones(const LabelImage& labels, const CtVolume& smo
   std::vector<BoneChecks> checks(256);
   std::vector<std::vector<int64_t>> slice_area(256, std::vector<int64_t>(static_cast<size_t>(nz), 0));
   std::vector<std::vector<double>> contact(256, std::vector<double>(256, 0.0));
-  std::vector<Index3> lo(256, Index3{INT64_MAX, INT64_MAX, INT64_MAX}), hi(256, Index3{-1, -1, -1});
+  std::vector<IndexBox> boxes(256);
   for (int64_t k = 0; k < nz; ++k)
     for (int64_t j = 0; j < ny; ++j)
       for (int64_t i = 0; i < nx; ++i) {
         const uint8_t l = labels.at(i, j, k);
         if (l == 0) continue;
         ++slice_area[l][static_cast<size_t>(k)];
-        const Index3 p{i, j, k};
-        for (int a = 0; a < 3; ++a) lo[l][a] = std::min(lo[l][a], p[a]), hi[l][a] = std::max(hi[l][a], p[a]);
+        boxes[l].include({i, j, k});
         BoneChecks& c = checks[l];
         if (i == 0 || i == nx - 1) c.border_area_mm2 += sy * sz;
         if (j == 0 || j == ny - 1) c.border_area_mm2 += sx * sz;
@@ -46,17 +45,20 @@ std::vector<BoneChecks> checkBones(const LabelImage& labels, const CtVolume& smo
           contact[l][labels.at(i, j, k + 1)] += sx * sy;
       }
   const double pixel_area = sx * sy;
+  Index3 reach;
+  for (int a = 0; a < 3; ++a) reach[a] = static_cast<int64_t>(std::ceil(limits.metal_margin_mm / g.spacing_mm[a]));
   for (int l = 1; l < 256; ++l) {
     BoneChecks& c = checks[static_cast<size_t>(l)];
-    if (hi[l][0] < 0) continue;
+    const IndexBox& box = boxes[static_cast<size_t>(l)];
+    if (box.empty()) continue;
     const std::vector<int64_t>& area = slice_area[static_cast<size_t>(l)];
     // Only in the bone's body: at its ends the area grows from nothing anyway.
     std::vector<int64_t> present;
-    for (int64_t k = lo[l][2]; k <= hi[l][2]; ++k)
+    for (int64_t k = box.lo[2]; k <= box.hi[2]; ++k)
       if (area[static_cast<size_t>(k)] > 0) present.push_back(area[static_cast<size_t>(k)]);
     std::nth_element(present.begin(), present.begin() + present.size() / 2, present.end());
     const double median_area = static_cast<double>(present[present.size() / 2]) * pixel_area;
-    for (int64_t k = lo[l][2] + 1; k <= hi[l][2] && c.leak_slice < 0; ++k) {
+    for (int64_t k = box.lo[2] + 1; k <= box.hi[2] && c.leak_slice < 0; ++k) {
       const double before = static_cast<double>(area[static_cast<size_t>(k - 1)]) * pixel_area;
       const double now = static_cast<double>(area[static_cast<size_t>(k)]) * pixel_area;
       // Either direction: a leak shows where it starts, whichever way the slices run.
@@ -65,11 +67,10 @@ std::vector<BoneChecks> checkBones(const LabelImage& labels, const CtVolume& smo
           large - small >= limits.leak_min_step_mm2)
         c.leak_slice = now > before ? k : k - 1;
     }
-    Index3 reach;
-    for (int a = 0; a < 3; ++a) reach[a] = static_cast<int64_t>(std::ceil(limits.metal_margin_mm / g.spacing_mm[a]));
-    for (int64_t k = std::max<int64_t>(0, lo[l][2] - reach[2]); k <= std::min(nz - 1, hi[l][2] + reach[2]); ++k)
-      for (int64_t j = std::max<int64_t>(0, lo[l][1] - reach[1]); j <= std::min(ny - 1, hi[l][1] + reach[1]); ++j)
-        for (int64_t i = std::max<int64_t>(0, lo[l][0] - reach[0]); i <= std::min(nx - 1, hi[l][0] + reach[0]); ++i)
+    const IndexBox around = box.grownBy(reach).clippedTo(g);
+    for (int64_t k = around.lo[2]; k <= around.hi[2]; ++k)
+      for (int64_t j = around.lo[1]; j <= around.hi[1]; ++j)
+        for (int64_t i = around.lo[0]; i <= around.hi[0]; ++i)
           c.max_hu = std::max<int>(c.max_hu, smoothed.at(i, j, k));
     c.metal_nearby = c.max_hu >= limits.metal_hu;
     for (int m = 1; m < 256; ++m) {

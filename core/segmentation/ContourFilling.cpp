@@ -240,41 +240,31 @@ int64_t fillAcrossOtherAxes(RegionVolume& filled, const CtVolume& smoothed, floa
   for (size_t v = 0; v < filled.voxels.size(); ++v) {
     const RegionId id = filled.voxels[v];
     if (id == 0) continue;
-    const Index3 i = g.indexOf(static_cast<int64_t>(v));
-    IndexBox& b = boxes[id];
-    for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], i[a]), b.hi[a] = std::max(b.hi[a], i[a]);
+    boxes[id].include(g.indexOf(static_cast<int64_t>(v)));
   }
   int64_t added = 0;
   for (const auto& [id, box] : boxes) {
     // The id's box with a one-voxel margin, so that its outside is outside.
+    const IndexBox around = box.grownBy({1, 1, 1});
+    const Index3& lo = around.lo;
     VolumeGeometry local = g;
-    Index3 lo;
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = box.lo[a] - 1;
-      local.size[a] = box.hi[a] - box.lo[a] + 3;
-    }
+    local.size = around.extent();
     Volume<uint8_t> mask(local, 0);
-    auto inVolume = [&](const Index3& i) {
-      for (int a = 0; a < 3; ++a)
-        if (i[a] < 0 || i[a] >= g.size[a]) return false;
-      return true;
-    };
     for (int64_t z = 0; z < local.size[2]; ++z)
       for (int64_t y = 0; y < local.size[1]; ++y)
         for (int64_t x = 0; x < local.size[0]; ++x) {
           const Index3 i{x + lo[0], y + lo[1], z + lo[2]};
-          if (inVolume(i)) mask.at(x, y, z) = filled.at(i[0], i[1], i[2]) == id;
+          if (g.contains(i)) mask.at(x, y, z) = filled.at(i[0], i[1], i[2]) == id;
         }
     Volume<uint8_t> coronal(local, 0), sagittal(local, 0);
     fillHolesAcross(mask, 1, coronal);
     fillHolesAcross(mask, 0, sagittal);
-    Volume<uint8_t> holes(local, 0);
-    for (size_t v = 0; v < holes.voxels.size(); ++v) holes.voxels[v] = coronal.voxels[v] && sagittal.voxels[v];
     for (int64_t z = 0; z < local.size[2]; ++z)
       for (int64_t y = 0; y < local.size[1]; ++y)
         for (int64_t x = 0; x < local.size[0]; ++x) {
           const Index3 i{x + lo[0], y + lo[1], z + lo[2]};
-          if (!holes.at(x, y, z) || mask.at(x, y, z) || !inVolume(i)) continue;
+          const bool enclosed_in_both = coronal.at(x, y, z) && sagittal.at(x, y, z);
+          if (!enclosed_in_both || mask.at(x, y, z) || !g.contains(i)) continue;
           RegionId& voxel = filled.at(i[0], i[1], i[2]);
           if (voxel != 0 || static_cast<float>(smoothed.at(i[0], i[1], i[2])) <= min_hu) continue;
           voxel = id;

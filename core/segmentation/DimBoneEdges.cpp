@@ -19,40 +19,27 @@ constexpr double kSearchMarginMm = 20.0;
 int64_t growDimBoneEdges(const GrowthDomain& domain, RegionVolume& claim, const DimEdgeOptions& options) {
   const CtVolume& hu = *domain.hu;
   const VolumeGeometry& g = hu.geometry;
-  Index3 lo{INT64_MAX, INT64_MAX, INT64_MAX}, hi{-1, -1, -1};
-  for (size_t v = 0; v < claim.voxels.size(); ++v) {
-    if (claim.voxels[v] == 0) continue;
-    const Index3 i = g.indexOf(static_cast<int64_t>(v));
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], i[a]), hi[a] = std::max(hi[a], i[a]);
-  }
-  if (hi[0] < 0) return 0;
-  Index3 reach{}, size{};
+  IndexBox claimed;
+  for (size_t v = 0; v < claim.voxels.size(); ++v)
+    if (claim.voxels[v] != 0) claimed.include(g.indexOf(static_cast<int64_t>(v)));
+  if (claimed.empty()) return 0;
+  Index3 reach, margin;
   for (int a = 0; a < 3; ++a) {
     reach[a] = std::max<int64_t>(1, std::lround(options.reach_mm / g.spacing_mm[a]));
-    const int64_t margin = reach[a] + std::lround(kSearchMarginMm / g.spacing_mm[a]);
-    lo[a] = std::max<int64_t>(0, lo[a] - margin);
-    hi[a] = std::min(g.size[a] - 1, hi[a] + margin);
-    size[a] = hi[a] - lo[a] + 1;
+    margin[a] = reach[a] + std::lround(kSearchMarginMm / g.spacing_mm[a]);
   }
-  // The brightest voxel within reach, in the box.
-  auto boxOffset = [&](const Index3& i) {
-    return ((i[2] - lo[2]) * size[1] + (i[1] - lo[1])) * size[0] + (i[0] - lo[0]);
-  };
-  std::vector<int> local_max(static_cast<size_t>(size[0] * size[1] * size[2]));
-  for (int64_t z = lo[2]; z <= hi[2]; ++z)
-    for (int64_t y = lo[1]; y <= hi[1]; ++y)
-      for (int64_t x = lo[0]; x <= hi[0]; ++x) local_max[static_cast<size_t>(boxOffset({x, y, z}))] = hu.at(x, y, z);
-  for (int a = 0; a < 3; ++a) slidingExtremum(local_max, size, a, reach[a], true);
+  // The brightest voxel within reach, in the box searched.
+  ValuesInBox local_max = valuesInBox(hu, claimed.grownBy(margin));
+  for (int a = 0; a < 3; ++a) slidingExtremum(local_max.values, local_max.size, a, reach[a], true);
+  const IndexBox& box = local_max.box;
 
   auto joins = [&](int64_t v, const Index3& i) {
-    for (int a = 0; a < 3; ++a)
-      if (i[a] < lo[a] || i[a] > hi[a]) return false;
+    if (!box.contains(i)) return false;
     const size_t n = static_cast<size_t>(v);
     if (claim.voxels[n] != 0 || (domain.allowed && domain.allowed->voxels[n] == 0)) return false;
     const double value = hu.voxels[n];
     if (value > domain.range.upper || value < options.floor_hu) return false;
-    return value >= domain.range.lower ||
-           2.0 * value >= options.soft_tissue_hu + local_max[static_cast<size_t>(boxOffset(i))];
+    return value >= domain.range.lower || 2.0 * value >= options.soft_tissue_hu + local_max.at(i);
   };
   // In-slice first, then across slices: within a slice a bone's dim parts meet
   // its own bright ones (a vertebral body its pedicles); across slices the
@@ -61,9 +48,9 @@ int64_t growDimBoneEdges(const GrowthDomain& domain, RegionVolume& claim, const 
   int64_t added = 0;
   for (const bool across_slices : {false, true}) {
     std::vector<int64_t> front;
-    for (int64_t z = lo[2]; z <= hi[2]; ++z)
-      for (int64_t y = lo[1]; y <= hi[1]; ++y)
-        for (int64_t x = lo[0]; x <= hi[0]; ++x) {
+    for (int64_t z = box.lo[2]; z <= box.hi[2]; ++z)
+      for (int64_t y = box.lo[1]; y <= box.hi[1]; ++y)
+        for (int64_t x = box.lo[0]; x <= box.hi[0]; ++x) {
           const int64_t v = g.offset(x, y, z);
           if (claim.voxels[static_cast<size_t>(v)] != 0) front.push_back(v);
         }

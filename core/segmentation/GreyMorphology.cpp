@@ -37,4 +37,15 @@ void greyClosing(std::vector<int>& values, const Index3& size, const Index3& rea
     if (reach[a] > 0) slidingExtremum(values, size, a, reach[a], false);
 }
 
+ValuesInBox valuesInBox(const CtVolume& ct, const IndexBox& box) {
+  ValuesInBox out;
+  out.box = box.clippedTo(ct.geometry);
+  out.size = out.box.extent();
+  out.values.reserve(static_cast<size_t>(out.size[0] * out.size[1] * out.size[2]));
+  for (int64_t z = out.box.lo[2]; z <= out.box.hi[2]; ++z)
+    for (int64_t y = out.box.lo[1]; y <= out.box.hi[1]; ++y)
+      for (int64_t x = out.box.lo[0]; x <= out.box.hi[0]; ++x) out.values.push_back(ct.at(x, y, z));
+  return out;
+}
+
 }  // namespace osteon::segmentation

@@ -14,8 +14,8 @@ namespace osteon::segmentation {
 struct ScanThresholds {
   double soft_tissue_hu = 0;         // the body's soft-tissue peak (mode within -30..150 HU)
   double soft_tissue_spread_hu = 0;  // its upper half-width at half maximum / 1.1774 (a sigma)
-  double bright_bone_hu = 0;         // 95th percentile of the body's voxels clearly above soft tissue
-  int bone_lower_hu = 0;             // soft + (bright − soft) / 3
+  double bright_bone_hu = 0;         // median of the body's voxels clearly (5 spreads) above soft tissue
+  int bone_lower_hu = 0;             // soft + (bright − soft) / 2: half-maximum
   int cortical_lower_hu = 0;         // soft + (bright − soft) × 0.6
 
   std::string describe() const;

@@ -48,11 +48,12 @@ struct SegmentationParams {
   // Broken cortex: before filling, each bone's pixels in a slice are closed over
   // ±this (gaps up to twice as wide), and a hole only that encloses is filled when
   // its median HU is above halfway between soft tissue and the scan's own bone
-  // threshold (ContourFilling.h), mm; 0 = off.
+  // threshold; so are creases and what the bone encloses across the other two
+  // axes (ContourFilling.h), mm; 0 = off.
   double fill_close_gaps_mm = 3.0;
   // Dim cortex: a voxel below bone_hu touching a bone joins it when brighter than
-  // halfway between soft tissue and the brightest voxel within ±this, and above
-  // the same floor as the holes above (DimBoneEdges.h), mm; 0 = off.
+  // halfway between soft tissue and the brightest voxel within ±this, and at or
+  // above the scan's own bone level (DimBoneEdges.h), mm; 0 = off.
   double dim_edge_reach_mm = 3.0;
   // At the scan's own thresholds bones grow only within this distance of a voxel
   // at the scan's bright-bone level (NearBrightBone.h), mm; 0 = anywhere.

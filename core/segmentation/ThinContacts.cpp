@@ -29,13 +29,10 @@ std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& 
                                                           double depth_mm, double min_core_voxels) {
   if (group.empty()) return {};
   // Work in the group's box with a one-voxel margin, so that its outside is outside.
-  const IndexBox box = boundingBox(g, group);
+  const IndexBox around = boundingBox(g, group).grownBy({1, 1, 1});
+  const Index3& lo = around.lo;
   VolumeGeometry local = g;
-  Index3 lo;
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = box.lo[a] - 1;
-    local.size[a] = box.hi[a] - box.lo[a] + 3;
-  }
+  local.size = around.extent();
   auto localOffset = [&](int64_t v) {
     const Index3 p = g.indexOf(v);
     return local.offset(p[0] - lo[0], p[1] - lo[1], p[2] - lo[2]);

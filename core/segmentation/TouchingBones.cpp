@@ -38,34 +38,21 @@ int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, cons
   // Dark valleys (joint spaces, discs, the partial-volume bridge across a gap):
   // the black top-hat, closing minus HU, over the members' box; from it the
   // cost per mm of stepping into each voxel of the box.
-  const IndexBox members_box = boundingBox(g, members);
-  Index3 reach, box_lo, box_size;
-  for (int a = 0; a < 3; ++a) {
+  Index3 reach;
+  for (int a = 0; a < 3; ++a)
     reach[a] = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(options.valley_radius_mm / g.spacing_mm[a])));
-    box_lo[a] = std::max<int64_t>(0, members_box.lo[a] - reach[a]);
-    box_size[a] = std::min<int64_t>(g.size[a] - 1, members_box.hi[a] + reach[a]) - box_lo[a] + 1;
-  }
-  VolumeGeometry box = g;
-  box.size = box_size;
-  auto boxOffset = [&](int64_t v) {
-    const Index3 p = g.indexOf(v);
-    return static_cast<size_t>(box.offset(p[0] - box_lo[0], p[1] - box_lo[1], p[2] - box_lo[2]));
-  };
-  std::vector<int> closing(static_cast<size_t>(box.voxelCount()));
-  for (int64_t z = 0; z < box_size[2]; ++z)
-    for (int64_t y = 0; y < box_size[1]; ++y)
-      for (int64_t x = 0; x < box_size[0]; ++x)
-        closing[static_cast<size_t>(box.offset(x, y, z))] = hu.at(x + box_lo[0], y + box_lo[1], z + box_lo[2]);
-  greyClosing(closing, box_size, reach);
-  std::vector<float> cost_per_mm(closing.size());
-  for (int64_t z = 0; z < box_size[2]; ++z)
-    for (int64_t y = 0; y < box_size[1]; ++y)
-      for (int64_t x = 0; x < box_size[0]; ++x) {
-        const size_t b = static_cast<size_t>(box.offset(x, y, z));
-        const double tophat = std::max(0, closing[b] - hu.at(x + box_lo[0], y + box_lo[1], z + box_lo[2]));
+  ValuesInBox closing = valuesInBox(hu, boundingBox(g, members).grownBy(reach));
+  greyClosing(closing.values, closing.size, reach);
+  auto boxOffset = [&](int64_t v) { return closing.offsetOf(g.indexOf(v)); };
+  std::vector<float> cost_per_mm(closing.values.size());
+  for (int64_t z = closing.box.lo[2]; z <= closing.box.hi[2]; ++z)
+    for (int64_t y = closing.box.lo[1]; y <= closing.box.hi[1]; ++y)
+      for (int64_t x = closing.box.lo[0]; x <= closing.box.hi[0]; ++x) {
+        const size_t b = closing.offsetOf({x, y, z});
+        const double tophat = std::max(0, closing.values[b] - hu.at(x, y, z));
         cost_per_mm[b] = static_cast<float>(1.0 + options.barrier_factor * tophat / depth_scale);
       }
-  closing = std::vector<int>();
+  closing.values = std::vector<int>();
 
   std::vector<float> arrival(cost_per_mm.size(), std::numeric_limits<float>::infinity());  // by box offset
   using Entry = std::pair<float, int64_t>;
