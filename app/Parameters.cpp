@@ -45,7 +45,8 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "ITK's curvature flow or its min-max variant");
   r.add("segmentation.smoothing.iterations", &sg.smoothing.iterations, 0, 100, "smoothing steps");
   r.add("segmentation.smoothing.time_step", &sg.smoothing.time_step, 0.0, 0.25,
-        "time step per smoothing step; at most 0.25 per slice, 0.125 in 3D");
+        "time step per smoothing step, mm2 (ITK's physical units), capped at half the grid's stable step (0.125 "
+        "h2 per slice, 0.0625 h2 in 3D, h the finest spacing); at most 0.25 per slice, 0.125 in 3D");
   r.add("segmentation.smoothing.min_max_radius", &sg.smoothing.min_max_radius, 1, 5,
         "stencil radius of the min-max variant, voxels");
   r.add("segmentation.bone_lower_hu", &sg.bone_hu.lower, -1024, 4000,

@@ -106,6 +106,9 @@ Status runSegment(RunContext& context, const SegmentOptions& options) {
            std::to_string(result->voxels_reassigned) + " voxels reassigned");
   if (result->dim_edge_voxels > 0)
     c.info(std::to_string(result->dim_edge_voxels) + " voxels below the bone threshold joined a bone at its dim edge");
+  if (result->trimmed_edge_voxels > 0)
+    c.info(std::to_string(result->trimmed_edge_voxels) +
+           " outer voxels below their local half-maximum left their bone (the partial-volume layer)");
   if (Status s = io::writeLabelVolume(result->labels, options.output); !s) return s;
   c.info("bones:");
   for (const segmentation::BoneSummary& b : result->bones) {

@@ -29,7 +29,7 @@ segmentation:
     mode: slice                  # slice (as in the paper), volume (3D) or none
     filter: curvature_flow       # or min_max_curvature_flow
     iterations: 3
-    time_step: 0.1               # at most 0.25 per slice, 0.125 in 3D
+    time_step: 0.1               # mm2; capped at half the stable step of the grid (0.125 h2 per slice, 0.0625 h2 in 3D); at most 0.25 per slice, 0.125 in 3D
     min_max_radius: 1            # min-max variant only, voxels
   bone_lower_hu: 500             # bone: smoothed HU from here up; also the contour level
   bone_upper_hu: 3071

@@ -1,13 +1,15 @@
 #pragma once
-// Stage 5b: a bone's dim edge. Where the cortex is dim (3 mm partial volume, low
-// dose, osteoporosis), a fixed threshold cuts the bone short: a vertebral body
-// whose rim reads 300–500 HU keeps only its arch. Each voxel below the bone
-// threshold is judged against its own neighbourhood, as a local adaptive
-// threshold does (Kang, Engelke, Kalender, IEEE TMI 22(5), 2003): it is on the
-// bone's side of the edge when it is brighter than halfway between soft tissue
-// and the brightest voxel within reach. Voxels so judged join the bone they
-// touch. Soft tissue beside bright cortex (a contrast vessel, cartilage, muscle)
-// is below its own half-maximum, so growth does not cross into it.
+// Stage 5b: a bone's edge at its local half-maximum, both ways. Where the
+// cortex is dim (3 mm partial volume, low dose, osteoporosis), a fixed threshold
+// cuts the bone short: a vertebral body whose rim reads 300–500 HU keeps only
+// its arch. Each voxel below the bone threshold is judged against its own
+// neighbourhood, as a local adaptive threshold does (Kang, Engelke, Kalender,
+// IEEE TMI 22(5), 2003): it is on the bone's side of the edge when it is
+// brighter than halfway between soft tissue and the brightest voxel within
+// reach. Voxels so judged join the bone they touch. Soft tissue beside bright
+// cortex (a contrast vessel, cartilage, muscle) is below its own half-maximum,
+// so growth does not cross into it. And where the threshold lies below the
+// half-maximum, the outer voxels under it leave the bone.
 
 #include <cstdint>
 
@@ -28,5 +30,17 @@ struct DimEdgeOptions {
 // at once, so a voxel goes to the region that reaches it first. Returns the
 // voxels added.
 int64_t growDimBoneEdges(const GrowthDomain& domain, RegionVolume& claim, const DimEdgeOptions& options);
+
+// The other side of the same edge: where the threshold lies below the local
+// half-maximum (a low-dose scan's histogram threshold, a fixed one under a bright
+// cortex), a bone's outer voxels below it are soft tissue's side of the edge and
+// leave the bone, up to 1 mm deep. floor_hu is not used. Returns the voxels removed.
+int64_t trimBrightBoneEdges(const CtVolume& hu, RegionVolume& claim, const DimEdgeOptions& options);
+
+// Both, in that order, with one neighbourhood maximum for the two.
+struct EdgeFit {
+  int64_t added = 0, trimmed = 0;
+};
+EdgeFit fitBoneEdges(const GrowthDomain& domain, RegionVolume& claim, const DimEdgeOptions& options);
 
 }  // namespace osteon::segmentation

@@ -27,7 +27,7 @@ struct SmoothingParams {
   SmoothingMode mode = SmoothingMode::PerSlice;  // per slice as in the paper, or in 3D
   SmoothingFilter filter = SmoothingFilter::CurvatureFlow;
   int iterations = 3;        // curvature-flow steps; 0 = no smoothing
-  double time_step = 0.1;    // per step; stable up to 0.25 per slice, 0.125 in 3D
+  double time_step = 0.1;    // per step, mm² (ITK's units), capped at half the grid's stability limit
   int min_max_radius = 1;    // stencil radius of the min-max variant, voxels
 };
 

@@ -198,11 +198,14 @@ SegmentationResult labelBones(const PreparedCt& ct, const GrowthDomain& domain, 
   const double trabecular_floor = 0.5 * (soft_tissue + bone_level);
   // The dim edge stops at the scan's own bone level: whatever the threshold in
   // use, what the scan's histogram calls soft tissue (costal cartilage at 3 mm,
-  // organs with contrast) does not join a bone through it.
+  // organs with contrast) does not join a bone through it. Then the other side of
+  // the same half-maximum edge: the partial-volume layer a threshold below it keeps.
   if (params.dim_edge_reach_mm > 0) {
-    result.dim_edge_voxels = growDimBoneEdges(domain, claim, {soft_tissue, bone_level, params.dim_edge_reach_mm});
+    const EdgeFit fit = fitBoneEdges(domain, claim, {soft_tissue, bone_level, params.dim_edge_reach_mm});
+    result.dim_edge_voxels = fit.added;
+    result.trimmed_edge_voxels = fit.trimmed;
     report(progress, "dim edges", 1.0);
-    clock.finish("dim bone edges");
+    clock.finish("bone edges at half-maximum");
   }
 
   FillOptions fill;

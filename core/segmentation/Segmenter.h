@@ -55,6 +55,7 @@ struct SegmentationResult {
   int64_t touching_groups = 0;       // groups of bones whose seeds reached one region
   int64_t voxels_reassigned = 0;     // voxels the split moved to another bone
   int64_t dim_edge_voxels = 0;       // voxels below the threshold that joined a bone (DimBoneEdges.h)
+  int64_t trimmed_edge_voxels = 0;   // outer voxels above it but below their local half-maximum, removed
   HuRange bone_hu, cortical_hu;      // the thresholds used
   bool thresholds_from_scan = false;  // whether they are the scan's own (ScanThresholds.h)
 };

@@ -43,16 +43,29 @@ void toHu(const float* in, size_t count, int16_t* out) {
     out[i] = static_cast<int16_t>(std::clamp(std::lround(in[i]), -32768L, 32767L));
 }
 
+// ITK takes the derivatives in mm, so the time step is in mm² and a step fine on
+// a 1 mm grid diverges on a finer one: the knee's 0.35 mm pixels once tripled the
+// noise instead of smoothing it. Capped at half the grid's stability limit
+// (0.25 h² per slice, 0.125 h² in 3D, h the finest spacing).
+template <unsigned Dim>
+double stableTimeStep(const SmoothingParams& p, const double* spacing) {
+  double finest = spacing[0];
+  for (unsigned d = 1; d < Dim; ++d) finest = std::min(finest, spacing[d]);
+  const double limit = (Dim == 2 ? 0.25 : 0.125) * finest * finest;
+  return std::min(p.time_step, 0.5 * limit);
+}
+
 template <unsigned Dim>
 typename FloatImage<Dim>::Pointer runFilter(typename FloatImage<Dim>::Pointer input, const SmoothingParams& p,
                                             unsigned work_units) {
+  const double time_step = stableTimeStep<Dim>(p, input->GetSpacing().GetDataPointer());
   typename FloatImage<Dim>::Pointer output;
   if (p.filter == SmoothingFilter::MinMaxCurvatureFlow) {
     using Filter = itk::MinMaxCurvatureFlowImageFilter<FloatImage<Dim>, FloatImage<Dim>>;
     auto filter = Filter::New();
     filter->SetInput(input);
     filter->SetNumberOfIterations(static_cast<unsigned>(p.iterations));
-    filter->SetTimeStep(p.time_step);
+    filter->SetTimeStep(time_step);
     filter->SetStencilRadius(p.min_max_radius);
     if (work_units) filter->SetNumberOfWorkUnits(work_units);
     filter->Update();
@@ -62,7 +75,7 @@ typename FloatImage<Dim>::Pointer runFilter(typename FloatImage<Dim>::Pointer in
     auto filter = Filter::New();
     filter->SetInput(input);
     filter->SetNumberOfIterations(static_cast<unsigned>(p.iterations));
-    filter->SetTimeStep(p.time_step);
+    filter->SetTimeStep(time_step);
     if (work_units) filter->SetNumberOfWorkUnits(work_units);
     filter->Update();
     output = filter->GetOutput();

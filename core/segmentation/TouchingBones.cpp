@@ -44,13 +44,21 @@ int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, cons
   ValuesInBox closing = valuesInBox(hu, boundingBox(g, members).grownBy(reach));
   greyClosing(closing.values, closing.size, reach);
   auto boxOffset = [&](int64_t v) { return closing.offsetOf(g.indexOf(v)); };
+  // Noise and trabecular texture dig shallow valleys everywhere (60 HU noise in a
+  // dim low-dose bone: as deep as the joint's); only what is deeper than the
+  // members' median valley slows the fronts, or a seed deep in a bone would lose
+  // its own cortex to a neighbour's front running along it.
+  for (size_t m = 0; m < members.size(); ++m)
+    values[m] = std::max(0, closing.values[boxOffset(members[m])] - hu.voxels[static_cast<size_t>(members[m])]);
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  const int texture = values[values.size() / 2];
   std::vector<float> cost_per_mm(closing.values.size());
   for (int64_t z = closing.box.lo[2]; z <= closing.box.hi[2]; ++z)
     for (int64_t y = closing.box.lo[1]; y <= closing.box.hi[1]; ++y)
       for (int64_t x = closing.box.lo[0]; x <= closing.box.hi[0]; ++x) {
         const size_t b = closing.offsetOf({x, y, z});
-        const double tophat = std::max(0, closing.values[b] - hu.at(x, y, z));
-        cost_per_mm[b] = static_cast<float>(1.0 + options.barrier_factor * tophat / depth_scale);
+        const double valley = std::max(0, closing.values[b] - hu.at(x, y, z) - texture);
+        cost_per_mm[b] = static_cast<float>(1.0 + options.barrier_factor * valley / depth_scale);
       }
   closing.values = std::vector<int>();
 

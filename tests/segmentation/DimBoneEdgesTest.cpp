@@ -79,7 +79,71 @@ TEST(DimBoneEdges, ABoneKeepsItsOwnSliceAgainstTheNeighbourAcrossTheDisc) {
   growDimBoneEdges(domainOf(ct), claim, {40, 151, 1});
   for (int64_t j = 0; j < 30; ++j)
     for (int64_t i = 0; i < 30; ++i)
-      if (distance2d(i, j, 15, 15) <= 8) EXPECT_EQ(claim.at(i, j, 1), 1) << i << "," << j;
+      if (distance2d(i, j, 15, 15) <= 8) {
+        EXPECT_EQ(claim.at(i, j, 1), 1) << i << "," << j;
+      }
+}
+
+// A bone as a low threshold sees it: a 1000 HU cortex (radius 6–8) round a
+// 250 HU trabecular interior, wrapped in a one-voxel partial-volume layer of
+// 300 HU (radius 8–9) in 40 HU soft tissue; a threshold of 200 HU takes all of it.
+// The layer is below halfway to the cortex (520 HU): soft tissue's side of the edge.
+// Voxels of 0.35 mm, a knee CT's.
+CtVolume bluntBone(bool cortex_broken) {
+  CtVolume ct = makeCt({30, 30, 3}, [=](int64_t i, int64_t j, int64_t) {
+    const double r = distance2d(i, j, 15, 15);
+    if (r > 9) return 40;
+    if (r > 8) return 300;
+    if (r > 6 && !(cortex_broken && i > 15 && j >= 14 && j <= 16)) return 1000;
+    return r > 6 ? 300 : 250;  // a gap in the cortex reads as partial volume
+  });
+  ct.geometry.spacing_mm = {0.35, 0.35, 0.35};
+  return ct;
+}
+
+TEST(TrimBrightBoneEdges, ThePartialVolumeLayerLeavesTheTrabecularInteriorStays) {
+  const CtVolume ct = bluntBone(false);
+  RegionVolume claim = claimAbove(ct, 200, 1);
+  const int64_t removed = trimBrightBoneEdges(ct, claim, {40, 0, 3});
+  EXPECT_GT(removed, 0);
+  for (int64_t k = 0; k < 3; ++k)
+    for (int64_t j = 0; j < 30; ++j)
+      for (int64_t i = 0; i < 30; ++i)
+        EXPECT_EQ(claim.at(i, j, k), distance2d(i, j, 15, 15) <= 8 ? 1 : 0) << i << "," << j << "," << k;
+}
+
+TEST(TrimBrightBoneEdges, ThroughAGapInTheCortexItPeelsOneMillimetreAtMost) {
+  const CtVolume ct = bluntBone(true);
+  RegionVolume claim = claimAbove(ct, 200, 1);
+  trimBrightBoneEdges(ct, claim, {40, 0, 3});
+  // The layer's voxel and the gap's outer one go (0.7 mm), the next (1.05 mm) stays.
+  EXPECT_EQ(claim.at(24, 15, 1), 0);
+  EXPECT_EQ(claim.at(23, 15, 1), 0);
+  EXPECT_EQ(claim.at(22, 15, 1), 1);
+  EXPECT_EQ(claim.at(21, 15, 1), 1);
+  EXPECT_EQ(claim.at(15, 15, 1), 1) << "the interior";
+}
+
+TEST(TrimBrightBoneEdges, AVoxelThickerThanTheLayerIsTheBonesOwnOutline) {
+  CtVolume ct = bluntBone(false);
+  ct.geometry.spacing_mm = {3, 3, 3};  // the same voxels at 3 mm: each straddles the edge
+  RegionVolume claim = claimAbove(ct, 200, 1);
+  EXPECT_EQ(trimBrightBoneEdges(ct, claim, {40, 0, 3}), 0);
+}
+
+TEST(TrimBrightBoneEdges, AVoxelBetweenTwoBonesOrAtTheBorderIsNoSurface) {
+  // Two 1000 HU blocks with a 300 HU column between them, claimed by bone 1 and 2
+  // up to row 7; row 8 is soft tissue; 1 mm voxels, so one layer goes.
+  const CtVolume ct = makeCt({21, 9, 3}, [](int64_t i, int64_t j, int64_t) { return j == 8 ? 40 : i == 10 ? 300 : 1000; });
+  RegionVolume claim(ct.geometry);
+  for (int64_t k = 0; k < 3; ++k)
+    for (int64_t j = 0; j < 8; ++j)
+      for (int64_t i = 0; i < 21; ++i) claim.at(i, j, k) = i <= 10 ? 1 : 2;
+  trimBrightBoneEdges(ct, claim, {40, 0, 3});
+  for (int64_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(claim.at(10, 7, k), 0) << "against the soft tissue";
+    for (int64_t j = 0; j <= 6; ++j) EXPECT_EQ(claim.at(10, j, k), 1) << j << "," << k;
+  }
 }
 
 }  // namespace

@@ -10,13 +10,16 @@
 namespace osteon::segmentation {
 namespace {
 
-// A step edge (0 HU | 1000 HU at i = 16) with Gaussian noise of sigma 40 HU.
-CtVolume noisyEdge() {
+// A step edge (0 HU | 1000 HU at i = 16) with Gaussian noise of sigma 40 HU, on
+// a grid of `spacing_mm` along every axis.
+CtVolume noisyEdge(double spacing_mm = 1.0) {
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0, 40);
-  return test::makeCt({32, 32, 6}, [&](int64_t i, int64_t, int64_t) {
+  CtVolume ct = test::makeCt({32, 32, 6}, [&](int64_t i, int64_t, int64_t) {
     return static_cast<int>(std::lround((i < 16 ? 0 : 1000) + noise(rng)));
   });
+  ct.geometry.spacing_mm = {spacing_mm, spacing_mm, spacing_mm};
+  return ct;
 }
 
 // Standard deviation of the voxels with i in [i0, i1], which should all be equal.
@@ -35,12 +38,13 @@ struct Case {
   SmoothingMode mode;
   SmoothingFilter filter;
   double time_step;
+  double spacing_mm = 1.0;  // the knee's 0.35 mm pixels once tripled the noise: ITK's time step is in mm²
 };
 
 class SmoothingModes : public testing::TestWithParam<Case> {};
 
 TEST_P(SmoothingModes, ReducesNoiseAndKeepsTheEdge) {
-  const CtVolume ct = noisyEdge();
+  const CtVolume ct = noisyEdge(GetParam().spacing_mm);
   SmoothingParams p;
   p.mode = GetParam().mode;
   p.filter = GetParam().filter;
@@ -61,9 +65,14 @@ INSTANTIATE_TEST_SUITE_P(
     Smoothing, SmoothingModes,
     testing::Values(Case{SmoothingMode::PerSlice, SmoothingFilter::CurvatureFlow, 0.2},
                     Case{SmoothingMode::Volume, SmoothingFilter::CurvatureFlow, 0.1},
-                    Case{SmoothingMode::PerSlice, SmoothingFilter::MinMaxCurvatureFlow, 0.2}),
+                    Case{SmoothingMode::PerSlice, SmoothingFilter::MinMaxCurvatureFlow, 0.2},
+                    Case{SmoothingMode::PerSlice, SmoothingFilter::CurvatureFlow, 0.2, 0.35},
+                    Case{SmoothingMode::Volume, SmoothingFilter::CurvatureFlow, 0.1, 0.35},
+                    Case{SmoothingMode::PerSlice, SmoothingFilter::MinMaxCurvatureFlow, 0.2, 0.35}),
     [](const testing::TestParamInfo<Case>& param) {
-      return std::string(toString(param.param.mode)) + "_" + toString(param.param.filter);
+      const long micrometres = std::lround(param.param.spacing_mm * 1000);
+      return std::string(toString(param.param.mode)) + "_" + toString(param.param.filter) + "_" +
+             std::to_string(micrometres) + "um";
     });
 
 TEST(Smoothing, NoneReturnsTheSameVoxels) {

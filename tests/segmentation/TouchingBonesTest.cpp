@@ -85,6 +85,28 @@ TEST(TouchingBones, ADimSeedHoldsItsBoneAgainstABrightOne) {
   for (int64_t i = 17; i <= 29; ++i) EXPECT_EQ(claim.at(i, 2, 0), 2) << i;
 }
 
+TEST(TouchingBones, NoiseInsideADimBoneDoesNotSlowItsOwnFront) {
+  // A bar whose interior (x = 4..35) is low-dose noise, 250–400 HU in a
+  // scrambled pattern, with a 600 HU cortex at its right end (36..39); across a joint
+  // (x = 40, 100 HU, bridged only by the 3 slices' partial volume) a small bright
+  // bone (41..48). The seed of the big bone sits at its far end, the small bone's
+  // in it. Every voxel of the big bar's interior is a shallow valley; only the
+  // joint is deeper than that texture, so the cortex stays with its own bone.
+  const CtVolume ct = makeCt({52, 5, 3}, [](int64_t i, int64_t j, int64_t k) {
+    if (j < 1 || j > 3 || i < 4 || i > 48) return 0;
+    if (i <= 35) return static_cast<int>(250 + 25 * ((i * 37 + j * 91 + k * 53) % 7));
+    if (i <= 39) return 600;
+    return i == 40 ? 100 : 600;
+  });
+  const GrowthDomain domain{&ct, nullptr, {90, 3071}, 3};
+  RegionVolume claim(ct.geometry);
+  const int64_t deep_seed = ct.geometry.offset(5, 2, 1), small_seed = ct.geometry.offset(46, 2, 1);
+  propagateSeeds(domain, claim, {deep_seed}, 1);
+  splitTouchingBones(domain, claim, {{1, {deep_seed}}, {2, {small_seed}}});
+  for (int64_t i = 4; i <= 39; ++i) EXPECT_EQ(claim.at(i, 2, 1), 1) << i;
+  for (int64_t i = 41; i <= 48; ++i) EXPECT_EQ(claim.at(i, 2, 1), 2) << i;
+}
+
 TEST(TouchingBones, ASeedInADimBodyKeepsItsOwnArch) {
   // Two vertebrae side by side, as at 3 mm: dim bodies (150 HU) joined through a
   // disc (120), each body carrying a bright arch (400) on a pedicle (300), the
