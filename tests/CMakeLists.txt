@@ -32,7 +32,7 @@ target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:os
                                              OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
 add_dependencies(app_tests osteon)
 osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmentation/SeedSearchTest.cpp
-            segmentation/SeedPropagationTest.cpp segmentation/ContoursTest.cpp segmentation/ContourFillingTest.cpp segmentation/DimBoneEdgesTest.cpp segmentation/NearBrightBoneTest.cpp
+            segmentation/SeedPropagationTest.cpp segmentation/ContoursTest.cpp segmentation/ContourFillingTest.cpp segmentation/DimBoneEdgesTest.cpp segmentation/EscapedRaysTest.cpp segmentation/NearBrightBoneTest.cpp
             segmentation/TouchingBonesTest.cpp segmentation/ThinContactsTest.cpp segmentation/ScanThresholdsTest.cpp segmentation/BoneChecksTest.cpp segmentation/LabelCleanupTest.cpp segmentation/BodyMaskTest.cpp
             segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp
             segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp LIBS osteon_segmentation osteon_phantom osteon_io)

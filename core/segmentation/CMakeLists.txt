@@ -1,5 +1,5 @@
 # CT → labelled bones: smoothing, seeds, region growing, contours, filling,
 # labelling. ITK is private to this module and used in Smoothing.cpp only.
-osteon_module(segmentation BodyMask.cpp ContourFilling.cpp Contours.cpp DimBoneEdges.cpp NearBrightBone.cpp LabelCleanup.cpp RegionGrowing.cpp SeedGrouping.cpp SeedPropagation.cpp
+osteon_module(segmentation BodyMask.cpp ContourFilling.cpp Contours.cpp DimBoneEdges.cpp EscapedRays.cpp NearBrightBone.cpp LabelCleanup.cpp RegionGrowing.cpp SeedGrouping.cpp SeedPropagation.cpp
               BoneChecks.cpp GreyMorphology.cpp ScanThresholds.cpp SeedPlacement.cpp SeedSearch.cpp ThinContacts.cpp SeedSession.cpp Segmenter.cpp SegmentationParams.cpp Smoothing.cpp TouchingBones.cpp)
 target_link_libraries(osteon_segmentation PUBLIC osteon_common PRIVATE osteon_itk)

@@ -15,6 +15,7 @@
 #include "segmentation/BoneChecks.h"
 #include "segmentation/ContourFilling.h"
 #include "segmentation/DimBoneEdges.h"
+#include "segmentation/EscapedRays.h"
 #include "segmentation/LabelCleanup.h"
 #include "segmentation/NearBrightBone.h"
 #include "segmentation/SeedGrouping.h"
@@ -342,9 +343,9 @@ Expected<std::vector<BoneInput>> placeBoneSeeds(const PreparedCt& ct, const Grow
                                                 SegmentationResult& result) {
   const VolumeGeometry& g = ct.smoothed.geometry;
   const SeedPlacementOptions placement = seedPlacementOptions(params);
-  std::vector<BoneInput> inputs;
-  for (const BoneSeeds& bone : bones) {
-    BoneInput input{bone.name, bone.color, {}};
+  std::vector<std::vector<PlacedSeed>> placements(bones.size());
+  for (size_t b = 0; b < bones.size(); ++b) {
+    const BoneSeeds& bone = bones[b];
     std::string refusal_text;  // why the last refused seed was refused
     for (const Vec3& p : bone.points_lps_mm) {
       const Index3 voxel = nearestVoxel(g, p);
@@ -361,15 +362,26 @@ Expected<std::vector<BoneInput>> placeBoneSeeds(const PreparedCt& ct, const Grow
                                std::to_string(ct.smoothed.voxels[static_cast<size_t>(v)]) + " HU); grown from " +
                                std::to_string(placed->voxels.size()) + " points of its cortex, the nearest " +
                                formatMm(placed->moved_mm) + " away at " + formatPoint(placed->moved_to_lps_mm));
-      input.seeds.insert(input.seeds.end(), placed->voxels.begin(), placed->voxels.end());
+      placements[b].push_back(*placed);
     }
-    if (input.seeds.empty()) {
+    if (placements[b].empty()) {
       if (bone.points_lps_mm.size() == 1)
         return badInput("bone '" + bone.name + "': its seed at " + formatPoint(bone.points_lps_mm.front()) +
                         " is not in or on a bone: " + refusal_text);
       return badInput("bone '" + bone.name + "': none of its " + std::to_string(bone.points_lps_mm.size()) +
                       " seeds is in or on a bone; the last: " + refusal_text);
     }
+  }
+  const std::vector<int64_t> dropped = dropEscapedRayHits(domain, placements);
+  std::vector<BoneInput> inputs;
+  for (size_t b = 0; b < bones.size(); ++b) {
+    if (dropped[b] > 0)
+      result.notes.push_back("bone '" + bones[b].name + "': " + std::to_string(dropped[b]) +
+                             " of its cortex points lay on bone that holds more of another bone's seeds (rays "
+                             "through a thin cortex) and were dropped");
+    BoneInput input{bones[b].name, bones[b].color, {}};
+    for (const PlacedSeed& placed : placements[b])
+      input.seeds.insert(input.seeds.end(), placed.voxels.begin(), placed.voxels.end());
     inputs.push_back(std::move(input));
   }
   return inputs;

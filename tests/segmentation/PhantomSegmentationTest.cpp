@@ -194,25 +194,21 @@ TEST(BothLegsSegmentation, AutomaticSeedsFindAllEightBones) {
 }
 
 // Phantom variants: what real scans do to bone, each with one seed per bone at
-// its deepest point and default parameters, every bone at Dice 0.95 or more but
-// where a known weakness is named (README: phantom variants); the contrast
-// vessel's ceiling is what this version reaches.
+// its deepest point and default parameters, every bone at Dice 0.95 or more
+// (README: phantom variants); the contrast vessel's ceiling is what this version
+// reaches.
 struct Variant {
   const char* name;
   phantom::PhantomParams params;
   double min_dice = 0.95;
   double max_vessel_labelled = 0.0;  // share of the artery's voxels
-  const char* weaker_bone = "";      // and its floor:
-  double weaker_min_dice = 0.0;
 };
 
 Variant variant(const char* name) {
   const phantom::PhantomParams p;
   const std::string n = name;
   Variant v{name, p};
-  // Open: rays from the patella's deepest point pass its thin cortex (below
-  // 500 HU) and seed it on the femur, whose trochlea it then takes in part.
-  if (n == "thin-cortex") v.params.cortex_thickness_scale = 0.4, v.weaker_bone = "patella", v.weaker_min_dice = 0.92;
+  if (n == "thin-cortex") v.params.cortex_thickness_scale = 0.4;
   if (n == "broken-cortex") v.params.cortex_gap_fraction = 0.15;
   if (n == "low-dose") v.params.cortex_hu_scale = 0.35, v.params.noise_sigma_hu = 60;
   if (n == "contrast-vessel") v.params.contrast_vessel = true, v.max_vessel_labelled = 0.01;
@@ -243,8 +239,7 @@ TEST_P(PhantomVariants, InteriorSeedsStillFindEveryBone) {
     const LabelInfo* mine = out.table.findByName(truth.name);
     ASSERT_NE(mine, nullptr) << truth.name;
     const double d = test::dice(out.image, mine->value, f.phantom.truth.image, truth.value);
-    const double floor = truth.name == v.weaker_bone ? v.weaker_min_dice : v.min_dice;
-    EXPECT_GE(recordDice(std::string(v.name) + "_dice_", truth.name, d), floor) << v.name << " " << truth.name;
+    EXPECT_GE(recordDice(std::string(v.name) + "_dice_", truth.name, d), v.min_dice) << v.name << " " << truth.name;
   }
 }
 
