@@ -224,16 +224,33 @@ TEST_P(PhantomVariants, InteriorSeedsStillFindEveryBone) {
   auto result = segmentFromSeeds(f.prepared, f.phantom.interior_seeds, params);
   ASSERT_TRUE(result.ok()) << result.error().message;
   const LabelledVolume& out = result->labels;
-  int64_t vessel = 0, vessel_labelled = 0;
-  for (size_t i = 0; i < out.image.voxels.size(); ++i)
-    if (f.phantom.tissue.voxels[i] == static_cast<uint8_t>(Tissue::Vessel))
-      ++vessel, vessel_labelled += out.image.voxels[i] != 0;
+  // Labelled artery voxels, and those of them not face-adjacent to truth bone:
+  // the bone's surface voxel is uncertain by one voxel everywhere, the artery's
+  // inside is no bone.
+  const VolumeGeometry& g = out.image.geometry;
+  int64_t vessel = 0, vessel_labelled = 0, vessel_labelled_off_bone = 0;
+  for (size_t i = 0; i < out.image.voxels.size(); ++i) {
+    if (f.phantom.tissue.voxels[i] != static_cast<uint8_t>(Tissue::Vessel)) continue;
+    ++vessel;
+    if (out.image.voxels[i] == 0) continue;
+    ++vessel_labelled;
+    const Index3 at = g.indexOf(static_cast<int64_t>(i));
+    bool beside_bone = false;
+    for (int a = 0; a < 3; ++a)
+      for (const int64_t step : {-1, 1}) {
+        Index3 q = at;
+        q[a] += step;
+        beside_bone = beside_bone || (g.contains(q) && f.phantom.truth.image.at(q[0], q[1], q[2]) != 0);
+      }
+    vessel_labelled_off_bone += !beside_bone;
+  }
   if (v.params.contrast_vessel) {
     ASSERT_GT(vessel, 0);
     const double share = static_cast<double>(vessel_labelled) / static_cast<double>(vessel);
     std::printf("%s: %.1f %% of the artery labelled\n", v.name, 100 * share);
     RecordProperty("vessel_labelled_percent", std::to_string(100 * share));
     EXPECT_LE(share, v.max_vessel_labelled) << "the artery is no bone";
+    EXPECT_EQ(vessel_labelled_off_bone, 0) << "labelled artery voxels away from the bone's surface";
   }
   for (const LabelInfo& truth : f.phantom.truth.table.labels) {
     const LabelInfo* mine = out.table.findByName(truth.name);
