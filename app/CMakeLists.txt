@@ -8,8 +8,6 @@ add_library(osteon_viewer STATIC viewer/BoneDrag.cpp viewer/BoneInteraction.cpp 
                                  viewer/DisplayWindows.cpp viewer/TrackerNode.cpp viewer/TrackerSetup.cpp)
 target_include_directories(osteon_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/viewer")
 target_include_directories(osteon_viewer SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})
-# osgDB finds osgdb_bones under this folder (osgPlugins-<version>/).
-target_compile_definitions(osteon_viewer PRIVATE OSTEON_OSG_PLUGIN_PARENT="${CMAKE_BINARY_DIR}/osgplugins")
 target_link_libraries(osteon_viewer PUBLIC osteon_common osteon_io osteon_collision osteon_device osteon_mesh osteon_osgbridge
                                            ${OPENSCENEGRAPH_LIBRARIES} PRIVATE osteon_warnings)
 
@@ -22,5 +20,3 @@ target_link_libraries(osteon_cli PUBLIC osteon_common osteon_config osteon_io os
 
 add_executable(osteon main.cpp)
 target_link_libraries(osteon PRIVATE osteon_cli osteon_warnings)
-# `osteon view` loads label volumes through the plugin: build it with the executable.
-add_dependencies(osteon osgdb_bones)

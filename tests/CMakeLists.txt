@@ -39,13 +39,22 @@ osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmen
 osteon_test(mesh_tests SOURCES mesh/MarchingCubesTest.cpp mesh/MeshProcessingTest.cpp mesh/PhantomMeshTest.cpp
             mesh/ReconstructionReportTest.cpp LIBS osteon_mesh osteon_phantom osteon_segmentation)
 
+# `osteon view` loads no plugin: the binary names no plugin folder of this build.
+add_test(NAME Binary.NamesNoPluginFolderOfTheBuild
+         COMMAND sh -c "! grep -aqF '${CMAKE_BINARY_DIR}/osgplugins' '$<TARGET_FILE:osteon>'")
 # The stock osgconv converting a phantom label file through the osgdb_bones plugin.
 add_test(NAME OsgPlugin.OsgconvConvertsBonesAndReportsErrors
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/osgplugins/osgconv-bones.sh" "$<TARGET_FILE:osteon>"
                  "${CMAKE_BINARY_DIR}/osgplugins")
 set_tests_properties(OsgPlugin.OsgconvConvertsBonesAndReportsErrors PROPERTIES
                      ENVIRONMENT "OSTEON_CONFIG=${OSTEON_CONFIG_DIR}/osteon.yaml")
-osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp LIBS osteon_collision)
+# The plugin's options, and the same meshes through it as without it.
+osteon_test(osgplugin_tests SOURCES osgplugins/BonesPluginTest.cpp LIBS osteon_bones_options osteon_viewer osteon_io osteon_phantom)
+target_compile_definitions(osgplugin_tests PRIVATE OSTEON_OSG_PLUGIN_PARENT="${CMAKE_BINARY_DIR}/osgplugins")
+add_dependencies(osgplugin_tests osgdb_bones)
+find_package(fcl 0.7 REQUIRED)  # the differential test calls the public fcl::distance
+osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp collision/WarmStartedDistanceTest.cpp
+            LIBS osteon_collision osteon_mesh osteon_phantom fcl)
 osteon_test(viewer_tests SOURCES viewer/PoseHistoryTest.cpp viewer/BoneDragTest.cpp viewer/BonePickingTest.cpp
             viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp viewer/DesktopTrackerTest.cpp
             viewer/HeadTrackedDisplayTest.cpp LIBS osteon_viewer osteon_io)

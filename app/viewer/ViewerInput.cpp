@@ -5,9 +5,9 @@
 
 #include <osgDB/Registry>
 
-#include "BoneScene.h"
 #include "SceneMeshes.h"
 #include "common/Text.h"
+#include "io/LabelVolumeIO.h"
 
 namespace osteon::viewer {
 namespace {
@@ -55,27 +55,16 @@ Expected<std::vector<TriangleMesh>> bonesOfFolder(const std::filesystem::path& f
 
 }  // namespace
 
-void registerOsteonPluginPath() {
-  osgDB::FilePathList& paths = osgDB::Registry::instance()->getLibraryFilePathList();
-  if (std::find(paths.begin(), paths.end(), OSTEON_OSG_PLUGIN_PARENT) == paths.end())
-    paths.push_back(OSTEON_OSG_PLUGIN_PARENT);
-}
-
 Expected<std::vector<TriangleMesh>> loadViewerBones(const std::filesystem::path& input,
                                                     const mesh::BoneMeshParams& params) {
   std::error_code ec;
   if (std::filesystem::is_directory(input, ec)) return bonesOfFolder(input);
   if (!std::filesystem::exists(input, ec)) return badInput(input.string() + ": no such file or folder");
-  registerOsteonPluginPath();
-  auto node = readNode(input.string() + ".bones", osgbridge::formatBoneOptions(params));
-  if (!node) {
-    const std::string& why = node.error().message;
-    if (why.find("no plugin") != std::string::npos)
-      return badInput(input.string() + ": the osgdb_bones plugin was not found (looked in " +
-                      std::string(OSTEON_OSG_PLUGIN_PARENT) + " and OSG_LIBRARY_PATH)");
-    return node.error();
-  }
-  std::vector<TriangleMesh> bones = osgbridge::meshesOfBoneScene(**node);
+  auto labels = io::readLabelVolume(input);
+  if (!labels) return labels.error();
+  auto meshed = mesh::meshBones(*labels, params);
+  if (!meshed) return badInput(input.string() + ": " + meshed.error().message);
+  std::vector<TriangleMesh> bones = std::move(meshed->meshes);
   if (bones.empty()) return badInput(input.string() + ": holds no bones");
   return bones;
 }

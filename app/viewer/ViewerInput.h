@@ -1,6 +1,7 @@
 #pragma once
-// What `osteon view` shows: the bones of a label volume, meshed by the osgdb_bones
-// reader plugin, or every mesh file in a folder (one bone per file, read by
+// What `osteon view` shows: the bones of a label volume, read and meshed here
+// (the same calls the osgdb_bones plugin makes for osgviewer), or every mesh
+// file in a folder (one bone per file, read by
 // osgDB's own STL/OBJ/PLY/.osgb plugins; a bone in several formats is read from
 // the one that carries its colour: .osgb, .osgt, .osg, .ply, .obj, then .stl).
 
@@ -12,9 +13,6 @@
 #include "mesh/BoneMeshing.h"
 
 namespace osteon::viewer {
-
-// Lets osgDB find Osteon's own plugins (osgdb_bones) beside the executable's build.
-void registerOsteonPluginPath();
 
 // Bones in LPS mm, each with a unique name and a colour (the file's own, else
 // the label palette's). Errors name the file and the problem.

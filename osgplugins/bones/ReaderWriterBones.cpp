@@ -6,6 +6,7 @@
 #include <osgDB/FileUtils>
 #include <osgDB/Registry>
 
+#include "BoneOptions.h"
 #include "BoneScene.h"
 #include "io/LabelVolumeIO.h"
 
@@ -15,7 +16,7 @@ class ReaderWriterBones : public osgDB::ReaderWriter {
  public:
   ReaderWriterBones() {
     supportsExtension("bones", "Osteon: bone meshes of a label volume (.seg.nrrd, .nii.gz) — pseudo-loader");
-    for (const auto& [option, help] : osteon::osgbridge::boneOptionHelp()) supportsOption(option, help);
+    for (const auto& [option, help] : osteon::bonesplugin::boneOptionHelp()) supportsOption(option, help);
   }
   const char* className() const override { return "Osteon bone meshes pseudo-loader"; }
 
@@ -29,7 +30,7 @@ class ReaderWriterBones : public osgDB::ReaderWriter {
     const std::string labels_name = osgDB::getNameLessExtension(file_name);
     std::string path = osgDB::findDataFile(labels_name, options);
     if (path.empty()) return ReadResult(labels_name + ": no such label volume");
-    auto params = osteon::osgbridge::parseBoneOptions(options ? options->getOptionString() : "");
+    auto params = osteon::bonesplugin::parseBoneOptions(options ? options->getOptionString() : "");
     if (!params) return ReadResult(file_name + ": " + params.error().message);
     auto labels = osteon::io::readLabelVolume(path);
     if (!labels) return ReadResult(labels.error().message);

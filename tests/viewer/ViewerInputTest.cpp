@@ -1,5 +1,5 @@
-// What `osteon view` loads: label volumes through the osgdb_bones plugin, folders
-// of mesh files through osgDB's readers; and the OSG → core mesh bridge under it.
+// What `osteon view` loads: label volumes read and meshed directly, folders of
+// mesh files through osgDB's readers; and the OSG → core mesh bridge under it.
 #include <gtest/gtest.h>
 
 #include <osg/Geode>
@@ -60,22 +60,7 @@ TEST(SceneMeshes, ABoneSceneRoundTripsItsMeshesExactly) {
   }
 }
 
-TEST(SceneMeshes, PluginOptionsRoundTrip) {
-  mesh::BoneMeshParams p;
-  p.smoothing.method = mesh::SmoothingMethod::Laplacian;
-  p.smoothing.iterations = 7;
-  p.simplification = {0.35, 0.25};
-  p.labels = {"femur", "tibia"};
-  auto back = osgbridge::parseBoneOptions(osgbridge::formatBoneOptions(p));
-  ASSERT_TRUE(back) << back.error().message;
-  EXPECT_EQ(back->smoothing.method, p.smoothing.method);
-  EXPECT_EQ(back->smoothing.iterations, 7);
-  EXPECT_DOUBLE_EQ(back->simplification.target_ratio, 0.35);
-  EXPECT_DOUBLE_EQ(back->simplification.max_error_mm, 0.25);
-  EXPECT_EQ(back->labels, p.labels);
-}
-
-TEST(ViewerInput, ALabelVolumeIsMeshedThroughTheBonesPlugin) {
+TEST(ViewerInput, ALabelVolumeIsReadAndMeshedWithoutAPlugin) {
   test::TempDir dir;
   ASSERT_TRUE(io::writeLabelVolume(test::twoLabelBlocks(), dir / "blocks.seg.nrrd"));
   auto bones = loadViewerBones(dir / "blocks.seg.nrrd", mesh::BoneMeshParams{});
@@ -86,7 +71,7 @@ TEST(ViewerInput, ALabelVolumeIsMeshedThroughTheBonesPlugin) {
   EXPECT_NEAR((*bones)[1].color[0], 0.435, 1e-6);
   for (const TriangleMesh& b : *bones) {
     const mesh::MeshMetrics m = mesh::measure(b);
-    EXPECT_TRUE(m.watertight()) << b.name;  // the bridge kept every shared vertex
+    EXPECT_TRUE(m.watertight()) << b.name;
     EXPECT_NEAR(m.volume_ml, 8.0, 0.4) << b.name;  // 20 mm cubes, corners rounded by smoothing
   }
 }
