@@ -4,8 +4,8 @@ find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgGA osgText osgUtil 
 # The viewer: OpenSceneGraph scene, picking, manipulation, overlays, screenshots.
 add_library(osteon_viewer STATIC viewer/BoneDrag.cpp viewer/BoneInteraction.cpp viewer/BonePicking.cpp viewer/Hud.cpp
                                  viewer/InteractiveScene.cpp viewer/PoseHistory.cpp viewer/ScreenCapture.cpp
-                                 viewer/ViewerFont.cpp viewer/ViewerInput.cpp viewer/ViewerRun.cpp viewer/HeadTrackedDisplay.cpp viewer/StylusInteraction.cpp viewer/DesktopTracker.cpp
-                                 viewer/DisplayWindows.cpp viewer/TrackerNode.cpp viewer/TrackerSetup.cpp)
+                                 viewer/ViewerFont.cpp viewer/ViewerInput.cpp viewer/ViewerRun.cpp viewer/HeadTrackedDisplay.cpp viewer/StylusInteraction.cpp viewer/DesktopTrackerInput.cpp
+                                 viewer/DisplayWindows.cpp viewer/TrackerNode.cpp)
 target_include_directories(osteon_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/viewer")
 target_include_directories(osteon_viewer SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})
 target_link_libraries(osteon_viewer PUBLIC osteon_common osteon_io osteon_collision osteon_device osteon_mesh osteon_osgbridge

@@ -3,8 +3,8 @@
 #include "Command.h"
 #include "common/AtomicFile.h"
 #include "common/Text.h"
+#include "device/TrackerFactory.h"
 #include "io/DisplayConfigFile.h"
-#include "viewer/TrackerSetup.h"
 #include "viewer/ViewerInput.h"
 #include "viewer/ViewerRun.h"
 
@@ -84,7 +84,7 @@ Status applyDisplayOptions(const ViewCliOptions& cli, viewer::ViewerOptions& opt
     options.display.stereo = *stereo;
   }
   if (cli.tracker) {
-    auto tracker = viewer::parseTrackerSpec(*cli.tracker, options.display.tracker);
+    auto tracker = device::parseTrackerSpec(*cli.tracker, options.display.tracker);
     if (!tracker) return tracker.error();
     options.display.tracker = *tracker;
   }

@@ -56,7 +56,7 @@ find_package(fcl 0.7 REQUIRED)  # the differential test calls the public fcl::di
 osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp collision/WarmStartedDistanceTest.cpp
             LIBS osteon_collision osteon_mesh osteon_phantom fcl)
 osteon_test(viewer_tests SOURCES viewer/PoseHistoryTest.cpp viewer/BoneDragTest.cpp viewer/BonePickingTest.cpp
-            viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp viewer/DesktopTrackerTest.cpp
+            viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp viewer/DesktopTrackerInputTest.cpp
             viewer/HeadTrackedDisplayTest.cpp LIBS osteon_viewer osteon_io)
 target_compile_definitions(viewer_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
-osteon_test(device_tests SOURCES device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp LIBS osteon_device osteon_io)
+osteon_test(device_tests SOURCES device/DesktopTrackerTest.cpp device/TrackerFactoryTest.cpp device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp LIBS osteon_device osteon_io)

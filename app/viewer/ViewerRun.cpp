@@ -10,14 +10,15 @@
 #include <osgViewer/ViewerEventHandlers>
 
 #include "BoneInteraction.h"
-#include "DesktopTracker.h"
+#include "DesktopTrackerInput.h"
 #include "DisplayWindows.h"
 #include "Hud.h"
 #include "InteractiveScene.h"
 #include "TrackerNode.h"
-#include "TrackerSetup.h"
 #include "common/Text.h"
+#include "device/TrackerFactory.h"
 #include "io/SceneFile.h"
+#include "io/TimelineFile.h"
 
 namespace osteon::viewer {
 namespace {
@@ -79,9 +80,9 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
     if (!selected) return badInput("--select: no bone named '" + *options.select + "' here");
   }
 
-  auto tracker = openTracker(options.display);
+  auto tracker = device::openTracker(options.display, io::readTimeline);
   if (!tracker) return tracker.error();
-  auto* desktop = dynamic_cast<DesktopTracker*>(tracker->get());  // owned by the display below
+  auto* desktop = dynamic_cast<device::DesktopTracker*>(tracker->get());  // owned by the display below
   const bool life_size = options.life_size || *tracker || options.display.stereo != StereoMode::Mono;
   osg::ref_ptr<HeadTrackedDisplay> display = new HeadTrackedDisplay(options.display, std::move(*tracker));
   if (options.tracker_time_s) display->pollAt(*options.tracker_time_s);

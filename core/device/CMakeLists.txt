@@ -1,4 +1,6 @@
-# The device layer: tracker back-ends, their packet parsers, and head-tracked
-# projection math. Standard library and POSIX sockets only.
-osteon_module(device DisplayConfig.cpp NetworkTracker.cpp OffAxisProjection.cpp SimulatedTracker.cpp TrackerPackets.cpp)
+# The device layer: tracker back-ends (desktop, simulated, network) and the
+# factory that opens one, their packet parsers, tracker timelines, and
+# head-tracked projection math. Standard library and POSIX sockets only.
+osteon_module(device DesktopTracker.cpp DisplayConfig.cpp NetworkTracker.cpp OffAxisProjection.cpp SimulatedTracker.cpp
+              TrackerFactory.cpp TrackerPackets.cpp)
 target_link_libraries(osteon_device PUBLIC osteon_common Threads::Threads)

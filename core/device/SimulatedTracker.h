@@ -8,8 +8,8 @@
 
 #include <vector>
 
-#include "common/TrackerTimeline.h"
 #include "device/TrackerDevice.h"
+#include "device/TrackerTimeline.h"
 
 namespace osteon::device {
 

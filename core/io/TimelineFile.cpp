@@ -29,19 +29,19 @@ Expected<Pose> readTrackedPose(const json& value, const std::string& where) {
 
 }  // namespace
 
-Expected<std::vector<TimelineKey>> parseTimeline(const std::string& json_text, const std::string& file) {
+Expected<std::vector<device::TimelineKey>> parseTimeline(const std::string& json_text, const std::string& file) {
   auto parsed = parseJson(json_text, file);
   if (!parsed) return parsed.error();
   json& root = *parsed;
   if (!root.is_object() || root.value("osteon_timeline", 0) != 1 || !root.contains("keys") || !root["keys"].is_array() ||
       root["keys"].empty())
     return badInput(file + ": not an Osteon timeline (needs \"osteon_timeline\": 1 and a list of keys)");
-  std::vector<TimelineKey> keys;
+  std::vector<device::TimelineKey> keys;
   size_t index = 0;
   for (const json& entry : root["keys"]) {
     const std::string where = file + ": key " + std::to_string(++index);
     if (!entry.is_object() || !entry.contains("t") || !entry["t"].is_number()) return badInput(where + " has no time t");
-    TimelineKey key;
+    device::TimelineKey key;
     key.t_s = entry["t"].get<double>();
     if (!std::isfinite(key.t_s) || (!keys.empty() && key.t_s <= keys.back().t_s))
       return badInput(where + ": times must increase");
@@ -65,7 +65,7 @@ Expected<std::vector<TimelineKey>> parseTimeline(const std::string& json_text, c
   return keys;
 }
 
-Expected<std::vector<TimelineKey>> readTimeline(const std::filesystem::path& path) {
+Expected<std::vector<device::TimelineKey>> readTimeline(const std::filesystem::path& path) {
   auto text = readTextFile(path);
   if (!text) return text.error();
   return parseTimeline(*text, path.string());

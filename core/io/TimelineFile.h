@@ -13,12 +13,12 @@
 #include <vector>
 
 #include "common/Expected.h"
-#include "common/TrackerTimeline.h"
+#include "device/TrackerTimeline.h"
 
 namespace osteon::io {
 
 // Keys in increasing time; errors name the file and the key.
-Expected<std::vector<TimelineKey>> parseTimeline(const std::string& json_text, const std::string& file);
-Expected<std::vector<TimelineKey>> readTimeline(const std::filesystem::path& path);
+Expected<std::vector<device::TimelineKey>> parseTimeline(const std::string& json_text, const std::string& file);
+Expected<std::vector<device::TimelineKey>> readTimeline(const std::filesystem::path& path);
 
 }  // namespace osteon::io

@@ -24,10 +24,10 @@ osg::Vec3d toNdc(const HeadTrackedDisplay& display, size_t screen, int eye, cons
 osg::ref_ptr<HeadTrackedDisplay> caveWithHeadAt(const Vec3& head_mm, const Mat3& head_rotation = kIdentity3) {
   auto config = io::readDisplayConfig(kDisplays / "cave.yaml");
   EXPECT_TRUE(config) << config.error().message;
-  TimelineKey key;
+  device::TimelineKey key;
   key.head = Pose{head_rotation, head_mm};
-  osg::ref_ptr<HeadTrackedDisplay> display =
-      new HeadTrackedDisplay(*config, std::make_unique<device::SimulatedTracker>(std::vector<TimelineKey>{key}));
+  osg::ref_ptr<HeadTrackedDisplay> display = new HeadTrackedDisplay(
+      *config, std::make_unique<device::SimulatedTracker>(std::vector<device::TimelineKey>{key}));
   display->poll(0);
   display->place(osg::Matrixd::identity());
   return display;
@@ -80,12 +80,12 @@ TEST(HeadTrackedDisplay, APointBetweenHeadAndWallIsSeenWhereTheRayMeetsTheWall) 
 TEST(HeadTrackedDisplay, AHeadBehindAWallIsIgnoredAndTheLastGoodOneKept) {
   auto config = io::readDisplayConfig(kDisplays / "cave.yaml");
   ASSERT_TRUE(config);
-  TimelineKey good, behind;
+  device::TimelineKey good, behind;
   good.head = Pose{kIdentity3, {100, 1600, 200}};
   behind.t_s = 1;
   behind.head = Pose{kIdentity3, {0, 1600, -1300}};  // beyond the front wall (z = −1125)
   osg::ref_ptr<HeadTrackedDisplay> display = new HeadTrackedDisplay(
-      *config, std::make_unique<device::SimulatedTracker>(std::vector<TimelineKey>{good, behind}));
+      *config, std::make_unique<device::SimulatedTracker>(std::vector<device::TimelineKey>{good, behind}));
   display->poll(0);
   EXPECT_EQ(display->headMm(), (Vec3{100, 1600, 200}));
   display->poll(1);

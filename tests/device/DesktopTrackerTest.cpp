@@ -1,15 +1,13 @@
+// The desktop back-end's geometry, without OSG: where the stylus is for a cursor.
+#include "device/DesktopTracker.h"
+
 #include <gtest/gtest.h>
 
-#include "DesktopTracker.h"
-#include "ViewerFixtures.h"
-
-namespace osteon::viewer {
+namespace osteon::device {
 namespace {
 
-using osgGA::GUIEventAdapter;
-
-device::DisplayConfig monitor() {
-  device::DisplayConfig c = device::singleScreenDisplay(520, 320, 600, 64, 1280, 800);
+DisplayConfig monitor() {
+  DisplayConfig c = singleScreenDisplay(520, 320, 600, 64, 1280, 800);
   c.tracker.stylus_depth_mm = 100;
   return c;
 }
@@ -17,7 +15,7 @@ device::DisplayConfig monitor() {
 TEST(DesktopTracker, TheStylusTipStaysUnderTheCursorSeenFromTheHead) {
   DesktopTracker tracker(monitor());
   tracker.moveTo(0.5, -0.25);
-  const device::DeviceState s = tracker.poll(3.0);
+  const DeviceState s = tracker.poll(3.0);
   ASSERT_TRUE(s.connected);
   ASSERT_TRUE(s.stylus && s.head);
   EXPECT_EQ(s.head->translation_mm, (Vec3{0, 0, 600}));
@@ -41,7 +39,7 @@ TEST(DesktopTracker, TheStylusTipStaysUnderTheCursorSeenFromTheHead) {
 TEST(DesktopTracker, OnAWallAwayFromTheOriginTheTipStaysOnTheRayThroughTheCursor) {
   // A CAVE's front wall: 3000 × 2250 mm at z = −1125, its lower edge on the floor;
   // the head 1650 mm up in the middle.
-  device::DisplayConfig cave = device::singleScreenDisplay(3000, 2250, 1125, 64, 800, 600);
+  DisplayConfig cave = singleScreenDisplay(3000, 2250, 1125, 64, 800, 600);
   cave.screens[0].corners = {{-1500, 0, -1125}, {1500, 0, -1125}, {-1500, 2250, -1125}};
   cave.head_mm = {0, 1650, 0};
   cave.tracker.stylus_depth_mm = 500;
@@ -60,36 +58,5 @@ TEST(DesktopTracker, WithTheCursorCentredTheStylusPointsStraightIntoTheScreen) {
   EXPECT_EQ(tracker.poll(0).stylus->rotation, kIdentity3);
 }
 
-TEST(DesktopTracker, KeysAreTheButtonsAndAltWheelMovesTheStylusInDepth) {
-  DesktopTracker tracker(monitor());
-  DesktopTrackerInput input(tracker, nullptr);
-  test::NoAction action;
-  auto key = [&](int k, bool down) {
-    auto e = test::keyEvent(k);
-    if (!down) e->setEventType(GUIEventAdapter::KEYUP);
-    return input.handle(*e, action);
-  };
-  EXPECT_TRUE(key('g', true));
-  EXPECT_EQ(tracker.poll(0).big_button, 1.0);
-  EXPECT_TRUE(key('n', true));
-  EXPECT_TRUE(tracker.poll(0).small_button);
-  key('g', false);
-  key('n', false);
-  EXPECT_EQ(tracker.poll(0).big_button, 0.0);
-  EXPECT_FALSE(tracker.poll(0).small_button);
-  EXPECT_FALSE(key('x', true));  // not ours: the viewer's other handlers get it
-
-  osg::ref_ptr<GUIEventAdapter> wheel = new GUIEventAdapter;
-  wheel->setEventType(GUIEventAdapter::SCROLL);
-  wheel->setScrollingMotion(GUIEventAdapter::SCROLL_UP);
-  wheel->setModKeyMask(GUIEventAdapter::MODKEY_LEFT_ALT);
-  EXPECT_TRUE(input.handle(*wheel, action));
-  EXPECT_EQ(tracker.poll(0).stylus->translation_mm[2], 110);
-  EXPECT_FALSE(input.handle(*test::mouseEvent(GUIEventAdapter::MOVE, -1, 1), action));  // the camera may use it too
-  const Vec3 corner = tracker.poll(0).stylus->translation_mm;
-  EXPECT_NEAR(corner[0], -260.0 * 490 / 600, 1e-9);
-  EXPECT_NEAR(corner[1], 160.0 * 490 / 600, 1e-9);
-}
-
 }  // namespace
-}  // namespace osteon::viewer
+}  // namespace osteon::device

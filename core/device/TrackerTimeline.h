@@ -8,13 +8,13 @@
 
 #include "common/Pose.h"
 
-namespace osteon {
+namespace osteon::device {
 
 struct TimelineKey {
-  double t_s = 0;                   // seconds from the timeline's start
-  std::optional<Pose> stylus, head; // display space, mm; absent: not tracked at this key
-  double big_button = 0;            // pressure 0 … 1
+  double t_s = 0;                    // seconds from the timeline's start
+  std::optional<Pose> stylus, head;  // display space, mm; absent: not tracked at this key
+  double big_button = 0;             // pressure 0 … 1
   bool small_button = false;
 };
 
-}  // namespace osteon
+}  // namespace osteon::device

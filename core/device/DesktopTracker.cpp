@@ -1,32 +1,25 @@
-#include "DesktopTracker.h"
+#include "device/DesktopTracker.h"
 
 #include <algorithm>
 
-#include "MousePointer.h"
+#include "device/OffAxisProjection.h"
 
-namespace osteon::viewer {
-namespace {
+namespace osteon::device {
 
-using osgGA::GUIEventAdapter;
-
-constexpr double kWheelStepMm = 10;
-
-}  // namespace
-
-DesktopTracker::DesktopTracker(const device::DisplayConfig& display)
+DesktopTracker::DesktopTracker(const DisplayConfig& display)
     : screen_(display.screens.front().corners), head_mm_(display.head_mm), depth_mm_(display.stylusDepth()) {
   state_.connected = true;
   state_.head = Pose{kIdentity3, head_mm_};
 }
 
-device::DeviceState DesktopTracker::poll(double now_s) {
+DeviceState DesktopTracker::poll(double now_s) {
   std::lock_guard<std::mutex> lock(mutex_);
   state_.time_s = now_s;
   // Where the ray from the head through the cursor's point on the screen meets the
   // stylus plane: the tip stays under the cursor from the viewer's eye.
   const Vec3 right = screen_.lower_right - screen_.lower_left, up = screen_.upper_left - screen_.lower_left;
   const Vec3 on_screen = screen_.lower_left + (x_ndc_ + 1) / 2 * right + (y_ndc_ + 1) / 2 * up;
-  const double distance = device::distanceToScreen(screen_, head_mm_);
+  const double distance = distanceToScreen(screen_, head_mm_);
   const Vec3 tip = head_mm_ + ((distance - depth_mm_) / distance) * (on_screen - head_mm_);
   // Columns: its x, y and z axes. −z runs from the eye through the tip; x stays
   // level with the screen's rows.
@@ -53,36 +46,8 @@ void DesktopTracker::setSmallButton(bool down) {
 
 void DesktopTracker::changeDepth(double mm) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const double distance = device::distanceToScreen(screen_, head_mm_);
+  const double distance = distanceToScreen(screen_, head_mm_);
   depth_mm_ = std::clamp(depth_mm_ + mm, -distance, distance * 0.9);
 }
 
-bool DesktopTrackerInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter&) {
-  switch (event.getEventType()) {
-    case GUIEventAdapter::MOVE:
-    case GUIEventAdapter::DRAG: {
-      const MousePointer pointer = mousePointer(event, first_screen_.get(), first_screen_.get());
-      tracker_.moveTo(pointer.x, pointer.y);
-      return false;
-    }
-    case GUIEventAdapter::KEYDOWN:
-    case GUIEventAdapter::KEYUP: {
-      const bool down = event.getEventType() == GUIEventAdapter::KEYDOWN;
-      if (event.getKey() == 'g')
-        tracker_.setBigButton(down);
-      else if (event.getKey() == 'n')
-        tracker_.setSmallButton(down);
-      else
-        return false;
-      return true;
-    }
-    case GUIEventAdapter::SCROLL:
-      if (!(event.getModKeyMask() & GUIEventAdapter::MODKEY_ALT)) return false;
-      tracker_.changeDepth(event.getScrollingMotion() == GUIEventAdapter::SCROLL_UP ? kWheelStepMm : -kWheelStepMm);
-      return true;
-    default:
-      return false;
-  }
-}
-
-}  // namespace osteon::viewer
+}  // namespace osteon::device
