@@ -25,6 +25,7 @@ set(OSTEON_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder holding the read-only shared data sets (the real CT series)")
 
 add_subdirectory(core)
+add_subdirectory(osgkit)
 add_subdirectory(osgplugins)
 add_subdirectory(app)
 

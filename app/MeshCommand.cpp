@@ -3,12 +3,12 @@
 
 #include <cstdio>
 
-#include "BoneScene.h"
-#include "common/AtomicFile.h"
 #include "Command.h"
 #include "VolumeLoading.h"
+#include "common/AtomicFile.h"
 #include "mesh/MeshExport.h"
 #include "mesh/MeshMetrics.h"
+#include "osgkit/BoneScene.h"
 
 namespace osteon::app {
 namespace {
@@ -21,7 +21,7 @@ struct MeshOptions {
 };
 
 Status writeOne(const std::vector<TriangleMesh>& meshes, const std::filesystem::path& path, const std::string& format) {
-  if (format == "osgb" || format == "osgt") return osgbridge::writeOsgScene(meshes, path);
+  if (format == "osgb" || format == "osgt") return osgkit::writeOsgScene(meshes, path);
   return mesh::writeMeshes(meshes, path);
 }
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "BonePicking.h"
 #include "MousePointer.h"
 #include "io/SceneFile.h"
+#include "osgkit/BonePicking.h"
 
 namespace osteon::viewer {
 namespace {
@@ -23,9 +23,13 @@ bool shiftHeld(const GUIEventAdapter& e) { return e.getModKeyMask() & GUIEventAd
 
 }  // namespace
 
-BoneInteraction::BoneInteraction(InteractiveScene& scene, Hud& hud, collision::ProximityWorker& worker,
+BoneInteraction::BoneInteraction(osgkit::InteractiveScene& scene, osgkit::Hud& hud, collision::ProximityWorker& worker,
                                  osg::Camera& camera, std::filesystem::path scene_file)
-    : scene_(scene), hud_(hud), worker_(worker), camera_(&camera), scene_file_(std::move(scene_file)),
+    : scene_(scene),
+      hud_(hud),
+      worker_(worker),
+      camera_(&camera),
+      scene_file_(std::move(scene_file)),
       poses_(scene.boneCount()) {
   refreshStatus();
 }
@@ -178,7 +182,7 @@ void BoneInteraction::refreshStatus() {
 
 bool BoneInteraction::startDrag(Drag mode, const GUIEventAdapter& event) {
   const MousePointer pointer = mousePointer(event, camera_.get());
-  const auto pick = pickBone(*pointer.camera, scene_, pointer.x, pointer.y);
+  const auto pick = osgkit::pickBone(*pointer.camera, scene_, pointer.x, pointer.y);
   if (pick) {
     if (selected_ != pick->bone) select(pick->bone);
     drag_anchor_ = pick->point_world;
@@ -284,7 +288,7 @@ bool BoneInteraction::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapt
       const bool click = pressed_plain_ && std::hypot(pointer.x - press_x_, pointer.y - press_y_) < kClickTolerance;
       pressed_plain_ = false;
       if (click) {
-        const auto pick = pickBone(*pointer.camera, scene_, pointer.x, pointer.y);
+        const auto pick = osgkit::pickBone(*pointer.camera, scene_, pointer.x, pointer.y);
         select(pick ? std::optional<size_t>(pick->bone) : std::nullopt);
       }
       return false;

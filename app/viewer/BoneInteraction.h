@@ -14,12 +14,12 @@
 #include <osgGA/GUIEventHandler>
 
 #include "BoneDrag.h"
-#include "Hud.h"
-#include "InteractiveScene.h"
 #include "PoseHistory.h"
 #include "collision/ProximityWorker.h"
-#include "io/SceneFile.h"
 #include "common/Expected.h"
+#include "io/SceneFile.h"
+#include "osgkit/Hud.h"
+#include "osgkit/InteractiveScene.h"
 
 namespace osteon::viewer {
 
@@ -29,8 +29,8 @@ class BoneInteraction : public osgGA::GUIEventHandler {
   // dragging); with several screens, the mouse works through the camera of the
   // screen it is on (the event's pointer data), else through this one.
   // `scene_file` is where Ctrl+S saves and Ctrl+L loads.
-  BoneInteraction(InteractiveScene& scene, Hud& hud, collision::ProximityWorker& worker, osg::Camera& camera,
-                  std::filesystem::path scene_file);
+  BoneInteraction(osgkit::InteractiveScene& scene, osgkit::Hud& hud, collision::ProximityWorker& worker,
+                  osg::Camera& camera, std::filesystem::path scene_file);
 
   bool handle(const osgGA::GUIEventAdapter& event, osgGA::GUIActionAdapter& action) override;
 
@@ -74,8 +74,8 @@ class BoneInteraction : public osgGA::GUIEventHandler {
   void refreshStatus();
   void say(const std::string& message);
 
-  InteractiveScene& scene_;
-  Hud& hud_;
+  osgkit::InteractiveScene& scene_;
+  osgkit::Hud& hud_;
   collision::ProximityWorker& worker_;
   osg::ref_ptr<osg::Camera> camera_;
   osg::ref_ptr<osg::Camera> drag_camera_;

@@ -5,7 +5,7 @@
 #include <osg/LineWidth>
 #include <osg/ShapeDrawable>
 
-#include "BonePicking.h"
+#include "osgkit/BonePicking.h"
 
 namespace osteon::viewer {
 namespace {
@@ -38,14 +38,14 @@ osg::ref_ptr<osg::MatrixTransform> stylusModel() {
 
 }  // namespace
 
-StylusInteraction::StylusInteraction(InteractiveScene& scene, BoneInteraction& bones)
+StylusInteraction::StylusInteraction(osgkit::InteractiveScene& scene, BoneInteraction& bones)
     : scene_(scene), bones_(bones), cursor_(stylusModel()) {}
 
 void StylusInteraction::update(const device::DeviceState& state, const osg::Matrixd& display_to_world) {
   const bool tracked = state.connected && state.stylus;
-  cursor_->setNodeMask(tracked ? kOverlayMask : 0u);
+  cursor_->setNodeMask(tracked ? osgkit::kOverlayMask : 0u);
   if (!tracked) return;  // a lost stylus holds whatever it holds until it returns
-  const osg::Matrixd stylus = toMatrix(*state.stylus) * display_to_world;
+  const osg::Matrixd stylus = osgkit::toMatrix(*state.stylus) * display_to_world;
   cursor_->setMatrix(stylus);
 
   const bool small_down = state.small_button;
@@ -56,14 +56,14 @@ void StylusInteraction::update(const device::DeviceState& state, const osg::Matr
   if (big_held && !big_was_held_) {
     const osg::Vec3d tip = stylus.getTrans();
     const osg::Vec3d end = tip + osg::Matrixd::transform3x3(osg::Vec3d(0, 0, -1), stylus) * kRayLengthMm;
-    if (auto pick = pickAlongSegment(scene_, {tip.x(), tip.y(), tip.z()}, {end.x(), end.y(), end.z()})) {
+    if (auto pick = osgkit::pickAlongSegment(scene_, {tip.x(), tip.y(), tip.z()}, {end.x(), end.y(), end.z()})) {
       grabbed_ = pick->bone;
       grab_start_ = bones_.poses()[pick->bone];
-      grab_offset_ = toMatrix(grab_start_) * osg::Matrixd::inverse(stylus);
+      grab_offset_ = osgkit::toMatrix(grab_start_) * osg::Matrixd::inverse(stylus);
       bones_.select(pick->bone);
     }
   } else if (big_held && grabbed_) {
-    bones_.placeBone(*grabbed_, fromMatrix(grab_offset_ * stylus));
+    bones_.placeBone(*grabbed_, osgkit::fromMatrix(grab_offset_ * stylus));
   } else if (!big_held && grabbed_) {
     bones_.recordMove(*grabbed_, grab_start_);
     grabbed_.reset();

@@ -10,13 +10,13 @@
 #include <osg/MatrixTransform>
 
 #include "BoneInteraction.h"
-#include "HeadTrackedDisplay.h"
+#include "osgkit/HeadTrackedDisplay.h"
 
 namespace osteon::viewer {
 
 class StylusInteraction {
  public:
-  StylusInteraction(InteractiveScene& scene, BoneInteraction& bones);
+  StylusInteraction(osgkit::InteractiveScene& scene, BoneInteraction& bones);
 
   osg::Node* cursor() const { return cursor_.get(); }
   std::optional<size_t> grabbed() const { return grabbed_; }
@@ -24,7 +24,7 @@ class StylusInteraction {
   void update(const device::DeviceState& state, const osg::Matrixd& display_to_world);
 
  private:
-  InteractiveScene& scene_;
+  osgkit::InteractiveScene& scene_;
   BoneInteraction& bones_;
   osg::ref_ptr<osg::MatrixTransform> cursor_;
   std::optional<size_t> grabbed_;

@@ -15,7 +15,8 @@ struct ReadDeviceEachFrame : osg::NodeCallback {
 
 }  // namespace
 
-TrackerNode::TrackerNode(HeadTrackedDisplay& display, InteractiveScene& scene, BoneInteraction& bones, Hud& hud)
+TrackerNode::TrackerNode(osgkit::HeadTrackedDisplay& display, osgkit::InteractiveScene& scene, BoneInteraction& bones,
+                         osgkit::Hud& hud)
     : display_(&display), hud_(hud), stylus_(scene, bones) {
   setName("tracker");
   addChild(stylus_.cursor());

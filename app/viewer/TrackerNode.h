@@ -10,23 +10,24 @@
 
 #include <osg/Group>
 
-#include "HeadTrackedDisplay.h"
-#include "Hud.h"
 #include "StylusInteraction.h"
+#include "osgkit/HeadTrackedDisplay.h"
+#include "osgkit/Hud.h"
 
 namespace osteon::viewer {
 
 class TrackerNode : public osg::Group {
  public:
-  TrackerNode(HeadTrackedDisplay& display, InteractiveScene& scene, BoneInteraction& bones, Hud& hud);
+  TrackerNode(osgkit::HeadTrackedDisplay& display, osgkit::InteractiveScene& scene, BoneInteraction& bones,
+              osgkit::Hud& hud);
 
   StylusInteraction& stylus() { return stylus_; }
   // One frame's work, at time `time_s` on the viewer's clock.
   void readDevice(double time_s);
 
  private:
-  osg::ref_ptr<HeadTrackedDisplay> display_;
-  Hud& hud_;
+  osg::ref_ptr<osgkit::HeadTrackedDisplay> display_;
+  osgkit::Hud& hud_;
   StylusInteraction stylus_;
 };
 

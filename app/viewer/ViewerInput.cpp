@@ -5,9 +5,9 @@
 
 #include <osgDB/Registry>
 
-#include "SceneMeshes.h"
 #include "common/Text.h"
 #include "io/LabelVolumeIO.h"
+#include "osgkit/SceneMeshes.h"
 
 namespace osteon::viewer {
 namespace {
@@ -45,7 +45,7 @@ Expected<std::vector<TriangleMesh>> bonesOfFolder(const std::filesystem::path& f
     auto node = readNode(file.string(), "");
     if (!node) return badInput(file.string() + ": " + node.error().message);
     bool has_colour = false;
-    TriangleMesh mesh = osgbridge::meshOfNode(**node, name, &has_colour);
+    TriangleMesh mesh = osgkit::meshOfNode(**node, name, &has_colour);
     if (mesh.indices.empty()) return badInput(file.string() + ": holds no triangles");
     if (!has_colour) mesh.color = defaultLabelColor(bones.size());
     bones.push_back(std::move(mesh));

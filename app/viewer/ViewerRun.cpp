@@ -11,14 +11,14 @@
 
 #include "BoneInteraction.h"
 #include "DesktopTrackerInput.h"
-#include "DisplayWindows.h"
-#include "Hud.h"
-#include "InteractiveScene.h"
 #include "TrackerNode.h"
 #include "common/Text.h"
 #include "device/TrackerFactory.h"
 #include "io/SceneFile.h"
 #include "io/TimelineFile.h"
+#include "osgkit/DisplayWindows.h"
+#include "osgkit/Hud.h"
+#include "osgkit/InteractiveScene.h"
 
 namespace osteon::viewer {
 namespace {
@@ -83,8 +83,9 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   auto tracker = device::openTracker(options.display, io::readTimeline);
   if (!tracker) return tracker.error();
   auto* desktop = dynamic_cast<device::DesktopTracker*>(tracker->get());  // owned by the display below
-  const bool life_size = options.life_size || *tracker || options.display.stereo != StereoMode::Mono;
-  osg::ref_ptr<HeadTrackedDisplay> display = new HeadTrackedDisplay(options.display, std::move(*tracker));
+  const bool life_size = options.life_size || *tracker || options.display.stereo != device::StereoMode::Mono;
+  osg::ref_ptr<osgkit::HeadTrackedDisplay> display =
+      new osgkit::HeadTrackedDisplay(options.display, std::move(*tracker));
   if (options.tracker_time_s) display->pollAt(*options.tracker_time_s);
 
   auto start = std::chrono::steady_clock::now();
@@ -97,8 +98,8 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
        " ms");
   collision::ProximityWorker worker(std::move(*engine));
 
-  InteractiveScene scene(bones);
-  Hud hud(names);
+  osgkit::InteractiveScene scene(bones);
+  osgkit::Hud hud(names);
   hud.setHelpVisible(options.show_help);
   osgViewer::Viewer viewer;
   viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
@@ -112,7 +113,7 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   }
   interaction->select(selected);
 
-  auto windows = openDisplayWindows(viewer, *display, {life_size, !options.screenshot.empty()});
+  auto windows = osgkit::openDisplayWindows(viewer, *display, {life_size, !options.screenshot.empty()});
   if (!windows) return windows.error();
   osg::Camera* camera = viewer.getCamera();
   const osg::Viewport* first_screen = camera->getViewport();
@@ -125,7 +126,7 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   root->addChild(hud.camera());
   viewer.setSceneData(root);
   osg::ref_ptr<osgGA::TrackballManipulator> manipulator =
-      life_size ? new HeadTrackedManipulator(*display) : new osgGA::TrackballManipulator;
+      life_size ? new osgkit::HeadTrackedManipulator(*display) : new osgGA::TrackballManipulator;
   setHome(*manipulator, scene.bounds(), options.view,
           life_size ? std::optional<double>(options.display.sceneDistance()) : std::nullopt);
   viewer.setCameraManipulator(manipulator);
@@ -151,16 +152,16 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   }
   auto report = interaction->waitForProximity();
   for (int f = 0; f < kWarmUpFrames; ++f) viewer.frame();
-  for (DisplayWindow& w : *windows) w.capture->arm();
+  for (osgkit::DisplayWindow& w : *windows) w.capture->arm();
   viewer.frame();
   std::string wrote;
-  for (const DisplayWindow& w : *windows) {
+  for (const osgkit::DisplayWindow& w : *windows) {
     if (!w.capture->captured()) return internalError("window '" + w.name + "': the rendered frame could not be read back");
     const auto path = screenshotPath(options.screenshot, w.name, windows->size());
-    if (Status s = writeImage(*w.capture->image(), path); !s) return s;
+    if (Status s = osgkit::writeImage(*w.capture->image(), path); !s) return s;
     wrote += (wrote.empty() ? "" : ", ") + path.string();
   }
-  info(Hud::distanceTable(report->report, names) + "wrote " + wrote);
+  info(osgkit::Hud::distanceTable(report->report, names) + "wrote " + wrote);
   if (!options.write_scene.empty())
     if (Status s = io::writeScene(interaction->placements(), options.write_scene); !s) return s;
   return {};

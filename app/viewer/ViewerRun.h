@@ -10,7 +10,7 @@
 
 #include "common/Expected.h"
 #include "common/TriangleMesh.h"
-#include "HeadTrackedDisplay.h"
+#include "osgkit/HeadTrackedDisplay.h"
 
 namespace osteon::viewer {
 

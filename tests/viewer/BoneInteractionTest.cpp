@@ -25,8 +25,8 @@ class BoneInteractionTest : public ::testing::Test {
   // Two cubes of 20 mm, their facing sides 10 mm apart along x.
   std::vector<TriangleMesh> bones{test::cubeMesh("left", 10, {-15, 0, 0}), test::cubeMesh("right", 10, {15, 0, 0})};
   test::TempDir dir;
-  InteractiveScene scene{bones};
-  Hud hud{{"left", "right"}};
+  osgkit::InteractiveScene scene{bones};
+  osgkit::Hud hud{{"left", "right"}};
   collision::ProximityWorker worker{engineFor(bones)};
   osg::ref_ptr<osg::Camera> camera = test::anteriorCamera();
   osg::ref_ptr<BoneInteraction> interaction =

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "BonePicking.h"
 #include "ViewerFixtures.h"
+#include "osgkit/BonePicking.h"
 #include "support/AnalyticMeshes.h"
 
 namespace osteon::viewer {
@@ -10,13 +10,13 @@ namespace {
 class BonePicking : public ::testing::Test {
  protected:
   // Left and right cubes side by side, a third one hidden behind the left one.
-  InteractiveScene scene{{test::cubeMesh("left", 10, {-15, 0, 0}), test::cubeMesh("right", 10, {15, 0, 0}),
-                          test::cubeMesh("behind", 10, {-15, 40, 0})}};
+  osgkit::InteractiveScene scene{{test::cubeMesh("left", 10, {-15, 0, 0}), test::cubeMesh("right", 10, {15, 0, 0}),
+                                  test::cubeMesh("behind", 10, {-15, 40, 0})}};
   osg::ref_ptr<osg::Camera> camera = test::anteriorCamera();
 
-  std::optional<Pick> pickAt(const Vec3& world) {
+  std::optional<osgkit::Pick> pickAt(const Vec3& world) {
     const Vec3 ndc = projectToNdc(world, test::frameOf(*camera));
-    return pickBone(*camera, scene, ndc[0], ndc[1]);
+    return osgkit::pickBone(*camera, scene, ndc[0], ndc[1]);
   }
 };
 

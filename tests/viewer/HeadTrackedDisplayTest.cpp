@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "HeadTrackedDisplay.h"
 #include "device/SimulatedTracker.h"
 #include "io/DisplayConfigFile.h"
+#include "osgkit/HeadTrackedDisplay.h"
 
 namespace osteon::viewer {
 namespace {
@@ -14,26 +14,26 @@ const std::filesystem::path kDisplays = std::filesystem::path(OSTEON_CONFIG_DIR)
 
 // Display space → normalised device coordinates through eye `eye` of `screen`;
 // the trackball view is the identity, so world = display − head_mm.
-osg::Vec3d toNdc(const HeadTrackedDisplay& display, size_t screen, int eye, const Vec3& p) {
+osg::Vec3d toNdc(const osgkit::HeadTrackedDisplay& display, size_t screen, int eye, const Vec3& p) {
   const Vec3& h = display.config().head_mm;
   const osg::Vec4d clip = osg::Vec4d(p[0] - h[0], p[1] - h[1], p[2] - h[2], 1) * display.eyeView(screen, eye) *
                           display.eyeProjection(screen, eye);
   return {clip.x() / clip.w(), clip.y() / clip.w(), clip.z() / clip.w()};
 }
 
-osg::ref_ptr<HeadTrackedDisplay> caveWithHeadAt(const Vec3& head_mm, const Mat3& head_rotation = kIdentity3) {
+osg::ref_ptr<osgkit::HeadTrackedDisplay> caveWithHeadAt(const Vec3& head_mm, const Mat3& head_rotation = kIdentity3) {
   auto config = io::readDisplayConfig(kDisplays / "cave.yaml");
   EXPECT_TRUE(config) << config.error().message;
   device::TimelineKey key;
   key.head = Pose{head_rotation, head_mm};
-  osg::ref_ptr<HeadTrackedDisplay> display = new HeadTrackedDisplay(
+  osg::ref_ptr<osgkit::HeadTrackedDisplay> display = new osgkit::HeadTrackedDisplay(
       *config, std::make_unique<device::SimulatedTracker>(std::vector<device::TimelineKey>{key}));
   display->poll(0);
   display->place(osg::Matrixd::identity());
   return display;
 }
 
-void expectCornersOnTheImageCorners(const HeadTrackedDisplay& display, const std::string& where) {
+void expectCornersOnTheImageCorners(const osgkit::HeadTrackedDisplay& display, const std::string& where) {
   for (size_t s = 0; s < display.screenCount(); ++s)
     for (int eye = -1; eye <= 1; ++eye) {
       const device::ScreenRect& r = display.config().screens[s].corners;
@@ -84,7 +84,7 @@ TEST(HeadTrackedDisplay, AHeadBehindAWallIsIgnoredAndTheLastGoodOneKept) {
   good.head = Pose{kIdentity3, {100, 1600, 200}};
   behind.t_s = 1;
   behind.head = Pose{kIdentity3, {0, 1600, -1300}};  // beyond the front wall (z = −1125)
-  osg::ref_ptr<HeadTrackedDisplay> display = new HeadTrackedDisplay(
+  osg::ref_ptr<osgkit::HeadTrackedDisplay> display = new osgkit::HeadTrackedDisplay(
       *config, std::make_unique<device::SimulatedTracker>(std::vector<device::TimelineKey>{good, behind}));
   display->poll(0);
   EXPECT_EQ(display->headMm(), (Vec3{100, 1600, 200}));

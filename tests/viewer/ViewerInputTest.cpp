@@ -6,12 +6,12 @@
 #include <osg/Geometry>
 #include <osg/MatrixTransform>
 
-#include "BoneScene.h"
-#include "SceneMeshes.h"
 #include "ViewerInput.h"
 #include "io/LabelVolumeIO.h"
 #include "mesh/MeshExport.h"
 #include "mesh/MeshMetrics.h"
+#include "osgkit/BoneScene.h"
+#include "osgkit/SceneMeshes.h"
 #include "support/AnalyticMeshes.h"
 #include "support/LabelBlocks.h"
 #include "support/TempDir.h"
@@ -40,7 +40,7 @@ TEST(SceneMeshes, StripsUnderATransformComeBackAsWeldedWorldTriangles) {
   moved->addChild(geode);
 
   bool has_colour = false;
-  const TriangleMesh mesh = osgbridge::meshOfNode(*moved, "square", &has_colour);
+  const TriangleMesh mesh = osgkit::meshOfNode(*moved, "square", &has_colour);
   EXPECT_EQ(mesh.name, "square");
   EXPECT_EQ(mesh.triangleCount(), 4u);
   EXPECT_EQ(mesh.positions.size(), 4u);  // all six soup vertices welded onto the strip's four
@@ -51,7 +51,7 @@ TEST(SceneMeshes, StripsUnderATransformComeBackAsWeldedWorldTriangles) {
 
 TEST(SceneMeshes, ABoneSceneRoundTripsItsMeshesExactly) {
   const std::vector<TriangleMesh> bones = {test::cubeMesh("a", 3), test::cubeMesh("b", 2, {10, 0, 0})};
-  const auto back = osgbridge::meshesOfBoneScene(*osgbridge::makeBoneScene(bones));
+  const auto back = osgkit::meshesOfBoneScene(*osgkit::makeBoneScene(bones));
   ASSERT_EQ(back.size(), 2u);
   for (size_t n = 0; n < 2; ++n) {
     EXPECT_EQ(back[n].name, bones[n].name);

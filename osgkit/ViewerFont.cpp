@@ -1,10 +1,10 @@
-#include "ViewerFont.h"
+#include "osgkit/ViewerFont.h"
 
 #include <filesystem>
 
 #include <osgText/Font>
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 namespace {
 
 osg::ref_ptr<osgText::Font> loadFont(const char* path) {
@@ -31,4 +31,4 @@ osg::ref_ptr<osgText::Text> makeText(float pixels, const osg::Vec4& colour, Font
   return text;
 }
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

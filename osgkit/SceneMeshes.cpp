@@ -1,4 +1,4 @@
-#include "SceneMeshes.h"
+#include "osgkit/SceneMeshes.h"
 
 #include <algorithm>
 #include <cstring>
@@ -11,7 +11,7 @@
 #include <osg/NodeVisitor>
 #include <osg/TriangleIndexFunctor>
 
-namespace osteon::osgbridge {
+namespace osteon::osgkit {
 namespace {
 
 struct TriangleCollector {
@@ -131,4 +131,4 @@ std::vector<TriangleMesh> meshesOfBoneScene(const osg::Node& root) {
   return meshes;
 }
 
-}  // namespace osteon::osgbridge
+}  // namespace osteon::osgkit

@@ -1,4 +1,4 @@
-#include "BoneScene.h"
+#include "osgkit/BoneScene.h"
 
 #include <osg/Geode>
 #include <osg/Geometry>
@@ -7,7 +7,7 @@
 
 #include "common/AtomicFile.h"
 
-namespace osteon::osgbridge {
+namespace osteon::osgkit {
 namespace {
 
 osg::ref_ptr<osg::Geode> boneNode(const TriangleMesh& mesh) {
@@ -32,8 +32,8 @@ osg::ref_ptr<osg::Geode> boneNode(const TriangleMesh& mesh) {
   geometry->setVertexArray(vertices);
   geometry->setNormalArray(normals, osg::Array::BIND_PER_VERTEX);
   geometry->setColorArray(colours, osg::Array::BIND_OVERALL);
-  geometry->addPrimitiveSet(new osg::DrawElementsUInt(GL_TRIANGLES, static_cast<unsigned>(mesh.indices.size()),
-                                                      mesh.indices.data()));
+  geometry->addPrimitiveSet(
+      new osg::DrawElementsUInt(GL_TRIANGLES, static_cast<unsigned>(mesh.indices.size()), mesh.indices.data()));
   geometry->setUseVertexBufferObjects(true);
 
   osg::ref_ptr<osg::Material> material = new osg::Material;
@@ -64,4 +64,4 @@ Status writeOsgScene(const std::vector<TriangleMesh>& meshes, const std::filesys
   return output.commit();
 }
 
-}  // namespace osteon::osgbridge
+}  // namespace osteon::osgkit

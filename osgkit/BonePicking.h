@@ -6,9 +6,9 @@
 
 #include <osg/Camera>
 
-#include "InteractiveScene.h"
+#include "osgkit/InteractiveScene.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 
 struct Pick {
   size_t bone = 0;
@@ -22,4 +22,4 @@ std::optional<Pick> pickAlongSegment(const InteractiveScene& scene, const Vec3& 
 // coordinates. The nearest bone hit, if any.
 std::optional<Pick> pickBone(osg::Camera& camera, const InteractiveScene& scene, double x_ndc, double y_ndc);
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

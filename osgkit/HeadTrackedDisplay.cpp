@@ -1,4 +1,4 @@
-#include "HeadTrackedDisplay.h"
+#include "osgkit/HeadTrackedDisplay.h"
 
 #include <algorithm>
 
@@ -7,10 +7,10 @@
 #include <osgUtil/SceneView>
 #include <osgViewer/Renderer>
 
-#include "InteractiveScene.h"
 #include "device/OffAxisProjection.h"
+#include "osgkit/InteractiveScene.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 namespace {
 
 constexpr double kNearMm = 20;
@@ -146,4 +146,4 @@ void useTrackedEyes(osg::Camera& camera, HeadTrackedDisplay& display, size_t scr
       }
 }
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

@@ -12,7 +12,7 @@
 #include "common/Expected.h"
 #include "common/TriangleMesh.h"
 
-namespace osteon::osgbridge {
+namespace osteon::osgkit {
 
 // One osg::Geode per bone, named as the bone, its colour as material and vertex
 // colour, with per-vertex normals; positions stay LPS mm.
@@ -21,4 +21,4 @@ osg::ref_ptr<osg::Group> makeBoneScene(const std::vector<TriangleMesh>& meshes);
 // Writes .osgb/.osgt/.osg (any osgDB writer), through a temporary file.
 Status writeOsgScene(const std::vector<TriangleMesh>& meshes, const std::filesystem::path& path);
 
-}  // namespace osteon::osgbridge
+}  // namespace osteon::osgkit

@@ -1,10 +1,10 @@
-#include "ScreenCapture.h"
+#include "osgkit/ScreenCapture.h"
 
 #include <osgDB/WriteFile>
 
 #include "common/AtomicFile.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 
 void ScreenCapture::operator()(osg::RenderInfo& info) const {
   if (!armed_) return;
@@ -24,4 +24,4 @@ Status writeImage(const osg::Image& image, const std::filesystem::path& path) {
   return output.commit();
 }
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

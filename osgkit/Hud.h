@@ -11,7 +11,7 @@
 
 #include "collision/ProximityWorker.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 
 class Hud {
  public:
@@ -41,4 +41,4 @@ class Hud {
 // The keys and mouse bindings, as the help overlay and --help list them.
 const std::string& viewerHelpText();
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

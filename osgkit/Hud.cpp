@@ -1,13 +1,13 @@
-#include "Hud.h"
+#include "osgkit/Hud.h"
 
 #include <cstdio>
 
 #include <osg/Geode>
 
-#include "InteractiveScene.h"
-#include "ViewerFont.h"
+#include "osgkit/InteractiveScene.h"
+#include "osgkit/ViewerFont.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 namespace {
 
 constexpr float kMargin = 12;
@@ -85,7 +85,8 @@ std::string Hud::distanceTable(const collision::ProximityReport& report, const s
   for (const collision::PairProximity& p : report.pairs) {
     const std::string pair = names[p.a] + " - " + names[p.b];
     if (p.intersecting)
-      std::snprintf(line, sizeof line, "%-24s overlap, %zu triangle pairs\n", pair.c_str(), p.overlapping_triangles.size());
+      std::snprintf(line, sizeof line, "%-24s overlap, %zu triangle pairs\n", pair.c_str(),
+                    p.overlapping_triangles.size());
     else if (p.inside)
       std::snprintf(line, sizeof line, "%-24s inside\n", pair.c_str());
     else
@@ -107,7 +108,8 @@ void Hud::showStatus(const std::string& status) { status_->setText(status); }
 void Hud::showTracker(const std::string& line) {
   tracker_->setText(line);
   // Lost is the one state the user must notice.
-  tracker_->setColor(line.find("LOST") != std::string::npos ? osg::Vec4(1, 0.6f, 0.2f, 1) : osg::Vec4(0.8f, 0.9f, 1, 1));
+  tracker_->setColor(line.find("LOST") != std::string::npos ? osg::Vec4(1, 0.6f, 0.2f, 1)
+                                                            : osg::Vec4(0.8f, 0.9f, 1, 1));
 }
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

@@ -1,13 +1,13 @@
-#include "DisplayWindows.h"
+#include "osgkit/DisplayWindows.h"
 
 #include <cmath>
 #include <cstdlib>
 
 #include <osg/Notify>
 
-#include "InteractiveScene.h"
+#include "osgkit/InteractiveScene.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 namespace {
 
 // Each frame, after the trackball has placed the scene: this screen's centre eye.
@@ -106,4 +106,4 @@ Expected<std::vector<DisplayWindow>> openDisplayWindows(osgViewer::Viewer& viewe
   return windows;
 }
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

@@ -11,7 +11,7 @@
 
 #include "common/TriangleMesh.h"
 
-namespace osteon::osgbridge {
+namespace osteon::osgkit {
 
 // Every triangle under `node` (strips, fans and quads are split), transformed by
 // the MatrixTransforms on the way down, as one mesh named `name`. Its colour is
@@ -23,4 +23,4 @@ TriangleMesh meshOfNode(const osg::Node& node, const std::string& name, bool* fo
 // of the root group, named as the child.
 std::vector<TriangleMesh> meshesOfBoneScene(const osg::Node& root);
 
-}  // namespace osteon::osgbridge
+}  // namespace osteon::osgkit

@@ -17,7 +17,7 @@
 #include "device/DisplayConfig.h"
 #include "device/TrackerDevice.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 
 using device::StereoMode;
 
@@ -84,4 +84,4 @@ void configureStereo(const device::DisplayConfig& config);
 // Hands each eye's matrices for `screen` to the scene views of `camera`, which shows it.
 void useTrackedEyes(osg::Camera& camera, HeadTrackedDisplay& display, size_t screen);
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

@@ -17,7 +17,7 @@
 #include "common/Pose.h"
 #include "common/TriangleMesh.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 
 // Node masks: intersections (picking) only traverse kPickableMask.
 inline constexpr unsigned kPickableMask = 0x1;
@@ -71,4 +71,4 @@ class InteractiveScene {
   osg::ref_ptr<osg::Geode> nearest_node_;
 };
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

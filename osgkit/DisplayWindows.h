@@ -11,11 +11,11 @@
 
 #include <osgViewer/Viewer>
 
-#include "HeadTrackedDisplay.h"
-#include "ScreenCapture.h"
 #include "common/Expected.h"
+#include "osgkit/HeadTrackedDisplay.h"
+#include "osgkit/ScreenCapture.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 
 struct DisplayWindow {
   std::string name;
@@ -35,4 +35,4 @@ struct DisplayOptions {
 Expected<std::vector<DisplayWindow>> openDisplayWindows(osgViewer::Viewer& viewer, HeadTrackedDisplay& display,
                                                         const DisplayOptions& options);
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

@@ -1,4 +1,4 @@
-#include "InteractiveScene.h"
+#include "osgkit/InteractiveScene.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,10 +6,10 @@
 #include <osg/Geode>
 #include <osg/LineWidth>
 
-#include "BoneScene.h"
-#include "ViewerFont.h"
+#include "osgkit/BoneScene.h"
+#include "osgkit/ViewerFont.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 namespace {
 
 Vec3 centroid(const TriangleMesh& mesh) {
@@ -66,7 +66,7 @@ Pose fromMatrix(const osg::Matrixd& m) {
 
 InteractiveScene::InteractiveScene(const std::vector<TriangleMesh>& bones) : root_(new osg::Group) {
   root_->setName("osteon-view");
-  osg::ref_ptr<osg::Group> plain = osgbridge::makeBoneScene(bones);
+  osg::ref_ptr<osg::Group> plain = makeBoneScene(bones);
   for (size_t n = 0; n < bones.size(); ++n) {
     Bone bone;
     bone.name = bones[n].name;
@@ -176,4 +176,4 @@ void InteractiveScene::showProximity(const collision::ProximityReport& report, s
   nearest_label_->setPosition(((*ends)[0] + (*ends)[1]) * 0.5f);
 }
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

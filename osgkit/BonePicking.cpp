@@ -1,9 +1,9 @@
-#include "BonePicking.h"
+#include "osgkit/BonePicking.h"
 
 #include <osgUtil/IntersectionVisitor>
 #include <osgUtil/LineSegmentIntersector>
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 
 std::optional<Pick> pickAlongSegment(const InteractiveScene& scene, const Vec3& from, const Vec3& to) {
   // The scene root holds no camera, so the intersector works in the root's own frame.
@@ -30,4 +30,4 @@ std::optional<Pick> pickBone(osg::Camera& camera, const InteractiveScene& scene,
                           {far_point.x(), far_point.y(), far_point.z()});
 }
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

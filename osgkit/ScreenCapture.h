@@ -8,7 +8,7 @@
 
 #include "common/Expected.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 
 class ScreenCapture : public osg::Camera::DrawCallback {
  public:
@@ -27,4 +27,4 @@ class ScreenCapture : public osg::Camera::DrawCallback {
 // Writes an image (.png, or any format osgDB writes), through a temporary file.
 Status writeImage(const osg::Image& image, const std::filesystem::path& path);
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit
