@@ -84,7 +84,7 @@ void smoothing(benchmark::State& state, SmoothingMethod method) {
     state.PauseTiming();
     TriangleMesh m = surface;
     state.ResumeTiming();
-    smoothMesh(m, params);
+    if (!smoothMesh(m, params)) state.SkipWithError("bad smoothing parameters");
   }
   state.counters["triangles"] = static_cast<double>(surface.triangleCount());
 }

@@ -32,6 +32,10 @@ struct ProximityReport {
   int64_t pairs_computed = 0;          // the rest were unchanged since the last query
 };
 
+// Positions and distances in mm, in the frame the meshes and poses share (LPS).
+// Not thread-safe: query() and pairsCloserThan() are const but update the
+// engine's caches (the warm start, unchanged pairs, the broad phase), so one
+// engine serves one thread at a time; ProximityWorker gives it a thread of its own.
 class ProximityEngine {
  public:
   // Builds one OBBRSS bounding-volume hierarchy per bone, once. Errors name the

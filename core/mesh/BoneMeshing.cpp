@@ -9,12 +9,7 @@
 namespace osteon::mesh {
 
 Status validate(const BoneMeshParams& p) {
-  const MeshSmoothingParams& s = p.smoothing;
-  if (s.iterations < 0) return badInput("mesh smoothing: iterations must not be negative");
-  if (s.method != SmoothingMethod::None && (s.lambda <= 0 || s.lambda > 1))
-    return badInput("mesh smoothing: lambda must be in (0, 1], got " + formatNumber(s.lambda));
-  if (s.method == SmoothingMethod::Taubin && (s.mu >= 0 || -s.mu < s.lambda))
-    return badInput("mesh smoothing: Taubin needs mu < 0 with |mu| > lambda, got mu " + formatNumber(s.mu));
+  if (Status s = validate(p.smoothing); !s) return s;
   if (p.simplification.target_ratio <= 0 || p.simplification.target_ratio > 1)
     return badInput("mesh simplification: the triangle ratio must be in (0, 1], got " +
                     formatNumber(p.simplification.target_ratio));
@@ -50,7 +45,7 @@ Expected<BoneMeshes> marchBones(const LabelledVolume& labels, const BoneMeshPara
 
 void finishBoneMesh(TriangleMesh& mesh, BoneMeshStats& stats, const BoneMeshParams& params) {
   stats.volume_before_smoothing_ml = enclosedVolumeMl(mesh);
-  smoothMesh(mesh, params.smoothing);
+  (void)smoothMesh(mesh, params.smoothing);  // params were validated by marchBones
   stats.volume_after_smoothing_ml = enclosedVolumeMl(mesh);
   stats.simplification = simplifyMesh(mesh, params.simplification);
 }

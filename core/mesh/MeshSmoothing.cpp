@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "common/Parallel.h"
+#include "common/Text.h"
 
 namespace osteon::mesh {
 namespace {
@@ -81,8 +82,18 @@ const char* toString(SmoothingMethod method) {
   return "?";
 }
 
-void smoothMesh(TriangleMesh& mesh, const MeshSmoothingParams& params) {
-  if (params.method == SmoothingMethod::None || params.iterations <= 0 || mesh.positions.empty()) return;
+Status validate(const MeshSmoothingParams& s) {
+  if (s.iterations < 0) return badInput("mesh smoothing: iterations must not be negative");
+  if (s.method != SmoothingMethod::None && (s.lambda <= 0 || s.lambda > 1))
+    return badInput("mesh smoothing: lambda must be in (0, 1], got " + formatNumber(s.lambda));
+  if (s.method == SmoothingMethod::Taubin && (s.mu >= 0 || -s.mu < s.lambda))
+    return badInput("mesh smoothing: Taubin needs mu < 0 with |mu| > lambda, got mu " + formatNumber(s.mu));
+  return {};
+}
+
+Status smoothMesh(TriangleMesh& mesh, const MeshSmoothingParams& params) {
+  if (Status s = validate(params); !s) return s;
+  if (params.method == SmoothingMethod::None || params.iterations == 0 || mesh.positions.empty()) return {};
   const Adjacency adjacency = buildAdjacency(mesh);
   std::vector<Point3f> other(mesh.positions.size());
   for (int i = 0; i < params.iterations; ++i) {
@@ -93,6 +104,7 @@ void smoothMesh(TriangleMesh& mesh, const MeshSmoothingParams& params) {
       mesh.positions.swap(other);
     }
   }
+  return {};
 }
 
 }  // namespace osteon::mesh

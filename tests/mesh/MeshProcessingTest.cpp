@@ -35,8 +35,8 @@ TEST(MeshSmoothing, TaubinKeepsTheVolumeWhereLaplacianShrinks) {
   const LabelledVolume l = ball();
   const TriangleMesh raw = meshLabels(l)[0];
   TriangleMesh laplacian = raw, taubin = raw;
-  smoothMesh(laplacian, {SmoothingMethod::Laplacian, 20, 0.5, 0});
-  smoothMesh(taubin, {SmoothingMethod::Taubin, 20, 0.5, -0.53});
+  ASSERT_TRUE(smoothMesh(laplacian, {SmoothingMethod::Laplacian, 20, 0.5, 0}));
+  ASSERT_TRUE(smoothMesh(taubin, {SmoothingMethod::Taubin, 20, 0.5, -0.53}));
   const double before = enclosedVolumeMl(raw), voxels = voxelMl(l);
   EXPECT_NEAR(before, voxels, 0.02 * voxels);
   EXPECT_LT(enclosedVolumeMl(laplacian), 0.97 * before);
@@ -51,10 +51,25 @@ TEST(MeshSmoothing, TaubinKeepsTheVolumeWhereLaplacianShrinks) {
   EXPECT_LT(roughness(taubin), 0.6 * roughness(raw));
 }
 
+TEST(MeshSmoothing, ParametersOutsideTheirRangesAreRefusedAndTheMeshLeftAlone) {
+  const TriangleMesh raw = meshLabels(ball())[0];
+  const MeshSmoothingParams bad[] = {{SmoothingMethod::Taubin, 20, 0.5, -0.4},  // |mu| < lambda: shrinks
+                                     {SmoothingMethod::Taubin, 20, 0.5, 0.3},   // mu must inflate
+                                     {SmoothingMethod::Laplacian, 20, 1.5, 0},  // lambda beyond 1
+                                     {SmoothingMethod::Laplacian, -1, 0.5, 0}};
+  for (const MeshSmoothingParams& p : bad) {
+    TriangleMesh m = raw;
+    const Status s = smoothMesh(m, p);
+    ASSERT_FALSE(s.ok());
+    EXPECT_NE(s.error().message.find("mesh smoothing"), std::string::npos) << s.error().message;
+    EXPECT_EQ(m.positions, raw.positions);
+  }
+}
+
 TEST(Simplification, TwentyPercentStaysWatertightAndClose) {
   const LabelledVolume l = ball();
   TriangleMesh full = meshLabels(l)[0];
-  smoothMesh(full, {});
+  ASSERT_TRUE(smoothMesh(full, {}));
   TriangleMesh simple = full;
   const SimplificationResult r = simplifyMesh(simple, {0.2, 0.0});
   EXPECT_LE(r.triangles_after, r.triangles_before / 5 + 2);

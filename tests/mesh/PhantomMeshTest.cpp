@@ -32,7 +32,7 @@ TEST(PhantomMeshes, ClosedOrientedOnePieceAndTrueToTheVoxels) {
     RecordProperty(name + "_raw_volume_change_pct", std::to_string(100 * (raw.volume_ml / voxel_ml - 1)));
 
     TriangleMesh smooth = meshes[n];
-    smoothMesh(smooth, {});  // Taubin, 20 iterations
+    ASSERT_TRUE(smoothMesh(smooth, {}));  // Taubin, 20 iterations
     const MeshMetrics s = measure(smooth);
     EXPECT_TRUE(s.watertight()) << name;
     EXPECT_NEAR(s.volume_ml, voxel_ml, 0.01 * voxel_ml) << name;
