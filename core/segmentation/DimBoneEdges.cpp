@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "segmentation/FaceNeighbours.h"
 #include "segmentation/GreyMorphology.h"
 
 namespace osteon::segmentation {
@@ -54,10 +55,11 @@ int64_t growWith(const GrowthDomain& domain, RegionVolume& claim, const DimEdgeO
   const VolumeGeometry& g = hu.geometry;
   const IndexBox& box = local_max.box;
 
-  auto joins = [&](int64_t v, const Index3& i) {
-    if (!box.contains(i)) return false;
+  auto joins = [&](int64_t v) {
     const size_t n = static_cast<size_t>(v);
     if (claim.voxels[n] != 0 || (domain.allowed && domain.allowed->voxels[n] == 0)) return false;
+    const Index3 i = g.indexOf(v);
+    if (!box.contains(i)) return false;
     const double value = hu.voxels[n];
     if (value > domain.range.upper || value < options.floor_hu) return false;
     return value >= domain.range.lower || 2.0 * value >= options.soft_tissue_hu + local_max.at(i);
@@ -65,7 +67,6 @@ int64_t growWith(const GrowthDomain& domain, RegionVolume& claim, const DimEdgeO
   // In-slice first, then across slices: within a slice a bone's dim parts meet
   // its own bright ones (a vertebral body its pedicles); across slices the
   // neighbour across the disc could arrive first through the endplates' partial volume.
-  const int64_t w = g.size[0], h = g.size[1], slice = w * h;
   int64_t added = 0;
   for (const bool across_slices : {false, true}) {
     std::vector<int64_t> front;
@@ -77,18 +78,12 @@ int64_t growWith(const GrowthDomain& domain, RegionVolume& claim, const DimEdgeO
         }
     for (size_t n = 0; n < front.size(); ++n) {
       const int64_t v = front[n];
-      const Index3 i = g.indexOf(v);
-      const int64_t steps = across_slices ? 6 : 4;
-      const Index3 next[6] = {{i[0] - 1, i[1], i[2]}, {i[0] + 1, i[1], i[2]}, {i[0], i[1] - 1, i[2]},
-                              {i[0], i[1] + 1, i[2]}, {i[0], i[1], i[2] - 1}, {i[0], i[1], i[2] + 1}};
-      for (int64_t s = 0; s < steps; ++s) {
-        const Index3& q = next[s];
-        const int64_t offset = v + (q[0] - i[0]) + (q[1] - i[1]) * w + (q[2] - i[2]) * slice;
-        if (!joins(offset, q)) continue;
-        claim.voxels[static_cast<size_t>(offset)] = claim.voxels[static_cast<size_t>(v)];
-        front.push_back(offset);
+      forEachFaceNeighbour(g, v, [&](int64_t q, int axis) {
+        if ((axis == 2 && !across_slices) || !joins(q)) return;
+        claim.voxels[static_cast<size_t>(q)] = claim.voxels[static_cast<size_t>(v)];
+        front.push_back(q);
         ++added;
-      }
+      });
     }
   }
   return added;
@@ -109,22 +104,13 @@ int64_t trimWith(const CtVolume& hu, RegionVolume& claim, const DimEdgeOptions& 
   std::vector<int64_t> front;
   std::vector<float> inner_side_mm;  // how deep the voxel's inner side lies
   std::vector<uint8_t> queued(claim.voxels.size(), 0);
-  auto forEachFaceNeighbour = [&](int64_t v, auto&& visit) {
-    const Index3 i = g.indexOf(v);
-    for (int a = 0; a < 3; ++a)
-      for (const int64_t step : {-1, 1}) {
-        Index3 q = i;
-        q[a] += step;
-        if (g.contains(q)) visit(g.offset(q[0], q[1], q[2]), a);  // beyond the scan's border the bone goes on
-      }
-  };
   for (int64_t z = claimed.lo[2]; z <= claimed.hi[2]; ++z)
     for (int64_t y = claimed.lo[1]; y <= claimed.hi[1]; ++y)
       for (int64_t x = claimed.lo[0]; x <= claimed.hi[0]; ++x) {
         const int64_t v = g.offset(x, y, z);
         if (claim.voxels[static_cast<size_t>(v)] == 0 || !belowHalfMaximum(v)) continue;
         double thinnest = kTrimDepthMm + 1;
-        forEachFaceNeighbour(v, [&](int64_t u, int axis) {
+        forEachFaceNeighbour(g, v, [&](int64_t u, int axis) {  // beyond the scan's border the bone goes on
           if (claim.voxels[static_cast<size_t>(u)] == 0) thinnest = std::min(thinnest, g.spacing_mm[axis]);
         });
         if (thinnest > kTrimDepthMm) continue;
@@ -135,7 +121,7 @@ int64_t trimWith(const CtVolume& hu, RegionVolume& claim, const DimEdgeOptions& 
   for (size_t n = 0; n < front.size(); ++n) {
     const int64_t v = front[n];
     const RegionId id = claim.voxels[static_cast<size_t>(v)];
-    forEachFaceNeighbour(v, [&](int64_t u, int axis) {
+    forEachFaceNeighbour(g, v, [&](int64_t u, int axis) {
       const float depth = inner_side_mm[n] + static_cast<float>(g.spacing_mm[axis]);
       if (queued[static_cast<size_t>(u)] || claim.voxels[static_cast<size_t>(u)] != id || depth > kTrimDepthMm ||
           !belowHalfMaximum(u))

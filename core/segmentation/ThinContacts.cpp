@@ -5,25 +5,10 @@
 #include <cstdint>
 
 #include "common/DistanceTransform.h"
+#include "segmentation/FaceNeighbours.h"
 #include "segmentation/SliceOutside.h"
 
 namespace osteon::segmentation {
-namespace {
-
-// Calls visit(q) for each of the up to six face neighbours q of voxel v.
-template <class Visit>
-void forEachFaceNeighbour(const VolumeGeometry& g, int64_t v, Visit&& visit) {
-  const int64_t nx = g.size[0], ny = g.size[1], nz = g.size[2];
-  const auto [x, y, z] = g.indexOf(v);
-  if (x > 0) visit(v - 1);
-  if (x + 1 < nx) visit(v + 1);
-  if (y > 0) visit(v - nx);
-  if (y + 1 < ny) visit(v + nx);
-  if (z > 0) visit(v - nx * ny);
-  if (z + 1 < nz) visit(v + nx * ny);
-}
-
-}  // namespace
 
 std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& g, const std::vector<int64_t>& group,
                                                           double depth_mm, double min_core_voxels) {
@@ -61,7 +46,7 @@ std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& 
       const int64_t v = stack.back();
       stack.pop_back();
       ++core_size[static_cast<size_t>(id)];
-      forEachFaceNeighbour(local, v, [&](int64_t q) {
+      forEachFaceNeighbour(local, v, [&](int64_t q, int) {
         if (core[static_cast<size_t>(q)] != 0 || depth[static_cast<size_t>(q)] < min_depth2) return;
         core[static_cast<size_t>(q)] = id;
         stack.push_back(q);
@@ -83,7 +68,7 @@ std::vector<std::vector<int64_t>> coresBeyondThinContacts(const VolumeGeometry& 
   for (int step = 0; step < steps && !front.empty(); ++step) {
     next_front.clear();
     for (int64_t v : front) {
-      forEachFaceNeighbour(local, v, [&](int64_t q) {
+      forEachFaceNeighbour(local, v, [&](int64_t q, int) {
         if (core[static_cast<size_t>(q)] != 0 || !mask.voxels[static_cast<size_t>(q)]) return;
         core[static_cast<size_t>(q)] = core[static_cast<size_t>(v)];
         next_front.push_back(q);

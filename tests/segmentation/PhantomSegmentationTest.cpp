@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "phantom/KneePhantom.h"
+#include "segmentation/FaceNeighbours.h"
 #include "segmentation/Segmenter.h"
 #include "support/VolumeChecks.h"
 
@@ -234,14 +235,10 @@ TEST_P(PhantomVariants, InteriorSeedsStillFindEveryBone) {
     ++vessel;
     if (out.image.voxels[i] == 0) continue;
     ++vessel_labelled;
-    const Index3 at = g.indexOf(static_cast<int64_t>(i));
     bool beside_bone = false;
-    for (int a = 0; a < 3; ++a)
-      for (const int64_t step : {-1, 1}) {
-        Index3 q = at;
-        q[a] += step;
-        beside_bone = beside_bone || (g.contains(q) && f.phantom.truth.image.at(q[0], q[1], q[2]) != 0);
-      }
+    forEachFaceNeighbour(g, static_cast<int64_t>(i), [&](int64_t q, int) {
+      beside_bone = beside_bone || f.phantom.truth.image.voxels[static_cast<size_t>(q)] != 0;
+    });
     vessel_labelled_off_bone += !beside_bone;
   }
   if (v.params.contrast_vessel) {
