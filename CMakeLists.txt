@@ -17,6 +17,7 @@ option(OSTEON_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 include(cmake/OsteonWarnings.cmake)
+include(cmake/OsteonModules.cmake)
 include(cmake/OsteonDependencies.cmake)
 
 # Paths the executable and the tests fall back on when no --config is given.

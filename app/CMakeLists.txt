@@ -5,17 +5,17 @@ find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgGA osgText osgUtil 
 # history, the device node, what it loads, and its run loop; the shared OSG
 # parts are in the kit (osgkit/).
 add_library(osteon_viewer STATIC viewer/BoneDrag.cpp viewer/BoneInteraction.cpp viewer/DesktopTrackerInput.cpp
-                                 viewer/PoseHistory.cpp viewer/StylusInteraction.cpp viewer/TrackerNode.cpp
+                                 viewer/StylusInteraction.cpp viewer/TrackerNode.cpp
                                  viewer/ViewerInput.cpp viewer/ViewerRun.cpp)
 target_include_directories(osteon_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/viewer")
-target_link_libraries(osteon_viewer PUBLIC osteon_common osteon_io osteon_collision osteon_device osteon_mesh osteon_osgkit
+target_link_libraries(osteon_viewer PUBLIC osteon_common osteon_editing osteon_formats osteon_io osteon_collision osteon_device osteon_mesh osteon_osgkit
                                     PRIVATE osteon_warnings)
 
 add_library(osteon_cli STATIC Command.cpp Console.cpp ConvertCommand.cpp InfoCommand.cpp Parameters.cpp MeshCommand.cpp PhantomCommand.cpp ReportCommand.cpp SegmentCommand.cpp
                               ViewCommand.cpp VolumeLoading.cpp)
 target_include_directories(osteon_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(osteon_cli PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
-target_link_libraries(osteon_cli PUBLIC osteon_common osteon_config osteon_io osteon_phantom osteon_segmentation osteon_mesh osteon_osgkit osteon_viewer CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(osteon_cli PUBLIC osteon_common osteon_config osteon_formats osteon_io osteon_phantom osteon_segmentation osteon_mesh osteon_osgkit osteon_viewer CLI11::CLI11 nlohmann_json::nlohmann_json
                                  PRIVATE osteon_warnings)
 
 add_executable(osteon main.cpp)

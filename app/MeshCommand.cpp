@@ -1,5 +1,5 @@
 // osteon mesh: a label volume to one closed, smoothed (and simplified) mesh per
-// bone, plus one scene file holding them all.
+// bone, plus one file holding them all.
 
 #include <cstdio>
 
@@ -8,7 +8,7 @@
 #include "common/AtomicFile.h"
 #include "mesh/MeshExport.h"
 #include "mesh/MeshMetrics.h"
-#include "osgkit/BoneScene.h"
+#include "osgkit/BoneGraph.h"
 
 namespace osteon::app {
 namespace {
@@ -21,7 +21,7 @@ struct MeshOptions {
 };
 
 Status writeOne(const std::vector<TriangleMesh>& meshes, const std::filesystem::path& path, const std::string& format) {
-  if (format == "osgb" || format == "osgt") return osgkit::writeOsgScene(meshes, path);
+  if (format == "osgb" || format == "osgt") return osgkit::writeOsgFile(meshes, path);
   return mesh::writeMeshes(meshes, path);
 }
 
@@ -33,8 +33,8 @@ Status runMesh(RunContext& context, const MeshOptions& options) {
   for (std::string name; std::getline(names, name, ',');)
     if (!name.empty()) params->labels.push_back(name);
   const std::filesystem::path dir(options.output_dir);
-  const std::filesystem::path scene = dir / ("bones." + options.format);
-  if (Status st = prepareOutputFolder(scene); !st) return st;  // before any long work
+  const std::filesystem::path all_bones = dir / ("bones." + options.format);
+  if (Status st = prepareOutputFolder(all_bones); !st) return st;  // before any long work
   Stopwatch clock;
   auto labels = loadLabels(context, options.input);
   if (!labels) return labels.error();
@@ -59,9 +59,9 @@ Status runMesh(RunContext& context, const MeshOptions& options) {
     const std::filesystem::path path = dir / (m.name + "." + options.format);
     if (Status st = writeOne({m}, path, options.format); !st) return st;
   }
-  if (Status st = writeOne(bones->meshes, scene, options.format); !st) return st;
+  if (Status st = writeOne(bones->meshes, all_bones, options.format); !st) return st;
   c.info("meshed in " + formatSeconds(mesh_seconds) + "; wrote " + std::to_string(bones->meshes.size()) +
-         " bone files and " + describeWrittenFile(scene));
+         " bone files and " + describeWrittenFile(all_bones));
   return {};
 }
 

@@ -6,8 +6,8 @@
 #include "Command.h"
 #include "VolumeLoading.h"
 #include "common/Text.h"
+#include "formats/MarkupsJson.h"
 #include "io/LabelVolumeIO.h"
-#include "io/MarkupsJson.h"
 #include "io/VolumeIO.h"
 
 namespace osteon::app {
@@ -52,8 +52,8 @@ Status runPhantom(RunContext& context, const PhantomOptions& options) {
   Stopwatch write_clock;
   if (Status s = io::writeCtVolume(made->ct, ct_path); !s) return s;
   if (Status s = io::writeLabelVolume(made->truth, truth_path); !s) return s;
-  if (Status s = io::writeSeeds(made->seeds, seeds_path); !s) return s;
-  if (Status s = io::writeSeeds(made->interior_seeds, interior_path); !s) return s;
+  if (Status s = formats::writeSeeds(made->seeds, seeds_path); !s) return s;
+  if (Status s = formats::writeSeeds(made->interior_seeds, interior_path); !s) return s;
 
   Console& c = context.console;
   c.info("knee phantom: " + describeGeometry(made->ct.geometry));

@@ -8,8 +8,8 @@
 #include "Command.h"
 #include "VolumeLoading.h"
 #include "common/Text.h"
+#include "formats/MarkupsJson.h"
 #include "io/LabelVolumeIO.h"
-#include "io/MarkupsJson.h"
 #include "segmentation/Segmenter.h"
 
 namespace osteon::app {
@@ -49,7 +49,7 @@ Expected<std::vector<BoneSeeds>> gatherSeeds(const SegmentOptions& options) {
   if (sources == 0) return badInput("segment: give seeds with --seeds FILE or --seed NAME:X,Y,Z, or use --auto");
   if (sources > 1) return badInput("segment: use only one of --seeds, --seed and --auto");
   std::vector<BoneSeeds> bones;
-  if (!options.seeds_file.empty()) return io::readSeeds(options.seeds_file);
+  if (!options.seeds_file.empty()) return formats::readSeeds(options.seeds_file);
   for (const std::string& s : options.seeds)
     if (Status st = addSeedOption(s, bones); !st) return st.error();
   return bones;

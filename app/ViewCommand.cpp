@@ -4,7 +4,7 @@
 #include "common/AtomicFile.h"
 #include "common/Text.h"
 #include "device/TrackerFactory.h"
-#include "io/DisplayConfigFile.h"
+#include "formats/DisplayConfigFile.h"
 #include "viewer/ViewerInput.h"
 #include "viewer/ViewerRun.h"
 
@@ -13,7 +13,7 @@ namespace {
 
 struct ViewCliOptions {
   std::string input;
-  std::string scene;
+  std::string placements;
   std::string screenshot;
   std::optional<std::string> size;  // default 1280x800
   std::string select;
@@ -24,11 +24,11 @@ struct ViewCliOptions {
   std::optional<double> distance_mm, ipd_mm;
   std::optional<double> at_s;
   std::optional<double> replay_s;
-  std::string write_scene;
+  std::string write_placements;
 };
 
 // Where Ctrl+S saves when no --scene is given: beside the input.
-std::filesystem::path defaultSceneFile(const std::filesystem::path& input) {
+std::filesystem::path defaultPlacementsFile(const std::filesystem::path& input) {
   std::error_code ec;
   if (std::filesystem::is_directory(input, ec)) return input / "scene.json";
   const std::string name = input.filename().string();
@@ -57,7 +57,7 @@ Status applyDisplayOptions(const ViewCliOptions& cli, viewer::ViewerOptions& opt
   if (!cli.display.empty()) {
     if (cli.screen_mm || cli.distance_mm)
       return badInput("--screen and --distance describe one monitor; " + cli.display + " already gives the screens");
-    auto config = io::readDisplayConfig(cli.display);
+    auto config = formats::readDisplayConfig(cli.display);
     if (!config) return config.error();
     options.display = std::move(*config);
     options.life_size = true;
@@ -96,8 +96,8 @@ Status runView(RunContext& context, const ViewCliOptions& cli) {
   if (Status s = applyDisplayOptions(cli, options); !s) return s;
   options.tracker_time_s = cli.at_s;
   options.replay_s = cli.replay_s;
-  options.write_scene = cli.write_scene;
-  if ((cli.replay_s || !cli.write_scene.empty()) && cli.screenshot.empty())
+  options.write_placements = cli.write_placements;
+  if ((cli.replay_s || !cli.write_placements.empty()) && cli.screenshot.empty())
     return badInput("--replay and --write-scene go with --screenshot");
   auto view = viewer::parseViewDirection(cli.view);
   if (!view) return view.error();
@@ -105,8 +105,8 @@ Status runView(RunContext& context, const ViewCliOptions& cli) {
   if (!cli.select.empty()) options.select = cli.select;
   options.show_help = !cli.no_help;
   options.screenshot = cli.screenshot;
-  options.load_scene = !cli.scene.empty();
-  options.scene_file = cli.scene.empty() ? defaultSceneFile(cli.input) : std::filesystem::path(cli.scene);
+  options.load_placements = !cli.placements.empty();
+  options.placements_file = cli.placements.empty() ? defaultPlacementsFile(cli.input) : std::filesystem::path(cli.placements);
   if (!options.screenshot.empty())
     if (Status s = prepareOutputFolder(options.screenshot); !s) return s;  // before the long work
 
@@ -128,7 +128,7 @@ void addViewCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
       "view", "Show the bones in 3D: pick, move and rotate them; see overlaps and distances live");
   command->add_option("input", options->input, "label volume (.seg.nrrd, meshed by the osgdb_bones plugin) or a folder of meshes")
       ->required();
-  command->add_option("--scene", options->scene,
+  command->add_option("--scene", options->placements,
                       "scene file of bone transforms: loaded at start, Ctrl+S saves to it (default: INPUT's name + .scene.json)");
   command->add_option("--screenshot", options->screenshot, "render once, write this PNG and exit (headless: use xvfb-run)");
   command->add_option("--size", options->size, "window size in pixels, WIDTHxHEIGHT (default 1280x800; with --display: every window, not fullscreen)");
@@ -144,7 +144,7 @@ void addViewCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_option("--tracker", options->tracker, "tracker (default none): none, desktop (the mouse is the stylus), simulated:TIMELINE.json, dtrack:PORT, opentrack:PORT");
   command->add_option("--at", options->at_s, "poll the tracker at this time in seconds (screenshots of a timeline)");
   command->add_option("--replay", options->replay_s, "with --screenshot: play the tracker from 0 to this time first (60 Hz)");
-  command->add_option("--write-scene", options->write_scene, "with --screenshot: save the bones' poses here afterwards");
+  command->add_option("--write-scene", options->write_placements, "with --screenshot: save the bones' poses here afterwards");
   addKeyOption(*command, context, "--smooth", "mesh.smoothing", "taubin, laplacian or none (label volumes)");
   addKeyOption(*command, context, "--simplify", "mesh.simplify_ratio", "keep this fraction of the triangles (label volumes)");
   command->callback([&body, options] { body = [options](RunContext& c) { return runView(c, *options); }; });

@@ -105,7 +105,7 @@ void simplifyTo20Percent(benchmark::State& state) {
     state.PauseTiming();
     TriangleMesh m = femur;
     state.ResumeTiming();
-    error = simplifyMesh(m, {0.2, 0.0}).error_mm;
+    error = simplifyMesh(m, {0.2, 0.0})->error_mm;
   }
   state.counters["triangles"] = static_cast<double>(femur.triangleCount());
   state.counters["error_mm"] = error;

@@ -1,6 +1,8 @@
 add_subdirectory(common)
 add_subdirectory(config)
 add_subdirectory(io)
+add_subdirectory(formats)
+add_subdirectory(editing)
 add_subdirectory(phantom)
 add_subdirectory(segmentation)
 add_subdirectory(mesh)

@@ -5,7 +5,7 @@
 
 namespace osteon::osgkit {
 
-std::optional<Pick> pickAlongSegment(const InteractiveScene& scene, const Vec3& from, const Vec3& to) {
+std::optional<Pick> pickAlongSegment(const InteractiveBoneGraph& scene, const Vec3& from, const Vec3& to) {
   // The scene root holds no camera, so the intersector works in the root's own frame.
   osg::ref_ptr<osgUtil::LineSegmentIntersector> ray = new osgUtil::LineSegmentIntersector(
       osgUtil::Intersector::MODEL, osg::Vec3d(from[0], from[1], from[2]), osg::Vec3d(to[0], to[1], to[2]));
@@ -21,7 +21,7 @@ std::optional<Pick> pickAlongSegment(const InteractiveScene& scene, const Vec3& 
   return std::nullopt;
 }
 
-std::optional<Pick> pickBone(osg::Camera& camera, const InteractiveScene& scene, double x_ndc, double y_ndc) {
+std::optional<Pick> pickBone(osg::Camera& camera, const InteractiveBoneGraph& scene, double x_ndc, double y_ndc) {
   // The ray from the near to the far plane, in world coordinates.
   const osg::Matrixd to_world = osg::Matrixd::inverse(camera.getViewMatrix() * camera.getProjectionMatrix());
   const osg::Vec3d near_point = osg::Vec3d(x_ndc, y_ndc, -1) * to_world;

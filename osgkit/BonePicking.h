@@ -6,7 +6,7 @@
 
 #include <osg/Camera>
 
-#include "osgkit/InteractiveScene.h"
+#include "osgkit/InteractiveBoneGraph.h"
 
 namespace osteon::osgkit {
 
@@ -16,10 +16,10 @@ struct Pick {
 };
 
 // The nearest bone the segment from `from` to `to` (world, mm) meets, if any.
-std::optional<Pick> pickAlongSegment(const InteractiveScene& scene, const Vec3& from, const Vec3& to);
+std::optional<Pick> pickAlongSegment(const InteractiveBoneGraph& scene, const Vec3& from, const Vec3& to);
 
 // Through `camera`'s view and projection; x, y are normalised device
 // coordinates. The nearest bone hit, if any.
-std::optional<Pick> pickBone(osg::Camera& camera, const InteractiveScene& scene, double x_ndc, double y_ndc);
+std::optional<Pick> pickBone(osg::Camera& camera, const InteractiveBoneGraph& scene, double x_ndc, double y_ndc);
 
 }  // namespace osteon::osgkit

@@ -5,7 +5,7 @@
 
 #include <osg/Notify>
 
-#include "osgkit/InteractiveScene.h"
+#include "osgkit/InteractiveBoneGraph.h"
 
 namespace osteon::osgkit {
 namespace {

@@ -8,7 +8,7 @@
 #include <osgViewer/Renderer>
 
 #include "device/OffAxisProjection.h"
-#include "osgkit/InteractiveScene.h"
+#include "osgkit/InteractiveBoneGraph.h"
 
 namespace osteon::osgkit {
 namespace {

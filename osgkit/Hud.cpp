@@ -4,7 +4,7 @@
 
 #include <osg/Geode>
 
-#include "osgkit/InteractiveScene.h"
+#include "osgkit/InteractiveBoneGraph.h"
 #include "osgkit/ViewerFont.h"
 
 namespace osteon::osgkit {

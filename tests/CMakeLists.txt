@@ -21,10 +21,11 @@ osteon_test(common_tests SOURCES common/VolumeTest.cpp common/TextTest.cpp commo
             LIBS osteon_common)
 osteon_test(config_tests SOURCES config/ParameterRegistryTest.cpp LIBS osteon_config)
 osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp
-            io/MarkupsJsonTest.cpp io/RealCtTest.cpp io/SceneFileTest.cpp io/TimelineFileTest.cpp io/DisplayConfigFileTest.cpp
-            LIBS osteon_io)
-target_compile_definitions(io_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
-osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io)
+            io/RealCtTest.cpp LIBS osteon_io_internals osteon_formats)
+osteon_test(formats_tests SOURCES formats/MarkupsJsonTest.cpp formats/PlacementsFileTest.cpp formats/TimelineFileTest.cpp
+            formats/DisplayConfigFileTest.cpp LIBS osteon_formats)
+target_compile_definitions(formats_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
+osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io osteon_formats)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp
             app/ViewRenderTest.cpp app/StereoRenderTest.cpp app/CaveRenderTest.cpp LIBS osteon_cli)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
@@ -35,7 +36,7 @@ osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmen
             segmentation/SeedPropagationTest.cpp segmentation/ContoursTest.cpp segmentation/ContourFillingTest.cpp segmentation/DimBoneEdgesTest.cpp segmentation/EscapedRaysTest.cpp segmentation/NearBrightBoneTest.cpp
             segmentation/TouchingBonesTest.cpp segmentation/ThinContactsTest.cpp segmentation/ScanThresholdsTest.cpp segmentation/BoneChecksTest.cpp segmentation/LabelCleanupTest.cpp segmentation/BodyMaskTest.cpp
             segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp
-            segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp LIBS osteon_segmentation osteon_phantom osteon_io)
+            segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp LIBS osteon_segmentation osteon_phantom osteon_io osteon_formats)
 osteon_test(mesh_tests SOURCES mesh/MarchingCubesTest.cpp mesh/MeshProcessingTest.cpp mesh/PhantomMeshTest.cpp
             mesh/ReconstructionReportTest.cpp LIBS osteon_mesh osteon_phantom osteon_segmentation)
 
@@ -55,8 +56,11 @@ add_dependencies(osgplugin_tests osgdb_bones)
 find_package(fcl 0.7 REQUIRED)  # the differential test calls the public fcl::distance
 osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp collision/WarmStartedDistanceTest.cpp
             LIBS osteon_collision osteon_mesh osteon_phantom fcl)
-osteon_test(viewer_tests SOURCES viewer/PoseHistoryTest.cpp viewer/BoneDragTest.cpp viewer/BonePickingTest.cpp
-            viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp viewer/DesktopTrackerInputTest.cpp
-            viewer/HeadTrackedDisplayTest.cpp LIBS osteon_viewer osteon_io)
-target_compile_definitions(viewer_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
-osteon_test(device_tests SOURCES device/DesktopTrackerTest.cpp device/TrackerFactoryTest.cpp device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp LIBS osteon_device osteon_io)
+osteon_test(editing_tests SOURCES editing/CommandHistoryTest.cpp editing/BoneEditorTest.cpp LIBS osteon_editing)
+osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/NodeMeshesTest.cpp
+            LIBS osteon_osgkit osteon_formats)
+target_compile_definitions(osgkit_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
+osteon_test(viewer_tests SOURCES viewer/BoneDragTest.cpp viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp
+            viewer/DesktopTrackerInputTest.cpp LIBS osteon_viewer osteon_io)
+osteon_test(device_tests SOURCES device/DesktopTrackerTest.cpp device/TrackerFactoryTest.cpp device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp LIBS osteon_device osteon_formats)
+add_subdirectory(boundaries)

@@ -38,8 +38,8 @@ osg::ref_ptr<osg::MatrixTransform> stylusModel() {
 
 }  // namespace
 
-StylusInteraction::StylusInteraction(osgkit::InteractiveScene& scene, BoneInteraction& bones)
-    : scene_(scene), bones_(bones), cursor_(stylusModel()) {}
+StylusInteraction::StylusInteraction(osgkit::InteractiveBoneGraph& graph, editing::BoneEditor& editor)
+    : graph_(graph), editor_(editor), cursor_(stylusModel()) {}
 
 void StylusInteraction::update(const device::DeviceState& state, const osg::Matrixd& display_to_world) {
   const bool tracked = state.connected && state.stylus;
@@ -49,23 +49,23 @@ void StylusInteraction::update(const device::DeviceState& state, const osg::Matr
   cursor_->setMatrix(stylus);
 
   const bool small_down = state.small_button;
-  if (small_down && !small_was_down_) bones_.selectNext();
+  if (small_down && !small_was_down_) editor_.selectNext();
   small_was_down_ = small_down;
 
   const bool big_held = state.big_button >= device::kBigButtonHeld;
   if (big_held && !big_was_held_) {
     const osg::Vec3d tip = stylus.getTrans();
     const osg::Vec3d end = tip + osg::Matrixd::transform3x3(osg::Vec3d(0, 0, -1), stylus) * kRayLengthMm;
-    if (auto pick = osgkit::pickAlongSegment(scene_, {tip.x(), tip.y(), tip.z()}, {end.x(), end.y(), end.z()})) {
+    if (auto pick = osgkit::pickAlongSegment(graph_, {tip.x(), tip.y(), tip.z()}, {end.x(), end.y(), end.z()})) {
       grabbed_ = pick->bone;
-      grab_start_ = bones_.poses()[pick->bone];
-      grab_offset_ = osgkit::toMatrix(grab_start_) * osg::Matrixd::inverse(stylus);
-      bones_.select(pick->bone);
+      grab_offset_ = osgkit::toMatrix(editor_.pose(pick->bone)) * osg::Matrixd::inverse(stylus);
+      editor_.beginMove(pick->bone);
+      editor_.select(pick->bone);
     }
   } else if (big_held && grabbed_) {
-    bones_.placeBone(*grabbed_, osgkit::fromMatrix(grab_offset_ * stylus));
+    editor_.updateMove(osgkit::fromMatrix(grab_offset_ * stylus));
   } else if (!big_held && grabbed_) {
-    bones_.recordMove(*grabbed_, grab_start_);
+    editor_.finishMove();
     grabbed_.reset();
   }
   big_was_held_ = big_held;

@@ -2,21 +2,23 @@
 // The device node's stylus half (TrackerNode drives it each frame): it places
 // the 3D cursor (a stylus with its ray) where the tracked stylus is, and handles
 // its buttons. Holding the big button grabs the bone the ray points at, which then
-// follows the stylus rigidly until release (one undo step); the small button
+// follows the stylus rigidly until release (one undo step, an editor gesture); the small button
 // selects the next bone. The stylus points along its own −z axis.
 
 #include <optional>
 
 #include <osg/MatrixTransform>
 
-#include "BoneInteraction.h"
+#include "editing/BoneEditor.h"
 #include "osgkit/HeadTrackedDisplay.h"
+#include "osgkit/InteractiveBoneGraph.h"
 
 namespace osteon::viewer {
 
 class StylusInteraction {
  public:
-  StylusInteraction(osgkit::InteractiveScene& scene, BoneInteraction& bones);
+  // The graph picks; the editor moves (the graph follows it). Both must outlive this.
+  StylusInteraction(osgkit::InteractiveBoneGraph& graph, editing::BoneEditor& editor);
 
   osg::Node* cursor() const { return cursor_.get(); }
   std::optional<size_t> grabbed() const { return grabbed_; }
@@ -24,12 +26,11 @@ class StylusInteraction {
   void update(const device::DeviceState& state, const osg::Matrixd& display_to_world);
 
  private:
-  osgkit::InteractiveScene& scene_;
-  BoneInteraction& bones_;
+  osgkit::InteractiveBoneGraph& graph_;
+  editing::BoneEditor& editor_;
   osg::ref_ptr<osg::MatrixTransform> cursor_;
   std::optional<size_t> grabbed_;
   osg::Matrixd grab_offset_;  // bone = offset · stylus while held (OSG row vectors)
-  Pose grab_start_;
   bool big_was_held_ = false, small_was_down_ = false;
 };
 

@@ -15,9 +15,9 @@ struct ReadDeviceEachFrame : osg::NodeCallback {
 
 }  // namespace
 
-TrackerNode::TrackerNode(osgkit::HeadTrackedDisplay& display, osgkit::InteractiveScene& scene, BoneInteraction& bones,
-                         osgkit::Hud& hud)
-    : display_(&display), hud_(hud), stylus_(scene, bones) {
+TrackerNode::TrackerNode(osgkit::HeadTrackedDisplay& display, osgkit::InteractiveBoneGraph& graph,
+                         editing::BoneEditor& editor, osgkit::Hud& hud)
+    : display_(&display), hud_(hud), stylus_(graph, editor) {
   setName("tracker");
   addChild(stylus_.cursor());
   setUpdateCallback(new ReadDeviceEachFrame);

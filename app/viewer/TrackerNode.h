@@ -18,7 +18,7 @@ namespace osteon::viewer {
 
 class TrackerNode : public osg::Group {
  public:
-  TrackerNode(osgkit::HeadTrackedDisplay& display, osgkit::InteractiveScene& scene, BoneInteraction& bones,
+  TrackerNode(osgkit::HeadTrackedDisplay& display, osgkit::InteractiveBoneGraph& graph, editing::BoneEditor& editor,
               osgkit::Hud& hud);
 
   StylusInteraction& stylus() { return stylus_; }

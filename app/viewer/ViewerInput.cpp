@@ -7,7 +7,7 @@
 
 #include "common/Text.h"
 #include "io/LabelVolumeIO.h"
-#include "osgkit/SceneMeshes.h"
+#include "osgkit/NodeMeshes.h"
 
 namespace osteon::viewer {
 namespace {

@@ -14,11 +14,11 @@
 #include "TrackerNode.h"
 #include "common/Text.h"
 #include "device/TrackerFactory.h"
-#include "io/SceneFile.h"
-#include "io/TimelineFile.h"
+#include "formats/TimelineFile.h"
+#include "osgkit/BoneGraphFollower.h"
 #include "osgkit/DisplayWindows.h"
 #include "osgkit/Hud.h"
-#include "osgkit/InteractiveScene.h"
+#include "osgkit/InteractiveBoneGraph.h"
 
 namespace osteon::viewer {
 namespace {
@@ -80,7 +80,7 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
     if (!selected) return badInput("--select: no bone named '" + *options.select + "' here");
   }
 
-  auto tracker = device::openTracker(options.display, io::readTimeline);
+  auto tracker = device::openTracker(options.display, formats::readTimeline);
   if (!tracker) return tracker.error();
   auto* desktop = dynamic_cast<device::DesktopTracker*>(tracker->get());  // owned by the display below
   const bool life_size = options.life_size || *tracker || options.display.stereo != device::StereoMode::Mono;
@@ -98,20 +98,22 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
        " ms");
   collision::ProximityWorker worker(std::move(*engine));
 
-  osgkit::InteractiveScene scene(bones);
+  osgkit::InteractiveBoneGraph graph(bones);
+  editing::BoneEditor editor(osgkit::editedBones(graph));
+  osgkit::BoneGraphFollower follower(editor, graph);
   osgkit::Hud hud(names);
   hud.setHelpVisible(options.show_help);
   osgViewer::Viewer viewer;
   viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
   osg::ref_ptr<BoneInteraction> interaction =
-      new BoneInteraction(scene, hud, worker, *viewer.getCamera(), options.scene_file);
+      new BoneInteraction(editor, graph, hud, worker, *viewer.getCamera(), options.placements_file);
   std::error_code ec;
-  if (options.load_scene && options.screenshot.empty() && !std::filesystem::exists(options.scene_file, ec)) {
-    info(options.scene_file.string() + " does not exist yet: the bones start as segmented, Ctrl+S creates it");
-  } else if (options.load_scene) {
-    if (Status s = interaction->loadScene(); !s) return s;
+  if (options.load_placements && options.screenshot.empty() && !std::filesystem::exists(options.placements_file, ec)) {
+    info(options.placements_file.string() + " does not exist yet: the bones start as segmented, Ctrl+S creates it");
+  } else if (options.load_placements) {
+    if (Status s = interaction->loadPlacements(); !s) return s;
   }
-  interaction->select(selected);
+  editor.select(selected);
 
   auto windows = osgkit::openDisplayWindows(viewer, *display, {life_size, !options.screenshot.empty()});
   if (!windows) return windows.error();
@@ -122,16 +124,16 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   hud.resize(static_cast<int>(first_screen->width()), static_cast<int>(first_screen->height()));
 
   osg::ref_ptr<osg::Group> root = new osg::Group;
-  root->addChild(scene.root());
+  root->addChild(graph.root());
   root->addChild(hud.camera());
   viewer.setSceneData(root);
   osg::ref_ptr<osgGA::TrackballManipulator> manipulator =
       life_size ? new osgkit::HeadTrackedManipulator(*display) : new osgGA::TrackballManipulator;
-  setHome(*manipulator, scene.bounds(), options.view,
+  setHome(*manipulator, graph.bounds(), options.view,
           life_size ? std::optional<double>(options.display.sceneDistance()) : std::nullopt);
   viewer.setCameraManipulator(manipulator);
   viewer.addEventHandler(interaction);
-  if (display->tracked()) root->addChild(new TrackerNode(*display, scene, *interaction, hud));
+  if (display->tracked()) root->addChild(new TrackerNode(*display, graph, editor, hud));
   if (desktop) viewer.addEventHandler(new DesktopTrackerInput(*desktop, camera));
   viewer.addEventHandler(new osgViewer::WindowSizeHandler);
   viewer.realize();
@@ -162,8 +164,8 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
     wrote += (wrote.empty() ? "" : ", ") + path.string();
   }
   info(osgkit::Hud::distanceTable(report->report, names) + "wrote " + wrote);
-  if (!options.write_scene.empty())
-    if (Status s = io::writeScene(interaction->placements(), options.write_scene); !s) return s;
+  if (!options.write_placements.empty())
+    if (Status s = editor.savePlacements(options.write_placements); !s) return s;
   return {};
 }
 

@@ -18,8 +18,8 @@ enum class ViewDirection { Anterior, Posterior, Left, Right, Superior, Inferior 
 Expected<ViewDirection> parseViewDirection(const std::string& name);
 
 struct ViewerOptions {
-  std::filesystem::path scene_file;      // Ctrl+S / Ctrl+L
-  bool load_scene = false;               // at start; interactively a missing file is created by Ctrl+S
+  std::filesystem::path placements_file;  // Ctrl+S / Ctrl+L
+  bool load_placements = false;           // at start; interactively a missing file is created by Ctrl+S
   std::filesystem::path screenshot;      // non-empty: render once, write this image, exit
   std::optional<std::string> select;     // bone selected at start
   ViewDirection view = ViewDirection::Anterior;  // where the camera looks from
@@ -31,7 +31,7 @@ struct ViewerOptions {
   bool life_size = false;
   std::optional<double> tracker_time_s;  // poll the tracker at this time (headless timelines)
   std::optional<double> replay_s;        // screenshot: first play the tracker from 0 to this time, 60 Hz
-  std::filesystem::path write_scene;     // screenshot: then save the bones' poses here
+  std::filesystem::path write_placements;  // screenshot: then save the bones' poses here
 };
 
 // Where a screenshot of `window` goes: `screenshot` itself with one window, else

@@ -1,6 +1,8 @@
 #pragma once
 // Proximity queries off the render thread: the viewer hands in the newest poses
-// and always reads the newest finished report, never waiting for one.
+// and always reads the newest finished report, never waiting for one. Its engine
+// runs on the worker's own thread only; submit, latest and waitFor may be called
+// from any thread.
 
 #include <condition_variable>
 #include <memory>
@@ -25,7 +27,8 @@ class ProximityWorker {
   ProximityWorker(const ProximityWorker&) = delete;
   ProximityWorker& operator=(const ProximityWorker&) = delete;
 
-  // Queues the poses (one per bone) and returns their generation; poses queued
+  // Queues the poses (one per bone, as many as the engine's bones; LPS mm) and
+  // returns their generation, from 1 on; poses queued
   // before and not yet started are dropped.
   uint64_t submit(std::vector<Pose> poses);
   // The newest finished report; null before the first.

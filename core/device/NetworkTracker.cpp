@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 
 namespace osteon::device {
@@ -22,7 +23,19 @@ const char* protocolName(NetworkProtocol p) { return p == NetworkProtocol::DTrac
 
 }  // namespace
 
+Status validate(const NetworkTrackerParams& p) {
+  const std::string what = std::string(protocolName(p.protocol)) + " tracker: ";
+  if (!(p.lost_after_s > 0) || !std::isfinite(p.lost_after_s))
+    return badInput(what + "the time after which it is lost must be a positive number of seconds");
+  if (p.head_body_id < 0 || p.stylus_flystick_id < 0)
+    return badInput(what + "body and Flystick ids must not be negative");
+  if (!isRotation(p.tracker_to_display.rotation))
+    return badInput(what + "the calibration's rotation is not a proper rotation matrix");
+  return {};
+}
+
 Expected<std::unique_ptr<NetworkTracker>> NetworkTracker::open(const NetworkTrackerParams& params) {
+  if (Status s = validate(params); !s) return s.error();
   const std::string what = std::string(protocolName(params.protocol)) + " tracker on UDP port " +
                            std::to_string(params.port);
   const int s = ::socket(AF_INET, SOCK_DGRAM, 0);

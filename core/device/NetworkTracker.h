@@ -30,9 +30,15 @@ struct NetworkTrackerParams {
   int stylus_flystick_id = 0;
 };
 
+// A non-positive lost_after_s, a negative body or Flystick id, or a calibration
+// whose rotation is not a proper rotation is refused, by name.
+Status validate(const NetworkTrackerParams& params);
+
+// Listens on its own thread; poll() may be called from any one other thread.
 class NetworkTracker : public TrackerDevice {
  public:
-  // Errors: the port cannot be bound (in use, no permission), naming it.
+  // Errors: parameters outside validate()'s ranges; the port cannot be bound (in
+  // use, no permission), naming it.
   static Expected<std::unique_ptr<NetworkTracker>> open(const NetworkTrackerParams& params);
   ~NetworkTracker() override;  // stops and joins the receiving thread
 

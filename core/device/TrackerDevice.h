@@ -27,6 +27,8 @@ struct DeviceState {
 // The big button counts as held from this pressure on.
 inline constexpr double kBigButtonHeld = 0.5;
 
+// poll() and describe() are called from one thread at a time (the viewer's);
+// back-ends that receive on a thread of their own guard their state.
 class TrackerDevice {
  public:
   virtual ~TrackerDevice() = default;

@@ -19,7 +19,7 @@ namespace osteon::device {
 // `base` with the kind (and port or timeline) the spec names. Errors name the spec.
 Expected<TrackerConfig> parseTrackerSpec(const std::string& spec, const TrackerConfig& base);
 
-// Reads a .timeline.json file (io::readTimeline; the file formats sit above this layer).
+// Reads a .timeline.json file (formats::readTimeline; the file formats sit above this layer).
 using TimelineReader = std::function<Expected<std::vector<TimelineKey>>(const std::filesystem::path&)>;
 
 // The config's tracker, or null for none. Errors: an unreadable timeline, a busy

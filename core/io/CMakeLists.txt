@@ -1,4 +1,8 @@
-# Volume, label and seed I/O, scene, timeline and display config files. ITK and GDCM
-# are private to this module.
-osteon_module(io DicomIntegrity.cpp DisplayConfigFile.cpp DicomSeries.cpp LibraryMessages.cpp MetaImageIntegrity.cpp NiftiIntegrity.cpp ImageFiles.cpp LabelVolumeIO.cpp MarkupsJson.cpp SceneFile.cpp SlicerSegmentation.cpp TimelineFile.cpp VolumeIO.cpp)
-target_link_libraries(osteon_io PUBLIC osteon_common osteon_device PRIVATE yaml-cpp osteon_itk osteon_gdcm nlohmann_json::nlohmann_json ZLIB::ZLIB)
+# Volume and label I/O: DICOM series, NIfTI, NRRD, MetaImage, and 3D Slicer
+# segmentations. ITK and GDCM are private to this module; its readers' and
+# checks' headers are in detail/.
+osteon_module(io LabelVolumeIO.cpp VolumeIO.cpp detail/DicomIntegrity.cpp detail/DicomSeries.cpp
+              detail/ImageFiles.cpp detail/LibraryMessages.cpp detail/MetaImageIntegrity.cpp
+              detail/NiftiIntegrity.cpp detail/SlicerSegmentation.cpp)
+target_link_libraries(osteon_io PUBLIC osteon_common PRIVATE osteon_itk osteon_gdcm ZLIB::ZLIB)
+osteon_module_internals(io)

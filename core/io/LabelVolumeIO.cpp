@@ -5,8 +5,8 @@
 
 #include "common/Text.h"
 #include "common/TextFile.h"
-#include "io/ImageFiles.h"
-#include "io/SlicerSegmentation.h"
+#include "detail/ImageFiles.h"
+#include "detail/SlicerSegmentation.h"
 
 namespace osteon::io {
 namespace {

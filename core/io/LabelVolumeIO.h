@@ -12,6 +12,9 @@
 
 namespace osteon::io {
 
+// Refuses a file whose header claims more than max_voxels, before allocating. The
+// table holds the labels the file declares and, as label-N, every other non-zero
+// value in the image; it may be empty.
 Expected<LabelledVolume> readLabelVolume(const std::filesystem::path& path, int64_t max_voxels = 400'000'000);
 
 // Whether writeLabelVolume() can write this path, by its extension; lets a

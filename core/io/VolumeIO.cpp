@@ -2,8 +2,8 @@
 
 #include <system_error>
 
-#include "io/DicomSeries.h"
-#include "io/ImageFiles.h"
+#include "detail/DicomSeries.h"
+#include "detail/ImageFiles.h"
 
 namespace osteon::io {
 

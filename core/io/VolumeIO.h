@@ -1,6 +1,8 @@
 #pragma once
 // Reading CT volumes (DICOM series, NIfTI, NRRD, MetaImage) and writing them.
 // All geometry is kept: spacing, origin and direction, in LPS millimetres as in ITK.
+// Every function here is reentrant: separate files may be read on separate threads.
+// Nothing is written in place: an error leaves no file behind.
 
 #include <cstdint>
 #include <filesystem>

@@ -10,11 +10,7 @@ namespace osteon::mesh {
 
 Status validate(const BoneMeshParams& p) {
   if (Status s = validate(p.smoothing); !s) return s;
-  if (p.simplification.target_ratio <= 0 || p.simplification.target_ratio > 1)
-    return badInput("mesh simplification: the triangle ratio must be in (0, 1], got " +
-                    formatNumber(p.simplification.target_ratio));
-  if (p.simplification.max_error_mm < 0) return badInput("mesh simplification: the error must not be negative");
-  return {};
+  return validate(p.simplification);
 }
 
 Expected<BoneMeshes> marchBones(const LabelledVolume& labels, const BoneMeshParams& params) {
@@ -47,7 +43,7 @@ void finishBoneMesh(TriangleMesh& mesh, BoneMeshStats& stats, const BoneMeshPara
   stats.volume_before_smoothing_ml = enclosedVolumeMl(mesh);
   (void)smoothMesh(mesh, params.smoothing);  // params were validated by marchBones
   stats.volume_after_smoothing_ml = enclosedVolumeMl(mesh);
-  stats.simplification = simplifyMesh(mesh, params.simplification);
+  stats.simplification = *simplifyMesh(mesh, params.simplification);  // validated by marchBones
 }
 
 Expected<BoneMeshes> meshBones(const LabelledVolume& labels, const BoneMeshParams& params) {

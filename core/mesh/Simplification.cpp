@@ -9,6 +9,7 @@
 
 #include <meshoptimizer.h>
 
+#include "common/Text.h"
 #include "mesh/MeshMetrics.h"
 
 namespace osteon::mesh {
@@ -127,7 +128,15 @@ void flipSlivers(std::vector<uint32_t>& indices, const std::vector<Point3f>& pos
 
 }  // namespace
 
-SimplificationResult simplifyMesh(TriangleMesh& mesh, const SimplificationParams& params) {
+Status validate(const SimplificationParams& p) {
+  if (!(p.target_ratio > 0 && p.target_ratio <= 1))
+    return badInput("mesh simplification: the triangle ratio must be in (0, 1], got " + formatNumber(p.target_ratio));
+  if (!(p.max_error_mm >= 0)) return badInput("mesh simplification: the error must not be negative");
+  return {};
+}
+
+Expected<SimplificationResult> simplifyMesh(TriangleMesh& mesh, const SimplificationParams& params) {
+  if (Status s = validate(params); !s) return s.error();
   SimplificationResult result;
   result.triangles_before = result.triangles_after = mesh.triangleCount();
   if (mesh.indices.empty() || (params.target_ratio >= 1.0 && params.max_error_mm <= 0)) return result;

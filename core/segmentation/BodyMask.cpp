@@ -1,6 +1,7 @@
 #include "segmentation/BodyMask.h"
 
 #include <algorithm>
+#include <cassert>
 #include <limits>
 #include <vector>
 
@@ -50,6 +51,7 @@ BodyMaskOptions bodyMaskOptions(const SegmentationParams& params) {
 }
 
 Volume<uint8_t> bodyMask(const CtVolume& ct, const BodyMaskOptions& options, const ProgressFn& progress) {
+  assert(options.min_area_mm2 >= 0 && options.min_thickness_mm >= 0);
   const VolumeGeometry& g = ct.geometry;
   const int64_t slice_pixels = g.size[0] * g.size[1];
   Volume<uint8_t> body(g, 0);

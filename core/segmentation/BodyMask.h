@@ -8,6 +8,7 @@
 
 namespace osteon::segmentation {
 
+// bodyMask asserts min_area_mm2 >= 0 and min_thickness_mm >= 0.
 struct BodyMaskOptions {
   int threshold_hu = -300;       // body tissue is above this
   double min_area_mm2 = 300;     // smaller areas in a slice are not body (a cable, a tube)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -202,6 +203,7 @@ void fillPolygon(const Contour& polygon, int64_t width, int64_t height, RegionId
 
 RegionVolume fillExternalContours(const RegionVolume& regions, const CtVolume& smoothed, const FillOptions& options,
                                   const ProgressFn& progress) {
+  assert(options.close_gaps_px >= 0);
   const VolumeGeometry& g = regions.geometry;
   const int64_t width = g.size[0], height = g.size[1], slice_pixels = width * height;
   RegionVolume out(g);

@@ -24,6 +24,7 @@ std::vector<bool> classifyExternal(const std::vector<Contour>& contours);
 // polygon (scanline even-odd over its edges).
 void fillPolygon(const Contour& polygon, int64_t width, int64_t height, RegionId value, RegionId* fill);
 
+// fillExternalContours asserts close_gaps_px >= 0.
 struct FillOptions {
   ContourMethod method = ContourMethod::MarchingSquares;
   float level = 0;  // contour level, HU: the bone range's lower bound

@@ -1,6 +1,7 @@
 #include "segmentation/DimBoneEdges.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <vector>
 
@@ -138,12 +139,14 @@ int64_t trimWith(const CtVolume& hu, RegionVolume& claim, const DimEdgeOptions& 
 }  // namespace
 
 int64_t growDimBoneEdges(const GrowthDomain& domain, RegionVolume& claim, const DimEdgeOptions& options) {
+  assert(options.reach_mm >= 0);
   const IndexBox claimed = claimedBox(claim);
   if (claimed.empty()) return 0;
   return growWith(domain, claim, options, searchedLocalMaximum(*domain.hu, claimed, options));
 }
 
 int64_t trimBrightBoneEdges(const CtVolume& hu, RegionVolume& claim, const DimEdgeOptions& options) {
+  assert(options.reach_mm >= 0);
   const IndexBox claimed = claimedBox(claim);
   if (claimed.empty()) return 0;
   const Index3 reach = reachInVoxels(hu.geometry, options.reach_mm);
@@ -151,6 +154,7 @@ int64_t trimBrightBoneEdges(const CtVolume& hu, RegionVolume& claim, const DimEd
 }
 
 EdgeFit fitBoneEdges(const GrowthDomain& domain, RegionVolume& claim, const DimEdgeOptions& options) {
+  assert(options.reach_mm >= 0);
   const IndexBox claimed = claimedBox(claim);
   if (claimed.empty()) return {};
   const ValuesInBox local_max = searchedLocalMaximum(*domain.hu, claimed, options);

@@ -17,6 +17,7 @@
 
 namespace osteon::segmentation {
 
+// Each stage asserts reach_mm >= 0.
 struct DimEdgeOptions {
   double soft_tissue_hu = 40;  // the body's soft-tissue level
   double floor_hu = 270;       // never below this: fat, fluid and the canal stay out

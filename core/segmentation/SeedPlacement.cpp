@@ -1,6 +1,7 @@
 #include "segmentation/SeedPlacement.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -136,6 +137,8 @@ PlacedSeed placedAt(const VolumeGeometry& g, PlacedSeed::How how, std::vector<in
 
 std::optional<PlacedSeed> placeSeed(const GrowthDomain& domain, int64_t seed, const SeedPlacementOptions& options,
                                     SeedRefusal* refusal) {
+  assert(options.snap_mm >= 0 && options.enclosure_mm >= 0 && options.min_area_mm2 >= 0);
+  assert(options.rays_may_miss >= 0 && options.rays_may_miss < options.rays);
   const VolumeGeometry& g = domain.hu->geometry;
   const Index3 at = g.indexOf(seed);
   BoneRegions bone(domain, options.min_area_mm2);

@@ -14,6 +14,8 @@
 
 namespace osteon::segmentation {
 
+// placeSeed asserts snap_mm, enclosure_mm, min_area_mm2 >= 0 and
+// 0 <= rays_may_miss < rays; SegmentationParams' validate() keeps them so.
 struct SeedPlacementOptions {
   double snap_mm = 2.0;        // a seed this near bone snaps to its brightest voxel
   double enclosure_mm = 40.0;  // how far rays look for the enclosing cortex

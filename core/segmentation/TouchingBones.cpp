@@ -1,6 +1,7 @@
 #include "segmentation/TouchingBones.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -16,6 +17,7 @@ constexpr RegionId kUnassigned = std::numeric_limits<RegionId>::max();
 
 int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, const std::vector<BoneMarkers>& bones,
                            const SplitOptions& options) {
+  assert(options.valley_radius_mm > 0 && options.barrier_factor >= 0);
   const CtVolume& hu = *domain.hu;
   const VolumeGeometry& g = hu.geometry;
   std::vector<bool> in_group(size_t{kUnassigned} + 1, false);

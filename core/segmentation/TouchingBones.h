@@ -13,6 +13,8 @@ struct BoneMarkers {
   std::vector<int64_t> seeds;  // linear voxel offsets
 };
 
+// The segmenter fills these from validated SegmentationParams; the split asserts
+// valley_radius_mm > 0 and barrier_factor >= 0.
 struct SplitOptions {
   double valley_radius_mm = 1.5;  // dark valleys up to twice this wide slow the fronts
   double barrier_factor = 20;     // how much: see splitTouchingBones

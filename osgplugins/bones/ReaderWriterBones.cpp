@@ -8,7 +8,7 @@
 
 #include "BoneOptions.h"
 #include "io/LabelVolumeIO.h"
-#include "osgkit/BoneScene.h"
+#include "osgkit/BoneGraph.h"
 
 namespace {
 
@@ -36,7 +36,7 @@ class ReaderWriterBones : public osgDB::ReaderWriter {
     if (!labels) return ReadResult(labels.error().message);
     auto bones = osteon::mesh::meshBones(*labels, *params);
     if (!bones) return ReadResult(path + ": " + bones.error().message);
-    return osteon::osgkit::makeBoneScene(bones->meshes).get();
+    return osteon::osgkit::makeBoneGraph(bones->meshes).get();
   }
 };
 

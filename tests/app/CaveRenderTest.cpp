@@ -13,7 +13,7 @@
 
 #include "CliRunner.h"
 #include "RenderTestSupport.h"
-#include "io/DisplayConfigFile.h"
+#include "formats/DisplayConfigFile.h"
 #include "mesh/MeshExport.h"
 #include "support/AnalyticMeshes.h"
 #include "support/TempDir.h"
@@ -99,7 +99,7 @@ osg::ref_ptr<osg::Image> readImage(const std::filesystem::path& png) {
 class CaveRender : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto config = io::readDisplayConfig(kCave);
+    auto config = formats::readDisplayConfig(kCave);
     ASSERT_TRUE(config) << config.error().message;
     cave = *config;
     // LPS, seen from the front (anterior): display x = LPS x, y = LPS z, z = −LPS y.

@@ -9,8 +9,8 @@
 
 #include "CliRunner.h"
 #include "common/TextFile.h"
+#include "formats/MarkupsJson.h"
 #include "io/LabelVolumeIO.h"
-#include "io/MarkupsJson.h"
 #include "io/VolumeIO.h"
 #include "support/SharedData.h"
 #include "support/TempDir.h"
@@ -48,7 +48,7 @@ TEST(SegmentCli, SeedsOnTheCommandLine) {
   const std::string knee = writeSmallPhantom(dir);
   const std::string out = dir.path().string() + "/one.nii.gz";
   // A femur seed from the phantom's own seeds file, given on the command line.
-  auto seeds = io::readSeeds(knee + "-seeds.mrk.json");
+  auto seeds = formats::readSeeds(knee + "-seeds.mrk.json");
   ASSERT_TRUE(seeds.ok());
   const Vec3 p = seeds->front().points_lps_mm.front();
   const std::string xyz = std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]);

@@ -11,8 +11,8 @@
 
 #include "CliRunner.h"
 #include "RenderTestSupport.h"
+#include "formats/PlacementsFile.h"
 #include "io/LabelVolumeIO.h"
-#include "io/SceneFile.h"
 #include "support/LabelBlocks.h"
 #include "support/TempDir.h"
 
@@ -62,8 +62,9 @@ class StereoRender : public ::testing::Test {
     ASSERT_TRUE(io::writeLabelVolume(blocks, dir / "blocks.seg.nrrd"));
     // From the front (LPS −y is towards the viewer): "left" 150 mm behind the screen
     // plane and 40 mm to the left, "right" 150 mm in front and 40 mm to the right.
-    ASSERT_TRUE(io::writeScene({{"left", {kIdentity3, {-25, kDepthMm, 0}}}, {"right", {kIdentity3, {19, -kDepthMm, 0}}}},
-                               dir / "depth.scene.json"));
+    ASSERT_TRUE(formats::writePlacements(
+        {{"left", {kIdentity3, {-25, kDepthMm, 0}}}, {"right", {kIdentity3, {19, -kDepthMm, 0}}}},
+        dir / "depth.scene.json"));
   }
   CommandResult view(const std::string& name, const std::string& extra) {
     return osteon("-q view " + (dir / "blocks.seg.nrrd").string() + " --scene " + (dir / "depth.scene.json").string() +
@@ -154,7 +155,7 @@ TEST(StylusReplay, TheStylusGrabsABoneWithTheBigButtonAndCarriesIt) {
                            " --replay 2.2 --no-help --size 480x300 --screenshot " + (dir / "grab.png").string() +
                            " --write-scene " + (dir / "after.scene.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  auto placed = io::readScene(dir / "after.scene.json");
+  auto placed = formats::readPlacements(dir / "after.scene.json");
   ASSERT_TRUE(placed) << placed.error().message;
   ASSERT_EQ(placed->size(), 2u);
   const Vec3 moved = (*placed)[0].pose.translation_mm;

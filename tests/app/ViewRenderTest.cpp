@@ -10,8 +10,8 @@
 
 #include "CliRunner.h"
 #include "RenderTestSupport.h"
+#include "formats/PlacementsFile.h"
 #include "io/LabelVolumeIO.h"
-#include "io/SceneFile.h"
 #include "support/LabelBlocks.h"
 #include "support/TempDir.h"
 
@@ -66,7 +66,7 @@ class ViewRender : public ::testing::Test {
   // Moves the right box by dx mm along x and takes a screenshot.
   CommandResult shoot(double dx, const std::string& name) {
     const auto scene = dir / (name + ".scene.json");
-    EXPECT_TRUE(io::writeScene({{"right", {kIdentity3, {dx, 0, 0}}}}, scene));
+    EXPECT_TRUE(formats::writePlacements({{"right", {kIdentity3, {dx, 0, 0}}}}, scene));
     return osteon("view " + (dir / "blocks.seg.nrrd").string() + " --scene " + scene.string() + " --screenshot " +
                   (dir / (name + ".png")).string() + " --size 480x360 --no-help --select right");
   }
@@ -115,7 +115,7 @@ TEST_F(ViewRender, OverlapTurnsRedExactlyWhileTheBoxesOverlap) {
 TEST_F(ViewRender, BadRequestsExitWithOneLineAndWriteNothing) {
   const std::string labels = (dir / "blocks.seg.nrrd").string();
   const std::string shot = " --screenshot " + (dir / "x.png").string();
-  ASSERT_TRUE(io::writeScene({{"femur", {}}}, dir / "wrong.scene.json"));
+  ASSERT_TRUE(formats::writePlacements({{"femur", {}}}, dir / "wrong.scene.json"));
   test::writeBytes(dir / "broken.scene.json", "{\"osteon_scene\": 1, \"bones\": [");
   test::writeBytes(dir / "typo.display.yaml", "osteon_display: 1\nstreo: anaglyph\nscreens: [{lower_left_mm: [-1, -1, 0], "
                                               "lower_right_mm: [1, -1, 0], upper_left_mm: [-1, 1, 0]}]\n");

@@ -114,5 +114,21 @@ TEST(NetworkTracker, ABusyPortIsRefusedNamingIt) {
       << second.error().message;
 }
 
+TEST(NetworkTracker, ParametersOutsideTheirRangesAreRefusedBeforeAnyPortIsBound) {
+  NetworkTrackerParams lost;
+  lost.lost_after_s = 0;
+  NetworkTrackerParams id;
+  id.head_body_id = -1;
+  NetworkTrackerParams skewed;
+  skewed.tracker_to_display.rotation[0][0] = 2;
+  for (NetworkTrackerParams p : {lost, id, skewed}) {
+    p.port = 0;
+    p.loopback_only = true;
+    auto tracker = NetworkTracker::open(p);
+    ASSERT_FALSE(tracker);
+    EXPECT_EQ(tracker.error().message.find("DTrack2 tracker: "), 0u) << tracker.error().message;
+  }
+}
+
 }  // namespace
 }  // namespace osteon::device

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "device/SimulatedTracker.h"
-#include "io/TimelineFile.h"
+#include "formats/TimelineFile.h"
 
 namespace osteon::device {
 namespace {
@@ -15,7 +15,7 @@ const char* kTimeline = R"({"osteon_timeline": 1, "keys": [
   {"t": 3.0, "stylus": {"position_mm": [20, -10, 260]}, "big_button": 0.0}]})";
 
 std::vector<TimelineKey> timeline() {
-  auto keys = io::parseTimeline(kTimeline, "t.json");
+  auto keys = formats::parseTimeline(kTimeline, "t.json");
   EXPECT_TRUE(keys) << keys.error().message;
   return keys ? *keys : std::vector<TimelineKey>{};
 }

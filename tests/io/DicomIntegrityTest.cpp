@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "io/DicomIntegrity.h"
+#include "detail/DicomIntegrity.h"
 #include "support/SyntheticDicom.h"
 #include "support/TempDir.h"
 

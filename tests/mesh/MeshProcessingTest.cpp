@@ -66,12 +66,24 @@ TEST(MeshSmoothing, ParametersOutsideTheirRangesAreRefusedAndTheMeshLeftAlone) {
   }
 }
 
+TEST(Simplification, ParametersOutsideTheirRangesAreRefusedAndTheMeshLeftAlone) {
+  const TriangleMesh raw = meshLabels(ball())[0];
+  const SimplificationParams bad[] = {{0, 0}, {1.5, 0}, {-0.2, 0}, {0.2, -1}};
+  for (const SimplificationParams& p : bad) {
+    TriangleMesh m = raw;
+    const auto r = simplifyMesh(m, p);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message.find("mesh simplification"), std::string::npos) << r.error().message;
+    EXPECT_EQ(m.indices, raw.indices);
+  }
+}
+
 TEST(Simplification, TwentyPercentStaysWatertightAndClose) {
   const LabelledVolume l = ball();
   TriangleMesh full = meshLabels(l)[0];
   ASSERT_TRUE(smoothMesh(full, {}));
   TriangleMesh simple = full;
-  const SimplificationResult r = simplifyMesh(simple, {0.2, 0.0});
+  const SimplificationResult r = *simplifyMesh(simple, {0.2, 0.0});
   EXPECT_LE(r.triangles_after, r.triangles_before / 5 + 2);
   EXPECT_GE(r.triangles_after, r.triangles_before / 6);
   const MeshMetrics m = measure(simple);

@@ -39,7 +39,7 @@ TEST(PhantomMeshes, ClosedOrientedOnePieceAndTrueToTheVoxels) {
     RecordProperty(name + "_taubin_volume_change_pct", std::to_string(100 * (s.volume_ml / voxel_ml - 1)));
 
     TriangleMesh simple = smooth;
-    simplifyMesh(simple, {0.2, 0.0});
+    ASSERT_TRUE(simplifyMesh(simple, {0.2, 0.0}));
     const MeshMetrics m = measure(simple);
     EXPECT_TRUE(m.watertight()) << name;
     EXPECT_EQ(m.components, 1) << name;

@@ -7,7 +7,7 @@
 #include "BoneOptions.h"
 #include "ViewerInput.h"
 #include "io/LabelVolumeIO.h"
-#include "osgkit/SceneMeshes.h"
+#include "osgkit/NodeMeshes.h"
 #include "phantom/KneePhantom.h"
 #include "support/TempDir.h"
 
@@ -59,7 +59,7 @@ TEST(BonesPlugin, GivesTheSameMeshesAsTheViewersOwnRoute) {
   osg::ref_ptr<osgDB::Options> options = new osgDB::Options(formatBoneOptions(params));
   auto read = osgDB::Registry::instance()->readNode(labels.string() + ".bones", options.get());
   ASSERT_TRUE(read.validNode()) << read.message();
-  const std::vector<TriangleMesh> via_plugin = osgkit::meshesOfBoneScene(*read.getNode());
+  const std::vector<TriangleMesh> via_plugin = osgkit::meshesOfBoneGraph(*read.getNode());
 
   ASSERT_EQ(via_plugin.size(), 4u);
   ASSERT_EQ(direct->size(), via_plugin.size());

@@ -8,8 +8,8 @@
 #include <map>
 #include <numeric>
 
+#include "formats/MarkupsJson.h"
 #include "io/LabelVolumeIO.h"
-#include "io/MarkupsJson.h"
 #include "io/VolumeIO.h"
 #include "phantom/KneePhantom.h"
 #include "support/TempDir.h"
@@ -271,10 +271,10 @@ TEST(KneePhantom, FilesRoundTripThroughTheReaders) {
   test::TempDir dir;
   ASSERT_TRUE(io::writeCtVolume(p->ct, dir / "knee.nrrd"));
   ASSERT_TRUE(io::writeLabelVolume(p->truth, dir / "knee-truth.seg.nrrd"));
-  ASSERT_TRUE(io::writeSeeds(p->seeds, dir / "knee-seeds.mrk.json"));
+  ASSERT_TRUE(formats::writeSeeds(p->seeds, dir / "knee-seeds.mrk.json"));
   auto ct = io::readCtVolume(dir / "knee.nrrd");
   auto truth = io::readLabelVolume(dir / "knee-truth.seg.nrrd");
-  auto seeds = io::readSeeds(dir / "knee-seeds.mrk.json");
+  auto seeds = formats::readSeeds(dir / "knee-seeds.mrk.json");
   ASSERT_TRUE(ct && truth && seeds);
   EXPECT_EQ(ct->volume.voxels, p->ct.voxels);
   EXPECT_EQ(truth->image.voxels, p->truth.image.voxels);

@@ -9,7 +9,7 @@
 #include <map>
 #include <sstream>
 
-#include "io/MarkupsJson.h"
+#include "formats/MarkupsJson.h"
 #include "io/VolumeIO.h"
 #include "segmentation/Segmenter.h"
 #include "support/SharedData.h"
@@ -44,7 +44,7 @@ Reference readReference(const std::filesystem::path& folder) {
     r.value[name] = value;
     r.is_bone[value] = bone == "yes";
   }
-  auto seeds = io::readSeeds(folder / "seeds-interior.mrk.json");
+  auto seeds = formats::readSeeds(folder / "seeds-interior.mrk.json");
   EXPECT_TRUE(seeds.ok()) << seeds.error().message;
   r.interior_seeds = *seeds;
   return r;

@@ -3,7 +3,8 @@
 
 #include "BoneInteraction.h"
 #include "ViewerFixtures.h"
-#include "io/SceneFile.h"
+#include "formats/PlacementsFile.h"
+#include "osgkit/BoneGraphFollower.h"
 #include "support/AnalyticMeshes.h"
 #include "support/TempDir.h"
 
@@ -25,12 +26,14 @@ class BoneInteractionTest : public ::testing::Test {
   // Two cubes of 20 mm, their facing sides 10 mm apart along x.
   std::vector<TriangleMesh> bones{test::cubeMesh("left", 10, {-15, 0, 0}), test::cubeMesh("right", 10, {15, 0, 0})};
   test::TempDir dir;
-  osgkit::InteractiveScene scene{bones};
+  osgkit::InteractiveBoneGraph scene{bones};
+  editing::BoneEditor editor{osgkit::editedBones(scene)};
+  osgkit::BoneGraphFollower follower{editor, scene};
   osgkit::Hud hud{{"left", "right"}};
   collision::ProximityWorker worker{engineFor(bones)};
   osg::ref_ptr<osg::Camera> camera = test::anteriorCamera();
   osg::ref_ptr<BoneInteraction> interaction =
-      new BoneInteraction(scene, hud, worker, *camera, dir / "cubes.scene.json");
+      new BoneInteraction(editor, scene, hud, worker, *camera, dir / "cubes.scene.json");
   test::NoAction action;
 
   bool send(const osg::ref_ptr<GUIEventAdapter>& event) { return interaction->handle(*event, action); }
@@ -55,35 +58,35 @@ class BoneInteractionTest : public ::testing::Test {
 
 TEST_F(BoneInteractionTest, ClickingSelectsTheBoneUnderTheCursorAndTheBackgroundNone) {
   click({15, -10, 0});
-  EXPECT_EQ(interaction->selected(), std::optional<size_t>(1));
+  EXPECT_EQ(editor.selected(), std::optional<size_t>(1));
   click({0, 0, 50});
-  EXPECT_EQ(interaction->selected(), std::nullopt);
+  EXPECT_EQ(editor.selected(), std::nullopt);
   EXPECT_TRUE(send(test::keyEvent(GUIEventAdapter::KEY_Tab)));
-  EXPECT_EQ(interaction->selected(), std::optional<size_t>(0));
+  EXPECT_EQ(editor.selected(), std::optional<size_t>(0));
   send(test::keyEvent(GUIEventAdapter::KEY_Tab));
   send(test::keyEvent(GUIEventAdapter::KEY_Tab));
-  EXPECT_EQ(interaction->selected(), std::optional<size_t>(0));  // wraps around
+  EXPECT_EQ(editor.selected(), std::optional<size_t>(0));  // wraps around
 }
 
 TEST_F(BoneInteractionTest, CtrlDragMovesTheGrabbedBoneWithTheCursorAndUndoRedoRestore) {
   // Grab the left cube's front face (off its diagonal, where a ray may slip between triangles).
   drag({-13, -10, -3}, {-8, -10, 0}, kCtrl);
-  EXPECT_EQ(interaction->selected(), std::optional<size_t>(0));
-  const Vec3 t = interaction->poses()[0].translation_mm;
+  EXPECT_EQ(editor.selected(), std::optional<size_t>(0));
+  const Vec3 t = editor.poses()[0].translation_mm;
   EXPECT_NEAR(t[0], 5, 1e-4);  // events carry float coordinates
   EXPECT_NEAR(t[1], 0, 1e-4);
   EXPECT_NEAR(t[2], 3, 1e-4);
   EXPECT_NEAR(pair().distance_mm, 5, 1e-4);  // the gap closed from 10 to 5 mm
-  EXPECT_EQ(interaction->history().undoCount(), 1u);  // the whole drag is one step
+  EXPECT_EQ(editor.history().undoCount(), 1u);  // the whole drag is one step
 
   EXPECT_TRUE(send(test::keyEvent('z', kCtrl)));
-  EXPECT_EQ(interaction->poses()[0].translation_mm, (Vec3{0, 0, 0}));
+  EXPECT_EQ(editor.poses()[0].translation_mm, (Vec3{0, 0, 0}));
   EXPECT_NEAR(pair().distance_mm, 10, 1e-6);
   EXPECT_TRUE(send(test::keyEvent('y', kCtrl)));
-  EXPECT_NEAR(interaction->poses()[0].translation_mm[0], 5, 1e-4);
+  EXPECT_NEAR(editor.poses()[0].translation_mm[0], 5, 1e-4);
   send(test::keyEvent('z', kCtrl));
   send(test::keyEvent('z', kCtrl | kShift));  // Ctrl+Shift+Z redoes too
-  EXPECT_NEAR(interaction->poses()[0].translation_mm[0], 5, 1e-4);
+  EXPECT_NEAR(editor.poses()[0].translation_mm[0], 5, 1e-4);
 }
 
 TEST_F(BoneInteractionTest, OverlapIsHighlightedOnBothBonesExactlyWhileTheyOverlap) {
@@ -100,9 +103,9 @@ TEST_F(BoneInteractionTest, OverlapIsHighlightedOnBothBonesExactlyWhileTheyOverl
 
 TEST_F(BoneInteractionTest, ShiftDragRotatesAboutTheBonesCentre) {
   click({-15, -10, 0});
-  const Vec3 before = interaction->poses()[0].apply({-15, 0, 0});
+  const Vec3 before = editor.poses()[0].apply({-15, 0, 0});
   drag({-13, -10, -3}, {-3, -10, -3}, kShift);
-  const Pose& p = interaction->poses()[0];
+  const Pose& p = editor.poses()[0];
   const Vec3 after = p.apply({-15, 0, 0});
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(after[i], before[i], 1e-6);
   EXPECT_LT(p.rotation[0][0], 0.999);  // it did turn
@@ -114,44 +117,44 @@ TEST_F(BoneInteractionTest, KeysNudgeAndResetTheSelectedBone) {
   send(test::keyEvent(GUIEventAdapter::KEY_Right));
   send(test::keyEvent(GUIEventAdapter::KEY_Up, kShift));
   send(test::keyEvent(GUIEventAdapter::KEY_Page_Up));
-  const Vec3 t = interaction->poses()[1].translation_mm;
+  const Vec3 t = editor.poses()[1].translation_mm;
   EXPECT_NEAR(t[0], 1, 1e-12);
   EXPECT_NEAR(t[2], 0.1, 1e-12);
   EXPECT_NEAR(t[1], -1, 1e-12);  // towards the eye
   send(test::keyEvent('r'));
-  EXPECT_EQ(interaction->poses()[1].translation_mm, (Vec3{0, 0, 0}));
+  EXPECT_EQ(editor.poses()[1].translation_mm, (Vec3{0, 0, 0}));
   send(test::keyEvent('z', kCtrl));  // a reset is undoable
-  EXPECT_NEAR(interaction->poses()[1].translation_mm[0], 1, 1e-12);
+  EXPECT_NEAR(editor.poses()[1].translation_mm[0], 1, 1e-12);
 }
 
 TEST_F(BoneInteractionTest, WithoutASelectionModifiedDragsOnBackgroundLeaveTheCameraAlone) {
   EXPECT_FALSE(send(test::mouseEvent(GUIEventAdapter::PUSH, 0, 0.9, GUIEventAdapter::LEFT_MOUSE_BUTTON, kCtrl)));
   EXPECT_FALSE(send(test::mouseEvent(GUIEventAdapter::DRAG, 0.2, 0.9, GUIEventAdapter::LEFT_MOUSE_BUTTON, kCtrl)));
-  EXPECT_EQ(interaction->history().undoCount(), 0u);
+  EXPECT_EQ(editor.history().undoCount(), 0u);
 }
 
-TEST_F(BoneInteractionTest, SaveAndLoadTheSceneFileRoundTripAndABadFileChangesNothing) {
+TEST_F(BoneInteractionTest, SaveAndLoadThePlacementsFileRoundTripAndABadFileChangesNothing) {
   click({15, -10, 0});
   send(test::keyEvent(GUIEventAdapter::KEY_Left));
   send(test::keyEvent(']'));
-  const Pose saved = interaction->poses()[1];
+  const Pose saved = editor.poses()[1];
   EXPECT_TRUE(send(test::keyEvent('s', kCtrl)));
-  auto written = io::readScene(dir / "cubes.scene.json");
+  auto written = formats::readPlacements(dir / "cubes.scene.json");
   ASSERT_TRUE(written) << written.error().message;
   ASSERT_EQ(written->size(), 2u);
   EXPECT_EQ((*written)[1].name, "right");
 
   send(test::keyEvent('R'));  // every bone back as segmented
-  EXPECT_EQ(interaction->poses()[1].translation_mm, (Vec3{0, 0, 0}));
+  EXPECT_EQ(editor.poses()[1].translation_mm, (Vec3{0, 0, 0}));
   EXPECT_TRUE(send(test::keyEvent('l', kCtrl)));
-  EXPECT_EQ(interaction->poses()[1].translation_mm, saved.translation_mm);
-  EXPECT_EQ(interaction->poses()[1].rotation, saved.rotation);
+  EXPECT_EQ(editor.poses()[1].translation_mm, saved.translation_mm);
+  EXPECT_EQ(editor.poses()[1].rotation, saved.rotation);
 
-  ASSERT_TRUE(io::writeScene({{"nosuchbone", {}}}, dir / "cubes.scene.json"));
-  const Status refused = interaction->loadScene();
+  ASSERT_TRUE(formats::writePlacements({{"nosuchbone", {}}}, dir / "cubes.scene.json"));
+  const Status refused = interaction->loadPlacements();
   ASSERT_FALSE(refused);
   EXPECT_NE(refused.error().message.find("'nosuchbone' is not in this scene"), std::string::npos);
-  EXPECT_EQ(interaction->poses()[1].translation_mm, saved.translation_mm);
+  EXPECT_EQ(editor.poses()[1].translation_mm, saved.translation_mm);
 }
 
 }  // namespace
@@ -188,7 +191,7 @@ TEST_F(SecondScreenTest, AClickPicksThroughTheCameraOfTheScreenUnderTheMouse) {
   // from the front that ray would pass between the cubes.
   send(onSide(GUIEventAdapter::PUSH, {25, 0, 0}));
   send(onSide(GUIEventAdapter::RELEASE, {25, 0, 0}));
-  EXPECT_EQ(interaction->selected(), std::optional<size_t>(1));
+  EXPECT_EQ(editor.selected(), std::optional<size_t>(1));
 }
 
 TEST_F(SecondScreenTest, ACtrlDragMovesTheBoneInThatScreensPlane) {
@@ -196,8 +199,8 @@ TEST_F(SecondScreenTest, ACtrlDragMovesTheBoneInThatScreensPlane) {
   EXPECT_TRUE(send(onSide(GUIEventAdapter::PUSH, {25, -2, 3}, kCtrl)));
   for (double y : {0.0, 2.0, 4.0}) send(onSide(GUIEventAdapter::DRAG, {25, y, 3}, kCtrl));
   EXPECT_TRUE(send(onSide(GUIEventAdapter::RELEASE, {25, 4, 3}, kCtrl)));
-  EXPECT_EQ(interaction->selected(), std::optional<size_t>(1));
-  const Vec3 t = interaction->poses()[1].translation_mm;
+  EXPECT_EQ(editor.selected(), std::optional<size_t>(1));
+  const Vec3 t = editor.poses()[1].translation_mm;
   EXPECT_NEAR(t[0], 0, 1e-4);
   EXPECT_NEAR(t[1], 6, 1e-4);
   EXPECT_NEAR(t[2], 0, 1e-4);

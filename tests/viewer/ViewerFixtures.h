@@ -6,18 +6,9 @@
 #include <osgGA/GUIEventAdapter>
 
 #include "BoneDrag.h"
+#include "support/OsgCameras.h"
 
 namespace osteon::test {
-
-// Looking from the front (from −y, LPS anterior) at the origin, head (+z) up,
-// 30° field of view; screen right is +x.
-inline osg::ref_ptr<osg::Camera> anteriorCamera(double distance_mm = 200) {
-  osg::ref_ptr<osg::Camera> camera = new osg::Camera;
-  camera->setViewMatrixAsLookAt({0, -distance_mm, 0}, {0, 0, 0}, {0, 0, 1});
-  camera->setProjectionMatrixAsPerspective(30, 1, 1, 1000);
-  camera->setViewport(0, 0, 400, 400);
-  return camera;
-}
 
 inline viewer::CameraFrame frameOf(const osg::Camera& camera) {
   return {camera.getViewMatrix(), camera.getProjectionMatrix()};

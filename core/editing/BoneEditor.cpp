@@ -1,0 +1,163 @@
+#include "editing/BoneEditor.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace osteon::editing {
+
+BoneEditor::BoneEditor(std::vector<EditedBone> bones) : bones_(std::move(bones)), poses_(bones_.size()) {}
+
+const std::string& BoneEditor::name(size_t bone) const {
+  assert(bone < bones_.size());
+  return bones_[bone].name;
+}
+
+std::optional<size_t> BoneEditor::boneNamed(const std::string& name) const {
+  for (size_t b = 0; b < bones_.size(); ++b)
+    if (bones_[b].name == name) return b;
+  return std::nullopt;
+}
+
+const Vec3& BoneEditor::localCentre(size_t bone) const {
+  assert(bone < bones_.size());
+  return bones_[bone].centre_mm;
+}
+
+Vec3 BoneEditor::centre(size_t bone) const { return pose(bone).apply(localCentre(bone)); }
+
+const Pose& BoneEditor::pose(size_t bone) const {
+  assert(bone < poses_.size());
+  return poses_[bone];
+}
+
+void BoneEditor::select(std::optional<size_t> bone) {
+  assert(!bone || *bone < bones_.size());
+  selected_ = bone;
+  for (EditorObserver* o : observers_) o->selectionChanged(selected_);
+}
+
+void BoneEditor::selectNext() {
+  if (bones_.empty()) return;
+  select(selected_ ? (*selected_ + 1) % bones_.size() : 0);
+}
+
+void BoneEditor::apply(const PoseCommand& command) {
+  std::vector<size_t> moved;
+  for (const BoneMove& m : command.moves()) {
+    assert(m.bone < poses_.size());
+    poses_[m.bone] = m.after;
+    moved.push_back(m.bone);
+  }
+  if (!moved.empty()) notifyPoses(moved);
+}
+
+void BoneEditor::perform(const PoseCommand& command) {
+  finishMove();
+  apply(command);
+  history_.record(command);
+  notifyHistory();
+}
+
+void BoneEditor::moveSelected(const Pose& to) {
+  if (selected_) perform({"move " + name(*selected_), {{*selected_, poses_[*selected_], to}}});
+}
+
+void BoneEditor::resetSelected() {
+  if (selected_) perform({"reset " + name(*selected_), {{*selected_, poses_[*selected_], Pose{}}}});
+}
+
+void BoneEditor::resetAll() {
+  std::vector<BoneMove> moves;
+  for (size_t b = 0; b < poses_.size(); ++b) moves.push_back({b, poses_[b], Pose{}});
+  perform({"reset all", std::move(moves)});
+}
+
+void BoneEditor::beginMove(size_t bone) {
+  assert(bone < bones_.size());
+  finishMove();
+  moving_ = bone;
+  move_start_ = poses_[bone];
+}
+
+void BoneEditor::updateMove(const Pose& pose) {
+  if (!moving_) return;
+  poses_[*moving_] = pose;
+  notifyPoses({*moving_});
+}
+
+void BoneEditor::finishMove() {
+  if (!moving_) return;
+  const size_t bone = *moving_;
+  moving_.reset();
+  history_.record({"move " + name(bone), {{bone, move_start_, poses_[bone]}}});
+  notifyHistory();
+}
+
+void BoneEditor::cancelMove() {
+  if (!moving_) return;
+  const size_t bone = *moving_;
+  moving_.reset();
+  poses_[bone] = move_start_;
+  notifyPoses({bone});
+}
+
+bool BoneEditor::undo() {
+  finishMove();
+  auto command = history_.undo();
+  if (command) apply(command->inverse());
+  notifyHistory();
+  return command.has_value();
+}
+
+bool BoneEditor::redo() {
+  finishMove();
+  auto command = history_.redo();
+  if (command) apply(*command);
+  notifyHistory();
+  return command.has_value();
+}
+
+std::vector<formats::BonePlacement> BoneEditor::placements() const {
+  std::vector<formats::BonePlacement> placements;
+  for (size_t b = 0; b < poses_.size(); ++b) placements.push_back({bones_[b].name, poses_[b]});
+  return placements;
+}
+
+Status BoneEditor::applyPlacements(const std::vector<formats::BonePlacement>& placements, const std::string& source) {
+  std::vector<BoneMove> moves;
+  for (size_t b = 0; b < poses_.size(); ++b) moves.push_back({b, poses_[b], Pose{}});
+  for (const formats::BonePlacement& p : placements) {
+    const auto bone = boneNamed(p.name);
+    if (!bone) return badInput(source + ": bone '" + p.name + "' is not in this scene");
+    moves[*bone].after = p.pose;
+  }
+  perform({"load placements", std::move(moves)});
+  return {};
+}
+
+Status BoneEditor::savePlacements(const std::filesystem::path& path) const {
+  return formats::writePlacements(placements(), path);
+}
+
+Status BoneEditor::loadPlacements(const std::filesystem::path& path) {
+  auto placements = formats::readPlacements(path);
+  if (!placements) return placements.error();
+  return applyPlacements(*placements, path.string());
+}
+
+void BoneEditor::addObserver(EditorObserver& observer) { observers_.push_back(&observer); }
+
+void BoneEditor::removeObserver(EditorObserver& observer) {
+  observers_.erase(std::remove(observers_.begin(), observers_.end(), &observer), observers_.end());
+}
+
+void BoneEditor::notifyPoses(const std::vector<size_t>& bones) {
+  ++poses_version_;
+  for (EditorObserver* o : observers_) o->posesChanged(bones);
+}
+
+void BoneEditor::notifyHistory() {
+  for (EditorObserver* o : observers_) o->historyChanged();
+}
+
+}  // namespace osteon::editing

@@ -1,0 +1,181 @@
+#include "osgkit/InteractiveBoneGraph.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <osg/Geode>
+#include <osg/LineWidth>
+
+#include "osgkit/BoneGraph.h"
+#include "osgkit/ViewerFont.h"
+
+namespace osteon::osgkit {
+namespace {
+
+Vec3 centroid(const TriangleMesh& mesh) {
+  // Area-weighted triangle centres: independent of how vertices are spread.
+  Vec3 sum{0, 0, 0};
+  double area_sum = 0;
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const Point3f &a = mesh.positions[mesh.indices[t]], &b = mesh.positions[mesh.indices[t + 1]],
+                  &c = mesh.positions[mesh.indices[t + 2]];
+    const Vec3 pa{a[0], a[1], a[2]}, pb{b[0], b[1], b[2]}, pc{c[0], c[1], c[2]};
+    const double area = 0.5 * norm(cross(pb - pa, pc - pa));
+    sum = sum + (area / 3.0) * (pa + pb + pc);
+    area_sum += area;
+  }
+  return area_sum > 0 ? (1.0 / area_sum) * sum : sum;
+}
+
+// An unlit geometry over the bone's own vertices, drawn after all bones without
+// the depth test: crossing triangles lie mostly inside the other bone, and the
+// contact must show wherever it is, also behind a bone.
+osg::ref_ptr<osg::Geometry> overlapGeometry(const osg::Geometry& bone, osg::DrawElementsUInt* triangles) {
+  osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
+  g->setVertexArray(const_cast<osg::Array*>(bone.getVertexArray()));
+  auto colour = new osg::Vec4Array(1);
+  (*colour)[0] = kOverlapRed;
+  g->setColorArray(colour, osg::Array::BIND_OVERALL);
+  g->addPrimitiveSet(triangles);
+  g->setDataVariance(osg::Object::DYNAMIC);
+  g->setUseVertexBufferObjects(true);
+  osg::StateSet* state = g->getOrCreateStateSet();
+  state->setMode(GL_LIGHTING, osg::StateAttribute::OFF | osg::StateAttribute::PROTECTED);
+  state->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+  state->setRenderBinDetails(10, "RenderBin");
+  return g;
+}
+
+}  // namespace
+
+osg::Matrixd toMatrix(const Pose& pose) {
+  const Mat3& r = pose.rotation;
+  const Vec3& t = pose.translation_mm;
+  // OSG multiplies row vectors: the rotation goes in transposed.
+  return osg::Matrixd(r[0][0], r[1][0], r[2][0], 0, r[0][1], r[1][1], r[2][1], 0, r[0][2], r[1][2], r[2][2], 0, t[0],
+                      t[1], t[2], 1);
+}
+
+Pose fromMatrix(const osg::Matrixd& m) {
+  Pose pose;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) pose.rotation[r][c] = m(c, r);
+  pose.translation_mm = {m(3, 0), m(3, 1), m(3, 2)};
+  return pose;
+}
+
+InteractiveBoneGraph::InteractiveBoneGraph(const std::vector<TriangleMesh>& bones) : root_(new osg::Group) {
+  root_->setName("osteon-view");
+  osg::ref_ptr<osg::Group> plain = makeBoneGraph(bones);
+  for (size_t n = 0; n < bones.size(); ++n) {
+    Bone bone;
+    bone.name = bones[n].name;
+    bone.centre = centroid(bones[n]);
+    osg::Geode* geode = plain->getChild(static_cast<unsigned>(n))->asGeode();
+    bone.material = static_cast<osg::Material*>(geode->getStateSet()->getAttribute(osg::StateAttribute::MATERIAL));
+    bone.colour = bone.material->getDiffuse(osg::Material::FRONT);
+    bone.overlap = new osg::DrawElementsUInt(GL_TRIANGLES);
+    geode->addDrawable(overlapGeometry(*geode->getDrawable(0)->asGeometry(), bone.overlap.get()));
+    bone.transform = new osg::MatrixTransform;
+    bone.transform->setName(bone.name);
+    bone.transform->setNodeMask(kPickableMask);
+    bone.transform->addChild(geode);
+    root_->addChild(bone.transform);
+    bones_.push_back(std::move(bone));
+  }
+
+  nearest_line_ = new osg::Geometry;
+  nearest_line_->setVertexArray(new osg::Vec3Array(2));
+  auto colour = new osg::Vec4Array(1);
+  (*colour)[0] = kNearestLineColour;
+  nearest_line_->setColorArray(colour, osg::Array::BIND_OVERALL);
+  nearest_line_->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, 2));
+  nearest_line_->setDataVariance(osg::Object::DYNAMIC);
+  nearest_line_->setUseDisplayList(false);
+  nearest_label_ = makeText(20, kNearestLineColour);
+  nearest_label_->setAxisAlignment(osgText::Text::SCREEN);
+  nearest_label_->setAlignment(osgText::Text::LEFT_BOTTOM);
+  nearest_node_ = new osg::Geode;
+  nearest_node_->addDrawable(nearest_line_);
+  nearest_node_->addDrawable(nearest_label_);
+  nearest_node_->setNodeMask(0);  // hidden until a bone is selected
+  osg::StateSet* state = nearest_node_->getOrCreateStateSet();
+  state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  state->setAttributeAndModes(new osg::LineWidth(2.5f));
+  // Always in sight: drawn last, over the bones between it and the eye.
+  state->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+  state->setRenderBinDetails(100, "RenderBin");
+  root_->addChild(nearest_node_);
+}
+
+osg::BoundingSphere InteractiveBoneGraph::bounds() const {
+  osg::BoundingSphere sphere;
+  for (const Bone& b : bones_) sphere.expandBy(b.transform->getBound());
+  return sphere;
+}
+
+void InteractiveBoneGraph::setPose(size_t bone, const Pose& pose) {
+  bones_.at(bone).transform->setMatrix(toMatrix(pose));
+}
+
+std::optional<size_t> InteractiveBoneGraph::boneOf(const osg::NodePath& path) const {
+  for (auto node = path.rbegin(); node != path.rend(); ++node)
+    for (size_t b = 0; b < bones_.size(); ++b)
+      if (*node == bones_[b].transform.get()) return b;
+  return std::nullopt;
+}
+
+void InteractiveBoneGraph::setSelected(std::optional<size_t> bone) {
+  for (size_t b = 0; b < bones_.size(); ++b) {
+    const bool on = bone && *bone == b;
+    // The bone glows in its own colour: brighter, still recognisable.
+    bones_[b].material->setEmission(osg::Material::FRONT_AND_BACK,
+                                    on ? bones_[b].colour * 0.35f : osg::Vec4(0, 0, 0, 1));
+  }
+}
+
+size_t InteractiveBoneGraph::highlightedTriangles(size_t bone) const { return bones_.at(bone).overlap->size() / 3; }
+
+void InteractiveBoneGraph::showProximity(const collision::ProximityReport& report, std::optional<size_t> selected) {
+  std::vector<std::vector<uint32_t>> red(bones_.size());
+  for (const collision::PairProximity& pair : report.pairs)
+    for (const auto& [ta, tb] : pair.overlapping_triangles) {
+      red[pair.a].push_back(ta);
+      red[pair.b].push_back(tb);
+    }
+  for (size_t b = 0; b < bones_.size(); ++b) {
+    std::sort(red[b].begin(), red[b].end());
+    red[b].erase(std::unique(red[b].begin(), red[b].end()), red[b].end());
+    const osg::Geometry* mesh = bones_[b].transform->getChild(0)->asGeode()->getDrawable(0)->asGeometry();
+    const auto* all = static_cast<const osg::DrawElementsUInt*>(mesh->getPrimitiveSet(0));
+    osg::DrawElementsUInt& overlap = *bones_[b].overlap;
+    overlap.clear();
+    for (uint32_t t : red[b])
+      for (int e = 0; e < 3; ++e) overlap.push_back((*all)[3 * t + static_cast<unsigned>(e)]);
+    overlap.dirty();
+    bones_[b].transform->getChild(0)->asGeode()->getDrawable(1)->dirtyBound();
+  }
+
+  const collision::PairProximity* nearest = nullptr;
+  if (selected)
+    for (const collision::PairProximity& pair : report.pairs)
+      if ((pair.a == *selected || pair.b == *selected) && (!nearest || pair.distance_mm < nearest->distance_mm))
+        nearest = &pair;
+  nearest_node_->setNodeMask(nearest ? kOverlayMask : 0);
+  if (!nearest) return;
+  auto* ends = static_cast<osg::Vec3Array*>(nearest_line_->getVertexArray());
+  (*ends)[0].set(nearest->nearest_a[0], nearest->nearest_a[1], nearest->nearest_a[2]);
+  (*ends)[1].set(nearest->nearest_b[0], nearest->nearest_b[1], nearest->nearest_b[2]);
+  ends->dirty();
+  nearest_line_->dirtyBound();
+  const size_t other = nearest->a == *selected ? nearest->b : nearest->a;
+  char text[160];
+  if (nearest->overlapping())
+    std::snprintf(text, sizeof text, " %s: overlaps %s", bones_[*selected].name.c_str(), bones_[other].name.c_str());
+  else
+    std::snprintf(text, sizeof text, " %.2f mm to %s", nearest->distance_mm, bones_[other].name.c_str());
+  nearest_label_->setText(text);
+  nearest_label_->setPosition(((*ends)[0] + (*ends)[1]) * 0.5f);
+}
+
+}  // namespace osteon::osgkit

@@ -1,0 +1,74 @@
+#pragma once
+// The viewer's scene graph: one transform per bone over its coloured mesh, the
+// overlap highlight (crossing triangles in red, on both bones), the selection
+// highlight, and the nearest-points line with its distance in mm.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <osg/Geometry>
+#include <osg/Group>
+#include <osg/Material>
+#include <osg/MatrixTransform>
+#include <osgText/Text>
+
+#include "collision/ProximityEngine.h"
+#include "common/Pose.h"
+#include "common/TriangleMesh.h"
+
+namespace osteon::osgkit {
+
+// Node masks: intersections (picking) only traverse kPickableMask.
+inline constexpr unsigned kPickableMask = 0x1;
+inline constexpr unsigned kOverlayMask = 0x2;
+inline constexpr unsigned kHudMask = 0x4;  // the text overlay: drawn on the first screen only
+
+// The colour overlapping triangles are drawn in: unlit, so a rendered pixel is
+// exactly this red wherever one is visible.
+inline const osg::Vec4 kOverlapRed(1, 0, 0, 1);
+inline const osg::Vec4 kNearestLineColour(1, 1, 0, 1);
+
+osg::Matrixd toMatrix(const Pose& pose);
+Pose fromMatrix(const osg::Matrixd& matrix);  // its rotation part must be a rotation
+
+class InteractiveBoneGraph {
+ public:
+  explicit InteractiveBoneGraph(const std::vector<TriangleMesh>& bones);
+
+  osg::Group* root() const { return root_.get(); }
+  size_t boneCount() const { return bones_.size(); }
+  const std::string& name(size_t bone) const { return bones_[bone].name; }
+  // The bone's centre of mass as segmented (LPS mm, before its pose).
+  const Vec3& localCentre(size_t bone) const { return bones_[bone].centre; }
+  // Its bounding sphere as placed now.
+  osg::BoundingSphere bounds() const;
+
+  void setPose(size_t bone, const Pose& pose);
+  // The bone whose subgraph holds the end of this node path, if any.
+  std::optional<size_t> boneOf(const osg::NodePath& path) const;
+  void setSelected(std::optional<size_t> bone);
+
+  // Draws the report's overlapping triangles red on both bones and, when a bone
+  // is selected, the line to its nearest neighbour with the distance.
+  void showProximity(const collision::ProximityReport& report, std::optional<size_t> selected);
+  // How many triangles of `bone` are drawn red now (for tests and the HUD).
+  size_t highlightedTriangles(size_t bone) const;
+
+ private:
+  struct Bone {
+    std::string name;
+    Vec3 centre{0, 0, 0};
+    osg::ref_ptr<osg::MatrixTransform> transform;
+    osg::ref_ptr<osg::Material> material;
+    osg::ref_ptr<osg::DrawElementsUInt> overlap;  // triangles drawn red
+    osg::Vec4 colour;
+  };
+  osg::ref_ptr<osg::Group> root_;
+  std::vector<Bone> bones_;
+  osg::ref_ptr<osg::Geometry> nearest_line_;
+  osg::ref_ptr<osgText::Text> nearest_label_;
+  osg::ref_ptr<osg::Geode> nearest_node_;
+};
+
+}  // namespace osteon::osgkit

@@ -1,0 +1,67 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "formats/PlacementsFile.h"
+#include "support/TempDir.h"
+
+namespace osteon::formats {
+namespace {
+
+TEST(PlacementsFile, RoundTripKeepsEveryBonePoseExactly) {
+  test::TempDir dir;
+  BonePlacement femur{"femur", {axisAngleRotation({0.2, -1, 0.5}, 0.7), {1.25, -3e-7, 104.5}}};
+  BonePlacement tibia{"tibia", {}};
+  ASSERT_TRUE(writePlacements({femur, tibia}, dir / "knee.scene.json"));
+  auto r = readPlacements(dir / "knee.scene.json");
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_EQ(r->size(), 2u);
+  EXPECT_EQ((*r)[0].name, "femur");
+  EXPECT_EQ((*r)[0].pose.rotation, femur.pose.rotation);  // JSON keeps doubles to the last bit
+  EXPECT_EQ((*r)[0].pose.translation_mm, femur.pose.translation_mm);
+  EXPECT_EQ((*r)[1].pose.rotation, kIdentity3);
+}
+
+TEST(PlacementsFile, MissingRotationOrTranslationMeansNone) {
+  auto r = parsePlacements(
+      R"({"osteon_scene": 1, "bones": [{"name": "a", "translation_mm": [0, 0, -3]}, {"name": "b"}]})", "s.json");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ((*r)[0].pose.rotation, kIdentity3);
+  EXPECT_EQ((*r)[0].pose.translation_mm, (Vec3{0, 0, -3}));
+  EXPECT_EQ((*r)[1].pose.translation_mm, (Vec3{0, 0, 0}));
+}
+
+TEST(PlacementsFile, BadFilesAreRefusedNamingTheFileAndTheBone) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"{not json", "not valid JSON"},
+      {R"({"bones": []})", "not an Osteon scene file"},
+      {R"({"osteon_scene": 2, "bones": []})", "version 2"},
+      {R"({"osteon_scene": 1, "units": "cm", "bones": []})", "units mm"},
+      {R"({"osteon_scene": 1, "bones": [{"translation_mm": [0, 0, 0]}]})", "bone 1 has no name"},
+      {R"({"osteon_scene": 1, "bones": [{"name": "a"}, {"name": "a"}]})", "'a' is placed twice"},
+      {R"({"osteon_scene": 1, "bones": [{"name": "a", "rotation": [[1, 0, 0], [0, 1, 0]]}]})",
+       "('a'): rotation is not 3 rows"},
+      {R"({"osteon_scene": 1, "bones": [{"name": "a", "rotation": [[2, 0, 0], [0, 1, 0], [0, 0, 1]]}]})",
+       "not a proper rotation"},
+      {R"({"osteon_scene": 1, "bones": [{"name": "a", "rotation": [[-1, 0, 0], [0, 1, 0], [0, 0, 1]]}]})",
+       "not a proper rotation"},  // a mirror
+      {R"({"osteon_scene": 1, "bones": [{"name": "a", "translation_mm": [0, "x", 0]}]})",
+       "translation_mm is not a list of three numbers"},
+  };
+  for (const auto& [text, why] : cases) {
+    auto r = parsePlacements(text, "bad.scene.json");
+    ASSERT_FALSE(r) << text;
+    EXPECT_EQ(r.error().kind, ErrorKind::BadInput);
+    EXPECT_NE(r.error().message.find("bad.scene.json"), std::string::npos) << r.error().message;
+    EXPECT_NE(r.error().message.find(why), std::string::npos) << r.error().message;
+  }
+}
+
+TEST(PlacementsFile, AMissingFileIsNamed) {
+  auto r = readPlacements("/nonexistent/x.scene.json");
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("/nonexistent/x.scene.json"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace osteon::formats
