@@ -10,3 +10,6 @@ target_compile_definitions(mesh_bench PRIVATE OSTEON_SHARED_DATA_DIR="${OSTEON_S
 
 add_executable(collision_bench CollisionBench.cpp)
 target_link_libraries(collision_bench PRIVATE osteon_collision osteon_mesh osteon_phantom benchmark::benchmark osteon_warnings)
+
+add_executable(labelling_bench LabellingBench.cpp)
+target_link_libraries(labelling_bench PRIVATE osteon_labelling osteon_phantom benchmark::benchmark osteon_warnings)

@@ -57,6 +57,7 @@ find_package(fcl 0.7 REQUIRED)  # the differential test calls the public fcl::di
 osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp collision/WarmStartedDistanceTest.cpp
             LIBS osteon_collision osteon_mesh osteon_phantom fcl)
 osteon_test(editing_tests SOURCES editing/CommandHistoryTest.cpp editing/BoneEditorTest.cpp LIBS osteon_editing)
+osteon_test(labelling_tests SOURCES labelling/LabelEditorTest.cpp LIBS osteon_labelling)
 osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/NodeMeshesTest.cpp
             LIBS osteon_osgkit osteon_formats)
 target_compile_definitions(osgkit_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")

@@ -7,7 +7,15 @@
 
 namespace osteon::io {
 
+Status validate(const ReadOptions& options) {
+  if (options.max_voxels < 1) return badInput("io.max_voxels: must be at least 1");
+  if (!(options.slice_gap_tolerance >= 0 && options.slice_gap_tolerance <= 1))
+    return badInput("io.slice_gap_tolerance: must be in [0, 1]");
+  return {};
+}
+
 Expected<LoadedCt> readCtVolume(const std::filesystem::path& path, const ReadOptions& options) {
+  if (Status s = validate(options); !s) return s.error();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return badInput(path.string() + ": no such file or folder");
   if (std::filesystem::is_directory(path, ec)) return readDicomFolder(path, options);

@@ -28,6 +28,10 @@ struct ReadOptions {
   ProgressFn progress;
 };
 
+// max_voxels below 1 or a slice_gap_tolerance outside [0, 1] is refused, by
+// the parameter's name (the ranges config/osteon.yaml's io.* keys have).
+Status validate(const ReadOptions& options);
+
 struct DicomSeriesSummary {
   std::string uid;          // SeriesInstanceUID (0020,000E), or "geometry-N" for files without one
   std::string grouped_by;   // how its files were gathered, in words
@@ -48,7 +52,8 @@ struct LoadedCt {
 };
 
 // Reads a CT volume from a DICOM folder or a .nii, .nii.gz, .nrrd, .nhdr, .mha or
-// .mhd file. Values are rounded to int16 HU. Errors name the path and the problem.
+// .mhd file. Values are rounded to int16 HU. Errors name the path and the problem;
+// options outside validate()'s ranges are refused before the file is opened.
 Expected<LoadedCt> readCtVolume(const std::filesystem::path& path, const ReadOptions& options = {});
 
 // Lists the DICOM series in a folder (not its subfolders), largest first.

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "segmentation/FaceNeighbours.h"
+#include "common/FaceNeighbours.h"
 #include "segmentation/GreyMorphology.h"
 
 namespace osteon::segmentation {

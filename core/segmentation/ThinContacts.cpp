@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "common/DistanceTransform.h"
-#include "segmentation/FaceNeighbours.h"
+#include "common/FaceNeighbours.h"
 #include "segmentation/SliceOutside.h"
 
 namespace osteon::segmentation {

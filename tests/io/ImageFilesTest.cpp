@@ -96,6 +96,21 @@ void expectBadInput(const Expected<LoadedCt>& r, const std::string& file, const 
   EXPECT_EQ(r.error().message.find('\n'), std::string::npos) << r.error().message;
 }
 
+TEST(ImageFilesErrors, ReadOptionsOutsideTheirRangesAreRefusedByName) {
+  TempDir dir;
+  test::writeBytes(dir / "ok.nrrd", rawNrrd("type: short\ndimension: 3\nsizes: 2 2 2\nspacings: 1 1 1\n", shorts(8)));
+  ASSERT_TRUE(readCtVolume(dir / "ok.nrrd"));
+  ReadOptions none;
+  none.max_voxels = 0;
+  ReadOptions gap;
+  gap.slice_gap_tolerance = -0.1;
+  for (const auto& [options, key] : {std::pair{none, "io.max_voxels"}, std::pair{gap, "io.slice_gap_tolerance"}}) {
+    const auto r = readCtVolume(dir / "ok.nrrd", options);
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().message.find(key), 0u) << r.error().message;
+  }
+}
+
 TEST(ImageFilesErrors, ZeroSpacing) {
   TempDir dir;
   test::writeBytes(dir / "z.nrrd", rawNrrd("type: short\ndimension: 3\nsizes: 2 2 2\nspacings: 0 1 1\n", shorts(8)));

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/FaceNeighbours.h"
 #include "phantom/KneePhantom.h"
-#include "segmentation/FaceNeighbours.h"
 #include "segmentation/Segmenter.h"
 #include "support/VolumeChecks.h"
 

@@ -1,12 +1,12 @@
 #pragma once
 // The six face neighbours of a voxel, the connectivity the bone-edge and
-// thin-contact stages step through.
+// thin-contact stages and the label editor step through.
 
 #include <cstdint>
 
 #include "common/Volume.h"
 
-namespace osteon::segmentation {
+namespace osteon {
 
 // Calls visit(q, axis) for each of the up to six face neighbours q of voxel v
 // (linear offsets) inside the volume; axis 2 steps across slices.
@@ -22,4 +22,4 @@ void forEachFaceNeighbour(const VolumeGeometry& g, int64_t v, Visit&& visit) {
   if (z + 1 < nz) visit(v + nx * ny, 2);
 }
 
-}  // namespace osteon::segmentation
+}  // namespace osteon

@@ -1,0 +1,26 @@
+#pragma once
+// Where a brush stroke lands: the voxels whose centres lie within its radius of
+// its centre, in 3D (a sphere) or in the one slice through the centre (a disc),
+// as 3D Slicer's Paint effect does.
+
+#include <cstdint>
+#include <vector>
+
+#include "common/Volume.h"
+
+namespace osteon::labelling {
+
+enum class BrushShape { Disc, Sphere };
+
+struct BrushStroke {
+  Vec3 centre_lps_mm{0, 0, 0};
+  double radius_mm = 5;  // > 0
+  BrushShape shape = BrushShape::Sphere;
+  int slice_axis = 2;  // Disc: the slice lies across this index axis (2: axial for an axial CT)
+};
+
+// Offsets of the voxels under the stroke, in increasing order; empty when the
+// stroke lies wholly outside the volume.
+std::vector<int64_t> voxelsUnder(const VolumeGeometry& geometry, const BrushStroke& stroke);
+
+}  // namespace osteon::labelling

@@ -1,0 +1,286 @@
+#include "labelling/LabelEditor.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "common/FaceNeighbours.h"
+
+namespace osteon::labelling {
+namespace {
+
+std::string boneNames(const LabelTable& table) {
+  std::string names;
+  for (const LabelInfo& l : table.labels) names += (names.empty() ? "" : ", ") + l.name;
+  return names.empty() ? "none" : names;
+}
+
+// The change that writes `after` into the given voxels (sorted, unique).
+VoxelChange changeOf(const LabelImage& image, const std::vector<int64_t>& voxels, uint8_t after) {
+  VoxelChange change(after);
+  for (int64_t v : voxels) change.add(v, image.voxels[static_cast<size_t>(v)]);
+  return change;
+}
+
+// Face-connected pieces of the voxels set in `mask`: a piece id (from 1) per
+// voxel, 0 elsewhere; `sizes` gets each piece's voxel count (sizes[0] unused).
+std::vector<uint32_t> piecesOf(const Volume<uint8_t>& mask, std::vector<int64_t>& sizes) {
+  std::vector<uint32_t> piece(mask.voxels.size(), 0);
+  sizes.assign(1, 0);
+  std::vector<int64_t> queue;
+  for (size_t s = 0; s < mask.voxels.size(); ++s) {
+    if (!mask.voxels[s] || piece[s]) continue;
+    const auto id = static_cast<uint32_t>(sizes.size());
+    piece[s] = id;
+    queue.assign(1, static_cast<int64_t>(s));
+    for (size_t n = 0; n < queue.size(); ++n)
+      forEachFaceNeighbour(mask.geometry, queue[n], [&](int64_t q, int) {
+        const auto u = static_cast<size_t>(q);
+        if (mask.voxels[u] && !piece[u]) piece[u] = id, queue.push_back(q);
+      });
+    sizes.push_back(static_cast<int64_t>(queue.size()));
+  }
+  return piece;
+}
+
+// Distance from p to the segment ab, in the plane (2D).
+double distanceToSegment(double px, double py, double ax, double ay, double bx, double by) {
+  const double dx = bx - ax, dy = by - ay, length2 = dx * dx + dy * dy;
+  const double t = length2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / length2, 0.0, 1.0) : 0.0;
+  return std::hypot(px - (ax + t * dx), py - (ay + t * dy));
+}
+
+}  // namespace
+
+std::string withThousands(int64_t n) {
+  std::string digits = std::to_string(n < 0 ? -n : n), out;
+  for (size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return n < 0 ? "-" + out : out;
+}
+
+size_t LabelEditor::Step::bytes() const {
+  return sizeof(*this) + name.capacity() + change.bytes() +
+         (table_before ? table_before->labels.size() * sizeof(LabelInfo) : 0) +
+         (table_after ? table_after->labels.size() * sizeof(LabelInfo) : 0);
+}
+
+LabelEditor::LabelEditor(LabelledVolume labels) : labels_(std::move(labels)) {}
+
+Expected<const LabelInfo*> LabelEditor::bone(const std::string& name) const {
+  if (const LabelInfo* l = labels_.table.findByName(name)) return l;
+  return badInput("no bone named '" + name + "' (the bones are: " + boneNames(labels_.table) + ")");
+}
+
+std::string LabelEditor::describe(const std::string& what, int64_t voxels) const {
+  return what + ", " + withThousands(voxels) + (voxels == 1 ? " voxel" : " voxels");
+}
+
+EditSummary LabelEditor::record(Step step) {
+  const EditSummary summary{step.name, step.change.voxelCount()};
+  if (step.change.empty() && !step.table_after) return summary;  // nothing changed: no step
+  step.change.shrinkToFit();
+  done_.push_back(std::move(step));
+  undone_.clear();
+  ++version_;
+  return summary;
+}
+
+void LabelEditor::apply(const Step& step) {
+  step.change.apply(labels_.image);
+  if (step.table_after) labels_.table = *step.table_after;
+  ++version_;
+}
+
+void LabelEditor::revert(const Step& step) {
+  step.change.revert(labels_.image);
+  if (step.table_before) labels_.table = *step.table_before;
+  ++version_;
+}
+
+Expected<EditSummary> LabelEditor::addBone(const std::string& name, std::optional<Rgb> colour) {
+  if (name.empty()) return badInput("a new bone needs a name");
+  if (labels_.table.findByName(name)) return badInput("there is a bone named '" + name + "' already");
+  int value = 1;
+  while (value < 256 && labels_.table.findByValue(static_cast<uint8_t>(value))) ++value;
+  if (value == 256) return badInput("no label value is free for '" + name + "': 255 bones are the most");
+  Step step;
+  step.name = "add bone " + name;
+  step.table_before = labels_.table;
+  LabelTable table = labels_.table;
+  table.labels.push_back({static_cast<uint8_t>(value), name, colour.value_or(defaultLabelColor(value - 1))});
+  std::sort(table.labels.begin(), table.labels.end(),
+            [](const LabelInfo& a, const LabelInfo& b) { return a.value < b.value; });
+  step.table_after = table;
+  labels_.table = std::move(table);
+  return record(std::move(step));
+}
+
+Expected<EditSummary> LabelEditor::paint(const BrushStroke& stroke, const std::string& bone_name) {
+  auto target = bone(bone_name);
+  if (!target) return target.error();
+  if (!(stroke.radius_mm > 0)) return badInput("paint: the brush radius must be positive");
+  Step step{"", changeOf(labels_.image, voxelsUnder(labels_.image.geometry, stroke), (*target)->value), {}, {}};
+  step.name = describe("paint " + bone_name, step.change.voxelCount());
+  step.change.apply(labels_.image);
+  return record(std::move(step));
+}
+
+Expected<EditSummary> LabelEditor::erase(const BrushStroke& stroke, const std::string& only_bone) {
+  uint8_t only = 0;
+  if (!only_bone.empty()) {
+    auto target = bone(only_bone);
+    if (!target) return target.error();
+    only = (*target)->value;
+  }
+  if (!(stroke.radius_mm > 0)) return badInput("erase: the brush radius must be positive");
+  std::vector<int64_t> voxels = voxelsUnder(labels_.image.geometry, stroke);
+  if (only)
+    voxels.erase(std::remove_if(voxels.begin(), voxels.end(),
+                                [&](int64_t v) { return labels_.image.voxels[static_cast<size_t>(v)] != only; }),
+                 voxels.end());
+  Step step{"", changeOf(labels_.image, voxels, 0), {}, {}};
+  step.name = describe(only_bone.empty() ? "erase" : "erase " + only_bone, step.change.voxelCount());
+  step.change.apply(labels_.image);
+  return record(std::move(step));
+}
+
+Expected<EditSummary> LabelEditor::assignPiece(const Vec3& at_lps_mm, const std::string& bone_name) {
+  auto target = bone(bone_name);
+  if (!target) return target.error();
+  const LabelImage& image = labels_.image;
+  const VolumeGeometry& g = image.geometry;
+  const Index3 at = nearestVoxel(g, at_lps_mm);
+  if (!g.contains(at)) return badInput("assign: the point lies outside the volume");
+  const int64_t seed = g.offset(at[0], at[1], at[2]);
+  const uint8_t value = image.voxels[static_cast<size_t>(seed)];
+  if (value == 0) return badInput("assign: no bone at that point (background)");
+  const LabelInfo* from = labels_.table.findByValue(value);
+  const std::string from_name = from ? from->name : "label-" + std::to_string(value);
+  std::vector<int64_t> piece{seed};
+  std::vector<uint8_t> seen(image.voxels.size(), 0);
+  seen[static_cast<size_t>(seed)] = 1;
+  for (size_t n = 0; n < piece.size(); ++n)
+    forEachFaceNeighbour(g, piece[n], [&](int64_t q, int) {
+      const auto u = static_cast<size_t>(q);
+      if (!seen[u] && image.voxels[u] == value) seen[u] = 1, piece.push_back(q);
+    });
+  std::sort(piece.begin(), piece.end());
+  Step step{"", changeOf(image, piece, (*target)->value), {}, {}};
+  step.name = describe("give a piece of " + from_name + " to " + bone_name, step.change.voxelCount());
+  step.change.apply(labels_.image);
+  return record(std::move(step));
+}
+
+Expected<EditSummary> LabelEditor::merge(const std::string& from_name, const std::string& into_name) {
+  auto from = bone(from_name);
+  if (!from) return from.error();
+  auto into = bone(into_name);
+  if (!into) return into.error();
+  if (*from == *into) return badInput("merge: '" + from_name + "' cannot be merged into itself");
+  const uint8_t from_value = (*from)->value;
+  std::vector<int64_t> voxels;
+  for (size_t v = 0; v < labels_.image.voxels.size(); ++v)
+    if (labels_.image.voxels[v] == from_value) voxels.push_back(static_cast<int64_t>(v));
+  Step step{"", changeOf(labels_.image, voxels, (*into)->value), labels_.table, {}};
+  step.name = describe("merge " + from_name + " into " + into_name, step.change.voxelCount());
+  LabelTable table = labels_.table;
+  table.labels.erase(std::remove_if(table.labels.begin(), table.labels.end(),
+                                    [&](const LabelInfo& l) { return l.value == from_value; }),
+                     table.labels.end());
+  table.tags.erase(from_value);
+  step.table_after = table;
+  step.change.apply(labels_.image);
+  labels_.table = std::move(table);
+  return record(std::move(step));
+}
+
+Expected<EditSummary> LabelEditor::split(const std::string& bone_name, const Vec3& cut_from, const Vec3& cut_to,
+                                         int slice_axis, const std::string& new_bone) {
+  auto target = bone(bone_name);
+  if (!target) return target.error();
+  if (slice_axis < 0 || slice_axis > 2) return badInput("split: the slice axis must be 0, 1 or 2");
+  if (new_bone.empty() || labels_.table.findByName(new_bone))
+    return badInput("split: the new bone needs a name no bone has ('" + new_bone + "')");
+  const LabelImage& image = labels_.image;
+  const VolumeGeometry& g = image.geometry;
+  // The cut in index space, in the slice's two in-plane axes u and v.
+  const int u = (slice_axis + 1) % 3, v = (slice_axis + 2) % 3;
+  const Vec3 a = g.lpsToIndex(cut_from), b = g.lpsToIndex(cut_to);
+  const double su = g.spacing_mm[u], sv = g.spacing_mm[v];
+  if (std::hypot((b[u] - a[u]) * su, (b[v] - a[v]) * sv) < std::max(su, sv))
+    return badInput("split: the cut is shorter than a voxel");
+  // Any face step across the cut has one end within half a voxel of it, so the
+  // cut's voxels wall the two sides apart.
+  const double half = 0.5 * std::max(su, sv);
+  const uint8_t value = (*target)->value;
+  // The bone and its pieces are found in the bone's box only.
+  IndexBox box;
+  for (size_t s = 0; s < image.voxels.size(); ++s)
+    if (image.voxels[s] == value) box.include(g.indexOf(static_cast<int64_t>(s)));
+  if (box.empty()) return badInput("split: " + bone_name + " has no voxels");
+  VolumeGeometry local;
+  for (int axis = 0; axis < 3; ++axis) local.size[axis] = box.hi[axis] - box.lo[axis] + 1;
+  Volume<uint8_t> rest(local);  // the bone's voxels off the cut
+  for (int64_t k = 0; k < local.size[2]; ++k)
+    for (int64_t j = 0; j < local.size[1]; ++j)
+      for (int64_t i = 0; i < local.size[0]; ++i) {
+        const Index3 p{box.lo[0] + i, box.lo[1] + j, box.lo[2] + k};
+        if (image.at(p[0], p[1], p[2]) != value) continue;
+        rest.at(i, j, k) = distanceToSegment(p[u] * su, p[v] * sv, a[u] * su, a[v] * sv, b[u] * su, b[v] * sv) > half;
+      }
+  std::vector<int64_t> sizes;
+  const std::vector<uint32_t> piece = piecesOf(rest, sizes);
+  if (sizes.size() < 3)
+    return badInput("split: the cut does not separate " + bone_name + ": draw it across the whole bone");
+  const auto largest = static_cast<uint32_t>(std::max_element(sizes.begin() + 1, sizes.end()) - sizes.begin());
+  auto added = addBone(new_bone);  // recorded below as part of this one step
+  if (!added) return added.error();
+  Step add_step = std::move(done_.back());
+  done_.pop_back();
+  std::vector<int64_t> voxels;
+  for (size_t s = 0; s < piece.size(); ++s)
+    if (piece[s] && piece[s] != largest) {
+      const Index3 p = local.indexOf(static_cast<int64_t>(s));
+      voxels.push_back(g.offset(box.lo[0] + p[0], box.lo[1] + p[1], box.lo[2] + p[2]));
+    }
+  std::sort(voxels.begin(), voxels.end());
+  Step step{"", changeOf(image, voxels, labels_.table.findByName(new_bone)->value), add_step.table_before,
+            add_step.table_after};
+  step.name = describe("split " + new_bone + " from " + bone_name, step.change.voxelCount());
+  step.change.apply(labels_.image);
+  return record(std::move(step));
+}
+
+bool LabelEditor::undo() {
+  if (done_.empty()) return false;
+  revert(done_.back());
+  undone_.push_back(std::move(done_.back()));
+  done_.pop_back();
+  return true;
+}
+
+bool LabelEditor::redo() {
+  if (undone_.empty()) return false;
+  apply(undone_.back());
+  done_.push_back(std::move(undone_.back()));
+  undone_.pop_back();
+  return true;
+}
+
+std::vector<std::string> LabelEditor::historyNames() const {
+  std::vector<std::string> names;
+  for (const Step& s : done_) names.push_back(s.name);
+  return names;
+}
+
+size_t LabelEditor::historyBytes() const {
+  size_t bytes = 0;
+  for (const Step& s : done_) bytes += s.bytes();
+  for (const Step& s : undone_) bytes += s.bytes();
+  return bytes;
+}
+
+}  // namespace osteon::labelling

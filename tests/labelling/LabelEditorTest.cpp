@@ -1,0 +1,182 @@
+// The label editing model: each edit changes exactly the voxels it should, is
+// one undo step that puts every voxel back, and is named as the history shows it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "labelling/LabelEditor.h"
+#include "support/LabelBlocks.h"
+
+namespace osteon::labelling {
+namespace {
+
+// "left" (1) is i in [5, 25), "right" (2) i in [31, 51), both j, k in [5, 25); 1 mm voxels.
+LabelledVolume blocks() { return test::twoLabelBlocks(); }
+
+int64_t countOf(const LabelImage& image, uint8_t value) {
+  return std::count(image.voxels.begin(), image.voxels.end(), value);
+}
+
+// Voxel centres within r of c whose label passes `keep` (a brute-force count,
+// independent of the brush code).
+template <class Keep>
+int64_t countInBall(const LabelImage& image, const Vec3& c, double r, Keep keep) {
+  const VolumeGeometry& g = image.geometry;
+  int64_t n = 0;
+  for (int64_t k = 0; k < g.size[2]; ++k)
+    for (int64_t j = 0; j < g.size[1]; ++j)
+      for (int64_t i = 0; i < g.size[0]; ++i)
+        n += std::hypot(i - c[0], j - c[1], k - c[2]) <= r && keep(image.at(i, j, k));
+  return n;
+}
+
+TEST(LabelEditor, APaintedSphereChangesExactlyTheVoxelsInItAndUndoPutsEachBack) {
+  LabelEditor editor(blocks());
+  const LabelImage before = editor.labels().image;
+  const Vec3 centre{27.3, 15, 15};  // across the gap, into both blocks
+  const int64_t expected = countInBall(before, centre, 4.5, [](uint8_t l) { return l != 1; });
+  auto painted = editor.paint({centre, 4.5, BrushShape::Sphere}, "left");
+  ASSERT_TRUE(painted) << painted.error().message;
+  EXPECT_EQ(painted->voxels, expected);
+  EXPECT_EQ(painted->name, "paint left, " + withThousands(expected) + " voxels");
+  EXPECT_EQ(countOf(editor.labels().image, 1), countOf(before, 1) + expected);
+  EXPECT_LT(countOf(editor.labels().image, 2), countOf(before, 2));  // painted over the right block too
+
+  const LabelImage painted_image = editor.labels().image;
+  ASSERT_TRUE(editor.undo());
+  EXPECT_EQ(editor.labels().image.voxels, before.voxels);
+  ASSERT_TRUE(editor.redo());
+  EXPECT_EQ(editor.labels().image.voxels, painted_image.voxels);
+  EXPECT_FALSE(editor.redo());
+}
+
+TEST(LabelEditor, ADiscPaintsOneSliceOnly) {
+  LabelEditor editor(blocks());
+  auto painted = editor.paint({{28, 15, 12.2}, 2, BrushShape::Disc, 2}, "right");
+  ASSERT_TRUE(painted);
+  // In slice k = 12: the gap's voxels i in {26 .. 30} within 2 mm of (28, 15), j 13..17.
+  int64_t expected = 0;
+  for (int64_t j = 13; j <= 17; ++j)
+    for (int64_t i = 26; i <= 30; ++i) expected += std::hypot(i - 28.0, j - 15.0) <= 2;
+  EXPECT_EQ(painted->voxels, expected);
+  for (int64_t k = 0; k < 30; ++k) EXPECT_EQ(editor.labels().image.at(28, 15, k), k == 12 ? 2 : 0) << k;
+}
+
+TEST(LabelEditor, EraseOfOneBoneLeavesTheOthers) {
+  LabelEditor editor(blocks());
+  const LabelImage before = editor.labels().image;
+  auto erased = editor.erase({{28, 15, 15}, 6, BrushShape::Sphere}, "right");
+  ASSERT_TRUE(erased);
+  EXPECT_EQ(countOf(editor.labels().image, 1), countOf(before, 1));
+  EXPECT_EQ(countOf(editor.labels().image, 2), countOf(before, 2) - erased->voxels);
+  EXPECT_EQ(erased->voxels, countInBall(before, {28, 15, 15}, 6, [](uint8_t l) { return l == 2; }));
+  auto any = editor.erase({{28, 15, 15}, 6, BrushShape::Sphere});
+  ASSERT_TRUE(any);
+  EXPECT_EQ(any->name.rfind("erase, ", 0), 0u);
+  EXPECT_EQ(editor.undoCount(), 2u);
+}
+
+TEST(LabelEditor, AssigningAPieceMovesThatPieceOnly) {
+  LabelledVolume l = blocks();
+  for (int64_t k = 5; k < 25; ++k)  // cut the left block in two at i = 15
+    for (int64_t j = 5; j < 25; ++j) l.image.at(15, j, k) = 0;
+  LabelEditor editor(std::move(l));
+  auto assigned = editor.assignPiece({8, 10, 10}, "right");
+  ASSERT_TRUE(assigned) << assigned.error().message;
+  EXPECT_EQ(assigned->voxels, 10 * 20 * 20);  // i in [5, 15)
+  EXPECT_EQ(countOf(editor.labels().image, 1), 9 * 20 * 20);
+  EXPECT_EQ(assigned->name, "give a piece of left to right, 4,000 voxels");
+  const auto background = editor.assignPiece({0, 0, 0}, "right");
+  ASSERT_FALSE(background);
+  EXPECT_NE(background.error().message.find("background"), std::string::npos);
+}
+
+TEST(LabelEditor, MergeMovesEveryVoxelAndTheBoneLeavesTheListUntilUndone) {
+  LabelEditor editor(blocks());
+  auto merged = editor.merge("right", "left");
+  ASSERT_TRUE(merged);
+  EXPECT_EQ(merged->voxels, 20 * 20 * 20);
+  EXPECT_EQ(countOf(editor.labels().image, 1), 2 * 20 * 20 * 20);
+  EXPECT_EQ(countOf(editor.labels().image, 2), 0);
+  EXPECT_FALSE(editor.labels().table.findByName("right"));
+  ASSERT_TRUE(editor.undo());
+  ASSERT_TRUE(editor.labels().table.findByName("right"));
+  EXPECT_EQ(countOf(editor.labels().image, 2), 20 * 20 * 20);
+  EXPECT_FALSE(editor.merge("left", "left"));
+  EXPECT_FALSE(editor.merge("left", "fibula"));
+}
+
+TEST(LabelEditor, ACutAcrossTheBoneSplitsOffTheSmallerSide) {
+  LabelEditor editor(blocks());
+  // Across the left block at i = 11 (in slice k = 10), from beyond one side to beyond the other.
+  auto split = editor.split("left", {11, 2, 10}, {11, 28, 10}, 2, "fragment");
+  ASSERT_TRUE(split) << split.error().message;
+  const LabelInfo* fragment = editor.labels().table.findByName("fragment");
+  ASSERT_TRUE(fragment);
+  EXPECT_EQ(fragment->value, 3);
+  // The cut's voxels (i = 11, within 0.5 mm) stay with "left", as does the larger side i in [12, 25).
+  EXPECT_EQ(split->voxels, 6 * 20 * 20);  // i in [5, 11)
+  EXPECT_EQ(countOf(editor.labels().image, 3), 6 * 20 * 20);
+  EXPECT_EQ(countOf(editor.labels().image, 1), 14 * 20 * 20);
+  EXPECT_EQ(split->name, "split fragment from left, 2,400 voxels");
+  ASSERT_TRUE(editor.undo());  // one step: the voxels and the new bone
+  EXPECT_FALSE(editor.labels().table.findByName("fragment"));
+  EXPECT_EQ(countOf(editor.labels().image, 1), 20 * 20 * 20);
+}
+
+TEST(LabelEditor, ACutThatDoesNotCrossTheBoneIsRefusedAndChangesNothing) {
+  LabelEditor editor(blocks());
+  const LabelImage before = editor.labels().image;
+  const auto partial = editor.split("left", {11, 2, 10}, {11, 15, 10}, 2, "fragment");
+  ASSERT_FALSE(partial);
+  EXPECT_NE(partial.error().message.find("does not separate left"), std::string::npos);
+  EXPECT_EQ(editor.labels().image.voxels, before.voxels);
+  EXPECT_FALSE(editor.labels().table.findByName("fragment"));
+  EXPECT_EQ(editor.undoCount(), 0u);
+}
+
+TEST(LabelEditor, NewBonesTakeTheLowestFreeValueAndNamesAreUnique) {
+  LabelEditor editor(blocks());
+  ASSERT_TRUE(editor.merge("left", "right"));  // frees value 1
+  auto added = editor.addBone("patella");
+  ASSERT_TRUE(added);
+  EXPECT_EQ(editor.labels().table.findByName("patella")->value, 1);
+  EXPECT_FALSE(editor.addBone("patella"));
+  EXPECT_FALSE(editor.addBone(""));
+  EXPECT_FALSE(editor.paint({{0, 0, 0}, 1}, "tibia"));  // no such bone
+  EXPECT_EQ(editor.historyNames(),
+            (std::vector<std::string>{"merge left into right, 8,000 voxels", "add bone patella"}));
+}
+
+TEST(LabelEditor, AnEditThatChangesNothingIsNoStep) {
+  LabelEditor editor(blocks());
+  auto again = editor.paint({{15, 15, 15}, 3}, "left");  // inside the left block already
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->voxels, 0);
+  EXPECT_EQ(editor.undoCount(), 0u);
+  EXPECT_FALSE(editor.undo());
+}
+
+TEST(LabelEditor, UndoStepsHoldAboutOneBytePerChangedVoxel) {
+  LabelEditor editor(blocks());
+  int64_t changed = 0;
+  for (int n = 0; n < 200; ++n) {
+    auto s = editor.paint({{5.0 + (n % 50), 15, 15}, 3}, n % 2 ? "left" : "right");
+    ASSERT_TRUE(s);
+    changed += s->voxels;
+  }
+  EXPECT_GT(changed, 10000);
+  // One byte per changed voxel, plus under 1 KiB a step for its runs and its name;
+  // a copy of the labels per step would be 200 × 54,000 bytes.
+  EXPECT_LT(editor.historyBytes(), static_cast<size_t>(changed) + 200 * 1024);
+}
+
+TEST(LabelEditor, ThousandsAreSeparated) {
+  EXPECT_EQ(withThousands(0), "0");
+  EXPECT_EQ(withThousands(999), "999");
+  EXPECT_EQ(withThousands(1240), "1,240");
+  EXPECT_EQ(withThousands(12345678), "12,345,678");
+}
+
+}  // namespace
+}  // namespace osteon::labelling
