@@ -106,7 +106,8 @@ Status runView(RunContext& context, const ViewCliOptions& cli) {
   options.show_help = !cli.no_help;
   options.screenshot = cli.screenshot;
   options.load_placements = !cli.placements.empty();
-  options.placements_file = cli.placements.empty() ? defaultPlacementsFile(cli.input) : std::filesystem::path(cli.placements);
+  options.placements_file =
+      cli.placements.empty() ? defaultPlacementsFile(cli.input) : std::filesystem::path(cli.placements);
   if (!options.screenshot.empty())
     if (Status s = prepareOutputFolder(options.screenshot); !s) return s;  // before the long work
 
@@ -126,10 +127,11 @@ void addViewCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   auto options = std::make_shared<ViewCliOptions>();
   CLI::App* command = cli.add_subcommand(
       "view", "Show the bones in 3D: pick, move and rotate them; see overlaps and distances live");
-  command->add_option("input", options->input, "label volume (.seg.nrrd, meshed by the osgdb_bones plugin) or a folder of meshes")
+  command->add_option("input", options->input, "label volume (.seg.nrrd or .nii.gz, meshed as osteon mesh does) or a folder of meshes")
       ->required();
-  command->add_option("--scene", options->placements,
-                      "scene file of bone transforms: loaded at start, Ctrl+S saves to it (default: INPUT's name + .scene.json)");
+  command->add_option(
+      "--scene", options->placements,
+      "scene file of bone transforms: loaded at start, Ctrl+S saves to it (default: INPUT's name + .scene.json)");
   command->add_option("--screenshot", options->screenshot, "render once, write this PNG and exit (headless: use xvfb-run)");
   command->add_option("--size", options->size, "window size in pixels, WIDTHxHEIGHT (default 1280x800; with --display: every window, not fullscreen)");
   command->add_option("--display", options->display, "display config (YAML): screens, windows, stereo, eyes, tracker; see config/displays/");
@@ -144,7 +146,8 @@ void addViewCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_option("--tracker", options->tracker, "tracker (default none): none, desktop (the mouse is the stylus), simulated:TIMELINE.json, dtrack:PORT, opentrack:PORT");
   command->add_option("--at", options->at_s, "poll the tracker at this time in seconds (screenshots of a timeline)");
   command->add_option("--replay", options->replay_s, "with --screenshot: play the tracker from 0 to this time first (60 Hz)");
-  command->add_option("--write-scene", options->write_placements, "with --screenshot: save the bones' poses here afterwards");
+  command->add_option("--write-scene", options->write_placements,
+                      "with --screenshot: save the bones' poses here afterwards");
   addKeyOption(*command, context, "--smooth", "mesh.smoothing", "taubin, laplacian or none (label volumes)");
   addKeyOption(*command, context, "--simplify", "mesh.simplify_ratio", "keep this fraction of the triangles (label volumes)");
   command->callback([&body, options] { body = [options](RunContext& c) { return runView(c, *options); }; });
