@@ -1,5 +1,6 @@
 #include "formats/MarkupsJson.h"
 
+#include <algorithm>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -17,6 +18,11 @@ using nlohmann::json;
 constexpr const char* kMarkupsSchema =
     "https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/Markups/Resources/Schema/"
     "markups-schema-v1.0.3.json#";
+
+// A seed's state travels in its control point's description, which 3D Slicer
+// shows and keeps; a point without one is accepted (every file before states).
+constexpr const char* kCandidateNote = "osteon:candidate";
+constexpr const char* kDiscardedNote = "osteon:discarded";
 
 }  // namespace
 
@@ -62,8 +68,16 @@ Expected<std::vector<BoneSeeds>> parseSeeds(const std::string& json_text, const 
         if (!position) return position.error();
         if (system == "RAS") (*position) = {-(*position)[0], -(*position)[1], (*position)[2]};
         bone.points_lps_mm.push_back(*position);
+        const std::string note = point.contains("description") && point["description"].is_string()
+                                     ? point["description"].get<std::string>()
+                                     : std::string();
+        bone.states.push_back(note == kCandidateNote   ? SeedState::Candidate
+                              : note == kDiscardedNote ? SeedState::Discarded
+                                                       : SeedState::Accepted);
       }
     }
+    if (std::all_of(bone.states.begin(), bone.states.end(), [](SeedState s) { return s == SeedState::Accepted; }))
+      bone.states.clear();  // as every file without states reads
     bones.push_back(std::move(bone));
   }
   if (bones.empty()) return badInput(file + ": holds no point lists");
@@ -82,13 +96,17 @@ std::string formatSeeds(const std::vector<BoneSeeds>& seeds) {
     json points = json::array();
     for (size_t i = 0; i < bone.points_lps_mm.size(); ++i) {
       const Vec3& p = bone.points_lps_mm[i];
-      points.push_back({{"id", std::to_string(i + 1)},
-                        {"label", bone.name + "-" + std::to_string(i + 1)},
-                        {"position", {p[0], p[1], p[2]}},
-                        {"selected", true},
-                        {"locked", false},
-                        {"visibility", true},
-                        {"positionStatus", "defined"}});
+      const SeedState state = bone.states.empty() ? SeedState::Accepted : bone.states.at(i);
+      json point = {{"id", std::to_string(i + 1)},
+                    {"label", bone.name + "-" + std::to_string(i + 1)},
+                    {"position", {p[0], p[1], p[2]}},
+                    {"selected", state == SeedState::Accepted},
+                    {"locked", false},
+                    {"visibility", state != SeedState::Discarded},
+                    {"positionStatus", "defined"}};
+      if (state != SeedState::Accepted)
+        point["description"] = state == SeedState::Candidate ? kCandidateNote : kDiscardedNote;
+      points.push_back(point);
     }
     json list = {{"type", "Fiducial"}, {"coordinateSystem", "LPS"}, {"coordinateUnits", "mm"}, {"name", bone.name},
                  {"locked", false},    {"labelFormat", "%N-%d"},    {"controlPoints", points}};

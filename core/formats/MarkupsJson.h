@@ -1,6 +1,9 @@
 #pragma once
 // Seeds as 3D Slicer Markups JSON (.mrk.json): one point list per bone, the list's
-// name is the bone's name, its control points are the bone's seeds.
+// name is the bone's name, its control points are the bone's seeds. A seed the
+// user has not accepted (a candidate, a discarded one) says so in its point's
+// description ("osteon:candidate", "osteon:discarded"; not selected, and a
+// discarded one hidden), so 3D Slicer opens the file as it is.
 
 #include <filesystem>
 #include <string>

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <map>
 
 #include "common/FaceNeighbours.h"
 
@@ -62,7 +63,9 @@ std::string withThousands(int64_t n) {
 }
 
 size_t LabelEditor::Step::bytes() const {
-  return sizeof(*this) + name.capacity() + change.bytes() +
+  size_t change_bytes = 0;
+  for (const VoxelChange& c : changes) change_bytes += c.bytes();
+  return sizeof(*this) + name.capacity() + change_bytes +
          (table_before ? table_before->labels.size() * sizeof(LabelInfo) : 0) +
          (table_after ? table_after->labels.size() * sizeof(LabelInfo) : 0);
 }
@@ -78,10 +81,16 @@ std::string LabelEditor::describe(const std::string& what, int64_t voxels) const
   return what + ", " + withThousands(voxels) + (voxels == 1 ? " voxel" : " voxels");
 }
 
+int64_t LabelEditor::Step::voxels() const {
+  int64_t n = 0;
+  for (const VoxelChange& c : changes) n += c.voxelCount();
+  return n;
+}
+
 EditSummary LabelEditor::record(Step step) {
-  const EditSummary summary{step.name, step.change.voxelCount()};
-  if (step.change.empty() && !step.table_after) return summary;  // nothing changed: no step
-  step.change.shrinkToFit();
+  const EditSummary summary{step.name, step.voxels()};
+  if (summary.voxels == 0 && !step.table_after) return summary;  // nothing changed: no step
+  for (VoxelChange& c : step.changes) c.shrinkToFit();
   done_.push_back(std::move(step));
   undone_.clear();
   ++version_;
@@ -89,13 +98,13 @@ EditSummary LabelEditor::record(Step step) {
 }
 
 void LabelEditor::apply(const Step& step) {
-  step.change.apply(labels_.image);
+  for (const VoxelChange& c : step.changes) c.apply(labels_.image);
   if (step.table_after) labels_.table = *step.table_after;
   ++version_;
 }
 
 void LabelEditor::revert(const Step& step) {
-  step.change.revert(labels_.image);
+  for (auto c = step.changes.rbegin(); c != step.changes.rend(); ++c) c->revert(labels_.image);
   if (step.table_before) labels_.table = *step.table_before;
   ++version_;
 }
@@ -122,9 +131,9 @@ Expected<EditSummary> LabelEditor::paint(const BrushStroke& stroke, const std::s
   auto target = bone(bone_name);
   if (!target) return target.error();
   if (!(stroke.radius_mm > 0)) return badInput("paint: the brush radius must be positive");
-  Step step{"", changeOf(labels_.image, voxelsUnder(labels_.image.geometry, stroke), (*target)->value), {}, {}};
-  step.name = describe("paint " + bone_name, step.change.voxelCount());
-  step.change.apply(labels_.image);
+  Step step{"", {changeOf(labels_.image, voxelsUnder(labels_.image.geometry, stroke), (*target)->value)}, {}, {}};
+  step.name = describe("paint " + bone_name, step.voxels());
+  step.changes.front().apply(labels_.image);
   return record(std::move(step));
 }
 
@@ -141,9 +150,9 @@ Expected<EditSummary> LabelEditor::erase(const BrushStroke& stroke, const std::s
     voxels.erase(std::remove_if(voxels.begin(), voxels.end(),
                                 [&](int64_t v) { return labels_.image.voxels[static_cast<size_t>(v)] != only; }),
                  voxels.end());
-  Step step{"", changeOf(labels_.image, voxels, 0), {}, {}};
-  step.name = describe(only_bone.empty() ? "erase" : "erase " + only_bone, step.change.voxelCount());
-  step.change.apply(labels_.image);
+  Step step{"", {changeOf(labels_.image, voxels, 0)}, {}, {}};
+  step.name = describe(only_bone.empty() ? "erase" : "erase " + only_bone, step.voxels());
+  step.changes.front().apply(labels_.image);
   return record(std::move(step));
 }
 
@@ -168,9 +177,9 @@ Expected<EditSummary> LabelEditor::assignPiece(const Vec3& at_lps_mm, const std:
       if (!seen[u] && image.voxels[u] == value) seen[u] = 1, piece.push_back(q);
     });
   std::sort(piece.begin(), piece.end());
-  Step step{"", changeOf(image, piece, (*target)->value), {}, {}};
-  step.name = describe("give a piece of " + from_name + " to " + bone_name, step.change.voxelCount());
-  step.change.apply(labels_.image);
+  Step step{"", {changeOf(image, piece, (*target)->value)}, {}, {}};
+  step.name = describe("give a piece of " + from_name + " to " + bone_name, step.voxels());
+  step.changes.front().apply(labels_.image);
   return record(std::move(step));
 }
 
@@ -184,15 +193,15 @@ Expected<EditSummary> LabelEditor::merge(const std::string& from_name, const std
   std::vector<int64_t> voxels;
   for (size_t v = 0; v < labels_.image.voxels.size(); ++v)
     if (labels_.image.voxels[v] == from_value) voxels.push_back(static_cast<int64_t>(v));
-  Step step{"", changeOf(labels_.image, voxels, (*into)->value), labels_.table, {}};
-  step.name = describe("merge " + from_name + " into " + into_name, step.change.voxelCount());
+  Step step{"", {changeOf(labels_.image, voxels, (*into)->value)}, labels_.table, {}};
+  step.name = describe("merge " + from_name + " into " + into_name, step.voxels());
   LabelTable table = labels_.table;
   table.labels.erase(std::remove_if(table.labels.begin(), table.labels.end(),
                                     [&](const LabelInfo& l) { return l.value == from_value; }),
                      table.labels.end());
   table.tags.erase(from_value);
   step.table_after = table;
-  step.change.apply(labels_.image);
+  step.changes.front().apply(labels_.image);
   labels_.table = std::move(table);
   return record(std::move(step));
 }
@@ -247,12 +256,40 @@ Expected<EditSummary> LabelEditor::split(const std::string& bone_name, const Vec
       voxels.push_back(g.offset(box.lo[0] + p[0], box.lo[1] + p[1], box.lo[2] + p[2]));
     }
   std::sort(voxels.begin(), voxels.end());
-  Step step{"", changeOf(image, voxels, labels_.table.findByName(new_bone)->value), add_step.table_before,
+  Step step{"",
+            {changeOf(image, voxels, labels_.table.findByName(new_bone)->value)},
+            add_step.table_before,
             add_step.table_after};
-  step.name = describe("split " + new_bone + " from " + bone_name, step.change.voxelCount());
-  step.change.apply(labels_.image);
+  step.name = describe("split " + new_bone + " from " + bone_name, step.voxels());
+  step.changes.front().apply(labels_.image);
   return record(std::move(step));
 }
+
+Expected<EditSummary> LabelEditor::replaceAll(LabelledVolume labels, const std::string& what) {
+  if (!labels.image.geometry.sameGrid(labels_.image.geometry) ||
+      labels.image.voxels.size() != labels_.image.voxels.size())
+    return badInput(what + ": the labels are not on this volume's grid");
+  std::map<uint8_t, VoxelChange> by_value;  // one change per value written, offsets in order
+  for (size_t v = 0; v < labels.image.voxels.size(); ++v) {
+    const uint8_t now = labels_.image.voxels[v], next = labels.image.voxels[v];
+    if (now != next) by_value.try_emplace(next, next).first->second.add(static_cast<int64_t>(v), now);
+  }
+  Step step{"", {}, labels_.table, labels.table};
+  for (auto& [value, change] : by_value) step.changes.push_back(std::move(change));
+  step.name = describe(what, step.voxels());
+  labels_ = std::move(labels);
+  return record(std::move(step));
+}
+
+std::optional<std::string> LabelEditor::nextUndo() const {
+  return done_.empty() ? std::nullopt : std::optional<std::string>(done_.back().name);
+}
+
+std::optional<std::string> LabelEditor::nextRedo() const {
+  return undone_.empty() ? std::nullopt : std::optional<std::string>(undone_.back().name);
+}
+
+void LabelEditor::forgetRedo() { undone_.clear(); }
 
 bool LabelEditor::undo() {
   if (done_.empty()) return false;

@@ -56,19 +56,27 @@ class LabelEditor {
   Expected<EditSummary> split(const std::string& bone, const Vec3& cut_from, const Vec3& cut_to, int slice_axis,
                               const std::string& new_bone);
 
+  // The whole volume replaced (a segmentation's result), as one step named
+  // `what` ("segment: 4 bones"); its grid must be this volume's.
+  Expected<EditSummary> replaceAll(LabelledVolume labels, const std::string& what);
+
   bool undo();  // false when there is nothing to undo
   bool redo();
   size_t undoCount() const { return done_.size(); }
   size_t redoCount() const { return undone_.size(); }
   // The steps that undo would revert, oldest first.
   std::vector<std::string> historyNames() const;
+  std::optional<std::string> nextUndo() const;
+  std::optional<std::string> nextRedo() const;
+  void forgetRedo();            // a step elsewhere (the seeds) comes after this history's undone steps
   size_t historyBytes() const;  // memory the undo and redo steps hold
 
  private:
   struct Step {
     std::string name;
-    VoxelChange change;
+    std::vector<VoxelChange> changes;  // applied in order, reverted in reverse
     std::optional<LabelTable> table_before, table_after;
+    int64_t voxels() const;
     size_t bytes() const;
   };
 

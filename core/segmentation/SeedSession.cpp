@@ -1,48 +1,175 @@
 #include "segmentation/SeedSession.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace osteon::segmentation {
+namespace {
+
+std::string seedCount(size_t n) { return std::to_string(n) + (n == 1 ? " seed" : " seeds"); }
+
+}  // namespace
 
 Expected<std::vector<size_t>> SeedSession::candidatesInSlice(int64_t k) {
   const int64_t slices = ct_.smoothed.geometry.size[2];
   if (k < 0 || k >= slices)
     return badInput("slice " + std::to_string(k) + " is outside the volume (0.." + std::to_string(slices - 1) + ")");
-  auto found = by_slice_.find(k);
-  if (found != by_slice_.end()) return found->second;
+  if (searched_.insert(k).second)
+    for (const CandidateSeed& c : findSeedsInSlice(ct_.smoothed, ct_.body ? &*ct_.body : nullptr, k, params_))
+      seeds_.push_back(SessionSeed{c, SeedState::Candidate, {}, false});
   std::vector<size_t> ids;
-  for (const CandidateSeed& c : findSeedsInSlice(ct_.smoothed, ct_.body ? &*ct_.body : nullptr, k, params_)) {
-    ids.push_back(seeds_.size());
-    seeds_.push_back({c, SeedState::Candidate, {}});
-  }
-  by_slice_[k] = ids;
+  for (size_t id = 0; id < seeds_.size(); ++id)
+    if (seeds_[id] && !seeds_[id]->placed_by_user && seeds_[id]->seed.slice == k) ids.push_back(id);
   return ids;
 }
 
 Status SeedSession::checkId(size_t id) const {
-  if (id >= seeds_.size()) return badInput("no candidate seed with id " + std::to_string(id));
+  if (id >= seeds_.size()) return badInput("no seed with id " + std::to_string(id));
+  if (!seeds_[id]) return badInput("seed " + std::to_string(id) + " was deleted");
+  return {};
+}
+
+Status SeedSession::checkIds(const std::vector<size_t>& ids) const {
+  for (size_t id : ids)
+    if (Status s = checkId(id); !s) return s;
   return {};
 }
 
 Expected<SessionSeed> SeedSession::seed(size_t id) const {
   if (Status s = checkId(id); !s) return s.error();
-  return seeds_[id];
+  return *seeds_[id];
 }
 
-Status SeedSession::accept(size_t id, const std::string& bone) {
-  if (Status s = checkId(id); !s) return s;
-  if (bone.empty()) return badInput("a seed must be assigned to a named bone");
-  seeds_[id].state = SeedState::Accepted;
-  seeds_[id].bone = bone;
+std::vector<size_t> SeedSession::ids() const {
+  std::vector<size_t> ids;
+  for (size_t id = 0; id < seeds_.size(); ++id)
+    if (seeds_[id]) ids.push_back(id);
+  return ids;
+}
+
+void SeedSession::set(size_t id, const std::optional<SessionSeed>& seed) {
+  if (id >= seeds_.size()) seeds_.resize(id + 1);
+  seeds_[id] = seed;
+}
+
+void SeedSession::noteBone(const std::string& bone) {
   if (std::find(bone_order_.begin(), bone_order_.end(), bone) == bone_order_.end()) bone_order_.push_back(bone);
+}
+
+void SeedSession::perform(Step step) {
+  for (const Change& c : step.changes) set(c.id, c.after);
+  for (int64_t k : step.slices_searched) searched_.insert(k);
+  if (step.changes.empty() && step.slices_searched.empty()) return;
+  done_.push_back(std::move(step));
+  undone_.clear();
+}
+
+size_t SeedSession::addCandidates(const std::vector<CandidateSeed>& candidates) {
+  Step step;
+  std::set<int64_t> fresh;
+  for (int64_t k = 0; k < ct_.smoothed.geometry.size[2]; ++k)
+    if (!searched_.count(k)) fresh.insert(k);
+  size_t next = seeds_.size();
+  for (const CandidateSeed& c : candidates)
+    if (fresh.count(c.slice))
+      step.changes.push_back({next++, std::nullopt, SessionSeed{c, SeedState::Candidate, {}, false}});
+  step.slices_searched.assign(fresh.begin(), fresh.end());
+  const size_t added = step.changes.size();
+  step.name = "find seeds: " + std::to_string(added) + (added == 1 ? " candidate" : " candidates");
+  perform(std::move(step));
+  return added;
+}
+
+Expected<size_t> SeedSession::addSeed(const Vec3& lps_mm, const std::string& bone) {
+  if (bone.empty()) return badInput("a seed must be assigned to a named bone");
+  const VolumeGeometry& g = ct_.smoothed.geometry;
+  const Index3 v = nearestVoxel(g, lps_mm);
+  if (!g.contains(v)) return badInput("the seed lies outside the volume");
+  CandidateSeed placed;
+  placed.slice = v[2];
+  placed.voxel = v;
+  placed.lps_mm = lps_mm;
+  placed.mean_hu = ct_.smoothed.at(v[0], v[1], v[2]);
+  const size_t id = seeds_.size();
+  noteBone(bone);
+  perform({"add a seed to " + bone, {{id, std::nullopt, SessionSeed{placed, SeedState::Accepted, bone, true}}}, {}});
+  return id;
+}
+
+Status SeedSession::accept(const std::vector<size_t>& ids, const std::string& bone) {
+  if (Status s = checkIds(ids); !s) return s;
+  if (bone.empty()) return badInput("a seed must be assigned to a named bone");
+  Step step{"accept " + seedCount(ids.size()) + " into " + bone, {}, {}};
+  for (size_t id : ids) {
+    SessionSeed after = *seeds_[id];
+    after.state = SeedState::Accepted;
+    after.bone = bone;
+    step.changes.push_back({id, seeds_[id], after});
+  }
+  noteBone(bone);
+  perform(std::move(step));
   return {};
 }
 
-Status SeedSession::discard(size_t id) {
-  if (Status s = checkId(id); !s) return s;
-  seeds_[id].state = SeedState::Discarded;
-  seeds_[id].bone.clear();
+Status SeedSession::discard(const std::vector<size_t>& ids) {
+  if (Status s = checkIds(ids); !s) return s;
+  Step step{"discard " + seedCount(ids.size()), {}, {}};
+  for (size_t id : ids) {
+    SessionSeed after = *seeds_[id];
+    after.state = SeedState::Discarded;
+    after.bone.clear();
+    step.changes.push_back({id, seeds_[id], after});
+  }
+  perform(std::move(step));
   return {};
+}
+
+Status SeedSession::move(size_t id, const Vec3& lps_mm) {
+  if (Status s = checkId(id); !s) return s;
+  const VolumeGeometry& g = ct_.smoothed.geometry;
+  const Index3 v = nearestVoxel(g, lps_mm);
+  if (!g.contains(v)) return badInput("the seed would lie outside the volume");
+  SessionSeed after = *seeds_[id];
+  after.seed.lps_mm = lps_mm;
+  after.seed.voxel = v;
+  after.seed.slice = v[2];
+  perform({"move a seed", {{id, seeds_[id], after}}, {}});
+  return {};
+}
+
+Status SeedSession::remove(const std::vector<size_t>& ids) {
+  if (Status s = checkIds(ids); !s) return s;
+  Step step{"delete " + seedCount(ids.size()), {}, {}};
+  for (size_t id : ids) step.changes.push_back({id, seeds_[id], std::nullopt});
+  perform(std::move(step));
+  return {};
+}
+
+std::vector<size_t> SeedSession::near(const Vec3& lps_mm, double radius_mm, std::optional<SeedState> only) const {
+  std::vector<size_t> found;
+  for (size_t id = 0; id < seeds_.size(); ++id)
+    if (seeds_[id] && (!only || seeds_[id]->state == *only) && norm(seeds_[id]->seed.lps_mm - lps_mm) <= radius_mm)
+      found.push_back(id);
+  return found;
+}
+
+std::vector<size_t> SeedSession::inBox(const Vec3& lo, const Vec3& hi, std::optional<SeedState> only) const {
+  std::vector<size_t> found;
+  for (size_t id = 0; id < seeds_.size(); ++id) {
+    if (!seeds_[id] || (only && seeds_[id]->state != *only)) continue;
+    const Vec3& p = seeds_[id]->seed.lps_mm;
+    bool inside = true;
+    for (int a = 0; a < 3; ++a) inside = inside && p[a] >= std::min(lo[a], hi[a]) && p[a] <= std::max(lo[a], hi[a]);
+    if (inside) found.push_back(id);
+  }
+  return found;
+}
+
+std::vector<size_t> SeedSession::inSlice(int64_t k, std::optional<SeedState> only) const {
+  std::vector<size_t> found;
+  for (size_t id = 0; id < seeds_.size(); ++id)
+    if (seeds_[id] && seeds_[id]->seed.slice == k && (!only || seeds_[id]->state == *only)) found.push_back(id);
+  return found;
 }
 
 std::vector<BoneSeeds> SeedSession::acceptedBones() const {
@@ -50,11 +177,86 @@ std::vector<BoneSeeds> SeedSession::acceptedBones() const {
   for (const std::string& name : bone_order_) {
     BoneSeeds b;
     b.name = name;
-    for (const SessionSeed& s : seeds_)
-      if (s.state == SeedState::Accepted && s.bone == name) b.points_lps_mm.push_back(s.seed.lps_mm);
+    for (const auto& s : seeds_)
+      if (s && s->state == SeedState::Accepted && s->bone == name) b.points_lps_mm.push_back(s->seed.lps_mm);
     if (!b.points_lps_mm.empty()) bones.push_back(std::move(b));
   }
   return bones;
+}
+
+std::vector<BoneSeeds> SeedSession::allAsLists() const {
+  std::vector<BoneSeeds> lists = acceptedBones();
+  for (BoneSeeds& l : lists) l.states.assign(l.points_lps_mm.size(), SeedState::Accepted);
+  for (const auto& [state, name] :
+       {std::pair{SeedState::Candidate, "candidates"}, std::pair{SeedState::Discarded, "discarded"}}) {
+    BoneSeeds list{name, {}, std::nullopt, {}};
+    for (const auto& s : seeds_)
+      if (s && s->state == state) list.points_lps_mm.push_back(s->seed.lps_mm), list.states.push_back(state);
+    if (!list.points_lps_mm.empty()) lists.push_back(std::move(list));
+  }
+  return lists;
+}
+
+Status SeedSession::load(const std::vector<BoneSeeds>& lists) {
+  const VolumeGeometry& g = ct_.smoothed.geometry;
+  Step step{"open seeds", {}, {}};
+  size_t next = seeds_.size();
+  for (const BoneSeeds& list : lists)
+    for (size_t p = 0; p < list.points_lps_mm.size(); ++p) {
+      const SeedState state = list.states.empty() ? SeedState::Accepted : list.states[p];
+      const Index3 v = nearestVoxel(g, list.points_lps_mm[p]);
+      if (!g.contains(v))
+        return badInput("seed " + std::to_string(p + 1) + " of '" + list.name + "' lies outside the volume");
+      CandidateSeed c;
+      c.slice = v[2];
+      c.voxel = v;
+      c.lps_mm = list.points_lps_mm[p];
+      c.mean_hu = ct_.smoothed.at(v[0], v[1], v[2]);
+      step.changes.push_back(
+          {next++, std::nullopt, SessionSeed{c, state, state == SeedState::Accepted ? list.name : "", false}});
+    }
+  for (const BoneSeeds& list : lists)
+    if (list.states.empty() || std::count(list.states.begin(), list.states.end(), SeedState::Accepted))
+      noteBone(list.name);
+  step.name = "open " + seedCount(step.changes.size());
+  perform(std::move(step));
+  return {};
+}
+
+bool SeedSession::undo() {
+  if (done_.empty()) return false;
+  const Step& step = done_.back();
+  for (auto c = step.changes.rbegin(); c != step.changes.rend(); ++c) set(c->id, c->before);
+  for (int64_t k : step.slices_searched) searched_.erase(k);
+  undone_.push_back(std::move(done_.back()));
+  done_.pop_back();
+  return true;
+}
+
+bool SeedSession::redo() {
+  if (undone_.empty()) return false;
+  const Step& step = undone_.back();
+  for (const Change& c : step.changes) set(c.id, c.after);
+  for (int64_t k : step.slices_searched) searched_.insert(k);
+  done_.push_back(std::move(undone_.back()));
+  undone_.pop_back();
+  return true;
+}
+
+void SeedSession::forgetRedo() { undone_.clear(); }
+
+std::vector<std::string> SeedSession::historyNames() const {
+  std::vector<std::string> names;
+  for (const Step& s : done_) names.push_back(s.name);
+  return names;
+}
+
+std::optional<std::string> SeedSession::nextUndo() const {
+  return done_.empty() ? std::nullopt : std::optional<std::string>(done_.back().name);
+}
+
+std::optional<std::string> SeedSession::nextRedo() const {
+  return undone_.empty() ? std::nullopt : std::optional<std::string>(undone_.back().name);
 }
 
 }  // namespace osteon::segmentation

@@ -402,9 +402,10 @@ std::string describeThresholds(const SegmentationParams& params) {
 
 }  // namespace
 
-Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::vector<BoneSeeds>& bones,
+Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::vector<BoneSeeds>& lists,
                                               const SegmentationParams& given, const ProgressFn& progress) {
   if (Status s = validate(given); !s) return s.error();
+  const std::vector<BoneSeeds> bones = acceptedSeeds(lists);
   if (bones.empty()) return badInput("no seeds given: name at least one bone with a seed, or use automatic seeds");
   if (bones.size() > kMaxBones)
     return badInput(std::to_string(bones.size()) + " bones given; a label volume holds at most 255");

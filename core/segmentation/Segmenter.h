@@ -65,7 +65,8 @@ SegmentationParams withScanThresholds(const PreparedCt& ct, const SegmentationPa
 
 Expected<PreparedCt> prepareCt(const CtVolume& ct, const SegmentationParams& params, const ProgressFn& progress = {});
 
-// Bones from the user's seeds (LPS mm), one label per entry in `bones`, in order.
+// Bones from the user's seeds (LPS mm), one label per list in `bones` holding an
+// accepted point, in order; candidate and discarded points (BoneSeeds::states) are no seeds.
 // A seed off bone snaps to the brightest bone voxel within params.seed_snap_mm; a
 // seed inside a bone (marrow, trabecular bone) starts from the cortex around it
 // (SeedPlacement.h, noted in the result); any other seed is ignored with a

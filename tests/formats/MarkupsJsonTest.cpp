@@ -29,6 +29,23 @@ TEST(MarkupsJson, WritesWhatThreeDSlicerExpects) {
     EXPECT_NE(text.find(s), std::string::npos) << s;
 }
 
+TEST(MarkupsJson, SeedStatesRoundTripInThePointsDescriptions) {
+  const std::vector<BoneSeeds> seeds = {
+      {"femur", {{1, 2, 3}}, std::nullopt, {}},
+      {"candidates", {{4, 5, 6}, {7, 8, 9}}, std::nullopt, {SeedState::Candidate, SeedState::Candidate}},
+      {"discarded", {{0, 0, 1}}, std::nullopt, {SeedState::Discarded}}};
+  const std::string text = formatSeeds(seeds);
+  EXPECT_NE(text.find("\"description\": \"osteon:candidate\""), std::string::npos);
+  EXPECT_NE(text.find("\"visibility\": false"), std::string::npos);  // the discarded one is hidden in Slicer
+  auto r = parseSeeds(text, "states.mrk.json");
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_EQ(r->size(), 3u);
+  EXPECT_TRUE((*r)[0].states.empty());  // all accepted: as a file without states
+  EXPECT_EQ((*r)[1].states, (std::vector<SeedState>{SeedState::Candidate, SeedState::Candidate}));
+  EXPECT_EQ((*r)[2].states, (std::vector<SeedState>{SeedState::Discarded}));
+  EXPECT_EQ(acceptedSeeds(*r).size(), 1u);  // only femur's seed grows a bone
+}
+
 TEST(MarkupsJson, RasPointsAreConvertedToLps) {
   auto r = parseSeeds(R"({"markups":[{"type":"Fiducial","coordinateSystem":"RAS","name":"patella",
                         "controlPoints":[{"position":[10.0, -20.0, 30.0]}]}]})",

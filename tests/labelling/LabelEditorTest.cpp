@@ -171,6 +171,29 @@ TEST(LabelEditor, UndoStepsHoldAboutOneBytePerChangedVoxel) {
   EXPECT_LT(editor.historyBytes(), static_cast<size_t>(changed) + 200 * 1024);
 }
 
+TEST(LabelEditor, ASegmentationReplacesEveryVoxelAsOneStep) {
+  LabelEditor editor(blocks());
+  const LabelledVolume before = editor.labels();
+  LabelledVolume result = blocks();
+  for (uint8_t& v : result.image.voxels) v = v == 2 ? 1 : v == 1 ? 2 : 0;  // the two bones swapped
+  result.table.labels = {{1, "tibia", {1, 0, 0}}, {2, "femur", {0, 1, 0}}};
+  auto replaced = editor.replaceAll(result, "segment: 2 bones");
+  ASSERT_TRUE(replaced);
+  EXPECT_EQ(replaced->voxels, 2 * 20 * 20 * 20);
+  EXPECT_EQ(replaced->name, "segment: 2 bones, 16,000 voxels");
+  EXPECT_EQ(editor.labels().image.voxels, result.image.voxels);
+  ASSERT_TRUE(editor.labels().table.findByName("femur"));
+  ASSERT_TRUE(editor.undo());
+  EXPECT_EQ(editor.labels().image.voxels, before.image.voxels);
+  EXPECT_TRUE(editor.labels().table.findByName("left"));
+  ASSERT_TRUE(editor.redo());
+  EXPECT_EQ(editor.labels().image.voxels, result.image.voxels);
+
+  LabelledVolume other = blocks();
+  other.image.geometry.spacing_mm = {2, 2, 2};
+  EXPECT_FALSE(editor.replaceAll(other, "segment"));
+}
+
 TEST(LabelEditor, ThousandsAreSeparated) {
   EXPECT_EQ(withThousands(0), "0");
   EXPECT_EQ(withThousands(999), "999");

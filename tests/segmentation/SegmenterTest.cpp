@@ -255,5 +255,77 @@ TEST(SeedSession, CandidatesAcceptedDiscardedAndAssignedToBones) {
   EXPECT_EQ(result->labels.table.labels[0].name, "fibula");
 }
 
+TEST(SeedSession, EveryChangeIsOneNamedUndoStep) {
+  const SegmentationParams params = plainParams();
+  auto ct = prepareCt(twoTouchingBones(), params);
+  ASSERT_TRUE(ct.ok());
+  SeedSession session(*ct, params);
+  const size_t found = session.addCandidates(findAllSeeds(*ct, params));
+  ASSERT_EQ(found, 8u);  // one cortical region per slice
+  EXPECT_EQ(session.nextUndo(), std::optional<std::string>("find seeds: 8 candidates"));
+  EXPECT_EQ(session.candidatesInSlice(3)->size(), 1u);  // searched already: no second search
+  EXPECT_EQ(session.ids().size(), 8u);
+
+  // The seeds of slices 0..3 into "left" (the box), slice 5's discarded, one added in the right bone.
+  const auto box = session.inBox({-1, -1, -0.5}, {50, 30, 3.5});
+  ASSERT_EQ(box.size(), 4u);
+  ASSERT_TRUE(session.accept(box, "left"));
+  ASSERT_TRUE(session.discard(session.inSlice(5)));
+  auto added = session.addSeed({31, 12, 6}, "right");
+  ASSERT_TRUE(added);
+  EXPECT_EQ(session.historyNames(), (std::vector<std::string>{"find seeds: 8 candidates", "accept 4 seeds into left",
+                                                              "discard 1 seed", "add a seed to right"}));
+  ASSERT_EQ(session.acceptedBones().size(), 2u);
+  EXPECT_EQ(session.acceptedBones()[0].points_lps_mm.size(), 4u);
+
+  ASSERT_TRUE(session.undo());  // the added seed goes
+  EXPECT_EQ(session.acceptedBones().size(), 1u);
+  EXPECT_FALSE(session.seed(*added));
+  ASSERT_TRUE(session.undo());  // slice 5's seed is a candidate again
+  EXPECT_EQ(session.seed(session.inSlice(5)[0])->state, SeedState::Candidate);
+  ASSERT_TRUE(session.redo());
+  EXPECT_EQ(session.seed(session.inSlice(5)[0])->state, SeedState::Discarded);
+  EXPECT_EQ(session.redoCount(), 1u);
+
+  ASSERT_TRUE(session.move(box[0], {11, 5.5, 0}));
+  EXPECT_EQ(session.redoCount(), 0u);  // a new step forgets what could be redone
+  EXPECT_EQ(session.seed(box[0])->seed.voxel, (Index3{11, 6, 0}));
+  ASSERT_TRUE(session.remove({box[1]}));
+  EXPECT_FALSE(session.seed(box[1]));
+  EXPECT_FALSE(session.accept({box[1]}, "left"));                    // a deleted seed is refused, nothing changes
+  const Vec3 at = session.seed(session.inSlice(2)[0])->seed.lps_mm;  // 1 mm from its slice's neighbours
+  EXPECT_EQ(session.near(at, 0.6), session.inSlice(2));
+  EXPECT_EQ(session.near(at, 1.1).size(), 2u);  // slices 2 and 3: slice 1's seed was deleted
+}
+
+TEST(SeedSession, SavedListsReopenWithTheSameSeedsAndStates) {
+  const SegmentationParams params = plainParams();
+  auto ct = prepareCt(twoTouchingBones(), params);
+  ASSERT_TRUE(ct.ok());
+  SeedSession session(*ct, params);
+  session.addCandidates(findAllSeeds(*ct, params));
+  ASSERT_TRUE(session.accept(session.inSlice(1), "left"));
+  ASSERT_TRUE(session.discard(session.inSlice(2)));
+  const std::vector<BoneSeeds> lists = session.allAsLists();
+  ASSERT_EQ(lists.size(), 3u);  // left, candidates, discarded
+  EXPECT_EQ(lists[1].name, "candidates");
+  EXPECT_EQ(lists[1].points_lps_mm.size(), 6u);
+
+  SeedSession reopened(*ct, params);
+  ASSERT_TRUE(reopened.load(lists));
+  ASSERT_EQ(reopened.ids().size(), 8u);
+  for (size_t id : reopened.ids()) {
+    const auto seed = *reopened.seed(id);
+    const auto same = session.near(seed.seed.lps_mm, 1e-9);
+    ASSERT_EQ(same.size(), 1u);
+    EXPECT_EQ(session.seed(same[0])->state, seed.state);
+    EXPECT_EQ(session.seed(same[0])->bone, seed.bone);
+  }
+  auto result = segmentFromSeeds(*ct, lists, params);  // candidates and discarded ones are no seeds
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  ASSERT_EQ(result->labels.table.labels.size(), 1u);
+  EXPECT_EQ(result->labels.table.labels[0].name, "left");
+}
+
 }  // namespace
 }  // namespace osteon::segmentation
