@@ -36,6 +36,7 @@ int run(int argc, char** argv) {
   addMeshCommand(cli, context, body);
   addReportCommand(cli, context, body);
   addViewCommand(cli, context, body);
+  addStudioCommand(cli, context, body);
 
   try {
     cli.parse(argc, argv);

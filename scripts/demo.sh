@@ -31,6 +31,22 @@ if [[ -d "$reference" ]]; then
   step real-3mm segment "$reference/ct.nii.gz" --seeds "$reference/seeds-interior.mrk.json" \
                         -o "$out/real-3mm-bones.seg.nrrd"
 fi
+# The studio, scripted (its window comes next): from no seeds, the candidates near
+# one point on each bone accepted, segmented, saved with every seed's state and the
+# session's log (a studio script that replays it).
+cat > "$out/knee.studio.json" <<JSON
+{"osteon_studio_script": 1, "steps": [
+  {"do": "find_seeds"},
+  {"do": "accept_near", "at_lps_mm": [-7.4, -11.6, 20.8], "radius_mm": 20, "bone": "femur"},
+  {"do": "accept_near", "at_lps_mm": [-2.5, -14.9, -25.8], "radius_mm": 30, "bone": "tibia"},
+  {"do": "accept_near", "at_lps_mm": [-32.9, 24.3, -45], "radius_mm": 10, "bone": "fibula"},
+  {"do": "accept_near", "at_lps_mm": [-2.8, -34.4, 19.3], "radius_mm": 15, "bone": "patella"},
+  {"do": "segment"},
+  {"do": "save_labels", "path": "$out/knee-studio.seg.nrrd"},
+  {"do": "save_seeds", "path": "$out/knee-studio.mrk.json"},
+  {"do": "save_log", "path": "$out/knee-studio-log.studio.json"}]}
+JSON
+step studio   studio "$out/knee.nrrd" --script "$out/knee.studio.json"
 step mesh     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format stl
 step osgb     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format osgb
 step report   report "$out/knee.nrrd" "$out/knee-bones.seg.nrrd" -o "$out/report.md" --json "$out/report.json"

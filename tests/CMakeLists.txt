@@ -58,6 +58,7 @@ osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp collision/
             LIBS osteon_collision osteon_mesh osteon_phantom fcl)
 osteon_test(editing_tests SOURCES editing/CommandHistoryTest.cpp editing/BoneEditorTest.cpp LIBS osteon_editing)
 osteon_test(labelling_tests SOURCES labelling/LabelEditorTest.cpp LIBS osteon_labelling)
+osteon_test(studio_tests SOURCES studio/StudioScriptTest.cpp studio/StudioSessionTest.cpp LIBS osteon_studio osteon_phantom)
 osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/NodeMeshesTest.cpp
             LIBS osteon_osgkit osteon_formats)
 target_compile_definitions(osgkit_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <array>
 #include <cstdio>
+#include <fstream>
 
 #include "CliRunner.h"
 #include "support/SyntheticDicom.h"
@@ -24,7 +25,8 @@ int countLines(const std::string& s) {
 }
 
 TEST(Cli, HelpOnEverySubcommandExitsZero) {
-  for (const char* args : {"--help", "phantom --help", "info --help", "convert --help", "segment --help", "mesh --help", "report --help"}) {
+  for (const char* args : {"--help", "phantom --help", "info --help", "convert --help", "segment --help", "mesh --help",
+                           "report --help", "studio --help"}) {
     const CommandResult r = osteon(args);
     EXPECT_EQ(r.exit_code, 0) << args;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << args;
@@ -186,6 +188,18 @@ TEST(Cli, BrokenDicomSeriesExitsTwoNamingTheFile) {
   EXPECT_NE(r.output.find("s1.dcm"), std::string::npos) << r.output;
   EXPECT_EQ(countLines(r.output), 1) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "ct.nrrd"));
+}
+
+TEST(Cli, StudioRefusesABadScriptNamingTheStepBeforeReadingTheCt) {
+  test::TempDir dir;
+  std::ofstream(dir / "ui.json") << R"({"osteon_studio_script": 1, "steps": [{"do": "find_seeds"}, {"do": "paint"}]})";
+  const CommandResult bad = osteon("studio no-such-ct.nrrd --script " + (dir / "ui.json").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("ui.json: step 2 (paint): no 'at_lps_mm'"), std::string::npos) << bad.output;
+  EXPECT_EQ(bad.output.find("no-such-ct"), std::string::npos) << bad.output;  // refused before the CT
+  const CommandResult window = osteon("studio no-such-ct.nrrd");
+  EXPECT_EQ(window.exit_code, 2);
+  EXPECT_NE(window.output.find("--script"), std::string::npos) << window.output;
 }
 
 }  // namespace

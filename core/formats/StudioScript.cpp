@@ -1,0 +1,173 @@
+#include "formats/StudioScript.h"
+
+#include <algorithm>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "common/TextFile.h"
+#include "detail/JsonValues.h"
+
+namespace osteon::formats {
+namespace {
+
+using nlohmann::json;
+using Kind = StudioActionKind;
+
+constexpr int kScriptVersion = 1;
+
+// Each action's keys besides "do": those it needs, and those it may have.
+struct ActionKeys {
+  Kind kind;
+  const char* name;
+  std::vector<std::string> required, optional;
+};
+
+const std::vector<ActionKeys>& actionKeys() {
+  static const std::vector<ActionKeys> keys = {
+      {Kind::FindSeeds, "find_seeds", {}, {}},
+      {Kind::AcceptNear, "accept_near", {"at_lps_mm", "radius_mm", "bone"}, {}},
+      {Kind::DiscardNear, "discard_near", {"at_lps_mm", "radius_mm"}, {}},
+      {Kind::AddSeed, "add_seed", {"at_lps_mm", "bone"}, {}},
+      {Kind::OpenSeeds, "open_seeds", {"path"}, {}},
+      {Kind::Segment, "segment", {}, {}},
+      {Kind::AddBone, "add_bone", {"bone"}, {"colour"}},
+      {Kind::Paint, "paint", {"at_lps_mm", "radius_mm", "bone"}, {"shape", "axis"}},
+      {Kind::Erase, "erase", {"at_lps_mm", "radius_mm"}, {"bone", "shape", "axis"}},
+      {Kind::AssignPiece, "assign_piece", {"at_lps_mm", "bone"}, {}},
+      {Kind::Merge, "merge", {"bone", "into"}, {}},
+      {Kind::Split, "split", {"bone", "at_lps_mm", "to_lps_mm", "new_bone"}, {"axis"}},
+      {Kind::Undo, "undo", {}, {}},
+      {Kind::Redo, "redo", {}, {}},
+      {Kind::SaveLabels, "save_labels", {"path"}, {}},
+      {Kind::SaveSeeds, "save_seeds", {"path"}, {}},
+      {Kind::SaveLog, "save_log", {"path"}, {}},
+  };
+  return keys;
+}
+
+const ActionKeys& keysOf(Kind kind) {
+  return *std::find_if(actionKeys().begin(), actionKeys().end(), [&](const ActionKeys& k) { return k.kind == kind; });
+}
+
+Expected<std::string> readName(const json& value, const std::string& where) {
+  if (!value.is_string() || value.get<std::string>().empty()) return badInput(where + " is not a name");
+  return value.get<std::string>();
+}
+
+Expected<StudioAction> readAction(const json& step, const std::string& where_step) {
+  if (!step.is_object() || !step.contains("do") || !step["do"].is_string())
+    return badInput(where_step + ": no \"do\" naming its action");
+  const std::string name = step["do"].get<std::string>();
+  const auto found =
+      std::find_if(actionKeys().begin(), actionKeys().end(), [&](const ActionKeys& k) { return name == k.name; });
+  if (found == actionKeys().end()) {
+    std::string names;
+    for (const ActionKeys& k : actionKeys()) names += (names.empty() ? "" : ", ") + std::string(k.name);
+    return badInput(where_step + ": unknown action '" + name + "' (" + names + ")");
+  }
+  const std::string where = where_step + " (" + name + ")";
+  for (const std::string& key : found->required)
+    if (!step.contains(key)) return badInput(where + ": no '" + key + "'");
+  for (const auto& [key, value] : step.items()) {
+    (void)value;
+    if (key != "do" && std::count(found->required.begin(), found->required.end(), key) == 0 &&
+        std::count(found->optional.begin(), found->optional.end(), key) == 0)
+      return badInput(where + ": unknown key '" + key + "'");
+  }
+  StudioAction action;
+  action.kind = found->kind;
+  for (const auto& [key, value] : step.items()) {
+    const std::string at = where + ": " + key;
+    if (key == "at_lps_mm" || key == "to_lps_mm") {
+      auto p = readVec3(value, at);
+      if (!p) return p.error();
+      (key == "at_lps_mm" ? action.at_lps_mm : action.to_lps_mm) = *p;
+    } else if (key == "radius_mm") {
+      if (!value.is_number() || !(value.get<double>() > 0)) return badInput(at + " is not a positive number");
+      action.radius_mm = value.get<double>();
+    } else if (key == "bone" || key == "into" || key == "new_bone") {
+      auto n = readName(value, at);
+      if (!n) return n.error();
+      (key == "bone" ? action.bone : key == "into" ? action.into : action.new_bone) = *n;
+    } else if (key == "path") {
+      auto n = readName(value, at);
+      if (!n) return n.error();
+      action.path = *n;
+    } else if (key == "shape") {
+      if (value != "sphere" && value != "disc") return badInput(at + " is not 'sphere' or 'disc'");
+      action.disc = value == "disc";
+    } else if (key == "axis") {
+      if (!value.is_number_integer() || value.get<int>() < 0 || value.get<int>() > 2)
+        return badInput(at + " is not 0, 1 or 2");
+      action.axis = value.get<int>();
+    } else if (key == "colour") {
+      auto c = readVec3(value, at);
+      if (!c) return c.error();
+      for (double v : *c)
+        if (v < 0 || v > 1) return badInput(at + " has a channel outside [0, 1]");
+      action.colour = Rgb{(*c)[0], (*c)[1], (*c)[2]};
+    }
+  }
+  return action;
+}
+
+}  // namespace
+
+const char* actionName(StudioActionKind kind) { return keysOf(kind).name; }
+
+Expected<std::vector<StudioAction>> parseStudioScript(const std::string& json_text, const std::string& file) {
+  auto parsed = parseJson(json_text, file);
+  if (!parsed) return parsed.error();
+  const json& root = *parsed;
+  if (!root.is_object() || !root.contains("osteon_studio_script") || !root.contains("steps") ||
+      !root["steps"].is_array())
+    return badInput(file + ": not an Osteon studio script (needs 'osteon_studio_script' and a 'steps' list)");
+  if (root["osteon_studio_script"] != kScriptVersion)
+    return badInput(file + ": studio script version " + root["osteon_studio_script"].dump() + " is not supported (1)");
+  std::vector<StudioAction> actions;
+  size_t n = 0;
+  for (const json& step : root["steps"]) {
+    auto action = readAction(step, file + ": step " + std::to_string(++n));
+    if (!action) return action.error();
+    actions.push_back(*action);
+  }
+  return actions;
+}
+
+Expected<std::vector<StudioAction>> readStudioScript(const std::filesystem::path& path) {
+  auto text = readTextFile(path);
+  if (!text) return text.error();
+  return parseStudioScript(*text, path.string());
+}
+
+std::string formatStudioScript(const std::vector<StudioAction>& actions) {
+  json steps = json::array();
+  for (const StudioAction& a : actions) {
+    const ActionKeys& keys = keysOf(a.kind);
+    json step = {{"do", keys.name}};
+    auto has = [&](const char* key) {
+      return std::count(keys.required.begin(), keys.required.end(), key) ||
+             std::count(keys.optional.begin(), keys.optional.end(), key);
+    };
+    if (has("at_lps_mm")) step["at_lps_mm"] = {a.at_lps_mm[0], a.at_lps_mm[1], a.at_lps_mm[2]};
+    if (has("to_lps_mm")) step["to_lps_mm"] = {a.to_lps_mm[0], a.to_lps_mm[1], a.to_lps_mm[2]};
+    if (has("radius_mm")) step["radius_mm"] = a.radius_mm;
+    if (has("bone") && !a.bone.empty()) step["bone"] = a.bone;
+    if (has("into")) step["into"] = a.into;
+    if (has("new_bone")) step["new_bone"] = a.new_bone;
+    if (has("path")) step["path"] = a.path.string();
+    if (has("shape")) step["shape"] = a.disc ? "disc" : "sphere";
+    if (has("axis")) step["axis"] = a.axis;
+    if (has("colour") && a.colour) step["colour"] = {(*a.colour)[0], (*a.colour)[1], (*a.colour)[2]};
+    steps.push_back(step);
+  }
+  const json root = {{"osteon_studio_script", kScriptVersion}, {"steps", steps}};
+  return root.dump(2) + "\n";
+}
+
+Status writeStudioScript(const std::vector<StudioAction>& actions, const std::filesystem::path& path) {
+  return writeTextFile(formatStudioScript(actions), path);
+}
+
+}  // namespace osteon::formats

@@ -1,0 +1,71 @@
+#pragma once
+// A studio script (.studio.json): the user's actions on a segmentation, in
+// order. The studio's session records its log in this format, and
+// `osteon studio --script` replays one, so a segmentation can be audited and
+// repeated.
+//
+//   {"osteon_studio_script": 1,
+//    "steps": [{"do": "find_seeds"},
+//              {"do": "accept_near", "at_lps_mm": [12, -40, 310], "radius_mm": 8, "bone": "femur"},
+//              {"do": "segment"},
+//              {"do": "paint", "at_lps_mm": [10, -38, 300], "radius_mm": 3, "bone": "femur"},
+//              {"do": "save_labels", "path": "knee.seg.nrrd"}]}
+//
+// Positions are LPS mm. Every step names its action with "do"; the keys each
+// action takes are listed in kStudioActions (README: the studio's script format).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/Expected.h"
+#include "common/LabelTable.h"
+#include "common/Vec3.h"
+
+namespace osteon::formats {
+
+enum class StudioActionKind {
+  FindSeeds,    // the automatic search: every slice's candidates
+  AcceptNear,   // the seeds within radius_mm of at_lps_mm into `bone`
+  DiscardNear,  // the seeds within radius_mm of at_lps_mm
+  AddSeed,      // a seed at at_lps_mm, accepted into `bone`
+  OpenSeeds,    // the seeds of a .mrk.json file, with their states
+  Segment,      // the pipeline with the accepted seeds
+  AddBone,      // a new bone named `bone` (colour optional)
+  Paint,        // a brush stroke of `bone`: at_lps_mm, radius_mm, shape, axis
+  Erase,        // a brush stroke of background; of `bone` only when given
+  AssignPiece,  // the connected piece under at_lps_mm to `bone`
+  Merge,        // `bone` into `into`
+  Split,        // `bone` cut from at_lps_mm to to_lps_mm across `axis`; the rest → new_bone
+  Undo,
+  Redo,
+  SaveLabels,  // .seg.nrrd or .nii.gz at `path`
+  SaveSeeds,   // .mrk.json at `path`, with every seed's state
+  SaveLog,     // the session's log so far, as a studio script at `path`
+};
+
+struct StudioAction {
+  StudioActionKind kind = StudioActionKind::FindSeeds;
+  Vec3 at_lps_mm{0, 0, 0}, to_lps_mm{0, 0, 0};
+  double radius_mm = 0;
+  std::string bone, into, new_bone;
+  std::filesystem::path path;
+  bool disc = false;  // paint/erase: a disc in one slice instead of a sphere
+  int axis = 2;       // the slice's axis, for a disc and a split
+  std::optional<Rgb> colour;
+};
+
+// The action's name as scripts spell it ("accept_near").
+const char* actionName(StudioActionKind kind);
+
+// Errors name the file, the step (from 1) and its action: "ui.json: step 3
+// (accept_near): no 'bone'". An unknown action or key is refused.
+Expected<std::vector<StudioAction>> parseStudioScript(const std::string& json_text, const std::string& file);
+Expected<std::vector<StudioAction>> readStudioScript(const std::filesystem::path& path);
+
+// Through a temporary file renamed into place.
+Status writeStudioScript(const std::vector<StudioAction>& actions, const std::filesystem::path& path);
+std::string formatStudioScript(const std::vector<StudioAction>& actions);
+
+}  // namespace osteon::formats

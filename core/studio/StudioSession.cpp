@@ -1,0 +1,186 @@
+#include "studio/StudioSession.h"
+
+#include "formats/MarkupsJson.h"
+#include "io/LabelVolumeIO.h"
+
+namespace osteon::studio {
+namespace {
+
+using formats::StudioAction;
+
+// The thresholds the seed search runs at: as a segmentation starts (the scan's
+// own with ThresholdMode::Scan, else the configured ones).
+segmentation::SegmentationParams searchParams(const segmentation::PreparedCt& ct,
+                                              const segmentation::SegmentationParams& params) {
+  return params.thresholds == segmentation::ThresholdMode::Scan && ct.thresholds
+             ? segmentation::withScanThresholds(ct, params)
+             : params;
+}
+
+std::string point(const Vec3& p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "(%.1f, %.1f, %.1f)", p[0], p[1], p[2]);
+  return text;
+}
+
+}  // namespace
+
+Expected<std::unique_ptr<StudioSession>> StudioSession::open(const CtVolume& ct,
+                                                             const segmentation::SegmentationParams& params,
+                                                             const ProgressFn& progress) {
+  auto prepared = segmentation::prepareCt(ct, params, progress);
+  if (!prepared) return prepared.error();
+  return std::unique_ptr<StudioSession>(new StudioSession(std::move(*prepared), params));
+}
+
+StudioSession::StudioSession(segmentation::PreparedCt ct, const segmentation::SegmentationParams& params)
+    : ct_(std::move(ct)), params_(params), labels_(LabelledVolume{LabelImage(ct_.smoothed.geometry, 0), {}}) {
+  search_params_ = searchParams(ct_, params_);
+  seeds_ = std::make_unique<segmentation::SeedSession>(ct_, search_params_);
+}
+
+void StudioSession::noteStep(Kind kind, size_t before) {
+  const size_t now = kind == Kind::Seeds ? seeds_->undoCount() : labels_.undoCount();
+  if (now <= before) return;
+  done_.push_back(kind);
+  undone_.clear();
+  seeds_->forgetRedo();
+  labels_.forgetRedo();
+}
+
+bool StudioSession::undo() {
+  if (done_.empty()) return false;
+  const Kind kind = done_.back();
+  if (!(kind == Kind::Seeds ? seeds_->undo() : labels_.undo())) return false;
+  done_.pop_back();
+  undone_.push_back(kind);
+  return true;
+}
+
+bool StudioSession::redo() {
+  if (undone_.empty()) return false;
+  const Kind kind = undone_.back();
+  if (!(kind == Kind::Seeds ? seeds_->redo() : labels_.redo())) return false;
+  undone_.pop_back();
+  done_.push_back(kind);
+  return true;
+}
+
+std::vector<std::string> StudioSession::historyNames() const {
+  const std::vector<std::string> seeds = seeds_->historyNames(), labels = labels_.historyNames();
+  std::vector<std::string> names;
+  size_t s = 0, l = 0;
+  for (Kind k : done_) names.push_back(k == Kind::Seeds ? seeds.at(s++) : labels.at(l++));
+  return names;
+}
+
+Expected<std::string> StudioSession::perform(const StudioAction& action, const ProgressFn& progress) {
+  auto said = run(action, progress);
+  const bool saves = action.kind == formats::StudioActionKind::SaveLabels ||
+                     action.kind == formats::StudioActionKind::SaveSeeds ||
+                     action.kind == formats::StudioActionKind::SaveLog;
+  if (said && !saves) log_.push_back(action);
+  return said;
+}
+
+Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn& progress) {
+  using A = formats::StudioActionKind;
+  const size_t seeds_before = seeds_->undoCount(), labels_before = labels_.undoCount();
+  auto seedStep = [&](Status s) -> Expected<std::string> {
+    if (!s) return s.error();
+    noteStep(Kind::Seeds, seeds_before);
+    return seeds_->nextUndo().value_or("nothing changed");
+  };
+  auto labelStep = [&](Expected<labelling::EditSummary> s) -> Expected<std::string> {
+    if (!s) return s.error();
+    noteStep(Kind::Labels, labels_before);
+    return s->name;
+  };
+  switch (a.kind) {
+    case A::FindSeeds: {
+      const size_t found = seeds_->addCandidates(segmentation::findAllSeeds(ct_, search_params_, nullptr, progress));
+      noteStep(Kind::Seeds, seeds_before);
+      return "find seeds: " + std::to_string(found) + " candidates";
+    }
+    case A::AcceptNear:
+    case A::DiscardNear: {
+      const auto ids = a.kind == A::AcceptNear ? seeds_->near(a.at_lps_mm, a.radius_mm, SeedState::Candidate)
+                                               : seeds_->near(a.at_lps_mm, a.radius_mm);
+      if (ids.empty())
+        return badInput(std::string("no ") + (a.kind == A::AcceptNear ? "candidate " : "") + "seed within " +
+                        std::to_string(a.radius_mm) + " mm of " + point(a.at_lps_mm));
+      return seedStep(a.kind == A::AcceptNear ? seeds_->accept(ids, a.bone) : seeds_->discard(ids));
+    }
+    case A::AddSeed: {
+      auto id = seeds_->addSeed(a.at_lps_mm, a.bone);
+      return seedStep(id ? Status{} : Status(id.error()));
+    }
+    case A::OpenSeeds: {
+      auto lists = formats::readSeeds(a.path);
+      if (!lists) return lists.error();
+      return seedStep(seeds_->load(*lists));
+    }
+    case A::Segment: {
+      auto result = segmentation::segmentFromSeeds(ct_, seeds_->acceptedBones(), params_, progress);
+      if (!result) return result.error();
+      const size_t bones = result->labels.table.labels.size();
+      auto replaced = labels_.replaceAll(std::move(result->labels),
+                                         "segment: " + std::to_string(bones) + (bones == 1 ? " bone" : " bones"));
+      result->labels = LabelledVolume{};  // the editor holds them
+      last_segmentation_ = std::move(*result);
+      return labelStep(std::move(replaced));
+    }
+    case A::AddBone:
+      return labelStep(labels_.addBone(a.bone, a.colour));
+    case A::Paint:
+    case A::Erase: {
+      const labelling::BrushStroke stroke{a.at_lps_mm, a.radius_mm,
+                                          a.disc ? labelling::BrushShape::Disc : labelling::BrushShape::Sphere, a.axis};
+      return labelStep(a.kind == A::Paint ? labels_.paint(stroke, a.bone) : labels_.erase(stroke, a.bone));
+    }
+    case A::AssignPiece:
+      return labelStep(labels_.assignPiece(a.at_lps_mm, a.bone));
+    case A::Merge:
+      return labelStep(labels_.merge(a.bone, a.into));
+    case A::Split:
+      return labelStep(labels_.split(a.bone, a.at_lps_mm, a.to_lps_mm, a.axis, a.new_bone));
+    case A::Undo: {
+      const auto names = historyNames();
+      if (!undo()) return badInput("nothing to undo");
+      return "undo: " + names.back();
+    }
+    case A::Redo: {
+      if (!redo()) return badInput("nothing to redo");
+      return "redo: " + historyNames().back();
+    }
+    case A::SaveLabels: {
+      if (labels().table.labels.empty()) return badInput(a.path.string() + ": no bones to save yet: segment first");
+      if (Status s = io::writeLabelVolume(labels(), a.path); !s) return s.error();
+      return "saved " + std::to_string(labels().table.labels.size()) + " bones to " + a.path.string();
+    }
+    case A::SaveSeeds: {
+      if (Status s = formats::writeSeeds(seeds_->allAsLists(), a.path); !s) return s.error();
+      return "saved " + std::to_string(seeds_->ids().size()) + " seeds to " + a.path.string();
+    }
+    case A::SaveLog: {
+      if (Status s = formats::writeStudioScript(log_, a.path); !s) return s.error();
+      return "saved the log of " + std::to_string(log_.size()) + " actions to " + a.path.string();
+    }
+  }
+  return internalError("unknown studio action");
+}
+
+Status runStudioScript(StudioSession& session, const std::vector<formats::StudioAction>& actions,
+                       const std::string& script_name, const std::function<void(const std::string&)>& said,
+                       const ProgressFn& progress) {
+  for (size_t n = 0; n < actions.size(); ++n) {
+    const std::string step =
+        script_name + ": step " + std::to_string(n + 1) + " (" + formats::actionName(actions[n].kind) + ")";
+    auto summary = session.perform(actions[n], progress);
+    if (!summary) return Error{summary.error().kind, step + ": " + summary.error().message};
+    if (said) said("step " + std::to_string(n + 1) + " (" + formats::actionName(actions[n].kind) + "): " + *summary);
+  }
+  return {};
+}
+
+}  // namespace osteon::studio

@@ -1,0 +1,76 @@
+#pragma once
+// One studio session: a prepared CT, its seeds (SeedSession) and its labels
+// (LabelEditor), with one undo history across both, and the log of what the user
+// did. Every user action comes in as a formats::StudioAction, from the window or
+// from a script, so the log is a studio script that replays the session.
+//
+// Positions are LPS mm. Not thread-safe: one thread drives a session; long
+// actions (find seeds, segment) report progress and may be run by a worker that
+// owns the session while they run.
+
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/Expected.h"
+#include "common/Progress.h"
+#include "formats/StudioScript.h"
+#include "labelling/LabelEditor.h"
+#include "segmentation/SeedSession.h"
+#include "segmentation/Segmenter.h"
+
+namespace osteon::studio {
+
+class StudioSession {
+ public:
+  // Smooths the CT and masks the body (segmentation::prepareCt); the labels start empty.
+  static Expected<std::unique_ptr<StudioSession>> open(const CtVolume& ct,
+                                                       const segmentation::SegmentationParams& params,
+                                                       const ProgressFn& progress = {});
+
+  // Does what the action says; the summary is what the status line shows ("accept
+  // 7 seeds into femur"). An action that fails changes nothing and is not logged.
+  Expected<std::string> perform(const formats::StudioAction& action, const ProgressFn& progress = {});
+
+  // Undo and redo are actions too (kinds Undo and Redo: the newest step of either
+  // the seeds or the labels), so the log holds them.
+  // The steps undo would revert, oldest first, seeds and labels in the order done.
+  std::vector<std::string> historyNames() const;
+  // Every action that changed the session (saves are not logged), in order.
+  const std::vector<formats::StudioAction>& log() const { return log_; }
+
+  const segmentation::PreparedCt& ct() const { return ct_; }
+  const segmentation::SeedSession& seeds() const { return *seeds_; }
+  const LabelledVolume& labels() const { return labels_.labels(); }
+  // The last segmentation's per-bone table and warnings; none before the first.
+  const std::optional<segmentation::SegmentationResult>& lastSegmentation() const { return last_segmentation_; }
+
+ private:
+  enum class Kind { Seeds, Labels };
+  StudioSession(segmentation::PreparedCt ct, const segmentation::SegmentationParams& params);
+  bool undo();
+  bool redo();
+  Expected<std::string> run(const formats::StudioAction& action, const ProgressFn& progress);
+  // Notes a step of `kind` when its history grew past `before`.
+  void noteStep(Kind kind, size_t before);
+
+  segmentation::PreparedCt ct_;
+  segmentation::SegmentationParams params_;
+  segmentation::SegmentationParams search_params_;  // the seed search's thresholds
+  std::unique_ptr<segmentation::SeedSession> seeds_;
+  labelling::LabelEditor labels_;
+  std::optional<segmentation::SegmentationResult> last_segmentation_;
+  std::vector<Kind> done_, undone_;
+  std::vector<formats::StudioAction> log_;
+};
+
+// Runs the actions in order; `said` gets each one's summary as "step N (name):
+// summary". The first that fails stops the run with its error, naming the step.
+Status runStudioScript(StudioSession& session, const std::vector<formats::StudioAction>& actions,
+                       const std::string& script_name, const std::function<void(const std::string&)>& said,
+                       const ProgressFn& progress = {});
+
+}  // namespace osteon::studio

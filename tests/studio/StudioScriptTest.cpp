@@ -1,0 +1,86 @@
+// The studio script format: every action with its keys, and bad scripts refused
+// with one line naming the step.
+#include <gtest/gtest.h>
+
+#include "formats/StudioScript.h"
+
+namespace osteon::formats {
+namespace {
+
+TEST(StudioScript, EveryActionReadsBackAsWritten) {
+  auto actions = parseStudioScript(R"({"osteon_studio_script": 1, "steps": [
+      {"do": "find_seeds"},
+      {"do": "accept_near", "at_lps_mm": [1.5, -2, 3], "radius_mm": 8, "bone": "femur"},
+      {"do": "paint", "at_lps_mm": [0, 0, 1], "radius_mm": 2.5, "bone": "femur", "shape": "disc", "axis": 1},
+      {"do": "split", "bone": "tibia", "at_lps_mm": [0, 0, 0], "to_lps_mm": [0, 10, 0], "new_bone": "fragment"},
+      {"do": "add_bone", "bone": "patella", "colour": [0.5, 0.25, 1]},
+      {"do": "erase", "at_lps_mm": [0, 0, 1], "radius_mm": 1},
+      {"do": "undo"}, {"do": "save_labels", "path": "out.seg.nrrd"}]})",
+                                   "ui.json");
+  ASSERT_TRUE(actions) << actions.error().message;
+  ASSERT_EQ(actions->size(), 8u);
+  EXPECT_EQ((*actions)[1].kind, StudioActionKind::AcceptNear);
+  EXPECT_EQ((*actions)[1].at_lps_mm, (Vec3{1.5, -2, 3}));
+  EXPECT_EQ((*actions)[2].disc, true);
+  EXPECT_EQ((*actions)[2].axis, 1);
+  EXPECT_EQ((*actions)[3].new_bone, "fragment");
+  EXPECT_EQ((*actions)[3].axis, 2);  // the default: an axial slice
+  ASSERT_TRUE((*actions)[4].colour);
+  EXPECT_TRUE((*actions)[5].bone.empty());
+
+  auto again = parseStudioScript(formatStudioScript(*actions), "log.json");
+  ASSERT_TRUE(again) << again.error().message;
+  ASSERT_EQ(again->size(), actions->size());
+  for (size_t n = 0; n < actions->size(); ++n) {
+    EXPECT_EQ((*again)[n].kind, (*actions)[n].kind) << n;
+    EXPECT_EQ((*again)[n].at_lps_mm, (*actions)[n].at_lps_mm) << n;
+    EXPECT_EQ((*again)[n].radius_mm, (*actions)[n].radius_mm) << n;
+    EXPECT_EQ((*again)[n].bone, (*actions)[n].bone) << n;
+    EXPECT_EQ((*again)[n].path, (*actions)[n].path) << n;
+  }
+}
+
+struct BadScript {
+  const char* steps;
+  const char* message;
+};
+
+class StudioScriptErrors : public ::testing::TestWithParam<BadScript> {};
+
+TEST_P(StudioScriptErrors, AreOneLineNamingTheStep) {
+  const std::string text =
+      std::string(R"({"osteon_studio_script": 1, "steps": [{"do": "find_seeds"}, )") + GetParam().steps + "]}";
+  auto r = parseStudioScript(text, "ui.json");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().message, GetParam().message);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Steps, StudioScriptErrors,
+    ::testing::Values(
+        BadScript{R"({"do": "frobnicate"})",
+                  "ui.json: step 2: unknown action 'frobnicate' (find_seeds, accept_near, discard_near, add_seed, "
+                  "open_seeds, segment, add_bone, paint, erase, assign_piece, merge, split, undo, redo, save_labels, "
+                  "save_seeds, save_log)"},
+        BadScript{R"({"do": "accept_near", "at_lps_mm": [0, 0, 0], "radius_mm": 5})",
+                  "ui.json: step 2 (accept_near): no 'bone'"},
+        BadScript{R"({"do": "segment", "bone": "femur"})", "ui.json: step 2 (segment): unknown key 'bone'"},
+        BadScript{R"({"do": "paint", "at_lps_mm": [0, 0], "radius_mm": 5, "bone": "femur"})",
+                  "ui.json: step 2 (paint): at_lps_mm is not a list of three numbers"},
+        BadScript{R"({"do": "paint", "at_lps_mm": [0, 0, 0], "radius_mm": -1, "bone": "femur"})",
+                  "ui.json: step 2 (paint): radius_mm is not a positive number"},
+        BadScript{
+            R"({"do": "split", "bone": "a", "at_lps_mm": [0, 0, 0], "to_lps_mm": [1, 0, 0], "new_bone": "b", "axis": 3})",
+            "ui.json: step 2 (split): axis is not 0, 1 or 2"},
+        BadScript{R"({"bone": "femur"})", "ui.json: step 2: no \"do\" naming its action"}));
+
+TEST(StudioScript, NotAScriptOrAnotherVersionIsRefused) {
+  EXPECT_FALSE(parseStudioScript("{\"steps\": []}", "ui.json"));
+  auto v2 = parseStudioScript(R"({"osteon_studio_script": 2, "steps": []})", "ui.json");
+  ASSERT_FALSE(v2);
+  EXPECT_EQ(v2.error().message, "ui.json: studio script version 2 is not supported (1)");
+  EXPECT_FALSE(parseStudioScript("{\"osteon_studio_script\": 1, \"steps\": [", "ui.json"));
+}
+
+}  // namespace
+}  // namespace osteon::formats

@@ -1,0 +1,124 @@
+// The studio's session without a window, on the default knee phantom: from no
+// seeds to validated labels by a script, one undo history across seeds and
+// labels, seeds that reopen with their states, and a log that replays the
+// session voxel for voxel.
+#include <gtest/gtest.h>
+
+#include "formats/MarkupsJson.h"
+#include "phantom/KneePhantom.h"
+#include "studio/StudioSession.h"
+#include "support/TempDir.h"
+#include "support/VolumeChecks.h"
+
+namespace osteon::studio {
+namespace {
+
+using formats::StudioAction;
+using Kind = formats::StudioActionKind;
+
+const phantom::KneePhantom& knee() {
+  static const phantom::KneePhantom phantom = std::move(*phantom::makeKneePhantom(phantom::PhantomParams{}));
+  return phantom;
+}
+
+StudioAction act(Kind kind, Vec3 at = {0, 0, 0}, double radius_mm = 0, std::string bone = "") {
+  StudioAction a;
+  a.kind = kind;
+  a.at_lps_mm = at;
+  a.radius_mm = radius_mm;
+  a.bone = std::move(bone);
+  return a;
+}
+
+// Find seeds, then accept the candidates near one point on each bone's shaft, as
+// a user clicks them (the points and radii are the README's studio example).
+std::vector<StudioAction> acceptOnePointPerBone() {
+  return {act(Kind::FindSeeds),
+          act(Kind::AcceptNear, {-7.4, -11.6, 20.8}, 20, "femur"),
+          act(Kind::AcceptNear, {-2.5, -14.9, -25.8}, 30, "tibia"),
+          act(Kind::AcceptNear, {-32.9, 24.3, -45}, 10, "fibula"),
+          act(Kind::AcceptNear, {-2.8, -34.4, 19.3}, 15, "patella"),
+          act(Kind::Segment)};
+}
+
+std::unique_ptr<StudioSession> openKnee() {
+  auto session = StudioSession::open(knee().ct, segmentation::SegmentationParams{});
+  EXPECT_TRUE(session) << session.error().message;
+  return std::move(*session);
+}
+
+double diceOf(const StudioSession& session, const std::string& bone) {
+  const LabelInfo* mine = session.labels().table.findByName(bone);
+  const LabelInfo* truth = knee().truth.table.findByName(bone);
+  if (!mine || !truth) return 0;
+  return test::dice(session.labels().image, mine->value, knee().truth.image, truth->value);
+}
+
+TEST(StudioSession, FromNoSeedsToEveryBoneByAcceptingCandidatesNearOnePointEach) {
+  auto session = openKnee();
+  std::vector<std::string> said;
+  ASSERT_TRUE(runStudioScript(*session, acceptOnePointPerBone(), "knee.studio.json",
+                              [&](const std::string& line) { said.push_back(line); }));
+  ASSERT_EQ(said.size(), 6u);
+  EXPECT_EQ(said[5].rfind("step 6 (segment): segment: 4 bones, ", 0), 0u) << said[5];
+  for (const char* bone : {"femur", "tibia", "fibula", "patella"}) {
+    const double d = diceOf(*session, bone);
+    std::printf("studio, accepted candidates: %s Dice %.4f\n", bone, d);
+    ::testing::Test::RecordProperty(std::string("dice_") + bone, std::to_string(d));
+    EXPECT_GE(d, std::string(bone) == "femur" || std::string(bone) == "tibia" ? 0.97 : 0.95) << bone;
+  }
+
+  // The seeds saved with their states reopen in a new session as they were.
+  test::TempDir dir;
+  StudioAction save = act(Kind::SaveSeeds);
+  save.path = dir / "knee.mrk.json";
+  ASSERT_TRUE(session->perform(save));
+  auto reopened = StudioSession::open(knee().ct, segmentation::SegmentationParams{});
+  ASSERT_TRUE(reopened);
+  StudioAction open = act(Kind::OpenSeeds);
+  open.path = save.path;
+  ASSERT_TRUE((*reopened)->perform(open));
+  const auto before = session->seeds().allAsLists(), after = (*reopened)->seeds().allAsLists();
+  ASSERT_EQ(after.size(), before.size());
+  for (size_t l = 0; l < before.size(); ++l) {
+    EXPECT_EQ(after[l].name, before[l].name);
+    EXPECT_EQ(after[l].states, before[l].states) << before[l].name;
+    ASSERT_EQ(after[l].points_lps_mm.size(), before[l].points_lps_mm.size()) << before[l].name;
+    for (size_t p = 0; p < before[l].points_lps_mm.size(); ++p)
+      EXPECT_LT(norm(after[l].points_lps_mm[p] - before[l].points_lps_mm[p]), 1e-9);
+  }
+}
+
+TEST(StudioSession, OneUndoHistoryAcrossSeedsAndLabelsAndALogThatReplaysVoxelForVoxel) {
+  auto session = openKnee();
+  ASSERT_TRUE(runStudioScript(*session, acceptOnePointPerBone(), "knee.studio.json", {}));
+  const LabelImage segmented = session->labels().image;
+  const Vec3 femur = knee().interior_seeds[0].points_lps_mm[0];
+  auto painted = session->perform(act(Kind::Paint, femur + Vec3{0, 0, 30}, 3, "patella"));
+  ASSERT_TRUE(painted) << painted.error().message;
+  ASSERT_TRUE(session->perform(act(Kind::AddSeed, femur, 0, "femur")));  // a seed step after a label step
+  EXPECT_EQ(session->historyNames().size(), 8u);
+  EXPECT_EQ(session->historyNames()[6], *painted);
+  EXPECT_EQ(session->historyNames()[7], "add a seed to femur");
+
+  ASSERT_TRUE(session->perform(act(Kind::Undo)));  // the seed, then the paint
+  EXPECT_EQ(session->seeds().acceptedBones()[0].points_lps_mm.size(), 48u);
+  EXPECT_NE(session->labels().image.voxels, segmented.voxels);
+  ASSERT_TRUE(session->perform(act(Kind::Undo)));
+  EXPECT_EQ(session->labels().image.voxels, segmented.voxels);
+  ASSERT_TRUE(session->perform(act(Kind::Redo)));  // the paint again
+  EXPECT_NE(session->labels().image.voxels, segmented.voxels);
+  auto erased = session->perform(act(Kind::Erase, femur + Vec3{0, 0, 30}, 1.5));  // a new step: no more redo
+  ASSERT_TRUE(erased);
+  EXPECT_FALSE(session->perform(act(Kind::Redo)));
+
+  // The log (seeds, segment, paint, add, undo, undo, redo, erase) replayed on the CT.
+  ASSERT_EQ(session->log().size(), 12u);
+  auto replay = openKnee();
+  ASSERT_TRUE(runStudioScript(*replay, session->log(), "log", {}));
+  EXPECT_EQ(replay->labels().image.voxels, session->labels().image.voxels);
+  EXPECT_EQ(replay->historyNames(), session->historyNames());
+}
+
+}  // namespace
+}  // namespace osteon::studio
