@@ -2,6 +2,9 @@
 // labels. For now it runs a studio script (--script) without a window: find
 // seeds, accept them into bones, segment, correct, save.
 
+#include <filesystem>
+#include <optional>
+
 #include "Command.h"
 #include "VolumeLoading.h"
 #include "formats/StudioScript.h"
@@ -15,43 +18,82 @@ struct StudioOptions {
   std::string input;
   std::string script;
   std::string seeds;
+  std::string session;
 };
+
+// The session file's saved state, when the file exists; nothing for a new one.
+Expected<std::optional<formats::StudioSessionFile>> readSessionIfAny(const std::string& path) {
+  std::error_code ec;
+  if (path.empty() || !std::filesystem::exists(path, ec)) return std::optional<formats::StudioSessionFile>();
+  auto saved = formats::readStudioSession(path);
+  if (!saved) return saved.error();
+  return std::optional<formats::StudioSessionFile>(std::move(*saved));
+}
 
 Status runStudio(RunContext& context, const StudioOptions& options) {
   Console& c = context.console;
-  if (options.script.empty())
+  if (options.script.empty() && options.session.empty())
     return badInput(
-        "studio: the studio's window is not built yet; run a studio script with --script FILE "
-        "(README: the studio)");
-  auto script = formats::readStudioScript(options.script);  // a bad script is refused before any long work
-  if (!script) return script.error();
+        "studio: the studio's window is not built yet; run a studio script with --script FILE, or "
+        "reopen a session with --session FILE (README: the studio)");
+  std::vector<formats::StudioAction> script;
+  if (!options.script.empty()) {  // a bad script is refused before any long work
+    auto read = formats::readStudioScript(options.script);
+    if (!read) return read.error();
+    script = std::move(*read);
+  }
+  auto saved = readSessionIfAny(options.session);
+  if (!saved) return saved.error();
+  std::string input = options.input;
+  if (input.empty() && *saved) input = (*saved)->ct.path.string();
+  if (input.empty()) return badInput("studio: give the CT (INPUT), or a --session file that names it");
   auto params = segmentationParams(context.params);
   if (!params) return params.error();
+
   Stopwatch total;
-  auto loaded = loadCt(context, options.input);
-  if (!loaded) return loaded.error();
-  c.info(options.input + ": " + describeGeometry(loaded->volume.geometry));
-  auto session = studio::StudioSession::open(loaded->volume, *params, c.progressBar());
+  auto loaded = loadCt(context, input);
+  if (!loaded) {
+    if (*saved) return badInput(options.session + ": its CT cannot be read: " + loaded.error().message);
+    return loaded.error();
+  }
+  c.info(input + ": " + describeGeometry(loaded->volume.geometry));
+  if (*saved)
+    if (Status s = studio::checkSameCt((*saved)->ct, studio::fingerprintOf(loaded->volume, input), options.session); !s)
+      return s;
+  auto opened = studio::StudioSession::open(loaded->volume, *params, std::filesystem::absolute(input), c.progressBar());
   c.endProgress();
-  if (!session) return session.error();
+  if (!opened) return opened.error();
+  studio::StudioSession& session = **opened;
   loaded->volume = CtVolume();
+  const auto autosave = [&]() -> Status {
+    return options.session.empty() ? Status{} : session.saveSession(options.session);
+  };
+  if (*saved) {
+    if (Status s = studio::runStudioScript(session, (*saved)->log, options.session, {}, c.progressBar()); !s) return s;
+    c.endProgress();
+    c.info(options.session + ": reopened after " + std::to_string((*saved)->log.size()) + " actions");
+  }
   if (!options.seeds.empty()) {
     formats::StudioAction open{formats::StudioActionKind::OpenSeeds};
     open.path = options.seeds;
-    auto opened = (*session)->perform(open);
-    if (!opened) return opened.error();
-    c.info(*opened);
+    auto said = session.perform(open);
+    if (!said) return said.error();
+    c.info(*said);
+    if (Status s = autosave(); !s) return s;
   }
-  const Status ran = studio::runStudioScript(
-      **session, *script, options.script,
-      [&](const std::string& line) {
-        c.endProgress();
-        c.info(line);
-      },
-      c.progressBar());
-  c.endProgress();
-  if (!ran) return ran;
-  c.info(std::to_string(script->size()) + " steps in " + formatSeconds(total.seconds()));
+  for (size_t n = 0; n < script.size(); ++n) {
+    const std::string step = "step " + std::to_string(n + 1) + " (" + formats::actionName(script[n].kind) + ")";
+    auto said = session.perform(script[n], c.progressBar());
+    c.endProgress();
+    if (!said) return Error{said.error().kind, options.script + ": " + step + ": " + said.error().message};
+    c.info(step + ": " + *said);
+    if (Status s = autosave(); !s) return s;  // after every action: a killed run loses at most one
+  }
+  for (const std::string& name : session.historyNames()) c.detail("  history: " + name);
+  const bool saved_now = !options.session.empty() && (!script.empty() || !options.seeds.empty());
+  c.info(std::to_string(script.size()) + " steps in " + formatSeconds(total.seconds()) +
+         (saved_now ? "; session saved to " + options.session : "") + "; " +
+         std::to_string(session.historyNames().size()) + " steps to undo");
   return {};
 }
 
@@ -61,8 +103,13 @@ void addStudioCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   auto options = std::make_shared<StudioOptions>();
   CLI::App* command = cli.add_subcommand(
       "studio", "Validate seeds, segment and correct labels: runs a studio script (the window comes next)");
-  command->add_option("input", options->input, "DICOM folder or .nrrd/.nii/.nii.gz/.mha CT volume")->required();
+  command->add_option(
+      "input", options->input,
+      "DICOM folder or .nrrd/.nii/.nii.gz/.mha CT volume (may be left out with a --session that names it)");
   command->add_option("--script", options->script, "studio script (.studio.json) to run, step by step");
+  command->add_option("--session", options->session,
+                      "session file (.session.json): reopened when it exists (its CT must be unchanged), saved after "
+                      "every action");
   command->add_option("--seeds", options->seeds, "seeds (.mrk.json, with their states) to start from");
   command->callback([&body, options] { body = [options](RunContext& c) { return runStudio(c, *options); }; });
 }

@@ -27,7 +27,7 @@ osteon_test(formats_tests SOURCES formats/MarkupsJsonTest.cpp formats/Placements
 target_compile_definitions(formats_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
 osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io osteon_formats)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp
-            app/ViewRenderTest.cpp app/StereoRenderTest.cpp app/CaveRenderTest.cpp LIBS osteon_cli)
+            app/ViewRenderTest.cpp app/StereoRenderTest.cpp app/CaveRenderTest.cpp app/StudioCliTest.cpp LIBS osteon_cli)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
                                              OSTEON_CONFIG_FILE="${OSTEON_CONFIG_DIR}/osteon.yaml"
                                              OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")

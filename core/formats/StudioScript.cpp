@@ -1,6 +1,7 @@
 #include "formats/StudioScript.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -112,6 +113,17 @@ Expected<StudioAction> readAction(const json& step, const std::string& where_ste
   return action;
 }
 
+Expected<std::vector<StudioAction>> readSteps(const json& steps, const std::string& file) {
+  std::vector<StudioAction> actions;
+  size_t n = 0;
+  for (const json& step : steps) {
+    auto action = readAction(step, file + ": step " + std::to_string(++n));
+    if (!action) return action.error();
+    actions.push_back(*action);
+  }
+  return actions;
+}
+
 }  // namespace
 
 const char* actionName(StudioActionKind kind) { return keysOf(kind).name; }
@@ -125,14 +137,7 @@ Expected<std::vector<StudioAction>> parseStudioScript(const std::string& json_te
     return badInput(file + ": not an Osteon studio script (needs 'osteon_studio_script' and a 'steps' list)");
   if (root["osteon_studio_script"] != kScriptVersion)
     return badInput(file + ": studio script version " + root["osteon_studio_script"].dump() + " is not supported (1)");
-  std::vector<StudioAction> actions;
-  size_t n = 0;
-  for (const json& step : root["steps"]) {
-    auto action = readAction(step, file + ": step " + std::to_string(++n));
-    if (!action) return action.error();
-    actions.push_back(*action);
-  }
-  return actions;
+  return readSteps(root["steps"], file);
 }
 
 Expected<std::vector<StudioAction>> readStudioScript(const std::filesystem::path& path) {
@@ -141,7 +146,9 @@ Expected<std::vector<StudioAction>> readStudioScript(const std::filesystem::path
   return parseStudioScript(*text, path.string());
 }
 
-std::string formatStudioScript(const std::vector<StudioAction>& actions) {
+namespace {
+
+json stepsJson(const std::vector<StudioAction>& actions) {
   json steps = json::array();
   for (const StudioAction& a : actions) {
     const ActionKeys& keys = keysOf(a.kind);
@@ -162,12 +169,75 @@ std::string formatStudioScript(const std::vector<StudioAction>& actions) {
     if (has("colour") && a.colour) step["colour"] = {(*a.colour)[0], (*a.colour)[1], (*a.colour)[2]};
     steps.push_back(step);
   }
-  const json root = {{"osteon_studio_script", kScriptVersion}, {"steps", steps}};
+  return steps;
+}
+
+}  // namespace
+
+std::string formatStudioScript(const std::vector<StudioAction>& actions) {
+  const json root = {{"osteon_studio_script", kScriptVersion}, {"steps", stepsJson(actions)}};
   return root.dump(2) + "\n";
 }
 
 Status writeStudioScript(const std::vector<StudioAction>& actions, const std::filesystem::path& path) {
   return writeTextFile(formatStudioScript(actions), path);
+}
+
+Expected<StudioSessionFile> parseStudioSession(const std::string& json_text, const std::string& file) {
+  auto parsed = parseJson(json_text, file);
+  if (!parsed) return parsed.error();
+  const json& root = *parsed;
+  if (!root.is_object() || !root.contains("osteon_studio_session") || !root.contains("ct") || !root.contains("steps") ||
+      !root["steps"].is_array())
+    return badInput(file + ": not an Osteon studio session (needs 'osteon_studio_session', 'ct' and 'steps')");
+  if (root["osteon_studio_session"] != kScriptVersion)
+    return badInput(file + ": studio session version " + root["osteon_studio_session"].dump() +
+                    " is not supported (1)");
+  const json& ct = root["ct"];
+  StudioSessionFile session;
+  if (!ct.is_object() || !ct.contains("path") || !ct["path"].is_string() || !ct.contains("checksum") ||
+      !ct["checksum"].is_string())
+    return badInput(file + ": ct needs a path and a checksum");
+  session.ct.path = ct["path"].get<std::string>();
+  try {
+    session.ct.checksum = std::stoull(ct["checksum"].get<std::string>(), nullptr, 16);
+  } catch (const std::exception&) {
+    return badInput(file + ": ct checksum is not hexadecimal");
+  }
+  for (const char* key : {"size", "spacing_mm", "origin_lps_mm"}) {
+    if (!ct.contains(key)) return badInput(file + ": ct has no '" + key + "'");
+    auto v = readVec3(ct[key], file + ": ct " + key);
+    if (!v) return v.error();
+    if (std::string(key) == "size")
+      session.ct.size = {static_cast<int64_t>((*v)[0]), static_cast<int64_t>((*v)[1]), static_cast<int64_t>((*v)[2])};
+    else
+      (std::string(key) == "spacing_mm" ? session.ct.spacing_mm : session.ct.origin_lps_mm) = *v;
+  }
+  auto steps = readSteps(root["steps"], file);
+  if (!steps) return steps.error();
+  session.log = std::move(*steps);
+  return session;
+}
+
+Expected<StudioSessionFile> readStudioSession(const std::filesystem::path& path) {
+  auto text = readTextFile(path);
+  if (!text) return text.error();
+  return parseStudioSession(*text, path.string());
+}
+
+Status writeStudioSession(const StudioSessionFile& session, const std::filesystem::path& path) {
+  char checksum[17];
+  std::snprintf(checksum, sizeof checksum, "%016llx", static_cast<unsigned long long>(session.ct.checksum));
+  const CtFingerprint& ct = session.ct;
+  const json root = {{"osteon_studio_session", kScriptVersion},
+                     {"ct",
+                      {{"path", ct.path.string()},
+                       {"size", {ct.size[0], ct.size[1], ct.size[2]}},
+                       {"spacing_mm", {ct.spacing_mm[0], ct.spacing_mm[1], ct.spacing_mm[2]}},
+                       {"origin_lps_mm", {ct.origin_lps_mm[0], ct.origin_lps_mm[1], ct.origin_lps_mm[2]}},
+                       {"checksum", checksum}}},
+                     {"steps", stepsJson(session.log)}};
+  return writeTextFile(root.dump(2) + "\n", path);
 }
 
 }  // namespace osteon::formats

@@ -14,6 +14,7 @@
 // Positions are LPS mm. Every step names its action with "do"; the keys each
 // action takes are listed in kStudioActions (README: the studio's script format).
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -67,5 +68,30 @@ Expected<std::vector<StudioAction>> readStudioScript(const std::filesystem::path
 // Through a temporary file renamed into place.
 Status writeStudioScript(const std::vector<StudioAction>& actions, const std::filesystem::path& path);
 std::string formatStudioScript(const std::vector<StudioAction>& actions);
+
+// Which CT a session was made on: where it was read from, its grid, and a
+// checksum of its voxels, so a session is never reopened on another scan.
+struct CtFingerprint {
+  std::filesystem::path path;
+  Index3 size{0, 0, 0};
+  Vec3 spacing_mm{0, 0, 0}, origin_lps_mm{0, 0, 0};
+  uint64_t checksum = 0;  // FNV-1a, 64 bits, over the int16 HU voxels in file order
+};
+
+// A studio session file (.session.json): its CT and the log of every action, so
+// reopening replays the session to exactly where the user left it, undo history
+// included.
+//
+//   {"osteon_studio_session": 1,
+//    "ct": {"path": "knee.nrrd", "size": [512, 512, 156], "spacing_mm": [...],
+//           "origin_lps_mm": [...], "checksum": "9f3a…"},
+//    "steps": [...as a studio script's...]}
+struct StudioSessionFile {
+  CtFingerprint ct;
+  std::vector<StudioAction> log;
+};
+Expected<StudioSessionFile> parseStudioSession(const std::string& json_text, const std::string& file);
+Expected<StudioSessionFile> readStudioSession(const std::filesystem::path& path);
+Status writeStudioSession(const StudioSessionFile& session, const std::filesystem::path& path);
 
 }  // namespace osteon::formats

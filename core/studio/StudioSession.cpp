@@ -25,12 +25,40 @@ std::string point(const Vec3& p) {
 
 }  // namespace
 
+formats::CtFingerprint fingerprintOf(const CtVolume& ct, const std::filesystem::path& path) {
+  uint64_t hash = 14695981039346656037ull;  // FNV-1a offset basis
+  for (int16_t v : ct.voxels)
+    for (int byte = 0; byte < 2; ++byte) {
+      hash ^= static_cast<uint8_t>(static_cast<uint16_t>(v) >> (8 * byte));
+      hash *= 1099511628211ull;  // FNV prime
+    }
+  return {path, ct.geometry.size, ct.geometry.spacing_mm, ct.geometry.origin_lps_mm, hash};
+}
+
+Status checkSameCt(const formats::CtFingerprint& saved, const formats::CtFingerprint& now,
+                   const std::filesystem::path& session_file) {
+  const std::string what = session_file.string() + ": its CT " + saved.path.string();
+  if (saved.size != now.size) return badInput(what + " is not the CT given: another grid size");
+  if (norm(saved.spacing_mm - now.spacing_mm) > 1e-6 || norm(saved.origin_lps_mm - now.origin_lps_mm) > 1e-6)
+    return badInput(what + " is not the CT given: another spacing or origin");
+  if (saved.checksum != now.checksum)
+    return badInput(what + " has changed since the session was saved (its voxels differ)");
+  return {};
+}
+
 Expected<std::unique_ptr<StudioSession>> StudioSession::open(const CtVolume& ct,
                                                              const segmentation::SegmentationParams& params,
+                                                             const std::filesystem::path& ct_path,
                                                              const ProgressFn& progress) {
   auto prepared = segmentation::prepareCt(ct, params, progress);
   if (!prepared) return prepared.error();
-  return std::unique_ptr<StudioSession>(new StudioSession(std::move(*prepared), params));
+  std::unique_ptr<StudioSession> session(new StudioSession(std::move(*prepared), params));
+  session->fingerprint_ = fingerprintOf(ct, ct_path);
+  return session;
+}
+
+Status StudioSession::saveSession(const std::filesystem::path& path) const {
+  return formats::writeStudioSession(sessionFile(), path);
 }
 
 StudioSession::StudioSession(segmentation::PreparedCt ct, const segmentation::SegmentationParams& params)

@@ -9,6 +9,7 @@
 // owns the session while they run.
 
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -26,10 +27,17 @@ namespace osteon::studio {
 
 class StudioSession {
  public:
-  // Smooths the CT and masks the body (segmentation::prepareCt); the labels start empty.
+  // Smooths the CT and masks the body (segmentation::prepareCt); the labels start
+  // empty. `ct_path` is where the CT was read from, for the session file.
   static Expected<std::unique_ptr<StudioSession>> open(const CtVolume& ct,
                                                        const segmentation::SegmentationParams& params,
+                                                       const std::filesystem::path& ct_path = {},
                                                        const ProgressFn& progress = {});
+
+  // The session file: its CT's fingerprint and the log. Saving it after every
+  // action loses at most the action under way when the process is killed.
+  formats::StudioSessionFile sessionFile() const { return {fingerprint_, log_}; }
+  Status saveSession(const std::filesystem::path& path) const;
 
   // Does what the action says; the summary is what the status line shows ("accept
   // 7 seeds into femur"). An action that fails changes nothing and is not logged.
@@ -65,7 +73,14 @@ class StudioSession {
   std::optional<segmentation::SegmentationResult> last_segmentation_;
   std::vector<Kind> done_, undone_;
   std::vector<formats::StudioAction> log_;
+  formats::CtFingerprint fingerprint_;
 };
+
+// Where the CT came from, its grid and the FNV-1a checksum of its voxels.
+formats::CtFingerprint fingerprintOf(const CtVolume& ct, const std::filesystem::path& path);
+// Refuses, naming the session file, a CT that is not the one the session was made on.
+Status checkSameCt(const formats::CtFingerprint& saved, const formats::CtFingerprint& now,
+                   const std::filesystem::path& session_file);
 
 // Runs the actions in order; `said` gets each one's summary as "step N (name):
 // summary". The first that fails stops the run with its error, naming the step.

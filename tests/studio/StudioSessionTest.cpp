@@ -112,12 +112,27 @@ TEST(StudioSession, OneUndoHistoryAcrossSeedsAndLabelsAndALogThatReplaysVoxelFor
   ASSERT_TRUE(erased);
   EXPECT_FALSE(session->perform(act(Kind::Redo)));
 
-  // The log (seeds, segment, paint, add, undo, undo, redo, erase) replayed on the CT.
+  // The log (seeds, segment, paint, add, undo, undo, redo, erase), saved in a
+  // session file and replayed on the CT.
   ASSERT_EQ(session->log().size(), 12u);
+  test::TempDir dir;
+  ASSERT_TRUE(session->saveSession(dir / "knee.session.json"));
+  auto saved = formats::readStudioSession(dir / "knee.session.json");
+  ASSERT_TRUE(saved) << saved.error().message;
+  ASSERT_EQ(saved->log.size(), 12u);
+  EXPECT_TRUE(checkSameCt(saved->ct, fingerprintOf(knee().ct, saved->ct.path), "knee.session.json"));
   auto replay = openKnee();
-  ASSERT_TRUE(runStudioScript(*replay, session->log(), "log", {}));
+  ASSERT_TRUE(runStudioScript(*replay, saved->log, "knee.session.json", {}));
   EXPECT_EQ(replay->labels().image.voxels, session->labels().image.voxels);
   EXPECT_EQ(replay->historyNames(), session->historyNames());
+
+  // Reopened on a CT that is not the session's own, it is refused by name.
+  CtVolume changed = knee().ct;
+  changed.voxels[12345] += 1;
+  const Status refused = checkSameCt(saved->ct, fingerprintOf(changed, "knee.nrrd"), "knee.session.json");
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("knee.session.json: its CT"), std::string::npos) << refused.error().message;
+  EXPECT_NE(refused.error().message.find("has changed"), std::string::npos) << refused.error().message;
 }
 
 }  // namespace
