@@ -11,11 +11,17 @@ target_include_directories(osteon_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/vie
 target_link_libraries(osteon_viewer PUBLIC osteon_common osteon_editing osteon_formats osteon_io osteon_collision osteon_device osteon_mesh osteon_osgkit
                                     PRIVATE osteon_warnings)
 
+# The studio's own: what it shows (the slice views' crosshair, window/level,
+# overlay) and, next, its window; the session itself is core/studio.
+add_library(osteon_studio_app STATIC studio/StudioView.cpp)
+target_include_directories(osteon_studio_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/studio")
+target_link_libraries(osteon_studio_app PUBLIC osteon_studio osteon_osgkit PRIVATE osteon_warnings)
+
 add_library(osteon_cli STATIC Command.cpp Console.cpp ConvertCommand.cpp InfoCommand.cpp Parameters.cpp MeshCommand.cpp PhantomCommand.cpp ReportCommand.cpp SegmentCommand.cpp StudioCommand.cpp
                               ViewCommand.cpp VolumeLoading.cpp)
 target_include_directories(osteon_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(osteon_cli PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
-target_link_libraries(osteon_cli PUBLIC osteon_common osteon_config osteon_formats osteon_io osteon_phantom osteon_segmentation osteon_studio osteon_mesh osteon_osgkit osteon_viewer CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(osteon_cli PUBLIC osteon_common osteon_config osteon_formats osteon_io osteon_phantom osteon_segmentation osteon_studio osteon_studio_app osteon_mesh osteon_osgkit osteon_viewer CLI11::CLI11 nlohmann_json::nlohmann_json
                                  PRIVATE osteon_warnings)
 
 add_executable(osteon main.cpp)

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "Command.h"
+#include "StudioView.h"
 #include "VolumeLoading.h"
 #include "formats/StudioScript.h"
 #include "segmentation/Segmenter.h"
@@ -81,9 +82,11 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
     c.info(*said);
     if (Status s = autosave(); !s) return s;
   }
+  studio_app::StudioView view(session.ct().smoothed.geometry);
   for (size_t n = 0; n < script.size(); ++n) {
     const std::string step = "step " + std::to_string(n + 1) + " (" + formats::actionName(script[n].kind) + ")";
-    auto said = session.perform(script[n], c.progressBar());
+    auto said = formats::isViewAction(script[n].kind) ? view.perform(script[n], session)
+                                                      : session.perform(script[n], c.progressBar());
     c.endProgress();
     if (!said) return Error{said.error().kind, options.script + ": " + step + ": " + said.error().message};
     c.info(step + ": " + *said);

@@ -42,6 +42,8 @@ cat > "$out/knee.studio.json" <<JSON
   {"do": "accept_near", "at_lps_mm": [-32.9, 24.3, -45], "radius_mm": 10, "bone": "fibula"},
   {"do": "accept_near", "at_lps_mm": [-2.8, -34.4, 19.3], "radius_mm": 15, "bone": "patella"},
   {"do": "segment"},
+  {"do": "set_crosshair", "at_lps_mm": [-20, 10, -30]},
+  {"do": "save_slices", "path": "$out/knee-studio"},
   {"do": "save_labels", "path": "$out/knee-studio.seg.nrrd"},
   {"do": "save_seeds", "path": "$out/knee-studio.mrk.json"},
   {"do": "save_log", "path": "$out/knee-studio-log.studio.json"}]}

@@ -59,7 +59,7 @@ osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp collision/
 osteon_test(editing_tests SOURCES editing/CommandHistoryTest.cpp editing/BoneEditorTest.cpp LIBS osteon_editing)
 osteon_test(labelling_tests SOURCES labelling/LabelEditorTest.cpp LIBS osteon_labelling)
 osteon_test(studio_tests SOURCES studio/StudioScriptTest.cpp studio/StudioSessionTest.cpp LIBS osteon_studio osteon_phantom)
-osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/NodeMeshesTest.cpp
+osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/NodeMeshesTest.cpp osgkit/SliceImagesTest.cpp
             LIBS osteon_osgkit osteon_formats)
 target_compile_definitions(osgkit_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
 osteon_test(viewer_tests SOURCES viewer/BoneDragTest.cpp viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp

@@ -43,6 +43,9 @@ const std::vector<ActionKeys>& actionKeys() {
       {Kind::SaveLabels, "save_labels", {"path"}, {}},
       {Kind::SaveSeeds, "save_seeds", {"path"}, {}},
       {Kind::SaveLog, "save_log", {"path"}, {}},
+      {Kind::SetCrosshair, "set_crosshair", {"at_lps_mm"}, {}},
+      {Kind::SetWindow, "set_window", {}, {"window", "level", "preset"}},
+      {Kind::SaveSlices, "save_slices", {"path"}, {}},
   };
   return keys;
 }
@@ -76,6 +79,11 @@ Expected<StudioAction> readAction(const json& step, const std::string& where_ste
         std::count(found->optional.begin(), found->optional.end(), key) == 0)
       return badInput(where + ": unknown key '" + key + "'");
   }
+  if (found->kind == Kind::SetWindow && step.contains("preset") == (step.contains("window") || step.contains("level")))
+    return badInput(where + ": give either a preset or a window and a level");
+  if (found->kind == Kind::SetWindow && !step.contains("preset") &&
+      !(step.contains("window") && step.contains("level")))
+    return badInput(where + ": give both a window and a level");
   StudioAction action;
   action.kind = found->kind;
   for (const auto& [key, value] : step.items()) {
@@ -102,6 +110,13 @@ Expected<StudioAction> readAction(const json& step, const std::string& where_ste
       if (!value.is_number_integer() || value.get<int>() < 0 || value.get<int>() > 2)
         return badInput(at + " is not 0, 1 or 2");
       action.axis = value.get<int>();
+    } else if (key == "window" || key == "level") {
+      if (!value.is_number() || (key == "window" && !(value.get<double>() > 0)))
+        return badInput(at + (key == "window" ? " is not a positive number" : " is not a number"));
+      (key == "window" ? action.window : action.level) = value.get<double>();
+    } else if (key == "preset") {
+      if (value != "bone" && value != "soft_tissue") return badInput(at + " is not 'bone' or 'soft_tissue'");
+      action.preset = value.get<std::string>();
     } else if (key == "colour") {
       auto c = readVec3(value, at);
       if (!c) return c.error();
@@ -127,6 +142,10 @@ Expected<std::vector<StudioAction>> readSteps(const json& steps, const std::stri
 }  // namespace
 
 const char* actionName(StudioActionKind kind) { return keysOf(kind).name; }
+
+bool isViewAction(StudioActionKind kind) {
+  return kind == Kind::SetCrosshair || kind == Kind::SetWindow || kind == Kind::SaveSlices;
+}
 
 Expected<std::vector<StudioAction>> parseStudioScript(const std::string& json_text, const std::string& file) {
   auto parsed = parseJson(json_text, file);
@@ -166,6 +185,8 @@ json stepsJson(const std::vector<StudioAction>& actions) {
     if (has("path")) step["path"] = a.path.string();
     if (has("shape")) step["shape"] = a.disc ? "disc" : "sphere";
     if (has("axis")) step["axis"] = a.axis;
+    if (has("preset") && !a.preset.empty()) step["preset"] = a.preset;
+    if (has("window") && a.preset.empty()) step["window"] = a.window, step["level"] = a.level;
     if (has("colour") && a.colour) step["colour"] = {(*a.colour)[0], (*a.colour)[1], (*a.colour)[2]};
     steps.push_back(step);
   }

@@ -44,7 +44,14 @@ enum class StudioActionKind {
   SaveLabels,  // .seg.nrrd or .nii.gz at `path`
   SaveSeeds,   // .mrk.json at `path`, with every seed's state
   SaveLog,     // the session's log so far, as a studio script at `path`
+  // The view's (the window's, or a headless one's), not the session's:
+  SetCrosshair,  // the three slices through at_lps_mm
+  SetWindow,     // window/level: `window` and `level` in HU, or a `preset` (bone, soft_tissue)
+  SaveSlices,    // the three slice views as PNGs: `path`-axial.png, -coronal.png, -sagittal.png
 };
+
+// Whether the action is the view's (it changes no seed or label and is not logged).
+bool isViewAction(StudioActionKind kind);
 
 struct StudioAction {
   StudioActionKind kind = StudioActionKind::FindSeeds;
@@ -52,6 +59,8 @@ struct StudioAction {
   double radius_mm = 0;
   std::string bone, into, new_bone;
   std::filesystem::path path;
+  double window = 0, level = 0;  // set_window, HU
+  std::string preset;            // set_window: "bone" or "soft_tissue" instead
   bool disc = false;  // paint/erase: a disc in one slice instead of a sphere
   int axis = 2;       // the slice's axis, for a disc and a split
   std::optional<Rgb> colour;

@@ -194,6 +194,10 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
       if (Status s = formats::writeStudioScript(log_, a.path); !s) return s.error();
       return "saved the log of " + std::to_string(log_.size()) + " actions to " + a.path.string();
     }
+    case A::SetCrosshair:
+    case A::SetWindow:
+    case A::SaveSlices:
+      return badInput(std::string(formats::actionName(a.kind)) + " is the view's, not the session's");
   }
   return internalError("unknown studio action");
 }

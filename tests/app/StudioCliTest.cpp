@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <osgDB/ReadFile>
+
 #include "CliRunner.h"
 #include "io/LabelVolumeIO.h"
 #include "support/TempDir.h"
@@ -24,13 +26,22 @@ TEST(StudioCli, AScriptedSessionIsSavedAfterEveryStepAndReopensOnlyOnItsOwnCt) {
       {"do": "accept_near", "at_lps_mm": [-7.4, -11.6, 20.8], "radius_mm": 20, "bone": "femur"},
       {"do": "accept_near", "at_lps_mm": [-2.5, -14.9, -25.8], "radius_mm": 30, "bone": "tibia"},
       {"do": "segment"},
+      {"do": "set_crosshair", "at_lps_mm": [0, 0, -10]},
+      {"do": "save_slices", "path": ")" + d + R"(/slices"},
       {"do": "save_labels", "path": ")" + d + R"(/studio.seg.nrrd"}]})";
   const std::string session = d + "/knee.session.json";
   const CommandResult run = osteon("studio " + d + "/knee.nrrd --script " + d + "/ui.studio.json --session " + session);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   for (const char* line : {"step 1 (find_seeds): find seeds: ", "step 2 (accept_near): accept ", " seeds into femur",
-                           "step 4 (segment): segment: 2 bones, ", "step 5 (save_labels): saved 2 bones to "})
+                           "step 4 (segment): segment: 2 bones, ", "step 7 (save_labels): saved 2 bones to "})
     EXPECT_NE(run.output.find(line), std::string::npos) << line << " missing from:\n" << run.output;
+  // The slice views, one pixel a millimetre across (106 slices of 0.993 mm: 105 rows).
+  for (const auto& [view, height] : {std::pair{"axial", 180}, std::pair{"coronal", 105}, std::pair{"sagittal", 105}}) {
+    osg::ref_ptr<osg::Image> slice = osgDB::readImageFile(d + "/slices-" + view + ".png");
+    ASSERT_TRUE(slice) << view;
+    EXPECT_EQ(slice->s(), 180) << view;
+    EXPECT_EQ(slice->t(), height) << view;
+  }
   auto labels = io::readLabelVolume(d + "/studio.seg.nrrd");
   ASSERT_TRUE(labels) << labels.error().message;
   ASSERT_EQ(labels->table.labels.size(), 2u);

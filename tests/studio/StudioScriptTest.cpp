@@ -61,7 +61,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScript{R"({"do": "frobnicate"})",
                   "ui.json: step 2: unknown action 'frobnicate' (find_seeds, accept_near, discard_near, add_seed, "
                   "open_seeds, segment, add_bone, paint, erase, assign_piece, merge, split, undo, redo, save_labels, "
-                  "save_seeds, save_log)"},
+                  "save_seeds, save_log, set_crosshair, set_window, save_slices)"},
         BadScript{R"({"do": "accept_near", "at_lps_mm": [0, 0, 0], "radius_mm": 5})",
                   "ui.json: step 2 (accept_near): no 'bone'"},
         BadScript{R"({"do": "segment", "bone": "femur"})", "ui.json: step 2 (segment): unknown key 'bone'"},
@@ -73,6 +73,22 @@ INSTANTIATE_TEST_SUITE_P(
             R"({"do": "split", "bone": "a", "at_lps_mm": [0, 0, 0], "to_lps_mm": [1, 0, 0], "new_bone": "b", "axis": 3})",
             "ui.json: step 2 (split): axis is not 0, 1 or 2"},
         BadScript{R"({"bone": "femur"})", "ui.json: step 2: no \"do\" naming its action"}));
+
+TEST(StudioScript, TheViewsActionsAreTheViewsAndAWindowNeedsBothOrAPreset) {
+  auto view = parseStudioScript(R"({"osteon_studio_script": 1, "steps": [
+      {"do": "set_crosshair", "at_lps_mm": [1, 2, 3]}, {"do": "set_window", "preset": "soft_tissue"},
+      {"do": "set_window", "window": 2000, "level": 300}, {"do": "save_slices", "path": "v"}]})",
+                                "ui.json");
+  ASSERT_TRUE(view) << view.error().message;
+  for (const StudioAction& a : *view) EXPECT_TRUE(isViewAction(a.kind)) << actionName(a.kind);
+  EXPECT_FALSE(isViewAction(StudioActionKind::Paint));
+  EXPECT_EQ((*view)[2].window, 2000);
+  EXPECT_EQ((*view)[2].level, 300);
+  auto half =
+      parseStudioScript(R"({"osteon_studio_script": 1, "steps": [{"do": "set_window", "window": 400}]})", "ui.json");
+  ASSERT_FALSE(half);
+  EXPECT_EQ(half.error().message, "ui.json: step 1 (set_window): give both a window and a level");
+}
 
 TEST(StudioScript, NotAScriptOrAnotherVersionIsRefused) {
   EXPECT_FALSE(parseStudioScript("{\"steps\": []}", "ui.json"));

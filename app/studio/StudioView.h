@@ -1,0 +1,41 @@
+#pragma once
+// What the studio shows, apart from the session: the crosshair the three slice
+// views go through, the window/level, and the label overlay's opacity. Headless,
+// it writes the slice views as images (save_slices); the window (next) draws the
+// same images on its views.
+
+#include <filesystem>
+#include <string>
+
+#include "common/Expected.h"
+#include "formats/StudioScript.h"
+#include "osgkit/SliceImages.h"
+#include "studio/StudioSession.h"
+
+namespace osteon::studio_app {
+
+// Seed marker colours by state: a candidate yellow, a discarded one grey, an
+// accepted one in its bone's colour (the palette's until the bone has labels).
+Rgb seedColour(const segmentation::SessionSeed& seed, const LabelTable& table, size_t bone_index);
+
+class StudioView {
+ public:
+  // Starts at the volume's centre, in the bone window.
+  explicit StudioView(const VolumeGeometry& geometry);
+
+  // Does a view action (formats::isViewAction) on the session's current state.
+  Expected<std::string> perform(const formats::StudioAction& action, const studio::StudioSession& session);
+
+  const Vec3& crosshair() const { return crosshair_lps_mm_; }
+  const osgkit::WindowLevel& window() const { return window_; }
+  // The slice view along `axis` as shown now: CT, labels, seeds; rows scaled so
+  // that each pixel is as tall as it is wide in mm.
+  osg::ref_ptr<osg::Image> render(osgkit::SliceAxis axis, const studio::StudioSession& session) const;
+
+ private:
+  Vec3 crosshair_lps_mm_;
+  osgkit::WindowLevel window_ = osgkit::kBoneWindow;
+  double overlay_opacity_ = 0.4;
+};
+
+}  // namespace osteon::studio_app
