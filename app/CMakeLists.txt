@@ -13,9 +13,9 @@ target_link_libraries(osteon_viewer PUBLIC osteon_common osteon_editing osteon_f
 
 # The studio's own: what it shows (the slice views' crosshair, window/level,
 # overlay) and, next, its window; the session itself is core/studio.
-add_library(osteon_studio_app STATIC studio/StudioView.cpp)
+add_library(osteon_studio_app STATIC studio/StudioScreen.cpp studio/StudioView.cpp)
 target_include_directories(osteon_studio_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/studio")
-target_link_libraries(osteon_studio_app PUBLIC osteon_studio osteon_osgkit PRIVATE osteon_warnings)
+target_link_libraries(osteon_studio_app PUBLIC osteon_studio osteon_osgkit osteon_mesh PRIVATE osteon_warnings)
 
 add_library(osteon_cli STATIC Command.cpp Console.cpp ConvertCommand.cpp InfoCommand.cpp Parameters.cpp MeshCommand.cpp PhantomCommand.cpp ReportCommand.cpp SegmentCommand.cpp StudioCommand.cpp
                               ViewCommand.cpp VolumeLoading.cpp)

@@ -18,6 +18,8 @@ struct ScreenCameraUpdate : osg::View::Slave::UpdateSlaveCallback {
   size_t screen;
 };
 
+}  // namespace
+
 Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const device::WindowConfig& window, bool quad_buffer,
                                                         bool headless) {
   osg::ref_ptr<osg::GraphicsContext::Traits> traits = new osg::GraphicsContext::Traits;
@@ -60,8 +62,6 @@ Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const device::WindowConf
              : " (no X server? run under xvfb-run for headless use)"));
   return context;
 }
-
-}  // namespace
 
 Expected<std::vector<DisplayWindow>> openDisplayWindows(osgViewer::Viewer& viewer, HeadTrackedDisplay& display,
                                                         const DisplayOptions& options) {

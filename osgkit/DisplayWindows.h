@@ -30,6 +30,11 @@ struct DisplayOptions {
   osg::Vec4 background{0.12f, 0.13f, 0.16f, 1};
 };
 
+// One window, as a display config describes it; `headless` drops its decoration.
+// Errors name the window and the X display.
+Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const device::WindowConfig& window, bool quad_buffer,
+                                                        bool headless);
+
 // Opens every window and sets up the cameras; call before viewer.realize().
 // Errors name the window ("cannot open window 'left' on X display ':0.1' …").
 Expected<std::vector<DisplayWindow>> openDisplayWindows(osgViewer::Viewer& viewer, HeadTrackedDisplay& display,

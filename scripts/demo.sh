@@ -31,9 +31,9 @@ if [[ -d "$reference" ]]; then
   step real-3mm segment "$reference/ct.nii.gz" --seeds "$reference/seeds-interior.mrk.json" \
                         -o "$out/real-3mm-bones.seg.nrrd"
 fi
-# The studio, scripted (its window comes next): from no seeds, the candidates near
+# The studio, scripted (the interactive window comes next): from no seeds, the candidates near
 # one point on each bone accepted, segmented, saved with every seed's state and the
-# session's log (a studio script that replays it).
+# session's log (a studio script that replays it), the slice views and the window.
 cat > "$out/knee.studio.json" <<JSON
 {"osteon_studio_script": 1, "steps": [
   {"do": "find_seeds"},
@@ -44,11 +44,17 @@ cat > "$out/knee.studio.json" <<JSON
   {"do": "segment"},
   {"do": "set_crosshair", "at_lps_mm": [-20, 10, -30]},
   {"do": "save_slices", "path": "$out/knee-studio"},
+  {"do": "screenshot", "path": "$out/knee-studio.png"},
   {"do": "save_labels", "path": "$out/knee-studio.seg.nrrd"},
   {"do": "save_seeds", "path": "$out/knee-studio.mrk.json"},
   {"do": "save_log", "path": "$out/knee-studio-log.studio.json"}]}
 JSON
-step studio   studio "$out/knee.nrrd" --script "$out/knee.studio.json"
+if [[ -z "${DISPLAY:-}" ]]; then studio=(xvfb-run -a -s "-screen 0 1280x1024x24" "$osteon"); else studio=("$osteon"); fi
+echo "== studio: osteon studio $out/knee.nrrd --script $out/knee.studio.json"
+t0=$EPOCHREALTIME
+"${studio[@]}" studio "$out/knee.nrrd" --script "$out/knee.studio.json"
+echo "   (studio: $(elapsed "$t0") s)"
+echo
 step mesh     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format stl
 step osgb     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format osgb
 step report   report "$out/knee.nrrd" "$out/knee-bones.seg.nrrd" -o "$out/report.md" --json "$out/report.json"

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "StudioScreen.h"
 #include "osgkit/ScreenCapture.h"
 
 namespace osteon::studio_app {
@@ -90,6 +91,10 @@ Expected<std::string> StudioView::perform(const formats::StudioAction& a, const 
         wrote += (wrote.empty() ? "" : ", ") + path.string();
       }
       return "wrote " + wrote;
+    }
+    case StudioActionKind::Screenshot: {
+      if (Status s = writeStudioScreenshot(session, *this, a.path); !s) return s.error();
+      return "wrote " + a.path.string();
     }
     default:
       return badInput(std::string(formats::actionName(a.kind)) + " is the session's, not the view's");

@@ -46,6 +46,7 @@ const std::vector<ActionKeys>& actionKeys() {
       {Kind::SetCrosshair, "set_crosshair", {"at_lps_mm"}, {}},
       {Kind::SetWindow, "set_window", {}, {"window", "level", "preset"}},
       {Kind::SaveSlices, "save_slices", {"path"}, {}},
+      {Kind::Screenshot, "screenshot", {"path"}, {}},
   };
   return keys;
 }
@@ -144,7 +145,7 @@ Expected<std::vector<StudioAction>> readSteps(const json& steps, const std::stri
 const char* actionName(StudioActionKind kind) { return keysOf(kind).name; }
 
 bool isViewAction(StudioActionKind kind) {
-  return kind == Kind::SetCrosshair || kind == Kind::SetWindow || kind == Kind::SaveSlices;
+  return kind == Kind::SetCrosshair || kind == Kind::SetWindow || kind == Kind::SaveSlices || kind == Kind::Screenshot;
 }
 
 Expected<std::vector<StudioAction>> parseStudioScript(const std::string& json_text, const std::string& file) {

@@ -48,6 +48,7 @@ enum class StudioActionKind {
   SetCrosshair,  // the three slices through at_lps_mm
   SetWindow,     // window/level: `window` and `level` in HU, or a `preset` (bone, soft_tissue)
   SaveSlices,    // the three slice views as PNGs: `path`-axial.png, -coronal.png, -sagittal.png
+  Screenshot,    // the window (four-up: slices and the 3D view) as a PNG at `path`
 };
 
 // Whether the action is the view's (it changes no seed or label and is not logged).

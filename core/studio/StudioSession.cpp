@@ -197,6 +197,7 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
     case A::SetCrosshair:
     case A::SetWindow:
     case A::SaveSlices:
+    case A::Screenshot:
       return badInput(std::string(formats::actionName(a.kind)) + " is the view's, not the session's");
   }
   return internalError("unknown studio action");

@@ -2,12 +2,14 @@
 // session file, the session reopened where it was left, and refused on another CT.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include <osgDB/ReadFile>
 
 #include "CliRunner.h"
+#include "RenderTestSupport.h"
 #include "io/LabelVolumeIO.h"
 #include "support/TempDir.h"
 
@@ -60,6 +62,52 @@ TEST(StudioCli, AScriptedSessionIsSavedAfterEveryStepAndReopensOnlyOnItsOwnCt) {
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.output.find(session + ": its CT "), std::string::npos) << refused.output;
   EXPECT_NE(refused.output.find("has changed since the session was saved"), std::string::npos) << refused.output;
+}
+
+// The studio's window, four-up as 3D Slicer lays a scan out: the slice views show
+// exactly the slice images (window/level, labels, seeds), and the 3D view the bones.
+TEST(StudioCli, TheWindowShowsTheSliceViewsAndTheBonesIn3d) {
+  OSTEON_REQUIRE_DISPLAY();
+  test::TempDir dir;
+  const std::string d = dir.path().string();
+  ASSERT_EQ(osteon("phantom -q --size 180,180,106 -o " + d).exit_code, 0);
+  std::ofstream(dir / "ui.studio.json") << R"({"osteon_studio_script": 1, "steps": [
+      {"do": "find_seeds"},
+      {"do": "accept_near", "at_lps_mm": [-7.4, -11.6, 20.8], "radius_mm": 20, "bone": "femur"},
+      {"do": "accept_near", "at_lps_mm": [-2.5, -14.9, -25.8], "radius_mm": 30, "bone": "tibia"},
+      {"do": "segment"},
+      {"do": "set_crosshair", "at_lps_mm": [0, 5, -20]},
+      {"do": "save_slices", "path": ")" + d + R"(/slices"},
+      {"do": "screenshot", "path": ")" + d + R"(/window.png"}]})";
+  const CommandResult run = osteon("studio " + d + "/knee.nrrd --script " + d + "/ui.studio.json");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  osg::ref_ptr<osg::Image> window = osgDB::readImageFile(d + "/window.png");
+  osg::ref_ptr<osg::Image> axial = osgDB::readImageFile(d + "/slices-axial.png");
+  ASSERT_TRUE(window && axial);
+  ASSERT_EQ(window->s(), 1280);
+  ASSERT_EQ(window->t(), 960);
+  // The axial view fills the top-left quarter (640 × 480) with its square image,
+  // letterboxed: each of its 180 × 180 pixels is 480/180 window pixels wide.
+  // Osg images count rows from the bottom: the top-left quarter is rows 480..959.
+  const double scale = 480.0 / 180;
+  int same = 0, checked = 0;
+  for (int row = 10; row < 180; row += 17)
+    for (int column = 10; column < 180; column += 17) {
+      const int x = static_cast<int>(80 + (column + 0.5) * scale), y = static_cast<int>(480 + (row + 0.5) * scale);
+      const unsigned char* w = window->data(static_cast<unsigned>(x), static_cast<unsigned>(y));
+      const unsigned char* a = axial->data(static_cast<unsigned>(column), static_cast<unsigned>(row));
+      ++checked;
+      same += std::abs(w[0] - a[0]) <= 1 && std::abs(w[1] - a[1]) <= 1 && std::abs(w[2] - a[2]) <= 1;
+    }
+  EXPECT_EQ(same, checked);
+  // The 3D view (top right) shows the bones in their colours: coloured pixels, not grey.
+  int coloured = 0;
+  for (int y = 480; y < 960; ++y)
+    for (int x = 640; x < 1280; ++x) {
+      const unsigned char* p = window->data(static_cast<unsigned>(x), static_cast<unsigned>(y));
+      coloured += std::abs(p[0] - p[2]) > 40;
+    }
+  EXPECT_GT(coloured, 5000);
 }
 
 }  // namespace

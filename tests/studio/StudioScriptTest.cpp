@@ -61,7 +61,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScript{R"({"do": "frobnicate"})",
                   "ui.json: step 2: unknown action 'frobnicate' (find_seeds, accept_near, discard_near, add_seed, "
                   "open_seeds, segment, add_bone, paint, erase, assign_piece, merge, split, undo, redo, save_labels, "
-                  "save_seeds, save_log, set_crosshair, set_window, save_slices)"},
+                  "save_seeds, save_log, set_crosshair, set_window, save_slices, screenshot)"},
         BadScript{R"({"do": "accept_near", "at_lps_mm": [0, 0, 0], "radius_mm": 5})",
                   "ui.json: step 2 (accept_near): no 'bone'"},
         BadScript{R"({"do": "segment", "bone": "femur"})", "ui.json: step 2 (segment): unknown key 'bone'"},
