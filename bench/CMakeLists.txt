@@ -13,3 +13,6 @@ target_link_libraries(collision_bench PRIVATE osteon_collision osteon_mesh osteo
 
 add_executable(labelling_bench LabellingBench.cpp)
 target_link_libraries(labelling_bench PRIVATE osteon_labelling osteon_phantom benchmark::benchmark osteon_warnings)
+
+add_executable(studio_bench StudioBench.cpp)
+target_link_libraries(studio_bench PRIVATE osteon_studio_app osteon_phantom benchmark::benchmark osteon_warnings)
