@@ -23,12 +23,7 @@ using formats::StudioAction;
 using Kind = formats::StudioActionKind;
 
 StudioAction act(Kind kind, Vec3 at = {0, 0, 0}, double radius_mm = 0, std::string bone = "") {
-  StudioAction a;
-  a.kind = kind;
-  a.at_lps_mm = at;
-  a.radius_mm = radius_mm;
-  a.bone = std::move(bone);
-  return a;
+  return formats::makeAction(kind, at, radius_mm, std::move(bone));
 }
 
 double millisecondsOf(const std::function<void()>& work) {

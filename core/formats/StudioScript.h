@@ -67,6 +67,17 @@ struct StudioAction {
   std::optional<Rgb> colour;
 };
 
+// An action with the keys most take; the others are set on the result.
+inline StudioAction makeAction(StudioActionKind kind, const Vec3& at_lps_mm = {0, 0, 0}, double radius_mm = 0,
+                               std::string bone = {}) {
+  StudioAction a;
+  a.kind = kind;
+  a.at_lps_mm = at_lps_mm;
+  a.radius_mm = radius_mm;
+  a.bone = std::move(bone);
+  return a;
+}
+
 // The action's name as scripts spell it ("accept_near").
 const char* actionName(StudioActionKind kind);
 

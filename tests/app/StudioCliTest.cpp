@@ -19,18 +19,26 @@ namespace {
 using test::CommandResult;
 using test::osteon;
 
-TEST(StudioCli, AScriptedSessionIsSavedAfterEveryStepAndReopensOnlyOnItsOwnCt) {
-  test::TempDir dir;
-  const std::string d = dir.path().string();
-  ASSERT_EQ(osteon("phantom -q --size 180,180,106 -o " + d).exit_code, 0);
+// A small phantom (1 mm voxels) in `dir`, and a script there that finds seeds,
+// accepts femur and tibia, segments, then takes `more_steps` (JSON, each after a comma).
+void writePhantomAndScript(const test::TempDir& dir, const std::string& more_steps) {
+  ASSERT_EQ(osteon("phantom -q --size 180,180,106 -o " + dir.path().string()).exit_code, 0);
   std::ofstream(dir / "ui.studio.json") << R"({"osteon_studio_script": 1, "steps": [
       {"do": "find_seeds"},
       {"do": "accept_near", "at_lps_mm": [-7.4, -11.6, 20.8], "radius_mm": 20, "bone": "femur"},
       {"do": "accept_near", "at_lps_mm": [-2.5, -14.9, -25.8], "radius_mm": 30, "bone": "tibia"},
-      {"do": "segment"},
+      {"do": "segment"}, )" + more_steps + "]}";
+}
+
+TEST(StudioCli, AScriptedSessionIsSavedAfterEveryStepAndReopensOnlyOnItsOwnCt) {
+  test::TempDir dir;
+  const std::string d = dir.path().string();
+  writePhantomAndScript(dir, R"(
       {"do": "set_crosshair", "at_lps_mm": [0, 0, -10]},
-      {"do": "save_slices", "path": ")" + d + R"(/slices"},
-      {"do": "save_labels", "path": ")" + d + R"(/studio.seg.nrrd"}]})";
+      {"do": "save_slices", "path": ")" +
+                                 d + R"(/slices"},
+      {"do": "save_labels", "path": ")" +
+                                 d + R"(/studio.seg.nrrd"})");
   const std::string session = d + "/knee.session.json";
   const CommandResult run = osteon("studio " + d + "/knee.nrrd --script " + d + "/ui.studio.json --session " + session);
   ASSERT_EQ(run.exit_code, 0) << run.output;
@@ -70,15 +78,12 @@ TEST(StudioCli, TheWindowShowsTheSliceViewsAndTheBonesIn3d) {
   OSTEON_REQUIRE_DISPLAY();
   test::TempDir dir;
   const std::string d = dir.path().string();
-  ASSERT_EQ(osteon("phantom -q --size 180,180,106 -o " + d).exit_code, 0);
-  std::ofstream(dir / "ui.studio.json") << R"({"osteon_studio_script": 1, "steps": [
-      {"do": "find_seeds"},
-      {"do": "accept_near", "at_lps_mm": [-7.4, -11.6, 20.8], "radius_mm": 20, "bone": "femur"},
-      {"do": "accept_near", "at_lps_mm": [-2.5, -14.9, -25.8], "radius_mm": 30, "bone": "tibia"},
-      {"do": "segment"},
+  writePhantomAndScript(dir, R"(
       {"do": "set_crosshair", "at_lps_mm": [0, 5, -20]},
-      {"do": "save_slices", "path": ")" + d + R"(/slices"},
-      {"do": "screenshot", "path": ")" + d + R"(/window.png"}]})";
+      {"do": "save_slices", "path": ")" +
+                                 d + R"(/slices"},
+      {"do": "screenshot", "path": ")" +
+                                 d + R"(/window.png"})");
   const CommandResult run = osteon("studio " + d + "/knee.nrrd --script " + d + "/ui.studio.json");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   osg::ref_ptr<osg::Image> window = osgDB::readImageFile(d + "/window.png");

@@ -22,12 +22,7 @@ const phantom::KneePhantom& knee() {
 }
 
 StudioAction act(Kind kind, Vec3 at = {0, 0, 0}, double radius_mm = 0, std::string bone = "") {
-  StudioAction a;
-  a.kind = kind;
-  a.at_lps_mm = at;
-  a.radius_mm = radius_mm;
-  a.bone = std::move(bone);
-  return a;
+  return formats::makeAction(kind, at, radius_mm, std::move(bone));
 }
 
 // Find seeds, then accept the candidates near one point on each bone's shaft, as
