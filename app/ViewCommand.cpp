@@ -28,13 +28,6 @@ struct ViewCliOptions {
 };
 
 // Where Ctrl+S saves when no --scene is given: beside the input.
-std::filesystem::path defaultPlacementsFile(const std::filesystem::path& input) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(input, ec)) return input / "scene.json";
-  const std::string name = input.filename().string();
-  return input.parent_path() / (name.substr(0, name.find('.')) + ".scene.json");
-}
-
 // "WIDTHxHEIGHT" with both within [low, high]; errors name the option.
 Expected<std::pair<double, double>> parseExtent(const std::string& text, const std::string& option, double low,
                                                double high, const std::string& unit) {
@@ -107,7 +100,7 @@ Status runView(RunContext& context, const ViewCliOptions& cli) {
   options.screenshot = cli.screenshot;
   options.load_placements = !cli.placements.empty();
   options.placements_file =
-      cli.placements.empty() ? defaultPlacementsFile(cli.input) : std::filesystem::path(cli.placements);
+      cli.placements.empty() ? viewer::defaultPlacementsFile(cli.input) : std::filesystem::path(cli.placements);
   if (!options.screenshot.empty())
     if (Status s = prepareOutputFolder(options.screenshot); !s) return s;  // before the long work
 

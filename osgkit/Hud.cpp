@@ -103,7 +103,10 @@ void Hud::showDistances(const collision::TimedReport& timed) {
   table_->setText(distanceTable(timed.report, names_) + footer);
 }
 
-void Hud::showStatus(const std::string& status) { status_->setText(status); }
+void Hud::showStatus(const std::string& status) {
+  status_text_ = status;
+  status_->setText(status);
+}
 
 void Hud::showTracker(const std::string& line) {
   tracker_->setText(line);

@@ -24,6 +24,7 @@ class Hud {
 
   void showDistances(const collision::TimedReport& report);
   void showStatus(const std::string& status);
+  const std::string& statusText() const { return status_text_; }
   // The tracker's line (bottom right): what it is, connected or LOST, packets.
   void showTracker(const std::string& line);
 
@@ -34,6 +35,7 @@ class Hud {
   std::vector<std::string> names_;
   osg::ref_ptr<osg::Camera> camera_;
   osg::ref_ptr<osgText::Text> help_, table_, status_, tracker_;
+  std::string status_text_;
   bool help_visible_ = true;
   int width_ = 1, height_ = 1;
 };

@@ -115,6 +115,7 @@ void BoneInteraction::redo() {
 }
 
 bool BoneInteraction::startDrag(Drag mode, const GUIEventAdapter& event) {
+  message_.clear();
   const MousePointer pointer = mousePointer(event, camera_.get());
   const auto pick = osgkit::pickBone(*pointer.camera, graph_, pointer.x, pointer.y);
   if (pick) {
@@ -136,6 +137,7 @@ bool BoneInteraction::startDrag(Drag mode, const GUIEventAdapter& event) {
 
 bool BoneInteraction::handleKey(const GUIEventAdapter& event) {
   const int key = event.getUnmodifiedKey() ? event.getUnmodifiedKey() : event.getKey();
+  message_.clear();  // what the last action said is stale once the user does something else
   if (ctrlHeld(event)) {
     switch (std::tolower(key)) {
       case 'z': shiftHeld(event) ? redo() : undo(); return true;
@@ -150,7 +152,12 @@ bool BoneInteraction::handleKey(const GUIEventAdapter& event) {
       editor_.selectNext();
       return true;
     case 'h': hud_.setHelpVisible(!hud_.helpVisible()); return true;
-    case 'r': editor_.resetSelected(); return true;
+    case 'r':
+      if (editor_.selected())
+        editor_.resetSelected();
+      else
+        say("no bone selected: click one (R resets every bone)");
+      return true;
     case 'R': editor_.resetAll(); return true;
     default: break;
   }

@@ -58,6 +58,15 @@ std::filesystem::path screenshotPath(const std::filesystem::path& screenshot, co
   return screenshot.parent_path() / (screenshot.stem().string() + "-" + name + screenshot.extension().string());
 }
 
+std::filesystem::path defaultPlacementsFile(const std::filesystem::path& input) {
+  std::filesystem::path path = input.lexically_normal();
+  if (path.filename().empty()) path = path.parent_path();  // "meshes/" names the folder meshes
+  std::error_code ec;
+  const std::string name = path.filename().string();
+  if (std::filesystem::is_directory(path, ec)) return path.parent_path() / (name + ".scene.json");
+  return path.parent_path() / (name.substr(0, name.find('.')) + ".scene.json");
+}
+
 Expected<ViewDirection> parseViewDirection(const std::string& name) {
   const std::string n = toLower(name);
   if (n == "anterior") return ViewDirection::Anterior;

@@ -17,6 +17,11 @@ namespace osteon::viewer {
 enum class ViewDirection { Anterior, Posterior, Left, Right, Superior, Inferior };
 Expected<ViewDirection> parseViewDirection(const std::string& name);
 
+// Where Ctrl+S saves when no --scene is given: beside the input, named as it is
+// up to its first dot (knee-bones.seg.nrrd → knee-bones.scene.json; a folder
+// meshes/ → meshes.scene.json).
+std::filesystem::path defaultPlacementsFile(const std::filesystem::path& input);
+
 struct ViewerOptions {
   std::filesystem::path placements_file;  // Ctrl+S / Ctrl+L
   bool load_placements = false;           // at start; interactively a missing file is created by Ctrl+S

@@ -157,6 +157,25 @@ TEST_F(BoneInteractionTest, SaveAndLoadThePlacementsFileRoundTripAndABadFileChan
   EXPECT_EQ(editor.poses()[1].translation_mm, saved.translation_mm);
 }
 
+TEST_F(BoneInteractionTest, WhatTheStatusLineSaysGoesOnceTheUserDoesSomethingElse) {
+  send(test::keyEvent('z', kCtrl));
+  EXPECT_NE(hud.statusText().find("nothing to undo"), std::string::npos) << hud.statusText();
+  click({15, -10, 0});
+  send(test::keyEvent(GUIEventAdapter::KEY_Left));
+  send(test::keyEvent('z', kCtrl));  // a successful undo: no more "nothing to undo"
+  EXPECT_EQ(hud.statusText().find("nothing to undo"), std::string::npos) << hud.statusText();
+  send(test::keyEvent('s', kCtrl));
+  EXPECT_NE(hud.statusText().find("saved "), std::string::npos) << hud.statusText();
+  send(test::keyEvent('R'));
+  EXPECT_EQ(hud.statusText().find("saved "), std::string::npos) << hud.statusText();
+}
+
+TEST_F(BoneInteractionTest, ResettingWithNothingSelectedSaysSo) {
+  EXPECT_TRUE(send(test::keyEvent('r')));
+  EXPECT_NE(hud.statusText().find("no bone selected: click one (R resets every bone)"), std::string::npos)
+      << hud.statusText();
+}
+
 }  // namespace
 }  // namespace osteon::viewer
 

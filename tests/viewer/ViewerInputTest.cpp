@@ -2,7 +2,10 @@
 // mesh files through osgDB's readers.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "ViewerInput.h"
+#include "ViewerRun.h"
 #include "io/LabelVolumeIO.h"
 #include "mesh/MeshExport.h"
 #include "mesh/MeshMetrics.h"
@@ -71,6 +74,14 @@ TEST(ViewerInput, BadInputsAreRefusedNamingTheFile) {
     EXPECT_EQ(bones.error().kind, ErrorKind::BadInput) << path;
     EXPECT_NE(bones.error().message.find(why), std::string::npos) << bones.error().message;
   }
+}
+
+TEST(ViewerInput, CtrlSSavesBesideTheInputNamedAsIt) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir / "meshes");
+  EXPECT_EQ(defaultPlacementsFile(dir / "knee-bones.seg.nrrd"), dir / "knee-bones.scene.json");
+  EXPECT_EQ(defaultPlacementsFile(dir / "meshes"), dir / "meshes.scene.json");  // beside the folder, not in it
+  EXPECT_EQ(defaultPlacementsFile((dir / "meshes").string() + "/"), dir / "meshes.scene.json");
 }
 
 }  // namespace
