@@ -75,7 +75,7 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
     c.info(options.session + ": reopened after " + std::to_string((*saved)->log.size()) + " actions");
   }
   if (!options.seeds.empty()) {
-    formats::StudioAction open{formats::StudioActionKind::OpenSeeds};
+    formats::StudioAction open = formats::makeAction(formats::StudioActionKind::OpenSeeds);
     open.path = options.seeds;
     auto said = session.perform(open);
     if (!said) return said.error();
@@ -102,7 +102,7 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
 
 }  // namespace
 
-void addStudioCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
+void addStudioCommand(CLI::App& cli, RunContext& /*context*/, CommandBody& body) {
   auto options = std::make_shared<StudioOptions>();
   CLI::App* command = cli.add_subcommand(
       "studio", "Validate seeds, segment and correct labels: runs a studio script (the window comes next)");
