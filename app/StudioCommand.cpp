@@ -58,10 +58,10 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
     return loaded.error();
   }
   c.info(input + ": " + describeGeometry(loaded->volume.geometry));
+  const formats::CtFingerprint fingerprint = studio::fingerprintOf(loaded->volume, std::filesystem::absolute(input));
   if (*saved)
-    if (Status s = studio::checkSameCt((*saved)->ct, studio::fingerprintOf(loaded->volume, input), options.session); !s)
-      return s;
-  auto opened = studio::StudioSession::open(loaded->volume, *params, std::filesystem::absolute(input), c.progressBar());
+    if (Status s = studio::checkSameCt((*saved)->ct, fingerprint, options.session); !s) return s;
+  auto opened = studio::StudioSession::open(loaded->volume, *params, fingerprint, c.progressBar());
   c.endProgress();
   if (!opened) return opened.error();
   studio::StudioSession& session = **opened;
@@ -84,7 +84,7 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
   }
   studio_app::StudioView view(session.ct().smoothed.geometry);
   for (size_t n = 0; n < script.size(); ++n) {
-    const std::string step = "step " + std::to_string(n + 1) + " (" + formats::actionName(script[n].kind) + ")";
+    const std::string step = studio::stepName(n, script[n]);
     auto said = formats::isViewAction(script[n].kind) ? view.perform(script[n], session)
                                                       : session.perform(script[n], c.progressBar());
     c.endProgress();

@@ -16,6 +16,9 @@ uint8_t mix(uint8_t under, double over, double opacity) {
   return static_cast<uint8_t>(std::lround((1 - opacity) * under + opacity * 255 * over));
 }
 
+// The index axis a view's slices step along: k, j or i.
+int acrossAxis(SliceAxis axis) { return axis == SliceAxis::Axial ? 2 : axis == SliceAxis::Coronal ? 1 : 0; }
+
 }  // namespace
 
 std::pair<int64_t, int64_t> sliceSize(const VolumeGeometry& g, SliceAxis axis) {
@@ -56,7 +59,7 @@ std::pair<int64_t, int64_t> pixelOfVoxel(const VolumeGeometry& g, SliceAxis axis
 
 SliceView sliceThrough(const VolumeGeometry& g, SliceAxis axis, const Vec3& lps_mm) {
   const Vec3 index = g.lpsToIndex(lps_mm);
-  const int a = axis == SliceAxis::Axial ? 2 : axis == SliceAxis::Coronal ? 1 : 0;
+  const int a = acrossAxis(axis);
   return {axis, std::clamp<int64_t>(std::lround(index[a]), 0, g.size[a] - 1)};
 }
 
@@ -87,7 +90,7 @@ osg::ref_ptr<osg::Image> sliceImage(const CtVolume& ct, const SliceView& view, c
       if (!bone) continue;
       for (int c = 0; c < 3; ++c) p[c] = mix(value, bone->color[static_cast<size_t>(c)], overlay.opacity);
     }
-  const int slice_axis = view.axis == SliceAxis::Axial ? 2 : view.axis == SliceAxis::Coronal ? 1 : 0;
+  const int slice_axis = acrossAxis(view.axis);
   for (const SeedMarker& seed : seeds) {
     const Vec3 index = g.lpsToIndex(seed.lps_mm);
     if (std::abs(index[slice_axis] - static_cast<double>(view.index)) > 0.5) continue;

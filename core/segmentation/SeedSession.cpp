@@ -80,19 +80,25 @@ size_t SeedSession::addCandidates(const std::vector<CandidateSeed>& candidates) 
   return added;
 }
 
-Expected<size_t> SeedSession::addSeed(const Vec3& lps_mm, const std::string& bone) {
-  if (bone.empty()) return badInput("a seed must be assigned to a named bone");
+std::optional<CandidateSeed> SeedSession::placedAt(const Vec3& lps_mm) const {
   const VolumeGeometry& g = ct_.smoothed.geometry;
   const Index3 v = nearestVoxel(g, lps_mm);
-  if (!g.contains(v)) return badInput("the seed lies outside the volume");
+  if (!g.contains(v)) return std::nullopt;
   CandidateSeed placed;
   placed.slice = v[2];
   placed.voxel = v;
   placed.lps_mm = lps_mm;
   placed.mean_hu = ct_.smoothed.at(v[0], v[1], v[2]);
+  return placed;
+}
+
+Expected<size_t> SeedSession::addSeed(const Vec3& lps_mm, const std::string& bone) {
+  if (bone.empty()) return badInput("a seed must be assigned to a named bone");
+  const auto placed = placedAt(lps_mm);
+  if (!placed) return badInput("the seed lies outside the volume");
   const size_t id = seeds_.size();
   noteBone(bone);
-  perform({"add a seed to " + bone, {{id, std::nullopt, SessionSeed{placed, SeedState::Accepted, bone, true}}}, {}});
+  perform({"add a seed to " + bone, {{id, std::nullopt, SessionSeed{*placed, SeedState::Accepted, bone, true}}}, {}});
   return id;
 }
 
@@ -126,13 +132,12 @@ Status SeedSession::discard(const std::vector<size_t>& ids) {
 
 Status SeedSession::move(size_t id, const Vec3& lps_mm) {
   if (Status s = checkId(id); !s) return s;
-  const VolumeGeometry& g = ct_.smoothed.geometry;
-  const Index3 v = nearestVoxel(g, lps_mm);
-  if (!g.contains(v)) return badInput("the seed would lie outside the volume");
+  const auto placed = placedAt(lps_mm);
+  if (!placed) return badInput("the seed would lie outside the volume");
   SessionSeed after = *seeds_[id];
-  after.seed.lps_mm = lps_mm;
-  after.seed.voxel = v;
-  after.seed.slice = v[2];
+  after.seed.lps_mm = placed->lps_mm;
+  after.seed.voxel = placed->voxel;
+  after.seed.slice = placed->slice;
   perform({"move a seed", {{id, seeds_[id], after}}, {}});
   return {};
 }
@@ -198,22 +203,15 @@ std::vector<BoneSeeds> SeedSession::allAsLists() const {
 }
 
 Status SeedSession::load(const std::vector<BoneSeeds>& lists) {
-  const VolumeGeometry& g = ct_.smoothed.geometry;
   Step step{"open seeds", {}, {}};
   size_t next = seeds_.size();
   for (const BoneSeeds& list : lists)
     for (size_t p = 0; p < list.points_lps_mm.size(); ++p) {
       const SeedState state = list.states.empty() ? SeedState::Accepted : list.states[p];
-      const Index3 v = nearestVoxel(g, list.points_lps_mm[p]);
-      if (!g.contains(v))
-        return badInput("seed " + std::to_string(p + 1) + " of '" + list.name + "' lies outside the volume");
-      CandidateSeed c;
-      c.slice = v[2];
-      c.voxel = v;
-      c.lps_mm = list.points_lps_mm[p];
-      c.mean_hu = ct_.smoothed.at(v[0], v[1], v[2]);
+      const auto placed = placedAt(list.points_lps_mm[p]);
+      if (!placed) return badInput("seed " + std::to_string(p + 1) + " of '" + list.name + "' lies outside the volume");
       step.changes.push_back(
-          {next++, std::nullopt, SessionSeed{c, state, state == SeedState::Accepted ? list.name : "", false}});
+          {next++, std::nullopt, SessionSeed{*placed, state, state == SeedState::Accepted ? list.name : "", false}});
     }
   for (const BoneSeeds& list : lists)
     if (list.states.empty() || std::count(list.states.begin(), list.states.end(), SeedState::Accepted))

@@ -91,6 +91,8 @@ class SeedSession {
     std::vector<int64_t> slices_searched;  // newly marked as searched
   };
 
+  // The seed the user places at a point: its voxel, slice and HU; none outside the volume.
+  std::optional<CandidateSeed> placedAt(const Vec3& lps_mm) const;
   Status checkId(size_t id) const;
   Status checkIds(const std::vector<size_t>& ids) const;
   void perform(Step step);  // applies each change's `after` and records it

@@ -48,12 +48,12 @@ Status checkSameCt(const formats::CtFingerprint& saved, const formats::CtFingerp
 
 Expected<std::unique_ptr<StudioSession>> StudioSession::open(const CtVolume& ct,
                                                              const segmentation::SegmentationParams& params,
-                                                             const std::filesystem::path& ct_path,
+                                                             std::optional<formats::CtFingerprint> fingerprint,
                                                              const ProgressFn& progress) {
   auto prepared = segmentation::prepareCt(ct, params, progress);
   if (!prepared) return prepared.error();
   std::unique_ptr<StudioSession> session(new StudioSession(std::move(*prepared), params));
-  session->fingerprint_ = fingerprintOf(ct, ct_path);
+  session->fingerprint_ = fingerprint ? std::move(*fingerprint) : fingerprintOf(ct, {});
   return session;
 }
 
@@ -76,21 +76,18 @@ void StudioSession::noteStep(Kind kind, size_t before) {
   labels_.forgetRedo();
 }
 
-bool StudioSession::undo() {
-  if (done_.empty()) return false;
-  const Kind kind = done_.back();
-  if (!(kind == Kind::Seeds ? seeds_->undo() : labels_.undo())) return false;
-  done_.pop_back();
-  undone_.push_back(kind);
-  return true;
-}
+bool StudioSession::undo() { return moveStep(done_, undone_, true); }
 
-bool StudioSession::redo() {
-  if (undone_.empty()) return false;
-  const Kind kind = undone_.back();
-  if (!(kind == Kind::Seeds ? seeds_->redo() : labels_.redo())) return false;
-  undone_.pop_back();
-  done_.push_back(kind);
+bool StudioSession::redo() { return moveStep(undone_, done_, false); }
+
+bool StudioSession::moveStep(std::vector<Kind>& from, std::vector<Kind>& to, bool undoing) {
+  if (from.empty()) return false;
+  const Kind kind = from.back();
+  const bool moved =
+      kind == Kind::Seeds ? (undoing ? seeds_->undo() : seeds_->redo()) : (undoing ? labels_.undo() : labels_.redo());
+  if (!moved) return false;
+  from.pop_back();
+  to.push_back(kind);
   return true;
 }
 
@@ -207,13 +204,16 @@ Status runStudioScript(StudioSession& session, const std::vector<formats::Studio
                        const std::string& script_name, const std::function<void(const std::string&)>& said,
                        const ProgressFn& progress) {
   for (size_t n = 0; n < actions.size(); ++n) {
-    const std::string step =
-        script_name + ": step " + std::to_string(n + 1) + " (" + formats::actionName(actions[n].kind) + ")";
+    const std::string step = stepName(n, actions[n]);
     auto summary = session.perform(actions[n], progress);
-    if (!summary) return Error{summary.error().kind, step + ": " + summary.error().message};
-    if (said) said("step " + std::to_string(n + 1) + " (" + formats::actionName(actions[n].kind) + "): " + *summary);
+    if (!summary) return Error{summary.error().kind, script_name + ": " + step + ": " + summary.error().message};
+    if (said) said(step + ": " + *summary);
   }
   return {};
+}
+
+std::string stepName(size_t n, const formats::StudioAction& action) {
+  return "step " + std::to_string(n + 1) + " (" + formats::actionName(action.kind) + ")";
 }
 
 }  // namespace osteon::studio

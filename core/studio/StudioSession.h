@@ -28,10 +28,11 @@ namespace osteon::studio {
 class StudioSession {
  public:
   // Smooths the CT and masks the body (segmentation::prepareCt); the labels start
-  // empty. `ct_path` is where the CT was read from, for the session file.
+  // empty. `fingerprint` names the CT in the session file (fingerprintOf); without
+  // one it is computed, with no path.
   static Expected<std::unique_ptr<StudioSession>> open(const CtVolume& ct,
                                                        const segmentation::SegmentationParams& params,
-                                                       const std::filesystem::path& ct_path = {},
+                                                       std::optional<formats::CtFingerprint> fingerprint = std::nullopt,
                                                        const ProgressFn& progress = {});
 
   // The session file: its CT's fingerprint and the log. Saving it after every
@@ -61,6 +62,8 @@ class StudioSession {
   StudioSession(segmentation::PreparedCt ct, const segmentation::SegmentationParams& params);
   bool undo();
   bool redo();
+  // The newest step of `from` undone (or redone) in its model and moved onto `to`.
+  bool moveStep(std::vector<Kind>& from, std::vector<Kind>& to, bool undoing);
   Expected<std::string> run(const formats::StudioAction& action, const ProgressFn& progress);
   // Notes a step of `kind` when its history grew past `before`.
   void noteStep(Kind kind, size_t before);
@@ -81,6 +84,9 @@ formats::CtFingerprint fingerprintOf(const CtVolume& ct, const std::filesystem::
 // Refuses, naming the session file, a CT that is not the one the session was made on.
 Status checkSameCt(const formats::CtFingerprint& saved, const formats::CtFingerprint& now,
                    const std::filesystem::path& session_file);
+
+// "step 3 (accept_near)" for the action at index n of a script.
+std::string stepName(size_t n, const formats::StudioAction& action);
 
 // Runs the actions in order; `said` gets each one's summary as "step N (name):
 // summary". The first that fails stops the run with its error, naming the step.
