@@ -108,8 +108,10 @@ Status runView(RunContext& context, const ViewCliOptions& cli) {
   if (!params) return params.error();
   Stopwatch clock;
   context.console.info("loading bones from " + cli.input + " …");
-  auto bones = viewer::loadViewerBones(cli.input, *params);
+  std::vector<std::string> warnings;
+  auto bones = viewer::loadViewerBones(cli.input, *params, &warnings);
   if (!bones) return bones.error();
+  for (const std::string& w : warnings) context.console.warning(w);
   context.console.info(std::to_string(bones->size()) + " bones in " + formatSeconds(clock.seconds()));
   return viewer::runViewer(*bones, options, [&](const std::string& line) { context.console.info(line); });
 }

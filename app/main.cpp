@@ -3,10 +3,35 @@
 
 #include <exception>
 #include <iostream>
+#include <string_view>
 
 #include "Command.h"
 
 namespace osteon::app {
+namespace {
+
+// The first word that is neither an option nor the value of a global option, if
+// it names no subcommand: "unknown command 'frobnicate' (phantom, info, …)". CLI11
+// itself would only say that a subcommand is required.
+std::string unknownCommand(const CLI::App& cli, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--config" || arg == "--set") {
+      ++i;
+      continue;
+    }
+    if (arg.empty() || arg[0] == '-') continue;
+    std::string names;
+    for (const CLI::App* command : cli.get_subcommands([](const CLI::App*) { return true; })) {
+      if (command->get_name() == arg) return "";
+      names += (names.empty() ? "" : ", ") + command->get_name();
+    }
+    return "unknown command '" + std::string(arg) + "' (" + names + ")";
+  }
+  return "";
+}
+
+}  // namespace
 
 int run(int argc, char** argv) {
   RunContext context;
@@ -38,6 +63,10 @@ int run(int argc, char** argv) {
   addViewCommand(cli, context, body);
   addStudioCommand(cli, context, body);
 
+  if (const std::string unknown = unknownCommand(cli, argc, argv); !unknown.empty()) {
+    context.console.error(unknown);
+    return 2;
+  }
   try {
     cli.parse(argc, argv);
   } catch (const CLI::Success& e) {

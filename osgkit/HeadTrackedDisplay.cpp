@@ -51,11 +51,20 @@ osg::DisplaySettings::StereoMode osgStereoMode(StereoMode mode) {
   return osg::DisplaySettings::ANAGLYPHIC;
 }
 
+device::HeadFollowerParams headFollowing(const device::DisplayConfig& config) {
+  device::HeadFollowerParams p;
+  p.rest.translation_mm = config.head_mm;
+  for (const device::ScreenConfig& s : config.screens) {
+    p.screens.push_back(s.corners);
+    p.screen_names.push_back(s.name);
+  }
+  return p;
+}
+
 }  // namespace
 
 HeadTrackedDisplay::HeadTrackedDisplay(device::DisplayConfig config, std::unique_ptr<device::TrackerDevice> tracker)
-    : config_(std::move(config)), tracker_(std::move(tracker)) {
-  head_.translation_mm = config_.head_mm;
+    : config_(std::move(config)), tracker_(std::move(tracker)), head_(headFollowing(config_)) {
   double furthest = config_.sceneDistance();
   for (const device::ScreenConfig& s : config_.screens) {
     furthest = std::max(furthest, device::distanceToScreen(s.corners, config_.head_mm));
@@ -69,14 +78,11 @@ HeadTrackedDisplay::HeadTrackedDisplay(device::DisplayConfig config, std::unique
 
 void HeadTrackedDisplay::poll(double time_s) {
   if (!tracker_) return;
-  state_ = tracker_->poll(has_fixed_time_ ? fixed_time_s_ : time_s);
-  // A head behind any screen (a glitch, a body swap) would turn its frustum inside out.
-  if (state_.connected && state_.head) {
-    bool in_front = true;
-    for (const device::ScreenConfig& s : config_.screens)
-      in_front = in_front && device::distanceToScreen(s.corners, state_.head->translation_mm) > 1;
-    if (in_front) head_ = *state_.head;
-  }
+  const double t = has_fixed_time_ ? fixed_time_s_ : time_s;
+  state_ = tracker_->poll(t);
+  // A head behind a screen (a glitch, a body swap, an uncalibrated tracker) would
+  // turn its frustum inside out: the follower refuses it.
+  head_.update(state_, t);
 }
 
 void HeadTrackedDisplay::place(const osg::Matrixd& trackball_view) {
@@ -92,8 +98,9 @@ void HeadTrackedDisplay::applyTo(osg::Camera& camera, size_t screen) const {
 }
 
 Vec3 HeadTrackedDisplay::eye(int which) const {
-  if (which == 0) return head_.translation_mm;
-  const device::EyePair eyes = device::eyesOf(head_.translation_mm, head_.rotation, config_.interpupillary_mm);
+  const Pose& head = head_.head();
+  if (which == 0) return head.translation_mm;
+  const device::EyePair eyes = device::eyesOf(head.translation_mm, head.rotation, config_.interpupillary_mm);
   return which < 0 ? eyes.left_mm : eyes.right_mm;
 }
 
@@ -110,8 +117,19 @@ osg::Matrixd HeadTrackedDisplay::eyeProjection(size_t screen, int which) const {
 std::string HeadTrackedDisplay::trackerStatus() const {
   if (!tracker_) return "";
   std::string line = tracker_->describe() + (state_.connected ? ": connected" : ": LOST (no data)");
+  switch (head_.source()) {
+    case device::HeadSource::NoHeadBody:
+      line += ", no head body (glasses not seen)";
+      break;
+    case device::HeadSource::Refused:
+      line += ", head pose refused (" + head_.lastRefusal() + "): check tracker_to_display";
+      break;
+    default:
+      break;
+  }
   if (state_.packets || state_.dropped)
     line += ", " + std::to_string(state_.packets) + " packets, " + std::to_string(state_.dropped) + " dropped";
+  if (state_.bad_lines) line += ", " + std::to_string(state_.bad_lines) + " bad lines";
   return line;
 }
 

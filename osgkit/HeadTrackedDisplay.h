@@ -15,6 +15,7 @@
 #include <osgGA/TrackballManipulator>
 
 #include "device/DisplayConfig.h"
+#include "device/HeadFollower.h"
 #include "device/TrackerDevice.h"
 
 namespace osteon::osgkit {
@@ -23,7 +24,8 @@ using device::StereoMode;
 
 class HeadTrackedDisplay : public osg::Referenced {
  public:
-  // `tracker` may be null: the head stays at config.head_mm.
+  // `tracker` may be null: the head stays at config.head_mm. While the tracker is
+  // lost or does not see the glasses, the head eases back to head_mm (HeadFollower).
   HeadTrackedDisplay(device::DisplayConfig config, std::unique_ptr<device::TrackerDevice> tracker);
 
   const device::DisplayConfig& config() const { return config_; }
@@ -41,11 +43,13 @@ class HeadTrackedDisplay : public osg::Referenced {
 
   const device::DeviceState& deviceState() const { return state_; }
   bool tracked() const { return tracker_ != nullptr; }
-  // "DTrack2 on UDP port 5000: connected, 120 packets, 2 dropped" (or LOST).
+  // "DTrack2 on UDP port 5000: connected, 120 packets, 2 dropped" (or LOST, or
+  // "connected, no head body (glasses not seen)", or a refused head pose).
   std::string trackerStatus() const;
   // Display space (mm) → world (LPS mm), as of the last place.
   osg::Matrixd displayToWorld() const { return osg::Matrixd::inverse(world_to_display_); }
-  const Vec3& headMm() const { return head_.translation_mm; }
+  const Vec3& headMm() const { return head_.head().translation_mm; }
+  device::HeadSource headSource() const { return head_.source(); }
   // Fixes the time the tracker is polled at (headless screenshots of a timeline).
   void pollAt(double time_s) {
     fixed_time_s_ = time_s;
@@ -58,7 +62,7 @@ class HeadTrackedDisplay : public osg::Referenced {
   device::DisplayConfig config_;
   std::unique_ptr<device::TrackerDevice> tracker_;
   device::DeviceState state_;
-  Pose head_;
+  device::HeadFollower head_;
   osg::Matrixd world_to_display_;
   std::vector<osg::Matrixd> screen_rotations_;  // display space → each screen's eye axes
   double far_mm_;

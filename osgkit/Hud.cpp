@@ -1,5 +1,6 @@
 #include "osgkit/Hud.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <osg/Geode>
@@ -12,6 +13,25 @@ namespace {
 
 constexpr float kMargin = 12;
 constexpr float kLine = 18;
+const osg::Vec4 kPanelColour(0.05f, 0.06f, 0.08f, 0.72f);
+constexpr float kPanelMargin = 8;
+
+// A dark, translucent rectangle, drawn before the text: readable over the bones,
+// which still show faintly through it. Its corners follow the help's extent.
+osg::ref_ptr<osg::Geometry> makePanel() {
+  osg::ref_ptr<osg::Geometry> panel = new osg::Geometry;
+  panel->setDataVariance(osg::Object::DYNAMIC);
+  panel->setUseDisplayList(false);
+  panel->setVertexArray(new osg::Vec3Array(4));
+  auto colour = new osg::Vec4Array(1);
+  (*colour)[0] = kPanelColour;
+  panel->setColorArray(colour, osg::Array::BIND_OVERALL);
+  panel->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, 4));
+  osg::StateSet* state = panel->getOrCreateStateSet();
+  state->setMode(GL_BLEND, osg::StateAttribute::ON);
+  state->setRenderBinDetails(-1, "RenderBin");  // before the text, whatever bin that is in
+  return panel;
+}
 
 }  // namespace
 
@@ -48,10 +68,11 @@ Hud::Hud(std::vector<std::string> bone_names) : names_(std::move(bone_names)), c
   help_ = makeText(15, osg::Vec4(0.9f, 0.9f, 0.9f, 1), FontStyle::Monospace);
   help_->setText(viewerHelpText());
   help_->setAlignment(osgText::Text::LEFT_TOP);
-  help_->setBackdropType(osgText::Text::OUTLINE);
   table_ = makeText(15, osg::Vec4(1, 1, 1, 1), FontStyle::Monospace);
   table_->setAlignment(osgText::Text::RIGHT_TOP);
   table_->setBackdropType(osgText::Text::OUTLINE);
+  help_->setBackdropType(osgText::Text::OUTLINE);
+  help_panel_ = makePanel();
   status_ = makeText(16, osg::Vec4(0.8f, 0.9f, 1, 1));
   status_->setAlignment(osgText::Text::LEFT_BOTTOM);
   status_->setBackdropType(osgText::Text::OUTLINE);
@@ -59,6 +80,7 @@ Hud::Hud(std::vector<std::string> bone_names) : names_(std::move(bone_names)), c
   tracker_->setAlignment(osgText::Text::RIGHT_BOTTOM);
   tracker_->setBackdropType(osgText::Text::OUTLINE);
   osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+  geode->addDrawable(help_panel_);
   for (osgText::Text* t : {help_.get(), table_.get(), status_.get(), tracker_.get()}) geode->addDrawable(t);
   camera_->addChild(geode);
   resize(1280, 800);
@@ -69,6 +91,16 @@ void Hud::resize(int width, int height) {
   height_ = height;
   camera_->setProjectionMatrixAsOrtho2D(0, width, 0, height);
   help_->setPosition({kMargin, height - kMargin, 0});
+  const osg::BoundingBox box = help_->getBoundingBox();
+  auto& corners = static_cast<osg::Vec3Array&>(*help_panel_->getVertexArray());
+  const float x0 = box.xMin() - kPanelMargin, x1 = box.xMax() + kPanelMargin;
+  const float y0 = box.yMin() - kPanelMargin, y1 = box.yMax() + kPanelMargin;
+  corners[0].set(x0, y0, 0);
+  corners[1].set(x1, y0, 0);
+  corners[2].set(x1, y1, 0);
+  corners[3].set(x0, y1, 0);
+  corners.dirty();
+  help_panel_->dirtyBound();
   table_->setPosition({width - kMargin, height - kMargin, 0});
   status_->setPosition({kMargin, kMargin, 0});
   tracker_->setPosition({width - kMargin, kMargin, 0});
@@ -77,22 +109,33 @@ void Hud::resize(int width, int height) {
 void Hud::setHelpVisible(bool visible) {
   help_visible_ = visible;
   help_->setNodeMask(visible ? ~0u : 0u);
+  help_panel_->setNodeMask(visible ? ~0u : 0u);
 }
 
 std::string Hud::distanceTable(const collision::ProximityReport& report, const std::vector<std::string>& names) {
-  std::string table;
-  char line[200];
+  // Every row as wide as the widest, in a monospace font: the overlay right-aligns
+  // each line, so equal widths keep the pair and value columns straight.
+  std::vector<std::pair<std::string, std::string>> rows;
+  size_t pair_width = 0, value_width = 0;
   for (const collision::PairProximity& p : report.pairs) {
-    const std::string pair = names[p.a] + " - " + names[p.b];
-    if (p.intersecting)
-      std::snprintf(line, sizeof line, "%-24s overlap, %zu triangle pairs\n", pair.c_str(),
-                    p.overlapping_triangles.size());
-    else if (p.inside)
-      std::snprintf(line, sizeof line, "%-24s inside\n", pair.c_str());
-    else
-      std::snprintf(line, sizeof line, "%-24s %8.2f mm\n", pair.c_str(), p.distance_mm);
-    table += line;
+    std::string value;
+    char number[64];
+    if (p.intersecting) {
+      value = "overlap, " + std::to_string(p.overlapping_triangles.size()) + " triangle pairs";
+    } else if (p.inside) {
+      value = "inside";
+    } else {
+      std::snprintf(number, sizeof number, "%.2f mm", p.distance_mm);
+      value = number;
+    }
+    rows.emplace_back(names[p.a] + " - " + names[p.b], value);
+    pair_width = std::max(pair_width, rows.back().first.size());
+    value_width = std::max(value_width, rows.back().second.size());
   }
+  std::string table;
+  for (const auto& [pair, value] : rows)
+    table += pair + std::string(pair_width - pair.size() + 2, ' ') + std::string(value_width - value.size(), ' ') +
+             value + "\n";
   return table;
 }
 
@@ -110,9 +153,10 @@ void Hud::showStatus(const std::string& status) {
 
 void Hud::showTracker(const std::string& line) {
   tracker_->setText(line);
-  // Lost is the one state the user must notice.
-  tracker_->setColor(line.find("LOST") != std::string::npos ? osg::Vec4(1, 0.6f, 0.2f, 1)
-                                                            : osg::Vec4(0.8f, 0.9f, 1, 1));
+  // Lost, unseen glasses and refused poses are what the user must notice.
+  const bool trouble = line.find("LOST") != std::string::npos || line.find("no head body") != std::string::npos ||
+                       line.find("refused") != std::string::npos;
+  tracker_->setColor(trouble ? osg::Vec4(1, 0.6f, 0.2f, 1) : osg::Vec4(0.8f, 0.9f, 1, 1));
 }
 
 }  // namespace osteon::osgkit

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <osg/Camera>
+#include <osg/Geometry>
 #include <osgText/Text>
 
 #include "collision/ProximityWorker.h"
@@ -35,6 +36,7 @@ class Hud {
   std::vector<std::string> names_;
   osg::ref_ptr<osg::Camera> camera_;
   osg::ref_ptr<osgText::Text> help_, table_, status_, tracker_;
+  osg::ref_ptr<osg::Geometry> help_panel_;  // the dark backdrop behind the help
   std::string status_text_;
   bool help_visible_ = true;
   int width_ = 1, height_ = 1;

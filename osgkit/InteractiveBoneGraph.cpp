@@ -126,11 +126,26 @@ std::optional<size_t> InteractiveBoneGraph::boneOf(const osg::NodePath& path) co
 }
 
 void InteractiveBoneGraph::setSelected(std::optional<size_t> bone) {
+  selected_ = bone;
+  showGlow();
+}
+
+void InteractiveBoneGraph::setHovered(std::optional<size_t> bone) {
+  if (bone == hovered_) return;
+  hovered_ = bone;
+  showGlow();
+}
+
+float InteractiveBoneGraph::glow(size_t bone) const {
+  return selected_ == bone ? kSelectedGlow : hovered_ == bone ? kHoverGlow : 0.0f;
+}
+
+void InteractiveBoneGraph::showGlow() {
+  // A bone glows in its own colour: brighter, still recognisable.
   for (size_t b = 0; b < bones_.size(); ++b) {
-    const bool on = bone && *bone == b;
-    // The bone glows in its own colour: brighter, still recognisable.
+    const float g = glow(b);
     bones_[b].material->setEmission(osg::Material::FRONT_AND_BACK,
-                                    on ? bones_[b].colour * 0.35f : osg::Vec4(0, 0, 0, 1));
+                                    g > 0 ? bones_[b].colour * g : osg::Vec4(0, 0, 0, 1));
   }
 }
 

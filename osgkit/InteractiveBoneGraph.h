@@ -48,6 +48,13 @@ class InteractiveBoneGraph {
   // The bone whose subgraph holds the end of this node path, if any.
   std::optional<size_t> boneOf(const osg::NodePath& path) const;
   void setSelected(std::optional<size_t> bone);
+  // The bone a pointer (the stylus's ray) is over: it glows, less than the
+  // selected one, so the user sees what a grab would take.
+  void setHovered(std::optional<size_t> bone);
+  std::optional<size_t> hovered() const { return hovered_; }
+  // How strongly `bone` glows: 0 (not at all), kHoverGlow or kSelectedGlow.
+  float glow(size_t bone) const;
+  static constexpr float kSelectedGlow = 0.35f, kHoverGlow = 0.18f;
 
   // Draws the report's overlapping triangles red on both bones and, when a bone
   // is selected, the line to its nearest neighbour with the distance.
@@ -64,8 +71,11 @@ class InteractiveBoneGraph {
     osg::ref_ptr<osg::DrawElementsUInt> overlap;  // triangles drawn red
     osg::Vec4 colour;
   };
+  void showGlow();
+
   osg::ref_ptr<osg::Group> root_;
   std::vector<Bone> bones_;
+  std::optional<size_t> selected_, hovered_;
   osg::ref_ptr<osg::Geometry> nearest_line_;
   osg::ref_ptr<osgText::Text> nearest_label_;
   osg::ref_ptr<osg::Geode> nearest_node_;

@@ -37,7 +37,7 @@ osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmen
             segmentation/TouchingBonesTest.cpp segmentation/ThinContactsTest.cpp segmentation/ScanThresholdsTest.cpp segmentation/BoneChecksTest.cpp segmentation/LabelCleanupTest.cpp segmentation/BodyMaskTest.cpp
             segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp
             segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp LIBS osteon_segmentation osteon_phantom osteon_io osteon_formats)
-osteon_test(mesh_tests SOURCES mesh/MarchingCubesTest.cpp mesh/MeshProcessingTest.cpp mesh/PhantomMeshTest.cpp
+osteon_test(mesh_tests SOURCES mesh/MarchingCubesTest.cpp mesh/MeshFileCheckTest.cpp mesh/MeshProcessingTest.cpp mesh/PhantomMeshTest.cpp
             mesh/ReconstructionReportTest.cpp LIBS osteon_mesh osteon_phantom osteon_segmentation)
 
 # `osteon view` loads no plugin: the binary names no plugin folder of this build.
@@ -59,10 +59,10 @@ osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp collision/
 osteon_test(editing_tests SOURCES editing/CommandHistoryTest.cpp editing/BoneEditorTest.cpp LIBS osteon_editing)
 osteon_test(labelling_tests SOURCES labelling/LabelEditorTest.cpp LIBS osteon_labelling)
 osteon_test(studio_tests SOURCES studio/StudioScriptTest.cpp studio/StudioSessionTest.cpp LIBS osteon_studio osteon_phantom)
-osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/NodeMeshesTest.cpp osgkit/SliceImagesTest.cpp
+osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/HudTest.cpp osgkit/NodeMeshesTest.cpp osgkit/SliceImagesTest.cpp
             LIBS osteon_osgkit osteon_formats)
 target_compile_definitions(osgkit_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
 osteon_test(viewer_tests SOURCES viewer/BoneDragTest.cpp viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp
-            viewer/DesktopTrackerInputTest.cpp LIBS osteon_viewer osteon_io)
-osteon_test(device_tests SOURCES device/DesktopTrackerTest.cpp device/TrackerFactoryTest.cpp device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp LIBS osteon_device osteon_formats)
+            viewer/DesktopTrackerInputTest.cpp viewer/StylusInteractionTest.cpp LIBS osteon_viewer osteon_io)
+osteon_test(device_tests SOURCES device/DesktopTrackerTest.cpp device/HeadFollowerTest.cpp device/TrackerFactoryTest.cpp device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp LIBS osteon_device osteon_formats)
 add_subdirectory(boundaries)

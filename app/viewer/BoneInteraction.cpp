@@ -138,6 +138,18 @@ bool BoneInteraction::startDrag(Drag mode, const GUIEventAdapter& event) {
 bool BoneInteraction::handleKey(const GUIEventAdapter& event) {
   const int key = event.getUnmodifiedKey() ? event.getUnmodifiedKey() : event.getKey();
   message_.clear();  // what the last action said is stale once the user does something else
+  const bool asked = quit_asked_;
+  quit_asked_ = false;
+  if (event.getKey() == GUIEventAdapter::KEY_Escape) {
+    if (editor_.hasUnsavedMoves() && !asked) {
+      quit_asked_ = true;
+      say("unsaved moves: Ctrl+S saves them to " + placements_file_.string() + "; Esc again quits without saving");
+      return true;
+    }
+    quit_without_saving_ = editor_.hasUnsavedMoves();
+    if (quit_) quit_();
+    return true;
+  }
   if (ctrlHeld(event)) {
     switch (std::tolower(key)) {
       case 'z': shiftHeld(event) ? redo() : undo(); return true;

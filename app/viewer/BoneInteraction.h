@@ -7,6 +7,7 @@
 // waitForProximity, for screenshots). The overlay's status line follows the editor.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include <osg/Camera>
@@ -38,6 +39,12 @@ class BoneInteraction : public osgGA::GUIEventHandler, public editing::EditorObs
   Status savePlacements();
   Status loadPlacements();
 
+  // Esc calls `quit`; with unsaved moves, only a second Esc in a row does, after the
+  // overlay says how to save them.
+  void onQuit(std::function<void()> quit) { quit_ = std::move(quit); }
+  // The user chose to quit with unsaved moves (Esc twice): nothing to keep for them.
+  bool quitWithoutSaving() const { return quit_without_saving_; }
+
   // Once per frame: submits changed poses, shows the newest finished report.
   void update();
   // Blocks until the report for the current poses is shown.
@@ -67,6 +74,9 @@ class BoneInteraction : public osgGA::GUIEventHandler, public editing::EditorObs
   osg::ref_ptr<osg::Camera> drag_camera_;
   std::filesystem::path placements_file_;
   std::string message_;
+  std::function<void()> quit_;
+  bool quit_asked_ = false;  // the last key was an Esc that asked about unsaved moves
+  bool quit_without_saving_ = false;
 
   uint64_t submitted_version_ = 0, submitted_generation_ = 0;
   std::shared_ptr<const collision::TimedReport> shown_;

@@ -3,7 +3,8 @@
 // the 3D cursor (a stylus with its ray) where the tracked stylus is, and handles
 // its buttons. Holding the big button grabs the bone the ray points at, which then
 // follows the stylus rigidly until release (one undo step, an editor gesture); the small button
-// selects the next bone. The stylus points along its own −z axis.
+// selects the next bone. Before a grab, the bone the ray points at glows (the
+// graph's hover) and the ray ends on it. The stylus points along its own −z axis.
 
 #include <optional>
 
@@ -22,12 +23,14 @@ class StylusInteraction {
 
   osg::Node* cursor() const { return cursor_.get(); }
   std::optional<size_t> grabbed() const { return grabbed_; }
+  std::optional<size_t> pointedAt() const { return graph_.hovered(); }
   // With the device's state (display space) and display → world.
   void update(const device::DeviceState& state, const osg::Matrixd& display_to_world);
 
  private:
   osgkit::InteractiveBoneGraph& graph_;
   editing::BoneEditor& editor_;
+  osg::ref_ptr<osg::Geometry> ray_;  // before cursor_: the model made for cursor_ sets it
   osg::ref_ptr<osg::MatrixTransform> cursor_;
   std::optional<size_t> grabbed_;
   osg::Matrixd grab_offset_;  // bone = offset · stylus while held (OSG row vectors)

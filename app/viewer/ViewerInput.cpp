@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 
 #include <osgDB/Registry>
 
 #include "common/Text.h"
 #include "io/LabelVolumeIO.h"
+#include "mesh/MeshFileCheck.h"
 #include "osgkit/NodeMeshes.h"
 
 namespace osteon::viewer {
@@ -29,7 +31,8 @@ Expected<osg::ref_ptr<osg::Node>> readNode(const std::string& file, const std::s
   return badInput(file + ": OpenSceneGraph has no plugin that reads it");
 }
 
-Expected<std::vector<TriangleMesh>> bonesOfFolder(const std::filesystem::path& folder) {
+Expected<std::vector<TriangleMesh>> bonesOfFolder(const std::filesystem::path& folder,
+                                                  std::vector<std::string>& warnings) {
   std::map<std::string, std::filesystem::path> files;  // bone name (file stem) → its preferred file
   for (const auto& entry : std::filesystem::directory_iterator(folder)) {
     const std::filesystem::path& p = entry.path();
@@ -42,11 +45,21 @@ Expected<std::vector<TriangleMesh>> bonesOfFolder(const std::filesystem::path& f
     return badInput(folder.string() + ": holds no mesh files (.stl, .obj, .ply, .osgb, .osgt, .osg)");
   std::vector<TriangleMesh> bones;
   for (const auto& [name, file] : files) {
+    // STL, OBJ and PLY are checked before osgDB reads them: its readers keep what
+    // they can of a broken file without a word. OSG's own formats it checks itself.
+    std::optional<mesh::MeshFileFacts> facts;
+    if (mesh::meshFormatOf(file)) {
+      auto checked = mesh::checkMeshFile(file);
+      if (!checked) return checked.error();
+      facts = *checked;
+    }
     auto node = readNode(file.string(), "");
     if (!node) return badInput(file.string() + ": " + node.error().message);
     bool has_colour = false;
     TriangleMesh mesh = osgkit::meshOfNode(**node, name, &has_colour);
     if (mesh.indices.empty()) return badInput(file.string() + ": holds no triangles");
+    if (facts)
+      if (Status s = mesh::checkReadMesh(mesh, *facts, file.string(), warnings); !s) return s.error();
     if (!has_colour) mesh.color = defaultLabelColor(bones.size());
     bones.push_back(std::move(mesh));
   }
@@ -56,9 +69,11 @@ Expected<std::vector<TriangleMesh>> bonesOfFolder(const std::filesystem::path& f
 }  // namespace
 
 Expected<std::vector<TriangleMesh>> loadViewerBones(const std::filesystem::path& input,
-                                                    const mesh::BoneMeshParams& params) {
+                                                    const mesh::BoneMeshParams& params,
+                                                    std::vector<std::string>* warnings) {
+  std::vector<std::string> ignored;
   std::error_code ec;
-  if (std::filesystem::is_directory(input, ec)) return bonesOfFolder(input);
+  if (std::filesystem::is_directory(input, ec)) return bonesOfFolder(input, warnings ? *warnings : ignored);
   if (!std::filesystem::exists(input, ec)) return badInput(input.string() + ": no such file or folder");
   auto labels = io::readLabelVolume(input);
   if (!labels) return labels.error();

@@ -6,6 +6,7 @@
 // the one that carries its colour: .osgb, .osgt, .osg, .ply, .obj, then .stl).
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "common/Expected.h"
@@ -15,8 +16,12 @@
 namespace osteon::viewer {
 
 // Bones in LPS mm, each with a unique name and a colour (the file's own, else
-// the label palette's). Errors name the file and the problem.
+// the label palette's). Errors name the file and the problem: a truncated or
+// inconsistent STL, OBJ or PLY (mesh/MeshFileCheck.h), a reader that gave fewer
+// triangles than the file holds. `warnings` (if given) gets a line per mesh file
+// whose surface is not closed or has degenerate triangles.
 Expected<std::vector<TriangleMesh>> loadViewerBones(const std::filesystem::path& input,
-                                                    const mesh::BoneMeshParams& params);
+                                                    const mesh::BoneMeshParams& params,
+                                                    std::vector<std::string>* warnings = nullptr);
 
 }  // namespace osteon::viewer

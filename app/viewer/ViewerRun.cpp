@@ -50,6 +50,13 @@ void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere
 
 }  // namespace
 
+std::filesystem::path autosavePlacementsFile(const std::filesystem::path& placements_file) {
+  std::string name = placements_file.filename().string();
+  const std::string suffix = ".scene.json";
+  if (endsWith(name, suffix)) name.resize(name.size() - suffix.size());
+  return placements_file.parent_path() / (name + ".autosave.scene.json");
+}
+
 std::filesystem::path screenshotPath(const std::filesystem::path& screenshot, const std::string& window,
                                      size_t window_count) {
   if (window_count <= 1) return screenshot;
@@ -149,8 +156,16 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   if (!viewer.isRealized()) return badInput("cannot start OpenGL rendering in the window");
 
   if (options.screenshot.empty()) {
+    viewer.setKeyEventSetsDone(0);  // Esc goes to the interaction: it asks first about unsaved moves
+    interaction->onQuit([&viewer] { viewer.setDone(true); });
     info("viewer open: press h for keys and mouse, Esc to quit");
     viewer.run();
+    // Closed some other way (the window's close button) with moves not saved: keep them.
+    if (editor.hasUnsavedMoves() && !interaction->quitWithoutSaving()) {
+      const std::filesystem::path kept = autosavePlacementsFile(options.placements_file);
+      if (Status s = editor.savePlacements(kept); !s) return s;
+      info("unsaved moves kept in " + kept.string() + " (open them with --scene " + kept.string() + ")");
+    }
     return {};
   }
 

@@ -22,6 +22,10 @@ Expected<ViewDirection> parseViewDirection(const std::string& name);
 // meshes/ → meshes.scene.json).
 std::filesystem::path defaultPlacementsFile(const std::filesystem::path& input);
 
+// Where unsaved moves are kept when the window is closed without Esc:
+// knee-bones.scene.json → knee-bones.autosave.scene.json beside it.
+std::filesystem::path autosavePlacementsFile(const std::filesystem::path& placements_file);
+
 struct ViewerOptions {
   std::filesystem::path placements_file;  // Ctrl+S / Ctrl+L
   bool load_placements = false;           // at start; interactively a missing file is created by Ctrl+S

@@ -2,7 +2,8 @@
 # set-up. Here the tracker is an ART DTrack2 system sending its UDP ASCII output
 # to this machine (body 0 on the glasses, Flystick 0 as the stylus: its trigger is
 # the big button, its button 1 the small one). For an opentrack head tracker
-# instead, set type: opentrack and its port (opentrack's "UDP over network" output).
+# instead, set type: opentrack and its port (opentrack's "UDP over network" output),
+# and leave out tracker_to_display: opentrack's centred zero is then head_mm.
 #
 #   osteon view knee.seg.nrrd --display config/displays/stereo-monitor.yaml
 #

@@ -80,4 +80,13 @@ std::string compoundExtension(const std::filesystem::path& path) {
   return dot == std::string::npos ? std::string() : toLower(name.substr(dot));
 }
 
+std::string withThousands(long long n) {
+  std::string digits = std::to_string(n < 0 ? -n : n), out;
+  for (size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return n < 0 ? "-" + out : out;
+}
+
 }  // namespace osteon

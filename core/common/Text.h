@@ -22,6 +22,8 @@ bool endsWith(std::string_view s, std::string_view suffix);
 std::optional<std::vector<double>> parseNumbers(std::string_view s, char separator);
 // A number as a person would write it: shortest form, no trailing zeros ("0.2", "1e-06").
 std::string formatNumber(double value);
+// "1,240": thousands separated, for counts people read.
+std::string withThousands(long long n);
 // Everything from the first dot of the file name, lower case: "a/knee.seg.nrrd" → ".seg.nrrd".
 std::string compoundExtension(const std::filesystem::path& path);
 

@@ -38,7 +38,11 @@ struct TrackerConfig {
   std::filesystem::path timeline;  // simulated: the .timeline.json it plays
   uint16_t port = 5000;            // dtrack, opentrack: UDP port
   double lost_after_s = 0.5;       // network: silent this long = lost
-  Pose tracker_to_display;         // network: calibration, tracker space → display space
+  // network: calibration, tracker space → display space. Unset (calibrated false):
+  // DTrack2 as the identity; opentrack, whose zero is the user's rest pose, as a
+  // shift to head_mm, so that its zero is the rest head in front of the screen.
+  Pose tracker_to_display;
+  bool calibrated = false;         // tracker_to_display was given
   int head_body_id = 0;            // dtrack: the glasses' body …
   int stylus_flystick_id = 0;      // … and the Flystick that is the stylus
   // desktop: the stylus plane, this far in front of the first screen; unset: 150 mm

@@ -77,6 +77,7 @@ void NetworkTracker::receive() {
 void NetworkTracker::accept(const uint8_t* data, size_t size) {
   DeviceState sample;
   bool good = false;
+  uint64_t bad_lines = 0;
   if (params_.protocol == NetworkProtocol::Opentrack) {
     if (auto head = parseOpentrackPacket(data, size)) {
       sample.head = params_.tracker_to_display * *head;
@@ -84,6 +85,7 @@ void NetworkTracker::accept(const uint8_t* data, size_t size) {
     }
   } else if (auto frame = parseDTrackPacket(std::string_view(reinterpret_cast<const char*>(data), size))) {
     good = true;
+    bad_lines = frame->bad_lines.size();
     sample.time_s = frame->timestamp_s.value_or(0);
     for (const DTrackBody& body : frame->bodies)
       if (body.id == params_.head_body_id && body.pose) sample.head = params_.tracker_to_display * *body.pose;
@@ -101,6 +103,7 @@ void NetworkTracker::accept(const uint8_t* data, size_t size) {
   }
   sample.packets = state_.packets + 1;
   sample.dropped = state_.dropped;
+  sample.bad_lines = state_.bad_lines + bad_lines;
   state_ = sample;
   last_packet_s_ = steadySeconds();
 }

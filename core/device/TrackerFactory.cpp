@@ -32,6 +32,8 @@ Expected<TrackerConfig> parseTrackerSpec(const std::string& spec, const TrackerC
   return t;
 }
 
+Pose opentrackAtRest(const DisplayConfig& display) { return Pose{kIdentity3, display.head_mm}; }
+
 Expected<std::unique_ptr<TrackerDevice>> openTracker(const DisplayConfig& display,
                                                      const TimelineReader& read_timeline) {
   const TrackerConfig& t = display.tracker;
@@ -53,6 +55,7 @@ Expected<std::unique_ptr<TrackerDevice>> openTracker(const DisplayConfig& displa
       p.port = t.port;
       p.lost_after_s = t.lost_after_s;
       p.tracker_to_display = t.tracker_to_display;
+      if (t.kind == TrackerKind::Opentrack && !t.calibrated) p.tracker_to_display = opentrackAtRest(display);
       p.head_body_id = t.head_body_id;
       p.stylus_flystick_id = t.stylus_flystick_id;
       auto tracker = NetworkTracker::open(p);

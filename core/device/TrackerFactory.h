@@ -22,6 +22,11 @@ Expected<TrackerConfig> parseTrackerSpec(const std::string& spec, const TrackerC
 // Reads a .timeline.json file (formats::readTimeline; the file formats sit above this layer).
 using TimelineReader = std::function<Expected<std::vector<TimelineKey>>(const std::filesystem::path&)>;
 
+// opentrack's calibration when the config gives none: its zero (the user's rest
+// pose, which opentrack centres on) is the display's rest head, head_mm; its axes
+// are the display's (x right, y up, z towards the viewer), its cm become mm.
+Pose opentrackAtRest(const DisplayConfig& display);
+
 // The config's tracker, or null for none. Errors: an unreadable timeline, a busy
 // port. A desktop tracker is a DesktopTracker: the window's events drive it.
 Expected<std::unique_ptr<TrackerDevice>> openTracker(const DisplayConfig& display, const TimelineReader& read_timeline);

@@ -68,28 +68,35 @@ Status parseBodies(std::string_view line, size_t pos, DTrackFrame& frame) {
   return {};
 }
 
+// As ART's DTrackSDK reads it: [id qu nbt nct][sx sy sz][b0 … b8][bt0 … ct0 ct1 …],
+// the last block holding the button words (button n in bit n % 32 of word n / 32)
+// and then the controllers.
 Status parseFlysticks(std::string_view line, size_t pos, DTrackFrame& frame) {
   long defined = 0, count = 0;
   if (!readCount(line, pos, defined) || !readCount(line, pos, count)) return badInput("6df2 line: no flystick counts");
-  std::vector<double> head, position, rotation, buttons, controllers;
+  std::vector<double> head, position, rotation, inputs;
   for (long n = 0; n < count; ++n) {
     const std::string which = "6df2 line: flystick " + std::to_string(n + 1) + " of " + std::to_string(count);
     if (!readBlock(line, pos, head) || head.size() != 4 || !readBlock(line, pos, position) || position.size() != 3 ||
-        !readBlock(line, pos, rotation) || rotation.size() != 9 || !readBlock(line, pos, buttons) ||
-        !readBlock(line, pos, controllers))
+        !readBlock(line, pos, rotation) || rotation.size() != 9 || !readBlock(line, pos, inputs))
       return badInput(which + " is incomplete");
     const long button_count = static_cast<long>(head[2]), controller_count = static_cast<long>(head[3]);
-    // Buttons come as 32-bit words, button n in bit n % 32 of word n / 32.
-    if (button_count < 0 || button_count > 1024 || static_cast<long>(buttons.size()) != (button_count + 31) / 32 ||
-        controller_count < 0 || static_cast<long>(controllers.size()) != controller_count)
-      return badInput(which + ": its button or controller count does not match its values");
+    const long words = (button_count + 31) / 32;
+    if (button_count < 0 || button_count > 1024 || controller_count < 0 || controller_count > 1024 ||
+        static_cast<long>(inputs.size()) != words + controller_count)
+      return badInput(which + ": " + std::to_string(inputs.size()) + " button and controller values, but " +
+                      std::to_string(words) + " button word(s) and " + std::to_string(controller_count) +
+                      " controller(s) announced");
     DTrackFlystick stick;
     stick.id = static_cast<int>(head[0]);
     stick.quality = head[1];
     if (stick.quality >= 0) stick.pose = poseFrom(position, rotation);
-    for (long b = 0; b < button_count; ++b)
-      stick.buttons.push_back((static_cast<uint32_t>(buttons[static_cast<size_t>(b / 32)]) >> (b % 32)) & 1u);
-    stick.controllers = controllers;
+    for (long b = 0; b < button_count; ++b) {
+      const double word = inputs[static_cast<size_t>(b / 32)];
+      if (!(word >= 0 && word <= 4294967295.0)) return badInput(which + ": a button word is not a 32-bit number");
+      stick.buttons.push_back((static_cast<uint32_t>(word) >> (b % 32)) & 1u);
+    }
+    stick.controllers.assign(inputs.begin() + words, inputs.end());
     frame.flysticks.push_back(std::move(stick));
   }
   return {};
@@ -139,10 +146,16 @@ Expected<DTrackFrame> parseDTrackPacket(std::string_view packet) {
       const double t = std::strtod(word.c_str(), &stop);
       if (word.empty() || *stop != '\0' || !std::isfinite(t)) return badInput("ts line: '" + word + "' is not a time");
       frame.timestamp_s = t;
-    } else if (type == "6d") {
-      if (Status s = parseBodies(line, rest, frame); !s) return s.error();
-    } else if (type == "6df2") {
-      if (Status s = parseFlysticks(line, rest, frame); !s) return s.error();
+    } else if (type == "6d" || type == "6df2") {
+      // A bad line costs only itself: the glasses' line stays good when the Flystick's is not.
+      DTrackFrame line_frame;
+      const Status s = type == "6d" ? parseBodies(line, rest, line_frame) : parseFlysticks(line, rest, line_frame);
+      if (!s) {
+        frame.bad_lines.push_back(s.error().message);
+        continue;
+      }
+      for (DTrackBody& b : line_frame.bodies) frame.bodies.push_back(std::move(b));
+      for (DTrackFlystick& f : line_frame.flysticks) frame.flysticks.push_back(std::move(f));
     }
   }
   if (!has_frame) return badInput("no 'fr' line: not a DTrack2 ASCII packet");

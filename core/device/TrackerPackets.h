@@ -28,8 +28,8 @@ struct DTrackFlystick {
   int id = 0;
   double quality = 0;
   std::optional<Pose> pose;
-  std::vector<bool> buttons;        // button n pressed; n = 0 is the trigger
-  std::vector<double> controllers;  // joystick axes, −1..1
+  std::vector<bool> buttons;        // button n pressed; n = 0 is the trigger (any number of buttons)
+  std::vector<double> controllers;  // joystick axes, −1..1 (any number)
 };
 
 struct DTrackFrame {
@@ -37,10 +37,13 @@ struct DTrackFrame {
   std::optional<double> timestamp_s;   // "ts": seconds since midnight (UTC)
   std::vector<DTrackBody> bodies;      // "6d"
   std::vector<DTrackFlystick> flysticks;  // "6df2"
+  std::vector<std::string> bad_lines;     // why each malformed 6d or 6df2 line was skipped
 };
 
-// One datagram: lines "fr", "ts", "6d", "6df2" are read; other line types (3d,
-// 6dcal, 6dmt, gl, …) are skipped. Errors name the line and what is wrong.
+// One datagram, as ART's DTrackSDK reads it: lines "fr", "ts", "6d", "6df2" are
+// read; other line types (3d, 6dcal, 6dmt, gl, …) are skipped. A malformed 6d or
+// 6df2 line is skipped and named in bad_lines, the other lines kept. An error (the
+// datagram dropped) when there is no good "fr" line or "ts" is not a time.
 Expected<DTrackFrame> parseDTrackPacket(std::string_view packet);
 
 // --- opentrack "UDP over network" output (webcam and IR head trackers) ---------

@@ -5,7 +5,8 @@
 
 namespace osteon::editing {
 
-BoneEditor::BoneEditor(std::vector<EditedBone> bones) : bones_(std::move(bones)), poses_(bones_.size()) {}
+BoneEditor::BoneEditor(std::vector<EditedBone> bones)
+    : bones_(std::move(bones)), poses_(bones_.size()), saved_poses_(poses_) {}
 
 const std::string& BoneEditor::name(size_t bone) const {
   assert(bone < bones_.size());
@@ -135,14 +136,25 @@ Status BoneEditor::applyPlacements(const std::vector<formats::BonePlacement>& pl
   return {};
 }
 
-Status BoneEditor::savePlacements(const std::filesystem::path& path) const {
-  return formats::writePlacements(placements(), path);
+Status BoneEditor::savePlacements(const std::filesystem::path& path) {
+  Status s = formats::writePlacements(placements(), path);
+  if (s) saved_poses_ = poses_;
+  return s;
 }
 
 Status BoneEditor::loadPlacements(const std::filesystem::path& path) {
   auto placements = formats::readPlacements(path);
   if (!placements) return placements.error();
-  return applyPlacements(*placements, path.string());
+  Status s = applyPlacements(*placements, path.string());
+  if (s) saved_poses_ = poses_;
+  return s;
+}
+
+bool BoneEditor::hasUnsavedMoves() const {
+  for (size_t b = 0; b < poses_.size(); ++b)
+    if (poses_[b].rotation != saved_poses_[b].rotation || poses_[b].translation_mm != saved_poses_[b].translation_mm)
+      return true;
+  return false;
 }
 
 void BoneEditor::addObserver(EditorObserver& observer) { observers_.push_back(&observer); }

@@ -83,8 +83,11 @@ class BoneEditor {
   // step. A name that is not one of the bones refuses the whole list with an
   // error naming `source` and the bone, and nothing changes.
   Status applyPlacements(const std::vector<formats::BonePlacement>& placements, const std::string& source);
-  Status savePlacements(const std::filesystem::path& path) const;  // through a temporary file
-  Status loadPlacements(const std::filesystem::path& path);        // a bad file changes nothing
+  Status savePlacements(const std::filesystem::path& path);  // through a temporary file
+  Status loadPlacements(const std::filesystem::path& path);  // a bad file changes nothing
+  // Whether the poses differ from those last saved or loaded (at first: as segmented).
+  // Undoing back to the saved poses makes them saved again.
+  bool hasUnsavedMoves() const;
 
   void addObserver(EditorObserver& observer);
   void removeObserver(EditorObserver& observer);
@@ -96,6 +99,7 @@ class BoneEditor {
 
   std::vector<EditedBone> bones_;
   std::vector<Pose> poses_;
+  std::vector<Pose> saved_poses_;
   std::optional<size_t> selected_;
   CommandHistory history_;
   uint64_t poses_version_ = 1;

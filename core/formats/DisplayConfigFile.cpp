@@ -28,6 +28,7 @@ Status readTracker(MapReader map, const std::filesystem::path& folder, device::T
   map.range("lost_after_s", t.lost_after_s, 0.01, 60);
   map.range("stylus_depth_mm", t.stylus_depth_mm, -2000, 2000);
   if (map.has("tracker_to_display")) {
+    t.calibrated = true;
     MapReader calibration = map.child("tracker_to_display");
     calibration.rotation("rotation", t.tracker_to_display.rotation);
     calibration.vec3("translation_mm", t.tracker_to_display.translation_mm, false);
@@ -82,10 +83,8 @@ Status readList(MapReader& root, const std::string& key, std::vector<T>& out, Re
   return {};
 }
 
-}  // namespace
-
-Expected<DisplayConfig> parseDisplayConfig(const std::string& yaml_text, const std::string& file,
-                                           const std::filesystem::path& folder) {
+Expected<DisplayConfig> readDisplayConfigNodes(const std::string& yaml_text, const std::string& file,
+                                               const std::filesystem::path& folder) {
   YAML::Node root_node;
   try {
     root_node = YAML::Load(yaml_text);
@@ -122,6 +121,19 @@ Expected<DisplayConfig> parseDisplayConfig(const std::string& yaml_text, const s
   if (Status s = root.finish(); !s) return s.error();
   if (Status s = device::validateDisplay(c); !s) return badInput(file + ": " + s.error().message);
   return c;
+}
+
+}  // namespace
+
+Expected<DisplayConfig> parseDisplayConfig(const std::string& yaml_text, const std::string& file,
+                                           const std::filesystem::path& folder) {
+  // The reader checks each node's kind before it looks inside; a yaml-cpp
+  // exception left over is still a bad file, never a crash.
+  try {
+    return readDisplayConfigNodes(yaml_text, file, folder);
+  } catch (const YAML::Exception& e) {
+    return badInput(file + ":" + std::to_string(e.mark.line + 1) + ": not a valid display config (" + e.msg + ")");
+  }
 }
 
 Expected<DisplayConfig> readDisplayConfig(const std::filesystem::path& path) {

@@ -53,15 +53,6 @@ double distanceToSegment(double px, double py, double ax, double ay, double bx, 
 
 }  // namespace
 
-std::string withThousands(int64_t n) {
-  std::string digits = std::to_string(n < 0 ? -n : n), out;
-  for (size_t i = 0; i < digits.size(); ++i) {
-    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
-    out += digits[i];
-  }
-  return n < 0 ? "-" + out : out;
-}
-
 size_t LabelEditor::Step::bytes() const {
   size_t change_bytes = 0;
   for (const VoxelChange& c : changes) change_bytes += c.bytes();

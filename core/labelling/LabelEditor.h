@@ -17,6 +17,7 @@
 
 #include "common/Expected.h"
 #include "common/LabelTable.h"
+#include "common/Text.h"
 #include "labelling/Brush.h"
 #include "labelling/VoxelChange.h"
 
@@ -90,8 +91,5 @@ class LabelEditor {
   std::vector<Step> done_, undone_;
   uint64_t version_ = 1;
 };
-
-// "1,240": thousands separated, for step names.
-std::string withThousands(int64_t n);
 
 }  // namespace osteon::labelling

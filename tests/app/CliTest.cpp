@@ -40,6 +40,21 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(osteon("phantom --no-such-flag").exit_code, 2);
 }
 
+TEST(Cli, AMistypedCommandIsNamedOnceWithTheCommandsThereAre) {
+  for (const char* args : {"frobnicate x", "--quiet frobnicate", "--config config/osteon.yaml segmnet a.nrrd"}) {
+    const CommandResult r = osteon(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(countLines(r.output), 1) << r.output;
+    EXPECT_NE(r.output.find("unknown command '"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(phantom, info, convert, segment, mesh, report, view, studio)"), std::string::npos)
+        << r.output;
+  }
+  // A subcommand's own help, not the main one.
+  const CommandResult studio = osteon("studio --help");
+  EXPECT_EQ(studio.exit_code, 0);
+  EXPECT_NE(studio.output.find("Usage: osteon studio"), std::string::npos) << studio.output;
+}
+
 TEST(Cli, MissingInputIsOneLineNamingThePathAndExitsTwo) {
   const CommandResult r = osteon("info /nonexistent/scan.nrrd");
   EXPECT_EQ(r.exit_code, 2);

@@ -112,6 +112,32 @@ TEST_F(ViewRender, OverlapTurnsRedExactlyWhileTheBoxesOverlap) {
   }
 }
 
+// The share of pixels in the help's area (top left) darker than the background:
+// the help's backdrop panel.
+double darkShareUnderTheHelp(const std::filesystem::path& png) {
+  osg::ref_ptr<osg::Image> image = osgDB::readRefImageFile(png.string());
+  EXPECT_TRUE(image) << png;
+  if (!image) return -1;
+  int dark = 0, all = 0;
+  for (int row = 40; row < 180; ++row)  // from the top; OSG images start at the bottom
+    for (int x = 20; x < 300; ++x, ++all) {
+      const unsigned char* p = image->data(x, image->t() - 1 - row);
+      dark += std::max({p[0], p[1], p[2]}) < 27;  // the background is (31, 33, 41)
+    }
+  return static_cast<double>(dark) / all;
+}
+
+TEST_F(ViewRender, TheHelpHasADarkBackdropAndHidingItHidesTheBackdropToo) {
+  OSTEON_REQUIRE_DISPLAY();
+  const std::string view = "view " + (dir / "blocks.seg.nrrd").string() + " --size 800x600 --screenshot ";
+  CommandResult with = osteon(view + (dir / "help.png").string());
+  ASSERT_EQ(with.exit_code, 0) << with.output;
+  CommandResult without = osteon(view + (dir / "no-help.png").string() + " --no-help");
+  ASSERT_EQ(without.exit_code, 0) << without.output;
+  EXPECT_GT(darkShareUnderTheHelp(dir / "help.png"), 0.6);
+  EXPECT_LT(darkShareUnderTheHelp(dir / "no-help.png"), 0.05);
+}
+
 TEST_F(ViewRender, BadRequestsExitWithOneLineAndWriteNothing) {
   const std::string labels = (dir / "blocks.seg.nrrd").string();
   const std::string shot = " --screenshot " + (dir / "x.png").string();

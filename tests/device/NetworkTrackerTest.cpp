@@ -11,7 +11,9 @@
 #include <functional>
 #include <thread>
 
+#include "device/HeadFollower.h"
 #include "device/NetworkTracker.h"
+#include "device/TrackerFactory.h"
 
 namespace osteon::device {
 namespace {
@@ -66,8 +68,9 @@ TEST(NetworkTracker, DTrackGlassesAndFlystickArriveBadPacketsAreCountedAndDroppe
   LoopbackSender sender(tracker->port());
   sender.send("6d 1 [3 1.0][1 2 3]");  // no frame line, and truncated
   sender.send(std::string("\x01\x02\x03", 3));
-  sender.send("fr 7\r\nts 10.5\r\n6d 1 [3 1.000][10 20 1600 0 0 0][1 0 0 0 1 0 0 0 1]\r\n"
-              "6df2 2 1 [1 1.000 4 0][5 6 1300][1 0 0 0 1 0 0 0 1][1][]\r\n");
+  sender.send(
+      "fr 7\r\nts 10.5\r\n6d 1 [3 1.000][10 20 1600 0 0 0][1 0 0 0 1 0 0 0 1]\r\n"
+      "6df2 2 1 [1 1.000 4 0][5 6 1300][1 0 0 0 1 0 0 0 1][1]\r\n");
   const DeviceState s = pollUntil(*tracker, [](const DeviceState& d) { return d.packets == 1 && d.dropped == 2; });
   EXPECT_EQ(s.packets, 1u);
   EXPECT_EQ(s.dropped, 2u);
@@ -100,6 +103,125 @@ TEST(NetworkTracker, OpentrackHeadPoseArrives) {
   ASSERT_TRUE(s.head);
   EXPECT_EQ(s.head->translation_mm, (Vec3{10, 20, 600}));
   EXPECT_FALSE(s.stylus);
+}
+
+// A Flystick datagram as ART's DTrack2 sends it at 60 Hz: the glasses (body 3) and
+// Flystick 1 with 6 buttons and 2 controllers in one "[bt ct0 ct1]" block.
+std::string flystickDatagram(int frame, double head_x_mm, uint32_t buttons) {
+  return "fr " + std::to_string(frame) + "\r\nts 39596.024000\r\n6dcal 2\r\n" + "6d 1 [3 1.000][" +
+         std::to_string(head_x_mm) +
+         " 20 1600 0 0 0][1 0 0 0 1 0 0 0 1]\r\n"
+         "6df2 1 1 [1 1.000 6 2][332.360 -124.474 1300][1 0 0 0 1 0 0 0 1][" +
+         std::to_string(buttons) + " 0.50 -1.00]\r\n";
+}
+
+TEST(NetworkTracker, RealFlystickDatagramsGiveButtonsControllersAndTheGlasses) {
+  auto tracker = openTracker(NetworkProtocol::DTrack2);
+  ASSERT_TRUE(tracker);
+  LoopbackSender sender(tracker->port());
+  sender.send(flystickDatagram(1, 10, 2));  // button 1: the small one
+  DeviceState s = pollUntil(*tracker, [](const DeviceState& d) { return d.packets == 1; });
+  EXPECT_EQ(s.dropped, 0u);
+  EXPECT_EQ(s.bad_lines, 0u);
+  ASSERT_TRUE(s.head);
+  EXPECT_EQ(s.head->translation_mm, (Vec3{10, 20, 600}));
+  ASSERT_TRUE(s.stylus);
+  EXPECT_EQ(s.stylus->translation_mm, (Vec3{332.36, -124.474, 300}));
+  EXPECT_EQ(s.big_button, 0.0);
+  EXPECT_TRUE(s.small_button);
+  sender.send(flystickDatagram(2, 11, 1));  // the trigger: the big button
+  s = pollUntil(*tracker, [](const DeviceState& d) { return d.packets == 2; });
+  EXPECT_EQ(s.big_button, 1.0);
+  EXPECT_FALSE(s.small_button);
+
+  // A broken Flystick line costs only itself: the glasses still move.
+  sender.send(
+      "fr 3\r\n6d 1 [3 1.000][12 20 1600 0 0 0][1 0 0 0 1 0 0 0 1]\r\n"
+      "6df2 1 1 [1 1.000 6 2][1 2 3][1 0 0 0 1 0 0 0 1][1 0.5]\r\n");
+  s = pollUntil(*tracker, [](const DeviceState& d) { return d.packets == 3; });
+  EXPECT_EQ(s.dropped, 0u);
+  EXPECT_EQ(s.bad_lines, 1u);
+  ASSERT_TRUE(s.head);
+  EXPECT_EQ(s.head->translation_mm[0], 12);
+}
+
+TEST(NetworkTracker, DatagramsWithoutTheGlassesSayNoHeadBodyAndTheHeadGoesBackToRest) {
+  auto tracker = openTracker(NetworkProtocol::DTrack2);
+  ASSERT_TRUE(tracker);
+  LoopbackSender sender(tracker->port());
+  HeadFollowerParams params;
+  params.rest.translation_mm = {0, 0, 650};
+  params.screens.push_back({{-299, -168, 0}, {299, -168, 0}, {-299, 168, 0}});
+  HeadFollower head(params);
+
+  sender.send(flystickDatagram(1, 100, 0));
+  DeviceState s = pollUntil(*tracker, [](const DeviceState& d) { return d.packets == 1; });
+  EXPECT_EQ(head.update(s, 0).translation_mm, (Vec3{100, 20, 600}));
+  EXPECT_EQ(head.source(), HeadSource::Tracked);
+
+  // The glasses' body is out of sight (quality −1), the Flystick still seen.
+  sender.send(
+      "fr 2\r\n6d 1 [3 -1.000][0 0 0 0 0 0][0 0 0 0 0 0 0 0 0]\r\n"
+      "6df2 1 1 [1 1.000 6 2][1 2 3][1 0 0 0 1 0 0 0 1][0 0 0]\r\n");
+  s = pollUntil(*tracker, [](const DeviceState& d) { return d.packets == 2; });
+  EXPECT_TRUE(s.connected);
+  EXPECT_FALSE(s.head);
+  EXPECT_EQ(head.update(s, 0.1).translation_mm, (Vec3{100, 20, 600}));  // held a moment
+  EXPECT_EQ(head.source(), HeadSource::NoHeadBody);
+  EXPECT_EQ(head.update(s, 10).translation_mm, params.rest.translation_mm);  // then back to rest
+
+  // Silence: lost, and the head stays at rest (head_mm, as the config says).
+  s = pollUntil(*tracker, [](const DeviceState& d) { return !d.connected; });
+  EXPECT_EQ(head.update(s, 11).translation_mm, params.rest.translation_mm);
+  EXPECT_EQ(head.source(), HeadSource::Lost);
+}
+
+TEST(NetworkTracker, OpentrackWithoutCalibrationHasItsZeroAtTheRestHeadAndMovesTheHead) {
+  DisplayConfig display = singleScreenDisplay(598, 336, 650, 64, 1280, 800);
+  display.tracker.kind = TrackerKind::Opentrack;
+  display.tracker.port = 0;
+  auto opened = device::openTracker(display, nullptr);
+  ASSERT_TRUE(opened) << opened.error().message;
+  auto* tracker = dynamic_cast<NetworkTracker*>(opened->get());
+  ASSERT_TRUE(tracker);
+  HeadFollowerParams params;
+  params.rest.translation_mm = display.head_mm;
+  params.screens.push_back(display.screens[0].corners);
+  HeadFollower head(params);
+  LoopbackSender sender(tracker->port());
+  uint64_t sent = 0;
+  for (const double x_cm : {0.0, 15.0, -15.0}) {
+    const double values[6] = {x_cm, 0, 0, 0, 0, 0};  // opentrack's centred output: 0 at rest
+    sender.send(values, sizeof values);
+    ++sent;
+    const DeviceState s = pollUntil(*tracker, [&](const DeviceState& d) { return d.packets == sent; });
+    const Pose& h = head.update(s, static_cast<double>(sent));
+    EXPECT_EQ(head.source(), HeadSource::Tracked);
+    EXPECT_EQ(h.translation_mm, (Vec3{10 * x_cm, 0, 650}));
+  }
+}
+
+TEST(NetworkTracker, OpentrackCalibratedOnTheScreenPlaneIsRefusedAsAHead) {
+  // The old behaviour: opentrack's zero taken as the screen's centre.
+  DisplayConfig display = singleScreenDisplay(598, 336, 650, 64, 1280, 800);
+  display.tracker.kind = TrackerKind::Opentrack;
+  display.tracker.port = 0;
+  display.tracker.calibrated = true;  // tracker_to_display: the identity
+  auto opened = device::openTracker(display, nullptr);
+  ASSERT_TRUE(opened) << opened.error().message;
+  auto* tracker = dynamic_cast<NetworkTracker*>(opened->get());
+  HeadFollowerParams params;
+  params.rest.translation_mm = display.head_mm;
+  params.screens.push_back(display.screens[0].corners);
+  HeadFollower head(params);
+  LoopbackSender sender(tracker->port());
+  const double values[6] = {0, 0, 0, 0, 0, 0};
+  sender.send(values, sizeof values);
+  const DeviceState s = pollUntil(*tracker, [](const DeviceState& d) { return d.packets == 1; });
+  EXPECT_EQ(head.update(s, 0).translation_mm, display.head_mm);
+  EXPECT_EQ(head.source(), HeadSource::Refused);
+  EXPECT_EQ(head.refusedPoses(), 1u);
+  EXPECT_EQ(head.lastRefusal(), "0 mm from the plane of screen 1");
 }
 
 TEST(NetworkTracker, ABusyPortIsRefusedNamingIt) {

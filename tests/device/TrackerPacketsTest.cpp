@@ -1,6 +1,7 @@
 // Tracker packet parsers with good, bad and truncated packets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -9,8 +10,10 @@
 namespace osteon::device {
 namespace {
 
-// A frame as DTrack2 sends it: a tracked body, a lost one, and a Flystick2 with
-// its trigger and the second button held and the joystick pushed right.
+// A frame as DTrack2 sends it (the layout of ART's manual and DTrackSDK): a tracked
+// body, a lost one, and a Flystick2 with its trigger and the second button held
+// and the joystick pushed right. The Flystick's last block holds its button word
+// (3: buttons 0 and 1) and then its two controllers.
 const std::string kDTrack =
     "fr 21753\r\n"
     "ts 39596.024000\r\n"
@@ -18,7 +21,7 @@ const std::string kDTrack =
     "6d 2 [0 1.000][326.848 -187.216 -109.503 -160.4704 -3.6963 -7.0913]"
     "[0 1 0 -1 0 0 0 0 1] [1 -1.000][0 0 0 0 0 0][0 0 0 0 0 0 0 0 0]\r\n"
     "3d 1 [57 1.000][100 200 300]\r\n"
-    "6df2 1 1 [0 0.950 6 2][332.36 -124.47 -21.31][1 0 0 0 1 0 0 0 1][3][0.750 -0.250]\r\n";
+    "6df2 1 1 [0 0.950 6 2][332.36 -124.47 -21.31][1 0 0 0 1 0 0 0 1][3 0.750 -0.250]\r\n";
 
 TEST(DTrackPacket, BodiesAndFlysticksWithPosesButtonsAndControllers) {
   auto f = parseDTrackPacket(kDTrack);
@@ -45,17 +48,31 @@ TEST(DTrackPacket, BodiesAndFlysticksWithPosesButtonsAndControllers) {
   EXPECT_EQ(stick.controllers, (std::vector<double>{0.75, -0.25}));
 }
 
+TEST(DTrackPacket, AnyNumberOfButtonWordsAndControllers) {
+  // 40 buttons: two words (button 33 in bit 1 of the second); no controllers; and
+  // a Flystick with no buttons and three controllers.
+  auto f = parseDTrackPacket(
+      "fr 5\n6df2 2 2 [0 1.000 40 0][1 2 3][1 0 0 0 1 0 0 0 1][1 2] "
+      "[1 0.900 0 3][4 5 6][1 0 0 0 1 0 0 0 1][0.1 0.2 0.3]\n");
+  ASSERT_TRUE(f) << f.error().message;
+  ASSERT_EQ(f->flysticks.size(), 2u);
+  const std::vector<bool>& b = f->flysticks[0].buttons;
+  ASSERT_EQ(b.size(), 40u);
+  EXPECT_TRUE(b[0]);
+  EXPECT_TRUE(b[33]);
+  EXPECT_EQ(std::count(b.begin(), b.end(), true), 2);
+  EXPECT_TRUE(f->flysticks[0].controllers.empty());
+  EXPECT_TRUE(f->flysticks[1].buttons.empty());
+  EXPECT_EQ(f->flysticks[1].controllers, (std::vector<double>{0.1, 0.2, 0.3}));
+  EXPECT_TRUE(f->bad_lines.empty());
+}
+
 TEST(DTrackPacket, MalformedPacketsAreRefusedSayingWhichLine) {
   const std::pair<std::string, std::string> cases[] = {
       {"", "no 'fr' line"},
       {"hello world", "no 'fr' line"},
       {"fr x1\n", "fr line"},
       {"fr 1\nts noon\n", "ts line"},
-      {"fr 1\n6d two [0 1][1 2 3 4 5 6][1 0 0 0 1 0 0 0 1]\n", "6d line: no body count"},
-      {"fr 1\n6d 1 [0 1][1 2 3 4 5][1 0 0 0 1 0 0 0 1]\n", "6d line: body 1 of 1"},
-      {"fr 1\n6d 1 [0 1][1 2 3 4 5 6][1 0 0 0 1 0 0 0 nan]\n", "6d line: body 1 of 1"},
-      {"fr 1\n6df2 1 1 [0 1 6 2][1 2 3][1 0 0 0 1 0 0 0 1][1][0.5]\n", "6df2 line: flystick 1 of 1"},
-      {"fr 1\n6df2 1 1 [0 1 40 0][1 2 3][1 0 0 0 1 0 0 0 1][1][]\n", "button or controller count"},
   };
   for (const auto& [packet, why] : cases) {
     auto f = parseDTrackPacket(packet);
@@ -64,19 +81,45 @@ TEST(DTrackPacket, MalformedPacketsAreRefusedSayingWhichLine) {
   }
 }
 
+TEST(DTrackPacket, ABadLineIsSkippedAndNamedTheOtherLinesKept) {
+  const std::pair<std::string, std::string> bad_lines[] = {
+      {"6d two [0 1][1 2 3 4 5 6][1 0 0 0 1 0 0 0 1]", "6d line: no body count"},
+      {"6d 1 [0 1][1 2 3 4 5][1 0 0 0 1 0 0 0 1]", "6d line: body 1 of 1"},
+      {"6d 1 [0 1][1 2 3 4 5 6][1 0 0 0 1 0 0 0 nan]", "6d line: body 1 of 1"},
+      {"6df2 1 1 [0 1 6 2][1 2 3][1 0 0 0 1 0 0 0 1]", "6df2 line: flystick 1 of 1 is incomplete"},
+      {"6df2 1 1 [0 1 6 2][1 2 3][1 0 0 0 1 0 0 0 1][1 0.5]", "2 button and controller values, but 1 button word"},
+      // The two-block layout some readers expect is not DTrack2's.
+      {"6df2 1 1 [0 1 6 2][1 2 3][1 0 0 0 1 0 0 0 1][1][0.5 0.5]", "1 button and controller values"},
+      {"6df2 1 1 [0 1 6 0][1 2 3][1 0 0 0 1 0 0 0 1][-1]", "not a 32-bit number"},
+  };
+  const std::string glasses = "6d 1 [3 1.000][10 20 1600 0 0 0][1 0 0 0 1 0 0 0 1]\n";
+  for (const auto& [line, why] : bad_lines) {
+    // The glasses' line comes after the bad one: it must survive it.
+    auto f = parseDTrackPacket("fr 1\n" + line + "\n" + glasses);
+    ASSERT_TRUE(f) << line << ": " << f.error().message;
+    ASSERT_EQ(f->bad_lines.size(), 1u) << line;
+    EXPECT_NE(f->bad_lines[0].find(why), std::string::npos) << f->bad_lines[0];
+    ASSERT_FALSE(f->bodies.empty()) << line;
+    EXPECT_EQ(f->bodies.back().id, 3);
+    EXPECT_TRUE(f->flysticks.empty()) << line;
+  }
+}
+
 TEST(DTrackPacket, EveryTruncationIsAFrameOrAnErrorNeverACrash) {
-  size_t refused = 0;
+  size_t refused = 0, with_bad_lines = 0;
   for (size_t n = 0; n <= kDTrack.size(); ++n) {
     auto f = parseDTrackPacket(std::string_view(kDTrack).substr(0, n));
     if (!f) {
       ++refused;
       continue;
     }
+    with_bad_lines += !f->bad_lines.empty();
     // Whatever parses holds only what the prefix held in full.
     EXPECT_LE(f->bodies.size(), 2u);
     EXPECT_LE(f->flysticks.size(), 1u);
   }
-  EXPECT_GT(refused, kDTrack.size() / 2);
+  EXPECT_GE(refused, 4u);           // "", "f", "fr", "fr ": no frame number yet
+  EXPECT_GT(with_bad_lines, 100u);  // the cuts inside the 6d and 6df2 lines
 }
 
 std::vector<uint8_t> opentrackBytes(const std::array<double, 6>& v) {

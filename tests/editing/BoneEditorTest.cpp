@@ -178,5 +178,24 @@ TEST_F(BoneEditorTest, SaveAndLoadRoundTripEveryPoseExactly) {
   EXPECT_EQ(editor.posesVersion(), version);  // a bad file changes nothing
 }
 
+TEST_F(BoneEditorTest, UnsavedMovesAreThoseSinceTheLastSaveOrLoad) {
+  test::TempDir dir;
+  EXPECT_FALSE(editor.hasUnsavedMoves());  // as segmented
+  editor.perform({"move", {{1, Pose{}, at(4)}}});
+  EXPECT_TRUE(editor.hasUnsavedMoves());
+  editor.undo();
+  EXPECT_FALSE(editor.hasUnsavedMoves());  // back where it was saved
+  editor.redo();
+  ASSERT_TRUE(editor.savePlacements(dir / "knee.scene.json"));
+  EXPECT_FALSE(editor.hasUnsavedMoves());
+  editor.resetAll();
+  EXPECT_TRUE(editor.hasUnsavedMoves());
+  ASSERT_TRUE(editor.loadPlacements(dir / "knee.scene.json"));
+  EXPECT_FALSE(editor.hasUnsavedMoves());
+  EXPECT_FALSE(editor.savePlacements(dir / "knee.scene.json" / "x"));  // a failed save saves nothing
+  editor.resetAll();
+  EXPECT_TRUE(editor.hasUnsavedMoves());
+}
+
 }  // namespace
 }  // namespace osteon::editing

@@ -87,6 +87,9 @@ TEST(DisplayConfigFile, BadConfigsAreRefusedNamingTheFileLineAndKey) {
       "screens: [{lower_left_mm: [-100, -50, 0], lower_right_mm: [100, -50, 0], upper_left_mm: [-100, 50, 0]}]\n";
   const std::pair<std::string, std::string> cases[] = {
       {"osteon_display: [1", "not valid YAML"},
+      // Found by fuzz_display_config_yaml: a screen that is a scalar, not a map.
+      {"osteon_display: 1\nwindows: [{name: a}, {name: b}]\nscreens:\n  - a wall\n",
+       "screens[0]: must be a map of keys"},
       {"stereo: mono\n" + screen, "not an Osteon display config"},
       {"osteon_display: 1\n", "screens: must be a list"},
       {"osteon_display: 1\nstereo: wobble\n" + screen, "bad.yaml:2: stereo: unknown mode 'wobble'"},

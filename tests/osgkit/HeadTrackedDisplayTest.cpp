@@ -77,7 +77,7 @@ TEST(HeadTrackedDisplay, APointBetweenHeadAndWallIsSeenWhereTheRayMeetsTheWall) 
   }
 }
 
-TEST(HeadTrackedDisplay, AHeadBehindAWallIsIgnoredAndTheLastGoodOneKept) {
+TEST(HeadTrackedDisplay, AHeadBehindAWallIsRefusedSaidAndTheHeadEasesBackToRest) {
   auto config = formats::readDisplayConfig(kDisplays / "cave.yaml");
   ASSERT_TRUE(config);
   device::TimelineKey good, behind;
@@ -90,6 +90,11 @@ TEST(HeadTrackedDisplay, AHeadBehindAWallIsIgnoredAndTheLastGoodOneKept) {
   EXPECT_EQ(display->headMm(), (Vec3{100, 1600, 200}));
   display->poll(1);
   EXPECT_EQ(display->headMm(), (Vec3{100, 1600, 200}));
+  EXPECT_EQ(display->headSource(), device::HeadSource::Refused);
+  EXPECT_NE(display->trackerStatus().find("head pose refused (175 mm behind screen 'front')"), std::string::npos)
+      << display->trackerStatus();
+  display->poll(5);  // still behind: after the hold, eased back to the rest head
+  EXPECT_EQ(display->headMm(), config->head_mm);
 }
 
 }  // namespace

@@ -176,6 +176,34 @@ TEST_F(BoneInteractionTest, ResettingWithNothingSelectedSaysSo) {
       << hud.statusText();
 }
 
+TEST_F(BoneInteractionTest, EscQuitsAtOnceWithNothingUnsavedAndAsksFirstWithUnsavedMoves) {
+  int quits = 0;
+  interaction->onQuit([&quits] { ++quits; });
+  send(test::keyEvent(GUIEventAdapter::KEY_Escape));
+  EXPECT_EQ(quits, 1);
+  EXPECT_FALSE(interaction->quitWithoutSaving());
+
+  click({15, -10, 0});
+  send(test::keyEvent(GUIEventAdapter::KEY_Left));
+  send(test::keyEvent(GUIEventAdapter::KEY_Escape));
+  EXPECT_EQ(quits, 1);  // asked, not quit
+  EXPECT_NE(hud.statusText().find("unsaved moves: Ctrl+S saves them to " + (dir / "cubes.scene.json").string() +
+                                  "; Esc again quits without saving"),
+            std::string::npos)
+      << hud.statusText();
+  send(test::keyEvent(GUIEventAdapter::KEY_Left));  // another key: the question is off
+  send(test::keyEvent(GUIEventAdapter::KEY_Escape));
+  EXPECT_EQ(quits, 1);
+  send(test::keyEvent(GUIEventAdapter::KEY_Escape));
+  EXPECT_EQ(quits, 2);
+  EXPECT_TRUE(interaction->quitWithoutSaving());
+
+  send(test::keyEvent('s', kCtrl));  // saved: Esc quits at once again
+  send(test::keyEvent(GUIEventAdapter::KEY_Escape));
+  EXPECT_EQ(quits, 3);
+  EXPECT_FALSE(interaction->quitWithoutSaving());
+}
+
 }  // namespace
 }  // namespace osteon::viewer
 

@@ -76,6 +76,57 @@ TEST(ViewerInput, BadInputsAreRefusedNamingTheFile) {
   }
 }
 
+// One folder per bad file: each is refused naming the file and what is wrong,
+// before osgDB's reader turns it into a piece of bone.
+TEST(ViewerInput, BrokenMeshFilesInAFolderAreRefusedEachNamed) {
+  test::TempDir dir;
+  const std::filesystem::path good = dir / "good.stl";
+  ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 5)}, good));
+  const std::string stl = test::readBytes(good);
+  const std::pair<std::string, std::string> cases[] = {
+      {"truncated.stl", "truncated binary STL: its header says 12 triangles"},
+      {"empty.stl", "ASCII STL: holds no triangles"},
+      {"faces.obj", "a face names vertex 9, the file has 3"},
+      {"cut.ply", "truncated"},
+  };
+  test::writeBytes(dir / "truncated.stl", stl.substr(0, 84 + 50 * 5 + 20));
+  test::writeBytes(dir / "empty.stl", "solid femur\nendsolid femur\n");
+  test::writeBytes(dir / "faces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+  ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 5)}, dir / "whole.ply"));
+  test::writeBytes(dir / "cut.ply", test::readBytes(dir / "whole.ply").substr(0, 300));
+  for (const auto& [file, why] : cases) {
+    const std::filesystem::path folder = dir / ("only-" + file);
+    std::filesystem::create_directories(folder);
+    std::filesystem::copy_file(good, folder / "tibia.stl");
+    std::filesystem::copy_file(dir / file, folder / file);
+    auto bones = loadViewerBones(folder, mesh::BoneMeshParams{});
+    ASSERT_FALSE(bones) << file;
+    EXPECT_EQ(bones.error().kind, ErrorKind::BadInput);
+    EXPECT_EQ(bones.error().message.find((folder / file).string() + ": "), 0u) << bones.error().message;
+    EXPECT_NE(bones.error().message.find(why), std::string::npos) << bones.error().message;
+  }
+}
+
+TEST(ViewerInput, AnOpenSurfaceIsShownWithAWarningThatDistancesAssumeClosedOnes) {
+  test::TempDir dir;
+  TriangleMesh open = test::cubeMesh("x", 5);
+  open.indices.resize(open.indices.size() - 3);
+  ASSERT_TRUE(mesh::writeMeshes({open}, dir / "patella.obj"));
+  ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 5, {20, 0, 0})}, dir / "femur.obj"));
+  std::vector<std::string> warnings;
+  auto bones = loadViewerBones(dir.path(), mesh::BoneMeshParams{}, &warnings);
+  ASSERT_TRUE(bones) << bones.error().message;
+  EXPECT_EQ(bones->size(), 2u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].find((dir / "patella.obj").string() + ": the surface is not closed (3 open edges"), 0u)
+      << warnings[0];
+}
+
+TEST(ViewerInput, UnsavedMovesOfAClosedWindowAreKeptBesideThePlacementsFile) {
+  EXPECT_EQ(autosavePlacementsFile("/data/knee-bones.scene.json"), "/data/knee-bones.autosave.scene.json");
+  EXPECT_EQ(autosavePlacementsFile("plan.json"), "plan.json.autosave.scene.json");
+}
+
 TEST(ViewerInput, CtrlSSavesBesideTheInputNamedAsIt) {
   test::TempDir dir;
   std::filesystem::create_directories(dir / "meshes");

@@ -11,12 +11,18 @@
 
 namespace osteon::formats {
 
-// The parsed document, or "<file>: not valid JSON (byte N)".
+// The parsed document, or "<file>: not valid JSON (byte N)", or "…: a number
+// too large (…)" for one beyond a double (found by fuzzing: nlohmann::json
+// throws out_of_range, not parse_error, for 1e999).
 inline Expected<nlohmann::json> parseJson(const std::string& text, const std::string& file) {
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     return badInput(file + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
+  } catch (const nlohmann::json::out_of_range&) {
+    return badInput(file + ": not valid JSON (a number too large for a double)");
+  } catch (const nlohmann::json::exception& e) {
+    return badInput(file + ": not valid JSON (" + e.what() + ")");
   }
 }
 

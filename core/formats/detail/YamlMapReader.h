@@ -28,7 +28,8 @@ class MapReader {
   bool has(const std::string& key) const { return ok() && node_[key]; }
   // "file:line: path.key"
   std::string where(const std::string& key) const {
-    const YAML::Node n = node_[key];
+    // A node that is not a map has no keys (yaml-cpp throws on a scalar's operator[]).
+    const YAML::Node n = node_.IsMap() ? node_[key] : YAML::Node();
     return locate(n ? n : node_) + (path_.empty() ? key : path_ + "." + key);
   }
   YAML::Node take(const std::string& key) {

@@ -1,0 +1,48 @@
+# libFuzzer targets for every reader of outside bytes that builds without ITK or
+# OSG: tracker datagrams, mesh files, and the small text formats. A project of its
+# own, built with clang (the only compiler with libFuzzer), AddressSanitizer and
+# UBSan: scripts/fuzz.sh configures, builds and runs it.
+cmake_minimum_required(VERSION 3.25)
+project(OsteonFuzz LANGUAGES C CXX)
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "the fuzz targets need clang's libFuzzer: CC=clang CXX=clang++ cmake -S fuzz -B build-fuzz")
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+set(osteon_root "${CMAKE_CURRENT_SOURCE_DIR}/..")
+set(OSTEON_SANITIZE OFF)  # the flags below cover every target
+include(${osteon_root}/cmake/OsteonWarnings.cmake)
+include(${osteon_root}/cmake/OsteonModules.cmake)
+find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Coverage for the fuzzer, and crashes for every memory or undefined-behaviour error.
+add_compile_options(-g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
+                    -fno-sanitize-recover=undefined)
+add_link_options(-fsanitize=address,undefined)
+
+add_subdirectory(${osteon_root}/core/common common)
+add_subdirectory(${osteon_root}/core/device device)
+add_subdirectory(${osteon_root}/core/formats formats)
+add_subdirectory(${osteon_root}/core/mesh mesh)
+
+# fuzz_NAME from targets/NAME.cpp, linking LIBS; its seeds are seeds/NAME/.
+function(osteon_fuzz_target name)
+  add_executable(fuzz_${name} targets/${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARGN})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+osteon_fuzz_target(dtrack_packet osteon_device)
+osteon_fuzz_target(opentrack_packet osteon_device)
+osteon_fuzz_target(mesh_stl osteon_mesh)
+osteon_fuzz_target(mesh_obj osteon_mesh)
+osteon_fuzz_target(mesh_ply osteon_mesh)
+osteon_fuzz_target(markups_json osteon_formats)
+osteon_fuzz_target(placements_json osteon_formats)
+osteon_fuzz_target(timeline_json osteon_formats)
+osteon_fuzz_target(display_config_yaml osteon_formats)
+osteon_fuzz_target(studio_script_json osteon_formats)
