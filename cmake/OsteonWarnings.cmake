@@ -2,6 +2,8 @@
 add_library(osteon_warnings INTERFACE)
 target_compile_options(osteon_warnings INTERFACE -Wall -Wextra -Wshadow)
 if(OSTEON_SANITIZE)
-  target_compile_options(osteon_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Every UBSan finding stops the test that hit it, as ASan's do.
+  target_compile_options(osteon_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                                                   -fno-omit-frame-pointer)
   target_link_options(osteon_warnings INTERFACE -fsanitize=address,undefined)
 endif()

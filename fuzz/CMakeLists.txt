@@ -1,5 +1,6 @@
 # libFuzzer targets for every reader of outside bytes that builds without ITK or
-# OSG: tracker datagrams, mesh files, and the small text formats. A project of its
+# OSG: tracker datagrams, mesh files, the small text formats, and the checks the
+# volume I/O runs on DICOM, NIfTI and MetaImage files before ITK and GDCM see them. A project of its
 # own, built with clang (the only compiler with libFuzzer), AddressSanitizer and
 # UBSan: scripts/fuzz.sh configures, builds and runs it.
 cmake_minimum_required(VERSION 3.25)
@@ -18,6 +19,7 @@ include(${osteon_root}/cmake/OsteonModules.cmake)
 find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # Coverage for the fuzzer, and crashes for every memory or undefined-behaviour error.
 add_compile_options(-g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
@@ -28,6 +30,12 @@ add_subdirectory(${osteon_root}/core/common common)
 add_subdirectory(${osteon_root}/core/device device)
 add_subdirectory(${osteon_root}/core/formats formats)
 add_subdirectory(${osteon_root}/core/mesh mesh)
+# The volume I/O's own checks, without the ITK and GDCM readers they guard.
+set(io "${osteon_root}/core/io")
+add_library(osteon_io_checks STATIC ${io}/detail/DicomIntegrity.cpp ${io}/detail/NiftiIntegrity.cpp
+                                    ${io}/detail/MetaImageIntegrity.cpp ${io}/detail/SlicerSegmentation.cpp)
+target_include_directories(osteon_io_checks PUBLIC ${io})
+target_link_libraries(osteon_io_checks PUBLIC osteon_common ZLIB::ZLIB)
 
 # fuzz_NAME from targets/NAME.cpp, linking LIBS; its seeds are seeds/NAME/.
 function(osteon_fuzz_target name)
@@ -46,3 +54,7 @@ osteon_fuzz_target(placements_json osteon_formats)
 osteon_fuzz_target(timeline_json osteon_formats)
 osteon_fuzz_target(display_config_yaml osteon_formats)
 osteon_fuzz_target(studio_script_json osteon_formats)
+osteon_fuzz_target(dicom_probe osteon_io_checks)
+osteon_fuzz_target(nifti_check osteon_io_checks)
+osteon_fuzz_target(metaimage_check osteon_io_checks)
+osteon_fuzz_target(seg_nrrd_header osteon_io_checks)

@@ -18,6 +18,7 @@ packages=(
   xvfb xauth libgl1-mesa-dri                  # headless render tests (llvmpipe)
   fonts-dejavu-core                           # the viewer's overlay text
   bsdutils                                    # `script`: a pseudo-terminal for the progress-bar test
+  clang libclang-rt-14-dev                    # libFuzzer for fuzz/ (scripts/fuzz.sh)
 )
 
 missing=()

@@ -8,13 +8,28 @@ target_include_directories(osteon_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(osteon_test_support PRIVATE OSTEON_SHARED_DATA_DIR="${OSTEON_SHARED_DATA_DIR}")
 target_link_libraries(osteon_test_support PUBLIC osteon_common GTest::gtest PRIVATE osteon_gdcm osteon_warnings)
 
-# osteon_test(NAME SOURCES... LIBS libs...): one gtest executable, each test case
-# registered with ctest.
+# osteon_test(NAME SOURCES... LIBS libs... [ONE_PROCESS suites...]): one gtest
+# executable, each test case registered with ctest and labelled NAME, except the suites listed in
+# ONE_PROCESS: each of those runs as one ctest test, in one process, so that the
+# fixture its tests share (a full-size phantom, made in seconds) is made once.
 function(osteon_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;ONE_PROCESS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} osteon_test_support GTest::gtest_main osteon_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OSTEON_CONFIG=${OSTEON_CONFIG_DIR}/osteon.yaml")
+  set(environment "OSTEON_CONFIG=${OSTEON_CONFIG_DIR}/osteon.yaml")
+  set(excluded "")
+  foreach(suite IN LISTS T_ONE_PROCESS)
+    add_test(NAME ${suite}.InOneProcess COMMAND ${name} --gtest_filter=${suite}.*)
+    set_tests_properties(${suite}.InOneProcess PROPERTIES ENVIRONMENT "${environment}" LABELS ${name})
+    list(APPEND excluded "${suite}.*")
+  endforeach()
+  set(filter "")
+  if(excluded)
+    list(JOIN excluded ":" patterns)
+    set(filter TEST_FILTER "-${patterns}")
+  endif()
+  # Labelled by executable: `ctest -L formats_tests` runs one (scripts/test-sanitized.sh).
+  gtest_discover_tests(${name} ${filter} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${environment}" LABELS ${name})
 endfunction()
 
 osteon_test(common_tests SOURCES common/VolumeTest.cpp common/TextTest.cpp common/DistanceTransformTest.cpp common/AtomicFileTest.cpp common/PoseTest.cpp
@@ -25,7 +40,8 @@ osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io
 osteon_test(formats_tests SOURCES formats/MarkupsJsonTest.cpp formats/PlacementsFileTest.cpp formats/TimelineFileTest.cpp
             formats/DisplayConfigFileTest.cpp LIBS osteon_formats)
 target_compile_definitions(formats_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
-osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io osteon_formats)
+osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io osteon_formats
+            ONE_PROCESS KneePhantom)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp
             app/ViewRenderTest.cpp app/StereoRenderTest.cpp app/CaveRenderTest.cpp app/StudioCliTest.cpp LIBS osteon_cli)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
@@ -36,7 +52,8 @@ osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmen
             segmentation/SeedPropagationTest.cpp segmentation/ContoursTest.cpp segmentation/ContourFillingTest.cpp segmentation/DimBoneEdgesTest.cpp segmentation/EscapedRaysTest.cpp segmentation/NearBrightBoneTest.cpp
             segmentation/TouchingBonesTest.cpp segmentation/ThinContactsTest.cpp segmentation/ScanThresholdsTest.cpp segmentation/BoneChecksTest.cpp segmentation/LabelCleanupTest.cpp segmentation/BodyMaskTest.cpp
             segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp
-            segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp LIBS osteon_segmentation osteon_phantom osteon_io osteon_formats)
+            segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp LIBS osteon_segmentation osteon_phantom osteon_io osteon_formats
+            ONE_PROCESS PhantomSegmentation BothLegsSegmentation)
 osteon_test(mesh_tests SOURCES mesh/MarchingCubesTest.cpp mesh/MeshFileCheckTest.cpp mesh/MeshProcessingTest.cpp mesh/PhantomMeshTest.cpp
             mesh/ReconstructionReportTest.cpp LIBS osteon_mesh osteon_phantom osteon_segmentation)
 
@@ -66,3 +83,7 @@ osteon_test(viewer_tests SOURCES viewer/BoneDragTest.cpp viewer/BoneInteractionT
             viewer/DesktopTrackerInputTest.cpp viewer/StylusInteractionTest.cpp LIBS osteon_viewer osteon_io)
 osteon_test(device_tests SOURCES device/DesktopTrackerTest.cpp device/HeadFollowerTest.cpp device/TrackerFactoryTest.cpp device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp LIBS osteon_device osteon_formats)
 add_subdirectory(boundaries)
+# The fuzzers' seed files are valid files (fuzz/; scripts/fuzz.sh runs the fuzzers).
+osteon_test(fuzz_seed_tests SOURCES fuzz/FuzzSeedsTest.cpp
+            LIBS osteon_io_internals osteon_formats osteon_mesh osteon_device)
+target_compile_definitions(fuzz_seed_tests PRIVATE OSTEON_FUZZ_SEEDS="${CMAKE_SOURCE_DIR}/fuzz/seeds")

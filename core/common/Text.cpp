@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -87,6 +89,13 @@ std::string withThousands(long long n) {
     out += digits[i];
   }
   return n < 0 ? "-" + out : out;
+}
+
+std::string countText(double n) {
+  if (std::isfinite(n) && std::abs(n) < 9e18) return withThousands(static_cast<long long>(n));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", n);
+  return text;
 }
 
 }  // namespace osteon

@@ -24,6 +24,9 @@ std::optional<std::vector<double>> parseNumbers(std::string_view s, char separat
 std::string formatNumber(double value);
 // "1,240": thousands separated, for counts people read.
 std::string withThousands(long long n);
+// A count held in a double (a file's claimed size): withThousands while it fits
+// an integer, else in exponent form ("8.04e+19"), never an overflowing cast.
+std::string countText(double n);
 // Everything from the first dot of the file name, lower case: "a/knee.seg.nrrd" → ".seg.nrrd".
 std::string compoundExtension(const std::filesystem::path& path);
 

@@ -42,6 +42,13 @@ bool readCount(std::string_view line, size_t& pos, long& count) {
   return true;
 }
 
+// A whole number from 0 to `most` (an id, a count), or nullopt: a double beyond a
+// long must not be cast (found by fuzz_dtrack_packet: 4e110 buttons).
+std::optional<long> wholeNumber(double v, long most) {
+  if (!(v >= 0 && v <= static_cast<double>(most)) || v != std::floor(v)) return std::nullopt;
+  return static_cast<long>(v);
+}
+
 // DTrack sends the rotation column by column: b0 b1 b2 is the body's x axis.
 Pose poseFrom(const std::vector<double>& position, const std::vector<double>& b) {
   Pose pose;
@@ -59,8 +66,11 @@ Status parseBodies(std::string_view line, size_t pos, DTrackFrame& frame) {
     if (!readBlock(line, pos, head) || head.size() != 2 || !readBlock(line, pos, position) || position.size() != 6 ||
         !readBlock(line, pos, rotation) || rotation.size() != 9)
       return badInput("6d line: body " + std::to_string(n + 1) + " of " + std::to_string(count) + " is incomplete");
+    const auto id = wholeNumber(head[0], 1000000);
+    if (!id)
+      return badInput("6d line: body " + std::to_string(n + 1) + " of " + std::to_string(count) + " has no valid id");
     DTrackBody body;
-    body.id = static_cast<int>(head[0]);
+    body.id = static_cast<int>(*id);
     body.quality = head[1];
     if (body.quality >= 0) body.pose = poseFrom(position, rotation);
     frame.bodies.push_back(std::move(body));
@@ -80,15 +90,18 @@ Status parseFlysticks(std::string_view line, size_t pos, DTrackFrame& frame) {
     if (!readBlock(line, pos, head) || head.size() != 4 || !readBlock(line, pos, position) || position.size() != 3 ||
         !readBlock(line, pos, rotation) || rotation.size() != 9 || !readBlock(line, pos, inputs))
       return badInput(which + " is incomplete");
-    const long button_count = static_cast<long>(head[2]), controller_count = static_cast<long>(head[3]);
+    const auto id = wholeNumber(head[0], 1000000), buttons = wholeNumber(head[2], 1024),
+               controllers = wholeNumber(head[3], 1024);
+    if (!id || !buttons || !controllers)
+      return badInput(which + ": its id, button count or controller count is not a whole number in range");
+    const long button_count = *buttons, controller_count = *controllers;
     const long words = (button_count + 31) / 32;
-    if (button_count < 0 || button_count > 1024 || controller_count < 0 || controller_count > 1024 ||
-        static_cast<long>(inputs.size()) != words + controller_count)
+    if (static_cast<long>(inputs.size()) != words + controller_count)
       return badInput(which + ": " + std::to_string(inputs.size()) + " button and controller values, but " +
                       std::to_string(words) + " button word(s) and " + std::to_string(controller_count) +
                       " controller(s) announced");
     DTrackFlystick stick;
-    stick.id = static_cast<int>(head[0]);
+    stick.id = static_cast<int>(*id);
     stick.quality = head[1];
     if (stick.quality >= 0) stick.pose = poseFrom(position, rotation);
     for (long b = 0; b < button_count; ++b) {

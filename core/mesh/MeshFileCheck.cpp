@@ -184,7 +184,7 @@ Expected<MeshFileFacts> checkObj(std::string_view text) {
         const auto index = integer(w.substr(0, w.find('/')));  // "7", "7/2", "7//3", "7/2/3"
         const long long v = index ? *index : 0;
         if (v == 0) return badInput(at + ": '" + std::string(w.substr(0, 20)) + "' is not a vertex number");
-        if (v < 0 && -v > static_cast<long long>(facts.vertices))
+        if (v < 0 && v < -static_cast<long long>(facts.vertices))  // not -v: it overflows for the least long long
           return badInput(at + ": vertex " + std::to_string(v) + " reaches before the first vertex");
         if (v > largest_reference) {
           largest_reference = v;
@@ -353,7 +353,7 @@ Expected<MeshFileFacts> checkPly(std::string_view bytes) {
           const auto v = data.value(p.size, p.is_float);
           if (!v) return badInput(which + ": the data ends inside its list (truncated?)");
           if (indices && !(*v >= 0 && *v < static_cast<double>(vertex_count)))
-            return badInput(which + ": names vertex " + std::to_string(static_cast<long long>(*v)) + ", the file has " +
+            return badInput(which + ": names vertex " + countText(*v) + ", the file has " +
                             std::to_string(vertex_count));
         }
         if (indices) {

@@ -91,6 +91,10 @@ TEST(DTrackPacket, ABadLineIsSkippedAndNamedTheOtherLinesKept) {
       // The two-block layout some readers expect is not DTrack2's.
       {"6df2 1 1 [0 1 6 2][1 2 3][1 0 0 0 1 0 0 0 1][1][0.5 0.5]", "1 button and controller values"},
       {"6df2 1 1 [0 1 6 0][1 2 3][1 0 0 0 1 0 0 0 1][-1]", "not a 32-bit number"},
+      // Found by fuzz_dtrack_packet: a count beyond a long was cast (undefined behaviour).
+      {"6df2 1 1 [0 1 4e110 0][1 2 3][1 0 0 0 1 0 0 0 1][1]", "not a whole number in range"},
+      {"6df2 1 1 [0 1 2.5 0][1 2 3][1 0 0 0 1 0 0 0 1][1]", "not a whole number in range"},
+      {"6d 1 [1e300 1][1 2 3 4 5 6][1 0 0 0 1 0 0 0 1]", "6d line: body 1 of 1 has no valid id"},
   };
   const std::string glasses = "6d 1 [3 1.000][10 20 1600 0 0 0][1 0 0 0 1 0 0 0 1]\n";
   for (const auto& [line, why] : bad_lines) {

@@ -163,6 +163,26 @@ TEST(ImageFilesErrors, TruncatedRawMetaImageAndMissingDataFile) {
   EXPECT_EQ(whole->volume.geometry.size, (Index3{4, 4, 4}));
 }
 
+TEST(ImageFilesErrors, ANiftiHeaderClaimingMoreBytesThanAnIntegerHoldsIsNamedNotOverflowed) {
+  // Found by fuzz_nifti_check: a header claiming 8e19 bytes, cast to a 64-bit
+  // integer for the message (undefined behaviour). Here 32767⁵ voxels of 16 bytes.
+  TempDir dir;
+  std::string header(352, '\0');
+  const auto put16 = [&](size_t at, int16_t v) { std::memcpy(&header[at], &v, 2); };
+  const int32_t size = 348;
+  std::memcpy(&header[0], &size, 4);
+  put16(40, 5);
+  for (size_t d = 0; d < 5; ++d) put16(42 + 2 * d, 32767);
+  put16(70, 1792);  // complex128: 16 bytes a voxel
+  put16(72, 128);
+  const float offset = 352;
+  std::memcpy(&header[108], &offset, 4);
+  std::memcpy(&header[344], "n+1", 4);
+  test::writeBytes(dir / "huge.nii", header);
+  expectBadInput(readCtVolume(dir / "huge.nii"), "huge.nii",
+                 "truncated: holds 352 bytes where its header needs 6.04e+23");
+}
+
 TEST(ImageFilesErrors, CorruptHeader) {
   TempDir dir;
   test::writeBytes(dir / "c.nrrd", "this is not a nrrd header at all\n\x01\x02");

@@ -103,6 +103,7 @@ TEST(MeshFileCheck, BrokenObjSaysWhichLine) {
   expectRefused("v 0 0 0\nv 1 0 0\nf 1 2\n", MeshFormat::Obj, "OBJ line 3: a face of 2 corners");
   expectRefused("v 0 0 0\nv 1 0 nan\n", MeshFormat::Obj, "OBJ line 2: a vertex is not three numbers");
   expectRefused("v 0 0 0\nf -3 1 1\n", MeshFormat::Obj, "reaches before the first vertex");
+  expectRefused("v 0 0 0\nf -9223372036854775808 1 1\n", MeshFormat::Obj, "reaches before the first vertex");
   expectRefused("v 0 0 0\nf 1 a 1\n", MeshFormat::Obj, "'a' is not a vertex number");
   expectRefused("# only a comment\n", MeshFormat::Obj, "OBJ: holds no faces");
 }
@@ -121,6 +122,10 @@ TEST(MeshFileCheck, BrokenPlySaysWhatIsMissing) {
   std::string out_of_range = ply;
   out_of_range[out_of_range.size() - 4] = 9;  // the last face's last corner: vertex 9 of 8
   expectRefused(out_of_range, MeshFormat::Ply, "PLY face 12: names vertex 9, the file has 8");
+  expectRefused(
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n0\n1\n2\n3 0 1 1e300\n",
+      MeshFormat::Ply, "PLY face 1: names vertex 1e+300, the file has 3");
   expectRefused(ply.substr(0, body - 11), MeshFormat::Ply, "no 'ply … end_header' header");
   expectRefused("ply\nformat binary_middle_endian 1.0\nend_header\n", MeshFormat::Ply, "unknown format");
   expectRefused("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n", MeshFormat::Ply,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "common/FaceNeighbours.h"
 #include "phantom/KneePhantom.h"
@@ -70,6 +71,19 @@ Fixture makeFixture(const SegmentationParams& params, const phantom::PhantomPara
   return {std::move(*ph), std::move(*prepared)};
 }
 
+// The fixture of the default parameters, one or both legs, made once per process
+// (ctest runs these suites in one process each: tests/CMakeLists.txt, ONE_PROCESS).
+const Fixture& sharedFixture(int legs) {
+  static std::map<int, Fixture> fixtures;
+  auto it = fixtures.find(legs);
+  if (it == fixtures.end()) {
+    phantom::PhantomParams phantom_params;
+    phantom_params.legs = legs;
+    it = fixtures.emplace(legs, makeFixture(SegmentationParams{}, phantom_params)).first;
+  }
+  return it->second;
+}
+
 // A bone's Dice, recorded as the test property prefix + bone and printed.
 double recordDice(const std::string& prefix, const std::string& bone, double dice) {
   ::testing::Test::RecordProperty(prefix + bone, std::to_string(dice));
@@ -107,7 +121,7 @@ void expectSeededBonesMatchTruth(const phantom::KneePhantom& phantom, const Segm
 
 TEST(PhantomSegmentation, ItsOwnSeedsGiveEveryBoneWithinTolerance) {
   const SegmentationParams params;  // the defaults, as in config/osteon.yaml
-  const Fixture f = makeFixture(params);
+  const Fixture& f = sharedFixture(1);
   auto result = segmentFromSeeds(f.prepared, f.phantom.seeds, params);
   ASSERT_TRUE(result.ok()) << result.error().message;
   expectSeededBonesMatchTruth(f.phantom, *result, "dice_");
@@ -115,7 +129,7 @@ TEST(PhantomSegmentation, ItsOwnSeedsGiveEveryBoneWithinTolerance) {
 
 TEST(PhantomSegmentation, OneSeedPerBoneAtItsDeepestPointDoesAsWell) {
   const SegmentationParams params;
-  const Fixture f = makeFixture(params);
+  const Fixture& f = sharedFixture(1);
   auto result = segmentFromSeeds(f.prepared, f.phantom.interior_seeds, params);
   ASSERT_TRUE(result.ok()) << result.error().message;
   EXPECT_TRUE(result->warnings.empty());
@@ -150,7 +164,7 @@ void expectAutomaticBonesMatchTruth(const phantom::KneePhantom& phantom, const S
 
 TEST(PhantomSegmentation, AutomaticSeedsFindExactlyTheFourBones) {
   const SegmentationParams params;
-  const Fixture f = makeFixture(params);
+  const Fixture& f = sharedFixture(1);
   auto result = segmentAutomatically(f.prepared, params);
   ASSERT_TRUE(result.ok()) << result.error().message;
   expectAutomaticBonesMatchTruth(f.phantom, *result, "auto_dice_");
@@ -170,15 +184,9 @@ TEST(PhantomSegmentation, LowDoseAutomaticSeedsFindTheFourBones) {
 }
 
 // Both knees side by side on one table, the commonest lower-limb CT.
-Fixture makeBothLegsFixture(const SegmentationParams& params) {
-  phantom::PhantomParams both;
-  both.legs = 2;
-  return makeFixture(params, both);
-}
-
 TEST(BothLegsSegmentation, OneSeedPerBoneOnBothKneesGivesAllEightBones) {
   const SegmentationParams params;
-  const Fixture f = makeBothLegsFixture(params);
+  const Fixture& f = sharedFixture(2);
   ASSERT_EQ(f.phantom.interior_seeds.size(), 8u);
   auto result = segmentFromSeeds(f.prepared, f.phantom.interior_seeds, params);
   ASSERT_TRUE(result.ok()) << result.error().message;
@@ -188,7 +196,7 @@ TEST(BothLegsSegmentation, OneSeedPerBoneOnBothKneesGivesAllEightBones) {
 
 TEST(BothLegsSegmentation, AutomaticSeedsFindAllEightBones) {
   const SegmentationParams params;
-  const Fixture f = makeBothLegsFixture(params);
+  const Fixture& f = sharedFixture(2);
   auto result = segmentAutomatically(f.prepared, params);
   ASSERT_TRUE(result.ok()) << result.error().message;
   expectAutomaticBonesMatchTruth(f.phantom, *result, "both_legs_auto_dice_");

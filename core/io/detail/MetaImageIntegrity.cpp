@@ -95,8 +95,8 @@ Status checkMetaImageFile(const std::filesystem::path& path) {
     available = header_end < 0 ? 0.0 : size - static_cast<double>(header_end);
   }
   if (available < expected)
-    return badInput(name + ": truncated: holds " + std::to_string(static_cast<int64_t>(available)) +
-                    " bytes of voxel data where its header needs " + std::to_string(static_cast<int64_t>(expected)));
+    return badInput(name + ": truncated: holds " + countText(available) +
+                    " bytes of voxel data where its header needs " + countText(expected));
   return {};
 }
 

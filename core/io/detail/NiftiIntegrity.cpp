@@ -7,6 +7,8 @@
 
 #include <zlib.h>
 
+#include "common/Text.h"
+
 namespace osteon::io {
 namespace {
 
@@ -78,8 +80,8 @@ Status checkNiftiFile(const std::filesystem::path& path) {
     return badInput(name + ": truncated or corrupt gzip data" + (why.empty() ? std::string() : " (" + why + ")"));
   if (required < 0) return badInput(name + ": not a NIfTI-1 or NIfTI-2 file (bad header)");
   if (total < required)
-    return badInput(name + ": truncated: holds " + std::to_string(static_cast<int64_t>(total)) +
-                    " bytes where its header needs " + std::to_string(static_cast<int64_t>(required)));
+    return badInput(name + ": truncated: holds " + countText(total) + " bytes where its header needs " +
+                    countText(required));
   return {};
 }
 
