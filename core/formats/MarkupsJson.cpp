@@ -27,61 +27,63 @@ constexpr const char* kDiscardedNote = "osteon:discarded";
 }  // namespace
 
 Expected<std::vector<BoneSeeds>> parseSeeds(const std::string& json_text, const std::string& file) {
-  auto parsed = parseJson(json_text, file);
-  if (!parsed) return parsed.error();
-  json& root = *parsed;
-  if (!root.is_object() || !root.contains("markups") || !root["markups"].is_array())
-    return badInput(file + ": not a 3D Slicer Markups file (no 'markups' list)");
+  return guardedRead(file, [&]() -> Expected<std::vector<BoneSeeds>> {
+    auto parsed = parseJson(json_text, file);
+    if (!parsed) return parsed.error();
+    json& root = *parsed;
+    if (!root.is_object() || !root.contains("markups") || !root["markups"].is_array())
+      return badInput(file + ": not a 3D Slicer Markups file (no 'markups' list)");
 
-  std::vector<BoneSeeds> bones;
-  std::set<std::string> names;
-  size_t index = 0;
-  for (const json& list : root["markups"]) {
-    ++index;
-    const std::string where = file + ": markup " + std::to_string(index);
-    if (!list.is_object()) return badInput(where + " is not an object");
-    const std::string type = list.value("type", std::string("Fiducial"));
-    if (type != "Fiducial" && type != "PointList") continue;  // curves, planes… are not seeds
+    std::vector<BoneSeeds> bones;
+    std::set<std::string> names;
+    size_t index = 0;
+    for (const json& list : root["markups"]) {
+      ++index;
+      const std::string where = file + ": markup " + std::to_string(index);
+      if (!list.is_object()) return badInput(where + " is not an object");
+      const std::string type = list.value("type", std::string("Fiducial"));
+      if (type != "Fiducial" && type != "PointList") continue;  // curves, planes… are not seeds
 
-    BoneSeeds bone;
-    bone.name = trim(list.value("name", std::string()));
-    if (bone.name.empty()) return badInput(where + " has no name; the name is the bone's name");
-    if (!names.insert(bone.name).second) return badInput(file + ": two point lists are named '" + bone.name + "'");
-    const std::string system = toUpper(list.value("coordinateSystem", std::string("LPS")));
-    if (system != "LPS" && system != "RAS")
-      return badInput(where + " ('" + bone.name + "') has coordinateSystem '" + system + "'; expected LPS or RAS");
-    if (list.contains("coordinateUnits") && list["coordinateUnits"] != "mm")
-      return badInput(where + " ('" + bone.name + "') has coordinateUnits other than mm");
-    if (list.contains("display") && list["display"].contains("color")) {
-      auto color = readVec3(list["display"]["color"], where + " display colour");
-      if (!color) return color.error();
-      bone.color = Rgb{(*color)[0], (*color)[1], (*color)[2]};
-    }
-    if (list.contains("controlPoints")) {
-      if (!list["controlPoints"].is_array()) return badInput(where + " has controlPoints that are not a list");
-      size_t p = 0;
-      for (const json& point : list["controlPoints"]) {
-        ++p;
-        const std::string pwhere = where + " ('" + bone.name + "') point " + std::to_string(p);
-        if (!point.is_object() || !point.contains("position")) return badInput(pwhere + " has no position");
-        auto position = readVec3(point["position"], pwhere + " position");
-        if (!position) return position.error();
-        if (system == "RAS") (*position) = {-(*position)[0], -(*position)[1], (*position)[2]};
-        bone.points_lps_mm.push_back(*position);
-        const std::string note = point.contains("description") && point["description"].is_string()
-                                     ? point["description"].get<std::string>()
-                                     : std::string();
-        bone.states.push_back(note == kCandidateNote   ? SeedState::Candidate
-                              : note == kDiscardedNote ? SeedState::Discarded
-                                                       : SeedState::Accepted);
+      BoneSeeds bone;
+      bone.name = trim(list.value("name", std::string()));
+      if (bone.name.empty()) return badInput(where + " has no name; the name is the bone's name");
+      if (!names.insert(bone.name).second) return badInput(file + ": two point lists are named '" + bone.name + "'");
+      const std::string system = toUpper(list.value("coordinateSystem", std::string("LPS")));
+      if (system != "LPS" && system != "RAS")
+        return badInput(where + " ('" + bone.name + "') has coordinateSystem '" + system + "'; expected LPS or RAS");
+      if (list.contains("coordinateUnits") && list["coordinateUnits"] != "mm")
+        return badInput(where + " ('" + bone.name + "') has coordinateUnits other than mm");
+      if (list.contains("display") && list["display"].contains("color")) {
+        auto color = readVec3(list["display"]["color"], where + " display colour");
+        if (!color) return color.error();
+        bone.color = Rgb{(*color)[0], (*color)[1], (*color)[2]};
       }
+      if (list.contains("controlPoints")) {
+        if (!list["controlPoints"].is_array()) return badInput(where + " has controlPoints that are not a list");
+        size_t p = 0;
+        for (const json& point : list["controlPoints"]) {
+          ++p;
+          const std::string pwhere = where + " ('" + bone.name + "') point " + std::to_string(p);
+          if (!point.is_object() || !point.contains("position")) return badInput(pwhere + " has no position");
+          auto position = readVec3(point["position"], pwhere + " position");
+          if (!position) return position.error();
+          if (system == "RAS") (*position) = {-(*position)[0], -(*position)[1], (*position)[2]};
+          bone.points_lps_mm.push_back(*position);
+          const std::string note = point.contains("description") && point["description"].is_string()
+                                       ? point["description"].get<std::string>()
+                                       : std::string();
+          bone.states.push_back(note == kCandidateNote   ? SeedState::Candidate
+                                : note == kDiscardedNote ? SeedState::Discarded
+                                                         : SeedState::Accepted);
+        }
+      }
+      if (std::all_of(bone.states.begin(), bone.states.end(), [](SeedState s) { return s == SeedState::Accepted; }))
+        bone.states.clear();  // as every file without states reads
+      bones.push_back(std::move(bone));
     }
-    if (std::all_of(bone.states.begin(), bone.states.end(), [](SeedState s) { return s == SeedState::Accepted; }))
-      bone.states.clear();  // as every file without states reads
-    bones.push_back(std::move(bone));
-  }
-  if (bones.empty()) return badInput(file + ": holds no point lists");
-  return bones;
+    if (bones.empty()) return badInput(file + ": holds no point lists");
+    return bones;
+  });
 }
 
 Expected<std::vector<BoneSeeds>> readSeeds(const std::filesystem::path& path) {

@@ -108,7 +108,7 @@ Expected<StudioAction> readAction(const json& step, const std::string& where_ste
       if (value != "sphere" && value != "disc") return badInput(at + " is not 'sphere' or 'disc'");
       action.disc = value == "disc";
     } else if (key == "axis") {
-      if (!value.is_number_integer() || value.get<int>() < 0 || value.get<int>() > 2)
+      if (!value.is_number_integer() || value.get<int64_t>() < 0 || value.get<int64_t>() > 2)
         return badInput(at + " is not 0, 1 or 2");
       action.axis = value.get<int>();
     } else if (key == "window" || key == "level") {
@@ -149,15 +149,18 @@ bool isViewAction(StudioActionKind kind) {
 }
 
 Expected<std::vector<StudioAction>> parseStudioScript(const std::string& json_text, const std::string& file) {
-  auto parsed = parseJson(json_text, file);
-  if (!parsed) return parsed.error();
-  const json& root = *parsed;
-  if (!root.is_object() || !root.contains("osteon_studio_script") || !root.contains("steps") ||
-      !root["steps"].is_array())
-    return badInput(file + ": not an Osteon studio script (needs 'osteon_studio_script' and a 'steps' list)");
-  if (root["osteon_studio_script"] != kScriptVersion)
-    return badInput(file + ": studio script version " + root["osteon_studio_script"].dump() + " is not supported (1)");
-  return readSteps(root["steps"], file);
+  return guardedRead(file, [&]() -> Expected<std::vector<StudioAction>> {
+    auto parsed = parseJson(json_text, file);
+    if (!parsed) return parsed.error();
+    const json& root = *parsed;
+    if (!root.is_object() || !root.contains("osteon_studio_script") || !root.contains("steps") ||
+        !root["steps"].is_array())
+      return badInput(file + ": not an Osteon studio script (needs 'osteon_studio_script' and a 'steps' list)");
+    if (root["osteon_studio_script"] != kScriptVersion)
+      return badInput(file + ": studio script version " + root["osteon_studio_script"].dump() +
+                      " is not supported (1)");
+    return readSteps(root["steps"], file);
+  });
 }
 
 Expected<std::vector<StudioAction>> readStudioScript(const std::filesystem::path& path) {
@@ -206,39 +209,41 @@ Status writeStudioScript(const std::vector<StudioAction>& actions, const std::fi
 }
 
 Expected<StudioSessionFile> parseStudioSession(const std::string& json_text, const std::string& file) {
-  auto parsed = parseJson(json_text, file);
-  if (!parsed) return parsed.error();
-  const json& root = *parsed;
-  if (!root.is_object() || !root.contains("osteon_studio_session") || !root.contains("ct") || !root.contains("steps") ||
-      !root["steps"].is_array())
-    return badInput(file + ": not an Osteon studio session (needs 'osteon_studio_session', 'ct' and 'steps')");
-  if (root["osteon_studio_session"] != kScriptVersion)
-    return badInput(file + ": studio session version " + root["osteon_studio_session"].dump() +
-                    " is not supported (1)");
-  const json& ct = root["ct"];
-  StudioSessionFile session;
-  if (!ct.is_object() || !ct.contains("path") || !ct["path"].is_string() || !ct.contains("checksum") ||
-      !ct["checksum"].is_string())
-    return badInput(file + ": ct needs a path and a checksum");
-  session.ct.path = ct["path"].get<std::string>();
-  try {
-    session.ct.checksum = std::stoull(ct["checksum"].get<std::string>(), nullptr, 16);
-  } catch (const std::exception&) {
-    return badInput(file + ": ct checksum is not hexadecimal");
-  }
-  for (const char* key : {"size", "spacing_mm", "origin_lps_mm"}) {
-    if (!ct.contains(key)) return badInput(file + ": ct has no '" + key + "'");
-    auto v = readVec3(ct[key], file + ": ct " + key);
-    if (!v) return v.error();
-    if (std::string(key) == "size")
-      session.ct.size = {static_cast<int64_t>((*v)[0]), static_cast<int64_t>((*v)[1]), static_cast<int64_t>((*v)[2])};
-    else
-      (std::string(key) == "spacing_mm" ? session.ct.spacing_mm : session.ct.origin_lps_mm) = *v;
-  }
-  auto steps = readSteps(root["steps"], file);
-  if (!steps) return steps.error();
-  session.log = std::move(*steps);
-  return session;
+  return guardedRead(file, [&]() -> Expected<StudioSessionFile> {
+    auto parsed = parseJson(json_text, file);
+    if (!parsed) return parsed.error();
+    const json& root = *parsed;
+    if (!root.is_object() || !root.contains("osteon_studio_session") || !root.contains("ct") ||
+        !root.contains("steps") || !root["steps"].is_array())
+      return badInput(file + ": not an Osteon studio session (needs 'osteon_studio_session', 'ct' and 'steps')");
+    if (root["osteon_studio_session"] != kScriptVersion)
+      return badInput(file + ": studio session version " + root["osteon_studio_session"].dump() +
+                      " is not supported (1)");
+    const json& ct = root["ct"];
+    StudioSessionFile session;
+    if (!ct.is_object() || !ct.contains("path") || !ct["path"].is_string() || !ct.contains("checksum") ||
+        !ct["checksum"].is_string())
+      return badInput(file + ": ct needs a path and a checksum");
+    session.ct.path = ct["path"].get<std::string>();
+    try {
+      session.ct.checksum = std::stoull(ct["checksum"].get<std::string>(), nullptr, 16);
+    } catch (const std::exception&) {
+      return badInput(file + ": ct checksum is not hexadecimal");
+    }
+    for (const char* key : {"size", "spacing_mm", "origin_lps_mm"}) {
+      if (!ct.contains(key)) return badInput(file + ": ct has no '" + key + "'");
+      auto v = readVec3(ct[key], file + ": ct " + key);
+      if (!v) return v.error();
+      if (std::string(key) == "size")
+        session.ct.size = {static_cast<int64_t>((*v)[0]), static_cast<int64_t>((*v)[1]), static_cast<int64_t>((*v)[2])};
+      else
+        (std::string(key) == "spacing_mm" ? session.ct.spacing_mm : session.ct.origin_lps_mm) = *v;
+    }
+    auto steps = readSteps(root["steps"], file);
+    if (!steps) return steps.error();
+    session.log = std::move(*steps);
+    return session;
+  });
 }
 
 Expected<StudioSessionFile> readStudioSession(const std::filesystem::path& path) {

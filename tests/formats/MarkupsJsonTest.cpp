@@ -95,7 +95,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadMarkups{R"({"markups":[{"name":"a"},{"name":"a"}]})", "two point lists are named 'a'"},
                       // Found by fuzz_markups_json: a number beyond a double threw out of the parser.
                       BadMarkups{R"({"markups":[{"name":"a","controlPoints":[{"position":[1,2,21.9374e999]}]}]})",
-                                 "a number too large for a double"}));
+                                 "a number too large for a double"},
+                      // Found after fuzzing (a value of another type than read): type_error escaped.
+                      BadMarkups{R"({"markups":[{"type":5}]})", "a value of the wrong type"}));
 
 TEST(MarkupsJson, EveryTruncationOfAValidFileIsAnErrorNotACrash) {
   const std::string text = formatSeeds({{"femur", {{1, 2, 3}, {4, 5, 6}}, Rgb{1, 0, 0}}});

@@ -37,6 +37,8 @@ TEST(PlacementsFile, BadFilesAreRefusedNamingTheFileAndTheBone) {
       {R"({"bones": []})", "not an Osteon scene file"},
       {R"({"osteon_scene": 2, "bones": []})", "version 2"},
       {R"({"osteon_scene": 1, "units": "cm", "bones": []})", "units mm"},
+      // Found after fuzzing: a frame that is not a string threw out of the reader.
+      {R"({"osteon_scene": 1, "frame": 5, "bones": []})", "a value of the wrong type"},
       {R"({"osteon_scene": 1, "bones": [{"translation_mm": [0, 0, 0]}]})", "bone 1 has no name"},
       {R"({"osteon_scene": 1, "bones": [{"name": "a"}, {"name": "a"}]})", "'a' is placed twice"},
       {R"({"osteon_scene": 1, "bones": [{"name": "a", "rotation": [[1, 0, 0], [0, 1, 0]]}]})",

@@ -25,6 +25,8 @@ TEST(TimelineFile, BadTimelinesAreRefusedNamingTheKey) {
   const std::pair<const char*, const char*> cases[] = {
       {"[", "not valid JSON"},
       {R"({"keys": []})", "not an Osteon timeline"},
+      // Found by fuzz_timeline_json: a version beyond an int was converted (undefined behaviour).
+      {R"({"osteon_timeline": 1.6e73, "keys": [{"t": 0}]})", "not an Osteon timeline"},
       {R"({"osteon_timeline": 1, "keys": [{"stylus": {"position_mm": [0, 0, 0]}}]})", "key 1 has no time"},
       {R"({"osteon_timeline": 1, "keys": [{"t": 1}, {"t": 1}]})", "key 2: times must increase"},
       {R"({"osteon_timeline": 1, "keys": [{"t": 0, "stylus": {"position_mm": [0, 0]}}]})", "key 1 stylus: position_mm"},

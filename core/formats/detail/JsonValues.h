@@ -26,6 +26,18 @@ inline Expected<nlohmann::json> parseJson(const std::string& text, const std::st
   }
 }
 
+// Runs `read`, a reader of a parsed document: a value of a type it did not check
+// first (nlohmann-json throws type_error from value() and get()) is a bad file,
+// not a crash (found by fuzz_markups_json: {"markups": [{"type": 5}]}).
+template <class Read>
+auto guardedRead(const std::string& file, Read read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const nlohmann::json::exception& e) {
+    return badInput(file + ": a value of the wrong type (" + e.what() + ")");
+  }
+}
+
 // A list of three finite numbers: "<where> is not a list of three numbers".
 inline Expected<Vec3> readVec3(const nlohmann::json& value, const std::string& where) {
   if (!value.is_array() || value.size() != 3) return badInput(where + " is not a list of three numbers");
