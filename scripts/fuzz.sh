@@ -4,7 +4,8 @@
 #   scripts/fuzz.sh                  every target, a few seconds each (CI)
 #   scripts/fuzz.sh TARGET SECONDS   one target for longer, e.g. mesh_ply 600
 #   scripts/fuzz.sh all SECONDS      every target, SECONDS each
-# Each run starts from fuzz/seeds/TARGET (small valid files) and the inputs of
+# Each run starts from fuzz/seeds/TARGET (small valid files; the volume formats'
+# are written by fuzz/VolumeSeeds.h into build-fuzz/seeds/) and the inputs of
 # earlier crashes in fuzz/regressions/TARGET, and keeps what it finds in
 # build-fuzz/corpus/TARGET. A crash stops the run with exit 1 and leaves the input
 # in build-fuzz/crashes/TARGET/: copy it to fuzz/regressions/TARGET/, fix the bug.
@@ -34,6 +35,7 @@ if [[ ! -f build-fuzz/CMakeCache.txt ]]; then
   CC=clang CXX=clang++ cmake -S fuzz -B build-fuzz "${generator[@]}" >/dev/null
 fi
 cmake --build build-fuzz --parallel "$(nproc)" >/dev/null
+build-fuzz/write_volume_seeds build-fuzz/seeds  # DICOM, NIfTI and MetaImage seeds: made, not committed
 
 for t in "${chosen[@]}"; do
   corpus=build-fuzz/corpus/$t crashes=build-fuzz/crashes/$t
@@ -48,7 +50,8 @@ for t in "${chosen[@]}"; do
   fi
   log=build-fuzz/$t.log
   if ! "build-fuzz/fuzz_$t" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
-      -artifact_prefix="$crashes/" -print_final_stats=1 "$corpus" "fuzz/seeds/$t" >"$log" 2>&1; then
+      -artifact_prefix="$crashes/" -print_final_stats=1 "$corpus" $(ls -d fuzz/seeds/$t build-fuzz/seeds/$t 2>/dev/null) \
+      >"$log" 2>&1; then
     echo "fuzz.sh: $t: a crash (input in $crashes/):" >&2
     grep -E "ERROR|SUMMARY|runtime error|Test unit written" "$log" | head -20 >&2
     exit 1

@@ -87,3 +87,4 @@ add_subdirectory(boundaries)
 osteon_test(fuzz_seed_tests SOURCES fuzz/FuzzSeedsTest.cpp
             LIBS osteon_io_internals osteon_formats osteon_mesh osteon_device)
 target_compile_definitions(fuzz_seed_tests PRIVATE OSTEON_FUZZ_SEEDS="${CMAKE_SOURCE_DIR}/fuzz/seeds")
+target_include_directories(fuzz_seed_tests PRIVATE "${CMAKE_SOURCE_DIR}/fuzz")

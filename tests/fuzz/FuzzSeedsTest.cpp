@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "VolumeSeeds.h"
 #include "common/TextFile.h"
 #include "detail/DicomIntegrity.h"
 #include "detail/PayloadChecks.h"
@@ -15,6 +16,7 @@
 #include "formats/StudioScript.h"
 #include "formats/TimelineFile.h"
 #include "mesh/MeshFileCheck.h"
+#include "support/TempDir.h"
 
 namespace osteon {
 namespace {
@@ -73,6 +75,14 @@ TEST(FuzzSeeds, TextFormatsRead) {
 }
 
 TEST(FuzzSeeds, VolumeFilesPassTheChecksBeforeItkAndGdcm) {
+  test::TempDir made;
+  fuzz::writeVolumeSeeds(made.path());
+  const auto seedsOf = [&](const std::string& target) {
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(made / target)) files.push_back(entry.path());
+    EXPECT_FALSE(files.empty()) << target;
+    return files;
+  };
   for (const auto& f : seedsOf("dicom_probe")) {
     auto probe = io::probeDicomFile(f);
     ASSERT_TRUE(probe) << probe.error().message;
