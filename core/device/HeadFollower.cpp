@@ -8,7 +8,8 @@ namespace osteon::device {
 
 HeadFollower::HeadFollower(HeadFollowerParams params) : params_(std::move(params)), head_(params_.rest) {}
 
-bool HeadFollower::canBeAHead(const Vec3& p) {
+std::string HeadFollower::refusalOf(const Vec3& p) const {
+  if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) return "not a finite position";
   for (size_t s = 0; s < params_.screens.size(); ++s) {
     const double d = distanceToScreen(params_.screens[s], p);
     if (d > params_.min_screen_distance_mm) continue;
@@ -16,17 +17,19 @@ bool HeadFollower::canBeAHead(const Vec3& p) {
     const std::string screen = s < params_.screen_names.size() && !params_.screen_names[s].empty()
                                    ? "screen '" + params_.screen_names[s] + "'"
                                    : "screen " + std::to_string(s + 1);
-    last_refusal_ =
-        d < 0 ? std::to_string(mm) + " mm behind " + screen : std::to_string(mm) + " mm from the plane of " + screen;
-    ++refused_;
-    return false;
+    return d < 0 ? std::to_string(mm) + " mm behind " + screen : std::to_string(mm) + " mm from the plane of " + screen;
   }
-  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+  return "";
 }
 
 const Pose& HeadFollower::update(const DeviceState& state, double time_s) {
   const bool seen = state.connected && state.head;
-  if (seen && canBeAHead(state.head->translation_mm)) {
+  const std::string refusal = seen ? refusalOf(state.head->translation_mm) : "";
+  if (!refusal.empty()) {
+    last_refusal_ = refusal;
+    ++refused_;
+  }
+  if (seen && refusal.empty()) {
     head_ = *state.head;
     source_ = HeadSource::Tracked;
     was_tracked_ = true;

@@ -48,7 +48,8 @@ class HeadFollower {
   const std::string& lastRefusal() const { return last_refusal_; }
 
  private:
-  bool canBeAHead(const Vec3& p);
+  // Why `p` cannot be a head (on or behind a screen, not finite); empty when it can.
+  std::string refusalOf(const Vec3& p) const;
 
   HeadFollowerParams params_;
   Pose head_;
