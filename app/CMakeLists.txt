@@ -11,11 +11,19 @@ target_include_directories(osteon_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/vie
 target_link_libraries(osteon_viewer PUBLIC osteon_common osteon_editing osteon_formats osteon_io osteon_collision osteon_device osteon_mesh osteon_osgkit
                                     PRIVATE osteon_warnings)
 
-# The studio's own: what it shows (the slice views' crosshair, window/level,
-# overlay) and, next, its window; the session itself is core/studio.
-add_library(osteon_studio_app STATIC studio/StudioScreen.cpp studio/StudioView.cpp)
+# The studio's own: its window (the four views, Dear ImGui's panels, the mouse
+# and keys, the worker that finds seeds and segments) and what it shows; the
+# session itself is core/studio. Dear ImGui is linked here only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(OpenGL REQUIRED)
+find_package(Threads REQUIRED)
+add_library(osteon_studio_app STATIC studio/ImGuiLayer.cpp studio/StudioController.cpp studio/StudioInput.cpp
+                                     studio/StudioPanels.cpp studio/StudioScene.cpp studio/StudioScreen.cpp
+                                     studio/StudioView.cpp studio/StudioWindow.cpp)
 target_include_directories(osteon_studio_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/studio")
-target_link_libraries(osteon_studio_app PUBLIC osteon_studio osteon_osgkit osteon_mesh PRIVATE osteon_warnings)
+target_link_libraries(osteon_studio_app PUBLIC osteon_studio osteon_osgkit osteon_mesh
+                                        PRIVATE PkgConfig::IMGUI OpenGL::GL Threads::Threads osteon_warnings)
 
 add_library(osteon_cli STATIC Command.cpp Console.cpp ConvertCommand.cpp InfoCommand.cpp Parameters.cpp MeshCommand.cpp PhantomCommand.cpp ReportCommand.cpp SegmentCommand.cpp StudioCommand.cpp
                               ViewCommand.cpp VolumeLoading.cpp)

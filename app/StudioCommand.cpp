@@ -1,12 +1,14 @@
 // osteon studio: the interactive segmentation's session, from CT to validated
-// labels. For now it runs a studio script (--script) without a window: find
-// seeds, accept them into bones, segment, correct, save.
+// labels. In its window (app/studio/StudioWindow.h) by default; with --script
+// it runs a studio script without one: find seeds, accept them into bones,
+// segment, correct, save.
 
 #include <filesystem>
 #include <optional>
 
 #include "Command.h"
 #include "StudioView.h"
+#include "StudioWindow.h"
 #include "VolumeLoading.h"
 #include "formats/StudioScript.h"
 #include "segmentation/Segmenter.h"
@@ -33,19 +35,19 @@ Expected<std::optional<formats::StudioSessionFile>> readSessionIfAny(const std::
 
 Status runStudio(RunContext& context, const StudioOptions& options) {
   Console& c = context.console;
-  if (options.script.empty() && options.session.empty())
-    return badInput(
-        "studio: the studio's window is not built yet; run a studio script with --script FILE, or "
-        "reopen a session with --session FILE (README: the studio)");
   std::vector<formats::StudioAction> script;
   if (!options.script.empty()) {  // a bad script is refused before any long work
     auto read = formats::readStudioScript(options.script);
     if (!read) return read.error();
     script = std::move(*read);
   }
-  auto saved = readSessionIfAny(options.session);
-  if (!saved) return saved.error();
+  const bool windowed = options.script.empty();
   std::string input = options.input;
+  std::string session_file = options.session;
+  if (windowed && session_file.empty() && !input.empty())  // the window always keeps its work
+    session_file = studio_app::studioFilesBeside(input).session.string();
+  auto saved = readSessionIfAny(session_file);
+  if (!saved) return saved.error();
   if (input.empty() && *saved) input = (*saved)->ct.path.string();
   if (input.empty()) return badInput("studio: give the CT (INPUT), or a --session file that names it");
   auto params = segmentationParams(context.params);
@@ -54,25 +56,23 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
   Stopwatch total;
   auto loaded = loadCt(context, input);
   if (!loaded) {
-    if (*saved) return badInput(options.session + ": its CT cannot be read: " + loaded.error().message);
+    if (*saved) return badInput(session_file + ": its CT cannot be read: " + loaded.error().message);
     return loaded.error();
   }
   c.info(input + ": " + describeGeometry(loaded->volume.geometry));
   const formats::CtFingerprint fingerprint = studio::fingerprintOf(loaded->volume, std::filesystem::absolute(input));
   if (*saved)
-    if (Status s = studio::checkSameCt((*saved)->ct, fingerprint, options.session); !s) return s;
+    if (Status s = studio::checkSameCt((*saved)->ct, fingerprint, session_file); !s) return s;
   auto opened = studio::StudioSession::open(loaded->volume, *params, fingerprint, c.progressBar());
   c.endProgress();
   if (!opened) return opened.error();
   studio::StudioSession& session = **opened;
   loaded->volume = CtVolume();
-  const auto autosave = [&]() -> Status {
-    return options.session.empty() ? Status{} : session.saveSession(options.session);
-  };
+  const auto autosave = [&]() -> Status { return session_file.empty() ? Status{} : session.saveSession(session_file); };
   if (*saved) {
-    if (Status s = studio::runStudioScript(session, (*saved)->log, options.session, {}, c.progressBar()); !s) return s;
+    if (Status s = studio::runStudioScript(session, (*saved)->log, session_file, {}, c.progressBar()); !s) return s;
     c.endProgress();
-    c.info(options.session + ": reopened after " + std::to_string((*saved)->log.size()) + " actions");
+    c.info(session_file + ": reopened after " + std::to_string((*saved)->log.size()) + " actions");
   }
   if (!options.seeds.empty()) {
     formats::StudioAction open = formats::makeAction(formats::StudioActionKind::OpenSeeds);
@@ -83,6 +83,13 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
     if (Status s = autosave(); !s) return s;
   }
   studio_app::StudioView view(session.ct().smoothed.geometry);
+  if (windowed) {
+    studio_app::StudioWindowOptions window;
+    window.files = studio_app::studioFilesBeside(input);
+    window.files.session = session_file;
+    c.info("studio: the session is saved to " + session_file + " after every action; H shows the keys");
+    return studio_app::runStudioWindow(session, view, window);
+  }
   for (size_t n = 0; n < script.size(); ++n) {
     const std::string step = studio::stepName(n, script[n]);
     auto said = formats::isViewAction(script[n].kind) ? view.perform(script[n], session)
@@ -105,14 +112,15 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
 void addStudioCommand(CLI::App& cli, RunContext& /*context*/, CommandBody& body) {
   auto options = std::make_shared<StudioOptions>();
   CLI::App* command = cli.add_subcommand(
-      "studio", "Validate seeds, segment and correct labels: runs a studio script (the window comes next)");
+      "studio", "Validate seeds, segment and correct labels: in a window, or a studio script without one");
   command->add_option(
       "input", options->input,
       "DICOM folder or .nrrd/.nii/.nii.gz/.mha CT volume (may be left out with a --session that names it)");
-  command->add_option("--script", options->script, "studio script (.studio.json) to run, step by step");
+  command->add_option("--script", options->script,
+                      "studio script (.studio.json) to run, step by step, without a window");
   command->add_option("--session", options->session,
                       "session file (.session.json): reopened when it exists (its CT must be unchanged), saved after "
-                      "every action");
+                      "every action (the window's default: INPUT's name with .session.json, beside it)");
   command->add_option("--seeds", options->seeds, "seeds (.mrk.json, with their states) to start from");
   command->callback([&body, options] { body = [options](RunContext& c) { return runStudio(c, *options); }; });
 }

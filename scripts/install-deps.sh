@@ -14,8 +14,10 @@ packages=(
   nlohmann-json3-dev                          # .mrk.json, reports
   libcli11-dev                                # osteon's subcommand CLI
   libmeshoptimizer-dev                        # mesh simplification
+  libimgui-dev                                # Dear ImGui 1.86: the studio's panels
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri                  # headless render tests (llvmpipe)
+  xdotool                                     # real X events for the studio window's test
   fonts-dejavu-core                           # the viewer's overlay text
   bsdutils                                    # `script`: a pseudo-terminal for the progress-bar test
   clang libclang-rt-14-dev                    # libFuzzer for fuzz/ (scripts/fuzz.sh)

@@ -25,10 +25,11 @@ if [[ ! -f build-sanitize/CMakeCache.txt ]]; then
 fi
 # What the CI pass runs: the volume readers and their checks, and every module's
 # own logic but the ITK filters' (formats, devices, editing, labelling, proximity,
-# the OSG kit, the viewer's interaction, the fuzz seeds). Segmentation, phantom,
-# meshing of the phantom, the studio and the CLI run in --full.
+# the OSG kit, the viewer's and the studio window's interaction, the fuzz seeds).
+# Segmentation, phantom, meshing of the phantom, the studio's session and the CLI
+# run in --full.
 ci_tests=(common_tests config_tests io_tests formats_tests device_tests editing_tests labelling_tests collision_tests
-          osgkit_tests viewer_tests fuzz_seed_tests)
+          osgkit_tests viewer_tests studio_app_tests fuzz_seed_tests)
 if $full; then
   cmake --build build-sanitize --parallel "$(nproc)"
 else

@@ -32,7 +32,7 @@ function(osteon_test name)
   gtest_discover_tests(${name} ${filter} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${environment}" LABELS ${name})
 endfunction()
 
-osteon_test(common_tests SOURCES common/VolumeTest.cpp common/TextTest.cpp common/DistanceTransformTest.cpp common/AtomicFileTest.cpp common/PoseTest.cpp
+osteon_test(common_tests SOURCES common/VolumeTest.cpp common/ParallelTest.cpp common/TextTest.cpp common/DistanceTransformTest.cpp common/AtomicFileTest.cpp common/PoseTest.cpp
             LIBS osteon_common)
 osteon_test(config_tests SOURCES config/ParameterRegistryTest.cpp LIBS osteon_config)
 osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp
@@ -43,7 +43,7 @@ target_compile_definitions(formats_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CON
 osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io osteon_formats
             ONE_PROCESS KneePhantom)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp
-            app/ViewRenderTest.cpp app/StereoRenderTest.cpp app/CaveRenderTest.cpp app/StudioCliTest.cpp LIBS osteon_cli)
+            app/ViewRenderTest.cpp app/StereoRenderTest.cpp app/CaveRenderTest.cpp app/StudioCliTest.cpp app/StudioWindowXEventsTest.cpp LIBS osteon_cli)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
                                              OSTEON_CONFIG_FILE="${OSTEON_CONFIG_DIR}/osteon.yaml"
                                              OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
@@ -76,6 +76,7 @@ osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp collision/
 osteon_test(editing_tests SOURCES editing/CommandHistoryTest.cpp editing/BoneEditorTest.cpp LIBS osteon_editing)
 osteon_test(labelling_tests SOURCES labelling/LabelEditorTest.cpp LIBS osteon_labelling)
 osteon_test(studio_tests SOURCES studio/StudioScriptTest.cpp studio/StudioSessionTest.cpp LIBS osteon_studio osteon_phantom)
+osteon_test(studio_app_tests SOURCES studio_app/StudioInputTest.cpp LIBS osteon_studio_app osteon_phantom)
 osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/HudTest.cpp osgkit/NodeMeshesTest.cpp osgkit/SliceImagesTest.cpp
             LIBS osteon_osgkit osteon_formats)
 target_compile_definitions(osgkit_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")

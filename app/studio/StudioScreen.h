@@ -1,16 +1,17 @@
 #pragma once
-// The studio's window as 3D Slicer's four-up layout shows a scan: axial top
-// left, the 3D view top right (bones and the three slice planes in place),
-// sagittal bottom left, coronal bottom right. For now it draws once and writes
-// the window to an image (the script's `screenshot`); the interactive window
-// (mouse, brushes, panels) comes next on the same layout.
+// The studio's four views (StudioScene) drawn once into a window of their own
+// and written to an image: the script's `screenshot`.
 
 #include <filesystem>
+
+#include <osg/Vec4>
 
 #include "StudioView.h"
 #include "common/Expected.h"
 
 namespace osteon::studio_app {
+
+inline const osg::Vec4 kStudioBackground(0.12f, 0.13f, 0.16f, 1);
 
 // Renders the session as the view shows it into a width × height window and
 // writes it (PNG, through a temporary file). Needs an X display (xvfb-run).

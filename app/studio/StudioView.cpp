@@ -1,5 +1,6 @@
 #include "StudioView.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "StudioScreen.h"
@@ -44,22 +45,48 @@ Rgb seedColour(const segmentation::SessionSeed& seed, const LabelTable& table, s
   return defaultLabelColor(bone_index);
 }
 
+// On the voxel nearest the volume's centre: the crosshair is always on a voxel's centre.
 StudioView::StudioView(const VolumeGeometry& g)
-    : crosshair_lps_mm_(g.indexToLps({(g.size[0] - 1) / 2.0, (g.size[1] - 1) / 2.0, (g.size[2] - 1) / 2.0})) {}
+    : crosshair_lps_mm_(g.indexToLps(
+          {std::round((g.size[0] - 1) / 2.0), std::round((g.size[1] - 1) / 2.0), std::round((g.size[2] - 1) / 2.0)})) {}
 
 osg::ref_ptr<osg::Image> StudioView::render(osgkit::SliceAxis axis, const studio::StudioSession& session) const {
+  return draw(axis, session, true);
+}
+
+osg::ref_ptr<osg::Image> StudioView::renderCt(osgkit::SliceAxis axis, const studio::StudioSession& session) const {
+  return draw(axis, session, false);
+}
+
+Vec3 StudioView::lpsAt(osgkit::SliceAxis axis, double u, double v, const VolumeGeometry& g) const {
+  const auto [width, height] = osgkit::sliceSize(g, axis);
+  const auto column = std::clamp<int64_t>(static_cast<int64_t>(std::floor(u * width)), 0, width - 1);
+  const auto row = std::clamp<int64_t>(static_cast<int64_t>(std::floor(v * height)), 0, height - 1);
+  const Index3 voxel = osgkit::voxelAtPixel(g, osgkit::sliceThrough(g, axis, crosshair_lps_mm_), column, row);
+  return g.indexToLps({static_cast<double>(voxel[0]), static_cast<double>(voxel[1]), static_cast<double>(voxel[2])});
+}
+
+void StudioView::stepSlice(osgkit::SliceAxis axis, int steps, const VolumeGeometry& g) {
+  const int a = axis == osgkit::SliceAxis::Sagittal ? 0 : axis == osgkit::SliceAxis::Coronal ? 1 : 2;
+  Vec3 index = g.lpsToIndex(crosshair_lps_mm_);
+  index[a] = std::clamp(std::round(index[a]) + steps, 0.0, static_cast<double>(g.size[a] - 1));
+  crosshair_lps_mm_ = g.indexToLps(index);
+}
+
+osg::ref_ptr<osg::Image> StudioView::draw(osgkit::SliceAxis axis, const studio::StudioSession& session,
+                                          bool with_seeds_and_labels) const {
   const CtVolume& ct = session.ct().smoothed;
   const VolumeGeometry& g = ct.geometry;
   std::vector<osgkit::SeedMarker> markers;
-  const auto bones = session.seeds().acceptedBones();
-  for (size_t id : session.seeds().ids()) {
+  const auto bones = with_seeds_and_labels ? session.seeds().acceptedBones() : std::vector<BoneSeeds>();
+  for (size_t id : with_seeds_and_labels ? session.seeds().ids() : std::vector<size_t>()) {
     const segmentation::SessionSeed seed = *session.seeds().seed(id);
     size_t bone_index = 0;
     while (bone_index < bones.size() && bones[bone_index].name != seed.bone) ++bone_index;
     markers.push_back({seed.seed.lps_mm, seedColour(seed, session.labels().table, bone_index)});
   }
-  const osgkit::LabelOverlay overlay{session.labels().table.labels.empty() ? nullptr : &session.labels(),
-                                     overlay_opacity_};
+  const bool labelled = with_seeds_and_labels && !session.labels().table.labels.empty();
+  const osgkit::LabelOverlay overlay{labelled ? &session.labels() : nullptr, overlay_opacity_};
   const auto image =
       osgkit::sliceImage(ct, osgkit::sliceThrough(g, axis, crosshair_lps_mm_), window_, overlay, markers);
   const double across = axis == osgkit::SliceAxis::Sagittal ? g.spacing_mm[1] : g.spacing_mm[0];

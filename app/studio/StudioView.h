@@ -31,8 +31,24 @@ class StudioView {
   // The slice view along `axis` as shown now: CT, labels, seeds; rows scaled so
   // that each pixel is as tall as it is wide in mm.
   osg::ref_ptr<osg::Image> render(osgkit::SliceAxis axis, const studio::StudioSession& session) const;
+  // The same with the CT only: reads neither seeds nor labels (while a worker
+  // owns the session).
+  osg::ref_ptr<osg::Image> renderCt(osgkit::SliceAxis axis, const studio::StudioSession& session) const;
+
+  // The centre of the voxel under the point (u, v) of the slice view along
+  // `axis`, as fractions of its image from the top left; LPS mm.
+  Vec3 lpsAt(osgkit::SliceAxis axis, double u, double v, const VolumeGeometry& geometry) const;
+  // The crosshair moved `steps` slices along the view's axis, kept in the volume.
+  void stepSlice(osgkit::SliceAxis axis, int steps, const VolumeGeometry& geometry);
+  void setCrosshair(const Vec3& lps_mm) { crosshair_lps_mm_ = lps_mm; }
+  void setWindow(const osgkit::WindowLevel& window) { window_ = window; }
+  double overlayOpacity() const { return overlay_opacity_; }
+  void setOverlayOpacity(double opacity) { overlay_opacity_ = opacity; }
 
  private:
+  osg::ref_ptr<osg::Image> draw(osgkit::SliceAxis axis, const studio::StudioSession& session,
+                                bool with_seeds_and_labels) const;
+
   Vec3 crosshair_lps_mm_;
   osgkit::WindowLevel window_ = osgkit::kBoneWindow;
   double overlay_opacity_ = 0.4;

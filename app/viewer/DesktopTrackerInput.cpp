@@ -7,7 +7,7 @@ namespace {
 
 using osgGA::GUIEventAdapter;
 
-constexpr double kWheelStepMm = 10;
+constexpr double kStylusDepthStepMm = 10;
 
 }  // namespace
 
@@ -32,7 +32,8 @@ bool DesktopTrackerInput::handle(const GUIEventAdapter& event, osgGA::GUIActionA
     }
     case GUIEventAdapter::SCROLL:
       if (!(event.getModKeyMask() & GUIEventAdapter::MODKEY_ALT)) return false;
-      tracker_.changeDepth(event.getScrollingMotion() == GUIEventAdapter::SCROLL_UP ? kWheelStepMm : -kWheelStepMm);
+      tracker_.changeDepth(event.getScrollingMotion() == GUIEventAdapter::SCROLL_UP ? kStylusDepthStepMm
+                                                                                    : -kStylusDepthStepMm);
       return true;
     default:
       return false;

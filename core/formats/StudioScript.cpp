@@ -33,8 +33,8 @@ const std::vector<ActionKeys>& actionKeys() {
       {Kind::OpenSeeds, "open_seeds", {"path"}, {}},
       {Kind::Segment, "segment", {}, {}},
       {Kind::AddBone, "add_bone", {"bone"}, {"colour"}},
-      {Kind::Paint, "paint", {"at_lps_mm", "radius_mm", "bone"}, {"shape", "axis"}},
-      {Kind::Erase, "erase", {"at_lps_mm", "radius_mm"}, {"bone", "shape", "axis"}},
+      {Kind::Paint, "paint", {"at_lps_mm", "radius_mm", "bone"}, {"shape", "axis", "path_lps_mm"}},
+      {Kind::Erase, "erase", {"at_lps_mm", "radius_mm"}, {"bone", "shape", "axis", "path_lps_mm"}},
       {Kind::AssignPiece, "assign_piece", {"at_lps_mm", "bone"}, {}},
       {Kind::Merge, "merge", {"bone", "into"}, {}},
       {Kind::Split, "split", {"bone", "at_lps_mm", "to_lps_mm", "new_bone"}, {"axis"}},
@@ -93,6 +93,13 @@ Expected<StudioAction> readAction(const json& step, const std::string& where_ste
       auto p = readVec3(value, at);
       if (!p) return p.error();
       (key == "at_lps_mm" ? action.at_lps_mm : action.to_lps_mm) = *p;
+    } else if (key == "path_lps_mm") {
+      if (!value.is_array()) return badInput(at + " is not a list of points");
+      for (size_t n = 0; n < value.size(); ++n) {
+        auto p = readVec3(value[n], at + "[" + std::to_string(n) + "]");
+        if (!p) return p.error();
+        action.path_lps_mm.push_back(*p);
+      }
     } else if (key == "radius_mm") {
       if (!value.is_number() || !(value.get<double>() > 0)) return badInput(at + " is not a positive number");
       action.radius_mm = value.get<double>();
@@ -188,6 +195,11 @@ json stepsJson(const std::vector<StudioAction>& actions) {
     if (has("new_bone")) step["new_bone"] = a.new_bone;
     if (has("path")) step["path"] = a.path.string();
     if (has("shape")) step["shape"] = a.disc ? "disc" : "sphere";
+    if (has("path_lps_mm") && !a.path_lps_mm.empty()) {
+      json path = json::array();
+      for (const Vec3& q : a.path_lps_mm) path.push_back({q[0], q[1], q[2]});
+      step["path_lps_mm"] = path;
+    }
     if (has("axis")) step["axis"] = a.axis;
     if (has("preset") && !a.preset.empty()) step["preset"] = a.preset;
     if (has("window") && a.preset.empty()) step["window"] = a.window, step["level"] = a.level;

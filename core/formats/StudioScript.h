@@ -9,6 +9,8 @@
 //              {"do": "accept_near", "at_lps_mm": [12, -40, 310], "radius_mm": 8, "bone": "femur"},
 //              {"do": "segment"},
 //              {"do": "paint", "at_lps_mm": [10, -38, 300], "radius_mm": 3, "bone": "femur"},
+//              {"do": "erase", "at_lps_mm": [10, -38, 300], "radius_mm": 2,
+//               "path_lps_mm": [[12, -38, 300], [14, -37, 300]]},
 //              {"do": "save_labels", "path": "knee.seg.nrrd"}]}
 //
 // Positions are LPS mm. Every step names its action with "do"; the keys each
@@ -63,6 +65,7 @@ struct StudioAction {
   double window = 0, level = 0;  // set_window, HU
   std::string preset;            // set_window: "bone" or "soft_tissue" instead
   bool disc = false;  // paint/erase: a disc in one slice instead of a sphere
+  std::vector<Vec3> path_lps_mm{};  // paint/erase: where the stroke went on to from at_lps_mm (a drag)
   int axis = 2;       // the slice's axis, for a disc and a split
   std::optional<Rgb> colour;
 };

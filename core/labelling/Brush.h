@@ -1,7 +1,9 @@
 #pragma once
 // Where a brush stroke lands: the voxels whose centres lie within its radius of
 // its centre, in 3D (a sphere) or in the one slice through the centre (a disc),
-// as 3D Slicer's Paint effect does.
+// as 3D Slicer's Paint effect does. A stroke dragged with the mouse goes on
+// through `path_lps_mm`: every point of the segments from the centre through the
+// path's points is a centre too, so a fast drag leaves no gaps.
 
 #include <cstdint>
 #include <vector>
@@ -17,6 +19,7 @@ struct BrushStroke {
   double radius_mm = 5;  // > 0
   BrushShape shape = BrushShape::Sphere;
   int slice_axis = 2;  // Disc: the slice lies across this index axis (2: axial for an axial CT)
+  std::vector<Vec3> path_lps_mm{};  // where the stroke went on to, in order; empty: one dab
 };
 
 // Offsets of the voxels under the stroke, in increasing order; empty when the

@@ -160,7 +160,8 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
     case A::Paint:
     case A::Erase: {
       const labelling::BrushStroke stroke{a.at_lps_mm, a.radius_mm,
-                                          a.disc ? labelling::BrushShape::Disc : labelling::BrushShape::Sphere, a.axis};
+                                          a.disc ? labelling::BrushShape::Disc : labelling::BrushShape::Sphere, a.axis,
+                                          a.path_lps_mm};
       return labelStep(a.kind == A::Paint ? labels_.paint(stroke, a.bone) : labels_.erase(stroke, a.bone));
     }
     case A::AssignPiece:

@@ -58,7 +58,10 @@ TEST(StudioCli, AScriptedSessionIsSavedAfterEveryStepAndReopensOnlyOnItsOwnCt) {
   EXPECT_EQ(labels->table.labels[0].name, "femur");
 
   // Reopened from the session alone (it names its CT): the four actions replayed.
-  const CommandResult reopened = osteon("studio --session " + session);
+  // (An empty script: without one the window opens.)
+  std::ofstream(dir / "nothing.studio.json") << R"({"osteon_studio_script": 1, "steps": []})";
+  const std::string no_steps = " --script " + d + "/nothing.studio.json";
+  const CommandResult reopened = osteon("studio --session " + session + no_steps);
   ASSERT_EQ(reopened.exit_code, 0) << reopened.output;
   EXPECT_NE(reopened.output.find("reopened after 4 actions"), std::string::npos) << reopened.output;
   EXPECT_NE(reopened.output.find("4 steps to undo"), std::string::npos) << reopened.output;  // the undo history too
@@ -66,7 +69,7 @@ TEST(StudioCli, AScriptedSessionIsSavedAfterEveryStepAndReopensOnlyOnItsOwnCt) {
   ASSERT_EQ(osteon("phantom -q --size 180,180,106 --seed 7 -o " + d + "/other").exit_code, 0);
   std::filesystem::copy_file(d + "/other/knee.nrrd", d + "/knee.nrrd",
                              std::filesystem::copy_options::overwrite_existing);
-  const CommandResult refused = osteon("studio --session " + session);
+  const CommandResult refused = osteon("studio --session " + session + no_steps);
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.output.find(session + ": its CT "), std::string::npos) << refused.output;
   EXPECT_NE(refused.output.find("has changed since the session was saved"), std::string::npos) << refused.output;

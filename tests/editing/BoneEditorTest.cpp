@@ -10,7 +10,7 @@
 namespace osteon::editing {
 namespace {
 
-Pose at(double x, double y = 0, double z = 0) { return {kIdentity3, {x, y, z}}; }
+Pose shiftedBy(double x, double y = 0, double z = 0) { return {kIdentity3, {x, y, z}}; }
 
 Pose turnedAboutZ(double degrees, const Vec3& translation) {
   const double a = degrees * M_PI / 180, c = std::cos(a), s = std::sin(a);
@@ -36,7 +36,7 @@ class BoneEditorTest : public ::testing::Test {
 
 TEST_F(BoneEditorTest, AGestureIsOneUndoStepFromWhereItBegan) {
   editor.beginMove(1);
-  for (double x : {1.0, 2.0, 3.5}) editor.updateMove(at(x));
+  for (double x : {1.0, 2.0, 3.5}) editor.updateMove(shiftedBy(x));
   EXPECT_EQ(editor.history().undoCount(), 0u);  // nothing recorded while it lasts
   EXPECT_EQ(editor.pose(1).translation_mm[0], 3.5);
   editor.finishMove();
@@ -54,7 +54,7 @@ TEST_F(BoneEditorTest, AGestureIsOneUndoStepFromWhereItBegan) {
 
 TEST_F(BoneEditorTest, ACancelledGestureGoesBackAndRecordsNothing) {
   editor.beginMove(0);
-  editor.updateMove(at(7));
+  editor.updateMove(shiftedBy(7));
   editor.cancelMove();
   EXPECT_EQ(editor.pose(0).translation_mm, (Vec3{0, 0, 0}));
   EXPECT_EQ(editor.history().undoCount(), 0u);
@@ -63,15 +63,15 @@ TEST_F(BoneEditorTest, ACancelledGestureGoesBackAndRecordsNothing) {
 
 TEST_F(BoneEditorTest, AGestureThatEndsWhereItBeganIsNotAStep) {
   editor.beginMove(0);
-  editor.updateMove(at(4));
-  editor.updateMove(at(0));
+  editor.updateMove(shiftedBy(4));
+  editor.updateMove(shiftedBy(0));
   editor.finishMove();
   EXPECT_EQ(editor.history().undoCount(), 0u);
 }
 
 TEST_F(BoneEditorTest, UndoingDuringAGestureFinishesItFirst) {
   editor.beginMove(2);
-  editor.updateMove(at(0, 5));
+  editor.updateMove(shiftedBy(0, 5));
   ASSERT_TRUE(editor.undo());  // the gesture, recorded then undone
   EXPECT_EQ(editor.pose(2).translation_mm, (Vec3{0, 0, 0}));
   EXPECT_FALSE(editor.moving());
@@ -79,9 +79,9 @@ TEST_F(BoneEditorTest, UndoingDuringAGestureFinishesItFirst) {
 }
 
 TEST_F(BoneEditorTest, ResetAllIsOneStepAndItsUndoPutsEveryBoneBack) {
-  editor.perform({"place", {{0, Pose{}, at(1)}, {1, Pose{}, turnedAboutZ(30, {0, 2, 0})}}});
+  editor.perform({"place", {{0, Pose{}, shiftedBy(1)}, {1, Pose{}, turnedAboutZ(30, {0, 2, 0})}}});
   editor.select(2);
-  editor.moveSelected(at(0, 0, 3));
+  editor.moveSelected(shiftedBy(0, 0, 3));
   ASSERT_EQ(editor.history().undoCount(), 2u);
   const std::vector<Pose> placed = editor.poses();
 
@@ -98,7 +98,7 @@ TEST_F(BoneEditorTest, ResetAllIsOneStepAndItsUndoPutsEveryBoneBack) {
 }
 
 TEST_F(BoneEditorTest, ACommandsInverseSwapsEachMove) {
-  const PoseCommand command{"two", {{0, at(1), at(2)}, {2, at(3), at(4)}}};
+  const PoseCommand command{"two", {{0, shiftedBy(1), shiftedBy(2)}, {2, shiftedBy(3), shiftedBy(4)}}};
   const PoseCommand inverse = command.inverse();
   ASSERT_EQ(inverse.moves().size(), 2u);
   EXPECT_EQ(inverse.moves()[1].bone, 2u);
@@ -125,34 +125,35 @@ TEST_F(BoneEditorTest, SelectionWrapsAndObserversAreTold) {
   EXPECT_EQ(editor.selected(), std::optional<size_t>(0));
   editor.select(std::nullopt);
   EXPECT_EQ(told.selections, (std::vector<std::optional<size_t>>{0, 2, 0, std::nullopt}));
-  editor.moveSelected(at(5));  // nothing selected: nothing moves
+  editor.moveSelected(shiftedBy(5));  // nothing selected: nothing moves
   EXPECT_EQ(editor.history().undoCount(), 0u);
   EXPECT_EQ(editor.boneNamed("tibia"), std::optional<size_t>(1));
   EXPECT_FALSE(editor.boneNamed("fibula"));
 }
 
 TEST_F(BoneEditorTest, PlacementsNameEveryBoneAndUnlistedBonesGoBackAsSegmented) {
-  editor.perform({"place", {{0, Pose{}, at(1)}, {2, Pose{}, at(2)}}});
+  editor.perform({"place", {{0, Pose{}, shiftedBy(1)}, {2, Pose{}, shiftedBy(2)}}});
   const auto placements = editor.placements();
   ASSERT_EQ(placements.size(), 3u);
   EXPECT_EQ(placements[2].name, "patella");
   EXPECT_EQ(placements[2].pose.translation_mm[0], 2);
 
-  ASSERT_TRUE(editor.applyPlacements({{"tibia", at(0, 9)}}, "lesson"));
+  ASSERT_TRUE(editor.applyPlacements({{"tibia", shiftedBy(0, 9)}}, "lesson"));
   EXPECT_TRUE(samePose(editor.pose(0), Pose{}));
-  EXPECT_TRUE(samePose(editor.pose(1), at(0, 9)));
+  EXPECT_TRUE(samePose(editor.pose(1), shiftedBy(0, 9)));
   EXPECT_TRUE(samePose(editor.pose(2), Pose{}));
   ASSERT_TRUE(editor.undo());  // applying them is one step
-  EXPECT_TRUE(samePose(editor.pose(2), at(2)));
+  EXPECT_TRUE(samePose(editor.pose(2), shiftedBy(2)));
 }
 
 TEST_F(BoneEditorTest, AnUnknownBoneRefusesTheWholeListAndChangesNothing) {
-  editor.perform({"place", {{0, Pose{}, at(1)}}});
+  editor.perform({"place", {{0, Pose{}, shiftedBy(1)}}});
   const int history_before = told.history;
-  const Status refused = editor.applyPlacements({{"tibia", at(5)}, {"fibula", at(6)}}, "reduction.scene.json");
+  const Status refused =
+      editor.applyPlacements({{"tibia", shiftedBy(5)}, {"fibula", shiftedBy(6)}}, "reduction.scene.json");
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().message, "reduction.scene.json: bone 'fibula' is not in this scene");
-  EXPECT_TRUE(samePose(editor.pose(0), at(1)));
+  EXPECT_TRUE(samePose(editor.pose(0), shiftedBy(1)));
   EXPECT_TRUE(samePose(editor.pose(1), Pose{}));
   EXPECT_EQ(editor.history().undoCount(), 1u);
   EXPECT_EQ(told.history, history_before);
@@ -160,7 +161,7 @@ TEST_F(BoneEditorTest, AnUnknownBoneRefusesTheWholeListAndChangesNothing) {
 
 TEST_F(BoneEditorTest, SaveAndLoadRoundTripEveryPoseExactly) {
   test::TempDir dir;
-  editor.perform({"place", {{0, Pose{}, turnedAboutZ(17, {1.25, -3, 0.5})}, {2, Pose{}, at(0, 0, -2)}}});
+  editor.perform({"place", {{0, Pose{}, turnedAboutZ(17, {1.25, -3, 0.5})}, {2, Pose{}, shiftedBy(0, 0, -2)}}});
   const std::vector<Pose> saved = editor.poses();
   ASSERT_TRUE(editor.savePlacements(dir / "knee.scene.json"));
 
@@ -181,7 +182,7 @@ TEST_F(BoneEditorTest, SaveAndLoadRoundTripEveryPoseExactly) {
 TEST_F(BoneEditorTest, UnsavedMovesAreThoseSinceTheLastSaveOrLoad) {
   test::TempDir dir;
   EXPECT_FALSE(editor.hasUnsavedMoves());  // as segmented
-  editor.perform({"move", {{1, Pose{}, at(4)}}});
+  editor.perform({"move", {{1, Pose{}, shiftedBy(4)}}});
   EXPECT_TRUE(editor.hasUnsavedMoves());
   editor.undo();
   EXPECT_FALSE(editor.hasUnsavedMoves());  // back where it was saved

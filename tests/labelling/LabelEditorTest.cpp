@@ -2,6 +2,7 @@
 // one undo step that puts every voxel back, and is named as the history shows it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "labelling/LabelEditor.h"
@@ -48,6 +49,28 @@ TEST(LabelEditor, APaintedSphereChangesExactlyTheVoxelsInItAndUndoPutsEachBack) 
   ASSERT_TRUE(editor.redo());
   EXPECT_EQ(editor.labels().image.voxels, painted_image.voxels);
   EXPECT_FALSE(editor.redo());
+}
+
+TEST(LabelEditor, ADraggedStrokeCoversTheSweptDiscAsOneStep) {
+  LabelEditor editor(blocks());
+  const LabelImage before = editor.labels().image;
+  // Across both blocks and the gap along i, in slice k = 15: every voxel centre
+  // within 2 mm of the segment (brute force), except those already "right".
+  BrushStroke stroke{{6, 10, 15}, 2, BrushShape::Disc, 2};
+  stroke.path_lps_mm = {{30, 10, 15}, {50, 10, 15}};
+  int64_t expected = 0;
+  for (int64_t j = 0; j < before.geometry.size[1]; ++j)
+    for (int64_t i = 0; i < before.geometry.size[0]; ++i) {
+      const double along = std::clamp(static_cast<double>(i), 6.0, 50.0);
+      expected += std::hypot(i - along, j - 10.0) <= 2 && before.at(i, j, 15) != 2;
+    }
+  auto painted = editor.paint(stroke, "right");
+  ASSERT_TRUE(painted) << painted.error().message;
+  EXPECT_EQ(painted->voxels, expected);
+  EXPECT_EQ(countOf(editor.labels().image, 2), countOf(before, 2) + expected);
+  ASSERT_TRUE(editor.undo());  // the whole stroke at once
+  EXPECT_EQ(editor.labels().image.voxels, before.voxels);
+  EXPECT_FALSE(editor.undo());
 }
 
 TEST(LabelEditor, ADiscPaintsOneSliceOnly) {

@@ -14,7 +14,7 @@ TEST(StudioScript, EveryActionReadsBackAsWritten) {
       {"do": "paint", "at_lps_mm": [0, 0, 1], "radius_mm": 2.5, "bone": "femur", "shape": "disc", "axis": 1},
       {"do": "split", "bone": "tibia", "at_lps_mm": [0, 0, 0], "to_lps_mm": [0, 10, 0], "new_bone": "fragment"},
       {"do": "add_bone", "bone": "patella", "colour": [0.5, 0.25, 1]},
-      {"do": "erase", "at_lps_mm": [0, 0, 1], "radius_mm": 1},
+      {"do": "erase", "at_lps_mm": [0, 0, 1], "radius_mm": 1, "path_lps_mm": [[1, 0, 1], [2, 0.5, 1]]},
       {"do": "undo"}, {"do": "save_labels", "path": "out.seg.nrrd"}]})",
                                    "ui.json");
   ASSERT_TRUE(actions) << actions.error().message;
@@ -27,6 +27,8 @@ TEST(StudioScript, EveryActionReadsBackAsWritten) {
   EXPECT_EQ((*actions)[3].axis, 2);  // the default: an axial slice
   ASSERT_TRUE((*actions)[4].colour);
   EXPECT_TRUE((*actions)[5].bone.empty());
+  EXPECT_EQ((*actions)[5].path_lps_mm, (std::vector<Vec3>{{1, 0, 1}, {2, 0.5, 1}}));
+  EXPECT_TRUE((*actions)[2].path_lps_mm.empty());
 
   auto again = parseStudioScript(formatStudioScript(*actions), "log.json");
   ASSERT_TRUE(again) << again.error().message;
@@ -37,6 +39,7 @@ TEST(StudioScript, EveryActionReadsBackAsWritten) {
     EXPECT_EQ((*again)[n].radius_mm, (*actions)[n].radius_mm) << n;
     EXPECT_EQ((*again)[n].bone, (*actions)[n].bone) << n;
     EXPECT_EQ((*again)[n].path, (*actions)[n].path) << n;
+    EXPECT_EQ((*again)[n].path_lps_mm, (*actions)[n].path_lps_mm) << n;
   }
 }
 
@@ -72,6 +75,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScript{
             R"({"do": "split", "bone": "a", "at_lps_mm": [0, 0, 0], "to_lps_mm": [1, 0, 0], "new_bone": "b", "axis": 3})",
             "ui.json: step 2 (split): axis is not 0, 1 or 2"},
+        BadScript{R"({"do": "erase", "at_lps_mm": [0, 0, 0], "radius_mm": 1, "path_lps_mm": [[1, 0]]})",
+                  "ui.json: step 2 (erase): path_lps_mm[0] is not a list of three numbers"},
         BadScript{R"({"bone": "femur"})", "ui.json: step 2: no \"do\" naming its action"}));
 
 TEST(StudioScript, TheViewsActionsAreTheViewsAndAWindowNeedsBothOrAPreset) {

@@ -1,0 +1,107 @@
+#pragma once
+// What the studio's window does with the user's input, apart from drawing it:
+// the session's actions (quick ones at once; finding seeds and segmenting on a
+// worker thread, with progress and Cancel, while the window keeps drawing), the
+// view's actions, the bone that new seeds go to, the status line, and the
+// session file saved after every action.
+
+#include <atomic>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "StudioView.h"
+#include "formats/StudioScript.h"
+#include "studio/StudioSession.h"
+
+namespace osteon::studio_app {
+
+// Where the window saves its work: beside the CT, named after it
+// (knee.nrrd → knee.seg.nrrd, knee.mrk.json, knee.session.json).
+struct StudioFiles {
+  std::filesystem::path labels, seeds, session;
+};
+StudioFiles studioFilesBeside(const std::filesystem::path& input);
+
+// What a left click or drag on a slice does: validate and add seeds, or paint
+// or erase labels with the brush.
+enum class StudioTool { Seeds, Paint, Erase };
+struct BrushSettings {
+  double radius_mm = 3;
+  bool sphere = false;  // false: a disc in the slice under the mouse
+};
+
+struct WorkProgress {
+  std::string action;  // "find seeds", "segment"
+  std::string stage;   // as the pipeline names it
+  double fraction = 0;
+  double seconds = 0;
+};
+
+class StudioController {
+ public:
+  StudioController(studio::StudioSession& session, StudioView& view, StudioFiles files);
+  ~StudioController();  // a running action is cancelled and joined
+  StudioController(const StudioController&) = delete;
+  StudioController& operator=(const StudioController&) = delete;
+
+  // Does the action: the view's and the quick ones at once, find_seeds and
+  // segment on the worker. Refused, with a word on the status line, while the
+  // worker runs.
+  void request(const formats::StudioAction& action);
+  // Each frame: takes a finished worker's result onto the status line.
+  void poll();
+  bool busy() const { return busy_; }
+  WorkProgress progress() const;
+  void cancel() { cancel_requested_ = true; }
+
+  const std::string& status() const { return status_; }
+  void say(std::string message) { status_ = std::move(message); }
+
+  // What changed since the last call: the slice images need drawing again, the
+  // labels meshing again.
+  bool takeSlicesChanged() { return std::exchange(slices_changed_, false); }
+  bool takeLabelsChanged() { return std::exchange(labels_changed_, false); }
+  void viewChanged() { slices_changed_ = true; }
+
+  StudioTool tool() const { return tool_; }
+  void setTool(StudioTool tool) { tool_ = tool; }
+  BrushSettings& brush() { return brush_; }
+
+  // The bone that accepted and added seeds, and paint, go to; "bone-1" until named.
+  const std::string& currentBone() const { return current_bone_; }
+  void setCurrentBone(std::string name) { current_bone_ = std::move(name); }
+  // The bones the user has: of accepted seeds and of labels, each once, in order.
+  std::vector<std::string> boneNames() const;
+
+  // Not while busy(): the worker owns the session then.
+  const studio::StudioSession& session() const { return session_; }
+  StudioView& view() { return view_; }
+  const StudioFiles& files() const { return files_; }
+
+ private:
+  void finish(const formats::StudioAction& action, const Expected<std::string>& said);
+  void runOnWorker(const formats::StudioAction& action, const std::string& name);
+
+  studio::StudioSession& session_;
+  StudioView& view_;
+  StudioFiles files_;
+  std::string status_ = "ready";
+  std::string current_bone_ = "bone-1";
+  StudioTool tool_ = StudioTool::Seeds;
+  BrushSettings brush_;
+  bool slices_changed_ = true, labels_changed_ = true;
+
+  std::thread worker_;
+  std::atomic<bool> busy_{false}, done_{false}, cancel_requested_{false};
+  mutable std::mutex progress_mutex_;
+  WorkProgress progress_;
+  formats::StudioAction running_;
+  std::optional<Expected<std::string>> result_;
+};
+
+}  // namespace osteon::studio_app

@@ -1,0 +1,268 @@
+#include "StudioPanels.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include <imgui.h>
+
+#include "common/Text.h"
+
+namespace osteon::studio_app {
+namespace {
+
+using formats::StudioActionKind;
+
+void tooltip(const char* text) {
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+}
+
+bool button(const char* label, const char* tip, bool enabled = true) {
+  if (!enabled) ImGui::BeginDisabled();
+  const bool pressed = ImGui::Button(label);
+  if (!enabled) ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", tip);
+  return pressed && enabled;
+}
+
+ImVec4 colourOf(const Rgb& c) {
+  return {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]), 1};
+}
+
+struct HelpLine {
+  const char* input;
+  const char* does;
+};
+constexpr HelpLine kHelp[] = {
+    {"Slice views", ""},
+    {"wheel, PgUp / PgDn", "next / previous slice"},
+    {"click", "crosshair there; on a seed: validate it"},
+    {"", "candidate -> accepted -> discarded"},
+    {"Ctrl+click", "a new seed, in the current bone"},
+    {"Shift+drag", "window (across), level (up and down)"},
+    {"right drag, Ctrl+wheel", "zoom"},
+    {"middle drag", "pan"},
+    {"drag (paint, erase)", "a brush stroke of the current bone"},
+    {"3D view", ""},
+    {"drag", "turn"},
+    {"Keys", ""},
+    {"F / G", "find seeds / segment"},
+    {"B / T", "bone / soft-tissue window"},
+    {"Ctrl+Z / Ctrl+Y", "undo / redo (seeds and labels)"},
+    {"Ctrl+S", "save labels, seeds and session"},
+    {"S / P / E", "seed / paint / erase tool"},
+    {"[ / ]", "smaller / larger brush"},
+    {"H", "this help"},
+    {"Esc", "cancel the work under way, or quit"},
+};
+
+}  // namespace
+
+void StudioPanels::build() {
+  workflow();
+  statusLine();
+  if (input_.helpShown()) help();
+}
+
+void StudioPanels::workflow() {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x - kPanelWidthPx, 0));
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidthPx, display.y - kStatusHeightPx));
+  ImGui::Begin("Osteon studio", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  seedsAndBones();
+  ImGui::Separator();
+  progressOrSegment();
+  ImGui::Separator();
+  correct();
+  ImGui::Separator();
+  viewSettings();
+  ImGui::Separator();
+  history();
+  ImGui::Separator();
+  saving();
+  if (button("Help (H)", "the keys and the mouse")) input_.toggleHelp();
+  ImGui::End();
+}
+
+void StudioPanels::seedsAndBones() {
+  const bool busy = controller_.busy();
+  ImGui::TextUnformatted("1. Seeds");
+  if (button("Find seeds (F)", "the automatic search: candidate seeds in every slice's cortical bone", !busy))
+    controller_.request(formats::makeAction(StudioActionKind::FindSeeds));
+  if (busy) {
+    ImGui::TextDisabled("(the session is busy)");
+    return;
+  }
+  const segmentation::SeedSession& seeds = controller_.session().seeds();
+  int candidates = 0, accepted = 0, discarded = 0;
+  std::map<std::string, int> per_bone;
+  for (size_t id : seeds.ids()) {
+    const segmentation::SessionSeed seed = *seeds.seed(id);
+    if (seed.state == SeedState::Candidate) ++candidates;
+    if (seed.state == SeedState::Discarded) ++discarded;
+    if (seed.state == SeedState::Accepted) ++accepted, ++per_bone[seed.bone];
+  }
+  ImGui::Text("%s candidates, %s accepted, %s discarded", withThousands(candidates).c_str(),
+              withThousands(accepted).c_str(), withThousands(discarded).c_str());
+
+  ImGui::TextUnformatted("2. Bones");
+  ImGui::TextWrapped("Click a candidate seed to accept it into the current bone (selected below).");
+  const LabelTable& table = controller_.session().labels().table;
+  const auto& summary = controller_.session().lastSegmentation();
+  if (ImGui::BeginTable("bones", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
+    ImGui::TableSetupColumn("bone");
+    ImGui::TableSetupColumn("seeds");
+    ImGui::TableSetupColumn("mL");
+    ImGui::TableHeadersRow();
+    size_t index = 0;
+    for (const std::string& name : controller_.boneNames()) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      const LabelInfo* label = table.findByName(name);
+      ImGui::PushStyleColor(ImGuiCol_Text, colourOf(label ? label->color : defaultLabelColor(index)));
+      if (ImGui::Selectable(name.c_str(), name == controller_.currentBone(), ImGuiSelectableFlags_SpanAllColumns))
+        controller_.setCurrentBone(name);
+      ImGui::PopStyleColor();
+      tooltip("make this the bone that clicked and added seeds go to");
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", per_bone.count(name) ? per_bone[name] : 0);
+      ImGui::TableNextColumn();
+      const segmentation::BoneSummary* bone = nullptr;
+      if (summary)
+        for (const auto& b : summary->bones)
+          if (b.name == name) bone = &b;
+      if (bone) ImGui::Text("%.1f", bone->volume_ml);
+      ++index;
+    }
+    ImGui::EndTable();
+  }
+  ImGui::SetNextItemWidth(160);
+  const bool entered = ImGui::InputTextWithHint("##newbone", "femur, tibia…", new_bone_, sizeof new_bone_,
+                                                ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  if ((button("New bone", "a bone of this name becomes the current one") || entered) && new_bone_[0]) {
+    controller_.setCurrentBone(trim(new_bone_));
+    controller_.say("new seeds go to " + controller_.currentBone());
+    new_bone_[0] = 0;
+  }
+}
+
+void StudioPanels::progressOrSegment() {
+  ImGui::TextUnformatted("3. Segment");
+  if (controller_.busy()) {
+    const WorkProgress p = controller_.progress();
+    char overlay[128];
+    std::snprintf(overlay, sizeof overlay, "%s: %s %.0f %%", p.action.c_str(), p.stage.c_str(), 100 * p.fraction);
+    ImGui::ProgressBar(static_cast<float>(p.fraction), ImVec2(-1, 0), overlay);
+    ImGui::Text("%.1f s", p.seconds);
+    ImGui::SameLine();
+    if (button("Cancel (Esc)", "stop it; the session stays as it was before")) controller_.cancel();
+    return;
+  }
+  if (button("Segment (G)", "grow, fill and label every bone from its accepted seeds"))
+    controller_.request(formats::makeAction(StudioActionKind::Segment));
+  const auto& result = controller_.session().lastSegmentation();
+  if (result)
+    for (const std::string& warning : result->warnings) ImGui::TextColored({1, 0.6f, 0.2f, 1}, "%s", warning.c_str());
+}
+
+void StudioPanels::correct() {
+  ImGui::TextUnformatted("4. Correct: what a click or drag on a slice does");
+  int tool = static_cast<int>(controller_.tool());
+  bool changed = ImGui::RadioButton("seeds (S)", &tool, static_cast<int>(StudioTool::Seeds));
+  tooltip("a click validates the seed under it; Ctrl+click adds one");
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("paint (P)", &tool, static_cast<int>(StudioTool::Paint));
+  tooltip("a drag paints the current bone: one undo step per stroke");
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("erase (E)", &tool, static_cast<int>(StudioTool::Erase));
+  tooltip("a drag erases every bone's labels under the brush");
+  if (changed) controller_.setTool(static_cast<StudioTool>(tool));
+  BrushSettings& brush = controller_.brush();
+  float radius = static_cast<float>(brush.radius_mm);
+  if (ImGui::SliderFloat("brush", &radius, 0.5f, 50, "%.1f mm", ImGuiSliderFlags_Logarithmic)) brush.radius_mm = radius;
+  tooltip("the brush's radius ([ and ] change it)");
+  ImGui::Checkbox("sphere (3D)", &brush.sphere);
+  tooltip("off: a disc in the slice under the mouse; on: a ball through the neighbouring slices too");
+}
+
+void StudioPanels::viewSettings() {
+  ImGui::TextUnformatted("View");
+  StudioView& view = controller_.view();
+  if (button("Bone (B)", "window 1000, level 400 HU")) view.setWindow(osgkit::kBoneWindow), controller_.viewChanged();
+  ImGui::SameLine();
+  if (button("Soft tissue (T)", "window 400, level 40 HU"))
+    view.setWindow(osgkit::kSoftTissueWindow), controller_.viewChanged();
+  osgkit::WindowLevel w = view.window();
+  float window = static_cast<float>(w.window), level = static_cast<float>(w.level);
+  bool changed = ImGui::SliderFloat("window", &window, 1, 4000, "%.0f HU");
+  changed |= ImGui::SliderFloat("level", &level, -1000, 2000, "%.0f HU");
+  if (changed) view.setWindow({window, level}), controller_.viewChanged();
+  float opacity = static_cast<float>(view.overlayOpacity());
+  if (ImGui::SliderFloat("labels", &opacity, 0, 1, "%.2f")) view.setOverlayOpacity(opacity), controller_.viewChanged();
+  tooltip("the labels' opacity over the CT");
+}
+
+void StudioPanels::history() {
+  const bool busy = controller_.busy();
+  ImGui::TextUnformatted("History");
+  if (button("Undo (Ctrl+Z)", "the newest step, of seeds or labels", !busy))
+    controller_.request(formats::makeAction(StudioActionKind::Undo));
+  ImGui::SameLine();
+  if (button("Redo (Ctrl+Y)", "the step undone last", !busy))
+    controller_.request(formats::makeAction(StudioActionKind::Redo));
+  if (busy) return;
+  const std::vector<std::string> steps = controller_.session().historyNames();
+  const size_t shown = std::min<size_t>(steps.size(), 8);
+  for (size_t n = steps.size() - shown; n < steps.size(); ++n) ImGui::BulletText("%s", steps[n].c_str());
+  if (steps.empty()) ImGui::TextDisabled("nothing to undo");
+}
+
+void StudioPanels::saving() {
+  const bool busy = controller_.busy();
+  ImGui::TextUnformatted("Save");
+  if (button("Save all (Ctrl+S)",
+             ("labels to " + controller_.files().labels.string() + ", seeds to " + controller_.files().seeds.string() +
+              ", the session to " + controller_.files().session.string())
+                 .c_str(),
+             !busy))
+    input_.saveAll();
+}
+
+void StudioPanels::statusLine() {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(0, display.y - kStatusHeightPx));
+  ImGui::SetNextWindowSize(ImVec2(display.x, kStatusHeightPx));
+  ImGui::Begin("status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  ImGui::TextUnformatted(controller_.status().c_str());
+  if (!input_.cursorText().empty()) {
+    ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 20, display.x - 520));
+    ImGui::TextUnformatted(input_.cursorText().c_str());
+  }
+  ImGui::End();
+}
+
+void StudioPanels::help() {
+  ImGui::SetNextWindowPos(ImVec2(20, 20), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::Begin("Keys and mouse", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
+  if (ImGui::BeginTable("help", 2)) {
+    for (const HelpLine& line : kHelp) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      if (*line.does == 0) {
+        ImGui::TextColored({0.55f, 0.75f, 1, 1}, "%s", line.input);
+        continue;
+      }
+      ImGui::TextUnformatted(line.input);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(line.does);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+}  // namespace osteon::studio_app

@@ -1,0 +1,38 @@
+#pragma once
+// The studio's Dear ImGui panels, built once a frame: on the right the workflow
+// (seeds, bones, segment, view, history, save), along the bottom the status line
+// (what the program is doing, and the HU and position under the cursor), and the
+// help over the views. Every button has a tooltip.
+
+#include <string>
+
+#include "StudioController.h"
+#include "StudioInput.h"
+
+namespace osteon::studio_app {
+
+inline constexpr int kPanelWidthPx = 340;
+inline constexpr int kStatusHeightPx = 28;
+
+class StudioPanels {
+ public:
+  StudioPanels(StudioController& controller, StudioInput& input) : controller_(controller), input_(input) {}
+  void build();
+
+ private:
+  void workflow();
+  void seedsAndBones();
+  void progressOrSegment();
+  void correct();
+  void viewSettings();
+  void history();
+  void saving();
+  void statusLine();
+  void help();
+
+  StudioController& controller_;
+  StudioInput& input_;
+  char new_bone_[64] = "";
+};
+
+}  // namespace osteon::studio_app

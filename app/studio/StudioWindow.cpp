@@ -1,0 +1,86 @@
+#include "StudioWindow.h"
+
+#include <chrono>
+#include <thread>
+
+#include <osgViewer/Viewer>
+
+#include "ImGuiLayer.h"
+#include "StudioInput.h"
+#include "StudioPanels.h"
+#include "StudioScene.h"
+#include "StudioScreen.h"
+#include "osgkit/DisplayWindows.h"
+
+namespace osteon::studio_app {
+
+Status runStudioWindow(studio::StudioSession& session, StudioView& view, const StudioWindowOptions& options) {
+  device::WindowConfig window;
+  window.name = options.title;
+  window.width = options.width;
+  window.height = options.height;
+  auto context = osgkit::openWindow(window, false, false);
+  if (!context) return context.error();
+
+  StudioController controller(session, view, options.files);
+  StudioScene scene(session.ct().smoothed.geometry);
+  osg::ref_ptr<osg::Group> root = new osg::Group;
+  root->addChild(scene.root());
+
+  // The panels are built while the frame draws; they need the input handler for
+  // the help and the save, and the handler needs to know what the panels take.
+  StudioPanels* panels = nullptr;
+  osg::ref_ptr<ImGuiLayer> imgui = new ImGuiLayer([&panels] {
+    if (panels) panels->build();
+  });
+  osg::ref_ptr<StudioInput> input = new StudioInput(controller, scene, *imgui);
+  StudioPanels built(controller, *input);
+  panels = &built;
+  root->addChild(imgui->camera());
+
+  osgViewer::Viewer viewer;
+  viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
+  viewer.setKeyEventSetsDone(0);  // Esc is the studio's: it cancels work first
+  osg::Camera* main = viewer.getCamera();
+  main->setGraphicsContext(context->get());
+  main->setViewport(0, 0, options.width, options.height);
+  main->setClearColor(kStudioBackground);
+  main->setProjectionMatrixAsOrtho2D(0, 1, 0, 1);
+  main->setViewMatrix(osg::Matrix::identity());
+  viewer.setSceneData(root);
+  viewer.setCameraManipulator(nullptr);
+  viewer.addEventHandler(imgui);  // first: ImGui sees every event
+  viewer.addEventHandler(input);
+  viewer.realize();
+  if (!viewer.isRealized()) return badInput("cannot start OpenGL rendering in the studio's window");
+
+  int laid_out_w = 0, laid_out_h = 0;
+  while (!viewer.done() && !input->quitRequested()) {
+    const osg::GraphicsContext::Traits* traits = (*context)->getTraits();
+    if (traits->width != laid_out_w || traits->height != laid_out_h) {
+      laid_out_w = traits->width;
+      laid_out_h = traits->height;
+      main->setViewport(0, 0, laid_out_w, laid_out_h);
+      imgui->camera()->setViewport(0, 0, laid_out_w, laid_out_h);
+      scene.layout(
+          {0, kStatusHeightPx, std::max(1, laid_out_w - kPanelWidthPx), std::max(1, laid_out_h - kStatusHeightPx)});
+    }
+    controller.poll();
+    if (!controller.busy()) {
+      if (controller.takeLabelsChanged())
+        if (Status s = scene.showBones(session); !s) controller.say("the 3D view's bones: " + s.error().message);
+      if (controller.takeSlicesChanged()) scene.showSlices(view, session);
+    } else if (controller.takeSlicesChanged()) {
+      scene.showCtSlices(view, session);
+    }
+    viewer.frame();
+    // At most 60 frames a second while something moves or the worker runs; idle, a
+    // few a second (the events still come in at once): the studio does not burn a core.
+    const bool idle = !controller.busy() && !viewer.checkEvents();
+    std::this_thread::sleep_for(std::chrono::milliseconds(idle ? 50 : 16));
+  }
+  controller.cancel();
+  return {};
+}
+
+}  // namespace osteon::studio_app

@@ -1,0 +1,23 @@
+#pragma once
+// The studio's interactive window: the four views (StudioScene), the panels
+// (StudioPanels over ImGuiLayer), the mouse and keys (StudioInput) and the
+// session's work (StudioController), until the user quits. Every action saves
+// the session file, so a killed window loses at most the action under way.
+
+#include <string>
+
+#include "StudioController.h"
+#include "common/Expected.h"
+
+namespace osteon::studio_app {
+
+struct StudioWindowOptions {
+  StudioFiles files;
+  int width = 1600, height = 1000;  // pixels
+  std::string title = "Osteon studio";
+};
+
+// Needs an X display. Returns when the window is closed or Esc is pressed.
+Status runStudioWindow(studio::StudioSession& session, StudioView& view, const StudioWindowOptions& options);
+
+}  // namespace osteon::studio_app

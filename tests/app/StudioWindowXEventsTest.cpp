@@ -1,0 +1,143 @@
+// osteon studio's window driven by real X events (xdotool, under the suite's
+// Xvfb), as a user drives it: a click validates a seed, a drag paints, Ctrl+Z
+// undoes the stroke, Ctrl+S saves, Esc quits. What each did is read back from
+// the session file the window saves after every action.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "CliRunner.h"
+#include "RenderTestSupport.h"
+#include "StudioPanels.h"
+#include "StudioScene.h"
+#include "formats/MarkupsJson.h"
+#include "io/VolumeIO.h"
+#include "studio/StudioSession.h"
+#include "support/TempDir.h"
+
+namespace osteon::app {
+namespace {
+
+using formats::StudioActionKind;
+using studio_app::StudioPane;
+constexpr int kWidth = 1600, kHeight = 1000;  // the studio window's default size
+
+// Polls `done` every 50 ms for up to a minute.
+template <class Done>
+bool waitFor(Done done) {
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
+// The kinds of the actions the session file has logged so far (none while it is unwritten).
+std::vector<StudioActionKind> loggedKinds(const std::filesystem::path& session) {
+  std::vector<StudioActionKind> kinds;
+  auto file = formats::readStudioSession(session);
+  if (file)
+    for (const auto& a : file->log) kinds.push_back(a.kind);
+  return kinds;
+}
+
+bool xdotool(const std::string& arguments) { return std::system(("xdotool " + arguments).c_str()) == 0; }
+
+TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSavesEscQuits) {
+  OSTEON_REQUIRE_DISPLAY();
+  if (std::system("command -v xdotool >/dev/null") != 0) {
+    if (std::getenv("CI")) FAIL() << "xdotool is missing (scripts/install-deps.sh installs it), and CI is set";
+    GTEST_SKIP() << "xdotool is not installed";
+  }
+  test::TempDir dir;
+  const std::string d = dir.path().string();
+  ASSERT_EQ(test::osteon("phantom -q --size 180,180,106 -o " + d).exit_code, 0);
+
+  // The candidates the window will find, found here too (the search is
+  // deterministic), and where the window draws the first one of its first axial slice.
+  auto ct = io::readCtVolume(dir / "knee.nrrd");
+  ASSERT_TRUE(ct) << ct.error().message;
+  auto opened = studio::StudioSession::open(ct->volume, segmentation::SegmentationParams{});
+  ASSERT_TRUE(opened);
+  studio::StudioSession& session = **opened;
+  ASSERT_TRUE(session.perform(formats::makeAction(StudioActionKind::FindSeeds)));
+  const VolumeGeometry& g = session.ct().smoothed.geometry;
+  studio_app::StudioView view(g);
+  const int64_t k = osgkit::sliceThrough(g, osgkit::SliceAxis::Axial, view.crosshair()).index;
+  const auto candidates = session.seeds().inSlice(k, SeedState::Candidate);
+  ASSERT_FALSE(candidates.empty()) << "no candidate in the first axial slice shown";
+  const Vec3 seed = session.seeds().seed(candidates.front())->seed.lps_mm;
+  studio_app::StudioScene scene(g);
+  scene.layout(
+      {0, studio_app::kStatusHeightPx, kWidth - studio_app::kPanelWidthPx, kHeight - studio_app::kStatusHeightPx});
+  scene.showSlices(view, session);
+  auto pixelOf = [&](const Vec3& lps) {  // xdotool counts rows from the top
+    const auto [w, h] = osgkit::sliceSize(g, osgkit::SliceAxis::Axial);
+    const auto [column, row] = osgkit::pixelOfVoxel(g, osgkit::SliceAxis::Axial, nearestVoxel(g, lps));
+    const auto [x, y] = scene.windowPixelOf(StudioPane::Axial, (column + 0.5) / static_cast<double>(w),
+                                            (row + 0.5) / static_cast<double>(h));
+    return std::to_string(static_cast<int>(x)) + " " + std::to_string(static_cast<int>(kHeight - 1 - y));
+  };
+
+  const std::filesystem::path session_file = dir / "knee.session.json";
+  std::system((std::string("(") + OSTEON_EXECUTABLE + " studio " + d + "/knee.nrrd > " + d +
+               "/out.txt 2>&1; echo $? > " + d + "/exit.txt) &")
+                  .c_str());
+  const test::CommandResult found = test::run("timeout 60 xdotool search --sync --name 'Osteon studio' | head -1");
+  ASSERT_EQ(found.exit_code, 0) << found.output;
+  const std::string window = found.output.substr(0, found.output.find('\n'));
+  ASSERT_FALSE(window.empty());
+  // The pointer over the axial view: keys go where the pointer is (no window manager).
+  ASSERT_TRUE(xdotool("mousemove --window " + window + " 300 300"));
+
+  ASSERT_TRUE(xdotool("key f"));
+  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 1; })) << "find seeds: nothing logged";
+
+  ASSERT_TRUE(xdotool("mousemove --window " + window + " " + pixelOf(seed) + " click 1"));
+  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 2; })) << "the click: nothing logged";
+  EXPECT_EQ(loggedKinds(session_file)[1], StudioActionKind::AcceptNear);
+
+  const Vec3 centre = view.crosshair();
+  ASSERT_TRUE(xdotool("key p"));
+  ASSERT_TRUE(xdotool("mousemove --window " + window + " " + pixelOf(centre + Vec3{-8, 0, 0}) + " mousedown 1"));
+  for (double x : {-4.0, 0.0, 4.0, 8.0})
+    ASSERT_TRUE(xdotool("mousemove --window " + window + " " + pixelOf(centre + Vec3{x, 0, 0})));
+  ASSERT_TRUE(xdotool("mouseup 1"));
+  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 4; })) << "the drag: nothing logged";
+  EXPECT_EQ(loggedKinds(session_file)[2], StudioActionKind::AddBone);  // the bone's first paint makes it
+  EXPECT_EQ(loggedKinds(session_file)[3], StudioActionKind::Paint);
+
+  ASSERT_TRUE(xdotool("key ctrl+z"));
+  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 5; })) << "Ctrl+Z: nothing logged";
+  EXPECT_EQ(loggedKinds(session_file)[4], StudioActionKind::Undo);
+
+  ASSERT_TRUE(xdotool("key ctrl+s"));
+  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(dir / "knee.mrk.json"); })) << "Ctrl+S saved no seeds";
+  ASSERT_TRUE(xdotool("key Escape"));
+  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); })) << "Esc did not quit";
+  std::string exit_code;
+  std::ifstream(dir / "exit.txt") >> exit_code;
+  EXPECT_EQ(exit_code, "0");
+
+  // The seed clicked is the one accepted, in the window's first bone.
+  auto seeds = formats::readSeeds(dir / "knee.mrk.json");
+  ASSERT_TRUE(seeds) << seeds.error().message;
+  int accepted = 0;
+  for (const auto& list : *seeds)
+    for (size_t n = 0; n < list.points_lps_mm.size(); ++n)
+      if (list.name == "bone-1") {
+        ++accepted;
+        EXPECT_LT(std::hypot(list.points_lps_mm[n][0] - seed[0], list.points_lps_mm[n][1] - seed[1],
+                             list.points_lps_mm[n][2] - seed[2]),
+                  1e-3);
+      }
+  EXPECT_EQ(accepted, 1);
+}
+
+}  // namespace
+}  // namespace osteon::app
