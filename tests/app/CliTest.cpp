@@ -212,9 +212,11 @@ TEST(Cli, StudioRefusesABadScriptNamingTheStepBeforeReadingTheCt) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("ui.json: step 2 (paint): no 'at_lps_mm'"), std::string::npos) << bad.output;
   EXPECT_EQ(bad.output.find("no-such-ct"), std::string::npos) << bad.output;  // refused before the CT
+  // Without a script the window would open, but a missing CT is refused first, by name.
   const CommandResult window = osteon("studio no-such-ct.nrrd");
   EXPECT_EQ(window.exit_code, 2);
-  EXPECT_NE(window.output.find("--script"), std::string::npos) << window.output;
+  EXPECT_NE(window.output.find("no-such-ct.nrrd: no such file or folder"), std::string::npos) << window.output;
+  EXPECT_EQ(countLines(window.output), 1) << window.output;
 }
 
 }  // namespace
