@@ -16,10 +16,9 @@ uint8_t mix(uint8_t under, double over, double opacity) {
   return static_cast<uint8_t>(std::lround((1 - opacity) * under + opacity * 255 * over));
 }
 
-// The index axis a view's slices step along: k, j or i.
-int acrossAxis(SliceAxis axis) { return axis == SliceAxis::Axial ? 2 : axis == SliceAxis::Coronal ? 1 : 0; }
-
 }  // namespace
+
+int acrossAxis(SliceAxis axis) { return axis == SliceAxis::Axial ? 2 : axis == SliceAxis::Coronal ? 1 : 0; }
 
 std::pair<int64_t, int64_t> sliceSize(const VolumeGeometry& g, SliceAxis axis) {
   switch (axis) {

@@ -33,6 +33,9 @@ struct SliceView {
   int64_t index = 0;  // the slice, along k (axial), j (coronal) or i (sagittal)
 };
 
+// The index axis a view's slices step along: k (axial), j (coronal) or i (sagittal).
+int acrossAxis(SliceAxis axis);
+
 // The image's width and height in pixels for a view of this grid.
 std::pair<int64_t, int64_t> sliceSize(const VolumeGeometry& geometry, SliceAxis axis);
 // The voxel under pixel (column, row from the top), and the pixel of a voxel.

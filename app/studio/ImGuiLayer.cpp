@@ -9,6 +9,8 @@
 #include <osg/State>
 #include <osg/Timer>
 
+#include "EventPixels.h"
+
 namespace osteon::studio_app {
 namespace {
 
@@ -187,12 +189,9 @@ bool ImGuiLayer::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& /
   io.KeyCtrl = (modifiers & GUIEventAdapter::MODKEY_CTRL) != 0;
   io.KeyShift = (modifiers & GUIEventAdapter::MODKEY_SHIFT) != 0;
   io.KeyAlt = (modifiers & GUIEventAdapter::MODKEY_ALT) != 0;
-  auto mouseAt = [&] {
-    const double width = event.getWindowWidth(), height = event.getWindowHeight();
-    const double x = (event.getX() - event.getXmin()) / (event.getXmax() - event.getXmin()) * width;
-    double y = (event.getY() - event.getYmin()) / (event.getYmax() - event.getYmin()) * height;
-    if (event.getMouseYOrientation() == GUIEventAdapter::Y_INCREASING_UPWARDS) y = height - y;
-    io.MousePos = ImVec2(static_cast<float>(x), static_cast<float>(y));
+  auto mouseAt = [&] {  // ImGui counts rows from the top
+    const auto [x, y] = windowPixelOf(event);
+    io.MousePos = ImVec2(static_cast<float>(x), static_cast<float>(event.getWindowHeight() - y));
   };
   switch (event.getEventType()) {
     case GUIEventAdapter::MOVE:

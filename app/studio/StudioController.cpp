@@ -29,11 +29,6 @@ bool changesLabels(StudioActionKind kind) {
   }
 }
 
-bool savesOnly(StudioActionKind kind) {
-  return kind == StudioActionKind::SaveLabels || kind == StudioActionKind::SaveSeeds ||
-         kind == StudioActionKind::SaveLog;
-}
-
 }  // namespace
 
 StudioFiles studioFilesBeside(const std::filesystem::path& input) {
@@ -154,7 +149,7 @@ void StudioController::finish(const formats::StudioAction& action, const Expecte
   status_ = *said;
   slices_changed_ = true;
   if (changesLabels(action.kind)) labels_changed_ = true;
-  if (savesOnly(action.kind) || files_.session.empty()) return;
+  if (formats::isSaveAction(action.kind) || files_.session.empty()) return;
   if (Status s = session_.saveSession(files_.session); !s)
     status_ += "; the session could not be saved: " + s.error().message;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "EventPixels.h"
 #include "common/Text.h"
 
 namespace osteon::studio_app {
@@ -18,14 +19,6 @@ constexpr double kSeedPickVoxels = 4;  // a click this near a seed's marker, in-
 constexpr double kWindowHuPerPx = 4;   // Shift+drag across
 constexpr double kLevelHuPerPx = 2;    // Shift+drag up and down
 constexpr double kOrbitRadPerPx = 0.01;
-
-// Event position in window pixels, from the bottom left.
-std::pair<double, double> windowPixel(const GUIEventAdapter& event) {
-  const double x = (event.getX() - event.getXmin()) / (event.getXmax() - event.getXmin()) * event.getWindowWidth();
-  double y = (event.getY() - event.getYmin()) / (event.getYmax() - event.getYmin()) * event.getWindowHeight();
-  if (event.getMouseYOrientation() == GUIEventAdapter::Y_INCREASING_DOWNWARDS) y = event.getWindowHeight() - y;
-  return {x, y};
-}
 
 StudioAction at(StudioActionKind kind, const Vec3& lps_mm, double radius_mm = 0, std::string bone = {}) {
   return formats::makeAction(kind, lps_mm, radius_mm, std::move(bone));
@@ -154,7 +147,7 @@ void StudioInput::onClick(const PaneHit& hit, bool ctrl) {
   if (!controller_.busy()) {
     // The seed nearest the click among those drawn on this slice.
     const double in_plane = kSeedPickVoxels * std::max(g.spacing_mm[0], g.spacing_mm[1]);
-    const int a = *axis == osgkit::SliceAxis::Sagittal ? 0 : *axis == osgkit::SliceAxis::Coronal ? 1 : 2;
+    const int a = osgkit::acrossAxis(*axis);
     const double off_plane = g.spacing_mm[a] / 2;
     const segmentation::SeedSession& seeds = controller_.session().seeds();
     std::optional<segmentation::SessionSeed> nearest;
@@ -209,7 +202,7 @@ void StudioInput::endStroke() {
          controller_.brush().radius_mm, controller_.tool() == StudioTool::Paint ? controller_.currentBone() : "");
   a.path_lps_mm.assign(stroke_.begin() + 1, stroke_.end());
   a.disc = !controller_.brush().sphere;
-  a.axis = *axis == osgkit::SliceAxis::Sagittal ? 0 : *axis == osgkit::SliceAxis::Coronal ? 1 : 2;
+  a.axis = osgkit::acrossAxis(*axis);
   stroke_.clear();
   controller_.request(a);
 }
@@ -256,13 +249,13 @@ bool StudioInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& 
       quit_ = true;
       return true;
     case GUIEventAdapter::MOVE: {
-      const auto [x, y] = windowPixel(event);
+      const auto [x, y] = windowPixelOf(event);
       hover(x, y);
       return false;
     }
     case GUIEventAdapter::SCROLL: {
       if (panels_.wantsMouse()) return false;
-      const auto [x, y] = windowPixel(event);
+      const auto [x, y] = windowPixelOf(event);
       const auto hit = scene_.hit(x, y);
       if (!hit) return false;
       const auto axis = sliceAxisOf(hit->pane);
@@ -279,7 +272,7 @@ bool StudioInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& 
     }
     case GUIEventAdapter::PUSH: {
       if (panels_.wantsMouse()) return false;
-      const auto [x, y] = windowPixel(event);
+      const auto [x, y] = windowPixelOf(event);
       const auto hit = scene_.hit(x, y);
       if (!hit) return false;
       pressed_ = true;
@@ -294,7 +287,7 @@ bool StudioInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& 
     }
     case GUIEventAdapter::DRAG: {
       if (!pressed_) return false;
-      const auto [x, y] = windowPixel(event);
+      const auto [x, y] = windowPixelOf(event);
       if (std::hypot(x - press_x_, y - press_y_) > kClickSlopPx) dragged_ = true;
       if (brushing() && !shift) {
         if (const auto hit = scene_.hit(x, y); hit && hit->pane == press_hit_.pane) strokeTo(*hit);
@@ -312,7 +305,7 @@ bool StudioInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& 
         endStroke();
       else if (!dragged_ && button_ == GUIEventAdapter::LEFT_MOUSE_BUTTON)
         onClick(press_hit_, ctrl);
-      const auto [x, y] = windowPixel(event);
+      const auto [x, y] = windowPixelOf(event);
       hover(x, y);
       return true;
     }

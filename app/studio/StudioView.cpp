@@ -67,7 +67,7 @@ Vec3 StudioView::lpsAt(osgkit::SliceAxis axis, double u, double v, const VolumeG
 }
 
 void StudioView::stepSlice(osgkit::SliceAxis axis, int steps, const VolumeGeometry& g) {
-  const int a = axis == osgkit::SliceAxis::Sagittal ? 0 : axis == osgkit::SliceAxis::Coronal ? 1 : 2;
+  const int a = osgkit::acrossAxis(axis);
   Vec3 index = g.lpsToIndex(crosshair_lps_mm_);
   index[a] = std::clamp(std::round(index[a]) + steps, 0.0, static_cast<double>(g.size[a] - 1));
   crosshair_lps_mm_ = g.indexToLps(index);

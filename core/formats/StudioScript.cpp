@@ -155,6 +155,10 @@ bool isViewAction(StudioActionKind kind) {
   return kind == Kind::SetCrosshair || kind == Kind::SetWindow || kind == Kind::SaveSlices || kind == Kind::Screenshot;
 }
 
+bool isSaveAction(StudioActionKind kind) {
+  return kind == Kind::SaveLabels || kind == Kind::SaveSeeds || kind == Kind::SaveLog;
+}
+
 Expected<std::vector<StudioAction>> parseStudioScript(const std::string& json_text, const std::string& file) {
   return guardedRead(file, [&]() -> Expected<std::vector<StudioAction>> {
     auto parsed = parseJson(json_text, file);

@@ -55,6 +55,8 @@ enum class StudioActionKind {
 
 // Whether the action is the view's (it changes no seed or label and is not logged).
 bool isViewAction(StudioActionKind kind);
+// Whether the action only writes a file (save_labels, save_seeds, save_log: not logged).
+bool isSaveAction(StudioActionKind kind);
 
 struct StudioAction {
   StudioActionKind kind = StudioActionKind::FindSeeds;

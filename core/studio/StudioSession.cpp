@@ -101,10 +101,7 @@ std::vector<std::string> StudioSession::historyNames() const {
 
 Expected<std::string> StudioSession::perform(const StudioAction& action, const ProgressFn& progress) {
   auto said = run(action, progress);
-  const bool saves = action.kind == formats::StudioActionKind::SaveLabels ||
-                     action.kind == formats::StudioActionKind::SaveSeeds ||
-                     action.kind == formats::StudioActionKind::SaveLog;
-  if (said && !saves) log_.push_back(action);
+  if (said && !formats::isSaveAction(action.kind)) log_.push_back(action);
   return said;
 }
 
