@@ -9,3 +9,13 @@ if(OSTEON_SANITIZE)
                                                    -fno-omit-frame-pointer -Wno-maybe-uninitialized)
   target_link_options(osteon_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+
+# osteon_uninstrumented(SOURCES...): these sources of the current folder are built
+# without the sanitizers (and outside unity batches, so the flag stays theirs).
+# Only for translation units that do nothing but run a third-party library's code.
+function(osteon_uninstrumented)
+  set_source_files_properties(${ARGN} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  if(OSTEON_SANITIZE)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "-fno-sanitize=address,undefined")
+  endif()
+endfunction()

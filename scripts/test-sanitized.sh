@@ -1,57 +1,35 @@
 #!/usr/bin/env bash
-# The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer
-# (GCC, -O1) into build-sanitize/. Any finding fails the test that hit it: ASan
-# aborts, UBSan does not recover (cmake/OsteonWarnings.cmake), LeakSanitizer
-# reports leaks at exit except inside system and ITK libraries
-# (scripts/sanitizer-suppressions.txt).
-#   scripts/test-sanitized.sh          the test executables listed below (CI; about 7
-#                                      minutes from a clean build on 2 cores)
-#   scripts/test-sanitized.sh --full   every test, the segmentation at full size and the
-#                                      render tests too (about 40 minutes on 2 cores)
+# The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer
+# (GCC, -O1, a unity build) into build-sanitize/. Any finding fails the test that
+# hit it: ASan aborts, UBSan does not recover (cmake/OsteonWarnings.cmake),
+# LeakSanitizer reports leaks at exit except inside system and ITK libraries
+# (scripts/sanitizer-suppressions.txt). Arguments go to ctest (e.g. -R Studio).
 # Processes that open an OpenGL window run without leak detection: osgDB and Mesa
 # unload their plugins and drivers before exit, so their allocations cannot be
 # told from ours.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-full=false
-[[ ${1:-} == --full ]] && full=true && shift
 ./scripts/install-deps.sh
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
 if [[ ! -f build-sanitize/CMakeCache.txt ]]; then
-  cmake -S . -B build-sanitize "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOSTEON_SANITIZE=ON \
+  cmake -S . -B build-sanitize "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_UNITY_BUILD=ON -DOSTEON_SANITIZE=ON \
         -DOSTEON_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
         >/dev/null
 fi
-# What the CI pass runs: the volume readers and their checks, and every module's
-# own logic but the ITK filters' (formats, devices, editing, labelling, proximity,
-# the OSG kit, the viewer's and the studio window's interaction, the fuzz seeds).
-# Segmentation, phantom, meshing of the phantom, the studio's session and the CLI
-# run in --full.
-ci_tests=(common_tests config_tests io_tests formats_tests device_tests editing_tests labelling_tests collision_tests
-          osgkit_tests viewer_tests studio_app_tests fuzz_seed_tests)
-if $full; then
-  cmake --build build-sanitize --parallel "$(nproc)"
-else
-  cmake --build build-sanitize --parallel "$(nproc)" --target "${ci_tests[@]}"
-fi
+cmake --build build-sanitize --parallel "$(nproc)"
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitizer-suppressions.txt:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd build-sanitize
 x=()
 command -v xvfb-run >/dev/null && [[ -z "${DISPLAY:-}" ]] && x=(xvfb-run -a -s "-screen 0 1280x1024x24")
-windowed='Render|StylusReplay|StudioCli'
+windowed='Render|StylusReplay|StudioCli|StudioWindow'
 # Not for a sanitized build: the stock osgconv is not built with ASan, and an
 # ASan-built plugin cannot be loaded into it; and the sanitizer runtime keeps
 # every library the link names loaded, so the test that formats and editing load
 # no ITK, GDCM or OSG holds only for the plain build.
 unloadable='OsgPlugin.OsgconvConvertsBonesAndReportsErrors|Boundaries.FormatsAndEditingLinkNoItkNorOsg'
 ctest_args=(--output-on-failure --parallel "$(nproc)")
-if $full; then
-  "${x[@]}" ctest "${ctest_args[@]}" -E "$windowed|$unloadable" "$@"
-  ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" "${x[@]}" ctest "${ctest_args[@]}" -R "$windowed" "$@"
-else
-  labels=$(IFS='|'; echo "^(${ci_tests[*]})\$")
-  "${x[@]}" ctest "${ctest_args[@]}" -L "$labels" "$@"
-fi
+"${x[@]}" ctest "${ctest_args[@]}" -E "$windowed|$unloadable" "$@"
+ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" "${x[@]}" ctest "${ctest_args[@]}" -R "$windowed" "$@"

@@ -8,19 +8,22 @@ target_include_directories(osteon_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(osteon_test_support PRIVATE OSTEON_SHARED_DATA_DIR="${OSTEON_SHARED_DATA_DIR}")
 target_link_libraries(osteon_test_support PUBLIC osteon_common GTest::gtest PRIVATE osteon_gdcm osteon_warnings)
 
-# osteon_test(NAME SOURCES... LIBS libs... [ONE_PROCESS suites...]): one gtest
+# osteon_test(NAME SOURCES... LIBS libs... [ONE_PROCESS suites...] [COST n]): one gtest
 # executable, each test case registered with ctest and labelled NAME, except the suites listed in
 # ONE_PROCESS: each of those runs as one ctest test, in one process, so that the
 # fixture its tests share (a full-size phantom, made in seconds) is made once.
+# ctest starts the costliest tests first (on a fresh clone it has no timings of
+# its own yet): the ONE_PROCESS suites, then the executables given a COST (those
+# that segment a full-size phantom or a real CT), so that no long test starts last.
 function(osteon_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;ONE_PROCESS" ${ARGN})
+  cmake_parse_arguments(T "" "COST" "SOURCES;LIBS;ONE_PROCESS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} osteon_test_support GTest::gtest_main osteon_warnings)
   set(environment "OSTEON_CONFIG=${OSTEON_CONFIG_DIR}/osteon.yaml")
   set(excluded "")
   foreach(suite IN LISTS T_ONE_PROCESS)
     add_test(NAME ${suite}.InOneProcess COMMAND ${name} --gtest_filter=${suite}.*)
-    set_tests_properties(${suite}.InOneProcess PROPERTIES ENVIRONMENT "${environment}" LABELS ${name})
+    set_tests_properties(${suite}.InOneProcess PROPERTIES ENVIRONMENT "${environment}" LABELS ${name} COST 1000)
     list(APPEND excluded "${suite}.*")
   endforeach()
   set(filter "")
@@ -29,7 +32,11 @@ function(osteon_test name)
     set(filter TEST_FILTER "-${patterns}")
   endif()
   # Labelled by executable: `ctest -L formats_tests` runs one (scripts/test-sanitized.sh).
-  gtest_discover_tests(${name} ${filter} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${environment}" LABELS ${name})
+  if(NOT T_COST)
+    set(T_COST 0)
+  endif()
+  gtest_discover_tests(${name} ${filter} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "${environment}" LABELS ${name} COST ${T_COST})
 endfunction()
 
 osteon_test(common_tests SOURCES common/VolumeTest.cpp common/ParallelTest.cpp common/TextTest.cpp common/DistanceTransformTest.cpp common/AtomicFileTest.cpp common/PoseTest.cpp
@@ -53,9 +60,9 @@ osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmen
             segmentation/TouchingBonesTest.cpp segmentation/ThinContactsTest.cpp segmentation/ScanThresholdsTest.cpp segmentation/BoneChecksTest.cpp segmentation/LabelCleanupTest.cpp segmentation/BodyMaskTest.cpp
             segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp
             segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp LIBS osteon_segmentation osteon_phantom osteon_io osteon_formats
-            ONE_PROCESS PhantomSegmentation BothLegsSegmentation)
+            ONE_PROCESS PhantomSegmentation BothLegsSegmentation COST 100)
 osteon_test(mesh_tests SOURCES mesh/MarchingCubesTest.cpp mesh/MeshFileCheckTest.cpp mesh/MeshProcessingTest.cpp mesh/PhantomMeshTest.cpp
-            mesh/ReconstructionReportTest.cpp LIBS osteon_mesh osteon_phantom osteon_segmentation)
+            mesh/ReconstructionReportTest.cpp LIBS osteon_mesh osteon_phantom osteon_segmentation COST 100)
 
 # `osteon view` loads no plugin: the binary names no plugin folder of this build.
 add_test(NAME Binary.NamesNoPluginFolderOfTheBuild
@@ -75,7 +82,8 @@ osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp collision/
             LIBS osteon_collision osteon_mesh osteon_phantom fcl)
 osteon_test(editing_tests SOURCES editing/CommandHistoryTest.cpp editing/BoneEditorTest.cpp LIBS osteon_editing)
 osteon_test(labelling_tests SOURCES labelling/LabelEditorTest.cpp LIBS osteon_labelling)
-osteon_test(studio_tests SOURCES studio/StudioScriptTest.cpp studio/StudioSessionTest.cpp LIBS osteon_studio osteon_phantom)
+osteon_test(studio_tests SOURCES studio/StudioScriptTest.cpp studio/StudioSessionTest.cpp LIBS osteon_studio osteon_phantom
+            COST 100)
 osteon_test(studio_app_tests SOURCES studio_app/StudioInputTest.cpp LIBS osteon_studio_app osteon_phantom)
 osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/HudTest.cpp osgkit/NodeMeshesTest.cpp osgkit/SliceImagesTest.cpp
             LIBS osteon_osgkit osteon_formats)

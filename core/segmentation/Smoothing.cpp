@@ -1,42 +1,18 @@
-// The only translation unit of the segmentation module that includes ITK.
+// The smoothing around ITK's filters (detail/ItkCurvatureFlow.cpp): int16 HU to
+// float and back, the stable time step, one slice per work item.
 #include "segmentation/Smoothing.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <mutex>
-
-#include <itkCurvatureFlowImageFilter.h>
-#include <itkImage.h>
-#include <itkMinMaxCurvatureFlowImageFilter.h>
+#include <vector>
 
 #include "common/Parallel.h"
+#include "detail/ItkCurvatureFlow.h"
 
 namespace osteon::segmentation {
 namespace {
-
-template <unsigned Dim>
-using FloatImage = itk::Image<float, Dim>;
-
-// Copies `count` int16 values starting at `first` into a new float image of `size`.
-template <unsigned Dim>
-typename FloatImage<Dim>::Pointer toFloatImage(const int16_t* first, const std::array<int64_t, Dim>& size,
-                                                const double* spacing) {
-  auto image = FloatImage<Dim>::New();
-  typename FloatImage<Dim>::SizeType itk_size;
-  typename FloatImage<Dim>::SpacingType itk_spacing;
-  for (unsigned d = 0; d < Dim; ++d) {
-    itk_size[d] = static_cast<itk::SizeValueType>(size[d]);
-    itk_spacing[d] = spacing[d];
-  }
-  image->SetRegions(typename FloatImage<Dim>::RegionType(itk_size));
-  image->SetSpacing(itk_spacing);
-  image->Allocate();
-  float* out = image->GetBufferPointer();
-  const size_t count = image->GetPixelContainer()->Size();
-  for (size_t i = 0; i < count; ++i) out[i] = first[i];
-  return image;
-}
 
 void toHu(const float* in, size_t count, int16_t* out) {
   for (size_t i = 0; i < count; ++i)
@@ -47,40 +23,23 @@ void toHu(const float* in, size_t count, int16_t* out) {
 // a 1 mm grid diverges on a finer one: the knee's 0.35 mm pixels once tripled the
 // noise instead of smoothing it. Capped at half the grid's stability limit
 // (0.25 h² per slice, 0.125 h² in 3D, h the finest spacing).
-template <unsigned Dim>
-double stableTimeStep(const SmoothingParams& p, const double* spacing) {
+double stableTimeStep(const SmoothingParams& p, const double* spacing, unsigned dims) {
   double finest = spacing[0];
-  for (unsigned d = 1; d < Dim; ++d) finest = std::min(finest, spacing[d]);
-  const double limit = (Dim == 2 ? 0.25 : 0.125) * finest * finest;
+  for (unsigned d = 1; d < dims; ++d) finest = std::min(finest, spacing[d]);
+  const double limit = (dims == 2 ? 0.25 : 0.125) * finest * finest;
   return std::min(p.time_step, 0.5 * limit);
 }
 
-template <unsigned Dim>
-typename FloatImage<Dim>::Pointer runFilter(typename FloatImage<Dim>::Pointer input, const SmoothingParams& p,
-                                            unsigned work_units) {
-  const double time_step = stableTimeStep<Dim>(p, input->GetSpacing().GetDataPointer());
-  typename FloatImage<Dim>::Pointer output;
-  if (p.filter == SmoothingFilter::MinMaxCurvatureFlow) {
-    using Filter = itk::MinMaxCurvatureFlowImageFilter<FloatImage<Dim>, FloatImage<Dim>>;
-    auto filter = Filter::New();
-    filter->SetInput(input);
-    filter->SetNumberOfIterations(static_cast<unsigned>(p.iterations));
-    filter->SetTimeStep(time_step);
-    filter->SetStencilRadius(p.min_max_radius);
-    if (work_units) filter->SetNumberOfWorkUnits(work_units);
-    filter->Update();
-    output = filter->GetOutput();
-  } else {
-    using Filter = itk::CurvatureFlowImageFilter<FloatImage<Dim>, FloatImage<Dim>>;
-    auto filter = Filter::New();
-    filter->SetInput(input);
-    filter->SetNumberOfIterations(static_cast<unsigned>(p.iterations));
-    filter->SetTimeStep(time_step);
-    if (work_units) filter->SetNumberOfWorkUnits(work_units);
-    filter->Update();
-    output = filter->GetOutput();
-  }
-  return output;
+// Smooths one block of voxels from `in` into `out` (dims 2: a slice; 3: the volume).
+void smoothBlock(const int16_t* in, int16_t* out, unsigned dims, const int64_t* size, const double* spacing,
+                 const SmoothingParams& p, unsigned work_units) {
+  size_t count = 1;
+  for (unsigned d = 0; d < dims; ++d) count *= static_cast<size_t>(size[d]);
+  const std::vector<float> input(in, in + count);
+  std::vector<float> smoothed(count);
+  detail::runItkCurvatureFlow(input.data(), smoothed.data(), dims, size, spacing, p, stableTimeStep(p, spacing, dims),
+                              work_units);
+  toHu(smoothed.data(), count, out);
 }
 
 }  // namespace
@@ -96,9 +55,7 @@ Expected<CtVolume> smoothCt(const CtVolume& ct, const SmoothingParams& params, c
   try {
     if (params.mode == SmoothingMode::Volume) {
       report(progress, "smoothing", 0.0);
-      auto image = toFloatImage<3>(ct.voxels.data(), {size[0], size[1], size[2]}, spacing);
-      auto smoothed = runFilter<3>(image, params, 0);
-      toHu(smoothed->GetBufferPointer(), out.voxels.size(), out.voxels.data());
+      smoothBlock(ct.voxels.data(), out.voxels.data(), 3, size.data(), spacing, params, 0);
       report(progress, "smoothing", 1.0);
       return out;
     }
@@ -108,9 +65,8 @@ Expected<CtVolume> smoothCt(const CtVolume& ct, const SmoothingParams& params, c
     std::string failure;
     parallelFor(0, size[2], [&](int64_t k) {
       try {
-        auto image = toFloatImage<2>(ct.voxels.data() + k * slice_pixels, {size[0], size[1]}, spacing);
-        auto smoothed = runFilter<2>(image, params, 1);
-        toHu(smoothed->GetBufferPointer(), static_cast<size_t>(slice_pixels), out.voxels.data() + k * slice_pixels);
+        smoothBlock(ct.voxels.data() + k * slice_pixels, out.voxels.data() + k * slice_pixels, 2, size.data(), spacing,
+                    params, 1);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(failure_mutex);
         failure = e.what();
