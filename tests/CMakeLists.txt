@@ -7,6 +7,9 @@ add_library(osteon_test_support STATIC support/SyntheticDicom.cpp support/TempDi
 target_include_directories(osteon_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(osteon_test_support PRIVATE OSTEON_SHARED_DATA_DIR="${OSTEON_SHARED_DATA_DIR}")
 target_link_libraries(osteon_test_support PUBLIC osteon_common GTest::gtest PRIVATE osteon_gdcm osteon_warnings)
+# One object per source, never a unity batch: a test that uses only TempDir must
+# not pull in SyntheticDicom's GDCM (Boundaries.FormatsAndEditingLinkNoItkNorOsg).
+set_target_properties(osteon_test_support PROPERTIES UNITY_BUILD OFF)
 
 # osteon_test(NAME SOURCES... LIBS libs... [ONE_PROCESS suites...] [COST n]): one gtest
 # executable, each test case registered with ctest and labelled NAME, except the suites listed in
@@ -78,7 +81,7 @@ osteon_test(osgplugin_tests SOURCES osgplugins/BonesPluginTest.cpp LIBS osteon_b
 target_compile_definitions(osgplugin_tests PRIVATE OSTEON_OSG_PLUGIN_PARENT="${CMAKE_BINARY_DIR}/osgplugins")
 add_dependencies(osgplugin_tests osgdb_bones)
 find_package(fcl 0.7 REQUIRED)  # the differential test calls the public fcl::distance
-osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp collision/WarmStartedDistanceTest.cpp
+osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp collision/PenetrationTest.cpp collision/WarmStartedDistanceTest.cpp
             LIBS osteon_collision osteon_mesh osteon_phantom fcl)
 osteon_test(editing_tests SOURCES editing/CommandHistoryTest.cpp editing/BoneEditorTest.cpp LIBS osteon_editing)
 osteon_test(labelling_tests SOURCES labelling/LabelEditorTest.cpp LIBS osteon_labelling)
