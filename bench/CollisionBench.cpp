@@ -1,6 +1,7 @@
 // Proximity queries on the default phantom's four bones (Taubin-smoothed), at full
-// resolution and simplified to 20 %: BVH build; all-pairs distance with nearest
-// points; contact enumeration with the patella pushed into the femur. Each update
+// resolution and simplified to 20 %: BVH build; distance-field build; all-pairs
+// distance with nearest points; contact enumeration, penetration depth and overlap
+// volume with the patella pushed into the femur. Each update
 // moves bones by a small random step (a random walk of ≤ 0.2 mm and ≤ 0.2° about
 // each bone's centre, pulled back towards its start), as a drag does frame by
 // frame; the counters give the median, 90th percentile and maximum per update.
@@ -14,6 +15,7 @@
 #include <map>
 #include <random>
 
+#include "collision/Penetration.h"
 #include "collision/ProximityEngine.h"
 #include "mesh/BoneMeshing.h"
 #include "phantom/KneePhantom.h"
@@ -51,6 +53,27 @@ void build(benchmark::State& state) {
   state.counters["triangles"] = triangles(bones);
 }
 
+// Every bone's signed distance field, as the first overlap builds it.
+void distanceFields(benchmark::State& state) {
+  const auto& bones = phantomBones(state.range(0) / 100.0);
+  double nodes = 0;
+  for (auto _ : state) {
+    nodes = 0;
+    for (const TriangleMesh& m : bones) {
+      std::vector<Vec3> vertices;
+      for (const Point3f& p : m.positions) vertices.push_back({p[0], p[1], p[2]});
+      std::vector<Triangle> faces;
+      for (size_t t = 0; t < m.indices.size(); t += 3)
+        faces.push_back({m.indices[t], m.indices[t + 1], m.indices[t + 2]});
+      const SolidBone solid(std::move(vertices), std::move(faces));
+      const Index3& size = solid.distanceField().size();
+      nodes += static_cast<double>(size[0] * size[1] * size[2]);
+    }
+  }
+  state.counters["triangles"] = triangles(bones);
+  state.counters["nodes"] = nodes;
+}
+
 // One bone's random walk: a small step about its centre, pulled back to its start.
 struct Walk {
   Vec3 centre{0, 0, 0}, offset_mm{0, 0, 0};
@@ -69,10 +92,13 @@ struct Walk {
 
 // state.range(0): % of triangles kept; range(1): 1 = the patella starts 1.5 mm
 // inside the femur; range(2): 1 = one bone (at random) moves per update, as when
-// a user drags it; 0 = all four do.
+// a user drags it; 0 = all four do; range(3): 1 = penetration depth and overlap
+// volume measured, 0 = crossing triangles only.
 void update(benchmark::State& state) {
   const auto& bones = phantomBones(state.range(0) / 100.0);
-  std::unique_ptr<ProximityEngine> engine = std::move(ProximityEngine::create(bones).value());
+  ProximityOptions options;
+  options.measure_penetration = state.range(3) != 0;
+  std::unique_ptr<ProximityEngine> engine = std::move(ProximityEngine::create(bones, options).value());
   std::vector<Walk> walks(bones.size());
   for (size_t b = 0; b < bones.size(); ++b) {
     walks[b].centre = centroid(bones[b]);
@@ -85,6 +111,7 @@ void update(benchmark::State& state) {
   std::mt19937 rng(7);
   std::vector<double> ms;
   size_t contacts = 0;
+  std::vector<double> depths;
   for (auto _ : state) {
     const size_t dragged = rng() % bones.size();
     for (size_t b = 0; b < bones.size(); ++b)
@@ -96,7 +123,10 @@ void update(benchmark::State& state) {
     const ProximityReport r = engine->query();
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     contacts = 0;
-    for (const PairProximity& p : r.pairs) contacts += p.overlapping_triangles.size();
+    double depth = 0;
+    for (const PairProximity& p : r.pairs)
+      contacts += p.overlapping_triangles.size(), depth = std::max(depth, p.penetration_mm);
+    depths.push_back(depth);
   }
   std::sort(ms.begin(), ms.end());
   state.counters["median_ms"] = ms[ms.size() / 2];
@@ -104,16 +134,44 @@ void update(benchmark::State& state) {
   state.counters["max_ms"] = ms.back();
   state.counters["triangles"] = triangles(bones);
   state.counters["contacts"] = static_cast<double>(contacts);
+  std::sort(depths.begin(), depths.end());
+  state.counters["median_depth_mm"] = depths[depths.size() / 2];
 }
 
 constexpr int kUpdates = 2000;
 BENCHMARK(build)->Name("BVH build/percent")->Arg(100)->Arg(20)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(update)->Name("all bones move, apart/percent")->Args({100, 0, 0})->Args({20, 0, 0})
-    ->Iterations(kUpdates)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(update)->Name("all bones move, patella in femur/percent")->Args({100, 1, 0})->Args({20, 1, 0})
-    ->Iterations(kUpdates)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(update)->Name("one bone dragged, patella in femur/percent")->Args({100, 1, 1})->Args({20, 1, 1})
-    ->Iterations(kUpdates)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(distanceFields)
+    ->Name("distance fields of every bone/percent")
+    ->Arg(100)
+    ->Arg(20)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(update)
+    ->Name("all bones move, apart/percent")
+    ->Args({100, 0, 0, 1})
+    ->Args({20, 0, 0, 1})
+    ->Iterations(kUpdates)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+// Each with depth and volume (…/1) and without (…/0), side by side.
+BENCHMARK(update)
+    ->Name("all bones move, patella in femur/percent")
+    ->Args({100, 1, 0, 1})
+    ->Args({100, 1, 0, 0})
+    ->Args({20, 1, 0, 1})
+    ->Args({20, 1, 0, 0})
+    ->Iterations(kUpdates)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(update)
+    ->Name("one bone dragged, patella in femur/percent")
+    ->Args({100, 1, 1, 1})
+    ->Args({100, 1, 1, 0})
+    ->Args({20, 1, 1, 1})
+    ->Args({20, 1, 1, 0})
+    ->Iterations(kUpdates)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace osteon::collision

@@ -120,10 +120,11 @@ std::string Hud::distanceTable(const collision::ProximityReport& report, const s
   for (const collision::PairProximity& p : report.pairs) {
     std::string value;
     char number[64];
-    if (p.intersecting) {
-      value = "overlap, " + std::to_string(p.overlapping_triangles.size()) + " triangle pairs";
-    } else if (p.inside) {
-      value = "inside";
+    if (p.overlapping()) {
+      std::snprintf(number, sizeof number, "%s %.2f mm deep, %.3f mL", p.intersecting ? "overlap" : "inside",
+                    p.penetration_mm, p.overlap_ml);
+      value = number;
+      if (p.intersecting) value += ", " + std::to_string(p.overlapping_triangles.size()) + " triangle pairs";
     } else {
       std::snprintf(number, sizeof number, "%.2f mm", p.distance_mm);
       value = number;

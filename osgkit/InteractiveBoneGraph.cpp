@@ -186,7 +186,8 @@ void InteractiveBoneGraph::showProximity(const collision::ProximityReport& repor
   const size_t other = nearest->a == *selected ? nearest->b : nearest->a;
   char text[160];
   if (nearest->overlapping())
-    std::snprintf(text, sizeof text, " %s: overlaps %s", bones_[*selected].name.c_str(), bones_[other].name.c_str());
+    std::snprintf(text, sizeof text, " %s: %.2f mm into %s", bones_[*selected].name.c_str(), nearest->penetration_mm,
+                  bones_[other].name.c_str());
   else
     std::snprintf(text, sizeof text, " %.2f mm to %s", nearest->distance_mm, bones_[other].name.c_str());
   nearest_label_->setText(text);

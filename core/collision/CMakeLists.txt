@@ -8,5 +8,5 @@ if(fcl_VERSION VERSION_LESS 0.7 OR NOT fcl_VERSION VERSION_LESS 0.8)
   message(FATAL_ERROR "FCL ${fcl_VERSION}: ProximityEngine.cpp uses FCL 0.7's internal distance traversal; "
                       "check it against this version (WarmStartedDistanceTest), then widen this range")
 endif()
-osteon_module(collision ProximityEngine.cpp ProximityWorker.cpp)
+osteon_module(collision Penetration.cpp ProximityEngine.cpp ProximityWorker.cpp SignedDistanceField.cpp)
 target_link_libraries(osteon_collision PUBLIC osteon_common PRIVATE fcl Threads::Threads)

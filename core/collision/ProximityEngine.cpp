@@ -5,6 +5,7 @@
 #include <array>
 #include <limits>
 
+#include "collision/Penetration.h"
 #include "common/Parallel.h"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
@@ -45,9 +46,11 @@ struct ProximityEngine::Impl {
     Pose pose;
     std::vector<Vec3> vertices;                    // local, for the containment test
     std::vector<std::array<uint32_t, 3>> triangles;
+    std::unique_ptr<SolidBone> solid;  // for penetration depth and overlap volume
     uint64_t pose_version = 0;  // bumped by every setPose
   };
   std::vector<Bone> bones;
+  ProximityOptions options;
   mutable fcl::DynamicAABBTreeCollisionManagerd manager;
   // Per pair (a · n + b), the triangles found nearest last time: the next query
   // starts from them (PQP's trick), so after a small motion the traversal prunes
@@ -124,21 +127,38 @@ struct ProximityEngine::Impl {
         pair.intersecting = true;
         pair.distance_mm = 0;
         pair.nearest_a = pair.nearest_b = fromFcl(contacts.getContact(0).pos);
+        measureDepth(pair, false, false);
         return;
       }
     }
     // A bone can only lie inside another whose box holds its box.
     const fcl::AABBd &box_a = a.object->getAABB(), &box_b = b.object->getAABB();
-    if (boxes_touch && box_b.contain(box_a)) pair.inside = contains(b, a.pose.apply(a.vertices.front()));
-    if (boxes_touch && !pair.inside && box_a.contain(box_b)) pair.inside = contains(a, b.pose.apply(b.vertices.front()));
+    bool a_in_b = false, b_in_a = false;
+    if (boxes_touch && box_b.contain(box_a)) a_in_b = contains(b, a.pose.apply(a.vertices.front()));
+    if (boxes_touch && !a_in_b && box_a.contain(box_b)) b_in_a = contains(a, b.pose.apply(b.vertices.front()));
+    pair.inside = a_in_b || b_in_a;
+    if (pair.inside) measureDepth(pair, a_in_b, b_in_a);
+  }
+
+  void measureDepth(PairProximity& pair, bool a_in_b, bool b_in_a) const {
+    if (!options.measure_penetration) return;
+    const Bone &a = bones[pair.a], &b = bones[pair.b];
+    const Penetration p =
+        measurePenetration(*a.solid, a.pose, *b.solid, b.pose, pair.overlapping_triangles, a_in_b, b_in_a);
+    pair.penetration_mm = p.depth_mm;
+    pair.deepest_point = p.deepest_lps_mm;
+    pair.deepest_on_a = p.deepest_on_a;
+    pair.overlap_ml = p.overlap_ml;
   }
 };
 
 ProximityEngine::ProximityEngine(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 ProximityEngine::~ProximityEngine() = default;
 
-Expected<std::unique_ptr<ProximityEngine>> ProximityEngine::create(const std::vector<TriangleMesh>& meshes) {
+Expected<std::unique_ptr<ProximityEngine>> ProximityEngine::create(const std::vector<TriangleMesh>& meshes,
+                                                                   const ProximityOptions& options) {
   auto impl = std::make_unique<Impl>();
+  impl->options = options;
   for (size_t n = 0; n < meshes.size(); ++n) {
     const TriangleMesh& m = meshes[n];
     if (m.indices.empty()) return badInput("bone '" + m.name + "': its mesh has no triangles");
@@ -162,6 +182,7 @@ Expected<std::unique_ptr<ProximityEngine>> ProximityEngine::create(const std::ve
       return internalError("bone '" + m.name + "': FCL could not build its bounding-volume hierarchy");
     bone.object = std::make_unique<fcl::CollisionObjectd>(bone.model, fcl::Transform3d::Identity());
     bone.object->setUserData(reinterpret_cast<void*>(n));
+    bone.solid = std::make_unique<SolidBone>(bone.vertices, bone.triangles);
     impl->bones.push_back(std::move(bone));
   }
   impl->last_nearest.assign(meshes.size() * meshes.size(), {0, 0});
@@ -218,6 +239,9 @@ ProximityReport ProximityEngine::query() const {
       impl_->cached_versions[i] = versions;
     }
   }
+  // The pairs that overlapped last time first: they cost the most (crossing
+  // triangles, depth), and started last they would finish last, alone on one core.
+  std::stable_partition(stale.begin(), stale.end(), [&](size_t i) { return impl_->cached[i].overlapping(); });
   // Pairs only read the shared models and transforms, so they run on all cores.
   parallelFor(0, static_cast<int64_t>(stale.size()), [&](int64_t s) {
     PairProximity& pair = report.pairs[stale[static_cast<size_t>(s)]];

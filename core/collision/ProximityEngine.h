@@ -22,6 +22,12 @@ struct PairProximity {
   bool inside = false;          // no crossing, but one bone lies wholly inside the other
   // Every pair of crossing triangles: (triangle index in bone a, in bone b).
   std::vector<std::pair<uint32_t, uint32_t>> overlapping_triangles;
+  // When they overlap (the surfaces closed): how deep the deepest point of one
+  // surface lies inside the other bone, where (world), and the volume both share.
+  double penetration_mm = 0;
+  Vec3 deepest_point{0, 0, 0};
+  bool deepest_on_a = true;  // that point lies on a's surface, inside b; false: on b's, inside a
+  double overlap_ml = 0;
 
   bool overlapping() const { return intersecting || inside; }
 };
@@ -32,6 +38,12 @@ struct ProximityReport {
   int64_t pairs_computed = 0;          // the rest were unchanged since the last query
 };
 
+struct ProximityOptions {
+  // Penetration depth and overlap volume of overlapping pairs (off: crossing
+  // triangles only, as before; the benchmark measures both).
+  bool measure_penetration = true;
+};
+
 // Positions and distances in mm, in the frame the meshes and poses share (LPS).
 // Not thread-safe: query() and pairsCloserThan() are const but update the
 // engine's caches (the warm start, unchanged pairs, the broad phase), so one
@@ -40,7 +52,8 @@ class ProximityEngine {
  public:
   // Builds one OBBRSS bounding-volume hierarchy per bone, once. Errors name the
   // bone whose mesh FCL refuses (empty, bad indices).
-  static Expected<std::unique_ptr<ProximityEngine>> create(const std::vector<TriangleMesh>& bones);
+  static Expected<std::unique_ptr<ProximityEngine>> create(const std::vector<TriangleMesh>& bones,
+                                                           const ProximityOptions& options = {});
   ~ProximityEngine();
 
   size_t boneCount() const;
@@ -48,7 +61,10 @@ class ProximityEngine {
   const Pose& pose(size_t bone) const;
 
   // All pairs: distance and nearest points; for pairs whose boxes overlap (the
-  // broad phase, FCL's dynamic AABB tree), the complete list of crossing triangles.
+  // broad phase, FCL's dynamic AABB tree), the complete list of crossing triangles;
+  // for overlapping pairs, the penetration depth and overlap volume
+  // (collision/Penetration.h: each bone's distance field is built the first time
+  // it overlaps another, 0.1–0.5 s once).
   // Pairs of bones that have not moved since the last query are reused, not recomputed.
   ProximityReport query() const;
 

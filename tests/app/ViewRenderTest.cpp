@@ -98,6 +98,14 @@ TEST_F(ViewRender, OverlapTurnsRedExactlyWhileTheBoxesOverlap) {
     const double distance = printedDistance(r.output);
     if (overlapping) {
       EXPECT_EQ(distance, -1) << r.output;
+      // Flat faces pushed past each other: the deepest point of one inside the
+      // other lies as deep as the move beyond the gap as meshed.
+      std::smatch m;
+      ASSERT_TRUE(
+          std::regex_search(r.output, m, std::regex(R"(left - right\s+overlap ([0-9.]+) mm deep, ([0-9.]+) mL)")))
+          << r.output;
+      EXPECT_NEAR(std::stod(m[1]), -dx - apart_mm, 0.05) << r.output;
+      EXPECT_GT(std::stod(m[2]), 0) << r.output;
       EXPECT_GT(c.red, 50) << name;
       // The highlight sits where the boxes meet, between their two centres on screen.
       EXPECT_GT(c.red_x, c.left_x) << name;

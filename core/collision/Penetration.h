@@ -1,0 +1,66 @@
+#pragma once
+// How deep two overlapping closed bones are in each other, and the volume they
+// share: what a surgeon pushing a fragment needs ("0.8 mm too deep"), which FCL
+// (distance 0 at contact, depth for convex shapes only) and PQP do not give.
+
+#include <memory>
+#include <mutex>
+#include <utility>
+#include <vector>
+
+#include "collision/SignedDistanceField.h"
+#include "common/Pose.h"
+
+namespace osteon::collision {
+
+// A closed bone surface in its own frame, with the triangles around each vertex
+// (to walk from the crossing triangles over the part inside the other bone) and
+// its signed distance field, built on first use.
+class SolidBone {
+ public:
+  SolidBone(std::vector<Vec3> vertices, std::vector<Triangle> triangles);
+
+  const std::vector<Vec3>& vertices() const { return vertices_; }
+  const std::vector<Triangle>& triangles() const { return triangles_; }
+  // Calls visit(t) for each triangle that shares a vertex with triangle t.
+  template <class Visit>
+  void forEachNeighbour(uint32_t t, Visit&& visit) const {
+    for (uint32_t v : triangles_[t])
+      for (uint32_t n = first_around_[v]; n < first_around_[v + 1]; ++n) visit(around_[n]);
+  }
+  // Thread-safe: the first caller builds it (about 0.1–0.5 s for a bone), the rest wait.
+  const SignedDistanceField& distanceField() const;
+
+ private:
+  std::vector<Vec3> vertices_;
+  std::vector<Triangle> triangles_;
+  std::vector<uint32_t> first_around_,
+      around_;  // triangles around vertex v: around_[first_around_[v] .. first_around_[v + 1])
+  mutable std::once_flag built_;
+  mutable std::unique_ptr<SignedDistanceField> field_;
+};
+
+struct Penetration {
+  double depth_mm = 0;           // how deep the deepest point of one surface lies inside the other bone
+  Vec3 deepest_lps_mm{0, 0, 0};  // that point (world)
+  bool deepest_on_a = true;      // it lies on a's surface (inside b); false: on b's, inside a
+  double overlap_ml = 0;         // the volume inside both
+};
+
+struct PenetrationParams {
+  // Points at which the overlap volume is sampled (a grid over the overlap's box):
+  // about 1 ms per pair.
+  int64_t volume_samples = 16384;
+};
+
+// For two bones whose surfaces cross (`crossing`: pairs of triangle indices, a's
+// then b's, as ProximityEngine lists them) or of which one lies wholly inside the
+// other (a_inside_b, b_inside_a). Samples each surface from the crossing triangles
+// outwards over the part inside the other bone, at most the other's field spacing
+// apart; the volume integrates where both fields are negative, with the boundary
+// cells counted by the fraction the fields give.
+Penetration measurePenetration(const SolidBone& a, const Pose& pose_a, const SolidBone& b, const Pose& pose_b,
+                               const std::vector<std::pair<uint32_t, uint32_t>>& crossing, bool a_inside_b,
+                               bool b_inside_a, const PenetrationParams& params = {});
+
+}  // namespace osteon::collision
