@@ -28,14 +28,18 @@ class SolidBone {
     for (uint32_t v : triangles_[t])
       for (uint32_t n = first_around_[v]; n < first_around_[v + 1]; ++n) visit(around_[n]);
   }
-  // Thread-safe: the first caller builds it (about 0.1–0.5 s for a bone), the rest wait.
+  // Thread-safe: the first caller builds it (0.4–1 s for a full-resolution bone), the rest wait.
   const SignedDistanceField& distanceField() const;
+  // Its triangles wind clockwise seen from outside (a mesh from elsewhere may):
+  // the volumes it spans count with the opposite sign.
+  bool inwardFacing() const { return inward_facing_; }
 
  private:
   std::vector<Vec3> vertices_;
   std::vector<Triangle> triangles_;
-  std::vector<uint32_t> first_around_,
-      around_;  // triangles around vertex v: around_[first_around_[v] .. first_around_[v + 1])
+  // The triangles around vertex v: around_[first_around_[v] .. first_around_[v + 1]).
+  std::vector<uint32_t> first_around_, around_;
+  bool inward_facing_ = false;
   mutable std::once_flag built_;
   mutable std::unique_ptr<SignedDistanceField> field_;
 };
@@ -47,20 +51,15 @@ struct Penetration {
   double overlap_ml = 0;         // the volume inside both
 };
 
-struct PenetrationParams {
-  // Points at which the overlap volume is sampled (a grid over the overlap's box):
-  // about 1 ms per pair.
-  int64_t volume_samples = 16384;
-};
-
 // For two bones whose surfaces cross (`crossing`: pairs of triangle indices, a's
 // then b's, as ProximityEngine lists them) or of which one lies wholly inside the
-// other (a_inside_b, b_inside_a). Samples each surface from the crossing triangles
-// outwards over the part inside the other bone, at most the other's field spacing
-// apart; the volume integrates where both fields are negative, with the boundary
-// cells counted by the fraction the fields give.
+// other (a_inside_b, b_inside_a). Walks each surface from the crossing triangles
+// outwards over its part inside the other bone, on sub-triangles at most the other
+// field's spacing across: the depth is the deepest sample; the parts, cut where the
+// field changes sign, are the overlap's closed boundary, so the volume is what they
+// span with one origin (the divergence theorem), with no grid to sample.
 Penetration measurePenetration(const SolidBone& a, const Pose& pose_a, const SolidBone& b, const Pose& pose_b,
                                const std::vector<std::pair<uint32_t, uint32_t>>& crossing, bool a_inside_b,
-                               bool b_inside_a, const PenetrationParams& params = {});
+                               bool b_inside_a);
 
 }  // namespace osteon::collision

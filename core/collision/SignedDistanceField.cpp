@@ -7,7 +7,7 @@
 namespace osteon::collision {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kFar = std::numeric_limits<double>::infinity();
 
 // Felzenszwalb and Huttenlocher's 1D lower envelope of parabolas along one grid
 // line (n samples `stride` apart, `spacing` mm): f becomes the least squared
@@ -26,9 +26,9 @@ class LineTransform {
     int64_t k = -1;
     for (int64_t q = 0; q < n; ++q) {
       const double fq = in_f_[static_cast<size_t>(q)];
-      if (fq == kInfinity) continue;
+      if (fq == kFar) continue;
       const double xq = static_cast<double>(q) * spacing;
-      double s = -kInfinity;
+      double s = -kFar;
       while (k >= 0) {
         const int64_t v = apex_[static_cast<size_t>(k)];
         const double xv = static_cast<double>(v) * spacing;
@@ -38,8 +38,8 @@ class LineTransform {
       }
       ++k;
       apex_[static_cast<size_t>(k)] = q;
-      bound_[static_cast<size_t>(k)] = k == 0 ? -kInfinity : s;
-      bound_[static_cast<size_t>(k) + 1] = kInfinity;
+      bound_[static_cast<size_t>(k)] = k == 0 ? -kFar : s;
+      bound_[static_cast<size_t>(k) + 1] = kFar;
     }
     if (k < 0) return;  // no seed on this line: it stays unreached
     k = 0;
@@ -117,7 +117,7 @@ SignedDistanceField SignedDistanceField::fromMesh(const std::vector<Vec3>& verti
   };
 
   // 1. Exact distances within a spacing of every triangle.
-  std::vector<double> squared(count, kInfinity);
+  std::vector<double> squared(count, kFar);
   std::vector<int64_t> nearest_triangle(count, -1);
   for (size_t t = 0; t < triangles.size(); ++t) {
     const Vec3 &a = vertices[triangles[t][0]], &b = vertices[triangles[t][1]], &c = vertices[triangles[t][2]];
@@ -139,7 +139,7 @@ SignedDistanceField SignedDistanceField::fromMesh(const std::vector<Vec3>& verti
   }
 
   // 2. Farther out: the nearest triangle of the nearest node reached in step 1.
-  std::vector<double> f(count, kInfinity);
+  std::vector<double> f(count, kFar);
   std::vector<int64_t> seed(count, -1);
   for (size_t n = 0; n < count; ++n)
     if (nearest_triangle[n] >= 0) {
@@ -155,7 +155,7 @@ SignedDistanceField SignedDistanceField::fromMesh(const std::vector<Vec3>& verti
     for (int64_t i = 0; i < nx; ++i) line.run(f.data(), seed.data(), j * nx + i, nx * ny, nz, h);
 
   std::vector<int64_t> triangle_of(count, -1);
-  std::vector<double> distance(count, kInfinity);
+  std::vector<double> distance(count, kFar);
   auto distanceTo = [&](int64_t t, const Vec3& p) {
     const Triangle& tri = triangles[static_cast<size_t>(t)];
     return norm(closestPointOnTriangle(p, vertices[tri[0]], vertices[tri[1]], vertices[tri[2]]) - p);
@@ -236,7 +236,7 @@ SignedDistanceField SignedDistanceField::fromMesh(const std::vector<Vec3>& verti
 }
 
 double SignedDistanceField::at(const Vec3& p) const {
-  if (values_.empty()) return kInfinity;
+  if (values_.empty()) return kFar;
   double u[3], outside = 0;
   for (int d = 0; d < 3; ++d) {
     u[d] = (p[d] - origin_[d]) / spacing_;

@@ -29,13 +29,28 @@ SolidBone solidOf(const TriangleMesh& m) {
 // The volume both of two spheres of radius r hold when pushed `depth` into each other.
 double lensVolumeMm3(double r, double depth) { return M_PI * (6 * r - depth) * depth * depth / 12; }
 
+// The radius of the sphere with a closed mesh's volume: the polyhedral spheres lie
+// a little inside their vertices' sphere, which matters for a lens 0.3 mm thick.
+double volumeEquivalentRadius(const TriangleMesh& m) {
+  double six_volume = 0;
+  for (size_t t = 0; t < m.indices.size(); t += 3) {
+    Vec3 p[3];
+    for (int e = 0; e < 3; ++e) {
+      const Point3f& q = m.positions[m.indices[t + static_cast<size_t>(e)]];
+      p[e] = {q[0], q[1], q[2]};
+    }
+    six_volume += dot(p[0], cross(p[1], p[2]));
+  }
+  return std::cbrt(six_volume / 6 / (4.0 / 3 * M_PI));
+}
+
 PairProximity onlyPair(ProximityEngine& engine) {
   const ProximityReport report = engine.query();
   EXPECT_EQ(report.pairs.size(), 1u);
   return report.pairs.at(0);
 }
 
-std::unique_ptr<ProximityEngine> engineFor(const std::vector<TriangleMesh>& meshes) {
+std::unique_ptr<ProximityEngine> engineOf(const std::vector<TriangleMesh>& meshes) {
   auto engine = ProximityEngine::create(meshes);
   EXPECT_TRUE(engine.ok());
   return std::move(*engine);
@@ -70,10 +85,12 @@ TEST(SignedDistanceField, OfABoxOfTwelveTrianglesIsExactDeepInsideAndAtItsCorner
 
 TEST(Penetration, TwoSpheresPushedTogetherByAKnownDepth) {
   const TriangleMesh a = test::sphereMesh("a", 10, 5), b = test::sphereMesh("b", 10, 5);
-  auto engine = engineFor({a, b});
+  auto engine = engineOf({a, b});
   // b turned and both placed anywhere: the result is the same in every frame.
   const Pose world{axisAngleRotation({0.2, -1, 0.4}, 0.9), {31, -7, 120}};
   const Vec3 line = normalized({1, 2, -0.5});
+  const double radius = volumeEquivalentRadius(a);
+  ASSERT_NEAR(radius, 10, 0.01);
   for (double depth : {0.3, 1.5, 4.0}) {
     engine->setPose(0, world);
     engine->setPose(1, world * Pose{axisAngleRotation({1, 1, 0}, 2.1), (20 - depth) * line});
@@ -83,10 +100,10 @@ TEST(Penetration, TwoSpheresPushedTogetherByAKnownDepth) {
     // The deepest point lies on the line between the centres, at one sphere's surface.
     const Vec3 on_a = world.apply(10 * line), on_b = world.apply((10 - depth) * line);
     EXPECT_LT(std::min(norm(p.deepest_point - on_a), norm(p.deepest_point - on_b)), 0.5) << depth;
-    EXPECT_NEAR(p.overlap_ml * 1000, lensVolumeMm3(10, depth), kVolumeTolerance * lensVolumeMm3(10, depth)) << depth;
+    const double lens = lensVolumeMm3(radius, depth - 2 * (10 - radius));
+    EXPECT_NEAR(p.overlap_ml * 1000, lens, kVolumeTolerance * lens) << depth;
     std::printf("spheres %.1f mm into each other: depth %.4f mm, volume %.3f mm3 (lens %.3f, %+.2f %%)\n", depth,
-                p.penetration_mm, p.overlap_ml * 1000, lensVolumeMm3(10, depth),
-                100 * (p.overlap_ml * 1000 / lensVolumeMm3(10, depth) - 1));
+                p.penetration_mm, p.overlap_ml * 1000, lens, 100 * (p.overlap_ml * 1000 / lens - 1));
   }
   engine->setPose(1, world * Pose{kIdentity3, 20.5 * line});  // apart again
   const PairProximity apart = onlyPair(*engine);
@@ -98,7 +115,7 @@ TEST(Penetration, TwoSpheresPushedTogetherByAKnownDepth) {
 TEST(Penetration, ABoxPushedIntoALargerBoxByAKnownDepth) {
   // A 10 mm cube of 12 triangles pushed into the face of a 30 mm cube: the part
   // of each inside the other, a box, is `depth` deep on either's face.
-  auto engine = engineFor({test::cubeMesh("small", 5), test::cubeMesh("large", 15)});
+  auto engine = engineOf({test::cubeMesh("small", 5), test::cubeMesh("large", 15)});
   for (double depth : {0.5, 2.0}) {
     engine->setPose(0, Pose{kIdentity3, {-20 + depth, 1.5, -2}});
     const PairProximity p = onlyPair(*engine);
@@ -114,8 +131,18 @@ TEST(Penetration, ABoxPushedIntoALargerBoxByAKnownDepth) {
   }
 }
 
+TEST(Penetration, AMeshWoundInsideOutGivesTheSameVolume) {
+  TriangleMesh large = test::cubeMesh("large", 15);
+  for (size_t t = 0; t < large.indices.size(); t += 3) std::swap(large.indices[t + 1], large.indices[t + 2]);
+  auto engine = engineOf({test::cubeMesh("small", 5), large});
+  engine->setPose(0, Pose{kIdentity3, {-19, 1.5, -2}});
+  const PairProximity p = onlyPair(*engine);
+  EXPECT_NEAR(p.penetration_mm, 1, kDepthToleranceMm);
+  EXPECT_NEAR(p.overlap_ml * 1000, 100, kVolumeTolerance * 100);
+}
+
 TEST(Penetration, OneSphereWhollyInsideAnother) {
-  auto engine = engineFor({test::sphereMesh("outer", 10, 5), test::sphereMesh("inner", 3, 4)});
+  auto engine = engineOf({test::sphereMesh("outer", 10, 5), test::sphereMesh("inner", 3, 4)});
   engine->setPose(1, Pose{kIdentity3, {5, 0, 0}});
   const PairProximity p = onlyPair(*engine);
   ASSERT_TRUE(p.inside);
