@@ -106,6 +106,9 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "keep this fraction of the triangles; 1 = no simplification");
   r.add("mesh.simplify_error_mm", &m.simplification.max_error_mm, 0.0, 100.0,
         "simplification stops before a deviation larger than this, mm; 0 = no limit");
+  r.add("mesh.contact_gap_voxels", &m.contact_gap_voxels, 0.0, 2.0,
+        "meshes of touching bones keep this far apart (finest voxel spacings), so they never cross at rest; "
+        "0 = each bone smoothed on its own");
   r.add("report.direct_iso_hu", &p.report_iso_hu, -1024.0, 4000.0,
         "HU at which the raw CT is isosurfaced directly, for the comparison in the report");
 }

@@ -1,6 +1,7 @@
 // osteon report: the paper's Table 1 for a CT and its labels, as Markdown and JSON.
 
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -14,7 +15,7 @@ namespace osteon::app {
 namespace {
 
 struct ReportOptions {
-  std::string ct, labels;
+  std::string ct, labels, truth;
   std::string markdown, json;
 };
 
@@ -48,6 +49,19 @@ std::string markdownOf(const mesh::ReconstructionReport& r, const std::string& c
                   b.finished.area_mm2);
     md << row;
   }
+  bool any_truth = false;
+  for (const mesh::BoneReport& b : r.bones) any_truth = any_truth || b.to_truth;
+  if (any_truth) {
+    md << "\nFinished meshes against the truth labels' surface (from each vertex, mm):\n\n"
+       << "| bone | mean | 95th percentile | max |\n|---|---:|---:|---:|\n";
+    for (const mesh::BoneReport& b : r.bones) {
+      if (!b.to_truth) continue;
+      char row[200];
+      std::snprintf(row, sizeof row, "| %s | %.3f | %.3f | %.3f |\n", b.name.c_str(), b.to_truth->mean_mm,
+                    b.to_truth->p95_mm, b.to_truth->max_mm);
+      md << row;
+    }
+  }
   return md.str();
 }
 
@@ -66,7 +80,7 @@ std::string jsonOf(const mesh::ReconstructionReport& r, const std::string& ct, c
                    {"triangles", r.finished.triangles},
                    {"reduction_pct", r.finished_reduction_pct},
                    {"seconds", r.seconds_bones}};
-  for (const mesh::BoneReport& b : r.bones)
+  for (const mesh::BoneReport& b : r.bones) {
     j["bones"].push_back({{"name", b.name},
                           {"marching_cubes_triangles", b.raw.triangles},
                           {"triangles", b.finished.triangles},
@@ -76,6 +90,10 @@ std::string jsonOf(const mesh::ReconstructionReport& r, const std::string& ct, c
                           {"volume_ml", b.finished.volume_ml},
                           {"voxel_volume_ml", b.voxel_volume_ml},
                           {"area_mm2", b.finished.area_mm2}});
+    if (b.to_truth)
+      j["bones"].back()["to_truth_mm"] = {
+          {"mean", b.to_truth->mean_mm}, {"p95", b.to_truth->p95_mm}, {"max", b.to_truth->max_mm}};
+  }
   return j.dump(2) + "\n";
 }
 
@@ -86,7 +104,17 @@ Status runReport(RunContext& context, const ReportOptions& options) {
   if (!ct) return ct.error();
   auto labels = loadLabels(context, options.labels);
   if (!labels) return labels.error();
-  auto report = mesh::makeReconstructionReport(ct->volume, *labels, static_cast<float>(context.params.report_iso_hu), *params);
+  std::optional<LabelledVolume> truth;
+  if (!options.truth.empty()) {
+    auto loaded = loadLabels(context, options.truth);
+    if (!loaded) return loaded.error();
+    if (!loaded->image.geometry.sameGrid(labels->image.geometry))
+      return badInput(options.truth + ": its grid is not that of " + options.labels +
+                      " (size, spacing, origin or direction differ)");
+    truth = std::move(*loaded);
+  }
+  auto report = mesh::makeReconstructionReport(ct->volume, *labels, static_cast<float>(context.params.report_iso_hu),
+                                               *params, truth ? &*truth : nullptr);
   if (!report) return Error{report.error().kind, options.labels + ": " + report.error().message};
   const std::string md = markdownOf(*report, options.ct, options.labels);
   context.console.info(md);
@@ -106,6 +134,9 @@ void addReportCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_option("labels", options->labels, "its label volume (.seg.nrrd or .nii.gz)")->required();
   command->add_option("-o,--output", options->markdown, "write the report as Markdown here");
   command->add_option("--json", options->json, "write the report as JSON here");
+  command->add_option("--truth", options->truth,
+                      "truth labels on the same grid: each finished mesh's distance to the surface of the truth "
+                      "label of the same name");
   addKeyOption(*command, context, "--iso", "report.direct_iso_hu", "HU of the direct isosurface");
   command->callback([&body, options] { body = [options](RunContext& c) { return runReport(c, *options); }; });
 }

@@ -57,7 +57,7 @@ echo "   (studio: $(elapsed "$t0") s)"
 echo
 step mesh     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format stl
 step osgb     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format osgb
-step report   report "$out/knee.nrrd" "$out/knee-bones.seg.nrrd" -o "$out/report.md" --json "$out/report.json"
+step report   report "$out/knee.nrrd" "$out/knee-bones.seg.nrrd" --truth "$out/knee-truth.seg.nrrd" -o "$out/report.md" --json "$out/report.json"
 
 # The viewer, headless: one screenshot as segmented, one with the patella pushed
 # 1.5 mm into the femur (overlapping triangles red, distances table on screen), one

@@ -30,6 +30,8 @@ windowed='Render|StylusReplay|StudioCli|StudioWindow'
 # every library the link names loaded, so the test that formats and editing load
 # no ITK, GDCM or OSG holds only for the plain build.
 unloadable='OsgPlugin.OsgconvConvertsBonesAndReportsErrors|Boundaries.FormatsAndEditingLinkNoItkNorOsg'
-ctest_args=(--output-on-failure --parallel "$(nproc)")
+# One test more than cores: the command-line and window tests wait on processes
+# and the X server, and a core would idle at the tail.
+ctest_args=(--output-on-failure --parallel "$(( $(nproc) + 1 ))")
 "${x[@]}" ctest "${ctest_args[@]}" -E "$windowed|$unloadable" "$@"
 ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" "${x[@]}" ctest "${ctest_args[@]}" -R "$windowed" "$@"

@@ -9,9 +9,9 @@ cd "$(dirname "$0")/.."
 (
   cd build
   if command -v xvfb-run >/dev/null && [[ -z "${DISPLAY:-}" ]]; then
-    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --parallel "$(nproc)" "$@"
+    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --parallel "$(( $(nproc) + 1 ))" "$@"
   else
-    ctest --output-on-failure --parallel "$(nproc)" "$@"
+    ctest --output-on-failure --parallel "$(( $(nproc) + 1 ))" "$@"
   fi
 )
 if [[ $# -eq 0 ]]; then

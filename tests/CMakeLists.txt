@@ -63,9 +63,10 @@ osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmen
             segmentation/TouchingBonesTest.cpp segmentation/ThinContactsTest.cpp segmentation/ScanThresholdsTest.cpp segmentation/BoneChecksTest.cpp segmentation/LabelCleanupTest.cpp segmentation/BodyMaskTest.cpp
             segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp
             segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp LIBS osteon_segmentation osteon_phantom osteon_io osteon_formats
-            ONE_PROCESS PhantomSegmentation BothLegsSegmentation COST 100)
-osteon_test(mesh_tests SOURCES mesh/MarchingCubesTest.cpp mesh/MeshFileCheckTest.cpp mesh/MeshProcessingTest.cpp mesh/PhantomMeshTest.cpp
-            mesh/ReconstructionReportTest.cpp LIBS osteon_mesh osteon_phantom osteon_segmentation COST 100)
+            osteon_mesh osteon_collision ONE_PROCESS PhantomSegmentation BothLegsSegmentation RealCtAutomaticBones COST 100)
+osteon_test(mesh_tests SOURCES mesh/MarchingCubesTest.cpp mesh/MeshFileCheckTest.cpp mesh/MeshProcessingTest.cpp
+            mesh/ReconstructionReportTest.cpp mesh/SegmentedPhantomMeshesTest.cpp
+            LIBS osteon_mesh osteon_phantom osteon_segmentation osteon_collision ONE_PROCESS SegmentedPhantomMeshes COST 100)
 
 # `osteon view` loads no plugin: the binary names no plugin folder of this build.
 add_test(NAME Binary.NamesNoPluginFolderOfTheBuild
@@ -86,7 +87,7 @@ osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp collision/
 osteon_test(editing_tests SOURCES editing/CommandHistoryTest.cpp editing/BoneEditorTest.cpp LIBS osteon_editing)
 osteon_test(labelling_tests SOURCES labelling/LabelEditorTest.cpp LIBS osteon_labelling)
 osteon_test(studio_tests SOURCES studio/StudioScriptTest.cpp studio/StudioSessionTest.cpp LIBS osteon_studio osteon_phantom
-            COST 100)
+            ONE_PROCESS StudioSession COST 100)
 osteon_test(studio_app_tests SOURCES studio_app/StudioInputTest.cpp LIBS osteon_studio_app osteon_phantom)
 osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/HudTest.cpp osgkit/NodeMeshesTest.cpp osgkit/SliceImagesTest.cpp
             LIBS osteon_osgkit osteon_formats)

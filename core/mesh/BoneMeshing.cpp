@@ -1,15 +1,19 @@
 #include "mesh/BoneMeshing.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "common/Text.h"
 #include "mesh/MarchingCubes.h"
 #include "mesh/MeshMetrics.h"
+#include "mesh/OwnSide.h"
 
 namespace osteon::mesh {
 
 Status validate(const BoneMeshParams& p) {
   if (Status s = validate(p.smoothing); !s) return s;
+  if (!(p.contact_gap_voxels >= 0 && p.contact_gap_voxels <= 2))
+    return badInput("mesh: the contact gap must be within 0 … 2 voxels, got " + formatNumber(p.contact_gap_voxels));
   return validate(p.simplification);
 }
 
@@ -31,6 +35,7 @@ Expected<BoneMeshes> marchBones(const LabelledVolume& labels, const BoneMeshPara
   for (size_t n = 0; n < out.meshes.size(); ++n) {
     BoneMeshStats st;
     st.name = out.meshes[n].name;
+    st.label_value = table.labels[n].value;
     st.marching_cubes_triangles = out.meshes[n].triangleCount();
     st.voxel_volume_ml =
         static_cast<double>(counts[table.labels[n].value]) * labels.image.geometry.voxelVolumeMm3() / 1000.0;
@@ -39,17 +44,27 @@ Expected<BoneMeshes> marchBones(const LabelledVolume& labels, const BoneMeshPara
   return out;
 }
 
-void finishBoneMesh(TriangleMesh& mesh, BoneMeshStats& stats, const BoneMeshParams& params) {
+void finishBoneMesh(TriangleMesh& mesh, BoneMeshStats& stats, const BoneMeshParams& params, const LabelImage& labels) {
   stats.volume_before_smoothing_ml = enclosedVolumeMl(mesh);
   (void)smoothMesh(mesh, params.smoothing);  // params were validated by marchBones
+  const Vec3& spacing = labels.geometry.spacing_mm;
+  const double gap_mm = params.contact_gap_voxels * std::min({spacing[0], spacing[1], spacing[2]});
+  std::optional<OwnSideField> own_side;
+  if (gap_mm > 0) {
+    own_side.emplace(labels, stats.label_value);
+    stats.vertices_kept_on_own_side = keepOnOwnSide(mesh, *own_side, gap_mm);
+  }
   stats.volume_after_smoothing_ml = enclosedVolumeMl(mesh);
   stats.simplification = *simplifyMesh(mesh, params.simplification);  // validated by marchBones
+  // Longer edges after simplification can cut the corner of the gap: once more.
+  if (own_side) stats.vertices_kept_on_own_side += keepOnOwnSide(mesh, *own_side, gap_mm);
 }
 
 Expected<BoneMeshes> meshBones(const LabelledVolume& labels, const BoneMeshParams& params) {
   auto bones = marchBones(labels, params);
   if (!bones) return bones.error();
-  for (size_t n = 0; n < bones->meshes.size(); ++n) finishBoneMesh(bones->meshes[n], bones->stats[n], params);
+  for (size_t n = 0; n < bones->meshes.size(); ++n)
+    finishBoneMesh(bones->meshes[n], bones->stats[n], params, labels.image);
   return bones;
 }
 

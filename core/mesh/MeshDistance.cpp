@@ -99,12 +99,15 @@ SurfaceDistance vertexToSurfaceDistance(const TriangleMesh& from, const Triangle
   });
   for (double d : distance) result.mean_mm += d, result.max_mm = std::max(result.max_mm, d);
   result.mean_mm /= static_cast<double>(distance.size());
+  const auto p95 = distance.begin() + static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(distance.size() - 1));
+  std::nth_element(distance.begin(), p95, distance.end());
+  result.p95_mm = *p95;
   return result;
 }
 
 SurfaceDistance symmetricDistance(const TriangleMesh& a, const TriangleMesh& b) {
   const SurfaceDistance ab = vertexToSurfaceDistance(a, b), ba = vertexToSurfaceDistance(b, a);
-  return {(ab.mean_mm + ba.mean_mm) / 2, std::max(ab.max_mm, ba.max_mm)};
+  return {(ab.mean_mm + ba.mean_mm) / 2, std::max(ab.p95_mm, ba.p95_mm), std::max(ab.max_mm, ba.max_mm)};
 }
 
 }  // namespace osteon::mesh

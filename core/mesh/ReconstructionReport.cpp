@@ -44,9 +44,11 @@ int64_t trianglesOffBone(const TriangleMesh& surface, const LabelImage& labels) 
 }  // namespace
 
 Expected<ReconstructionReport> makeReconstructionReport(const CtVolume& ct, const LabelledVolume& labels, float iso_hu,
-                                                        const BoneMeshParams& params) {
+                                                        const BoneMeshParams& params, const LabelledVolume* truth) {
   if (!ct.geometry.sameGrid(labels.image.geometry))
     return badInput("the CT and the label volume are on different grids (size, spacing, origin or direction differ)");
+  if (truth && !truth->image.geometry.sameGrid(labels.image.geometry))
+    return badInput("the truth labels are on another grid than the labels (size, spacing, origin or direction differ)");
   ReconstructionReport r;
   r.iso_hu = iso_hu;
   auto start = std::chrono::steady_clock::now();
@@ -60,7 +62,8 @@ Expected<ReconstructionReport> makeReconstructionReport(const CtVolume& ct, cons
   auto bones = marchBones(labels, params);
   if (!bones) return bones.error();
   const std::vector<TriangleMesh> raw = bones->meshes;
-  for (size_t n = 0; n < bones->meshes.size(); ++n) finishBoneMesh(bones->meshes[n], bones->stats[n], params);
+  for (size_t n = 0; n < bones->meshes.size(); ++n)
+    finishBoneMesh(bones->meshes[n], bones->stats[n], params, labels.image);
   r.seconds_bones = secondsSince(start);
   r.segmented = count(raw);
   r.finished = count(bones->meshes);
@@ -75,6 +78,8 @@ Expected<ReconstructionReport> makeReconstructionReport(const CtVolume& ct, cons
     b.raw = measure(raw[n]);
     b.finished = measure(bones->meshes[n]);
     b.voxel_volume_ml = bones->stats[n].voxel_volume_ml;
+    if (const LabelInfo* same = truth ? truth->table.findByName(b.name) : nullptr)
+      b.to_truth = vertexToSurfaceDistance(bones->meshes[n], meshLabel(truth->image, *same));
     r.bones.push_back(b);
   }
   return r;

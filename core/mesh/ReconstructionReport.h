@@ -2,12 +2,14 @@
 // The paper's Table 1: direct isosurfacing of the raw CT against isosurfacing
 // after segmentation, and what each bone's mesh is.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/Expected.h"
 #include "common/LabelTable.h"
 #include "mesh/BoneMeshing.h"
+#include "mesh/MeshDistance.h"
 #include "mesh/MeshMetrics.h"
 
 namespace osteon::mesh {
@@ -21,6 +23,9 @@ struct BoneReport {
   MeshMetrics raw;        // marching cubes of the label
   MeshMetrics finished;   // after smoothing and simplification
   double voxel_volume_ml = 0;
+  // With truth labels: from the finished mesh's vertices to the surface of the
+  // truth label of the same name (its marching cubes).
+  std::optional<SurfaceDistance> to_truth;
 };
 
 struct ReconstructionReport {
@@ -36,8 +41,10 @@ struct ReconstructionReport {
   double seconds_direct = 0, seconds_bones = 0;
 };
 
-// `ct` and `labels` must share one grid.
+// `ct` and `labels` (and `truth`, when given) must share one grid; a bone the
+// truth does not name gets no distance.
 Expected<ReconstructionReport> makeReconstructionReport(const CtVolume& ct, const LabelledVolume& labels, float iso_hu,
-                                                        const BoneMeshParams& params);
+                                                        const BoneMeshParams& params,
+                                                        const LabelledVolume* truth = nullptr);
 
 }  // namespace osteon::mesh

@@ -88,5 +88,31 @@ TEST(ReportCli, MarkdownAndJsonTable) {
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
 }
 
+TEST(ReportCli, TruthLabelsGiveEachBonesDistanceToTheTruthSurface) {
+  test::TempDir dir;
+  const std::string d = dir.path().string();
+  ASSERT_EQ(osteon("phantom -q --size 128,128,60 -o " + d).exit_code, 0);
+  ASSERT_EQ(osteon("phantom -q --size 96,96,40 -o " + d + "/other").exit_code, 0);
+  const CommandResult r = osteon("report " + d + "/knee.nrrd " + d + "/knee-truth.seg.nrrd --truth " + d +
+                                 "/knee-truth.seg.nrrd --json " + d + "/r.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Finished meshes against the truth labels' surface"), std::string::npos) << r.output;
+  auto json_text = readTextFile(dir.path() / "r.json");
+  ASSERT_TRUE(json_text.ok());
+  const nlohmann::json j = nlohmann::json::parse(*json_text);
+  ASSERT_EQ(j["bones"].size(), 4u);
+  const double half_voxel = 0.5 * 180.0 / 128;
+  for (const auto& b : j["bones"]) {
+    ASSERT_TRUE(b.contains("to_truth_mm")) << b["name"];
+    EXPECT_GT(b["to_truth_mm"]["mean"].get<double>(), 0) << b["name"];  // smoothed: not on the staircase
+    EXPECT_LT(b["to_truth_mm"]["mean"].get<double>(), half_voxel) << b["name"];
+    EXPECT_LE(b["to_truth_mm"]["p95"].get<double>(), b["to_truth_mm"]["max"].get<double>()) << b["name"];
+  }
+  const CommandResult other =
+      osteon("report " + d + "/knee.nrrd " + d + "/knee-truth.seg.nrrd --truth " + d + "/other/knee-truth.seg.nrrd");
+  EXPECT_EQ(other.exit_code, 2) << other.output;
+  EXPECT_NE(other.output.find("other/knee-truth.seg.nrrd: its grid is not that of"), std::string::npos) << other.output;
+}
+
 }  // namespace
 }  // namespace osteon

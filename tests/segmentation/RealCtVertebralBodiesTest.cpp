@@ -1,7 +1,9 @@
 // The shared 134-slice abdominal CT (../shared/data/ct-abdomen-pancreas-512x512x134,
-// CC BY 4.0; see its LICENSE and CITATION), --auto with default parameters: the
-// lumbar vertebral bodies are filled although their cortical rings read below
-// the 500 HU threshold, and the aorta beside them stays out.
+// CC BY 4.0; see its LICENSE and CITATION), --auto with default parameters,
+// segmented once per process (ONE_PROCESS in tests/CMakeLists.txt): the lumbar
+// vertebral bodies are filled although their cortical rings read below the
+// 500 HU threshold, and the aorta beside them stays out; and the meshes of bones
+// that touch (vertebrae, ribs, pelvis) never cross at rest.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +13,7 @@
 #include "common/DistanceTransform.h"
 #include "io/VolumeIO.h"
 #include "segmentation/Segmenter.h"
+#include "support/MeshesAtRest.h"
 #include "support/SharedData.h"
 #include "support/VolumeChecks.h"
 
@@ -102,15 +105,36 @@ BodyFill measureBody(const LabelImage& labels, const std::vector<uint8_t>& owner
   return fill;
 }
 
-TEST(RealCtVertebralBodies, AutomaticBonesFillTheLumbarBodiesAndLeaveTheAortaOut) {
-  OSTEON_REQUIRE_REAL_CT(folder);
+struct AutomaticBones {
+  PreparedCt prepared;
+  SegmentationResult result;
+};
+
+// The real CT segmented with automatic seeds, once; nullptr (and a failure) when
+// it cannot be.
+const AutomaticBones* automaticBones(const std::filesystem::path& folder) {
+  static std::unique_ptr<AutomaticBones> made;
+  if (made) return made.get();
   auto ct = io::readCtVolume(folder);
-  ASSERT_TRUE(ct.ok()) << ct.error().message;
+  EXPECT_TRUE(ct.ok()) << ct.error().message;
+  if (!ct) return nullptr;
   const SegmentationParams params;  // the defaults
   auto prepared = prepareCt(ct->volume, params);
-  ASSERT_TRUE(prepared.ok());
+  EXPECT_TRUE(prepared.ok());
+  if (!prepared) return nullptr;
   auto result = segmentAutomatically(*prepared, params);
-  ASSERT_TRUE(result.ok()) << result.error().message;
+  EXPECT_TRUE(result.ok()) << result.error().message;
+  if (!result) return nullptr;
+  made = std::make_unique<AutomaticBones>(AutomaticBones{std::move(*prepared), std::move(*result)});
+  return made.get();
+}
+
+TEST(RealCtAutomaticBones, FillTheLumbarBodiesAndLeaveTheAortaOut) {
+  OSTEON_REQUIRE_REAL_CT(folder);
+  const AutomaticBones* bones = automaticBones(folder);
+  ASSERT_NE(bones, nullptr);
+  const PreparedCt* prepared = &bones->prepared;
+  const SegmentationResult* result = &bones->result;
   const LabelImage& labels = result->labels.image;
   const VolumeGeometry& g = labels.geometry;
 
@@ -156,6 +180,18 @@ TEST(RealCtVertebralBodies, AutomaticBonesFillTheLumbarBodiesAndLeaveTheAortaOut
       }
     EXPECT_EQ(labelled, 0) << "the aorta at z = " << centre[2] << " mm";
   }
+}
+
+// Bones whose labels touch (every voxel belongs to one bone) were smoothed each on
+// its own and crossed: mesh/OwnSide.h keeps each on its own side. At 3 mm slices the
+// meshes fall short of their voxels' volume (the marching cubes cut the slices'
+// corners, the thin ribs most), so the volume is not asserted here.
+TEST(RealCtAutomaticBones, MeshesOfTouchingBonesNeverCrossAtRest) {
+  OSTEON_REQUIRE_REAL_CT(folder);
+  const AutomaticBones* bones = automaticBones(folder);
+  ASSERT_NE(bones, nullptr);
+  for (double ratio : {0.2, 1.0})
+    test::expectNoCrossingAtRest(bones->result.labels, ratio, "the real CT, automatic seeds", false);
 }
 
 }  // namespace

@@ -49,11 +49,27 @@ double diceOf(const StudioSession& session, const std::string& bone) {
   return test::dice(session.labels().image, mine->value, knee().truth.image, truth->value);
 }
 
-TEST(StudioSession, FromNoSeedsToEveryBoneByAcceptingCandidatesNearOnePointEach) {
-  auto session = openKnee();
+// The session after acceptOnePointPerBone(), scripted once per process (ctest
+// runs this suite in one process: tests/CMakeLists.txt, ONE_PROCESS) and what it
+// said at each step. The tests only add steps after the script's.
+struct Scripted {
+  std::unique_ptr<StudioSession> session;
   std::vector<std::string> said;
-  ASSERT_TRUE(runStudioScript(*session, acceptOnePointPerBone(), "knee.studio.json",
-                              [&](const std::string& line) { said.push_back(line); }));
+};
+Scripted& scripted() {
+  static Scripted s = [] {
+    Scripted out;
+    out.session = openKnee();
+    EXPECT_TRUE(runStudioScript(*out.session, acceptOnePointPerBone(), "knee.studio.json",
+                                [&](const std::string& line) { out.said.push_back(line); }));
+    return out;
+  }();
+  return s;
+}
+
+TEST(StudioSession, FromNoSeedsToEveryBoneByAcceptingCandidatesNearOnePointEach) {
+  StudioSession* session = scripted().session.get();
+  const std::vector<std::string>& said = scripted().said;
   ASSERT_EQ(said.size(), 6u);
   EXPECT_EQ(said[5].rfind("step 6 (segment): segment: 4 bones, ", 0), 0u) << said[5];
   for (const char* bone : {"femur", "tibia", "fibula", "patella"}) {
@@ -85,8 +101,8 @@ TEST(StudioSession, FromNoSeedsToEveryBoneByAcceptingCandidatesNearOnePointEach)
 }
 
 TEST(StudioSession, OneUndoHistoryAcrossSeedsAndLabelsAndALogThatReplaysVoxelForVoxel) {
-  auto session = openKnee();
-  ASSERT_TRUE(runStudioScript(*session, acceptOnePointPerBone(), "knee.studio.json", {}));
+  StudioSession* session = scripted().session.get();
+  ASSERT_EQ(session->log().size(), 6u) << "the scripted steps only";
   const LabelImage segmented = session->labels().image;
   const Vec3 femur = knee().interior_seeds[0].points_lps_mm[0];
   auto painted = session->perform(act(Kind::Paint, femur + Vec3{0, 0, 30}, 3, "patella"));
