@@ -30,12 +30,14 @@ Expected<BoneMeshes> marchBones(const LabelledVolume& labels, const BoneMeshPara
     if (params.labels.empty() || std::count(params.labels.begin(), params.labels.end(), l.name))
       table.labels.push_back(l);
   BoneMeshes out;
-  out.meshes = meshLabels(labels.image, table.labels);
+  const std::vector<LabelBox> boxes = labelBoxes(labels.image);
+  out.meshes = meshLabels(labels.image, table.labels, boxes);
   const std::vector<int64_t> counts = countLabels(labels.image);
   for (size_t n = 0; n < out.meshes.size(); ++n) {
     BoneMeshStats st;
     st.name = out.meshes[n].name;
     st.label_value = table.labels[n].value;
+    st.box = boxes[st.label_value];
     st.marching_cubes_triangles = out.meshes[n].triangleCount();
     st.voxel_volume_ml =
         static_cast<double>(counts[table.labels[n].value]) * labels.image.geometry.voxelVolumeMm3() / 1000.0;
@@ -51,7 +53,7 @@ void finishBoneMesh(TriangleMesh& mesh, BoneMeshStats& stats, const BoneMeshPara
   const double gap_mm = params.contact_gap_voxels * std::min({spacing[0], spacing[1], spacing[2]});
   std::optional<OwnSideField> own_side;
   if (gap_mm > 0) {
-    own_side.emplace(labels, stats.label_value);
+    own_side.emplace(labels, stats.label_value, stats.box);
     stats.vertices_kept_on_own_side = keepOnOwnSide(mesh, *own_side, gap_mm);
   }
   stats.volume_after_smoothing_ml = enclosedVolumeMl(mesh);

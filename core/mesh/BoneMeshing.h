@@ -8,6 +8,7 @@
 #include "common/Expected.h"
 #include "common/LabelTable.h"
 #include "common/TriangleMesh.h"
+#include "mesh/MarchingCubes.h"
 #include "mesh/MeshSmoothing.h"
 #include "mesh/Simplification.h"
 
@@ -26,6 +27,7 @@ struct BoneMeshParams {
 struct BoneMeshStats {
   std::string name;
   uint8_t label_value = 0;
+  LabelBox box;  // the label's, in voxel indices
   size_t marching_cubes_triangles = 0;
   double voxel_volume_ml = 0;
   double volume_before_smoothing_ml = 0;

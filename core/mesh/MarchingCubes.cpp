@@ -217,40 +217,38 @@ TriangleMesh march(const VolumeGeometry& g, Index3 lo, Index3 hi, float iso, Sam
   return mesh;
 }
 
-struct Box {
-  Index3 lo, hi;
-  bool empty() const { return hi[0] < lo[0]; }
-};
+}  // namespace
 
-// Bounding boxes of every label value, in one pass over the volume: slices in
-// parallel, runs of eight background voxels skipped a word at a time.
-std::vector<Box> labelBoxes(const LabelImage& labels, unsigned threads = 0) {
+std::vector<LabelBox> labelBoxes(const LabelImage& labels, unsigned threads) {
   const VolumeGeometry& g = labels.geometry;
-  const Box none{{g.size[0], g.size[1], g.size[2]}, {-1, -1, -1}};
-  std::vector<std::vector<Box>> per_slice(static_cast<size_t>(g.size[2]));
-  parallelFor(0, g.size[2], [&](int64_t k) {
-    std::vector<Box>& boxes = per_slice[static_cast<size_t>(k)];
-    boxes.assign(256, none);
-    for (int64_t j = 0; j < g.size[1]; ++j) {
-      const uint8_t* row = &labels.voxels[static_cast<size_t>(g.offset(0, j, k))];
-      for (int64_t i = 0; i < g.size[0]; ++i) {
-        if (i + 8 <= g.size[0]) {
-          uint64_t word;
-          std::memcpy(&word, row + i, sizeof word);
-          if (word == 0) {
-            i += 7;
-            continue;
+  const LabelBox none{{g.size[0], g.size[1], g.size[2]}, {-1, -1, -1}};
+  std::vector<std::vector<LabelBox>> per_slice(static_cast<size_t>(g.size[2]));
+  parallelFor(
+      0, g.size[2],
+      [&](int64_t k) {
+        std::vector<LabelBox>& boxes = per_slice[static_cast<size_t>(k)];
+        boxes.assign(256, none);
+        for (int64_t j = 0; j < g.size[1]; ++j) {
+          const uint8_t* row = &labels.voxels[static_cast<size_t>(g.offset(0, j, k))];
+          for (int64_t i = 0; i < g.size[0]; ++i) {
+            if (i + 8 <= g.size[0]) {
+              uint64_t word;
+              std::memcpy(&word, row + i, sizeof word);
+              if (word == 0) {
+                i += 7;
+                continue;
+              }
+            }
+            if (row[i] == 0) continue;
+            LabelBox& b = boxes[row[i]];
+            b.lo = {std::min(b.lo[0], i), std::min(b.lo[1], j), k};
+            b.hi = {std::max(b.hi[0], i), std::max(b.hi[1], j), k};
           }
         }
-        if (row[i] == 0) continue;
-        Box& b = boxes[row[i]];
-        b.lo = {std::min(b.lo[0], i), std::min(b.lo[1], j), k};
-        b.hi = {std::max(b.hi[0], i), std::max(b.hi[1], j), k};
-      }
-    }
-  }, threads);
-  std::vector<Box> boxes(256, none);
-  for (const std::vector<Box>& slice : per_slice)
+      },
+      threads);
+  std::vector<LabelBox> boxes(256, none);
+  for (const std::vector<LabelBox>& slice : per_slice)
     for (size_t v = 0; v < 256; ++v) {
       if (slice[v].empty()) continue;
       for (int a = 0; a < 3; ++a) {
@@ -261,7 +259,9 @@ std::vector<Box> labelBoxes(const LabelImage& labels, unsigned threads = 0) {
   return boxes;
 }
 
-TriangleMesh meshInBox(const LabelImage& labels, const LabelInfo& info, const Box& box) {
+namespace {
+
+TriangleMesh meshInBox(const LabelImage& labels, const LabelInfo& info, const LabelBox& box) {
   TriangleMesh mesh;
   if (!box.empty()) {
     const VolumeGeometry& g = labels.geometry;
@@ -284,7 +284,11 @@ TriangleMesh meshLabel(const LabelImage& labels, const LabelInfo& info) {
 }
 
 std::vector<TriangleMesh> meshLabels(const LabelImage& image, const std::vector<LabelInfo>& labels, unsigned threads) {
-  const std::vector<Box> boxes = labelBoxes(image, threads);
+  return meshLabels(image, labels, labelBoxes(image, threads), threads);
+}
+
+std::vector<TriangleMesh> meshLabels(const LabelImage& image, const std::vector<LabelInfo>& labels,
+                                     const std::vector<LabelBox>& boxes, unsigned threads) {
   std::vector<TriangleMesh> meshes(labels.size());
   parallelFor(0, static_cast<int64_t>(meshes.size()), [&](int64_t n) {
     const LabelInfo& info = labels[static_cast<size_t>(n)];

@@ -25,11 +25,24 @@ namespace osteon::mesh {
 // Positions are LPS mm. Named and coloured from `info`.
 TriangleMesh meshLabel(const LabelImage& labels, const LabelInfo& info);
 
+// A label value's bounding box in voxel indices (empty: hi < lo).
+struct LabelBox {
+  Index3 lo{0, 0, 0}, hi{-1, -1, -1};
+  bool empty() const { return hi[0] < lo[0]; }
+};
+
+// The bounding box of every label value 0–255, in one pass over the volume:
+// slices in parallel, runs of eight background voxels skipped a word at a time.
+std::vector<LabelBox> labelBoxes(const LabelImage& labels, unsigned threads = 0);
+
 // meshLabel for every label of the table, labels spread over `threads` workers
 // (0 = one per core); result in table order.
 std::vector<TriangleMesh> meshLabels(const LabelledVolume& labels, unsigned threads = 0);
 std::vector<TriangleMesh> meshLabels(const LabelImage& image, const std::vector<LabelInfo>& labels,
                                      unsigned threads = 0);
+// The same with the boxes labelBoxes() gave.
+std::vector<TriangleMesh> meshLabels(const LabelImage& image, const std::vector<LabelInfo>& labels,
+                                     const std::vector<LabelBox>& boxes, unsigned threads = 0);
 
 // Direct isosurfacing of the CT at `iso_hu` (voxels >= iso_hu inside), over the
 // whole volume, with linear interpolation along the edges. Closed as above.

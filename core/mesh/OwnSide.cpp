@@ -8,19 +8,10 @@
 
 namespace osteon::mesh {
 
-OwnSideField::OwnSideField(const LabelImage& labels, uint8_t value, int margin_voxels) {
+OwnSideField::OwnSideField(const LabelImage& labels, uint8_t value, const LabelBox& box, int margin_voxels) {
   const VolumeGeometry& g = labels.geometry;
-  Index3 lo{g.size[0], g.size[1], g.size[2]}, hi{-1, -1, -1};
-  for (int64_t k = 0; k < g.size[2]; ++k)
-    for (int64_t j = 0; j < g.size[1]; ++j) {
-      const uint8_t* row = &labels.voxels[static_cast<size_t>(g.offset(0, j, k))];
-      for (int64_t i = 0; i < g.size[0]; ++i)
-        if (row[i] == value) {
-          lo = {std::min(lo[0], i), std::min(lo[1], j), std::min(lo[2], k)};
-          hi = {std::max(hi[0], i), std::max(hi[1], j), std::max(hi[2], k)};
-        }
-    }
-  if (hi[0] < 0) return;  // no such label: nothing to keep
+  if (box.empty()) return;  // no such label: nothing to keep
+  Index3 lo = box.lo, hi = box.hi;
   for (int a = 0; a < 3; ++a) {
     lo[a] = std::max<int64_t>(0, lo[a] - margin_voxels);
     hi[a] = std::min<int64_t>(g.size[a] - 1, hi[a] + margin_voxels);
@@ -83,15 +74,20 @@ Vec3 OwnSideField::gradient(const Vec3& lps) const {
   return g;
 }
 
-size_t keepOnOwnSide(TriangleMesh& mesh, const OwnSideField& field, double gap_mm) {
-  if (!field.touchesOthers()) return 0;
+namespace {
+
+Vec3 positionOf(const TriangleMesh& mesh, uint32_t v) {
+  const Point3f& p = mesh.positions[v];
+  return {p[0], p[1], p[2]};
+}
+
+// Each vertex closer than gap_mm moves along the gradient until it is not.
+void keepVerticesOnOwnSide(TriangleMesh& mesh, const OwnSideField& field, double gap_mm, std::vector<uint8_t>& moved) {
   constexpr int64_t kBlock = 4096;
   const auto n = static_cast<int64_t>(mesh.positions.size());
-  std::vector<uint8_t> moved(mesh.positions.size(), 0);
   parallelFor(0, (n + kBlock - 1) / kBlock, [&](int64_t block) {
     for (int64_t v = block * kBlock; v < std::min(n, (block + 1) * kBlock); ++v) {
-      Point3f& p = mesh.positions[static_cast<size_t>(v)];
-      Vec3 q{p[0], p[1], p[2]};
+      Vec3 q = positionOf(mesh, static_cast<uint32_t>(v));
       double s = field.at(q);
       if (s >= gap_mm) continue;
       for (int step = 0; step < 6 && s < gap_mm; ++step) {
@@ -101,29 +97,30 @@ size_t keepOnOwnSide(TriangleMesh& mesh, const OwnSideField& field, double gap_m
         q = q + ((gap_mm - s) / g2) * g;
         s = field.at(q);
       }
-      p = {static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2])};
+      mesh.positions[static_cast<size_t>(v)] = {static_cast<float>(q[0]), static_cast<float>(q[1]),
+                                                static_cast<float>(q[2])};
       moved[static_cast<size_t>(v)] = 1;
     }
   });
-  // A triangle's inside can reach across where its corners do not: on slices 3 mm
-  // apart the real CT's smoothed triangles are long, and the boundary between two
-  // labels bends at every slice. Each triangle near the boundary is sampled at
-  // most half a voxel apart; where a sample lies closer than half the gap, the
-  // triangle's corners move together (so every point of it moves alike) until it
-  // does not; a few passes, since corners are shared.
+}
+
+// A triangle's inside can reach across where its corners do not: on slices 3 mm
+// apart the real CT's smoothed triangles are long, and the boundary between two
+// labels bends at every slice. Each triangle near the boundary is sampled at most
+// half a voxel apart; where a sample lies closer than `inner_gap`, the triangle's
+// corners move together (so every point of it moves alike) until it does not; a
+// few passes, since corners are shared.
+void keepTrianglesOnOwnSide(TriangleMesh& mesh, const OwnSideField& field, double inner_gap,
+                            std::vector<uint8_t>& moved) {
   const Vec3& spacing = field.spacingMm();
   const double sample_mm = 0.5 * std::min({spacing[0], spacing[1], spacing[2]});
-  const double inner_gap = 0.5 * gap_mm;
   std::vector<Vec3> push(mesh.positions.size());
-  auto at = [&](uint32_t v) {
-    const Point3f& p = mesh.positions[v];
-    return Vec3{p[0], p[1], p[2]};
-  };
   for (int pass = 0; pass < 8; ++pass) {
     std::fill(push.begin(), push.end(), Vec3{0, 0, 0});
     bool pushed = false;
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-      const Vec3 c[3] = {at(mesh.indices[t]), at(mesh.indices[t + 1]), at(mesh.indices[t + 2])};
+      const Vec3 c[3] = {positionOf(mesh, mesh.indices[t]), positionOf(mesh, mesh.indices[t + 1]),
+                         positionOf(mesh, mesh.indices[t + 2])};
       const double longest = std::max({norm(c[1] - c[0]), norm(c[2] - c[1]), norm(c[0] - c[2])});
       // The side value changes by at most 2 per mm and every point of a triangle lies
       // within 0.58 of its longest edge of a corner: corners this far in keep it all in.
@@ -149,7 +146,7 @@ size_t keepOnOwnSide(TriangleMesh& mesh, const OwnSideField& field, double gap_m
       }
       pushed = true;
     }
-    if (!pushed) break;
+    if (!pushed) return;
     for (size_t v = 0; v < push.size(); ++v) {
       if (push[v][0] == 0 && push[v][1] == 0 && push[v][2] == 0) continue;
       Point3f& p = mesh.positions[v];
@@ -158,6 +155,15 @@ size_t keepOnOwnSide(TriangleMesh& mesh, const OwnSideField& field, double gap_m
       moved[v] = 1;
     }
   }
+}
+
+}  // namespace
+
+size_t keepOnOwnSide(TriangleMesh& mesh, const OwnSideField& field, double gap_mm) {
+  if (!field.touchesOthers()) return 0;
+  std::vector<uint8_t> moved(mesh.positions.size(), 0);
+  keepVerticesOnOwnSide(mesh, field, gap_mm, moved);
+  keepTrianglesOnOwnSide(mesh, field, 0.5 * gap_mm, moved);
   return static_cast<size_t>(std::count(moved.begin(), moved.end(), 1));
 }
 

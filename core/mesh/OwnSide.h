@@ -11,14 +11,16 @@
 
 #include "common/TriangleMesh.h"
 #include "common/Volume.h"
+#include "mesh/MarchingCubes.h"
 
 namespace osteon::mesh {
 
 class OwnSideField {
  public:
-  // Label `value`'s side over its box plus `margin_voxels`, from two distance
-  // transforms of that crop. Other labels farther than the margin do not count.
-  OwnSideField(const LabelImage& labels, uint8_t value, int margin_voxels = 4);
+  // Label `value`'s side over its box (labelBoxes()) plus `margin_voxels`, from
+  // two distance transforms of that crop. Other labels farther than the margin
+  // do not count.
+  OwnSideField(const LabelImage& labels, uint8_t value, const LabelBox& box, int margin_voxels = 4);
 
   // Whether another label comes within the margin at all (else nothing to keep).
   bool touchesOthers() const { return touches_others_; }
