@@ -44,9 +44,11 @@ struct ProximityEngine::Impl {
     std::shared_ptr<Model> model;
     std::unique_ptr<fcl::CollisionObjectd> object;
     Pose pose;
-    std::vector<Vec3> vertices;                    // local, for the containment test
-    std::vector<std::array<uint32_t, 3>> triangles;
-    std::unique_ptr<SolidBone> solid;  // for penetration depth and overlap volume
+    // Its vertices and triangles in its own frame (the warm start, the containment
+    // test), and what penetration depth and overlap volume read.
+    std::unique_ptr<SolidBone> solid;
+    const std::vector<Vec3>& vertices() const { return solid->vertices(); }
+    const std::vector<Triangle>& triangles() const { return solid->triangles(); }
     uint64_t pose_version = 0;  // bumped by every setPose
   };
   std::vector<Bone> bones;
@@ -68,8 +70,8 @@ struct ProximityEngine::Impl {
   bool contains(const Bone& b, const Vec3& p_world) const {
     const Vec3 p = transposed(b.pose.rotation) * (p_world - b.pose.translation_mm);
     int crossings = 0;
-    for (const auto& t : b.triangles) {
-      const Vec3 &v0 = b.vertices[t[0]], &v1 = b.vertices[t[1]], &v2 = b.vertices[t[2]];
+    for (const auto& t : b.triangles()) {
+      const Vec3 &v0 = b.vertices()[t[0]], &v1 = b.vertices()[t[1]], &v2 = b.vertices()[t[2]];
       // Intersect the ray p + s·x (s > 0) with the triangle: solve in the y-z plane.
       const double d = (v1[1] - v0[1]) * (v2[2] - v0[2]) - (v2[1] - v0[1]) * (v1[2] - v0[2]);
       if (d == 0) continue;
@@ -99,8 +101,8 @@ struct ProximityEngine::Impl {
       const fcl::Transform3d relative = tf_a.inverse(Eigen::Isometry) * tf_b;
       fcl::Vector3d ta[3], tb[3], pa, pb;
       for (int e = 0; e < 3; ++e) {
-        ta[e] = toFcl(a.vertices[a.triangles[static_cast<size_t>(seed.first)][static_cast<size_t>(e)]]);
-        tb[e] = toFcl(b.vertices[b.triangles[static_cast<size_t>(seed.second)][static_cast<size_t>(e)]]);
+        ta[e] = toFcl(a.vertices()[a.triangles()[static_cast<size_t>(seed.first)][static_cast<size_t>(e)]]);
+        tb[e] = toFcl(b.vertices()[b.triangles()[static_cast<size_t>(seed.second)][static_cast<size_t>(e)]]);
       }
       // Points in a's frame, as the traversal keeps them until it turns them into world.
       const double d = fcl::detail::TriangleDistance<double>::triDistance(ta, tb, relative, pa, pb);
@@ -134,8 +136,8 @@ struct ProximityEngine::Impl {
     // A bone can only lie inside another whose box holds its box.
     const fcl::AABBd &box_a = a.object->getAABB(), &box_b = b.object->getAABB();
     bool a_in_b = false, b_in_a = false;
-    if (boxes_touch && box_b.contain(box_a)) a_in_b = contains(b, a.pose.apply(a.vertices.front()));
-    if (boxes_touch && !a_in_b && box_a.contain(box_b)) b_in_a = contains(a, b.pose.apply(b.vertices.front()));
+    if (boxes_touch && box_b.contain(box_a)) a_in_b = contains(b, a.pose.apply(a.vertices().front()));
+    if (boxes_touch && !a_in_b && box_a.contain(box_b)) b_in_a = contains(a, b.pose.apply(b.vertices().front()));
     pair.inside = a_in_b || b_in_a;
     if (pair.inside) measureDepth(pair, a_in_b, b_in_a);
   }
@@ -164,17 +166,20 @@ Expected<std::unique_ptr<ProximityEngine>> ProximityEngine::create(const std::ve
     if (m.indices.empty()) return badInput("bone '" + m.name + "': its mesh has no triangles");
     Impl::Bone bone;
     std::vector<fcl::Vector3d> vertices;
+    std::vector<Vec3> local;
     vertices.reserve(m.positions.size());
+    local.reserve(m.positions.size());
     for (const Point3f& p : m.positions) {
       vertices.emplace_back(p[0], p[1], p[2]);
-      bone.vertices.push_back({p[0], p[1], p[2]});
+      local.push_back({p[0], p[1], p[2]});
     }
     std::vector<fcl::Triangle> triangles;
+    std::vector<Triangle> faces;
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
       if (std::max({m.indices[t], m.indices[t + 1], m.indices[t + 2]}) >= m.positions.size())
         return badInput("bone '" + m.name + "': triangle " + std::to_string(t / 3) + " names a vertex that is not there");
       triangles.emplace_back(m.indices[t], m.indices[t + 1], m.indices[t + 2]);
-      bone.triangles.push_back({m.indices[t], m.indices[t + 1], m.indices[t + 2]});
+      faces.push_back({m.indices[t], m.indices[t + 1], m.indices[t + 2]});
     }
     bone.model = std::make_shared<Model>();
     if (bone.model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size())) != fcl::BVH_OK ||
@@ -182,7 +187,7 @@ Expected<std::unique_ptr<ProximityEngine>> ProximityEngine::create(const std::ve
       return internalError("bone '" + m.name + "': FCL could not build its bounding-volume hierarchy");
     bone.object = std::make_unique<fcl::CollisionObjectd>(bone.model, fcl::Transform3d::Identity());
     bone.object->setUserData(reinterpret_cast<void*>(n));
-    bone.solid = std::make_unique<SolidBone>(bone.vertices, bone.triangles);
+    bone.solid = std::make_unique<SolidBone>(std::move(local), std::move(faces));
     impl->bones.push_back(std::move(bone));
   }
   impl->last_nearest.assign(meshes.size() * meshes.size(), {0, 0});
