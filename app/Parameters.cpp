@@ -109,6 +109,8 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
   r.add("mesh.contact_gap_voxels", &m.contact_gap_voxels, 0.0, 2.0,
         "meshes of touching bones keep this far apart (finest voxel spacings), so they never cross at rest; "
         "0 = each bone smoothed on its own");
+  r.add("mesh.keep_voxel_volume", &m.keep_voxel_volume,
+        "move each finished mesh out along its normals until it holds its voxels' volume");
   r.add("report.direct_iso_hu", &p.report_iso_hu, -1024.0, 4000.0,
         "HU at which the raw CT is isosurfaced directly, for the comparison in the report");
 }

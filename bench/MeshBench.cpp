@@ -1,13 +1,19 @@
 // Meshing, smoothing and simplification timings. Run:
-//   build/bench/mesh_bench
+//   build/bench/mesh_bench [--labels=FILE]
+// --labels adds "mesh label file/threads" on that label volume (marching cubes in
+// each label's box, found beforehand: what bench/compare-vtk-meshing.py times
+// beside VTK) and "label boxes of the label file/threads" (finding them).
 // On the default knee phantom's truth labels (512×512×156) and, when
 // ../shared/data holds it, on the 10 largest bones --auto finds in the real CT
 // (512×512×134), the set the README compares with VTK.
 
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 
+#include "io/LabelVolumeIO.h"
 #include "io/VolumeIO.h"
 #include "mesh/MarchingCubes.h"
 #include "mesh/MeshSmoothing.h"
@@ -60,6 +66,35 @@ void meshAll(benchmark::State& state, const LabelledVolume& labels) {
 }
 
 void phantomMeshing(benchmark::State& state) { meshAll(state, phantomLabels()); }
+
+// Marching cubes alone, each label's box found beforehand (as VTK is given each
+// label cropped to its box in bench/compare-vtk-meshing.py); the boxes' own pass
+// is "label boxes".
+void meshInBoxes(benchmark::State& state, const LabelledVolume& labels) {
+  if (labels.table.labels.empty()) {
+    state.SkipWithError("data not found");
+    return;
+  }
+  const std::vector<LabelBox> boxes = labelBoxes(labels.image);
+  size_t n = 0;
+  for (auto _ : state)
+    n = triangles(meshLabels(labels.image, labels.table.labels, boxes, static_cast<unsigned>(state.range(0))));
+  state.counters["triangles"] = static_cast<double>(n);
+  state.counters["labels"] = static_cast<double>(labels.table.labels.size());
+}
+
+void boxes(benchmark::State& state, const LabelledVolume& labels) {
+  for (auto _ : state) benchmark::DoNotOptimize(labelBoxes(labels.image, static_cast<unsigned>(state.range(0))));
+  state.counters["voxels/s"] = benchmark::Counter(static_cast<double>(labels.image.voxels.size()) * state.iterations(),
+                                                  benchmark::Counter::kIsRate);
+}
+
+LabelledVolume& labelFile() {
+  static LabelledVolume labels;
+  return labels;
+}
+void labelFileMeshing(benchmark::State& state) { meshInBoxes(state, labelFile()); }
+void labelFileBoxes(benchmark::State& state) { boxes(state, labelFile()); }
 void realCtMeshing(benchmark::State& state) { meshAll(state, realCtLabels()); }
 
 // About 0.9 M triangles: the phantom's four bones, twice over (the size of the
@@ -121,4 +156,25 @@ BENCHMARK(simplifyTo20Percent)->Name("simplify femur to 20%")->Unit(benchmark::k
 }  // namespace
 }  // namespace osteon::mesh
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  using namespace osteon;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--labels=", 9) != 0) continue;
+    auto labels = io::readLabelVolume(argv[i] + 9);
+    if (!labels) {
+      std::fprintf(stderr, "mesh_bench: %s\n", labels.error().message.c_str());
+      return 2;
+    }
+    mesh::labelFile() = std::move(*labels);
+    for (auto [name, run] : {std::pair{"mesh label file/threads", mesh::labelFileMeshing},
+                             std::pair{"label boxes of the label file/threads", mesh::labelFileBoxes}})
+      benchmark::RegisterBenchmark(name, run)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+    std::copy(argv + i + 1, argv + argc, argv + i);
+    --argc, --i;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -61,6 +61,7 @@ mesh:
   simplify_ratio: 0.2       # keep this fraction of the triangles; 1 = no simplification
   simplify_error_mm: 0.0    # 0 = no limit
   contact_gap_voxels: 0.25  # meshes of touching bones keep this far apart (finest voxel spacings); 0 = may cross
+  keep_voxel_volume: true   # each finished mesh moved out along its normals until it holds its voxels' volume
 
 report:
   direct_iso_hu: 500        # the raw CT isosurfaced directly at this HU, for Table 1

@@ -32,7 +32,7 @@ done
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
 if [[ ! -f build-fuzz/CMakeCache.txt ]]; then
-  CC=clang CXX=clang++ cmake -S fuzz -B build-fuzz "${generator[@]}" >/dev/null
+  CC=clang CXX=clang++ cmake -S fuzz -B build-fuzz "${generator[@]}" -DCMAKE_UNITY_BUILD=ON >/dev/null
 fi
 cmake --build build-fuzz --parallel "$(nproc)" >/dev/null
 build-fuzz/write_volume_seeds build-fuzz/seeds  # DICOM, NIfTI and MetaImage seeds: made, not committed

@@ -64,7 +64,7 @@ osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmen
             segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp
             segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp LIBS osteon_segmentation osteon_phantom osteon_io osteon_formats
             osteon_mesh osteon_collision ONE_PROCESS PhantomSegmentation BothLegsSegmentation RealCtAutomaticBones COST 100)
-osteon_test(mesh_tests SOURCES mesh/MarchingCubesTest.cpp mesh/MeshFileCheckTest.cpp mesh/MeshProcessingTest.cpp
+osteon_test(mesh_tests SOURCES mesh/KeepVolumeTest.cpp mesh/MarchingCubesTest.cpp mesh/MeshFileCheckTest.cpp mesh/MeshProcessingTest.cpp
             mesh/ReconstructionReportTest.cpp mesh/SegmentedPhantomMeshesTest.cpp
             LIBS osteon_mesh osteon_phantom osteon_segmentation osteon_collision ONE_PROCESS SegmentedPhantomMeshes COST 100)
 

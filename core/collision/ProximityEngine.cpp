@@ -37,6 +37,34 @@ fcl::Transform3d toFcl(const Pose& pose) {
   return t;
 }
 
+// A point where two crossing triangles meet: where an edge of one passes through
+// the other (one always does when they cross), else the first's centroid.
+Vec3 pointOfContact(const std::array<Vec3, 3>& s, const std::array<Vec3, 3>& t) {
+  auto edgeThrough = [](const std::array<Vec3, 3>& edges, const std::array<Vec3, 3>& tri, Vec3& hit) {
+    const Vec3 n = cross(tri[1] - tri[0], tri[2] - tri[0]);
+    for (int e = 0; e < 3; ++e) {
+      const Vec3 &p = edges[static_cast<size_t>(e)], &q = edges[static_cast<size_t>((e + 1) % 3)];
+      const double dp = dot(n, p - tri[0]), dq = dot(n, q - tri[0]);
+      if ((dp > 0) == (dq > 0) || dp == dq) continue;
+      const Vec3 x = p + (dp / (dp - dq)) * (q - p);
+      // Inside the triangle: on the inner side of each of its edges.
+      bool inside = true;
+      for (int k = 0; k < 3 && inside; ++k) {
+        const Vec3 &u = tri[static_cast<size_t>(k)], &v = tri[static_cast<size_t>((k + 1) % 3)];
+        inside = dot(cross(v - u, x - u), n) >= 0;
+      }
+      if (inside) {
+        hit = x;
+        return true;
+      }
+    }
+    return false;
+  };
+  Vec3 hit;
+  if (edgeThrough(s, t, hit) || edgeThrough(t, s, hit)) return hit;
+  return (1.0 / 3) * (s[0] + s[1] + s[2]);
+}
+
 }  // namespace
 
 struct ProximityEngine::Impl {
@@ -117,7 +145,9 @@ struct ProximityEngine::Impl {
     if (boxes_touch && pair.distance_mm <= kContactDistanceMm) {
       fcl::CollisionRequestd contact_request;
       contact_request.num_max_contacts = std::numeric_limits<size_t>::max();
-      contact_request.enable_contact = true;  // also the point where the triangles cross
+      // Only which triangles cross: FCL's contact points and depths per pair cost
+      // more than the whole search; the one point shown is found below.
+      contact_request.enable_contact = false;
       fcl::CollisionResultd contacts;
       fcl::collide(a.object.get(), b.object.get(), contact_request, contacts);
       for (size_t c = 0; c < contacts.numContacts(); ++c) {
@@ -128,7 +158,13 @@ struct ProximityEngine::Impl {
       if (!pair.overlapping_triangles.empty()) {
         pair.intersecting = true;
         pair.distance_mm = 0;
-        pair.nearest_a = pair.nearest_b = fromFcl(contacts.getContact(0).pos);
+        const auto [ta, tb] = pair.overlapping_triangles.front();
+        std::array<Vec3, 3> sa, sb;
+        for (size_t e = 0; e < 3; ++e) {
+          sa[e] = a.pose.apply(a.vertices()[a.triangles()[ta][e]]);
+          sb[e] = b.pose.apply(b.vertices()[b.triangles()[tb][e]]);
+        }
+        pair.nearest_a = pair.nearest_b = pointOfContact(sa, sb);
         measureDepth(pair, false, false);
         return;
       }

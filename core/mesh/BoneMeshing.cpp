@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "common/Text.h"
+#include "mesh/KeepVolume.h"
 #include "mesh/MarchingCubes.h"
 #include "mesh/MeshMetrics.h"
 #include "mesh/OwnSide.h"
@@ -50,16 +51,32 @@ void finishBoneMesh(TriangleMesh& mesh, BoneMeshStats& stats, const BoneMeshPara
   stats.volume_before_smoothing_ml = enclosedVolumeMl(mesh);
   (void)smoothMesh(mesh, params.smoothing);  // params were validated by marchBones
   const Vec3& spacing = labels.geometry.spacing_mm;
-  const double gap_mm = params.contact_gap_voxels * std::min({spacing[0], spacing[1], spacing[2]});
+  const double finest_mm = std::min({spacing[0], spacing[1], spacing[2]});
+  const double gap_mm = params.contact_gap_voxels * finest_mm;
   std::optional<OwnSideField> own_side;
-  if (gap_mm > 0) {
-    own_side.emplace(labels, stats.label_value, stats.box);
-    stats.vertices_kept_on_own_side = keepOnOwnSide(mesh, *own_side, gap_mm);
-  }
+  if (gap_mm > 0) own_side.emplace(labels, stats.label_value, stats.box);
+  // Out only where no other label lies within the side field's margin: a vertex
+  // moves a few hundredths of a millimetre, and so do its triangles, however long.
+  auto mayMove = [&](const Point3f& p, double offset_mm) {
+    return !own_side || !own_side->touchesOthers() || offset_mm <= 0 || own_side->farFromOthers({p[0], p[1], p[2]});
+  };
+  auto keepVoxelVolume = [&] {
+    if (params.keep_voxel_volume)
+      stats.volume_offset_mm += keepVolume(mesh, stats.voxel_volume_ml, 0.5 * finest_mm, mayMove).offset_mm;
+  };
+  auto keepApart = [&] {
+    if (own_side) stats.vertices_kept_on_own_side += keepOnOwnSide(mesh, *own_side, gap_mm);
+  };
+  keepVoxelVolume();
+  keepApart();
   stats.volume_after_smoothing_ml = enclosedVolumeMl(mesh);
   stats.simplification = *simplifyMesh(mesh, params.simplification);  // validated by marchBones
-  // Longer edges after simplification can cut the corner of the gap: once more.
-  if (own_side) stats.vertices_kept_on_own_side += keepOnOwnSide(mesh, *own_side, gap_mm);
+  // Simplification moves the surface a little, and its longer edges can cut the
+  // corner of the gap, so that the second hold takes some volume: twice more.
+  for (int pass = 0; pass < 2; ++pass) {
+    keepVoxelVolume();
+    keepApart();
+  }
 }
 
 Expected<BoneMeshes> meshBones(const LabelledVolume& labels, const BoneMeshParams& params) {

@@ -21,6 +21,10 @@ struct BoneMeshParams {
   // spacings), each on its own side of the labels' shared boundary, after
   // smoothing and again after simplification (mesh/OwnSide.h); 0 = not held.
   double contact_gap_voxels = 0.25;
+  // After smoothing and again after simplification, each mesh's surface is moved
+  // out along its normals until it holds its voxels' volume (mesh/KeepVolume.h),
+  // except where that would bring it nearer a touching bone than the gap.
+  bool keep_voxel_volume = true;
   std::vector<std::string> labels;      // bone names to mesh; empty = all
 };
 
@@ -33,6 +37,7 @@ struct BoneMeshStats {
   double volume_before_smoothing_ml = 0;
   double volume_after_smoothing_ml = 0;
   size_t vertices_kept_on_own_side = 0;  // moved back from a touching bone (both passes)
+  double volume_offset_mm = 0;           // the surface moved out to keep the voxels' volume (both passes)
   SimplificationResult simplification;
 };
 

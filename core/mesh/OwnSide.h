@@ -29,6 +29,8 @@ class OwnSideField {
   // beyond the crop, the margin (free).
   double at(const Vec3& lps) const;
   Vec3 gradient(const Vec3& lps) const;  // by central differences, per mm
+  // No other label within the margin of lps (at() is the margin there).
+  bool farFromOthers(const Vec3& lps) const { return at(lps) >= 0.999999 * cap_mm_; }
   const Vec3& spacingMm() const { return crop_.spacing_mm; }
 
  private:

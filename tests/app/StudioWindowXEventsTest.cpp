@@ -85,13 +85,29 @@ TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSaves
   };
 
   const std::filesystem::path session_file = dir / "knee.session.json";
+  // The window runs beside the test, off ctest's output pipe (which it would
+  // otherwise hold open after a failed assertion), and is killed whatever happens.
   std::system((std::string("(") + OSTEON_EXECUTABLE + " studio " + d + "/knee.nrrd > " + d +
-               "/out.txt 2>&1; echo $? > " + d + "/exit.txt) &")
+               "/out.txt 2>&1 & echo $! > " + d + "/pid.txt; wait $!; echo $? > " + d +
+               "/exit.txt) < /dev/null > /dev/null 2>&1 &")
                   .c_str());
-  const test::CommandResult found = test::run("timeout 60 xdotool search --sync --name 'Osteon studio' | head -1");
+  struct KillOnExit {
+    std::filesystem::path pid_file, exit_file;
+    ~KillOnExit() {
+      std::string pid;
+      std::ifstream(pid_file) >> pid;
+      if (!pid.empty() && !std::filesystem::exists(exit_file)) std::system(("kill " + pid + " 2>/dev/null").c_str());
+    }
+  } kill_on_exit{dir / "pid.txt", dir / "exit.txt"};
+  // Mapped, and given the keyboard: without a window manager the keys would go to
+  // wherever the pointer is, and a window not yet mapped gets none.
+  const test::CommandResult found =
+      test::run("timeout 60 xdotool search --sync --onlyvisible --name 'Osteon studio' | head -1");
   ASSERT_EQ(found.exit_code, 0) << found.output;
   const std::string window = found.output.substr(0, found.output.find('\n'));
   ASSERT_FALSE(window.empty());
+  const test::CommandResult focused = test::run("timeout 20 xdotool windowfocus --sync " + window);
+  ASSERT_EQ(focused.exit_code, 0) << focused.output;
   // The pointer over the axial view: keys go where the pointer is (no window manager).
   ASSERT_TRUE(xdotool("mousemove --window " + window + " 300 300"));
 

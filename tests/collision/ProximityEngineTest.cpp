@@ -7,6 +7,7 @@
 #include <set>
 
 #include "collision/ProximityWorker.h"
+#include "collision/SignedDistanceField.h"
 #include "support/AnalyticMeshes.h"
 
 namespace osteon::collision {
@@ -95,6 +96,11 @@ TEST(ProximityEngine, OverlappingBoxesListExactlyTheCrossingTrianglePairs) {
   using PairSet = std::set<std::pair<uint32_t, uint32_t>>;
   EXPECT_EQ(PairSet(p.overlapping_triangles.begin(), p.overlapping_triangles.end()), expected);
   EXPECT_EQ(p.overlapping_triangles.size(), expected.size()) << "each pair once";
+  // The point of contact shown lies on both triangles of the first crossing pair.
+  const auto [ta, tb] = p.overlapping_triangles.front();
+  for (const std::array<Vec3, 3>& t : {worldTriangle(a, ta, pa), worldTriangle(b, tb, pb)})
+    EXPECT_LT(norm(closestPointOnTriangle(p.nearest_a, t[0], t[1], t[2]) - p.nearest_a), 1e-9);
+  EXPECT_EQ(p.nearest_a, p.nearest_b);
 }
 
 TEST(ProximityEngine, TouchingFacesAreAtZeroDistance) {

@@ -12,6 +12,7 @@
 
 #include "common/DistanceTransform.h"
 #include "io/VolumeIO.h"
+#include "mesh/ReconstructionReport.h"
 #include "segmentation/Segmenter.h"
 #include "support/MeshesAtRest.h"
 #include "support/SharedData.h"
@@ -106,6 +107,7 @@ BodyFill measureBody(const LabelImage& labels, const std::vector<uint8_t>& owner
 }
 
 struct AutomaticBones {
+  CtVolume ct;
   PreparedCt prepared;
   SegmentationResult result;
 };
@@ -125,7 +127,8 @@ const AutomaticBones* automaticBones(const std::filesystem::path& folder) {
   auto result = segmentAutomatically(*prepared, params);
   EXPECT_TRUE(result.ok()) << result.error().message;
   if (!result) return nullptr;
-  made = std::make_unique<AutomaticBones>(AutomaticBones{std::move(*prepared), std::move(*result)});
+  made =
+      std::make_unique<AutomaticBones>(AutomaticBones{std::move(ct->volume), std::move(*prepared), std::move(*result)});
   return made.get();
 }
 
@@ -182,16 +185,87 @@ TEST(RealCtAutomaticBones, FillTheLumbarBodiesAndLeaveTheAortaOut) {
   }
 }
 
+// What `osteon segment --auto` gives on this CT (the same calls, shared with the
+// tests above instead of segmenting the CT a second time in a CLI test).
+TEST(RealCtAutomaticBones, EveryBoneIsOnePieceInThePatientAndTheSpineAndPelvisAreFound) {
+  OSTEON_REQUIRE_REAL_CT(folder);
+  const AutomaticBones* bones = automaticBones(folder);
+  ASSERT_NE(bones, nullptr);
+  const CtVolume& hu = bones->ct;
+  const LabelledVolume& labels = bones->result.labels;
+  const LabelImage& image = labels.image;
+  const VolumeGeometry& g = image.geometry;
+  ASSERT_GE(labels.table.labels.size(), 3u);
+
+  // The patient: the largest 6-connected 3D piece above -300 HU. The table and
+  // its cushion are apart from it; every bone voxel must be in it.
+  std::vector<bool> tissue(hu.voxels.size());
+  for (size_t v = 0; v < tissue.size(); ++v) tissue[v] = hu.voxels[v] > -300;
+  int32_t pieces = 0;
+  const std::vector<int32_t> piece = test::labelComponents(g, tissue, pieces);
+  std::vector<int64_t> piece_size(static_cast<size_t>(pieces) + 1, 0);
+  for (int32_t p : piece) ++piece_size[static_cast<size_t>(p)];
+  piece_size[0] = 0;
+  const int32_t patient =
+      static_cast<int32_t>(std::max_element(piece_size.begin(), piece_size.end()) - piece_size.begin());
+  int64_t outside = 0;
+  for (size_t v = 0; v < image.voxels.size(); ++v) outside += image.voxels[v] != 0 && piece[v] != patient;
+  EXPECT_EQ(outside, 0);
+
+  for (const LabelInfo& l : labels.table.labels) {
+    const LabelImage crop = test::cropAroundLabel(image, l.value);
+    EXPECT_EQ(test::countComponents(crop, [](uint8_t v) { return v == 1; }), 1) << l.name;
+    EXPECT_EQ(test::countCavities(crop, 1), 0) << l.name;
+  }
+
+  // Spine near the midline (x = 0 mm) in the lumbar slices; iliac wings more
+  // than 60 mm to each side in the lowest 25 slices (the pelvis).
+  double spine_ml = 0, right_ilium_ml = 0, left_ilium_ml = 0;
+  const double voxel_ml = g.voxelVolumeMm3() / 1000.0;
+  for (int64_t k = 0; k < g.size[2]; ++k)
+    for (int64_t j = 0; j < g.size[1]; ++j)
+      for (int64_t i = 0; i < g.size[0]; ++i) {
+        if (image.at(i, j, k) == 0) continue;
+        const double x = g.indexToLps({static_cast<double>(i), static_cast<double>(j), static_cast<double>(k)})[0];
+        if (k >= 30 && k <= 60 && std::abs(x) < 30) spine_ml += voxel_ml;
+        if (k < 25 && x < -60) right_ilium_ml += voxel_ml;
+        if (k < 25 && x > 60) left_ilium_ml += voxel_ml;
+      }
+  EXPECT_GT(spine_ml, 20.0);
+  EXPECT_GT(right_ilium_ml, 20.0);
+  EXPECT_GT(left_ilium_ml, 20.0);
+  RecordProperty("spine_ml", std::to_string(spine_ml));
+  RecordProperty("ilium_ml", std::to_string(right_ilium_ml) + "," + std::to_string(left_ilium_ml));
+}
+
+// Table 1 on the real CT: fewer triangles than the direct isosurface at 500 HU,
+// although the bones hold more than it sees (the vertebral bodies and the ilia's
+// dim parts, all below 500 HU); every finished mesh closed and in one piece.
+TEST(RealCtAutomaticBones, NeedFewerTrianglesThanTheRawCtIsosurfaced) {
+  OSTEON_REQUIRE_REAL_CT(folder);
+  const AutomaticBones* bones = automaticBones(folder);
+  ASSERT_NE(bones, nullptr);
+  auto report = mesh::makeReconstructionReport(bones->ct, bones->result.labels, 500.0f, mesh::BoneMeshParams{});
+  ASSERT_TRUE(report.ok()) << report.error().message;
+  ASSERT_EQ(report->bones.size(), bones->result.labels.table.labels.size());
+  for (const mesh::BoneReport& b : report->bones) {
+    EXPECT_TRUE(b.finished.watertight()) << b.name;
+    EXPECT_EQ(b.finished.components, 1) << b.name;
+  }
+  EXPECT_GT(report->finished_reduction_pct, 40.0);
+  RecordProperty("real_ct_reduction_pct", std::to_string(report->finished_reduction_pct));
+}
+
 // Bones whose labels touch (every voxel belongs to one bone) were smoothed each on
 // its own and crossed: mesh/OwnSide.h keeps each on its own side. At 3 mm slices the
-// meshes fall short of their voxels' volume (the marching cubes cut the slices'
-// corners, the thin ribs most), so the volume is not asserted here.
+// marching cubes cut the slices' corners (a thin rib's mesh held 19 % less than its
+// voxels): mesh/KeepVolume.h gives each mesh its voxels' volume back.
 TEST(RealCtAutomaticBones, MeshesOfTouchingBonesNeverCrossAtRest) {
   OSTEON_REQUIRE_REAL_CT(folder);
   const AutomaticBones* bones = automaticBones(folder);
   ASSERT_NE(bones, nullptr);
   for (double ratio : {0.2, 1.0})
-    test::expectNoCrossingAtRest(bones->result.labels, ratio, "the real CT, automatic seeds", false);
+    test::expectNoCrossingAtRest(bones->result.labels, ratio, "the real CT, automatic seeds");
 }
 
 }  // namespace

@@ -15,8 +15,7 @@ namespace osteon::test {
 
 // Every pair of bones as meshed: no crossing triangles, neither inside the other;
 // each mesh closed, one piece, its volume within 1 % of its voxels'.
-inline void expectNoCrossingAtRest(const LabelledVolume& labels, double ratio, const char* what,
-                                   bool volume_within_one_percent = true) {
+inline void expectNoCrossingAtRest(const LabelledVolume& labels, double ratio, const char* what) {
   mesh::BoneMeshParams params;
   params.simplification.target_ratio = ratio;
   auto bones = mesh::meshBones(labels, params);
@@ -29,9 +28,7 @@ inline void expectNoCrossingAtRest(const LabelledVolume& labels, double ratio, c
         static_cast<double>(counts[bones->stats[n].label_value]) * labels.image.geometry.voxelVolumeMm3() / 1000;
     EXPECT_TRUE(m.watertight()) << what << " " << bones->meshes[n].name;
     EXPECT_EQ(m.components, 1) << what << " " << bones->meshes[n].name;
-    if (volume_within_one_percent) {
-      EXPECT_NEAR(m.volume_ml, voxel_ml, 0.01 * voxel_ml) << what << " " << bones->meshes[n].name;
-    }
+    EXPECT_NEAR(m.volume_ml, voxel_ml, 0.01 * voxel_ml) << what << " " << bones->meshes[n].name;
     least_change = std::min(least_change, 100 * (m.volume_ml / voxel_ml - 1));
     most_change = std::max(most_change, 100 * (m.volume_ml / voxel_ml - 1));
   }
