@@ -94,7 +94,7 @@ std::array<CaseEntry, 256> buildCaseTable() {
   return table;
 }
 
-// A case as the march reads it: flat arrays, the edges that carry a vertex as bits.
+// A case as the march reads it: fixed arrays instead of vectors.
 struct Case {
   uint8_t edge_count = 0;  // the edges that carry a vertex, in the order the triangles meet them
   uint8_t edges[12] = {};
@@ -186,6 +186,8 @@ TriangleMesh march(const VolumeGeometry& g, Index3 lo, Index3 hi, const Field& f
   const size_t plane = static_cast<size_t>(nx * ny);
   auto fillLayer = [&](Layer& layer, int64_t z) {
     std::fill(layer.inside.begin(), layer.inside.end(), uint8_t{0});
+    // Where a crossing meets the margin, the margin's value is just outside.
+    if constexpr (Field::kInterpolates) std::fill(layer.values.begin(), layer.values.end(), field.iso - 1.0f);
     if (z < 0 || z >= g.size[2]) return;
     const int64_t first = std::max<int64_t>(0, -x0), last = std::min<int64_t>(nx - 1, g.size[0] - 1 - x0);
     for (int64_t y = 0; y < ny; ++y) {

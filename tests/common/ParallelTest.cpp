@@ -1,6 +1,8 @@
 // parallelFor: every index once, and a throwing body stops the loop cleanly.
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -26,6 +28,9 @@ TEST(ParallelFor, AThrowingBodyStopsTheLoopJoinsEveryWorkerAndRethrowsTheFirstEr
         [&](int64_t i) {
           ++started;
           if (i == 10) throw std::runtime_error("index 10");
+          // Slow enough that the other workers cannot run through every index while
+          // the exception unwinds (slow under the sanitizers).
+          std::this_thread::sleep_for(std::chrono::microseconds(50));
         },
         4);
     FAIL() << "no exception";

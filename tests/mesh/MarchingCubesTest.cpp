@@ -122,5 +122,22 @@ TEST(MarchingCubes, IsosurfaceOfACtInterpolatesTheLevel) {
   EXPECT_NEAR(m.volume_ml * 1000, 4.0 / 3.0 * M_PI * 343, 0.03 * 4.0 / 3.0 * M_PI * 343);
 }
 
+// Bone up to the volume's faces: the margin beyond them counts as just below the
+// level (iso − 1 HU), so the closing faces lie almost a whole voxel out.
+TEST(MarchingCubes, IsosurfaceClosesWhereTheLevelReachesTheVolumesFaces) {
+  VolumeGeometry g;
+  g.size = {6, 6, 6};
+  CtVolume ct(g);
+  std::fill(ct.voxels.begin(), ct.voxels.end(), int16_t{1000});
+  const TriangleMesh mesh = isosurface(ct, 300.0f);
+  expectClosedSurface(measure(mesh));
+  const double out = (300.0 - 1000.0) / (299.0 - 1000.0);  // along the edge into the margin
+  float lowest = 1e9f, highest = -1e9f;
+  for (const Point3f& p : mesh.positions)
+    for (float c : p) lowest = std::min(lowest, c), highest = std::max(highest, c);
+  EXPECT_NEAR(lowest, -out, 1e-4);
+  EXPECT_NEAR(highest, 5 + out, 1e-4);
+}
+
 }  // namespace
 }  // namespace osteon::mesh
