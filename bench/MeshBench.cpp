@@ -52,13 +52,20 @@ size_t triangles(const std::vector<TriangleMesh>& meshes) {
   return n;
 }
 
-void meshAll(benchmark::State& state, const LabelledVolume& labels) {
+// The labels' boxes found in every run (as the pipeline does), or once beforehand
+// (`boxes_given`: as VTK is given each label cropped to its box in
+// bench/compare-vtk-meshing.py; the boxes' own pass is "label boxes").
+void meshAll(benchmark::State& state, const LabelledVolume& labels, bool boxes_given = false) {
   if (labels.table.labels.empty()) {
     state.SkipWithError("data not found");
     return;
   }
+  const unsigned threads = static_cast<unsigned>(state.range(0));
+  const std::vector<LabelBox> boxes = boxes_given ? labelBoxes(labels.image) : std::vector<LabelBox>{};
   size_t n = 0;
-  for (auto _ : state) n = triangles(meshLabels(labels, static_cast<unsigned>(state.range(0))));
+  for (auto _ : state)
+    n = triangles(boxes_given ? meshLabels(labels.image, labels.table.labels, boxes, threads)
+                              : meshLabels(labels, threads));
   state.counters["triangles"] = static_cast<double>(n);
   state.counters["labels"] = static_cast<double>(labels.table.labels.size());
   state.counters["voxels/s"] = benchmark::Counter(static_cast<double>(labels.image.voxels.size()) * state.iterations(),
@@ -66,22 +73,6 @@ void meshAll(benchmark::State& state, const LabelledVolume& labels) {
 }
 
 void phantomMeshing(benchmark::State& state) { meshAll(state, phantomLabels()); }
-
-// Marching cubes alone, each label's box found beforehand (as VTK is given each
-// label cropped to its box in bench/compare-vtk-meshing.py); the boxes' own pass
-// is "label boxes".
-void meshInBoxes(benchmark::State& state, const LabelledVolume& labels) {
-  if (labels.table.labels.empty()) {
-    state.SkipWithError("data not found");
-    return;
-  }
-  const std::vector<LabelBox> boxes = labelBoxes(labels.image);
-  size_t n = 0;
-  for (auto _ : state)
-    n = triangles(meshLabels(labels.image, labels.table.labels, boxes, static_cast<unsigned>(state.range(0))));
-  state.counters["triangles"] = static_cast<double>(n);
-  state.counters["labels"] = static_cast<double>(labels.table.labels.size());
-}
 
 void boxes(benchmark::State& state, const LabelledVolume& labels) {
   for (auto _ : state) benchmark::DoNotOptimize(labelBoxes(labels.image, static_cast<unsigned>(state.range(0))));
@@ -93,7 +84,7 @@ LabelledVolume& labelFile() {
   static LabelledVolume labels;
   return labels;
 }
-void labelFileMeshing(benchmark::State& state) { meshInBoxes(state, labelFile()); }
+void labelFileMeshing(benchmark::State& state) { meshAll(state, labelFile(), true); }
 void labelFileBoxes(benchmark::State& state) { boxes(state, labelFile()); }
 void realCtMeshing(benchmark::State& state) { meshAll(state, realCtLabels()); }
 

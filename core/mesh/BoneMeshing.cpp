@@ -61,8 +61,7 @@ void finishBoneMesh(TriangleMesh& mesh, BoneMeshStats& stats, const BoneMeshPara
     return !own_side || !own_side->touchesOthers() || offset_mm <= 0 || own_side->farFromOthers({p[0], p[1], p[2]});
   };
   auto keepVoxelVolume = [&] {
-    if (params.keep_voxel_volume)
-      stats.volume_offset_mm += keepVolume(mesh, stats.voxel_volume_ml, 0.5 * finest_mm, mayMove).offset_mm;
+    if (params.keep_voxel_volume) keepVolume(mesh, stats.voxel_volume_ml, 0.5 * finest_mm, mayMove);
   };
   auto keepApart = [&] {
     if (own_side) stats.vertices_kept_on_own_side += keepOnOwnSide(mesh, *own_side, gap_mm);

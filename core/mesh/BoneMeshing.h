@@ -37,7 +37,6 @@ struct BoneMeshStats {
   double volume_before_smoothing_ml = 0;
   double volume_after_smoothing_ml = 0;
   size_t vertices_kept_on_own_side = 0;  // moved back from a touching bone (both passes)
-  double volume_offset_mm = 0;           // the surface moved out to keep the voxels' volume (both passes)
   SimplificationResult simplification;
 };
 

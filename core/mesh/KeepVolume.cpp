@@ -27,8 +27,9 @@ VolumeRestoration keepVolume(TriangleMesh& mesh, double target_ml, double max_st
   std::vector<double> area(count);  // a third of the triangles' around each vertex
   std::vector<uint8_t> moves(count);
   constexpr int kRounds = 4;  // the offset changes the area a little: each round closes most of what is left
+  double volume_ml = r.volume_before_ml;
   for (int round = 0; round < kRounds; ++round) {
-    const double missing_mm3 = target_mm3 - 1000 * enclosedVolumeMl(mesh);
+    const double missing_mm3 = target_mm3 - 1000 * volume_ml;
     if (std::abs(missing_mm3) <= 1e-4 * target_mm3) break;
     std::fill(normal.begin(), normal.end(), Vec3{0, 0, 0});
     std::fill(area.begin(), area.end(), 0.0);
@@ -60,8 +61,9 @@ VolumeRestoration keepVolume(TriangleMesh& mesh, double target_ml, double max_st
         mesh.positions[v][static_cast<size_t>(a)] += static_cast<float>(n[static_cast<size_t>(a)]);
     }
     r.offset_mm += offset;
+    volume_ml = enclosedVolumeMl(mesh);
   }
-  r.volume_after_ml = enclosedVolumeMl(mesh);
+  r.volume_after_ml = volume_ml;
   return r;
 }
 

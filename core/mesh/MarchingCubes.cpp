@@ -134,13 +134,18 @@ const std::array<Case, 256>& caseTable() {
 // Bits 0–3 of a corner column moved to cube corners 0, 2, 4, 6 (x = 0 side).
 constexpr uint8_t kSpread[16] = {0, 1, 4, 5, 16, 17, 20, 21, 64, 65, 68, 69, 80, 81, 84, 85};
 
-// Where each edge starts (its lower corner's offset in the cube) and its axis.
+// Where each edge starts (its first corner's offset in the cube) and its axis.
 struct EdgeStart {
   int dx, dy, dz, axis;
 };
-constexpr EdgeStart kEdgeStart[12] = {{0, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 1, 1, 0},
-                                      {0, 0, 0, 1}, {1, 0, 0, 1}, {0, 0, 1, 1}, {1, 0, 1, 1},
-                                      {0, 0, 0, 2}, {1, 0, 0, 2}, {0, 1, 0, 2}, {1, 1, 0, 2}};
+constexpr std::array<EdgeStart, 12> kEdgeStart = [] {
+  std::array<EdgeStart, 12> starts{};
+  for (int e = 0; e < 12; ++e) {
+    const int c = kEdgeCorners[e][0];
+    starts[static_cast<size_t>(e)] = {c & 1, (c >> 1) & 1, (c >> 2) & 1, e / 4};
+  }
+  return starts;
+}();
 
 // The field a march samples. A label's: inside where the voxel holds the value,
 // every crossing half-way. The CT's: inside at or above iso, crossings
@@ -234,7 +239,7 @@ TriangleMesh march(const VolumeGeometry& g, Index3 lo, Index3 hi, const Field& f
     uint32_t valid_from[12];
     const Layer* layers[2] = {&below, &above};
     for (int e = 0; e < 12; ++e) {
-      const EdgeStart& s = kEdgeStart[e];
+      const EdgeStart& s = kEdgeStart[static_cast<size_t>(e)];
       std::vector<uint32_t>& ids = s.axis == 2   ? z_mid
                                    : s.axis == 0 ? (s.dz ? x_high : x_low)
                                                  : (s.dz ? y_high : y_low);
@@ -271,7 +276,7 @@ TriangleMesh march(const VolumeGeometry& g, Index3 lo, Index3 hi, const Field& f
           const int e = c.edges[n];
           uint32_t& slot = slots[e][cube];
           if (slot < valid_from[e]) {
-            const EdgeStart& s = kEdgeStart[e];
+            const EdgeStart& s = kEdgeStart[static_cast<size_t>(e)];
             double t = 0.5;
             if constexpr (Field::kInterpolates) {
               const size_t at = cube + static_cast<size_t>(s.dy * nx + s.dx);
