@@ -26,11 +26,11 @@ using formats::StudioActionKind;
 using studio_app::StudioPane;
 constexpr int kWidth = 1600, kHeight = 1000;  // the studio window's default size
 
-// Polls `done` every 50 ms for up to a minute.
+// Polls `done` every 50 ms for up to `seconds`.
 template <class Done>
-bool waitFor(Done done) {
+bool waitFor(Done done, int seconds = 60) {
   const auto start = std::chrono::steady_clock::now();
-  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(seconds)) {
     if (done()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
@@ -46,16 +46,59 @@ std::vector<StudioActionKind> loggedKinds(const std::filesystem::path& session) 
   return kinds;
 }
 
-bool xdotool(const std::string& arguments) { return std::system(("xdotool " + arguments).c_str()) == 0; }
+// An X server of the test's own, as big as the studio's window. The suite's other
+// window tests run beside this one; on a shared display a window of theirs mapped
+// over the studio's would take its clicks. Killed when the test ends, however it ends.
+class PrivateXServer {
+ public:
+  explicit PrivateXServer(const std::filesystem::path& dir) : pid_file_(dir / "xvfb-pid.txt") {
+    const std::filesystem::path number = dir / "xvfb-display.txt";
+    // -displayfd: Xvfb picks a free display and writes its number once it accepts clients.
+    std::system(("(Xvfb -displayfd 3 -nolisten tcp -screen 0 " + std::to_string(kWidth) + "x" +
+                 std::to_string(kHeight) + "x24 3>" + number.string() + " >/dev/null 2>&1 & echo $! > " +
+                 pid_file_.string() + ") < /dev/null")
+                    .c_str());
+    const auto start = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - start < std::chrono::seconds(30)) {
+      std::ifstream in(number);
+      std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (!text.empty() && text.back() == '\n') {
+        display_ = ":" + text.substr(0, text.size() - 1);
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
+  ~PrivateXServer() {
+    std::string pid;
+    std::ifstream(pid_file_) >> pid;
+    if (!pid.empty()) std::system(("kill " + pid + " 2>/dev/null").c_str());
+  }
+  // ":N", or empty when the server did not start.
+  const std::string& display() const { return display_; }
+  // `command` run with this server as its display.
+  std::string on(const std::string& command) const { return "DISPLAY=" + display_ + " " + command; }
+
+ private:
+  std::filesystem::path pid_file_;
+  std::string display_;
+};
+
+bool installed(const std::string& tool) { return std::system(("command -v " + tool + " >/dev/null").c_str()) == 0; }
 
 TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSavesEscQuits) {
-  OSTEON_REQUIRE_DISPLAY();
-  if (std::system("command -v xdotool >/dev/null") != 0) {
-    if (std::getenv("CI")) FAIL() << "xdotool is missing (scripts/install-deps.sh installs it), and CI is set";
-    GTEST_SKIP() << "xdotool is not installed";
-  }
+  for (const char* tool : {"xdotool", "Xvfb"})
+    if (!installed(tool)) {
+      if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set";
+      GTEST_SKIP() << tool << " is not installed";
+    }
   test::TempDir dir;
   const std::string d = dir.path().string();
+  const PrivateXServer xserver(dir.path());
+  ASSERT_FALSE(xserver.display().empty()) << "Xvfb did not start";
+  auto xdotool = [&xserver](const std::string& arguments) {
+    return std::system(xserver.on("xdotool " + arguments).c_str()) == 0;
+  };
   ASSERT_EQ(test::osteon("phantom -q --size 180,180,106 -o " + d).exit_code, 0);
 
   // The candidates the window will find, found here too (the search is
@@ -85,9 +128,13 @@ TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSaves
   };
 
   const std::filesystem::path session_file = dir / "knee.session.json";
+  auto studioSaid = [&] {  // for a failure's message
+    std::ifstream in(dir / "out.txt");
+    return "\nthe studio printed: " + std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
   // The window runs beside the test, off ctest's output pipe (which it would
   // otherwise hold open after a failed assertion), and is killed whatever happens.
-  std::system((std::string("(") + OSTEON_EXECUTABLE + " studio " + d + "/knee.nrrd > " + d +
+  std::system(("(" + xserver.on(OSTEON_EXECUTABLE) + " studio " + d + "/knee.nrrd > " + d +
                "/out.txt 2>&1 & echo $! > " + d + "/pid.txt; wait $!; echo $? > " + d +
                "/exit.txt) < /dev/null > /dev/null 2>&1 &")
                   .c_str());
@@ -102,20 +149,35 @@ TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSaves
   // Mapped, and given the keyboard: without a window manager the keys would go to
   // wherever the pointer is, and a window not yet mapped gets none.
   const test::CommandResult found =
-      test::run("timeout 60 xdotool search --sync --onlyvisible --name 'Osteon studio' | head -1");
+      test::run(xserver.on("timeout 60 xdotool search --sync --onlyvisible --name 'Osteon studio' | head -1"));
   ASSERT_EQ(found.exit_code, 0) << found.output;
   const std::string window = found.output.substr(0, found.output.find('\n'));
   ASSERT_FALSE(window.empty());
-  const test::CommandResult focused = test::run("timeout 20 xdotool windowfocus --sync " + window);
+  const test::CommandResult focused = test::run(xserver.on("timeout 20 xdotool windowfocus --sync " + window));
   ASSERT_EQ(focused.exit_code, 0) << focused.output;
   // The pointer over the axial view: keys go where the pointer is (no window manager).
   ASSERT_TRUE(xdotool("mousemove --window " + window + " 300 300"));
+  // OpenSceneGraph drops the keys still queued when its window takes in the focus
+  // (GraphicsWindowX11 on FocusIn), which it does in its first frame after the
+  // focus came: keys are safe only once a key sent after the focus was handled.
+  // Ctrl+S is that key: harmless to repeat, and seen in the seeds file it writes.
+  const std::filesystem::path seeds_file = dir / "knee.mrk.json";
+  bool handled = false;
+  for (int attempt = 0; attempt < 10 && !handled; ++attempt) {
+    ASSERT_TRUE(xdotool("key ctrl+s"));
+    handled = waitFor([&] { return std::filesystem::exists(seeds_file); }, 3);
+  }
+  ASSERT_TRUE(handled) << "Ctrl+S at the start wrote no seeds file" << studioSaid();
+  ASSERT_TRUE(loggedKinds(session_file).empty());
+  std::filesystem::remove(seeds_file);  // the Ctrl+S below must write it again
 
   ASSERT_TRUE(xdotool("key f"));
-  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 1; })) << "find seeds: nothing logged";
+  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 1; }))
+      << "find seeds: nothing logged" << studioSaid();
 
   ASSERT_TRUE(xdotool("mousemove --window " + window + " " + pixelOf(seed) + " click 1"));
-  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 2; })) << "the click: nothing logged";
+  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 2; }))
+      << "the click: nothing logged" << studioSaid();
   EXPECT_EQ(loggedKinds(session_file)[1], StudioActionKind::AcceptNear);
 
   const Vec3 centre = view.crosshair();
@@ -124,24 +186,26 @@ TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSaves
   for (double x : {-4.0, 0.0, 4.0, 8.0})
     ASSERT_TRUE(xdotool("mousemove --window " + window + " " + pixelOf(centre + Vec3{x, 0, 0})));
   ASSERT_TRUE(xdotool("mouseup 1"));
-  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 4; })) << "the drag: nothing logged";
+  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 4; }))
+      << "the drag: nothing logged" << studioSaid();
   EXPECT_EQ(loggedKinds(session_file)[2], StudioActionKind::AddBone);  // the bone's first paint makes it
   EXPECT_EQ(loggedKinds(session_file)[3], StudioActionKind::Paint);
 
   ASSERT_TRUE(xdotool("key ctrl+z"));
-  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 5; })) << "Ctrl+Z: nothing logged";
+  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 5; }))
+      << "Ctrl+Z: nothing logged" << studioSaid();
   EXPECT_EQ(loggedKinds(session_file)[4], StudioActionKind::Undo);
 
   ASSERT_TRUE(xdotool("key ctrl+s"));
-  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(dir / "knee.mrk.json"); })) << "Ctrl+S saved no seeds";
+  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(seeds_file); })) << "Ctrl+S saved no seeds" << studioSaid();
   ASSERT_TRUE(xdotool("key Escape"));
-  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); })) << "Esc did not quit";
+  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); })) << "Esc did not quit" << studioSaid();
   std::string exit_code;
   std::ifstream(dir / "exit.txt") >> exit_code;
   EXPECT_EQ(exit_code, "0");
 
   // The seed clicked is the one accepted, in the window's first bone.
-  auto seeds = formats::readSeeds(dir / "knee.mrk.json");
+  auto seeds = formats::readSeeds(seeds_file);
   ASSERT_TRUE(seeds) << seeds.error().message;
   int accepted = 0;
   for (const auto& list : *seeds)
