@@ -86,8 +86,9 @@ void StudioController::request(const formats::StudioAction& action) {
     return;
   }
   if (runsLong(action.kind)) return runOnWorker(action, name);
-  if (action.kind == StudioActionKind::Paint && !session_.labels().table.findByName(action.bone)) {
-    // Painting a bone that has no labels yet makes it first (a step of its own).
+  if ((action.kind == StudioActionKind::Paint || action.kind == StudioActionKind::AssignPiece) &&
+      !session_.labels().table.findByName(action.bone)) {
+    // Painting a bone that has no labels yet, or giving it a piece, makes it first (a step of its own).
     formats::StudioAction add = formats::makeAction(StudioActionKind::AddBone);
     add.bone = action.bone;
     auto added = session_.perform(add);

@@ -27,9 +27,10 @@ struct StudioFiles {
 };
 StudioFiles studioFilesBeside(const std::filesystem::path& input);
 
-// What a left click or drag on a slice does: validate and add seeds, or paint
-// or erase labels with the brush.
-enum class StudioTool { Seeds, Paint, Erase };
+// What a left click or drag on a slice does: validate, add, move and box-select
+// seeds; paint or erase labels with the brush; give the clicked connected piece
+// to the current bone; cut a bone in two along the line dragged.
+enum class StudioTool { Seeds, Paint, Erase, Piece, Cut };
 struct BrushSettings {
   double radius_mm = 3;
   bool sphere = false;  // false: a disc in the slice under the mouse

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "EventPixels.h"
 #include "common/Text.h"
@@ -19,9 +20,18 @@ constexpr double kSeedPickVoxels = 4;  // a click this near a seed's marker, in-
 constexpr double kWindowHuPerPx = 4;   // Shift+drag across
 constexpr double kLevelHuPerPx = 2;    // Shift+drag up and down
 constexpr double kOrbitRadPerPx = 0.01;
+constexpr double kJustThisSeedMm = 1e-3;  // an action at a seed's own position takes that seed only
 
 StudioAction at(StudioActionKind kind, const Vec3& lps_mm, double radius_mm = 0, std::string bone = {}) {
   return formats::makeAction(kind, lps_mm, radius_mm, std::move(bone));
+}
+
+// `stem` with the first number that makes it no bone's name yet: "tibia part 2".
+std::string freeBoneName(const LabelTable& table, const std::string& stem) {
+  for (int n = 2;; ++n) {
+    const std::string name = stem + " " + std::to_string(n);
+    if (!table.findByName(name)) return name;
+  }
 }
 
 }  // namespace
@@ -108,10 +118,28 @@ bool StudioInput::onKey(int key, bool ctrl, bool shift) {
     case 's':
     case 'p':
     case 'e':
-      controller_.setTool(key == 's' ? StudioTool::Seeds : key == 'p' ? StudioTool::Paint : StudioTool::Erase);
-      controller_.say(key == 's'   ? "tool: seeds"
-                      : key == 'p' ? "tool: paint " + controller_.currentBone()
-                                   : "tool: erase");
+    case 'i':
+    case 'c': {
+      static const std::map<int, std::pair<StudioTool, const char*>> tools = {
+          {'s', {StudioTool::Seeds, "seeds: a click validates, a drag from a seed moves it, elsewhere boxes seeds"}},
+          {'p', {StudioTool::Paint, "paint "}},
+          {'e', {StudioTool::Erase, "erase"}},
+          {'i', {StudioTool::Piece, "piece: a click gives the connected piece under it to "}},
+          {'c', {StudioTool::Cut, "cut: drag a line across a bone to cut it in two"}}};
+      const auto& [tool, said] = tools.at(key);
+      controller_.setTool(tool);
+      const bool names_bone = tool == StudioTool::Paint || tool == StudioTool::Piece;
+      controller_.say(std::string("tool: ") + said + (names_bone ? controller_.currentBone() : ""));
+      return true;
+    }
+    case 'a':
+    case 'd':
+      wholeSlice(key == 'a');
+      return true;
+    case GUIEventAdapter::KEY_Delete:
+    case GUIEventAdapter::KEY_BackSpace:
+      if (const auto seed = seedUnder(press_hit_))
+        controller_.request(at(StudioActionKind::DeleteNear, seed->seed.lps_mm, kJustThisSeedMm));
       return true;
     case '[':
     case ']': {
@@ -135,34 +163,48 @@ bool StudioInput::onKey(int key, bool ctrl, bool shift) {
   }
 }
 
-void StudioInput::onClick(const PaneHit& hit, bool ctrl) {
+std::optional<Vec3> StudioInput::lpsOf(const PaneHit& hit) const {
   const auto axis = sliceAxisOf(hit.pane);
-  if (!axis || !hit.on_image) return;
+  if (!axis || !hit.on_image) return std::nullopt;
+  return controller_.view().lpsAt(*axis, hit.u, hit.v, controller_.session().ct().smoothed.geometry);
+}
+
+std::optional<segmentation::SessionSeed> StudioInput::seedUnder(const PaneHit& hit) const {
+  const auto lps = lpsOf(hit);
+  if (!lps) return std::nullopt;
+  // The seed nearest the point among those drawn on this slice.
   const VolumeGeometry& g = controller_.session().ct().smoothed.geometry;
-  const Vec3 lps = controller_.view().lpsAt(*axis, hit.u, hit.v, g);
+  const double in_plane = kSeedPickVoxels * std::max(g.spacing_mm[0], g.spacing_mm[1]);
+  const int a = osgkit::acrossAxis(*sliceAxisOf(hit.pane));
+  const double off_plane = g.spacing_mm[a] / 2;
+  const segmentation::SeedSession& seeds = controller_.session().seeds();
+  std::optional<segmentation::SessionSeed> nearest;
+  double best = 1e300;
+  for (size_t id : seeds.near(*lps, std::hypot(in_plane, off_plane))) {
+    const segmentation::SessionSeed seed = *seeds.seed(id);
+    const Vec3& p = seed.seed.lps_mm;
+    if (std::abs(p[a] - (*lps)[a]) > off_plane) continue;
+    const double d = norm(p - *lps);
+    if (d < best) best = d, nearest = seed;
+  }
+  return nearest;
+}
+
+void StudioInput::onClick(const PaneHit& hit, bool ctrl) {
+  const auto lps = lpsOf(hit);
+  if (!lps) return;
   if (ctrl) {
-    controller_.request(at(StudioActionKind::AddSeed, lps, 0, controller_.currentBone()));
+    controller_.request(at(StudioActionKind::AddSeed, *lps, 0, controller_.currentBone()));
     return;
   }
-  if (!controller_.busy()) {
-    // The seed nearest the click among those drawn on this slice.
-    const double in_plane = kSeedPickVoxels * std::max(g.spacing_mm[0], g.spacing_mm[1]);
-    const int a = osgkit::acrossAxis(*axis);
-    const double off_plane = g.spacing_mm[a] / 2;
-    const segmentation::SeedSession& seeds = controller_.session().seeds();
-    std::optional<segmentation::SessionSeed> nearest;
-    double best = 1e300;
-    for (size_t id : seeds.near(lps, std::hypot(in_plane, off_plane))) {
-      const segmentation::SessionSeed seed = *seeds.seed(id);
-      const Vec3& p = seed.seed.lps_mm;
-      if (std::abs(p[a] - lps[a]) > off_plane) continue;
-      const double d = std::hypot(p[0] - lps[0], p[1] - lps[1], p[2] - lps[2]);
-      if (d < best) best = d, nearest = seed;
-    }
-    if (nearest) {
-      const Vec3& p = nearest->seed.lps_mm;
-      constexpr double kJustThisSeedMm = 1e-3;
-      switch (nearest->state) {
+  if (controller_.tool() == StudioTool::Piece) {
+    controller_.request(at(StudioActionKind::AssignPiece, *lps, 0, controller_.currentBone()));
+    return;
+  }
+  if (controller_.tool() == StudioTool::Seeds && !controller_.busy())
+    if (const auto seed = seedUnder(hit)) {
+      const Vec3& p = seed->seed.lps_mm;
+      switch (seed->state) {
         case SeedState::Candidate:
           controller_.request(at(StudioActionKind::AcceptNear, p, kJustThisSeedMm, controller_.currentBone()));
           return;
@@ -174,13 +216,90 @@ void StudioInput::onClick(const PaneHit& hit, bool ctrl) {
           return;
       }
     }
-  }
-  controller_.view().setCrosshair(lps);
+  controller_.view().setCrosshair(*lps);
   controller_.viewChanged();
 }
 
+void StudioInput::onDoubleClick(const PaneHit& hit) {
+  if (controller_.tool() != StudioTool::Seeds || controller_.busy()) return;
+  if (const auto seed = seedUnder(hit))
+    controller_.request(
+        at(StudioActionKind::AcceptGroup, seed->seed.lps_mm, kJustThisSeedMm, controller_.currentBone()));
+}
+
+void StudioInput::dragGuide(const PaneHit& to) {
+  const PaneHit& from = press_hit_;
+  if (to.pane != from.pane || !sliceAxisOf(from.pane)) return;
+  if (controller_.tool() == StudioTool::Seeds)
+    scene_.showGuide(from.pane, from.u, from.v, to.u, to.v, press_seed_ ? GuideShape::Line : GuideShape::Box);
+  else if (controller_.tool() == StudioTool::Cut)
+    scene_.showGuide(from.pane, from.u, from.v, to.u, to.v, GuideShape::Line);
+}
+
+void StudioInput::endToolDrag(const PaneHit& to, bool ctrl) {
+  scene_.hideGuide();
+  const auto from_lps = lpsOf(press_hit_), to_lps = to.pane == press_hit_.pane ? lpsOf(to) : std::nullopt;
+  if (!from_lps || !to_lps) return;
+  const int across = osgkit::acrossAxis(*sliceAxisOf(press_hit_.pane));
+  if (controller_.tool() == StudioTool::Seeds) {
+    if (press_seed_) {
+      StudioAction move = at(StudioActionKind::MoveSeed, *press_seed_, kJustThisSeedMm);
+      move.to_lps_mm = *to_lps;
+      controller_.request(move);
+      return;
+    }
+    // The box is the rectangle dragged on this slice, one voxel thick across it.
+    Vec3 lo = *from_lps, hi = *to_lps;
+    for (int a = 0; a < 3; ++a)
+      if (lo[a] > hi[a]) std::swap(lo[a], hi[a]);
+    const double half = controller_.session().ct().smoothed.geometry.spacing_mm[across] / 2;
+    lo[across] -= half;
+    hi[across] += half;
+    StudioAction box = ctrl ? at(StudioActionKind::DiscardInBox, lo)
+                            : at(StudioActionKind::AcceptInBox, lo, 0, controller_.currentBone());
+    box.to_lps_mm = hi;
+    controller_.request(box);
+  } else if (controller_.tool() == StudioTool::Cut) {
+    // The bone under the line's middle is the one cut; the current one when none is.
+    const LabelledVolume& labels = controller_.session().labels();
+    const Index3 middle = nearestVoxel(labels.image.geometry, 0.5 * (*from_lps + *to_lps));
+    const LabelInfo* under = labels.image.geometry.contains(middle)
+                                 ? labels.table.findByValue(labels.image.at(middle[0], middle[1], middle[2]))
+                                 : nullptr;
+    StudioAction cut = at(StudioActionKind::Split, *from_lps, 0, under ? under->name : controller_.currentBone());
+    cut.to_lps_mm = *to_lps;
+    cut.axis = across;
+    cut.new_bone = freeBoneName(labels.table, cut.bone + " part");
+    controller_.request(cut);
+  }
+}
+
+void StudioInput::wholeSlice(bool accept) {
+  const auto axis = sliceAxisOf(press_hit_.pane);  // the view the mouse was last over
+  if (!axis) return;
+  const VolumeGeometry& g = controller_.session().ct().smoothed.geometry;
+  const StudioView& view = controller_.view();
+  Vec3 lo = view.lpsAt(*axis, 0, 0, g), hi = view.lpsAt(*axis, 1, 1, g);
+  for (int a = 0; a < 3; ++a)
+    if (lo[a] > hi[a]) std::swap(lo[a], hi[a]);
+  const int across = osgkit::acrossAxis(*axis);
+  lo[across] -= g.spacing_mm[across] / 2;
+  hi[across] += g.spacing_mm[across] / 2;
+  StudioAction box = accept ? at(StudioActionKind::AcceptInBox, lo, 0, controller_.currentBone())
+                            : at(StudioActionKind::DiscardInBox, lo);
+  box.to_lps_mm = hi;
+  controller_.request(box);
+}
+
 bool StudioInput::brushing() const {
-  return controller_.tool() != StudioTool::Seeds && button_ == GUIEventAdapter::LEFT_MOUSE_BUTTON;
+  const StudioTool tool = controller_.tool();
+  return (tool == StudioTool::Paint || tool == StudioTool::Erase) && button_ == GUIEventAdapter::LEFT_MOUSE_BUTTON;
+}
+
+bool StudioInput::toolDrags(bool shift) const {
+  const StudioTool tool = controller_.tool();
+  return (tool == StudioTool::Seeds || tool == StudioTool::Cut) && button_ == GUIEventAdapter::LEFT_MOUSE_BUTTON &&
+         !shift && sliceAxisOf(press_hit_.pane).has_value();
 }
 
 void StudioInput::strokeTo(const PaneHit& hit) {
@@ -281,8 +400,17 @@ bool StudioInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& 
       press_x_ = last_x_ = x;
       press_y_ = last_y_ = y;
       press_hit_ = *hit;
+      press_seed_.reset();
+      if (toolDrags(shift) && controller_.tool() == StudioTool::Seeds)
+        if (const auto seed = seedUnder(*hit)) press_seed_ = seed->seed.lps_mm;
       stroke_.clear();
       if (brushing()) strokeTo(*hit);
+      return true;
+    }
+    case GUIEventAdapter::DOUBLECLICK: {
+      if (panels_.wantsMouse() || event.getButton() != GUIEventAdapter::LEFT_MOUSE_BUTTON) return false;
+      const auto [x, y] = windowPixelOf(event);
+      if (const auto hit = scene_.hit(x, y)) onDoubleClick(*hit);
       return true;
     }
     case GUIEventAdapter::DRAG: {
@@ -291,6 +419,8 @@ bool StudioInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& 
       if (std::hypot(x - press_x_, y - press_y_) > kClickSlopPx) dragged_ = true;
       if (brushing() && !shift) {
         if (const auto hit = scene_.hit(x, y); hit && hit->pane == press_hit_.pane) strokeTo(*hit);
+      } else if (dragged_ && toolDrags(shift)) {
+        if (const auto hit = scene_.hit(x, y)) dragGuide(*hit);
       } else if (dragged_) {
         onDrag(press_hit_, x - last_x_, y - last_y_, button_, shift);
       }
@@ -301,11 +431,15 @@ bool StudioInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& 
     case GUIEventAdapter::RELEASE: {
       if (!pressed_) return false;
       pressed_ = false;
-      if (brushing() && !shift)
-        endStroke();
-      else if (!dragged_ && button_ == GUIEventAdapter::LEFT_MOUSE_BUTTON)
-        onClick(press_hit_, ctrl);
       const auto [x, y] = windowPixelOf(event);
+      if (brushing() && !shift) {
+        endStroke();
+      } else if (dragged_ && toolDrags(shift)) {
+        if (const auto hit = scene_.hit(x, y)) endToolDrag(*hit, ctrl);
+        scene_.hideGuide();
+      } else if (!dragged_ && button_ == GUIEventAdapter::LEFT_MOUSE_BUTTON) {
+        onClick(press_hit_, ctrl);
+      }
       hover(x, y);
       return true;
     }

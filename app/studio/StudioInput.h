@@ -3,16 +3,24 @@
 //   Slice views: wheel or PgUp/PgDn the next or previous slice; a click moves the
 //   crosshair there (the other views follow) or, on a seed, validates it: a
 //   candidate is accepted into the current bone, an accepted seed discarded, a
-//   discarded one placed again in the current bone; Ctrl+click adds a seed;
+//   discarded one placed again in the current bone; a double click on a seed
+//   accepts it with every candidate connected to it slice after slice; Ctrl+click
+//   adds a seed; a drag from a seed moves it; a drag elsewhere draws a box whose
+//   candidates are accepted (Ctrl+drag: whose seeds are discarded);
 //   Shift+drag sets window (across) and level (up and down); right drag zooms,
 //   middle drag pans. With the paint or erase tool, a click or a drag is a brush
-//   stroke (one undo step) of the current bone.
+//   stroke (one undo step) of the current bone; with the piece tool a click gives
+//   the connected piece under it to the current bone; with the cut tool a drag
+//   cuts the bone under the line's middle in two.
 //   3D view: drag turns it.
 //   Keys: Ctrl+Z undo, Ctrl+Y (or Ctrl+Shift+Z) redo, Ctrl+S saves labels, seeds
-//   and session; F finds seeds, G segments, B and T the bone and soft-tissue
-//   windows, S, P and E the seed, paint and erase tools, [ and ] the brush's
-//   size, H the help; Esc cancels the running work, or quits.
+//   and session; F finds seeds, G segments, A accepts the candidates of the slice
+//   under the mouse, D discards its seeds, Delete deletes the seed under the
+//   mouse; B and T the bone and soft-tissue windows; S, P, E, I and C the seed,
+//   paint, erase, piece and cut tools, [ and ] the brush's size, H the help; Esc
+//   cancels the running work, or quits.
 
+#include <optional>
 #include <string>
 
 #include <osgGA/GUIEventHandler>
@@ -38,13 +46,28 @@ class StudioInput : public osgGA::GUIEventHandler {
   void toggleHelp() { help_ = !help_; }
   // Everything the user has, saved beside the CT (Ctrl+S, the panel's Save).
   void saveAll();
+  // Every seed of the slice the mouse was last over accepted (the candidates,
+  // into the current bone) or discarded (A and D, the panel's buttons).
+  void wholeSlice(bool accept);
 
  private:
   bool onKey(int key, bool ctrl, bool shift);
   void onClick(const PaneHit& hit, bool ctrl);
+  void onDoubleClick(const PaneHit& hit);
+  // A left drag without Shift on a slice view, by tool: the guide while it goes
+  // on, the action at its end (release at `to`).
+  void dragGuide(const PaneHit& to);
+  void endToolDrag(const PaneHit& to, bool ctrl);
+  // The seed whose marker is under the point of a slice view, if any.
+  std::optional<segmentation::SessionSeed> seedUnder(const PaneHit& hit) const;
+  // The LPS point of a slice view's image point; none off the slices.
+  std::optional<Vec3> lpsOf(const PaneHit& hit) const;
+
   void onDrag(const PaneHit& at_press, double dx, double dy, int button, bool shift);
   void hover(double x, double y);
   bool brushing() const;
+  // Whether the left drag under way is the seeds or cut tool's (not Shift's window/level).
+  bool toolDrags(bool shift) const;
   void strokeTo(const PaneHit& hit);
   void endStroke();
 
@@ -58,6 +81,7 @@ class StudioInput : public osgGA::GUIEventHandler {
   int button_ = 0;
   double press_x_ = 0, press_y_ = 0, last_x_ = 0, last_y_ = 0;
   PaneHit press_hit_;
+  std::optional<Vec3> press_seed_;  // the seeds tool's press on a seed: a drag moves it
   std::vector<Vec3> stroke_;  // the brush stroke under way, LPS mm
 };
 

@@ -38,19 +38,26 @@ constexpr HelpLine kHelp[] = {
     {"wheel, PgUp / PgDn", "next / previous slice"},
     {"click", "crosshair there; on a seed: validate it"},
     {"", "candidate -> accepted -> discarded"},
+    {"double click a seed", "accept it and the candidates connected to it"},
+    {"drag from a seed", "move it"},
+    {"drag / Ctrl+drag", "a box: accept its candidates / discard its seeds"},
     {"Ctrl+click", "a new seed, in the current bone"},
     {"Shift+drag", "window (across), level (up and down)"},
     {"right drag, Ctrl+wheel", "zoom"},
     {"middle drag", "pan"},
     {"drag (paint, erase)", "a brush stroke of the current bone"},
+    {"click (piece)", "the connected piece to the current bone"},
+    {"drag (cut)", "cut the bone under the line in two"},
     {"3D view", ""},
     {"drag", "turn"},
     {"Keys", ""},
     {"F / G", "find seeds / segment"},
+    {"A / D", "accept the slice's candidates / discard its seeds"},
+    {"Delete", "delete the seed under the mouse"},
     {"B / T", "bone / soft-tissue window"},
     {"Ctrl+Z / Ctrl+Y", "undo / redo (seeds and labels)"},
     {"Ctrl+S", "save labels, seeds and session"},
-    {"S / P / E", "seed / paint / erase tool"},
+    {"S / P / E / I / C", "seed / paint / erase / piece / cut tool"},
     {"[ / ]", "smaller / larger brush"},
     {"H", "this help"},
     {"Esc", "cancel the work under way, or quit"},
@@ -105,6 +112,10 @@ void StudioPanels::seedsAndBones() {
   }
   ImGui::Text("%s candidates, %s accepted, %s discarded", withThousands(candidates).c_str(),
               withThousands(accepted).c_str(), withThousands(discarded).c_str());
+  if (button("Accept slice (A)", "the candidates of the slice the mouse was last over, into the current bone"))
+    input_.wholeSlice(true);
+  ImGui::SameLine();
+  if (button("Discard slice (D)", "every seed of the slice the mouse was last over")) input_.wholeSlice(false);
 
   ImGui::TextUnformatted("2. Bones");
   ImGui::TextWrapped("Click a candidate seed to accept it into the current bone (selected below).");
@@ -178,13 +189,43 @@ void StudioPanels::correct() {
   ImGui::SameLine();
   changed |= ImGui::RadioButton("erase (E)", &tool, static_cast<int>(StudioTool::Erase));
   tooltip("a drag erases every bone's labels under the brush");
+  changed |= ImGui::RadioButton("piece (I)", &tool, static_cast<int>(StudioTool::Piece));
+  tooltip("a click gives the connected piece under it to the current bone");
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("cut (C)", &tool, static_cast<int>(StudioTool::Cut));
+  tooltip("a line dragged across a bone cuts it in two: the smaller side becomes a new bone");
   if (changed) controller_.setTool(static_cast<StudioTool>(tool));
+  mergeBones();
   BrushSettings& brush = controller_.brush();
   float radius = static_cast<float>(brush.radius_mm);
   if (ImGui::SliderFloat("brush", &radius, 0.5f, 50, "%.1f mm", ImGuiSliderFlags_Logarithmic)) brush.radius_mm = radius;
   tooltip("the brush's radius ([ and ] change it)");
   ImGui::Checkbox("sphere (3D)", &brush.sphere);
   tooltip("off: a disc in the slice under the mouse; on: a ball through the neighbouring slices too");
+}
+
+void StudioPanels::mergeBones() {
+  const LabelTable& table = controller_.session().labels().table;
+  const std::string& from = controller_.currentBone();
+  if (controller_.busy() || !table.findByName(from) || table.labels.size() < 2) return;
+  if (!table.findByName(merge_into_) || merge_into_ == from) merge_into_.clear();
+  for (const LabelInfo& label : table.labels)
+    if (merge_into_.empty() && label.name != from) merge_into_ = label.name;
+  const std::string label = "Merge " + from + " into";
+  if (button(label.c_str(), "every voxel of the current bone goes to the bone chosen beside; one undo step")) {
+    formats::StudioAction merge = formats::makeAction(StudioActionKind::Merge);
+    merge.bone = from;
+    merge.into = merge_into_;
+    controller_.request(merge);
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::BeginCombo("##into", merge_into_.c_str())) {
+    for (const LabelInfo& other : table.labels)
+      if (other.name != from && ImGui::Selectable(other.name.c_str(), other.name == merge_into_))
+        merge_into_ = other.name;
+    ImGui::EndCombo();
+  }
 }
 
 void StudioPanels::viewSettings() {

@@ -24,6 +24,7 @@ class StudioPanels {
   void seedsAndBones();
   void progressOrSegment();
   void correct();
+  void mergeBones();
   void viewSettings();
   void history();
   void saving();
@@ -33,6 +34,7 @@ class StudioPanels {
   StudioController& controller_;
   StudioInput& input_;
   char new_bone_[64] = "";
+  std::string merge_into_;
 };
 
 }  // namespace osteon::studio_app

@@ -6,6 +6,7 @@
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osg/LightSource>
+#include <osg/LineWidth>
 
 #include "mesh/BoneMeshing.h"
 
@@ -77,6 +78,27 @@ osg::ref_ptr<osg::Geode> slicePlane(const VolumeGeometry& g, SliceAxis axis, int
   return nullptr;
 }
 
+// An empty yellow line drawing over whatever the camera drew before it, hidden.
+osg::ref_ptr<osg::Geode> guideGeode() {
+  osg::ref_ptr<osg::Geometry> lines = new osg::Geometry;
+  lines->setUseDisplayList(false);
+  lines->setDataVariance(osg::Object::DYNAMIC);
+  lines->setVertexArray(new osg::Vec3Array);
+  auto yellow = new osg::Vec4Array(1);
+  (*yellow)[0].set(1, 0.9f, 0.2f, 1);
+  lines->setColorArray(yellow, osg::Array::BIND_OVERALL);
+  lines->addPrimitiveSet(new osg::DrawArrays(GL_LINE_LOOP, 0, 0));
+  osg::StateSet* state = lines->getOrCreateStateSet();
+  state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  state->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+  state->setAttributeAndModes(new osg::LineWidth(2));
+  state->setRenderBinDetails(1, "RenderBin");
+  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+  geode->addDrawable(lines);
+  geode->setNodeMask(0);
+  return geode;
+}
+
 StudioPane paneOf(SliceAxis axis) {
   return axis == SliceAxis::Axial     ? StudioPane::Axial
          : axis == SliceAxis::Coronal ? StudioPane::Coronal
@@ -107,6 +129,7 @@ StudioScene::StudioScene(const VolumeGeometry& geometry)
     SliceImage& s = slice(axis);
     s.camera = paneCamera();
     s.texture = sliceTexture();
+    s.guide = guideGeode();
     root_->addChild(s.camera);
   }
   three_d_ = paneCamera();
@@ -163,6 +186,7 @@ void StudioScene::place(SliceAxis axis, osg::ref_ptr<osg::Image> image, int64_t 
     const auto wf = static_cast<float>(s.width), hf = static_cast<float>(s.height);
     s.camera->removeChildren(0, s.camera->getNumChildren());
     s.camera->addChild(texturedQuad(s.texture.get(), {0, hf, 0}, {wf, hf, 0}, {wf, 0, 0}, {0, 0, 0}));
+    s.camera->addChild(s.guide);
     project(s, paneRect(paneOf(axis)));
   }
   const auto a = static_cast<size_t>(axis);
@@ -256,6 +280,40 @@ void StudioScene::orbit(double azimuth, double elevation) {
   azimuth_ += azimuth;
   elevation_ = std::clamp(elevation_ + elevation, -1.5, 1.5);
   aimThreeD();
+}
+
+void StudioScene::showGuide(StudioPane pane, double u0, double v0, double u1, double v1, GuideShape shape) {
+  hideGuide();
+  const auto axis = sliceAxisOf(pane);
+  if (!axis) return;
+  SliceImage& s = slice(*axis);
+  auto pixel = [&](double u, double v) {  // the image's pixels, rows from the bottom as the quad has them
+    return osg::Vec3(static_cast<float>(u * s.width), static_cast<float>((1 - v) * s.height), 0);
+  };
+  auto* lines = static_cast<osg::Geometry*>(s.guide->getDrawable(0));
+  auto* corners = static_cast<osg::Vec3Array*>(lines->getVertexArray());
+  corners->clear();
+  if (shape == GuideShape::Box) {
+    for (const osg::Vec3& p : {pixel(u0, v0), pixel(u1, v0), pixel(u1, v1), pixel(u0, v1)}) corners->push_back(p);
+  } else {
+    corners->push_back(pixel(u0, v0));
+    corners->push_back(pixel(u1, v1));
+  }
+  corners->dirty();
+  auto* draw = static_cast<osg::DrawArrays*>(lines->getPrimitiveSet(0));
+  draw->setMode(shape == GuideShape::Box ? GL_LINE_LOOP : GL_LINES);
+  draw->setCount(static_cast<GLsizei>(corners->size()));
+  lines->dirtyBound();
+  s.guide->setNodeMask(~0u);
+}
+
+void StudioScene::hideGuide() {
+  for (SliceImage& s : slices_) s.guide->setNodeMask(0);
+}
+
+bool StudioScene::guideShown(StudioPane pane) const {
+  const auto axis = sliceAxisOf(pane);
+  return axis && slices_[static_cast<size_t>(*axis)].guide->getNodeMask() != 0;
 }
 
 void StudioScene::aimThreeD() {

@@ -38,6 +38,10 @@ struct PaneHit {
 
 std::optional<osgkit::SliceAxis> sliceAxisOf(StudioPane pane);
 
+// What a drag on a slice view draws while it goes on: the box that selects seeds,
+// or the line of a seed's move or of a cut.
+enum class GuideShape { Box, Line };
+
 class StudioScene {
  public:
   explicit StudioScene(const VolumeGeometry& geometry);
@@ -65,6 +69,11 @@ class StudioScene {
   void pan(StudioPane pane, double du, double dv);
   // The 3D view turned by `azimuth` and `elevation`, radians.
   void orbit(double azimuth, double elevation);
+  // A guide over one slice view from (u0, v0) to (u1, v1), image fractions as
+  // PaneHit has them; it replaces any other guide. hideGuide() takes it away.
+  void showGuide(StudioPane pane, double u0, double v0, double u1, double v1, GuideShape shape);
+  void hideGuide();
+  bool guideShown(StudioPane pane) const;
 
   osg::Camera* lastCamera() { return three_d_.get(); }  // drawn last of the four
 
@@ -74,6 +83,7 @@ class StudioScene {
     osg::ref_ptr<osg::Texture2D> texture;
     int width = 0, height = 0;  // of the image, pixels
     double zoom = 1, centre_u = 0.5, centre_v = 0.5;
+    osg::ref_ptr<osg::Geode> guide;  // drawn over the image; hidden by its node mask
   };
   void place(osgkit::SliceAxis axis, osg::ref_ptr<osg::Image> image, int64_t index);
   void project(SliceImage& slice, const PixelRect& rect) const;

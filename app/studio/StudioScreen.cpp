@@ -8,8 +8,7 @@
 
 namespace osteon::studio_app {
 
-Status writeStudioScreenshot(const studio::StudioSession& session, const StudioView& view,
-                             const std::filesystem::path& path, int width, int height) {
+Expected<osg::ref_ptr<const osg::Image>> renderStudioScene(StudioScene& scene, int width, int height) {
   device::WindowConfig window;
   window.name = "studio";
   window.width = width;
@@ -25,11 +24,6 @@ Status writeStudioScreenshot(const studio::StudioSession& session, const StudioV
   main->setClearColor(kStudioBackground);
   main->setProjectionMatrixAsOrtho2D(0, 1, 0, 1);
   main->setViewMatrix(osg::Matrix::identity());
-
-  StudioScene scene(session.ct().smoothed.geometry);
-  scene.layout({0, 0, width, height});
-  scene.showSlices(view, session);
-  if (Status s = scene.showBones(session); !s) return s;
   osg::ref_ptr<osgkit::ScreenCapture> capture = new osgkit::ScreenCapture;
   scene.lastCamera()->setFinalDrawCallback(capture);  // drawn last: the whole window is there
 
@@ -40,8 +34,21 @@ Status writeStudioScreenshot(const studio::StudioSession& session, const StudioV
   viewer.frame();
   capture->arm();
   viewer.frame();
+  scene.lastCamera()->setFinalDrawCallback(nullptr);
+  viewer.setSceneData(nullptr);  // the scene outlives this viewer
   if (!capture->captured()) return internalError("the studio's window could not be read back");
-  return osgkit::writeImage(*capture->image(), path);
+  return osg::ref_ptr<const osg::Image>(capture->image());
+}
+
+Status writeStudioScreenshot(const studio::StudioSession& session, const StudioView& view,
+                             const std::filesystem::path& path, int width, int height) {
+  StudioScene scene(session.ct().smoothed.geometry);
+  scene.layout({0, 0, width, height});
+  scene.showSlices(view, session);
+  if (Status s = scene.showBones(session); !s) return s;
+  auto image = renderStudioScene(scene, width, height);
+  if (!image) return image.error();
+  return osgkit::writeImage(**image, path);
 }
 
 }  // namespace osteon::studio_app

@@ -29,18 +29,23 @@
 namespace osteon::formats {
 
 enum class StudioActionKind {
-  FindSeeds,    // the automatic search: every slice's candidates
-  AcceptNear,   // the seeds within radius_mm of at_lps_mm into `bone`
-  DiscardNear,  // the seeds within radius_mm of at_lps_mm
-  AddSeed,      // a seed at at_lps_mm, accepted into `bone`
-  OpenSeeds,    // the seeds of a .mrk.json file, with their states
-  Segment,      // the pipeline with the accepted seeds
-  AddBone,      // a new bone named `bone` (colour optional)
-  Paint,        // a brush stroke of `bone`: at_lps_mm, radius_mm, shape, axis
-  Erase,        // a brush stroke of background; of `bone` only when given
-  AssignPiece,  // the connected piece under at_lps_mm to `bone`
-  Merge,        // `bone` into `into`
-  Split,        // `bone` cut from at_lps_mm to to_lps_mm across `axis`; the rest → new_bone
+  FindSeeds,     // the automatic search: every slice's candidates
+  AcceptNear,    // the seeds within radius_mm of at_lps_mm into `bone`
+  DiscardNear,   // the seeds within radius_mm of at_lps_mm
+  AcceptInBox,   // the candidates in the box with corners at_lps_mm and to_lps_mm into `bone`
+  DiscardInBox,  // the seeds in the box with corners at_lps_mm and to_lps_mm
+  AcceptGroup,   // the seed nearest at_lps_mm (within radius_mm) and the candidates connected to it into `bone`
+  MoveSeed,      // the seed nearest at_lps_mm (within radius_mm) moved to to_lps_mm
+  DeleteNear,    // the seeds within radius_mm of at_lps_mm deleted
+  AddSeed,       // a seed at at_lps_mm, accepted into `bone`
+  OpenSeeds,     // the seeds of a .mrk.json file, with their states
+  Segment,       // the pipeline with the accepted seeds
+  AddBone,       // a new bone named `bone` (colour optional)
+  Paint,         // a brush stroke of `bone`: at_lps_mm, radius_mm, shape, axis
+  Erase,         // a brush stroke of background; of `bone` only when given
+  AssignPiece,   // the connected piece under at_lps_mm to `bone`
+  Merge,         // `bone` into `into`
+  Split,         // `bone` cut from at_lps_mm to to_lps_mm across `axis`; the rest → new_bone
   Undo,
   Redo,
   SaveLabels,  // .seg.nrrd or .nii.gz at `path`

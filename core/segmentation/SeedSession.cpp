@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "segmentation/RegionGrowing.h"
+
 namespace osteon::segmentation {
 namespace {
 
@@ -158,6 +160,17 @@ std::vector<size_t> SeedSession::near(const Vec3& lps_mm, double radius_mm, std:
   return found;
 }
 
+std::optional<size_t> SeedSession::nearest(const Vec3& lps_mm, double radius_mm) const {
+  std::optional<size_t> best;
+  double best_mm = radius_mm;
+  for (size_t id = 0; id < seeds_.size(); ++id)
+    if (seeds_[id] && norm(seeds_[id]->seed.lps_mm - lps_mm) <= best_mm) {
+      best_mm = norm(seeds_[id]->seed.lps_mm - lps_mm);
+      best = id;
+    }
+  return best;
+}
+
 std::vector<size_t> SeedSession::inBox(const Vec3& lo, const Vec3& hi, std::optional<SeedState> only) const {
   std::vector<size_t> found;
   for (size_t id = 0; id < seeds_.size(); ++id) {
@@ -175,6 +188,59 @@ std::vector<size_t> SeedSession::inSlice(int64_t k, std::optional<SeedState> onl
   for (size_t id = 0; id < seeds_.size(); ++id)
     if (seeds_[id] && seeds_[id]->seed.slice == k && (!only || seeds_[id]->state == *only)) found.push_back(id);
   return found;
+}
+
+std::vector<int32_t> SeedSession::regionOf(const CandidateSeed& seed) const {
+  const VolumeGeometry& g = ct_.smoothed.geometry;
+  const int64_t width = g.size[0], pixels = width * g.size[1];
+  const SliceInputs slice{ct_.smoothed.voxels.data() + seed.slice * pixels,
+                          ct_.body ? ct_.body->voxels.data() + seed.slice * pixels : nullptr, width, g.size[1]};
+  const auto p = static_cast<int32_t>(seed.voxel[0] + seed.voxel[1] * width);
+  std::vector<RegionId> claimed(static_cast<size_t>(pixels), 0);
+  std::vector<int32_t> region = growRegionInSlice(slice, claimed.data(), p, params_.cortical_hu, 1);
+  if (region.empty()) region.push_back(p);  // a seed the user placed off the cortex: its own pixel
+  return region;
+}
+
+std::vector<size_t> SeedSession::connectedGroup(size_t id) const {
+  if (!checkId(id)) return {};
+  const VolumeGeometry& g = ct_.smoothed.geometry;
+  std::map<int64_t, std::vector<size_t>> by_slice;
+  for (size_t n = 0; n < seeds_.size(); ++n)
+    if (seeds_[n]) by_slice[seeds_[n]->seed.slice].push_back(n);
+  std::map<size_t, std::vector<int32_t>> regions;  // grown once per seed reached
+  auto region = [&](size_t n) -> const std::vector<int32_t>& {
+    auto found = regions.find(n);
+    if (found == regions.end()) found = regions.emplace(n, regionOf(seeds_[n]->seed)).first;
+    return found->second;
+  };
+  std::vector<uint8_t> mask(static_cast<size_t>(g.size[0] * g.size[1]), 0);
+  std::set<size_t> group{id};
+  std::vector<size_t> frontier{id};
+  while (!frontier.empty()) {
+    const size_t from = frontier.back();
+    frontier.pop_back();
+    for (int32_t p : region(from)) mask[static_cast<size_t>(p)] = 1;
+    const int64_t k = seeds_[from]->seed.slice;
+    for (int64_t next : {k - 1, k + 1}) {
+      const auto slice = by_slice.find(next);
+      if (slice == by_slice.end()) continue;
+      for (size_t to : slice->second) {
+        if (group.count(to)) continue;
+        const std::vector<int32_t>& theirs = region(to);
+        if (std::none_of(theirs.begin(), theirs.end(), [&](int32_t p) { return mask[static_cast<size_t>(p)] != 0; }))
+          continue;
+        group.insert(to);
+        frontier.push_back(to);
+      }
+    }
+    for (int32_t p : region(from)) mask[static_cast<size_t>(p)] = 0;
+  }
+  // The chain went through every seed; the group is the first and its candidates.
+  std::vector<size_t> ids;
+  for (size_t n : group)
+    if (n == id || seeds_[n]->state == SeedState::Candidate) ids.push_back(n);
+  return ids;
 }
 
 std::vector<BoneSeeds> SeedSession::acceptedBones() const {

@@ -60,8 +60,16 @@ class SeedSession {
   // Seeds within radius_mm of a point / in a box of LPS mm / in slice k, of any
   // state unless `only` is given; in id order.
   std::vector<size_t> near(const Vec3& lps_mm, double radius_mm, std::optional<SeedState> only = {}) const;
+  // The seed nearest the point within radius_mm, of any state; none when none is that near.
+  std::optional<size_t> nearest(const Vec3& lps_mm, double radius_mm) const;
   std::vector<size_t> inBox(const Vec3& lo_lps_mm, const Vec3& hi_lps_mm, std::optional<SeedState> only = {}) const;
   std::vector<size_t> inSlice(int64_t k, std::optional<SeedState> only = {}) const;
+  // The seed and the candidates connected to it, in id order: seeds of
+  // neighbouring slices are connected when their regions overlap (a seed's region
+  // as the search grew it: the pixels of its slice in the cortical range
+  // 8-connected to it), so the chain follows one bone's cortex slice after slice.
+  // It goes on through seeds of any state.
+  std::vector<size_t> connectedGroup(size_t id) const;
 
   // Accepted seeds grouped by bone, bones in the order they were first named.
   std::vector<BoneSeeds> acceptedBones() const;
@@ -93,6 +101,8 @@ class SeedSession {
 
   // The seed the user places at a point: its voxel, slice and HU; none outside the volume.
   std::optional<CandidateSeed> placedAt(const Vec3& lps_mm) const;
+  // The seed's region in its slice, pixel offsets i + j · width (connectedGroup).
+  std::vector<int32_t> regionOf(const CandidateSeed& seed) const;
   Status checkId(size_t id) const;
   Status checkIds(const std::vector<size_t>& ids) const;
   void perform(Step step);  // applies each change's `after` and records it

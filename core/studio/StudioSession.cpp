@@ -133,6 +133,29 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
                         std::to_string(a.radius_mm) + " mm of " + point(a.at_lps_mm));
       return seedStep(a.kind == A::AcceptNear ? seeds_->accept(ids, a.bone) : seeds_->discard(ids));
     }
+    case A::AcceptInBox:
+    case A::DiscardInBox: {
+      const bool accepting = a.kind == A::AcceptInBox;
+      const auto ids = accepting ? seeds_->inBox(a.at_lps_mm, a.to_lps_mm, SeedState::Candidate)
+                                 : seeds_->inBox(a.at_lps_mm, a.to_lps_mm);
+      if (ids.empty())
+        return badInput(std::string("no ") + (accepting ? "candidate " : "") + "seed in the box from " +
+                        point(a.at_lps_mm) + " to " + point(a.to_lps_mm));
+      return seedStep(accepting ? seeds_->accept(ids, a.bone) : seeds_->discard(ids));
+    }
+    case A::AcceptGroup:
+    case A::MoveSeed: {
+      const auto nearest = seeds_->nearest(a.at_lps_mm, a.radius_mm);
+      if (!nearest) return badInput("no seed within " + std::to_string(a.radius_mm) + " mm of " + point(a.at_lps_mm));
+      if (a.kind == A::MoveSeed) return seedStep(seeds_->move(*nearest, a.to_lps_mm));
+      return seedStep(seeds_->accept(seeds_->connectedGroup(*nearest), a.bone));
+    }
+    case A::DeleteNear: {
+      const auto ids = seeds_->near(a.at_lps_mm, a.radius_mm);
+      if (ids.empty())
+        return badInput("no seed within " + std::to_string(a.radius_mm) + " mm of " + point(a.at_lps_mm));
+      return seedStep(seeds_->remove(ids));
+    }
     case A::AddSeed: {
       auto id = seeds_->addSeed(a.at_lps_mm, a.bone);
       return seedStep(id ? Status{} : Status(id.error()));

@@ -15,10 +15,22 @@ TEST(StudioScript, EveryActionReadsBackAsWritten) {
       {"do": "split", "bone": "tibia", "at_lps_mm": [0, 0, 0], "to_lps_mm": [0, 10, 0], "new_bone": "fragment"},
       {"do": "add_bone", "bone": "patella", "colour": [0.5, 0.25, 1]},
       {"do": "erase", "at_lps_mm": [0, 0, 1], "radius_mm": 1, "path_lps_mm": [[1, 0, 1], [2, 0.5, 1]]},
-      {"do": "undo"}, {"do": "save_labels", "path": "out.seg.nrrd"}]})",
+      {"do": "undo"}, {"do": "save_labels", "path": "out.seg.nrrd"},
+      {"do": "accept_in_box", "at_lps_mm": [0, 0, 0], "to_lps_mm": [10, 10, 1.5], "bone": "tibia"},
+      {"do": "discard_in_box", "at_lps_mm": [-1, -2, -3], "to_lps_mm": [1, 2, 3]},
+      {"do": "accept_group", "at_lps_mm": [4, 5, 6], "radius_mm": 0.5, "bone": "fibula"},
+      {"do": "move_seed", "at_lps_mm": [4, 5, 6], "radius_mm": 1, "to_lps_mm": [7, 5, 6]},
+      {"do": "delete_near", "at_lps_mm": [7, 5, 6], "radius_mm": 2}]})",
                                    "ui.json");
   ASSERT_TRUE(actions) << actions.error().message;
-  ASSERT_EQ(actions->size(), 8u);
+  ASSERT_EQ(actions->size(), 13u);
+  EXPECT_EQ((*actions)[8].kind, StudioActionKind::AcceptInBox);
+  EXPECT_EQ((*actions)[8].to_lps_mm, (Vec3{10, 10, 1.5}));
+  EXPECT_EQ((*actions)[9].kind, StudioActionKind::DiscardInBox);
+  EXPECT_EQ((*actions)[10].kind, StudioActionKind::AcceptGroup);
+  EXPECT_EQ((*actions)[10].bone, "fibula");
+  EXPECT_EQ((*actions)[11].kind, StudioActionKind::MoveSeed);
+  EXPECT_EQ((*actions)[12].kind, StudioActionKind::DeleteNear);
   EXPECT_EQ((*actions)[1].kind, StudioActionKind::AcceptNear);
   EXPECT_EQ((*actions)[1].at_lps_mm, (Vec3{1.5, -2, 3}));
   EXPECT_EQ((*actions)[2].disc, true);
@@ -36,6 +48,7 @@ TEST(StudioScript, EveryActionReadsBackAsWritten) {
   for (size_t n = 0; n < actions->size(); ++n) {
     EXPECT_EQ((*again)[n].kind, (*actions)[n].kind) << n;
     EXPECT_EQ((*again)[n].at_lps_mm, (*actions)[n].at_lps_mm) << n;
+    EXPECT_EQ((*again)[n].to_lps_mm, (*actions)[n].to_lps_mm) << n;
     EXPECT_EQ((*again)[n].radius_mm, (*actions)[n].radius_mm) << n;
     EXPECT_EQ((*again)[n].bone, (*actions)[n].bone) << n;
     EXPECT_EQ((*again)[n].path, (*actions)[n].path) << n;
@@ -62,7 +75,8 @@ INSTANTIATE_TEST_SUITE_P(
     Steps, StudioScriptErrors,
     ::testing::Values(
         BadScript{R"({"do": "frobnicate"})",
-                  "ui.json: step 2: unknown action 'frobnicate' (find_seeds, accept_near, discard_near, add_seed, "
+                  "ui.json: step 2: unknown action 'frobnicate' (find_seeds, accept_near, discard_near, accept_in_box, "
+                  "discard_in_box, accept_group, move_seed, delete_near, add_seed, "
                   "open_seeds, segment, add_bone, paint, erase, assign_piece, merge, split, undo, redo, save_labels, "
                   "save_seeds, save_log, set_crosshair, set_window, save_slices, screenshot)"},
         BadScript{R"({"do": "accept_near", "at_lps_mm": [0, 0, 0], "radius_mm": 5})",

@@ -4,6 +4,11 @@
 // session voxel for voxel.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <optional>
+
 #include "formats/MarkupsJson.h"
 #include "phantom/KneePhantom.h"
 #include "studio/StudioSession.h"
@@ -144,6 +149,100 @@ TEST(StudioSession, OneUndoHistoryAcrossSeedsAndLabelsAndALogThatReplaysVoxelFor
   ASSERT_FALSE(refused);
   EXPECT_NE(refused.error().message.find("knee.session.json: its CT"), std::string::npos) << refused.error().message;
   EXPECT_NE(refused.error().message.find("has changed"), std::string::npos) << refused.error().message;
+}
+
+// Runs last in the suite's process: it adds seed steps to the scripted session
+// and takes every one back.
+TEST(StudioSession, SeedsGoInABoxOrAsAConnectedGroupAndAreMovedAndDeletedEachAsOneUndoStep) {
+  StudioSession* session = scripted().session.get();
+  const segmentation::SeedSession& seeds = session->seeds();
+  const auto all_before = seeds.allAsLists();
+  const size_t steps_before = session->historyNames().size();
+  const LabelImage& truth = knee().truth.image;
+  // The truth's bone at the seed's voxel or, at a bone's blurred edge, beside it
+  // in its slice; empty when none is within 2 pixels.
+  auto truthName = [&](size_t id) {
+    const Index3 v = seeds.seed(id)->seed.voxel;
+    for (int r = 0; r <= 2; ++r)
+      for (int64_t dj = -r; dj <= r; ++dj)
+        for (int64_t di = -r; di <= r; ++di) {
+          const Index3 q{v[0] + di, v[1] + dj, v[2]};
+          if (!truth.geometry.contains(q) || truth.at(q[0], q[1], q[2]) == 0) continue;
+          return knee().truth.table.findByValue(truth.at(q[0], q[1], q[2]))->name;
+        }
+    return std::string();
+  };
+  auto stateOf = [&](size_t id) { return seeds.seed(id)->state; };
+
+  // A connected group from a femur candidate halfway up the femur's candidates.
+  std::vector<size_t> femur_candidates;
+  for (size_t id : seeds.ids())
+    if (stateOf(id) == SeedState::Candidate && truthName(id) == "femur") femur_candidates.push_back(id);
+  ASSERT_GT(femur_candidates.size(), 10u);
+  std::sort(femur_candidates.begin(), femur_candidates.end(),
+            [&](size_t a, size_t b) { return seeds.seed(a)->seed.slice < seeds.seed(b)->seed.slice; });
+  const size_t start = femur_candidates[femur_candidates.size() / 2];
+  auto grouped = session->perform(act(Kind::AcceptGroup, seeds.seed(start)->seed.lps_mm, 1e-3, "group"));
+  ASSERT_TRUE(grouped) << grouped.error().message;
+  std::vector<size_t> group;
+  for (size_t id : seeds.ids())
+    if (stateOf(id) == SeedState::Accepted && seeds.seed(id)->bone == "group") group.push_back(id);
+  size_t in_femur = 0;
+  std::map<std::string, int> by_truth;
+  for (size_t id : group) in_femur += truthName(id) == "femur", ++by_truth[truthName(id)];
+  for (auto& [name, n] : by_truth) std::printf("  group in '%s': %d\n", name.c_str(), n);
+  std::printf("accept_group from a femur candidate: %zu seeds, %zu in the femur, of %zu femur candidates\n",
+              group.size(), in_femur, femur_candidates.size());
+  EXPECT_EQ(in_femur, group.size()) << "the group leaves the femur";
+  EXPECT_GE(group.size(), femur_candidates.size() / 2) << "the group stops short of the femur's candidates";
+  EXPECT_EQ(*grouped, "accept " + std::to_string(group.size()) + " seeds into group");
+
+  // A box about a candidate left: exactly the candidates inside it accepted.
+  std::optional<Vec3> left;
+  for (size_t id : seeds.ids())
+    if (!left && stateOf(id) == SeedState::Candidate) left = seeds.seed(id)->seed.lps_mm;
+  ASSERT_TRUE(left);
+  const Vec3 at = *left;
+  const Vec3 lo = at - Vec3{30, 30, 10}, hi = at + Vec3{30, 30, 10};
+  const auto boxed = seeds.inBox(lo, hi, SeedState::Candidate);
+  ASSERT_FALSE(boxed.empty());
+  StudioAction box = act(Kind::AcceptInBox, lo, 0, "box");
+  box.to_lps_mm = hi;
+  ASSERT_TRUE(session->perform(box));
+  EXPECT_EQ(seeds.inBox(lo, hi, SeedState::Candidate).size(), 0u);
+  size_t in_box_bone = 0;
+  for (size_t id : seeds.ids()) in_box_bone += stateOf(id) == SeedState::Accepted && seeds.seed(id)->bone == "box";
+  EXPECT_EQ(in_box_bone, boxed.size());
+  StudioAction discard_box = act(Kind::DiscardInBox, lo);
+  discard_box.to_lps_mm = hi;
+  ASSERT_TRUE(session->perform(discard_box));
+  for (size_t id : seeds.inBox(lo, hi)) EXPECT_EQ(stateOf(id), SeedState::Discarded);
+  StudioAction empty_box = act(Kind::AcceptInBox, Vec3{1e4, 1e4, 1e4}, 0, "box");
+  empty_box.to_lps_mm = Vec3{1e4 + 1, 1e4 + 1, 1e4 + 1};
+  EXPECT_FALSE(session->perform(empty_box));
+
+  // Move one seed 5 mm along x; delete another.
+  const size_t count_before = seeds.ids().size();
+  StudioAction move = act(Kind::MoveSeed, at, 1e-3);
+  move.to_lps_mm = at + Vec3{5, 0, 0};
+  ASSERT_TRUE(session->perform(move));
+  EXPECT_TRUE(seeds.near(at, 1e-3).empty());
+  EXPECT_EQ(seeds.near(at + Vec3{5, 0, 0}, 1e-6).size(), 1u);
+  const Vec3 other = seeds.seed(start)->seed.lps_mm;
+  ASSERT_TRUE(session->perform(act(Kind::DeleteNear, other, 1e-3)));
+  EXPECT_EQ(seeds.ids().size(), count_before - 1);
+  EXPECT_FALSE(seeds.seed(start));
+
+  // Five steps (group, box, discard, move, delete; the empty box was refused), each one undo.
+  ASSERT_EQ(session->historyNames().size(), steps_before + 5);
+  for (int n = 0; n < 5; ++n) ASSERT_TRUE(session->perform(act(Kind::Undo)));
+  const auto all_after = seeds.allAsLists();
+  ASSERT_EQ(all_after.size(), all_before.size());
+  for (size_t l = 0; l < all_before.size(); ++l) {
+    EXPECT_EQ(all_after[l].name, all_before[l].name);
+    EXPECT_EQ(all_after[l].states, all_before[l].states);
+    EXPECT_EQ(all_after[l].points_lps_mm, all_before[l].points_lps_mm) << all_before[l].name;
+  }
 }
 
 }  // namespace

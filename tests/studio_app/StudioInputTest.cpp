@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <map>
+#include <optional>
+#include <set>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -14,6 +18,7 @@
 #include "StudioController.h"
 #include "StudioInput.h"
 #include "StudioScene.h"
+#include "StudioScreen.h"
 #include "common/Text.h"
 #include "osgkit/SliceImages.h"
 #include "phantom/KneePhantom.h"
@@ -280,6 +285,203 @@ TEST_F(StudioInputTest, TheWorkerSegmentsWhileTheWindowIsFreeCancelLeavesTheLabe
   EXPECT_TRUE(controller->takeLabelsChanged());
   EXPECT_TRUE(send(key(GUIEventAdapter::KEY_Escape)));
   EXPECT_TRUE(input->quitRequested());
+}
+
+std::string seedsText(size_t n) { return std::to_string(n) + (n == 1 ? " seed" : " seeds"); }
+
+// The ids of the seeds in state `state` whose positions lie in the axial
+// slice through `z` and within [lo, hi] in x and y.
+std::vector<size_t> seedsInRect(const segmentation::SeedSession& seeds, const Vec3& lo, const Vec3& hi, double z,
+                                double half_slice, std::optional<SeedState> state) {
+  return seeds.inBox({lo[0], lo[1], z - half_slice}, {hi[0], hi[1], z + half_slice}, state);
+}
+
+TEST_F(StudioInputTest, ABoxDragAcceptsItsCandidatesCtrlDragDiscardsThemADragFromASeedMovesIt) {
+  const auto seed = findSeedsAndShowACandidate();
+  controller->setCurrentBone("femur");
+  const Vec3 c = seed.seed.lps_mm;
+  const double half_slice = geometry().spacing_mm[2] / 2, pixel = geometry().spacing_mm[0];
+  const Vec3 lo = c + Vec3{-40, -40, 0}, hi = c + Vec3{40, 40, 0};
+  auto drag = [&](const Vec3& from, const Vec3& to, int modifiers) {
+    const auto a = axialPixelOf(from), b = axialPixelOf(to);
+    send(mouse(GUIEventAdapter::PUSH, a.first, a.second, GUIEventAdapter::LEFT_MOUSE_BUTTON, modifiers));
+    send(mouse(GUIEventAdapter::DRAG, (a.first + b.first) / 2, (a.second + b.second) / 2,
+               GUIEventAdapter::LEFT_MOUSE_BUTTON, modifiers));
+    EXPECT_TRUE(scene->guideShown(StudioPane::Axial)) << "no guide while dragging";
+    send(mouse(GUIEventAdapter::DRAG, b.first, b.second, GUIEventAdapter::LEFT_MOUSE_BUTTON, modifiers));
+    send(mouse(GUIEventAdapter::RELEASE, b.first, b.second, GUIEventAdapter::LEFT_MOUSE_BUTTON, modifiers));
+    EXPECT_FALSE(scene->guideShown(StudioPane::Axial));
+    redraw();
+  };
+  // The candidates surely inside the box dragged (a pixel in from its edges), and
+  // every seed surely outside it (a pixel out, or another slice).
+  const Vec3 margin{pixel, pixel, 0};
+  const auto inside = seedsInRect(session->seeds(), lo + margin, hi - margin, c[2], half_slice, SeedState::Candidate);
+  ASSERT_FALSE(inside.empty());
+  const auto near_box = seedsInRect(session->seeds(), lo - margin, hi + margin, c[2], half_slice, std::nullopt);
+  const size_t seeds_before = session->seeds().ids().size();
+
+  drag(lo, hi, 0);
+  for (size_t id : inside) {
+    EXPECT_EQ(session->seeds().seed(id)->state, SeedState::Accepted) << controller->status();
+    EXPECT_EQ(session->seeds().seed(id)->bone, "femur");
+  }
+  size_t accepted = 0;
+  for (size_t id : session->seeds().ids())
+    if (session->seeds().seed(id)->state == SeedState::Accepted) {
+      ++accepted;
+      EXPECT_TRUE(std::count(near_box.begin(), near_box.end(), id)) << "seed " << id << " outside the box accepted";
+    }
+  EXPECT_GE(accepted, inside.size());
+  EXPECT_EQ(session->historyNames().back(), "accept " + seedsText(accepted) + " into femur");
+
+  drag(lo, hi, kCtrl);  // Ctrl: the box's seeds discarded
+  for (size_t id : inside) EXPECT_EQ(session->seeds().seed(id)->state, SeedState::Discarded);
+  EXPECT_EQ(session->seeds().ids().size(), seeds_before);
+
+  // From the seed itself: the seed goes where the drag ends, in the same slice.
+  const Vec3 target = c + Vec3{6, -4, 0};
+  drag(c, target, 0);
+  EXPECT_TRUE(session->seeds().near(c, 1e-3).empty()) << controller->status();
+  const auto moved = session->seeds().near(target, pixel);
+  ASSERT_EQ(moved.size(), 1u);
+  EXPECT_EQ(session->seeds().seed(moved[0])->seed.slice, seed.seed.slice);
+  EXPECT_EQ(session->historyNames().back(), "move a seed");
+  EXPECT_EQ(session->seeds().ids().size(), seeds_before);
+  EXPECT_TRUE(send(key('z', kCtrl)));
+  EXPECT_EQ(session->seeds().near(c, 1e-3).size(), 1u);
+}
+
+TEST_F(StudioInputTest, ADoubleClickAcceptsTheConnectedGroupDeleteDeletesTheSeedAAcceptsTheSlice) {
+  const auto seed = findSeedsAndShowACandidate();
+  controller->setCurrentBone("femur");
+  const size_t id = session->seeds().near(seed.seed.lps_mm, 1e-3).at(0);
+  const auto group = session->seeds().connectedGroup(id);
+  ASSERT_GT(group.size(), 3u) << "the candidate connects to few others";
+  const auto [x, y] = axialPixelOf(seed.seed.lps_mm);
+  // As OSG sends one: press, release, the second press as a double click, release.
+  send(mouse(GUIEventAdapter::PUSH, x, y));
+  send(mouse(GUIEventAdapter::RELEASE, x, y));
+  send(mouse(GUIEventAdapter::DOUBLECLICK, x, y));
+  send(mouse(GUIEventAdapter::RELEASE, x, y));
+  redraw();
+  std::vector<size_t> accepted;
+  for (size_t n : session->seeds().ids())
+    if (session->seeds().seed(n)->state == SeedState::Accepted) accepted.push_back(n);
+  EXPECT_EQ(accepted, group) << controller->status();
+  std::set<int64_t> slices;
+  for (size_t n : group) slices.insert(session->seeds().seed(n)->seed.slice);
+  EXPECT_GT(slices.size(), 3u) << "the group does not go on through the slices";
+
+  // Delete over the seed deletes it.
+  send(mouse(GUIEventAdapter::MOVE, x, y));
+  EXPECT_TRUE(send(key(GUIEventAdapter::KEY_Delete)));
+  EXPECT_FALSE(session->seeds().seed(id)) << controller->status();
+  EXPECT_EQ(session->historyNames().back(), "delete 1 seed");
+
+  // A: every candidate of the slice under the mouse accepted; the slice with the most.
+  std::map<int64_t, size_t> per_slice;
+  for (size_t n : session->seeds().ids())
+    if (session->seeds().seed(n)->state == SeedState::Candidate) ++per_slice[session->seeds().seed(n)->seed.slice];
+  ASSERT_FALSE(per_slice.empty());
+  const auto [k, left] = *std::max_element(per_slice.begin(), per_slice.end(),
+                                           [](const auto& a, const auto& b) { return a.second < b.second; });
+  const Vec3 in_k = session->seeds().seed(session->seeds().inSlice(k, SeedState::Candidate).at(0))->seed.lps_mm;
+  view->setCrosshair(in_k);
+  controller->viewChanged();
+  redraw();
+  const auto over_k = axialPixelOf(in_k);
+  send(mouse(GUIEventAdapter::MOVE, over_k.first, over_k.second));
+  EXPECT_TRUE(send(key('a')));
+  EXPECT_TRUE(session->seeds().inSlice(k, SeedState::Candidate).empty()) << controller->status();
+  EXPECT_EQ(session->historyNames().back(), "accept " + seedsText(left) + " into femur");
+  EXPECT_TRUE(send(key('d')));  // D: the slice's seeds, all discarded
+  ASSERT_FALSE(session->seeds().inSlice(k).empty());
+  for (size_t n : session->seeds().inSlice(k)) EXPECT_EQ(session->seeds().seed(n)->state, SeedState::Discarded);
+}
+
+TEST_F(StudioInputTest, ThePieceToolGivesTheClickedPieceAwayTheCutToolSplitsABoneAlongTheLine) {
+  const Vec3 c = view->crosshair();
+  auto count = [&](const std::string& bone) {
+    const LabelInfo* label = session->labels().table.findByName(bone);
+    const auto& voxels = session->labels().image.voxels;
+    return label ? std::count(voxels.begin(), voxels.end(), label->value) : int64_t{0};
+  };
+  // A bar 40 mm long in the crosshair's axial slice, of bone "bar".
+  formats::StudioAction bar = formats::makeAction(Kind::AddBone);
+  bar.bone = "bar";
+  ASSERT_TRUE(session->perform(bar));
+  formats::StudioAction stroke = formats::makeAction(Kind::Paint, c + Vec3{-20, 0, 0}, 3, "bar");
+  stroke.disc = true;
+  stroke.path_lps_mm = {c + Vec3{20, 0, 0}};
+  ASSERT_TRUE(session->perform(stroke));
+  controller->viewChanged();
+  redraw();
+  const int64_t bar_voxels = count("bar");
+  ASSERT_GT(bar_voxels, 100);
+
+  // Cut across its middle: two bones, every voxel still one of them.
+  ASSERT_TRUE(send(key('c')));
+  EXPECT_EQ(controller->tool(), StudioTool::Cut);
+  const auto from = axialPixelOf(c + Vec3{0, -8, 0}), to = axialPixelOf(c + Vec3{0, 8, 0});
+  send(mouse(GUIEventAdapter::PUSH, from.first, from.second));
+  send(mouse(GUIEventAdapter::DRAG, to.first, to.second));
+  EXPECT_TRUE(scene->guideShown(StudioPane::Axial));
+  send(mouse(GUIEventAdapter::RELEASE, to.first, to.second));
+  redraw();
+  const int64_t part = count("bar part 2");
+  EXPECT_GT(part, bar_voxels / 4) << controller->status();
+  EXPECT_EQ(count("bar") + part, bar_voxels);
+
+  // The piece tool: a click on the new part gives it to the current bone.
+  controller->setCurrentBone("rod");
+  ASSERT_TRUE(send(key('i')));
+  EXPECT_EQ(controller->tool(), StudioTool::Piece);
+  const LabelInfo* part_label = session->labels().table.findByName("bar part 2");
+  ASSERT_NE(part_label, nullptr);
+  std::optional<Vec3> in_part;
+  for (double x : {-15.0, 15.0}) {
+    const Index3 v = nearestVoxel(geometry(), c + Vec3{x, 0, 0});
+    if (session->labels().image.at(v[0], v[1], v[2]) == part_label->value) in_part = c + Vec3{x, 0, 0};
+  }
+  ASSERT_TRUE(in_part);
+  click(axialPixelOf(*in_part));
+  EXPECT_EQ(count("rod"), part) << controller->status();
+  EXPECT_EQ(count("bar part 2"), 0);
+  EXPECT_TRUE(send(key('z', kCtrl)));
+  EXPECT_EQ(count("bar part 2"), part);
+}
+
+// "Render" in its name: the sanitized suite runs it with the window tests
+// (scripts/test-sanitized.sh), without leak detection.
+TEST_F(StudioInputTest, TheBoxDraggedRendersAsAYellowFrameOverTheAxialView) {
+  if (!std::getenv("DISPLAY")) {
+    if (std::getenv("CI")) FAIL() << "no X display for the render test, and CI is set";
+    GTEST_SKIP() << "no X display (run under xvfb-run)";
+  }
+  const Vec3 c = view->crosshair();
+  const auto a = axialPixelOf(c + Vec3{-30, -20, 0}), b = axialPixelOf(c + Vec3{30, 20, 0});
+  send(mouse(GUIEventAdapter::PUSH, a.first, a.second));
+  send(mouse(GUIEventAdapter::DRAG, b.first, b.second));
+  ASSERT_TRUE(scene->guideShown(StudioPane::Axial));
+  auto image = renderStudioScene(*scene, kWidth, kHeight);
+  ASSERT_TRUE(image) << image.error().message;
+  auto yellow = [&](double x, double y) {  // any of the 3×3 pixels about (x, y)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const unsigned char* p = (*image)->data(static_cast<int>(x) + dx, static_cast<int>(y) + dy);
+        if (p[0] > 200 && p[1] > 180 && p[2] < 120) return true;
+      }
+    return false;
+  };
+  const double mid_x = (a.first + b.first) / 2, mid_y = (a.second + b.second) / 2;
+  EXPECT_TRUE(yellow(mid_x, a.second)) << "the box's bottom edge";
+  EXPECT_TRUE(yellow(mid_x, b.second)) << "the box's top edge";
+  EXPECT_TRUE(yellow(a.first, mid_y)) << "the box's left edge";
+  EXPECT_TRUE(yellow(b.first, mid_y)) << "the box's right edge";
+  EXPECT_FALSE(yellow(mid_x, mid_y)) << "the box is a frame";
+  send(mouse(GUIEventAdapter::RELEASE, b.first, b.second));
+  EXPECT_FALSE(scene->guideShown(StudioPane::Axial));
 }
 
 }  // namespace
