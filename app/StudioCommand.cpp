@@ -3,6 +3,7 @@
 // it runs a studio script without one: find seeds, accept them into bones,
 // segment, correct, save.
 
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 
@@ -68,11 +69,23 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
   if (!opened) return opened.error();
   studio::StudioSession& session = **opened;
   loaded->volume = CtVolume();
-  const auto autosave = [&]() -> Status { return session_file.empty() ? Status{} : session.saveSession(session_file); };
+  studio_app::StudioView view(session.ct().smoothed.geometry);
+  const auto autosave = [&]() -> Status {
+    return session_file.empty() ? Status{} : session.saveSession(session_file, view.state());
+  };
   if (*saved) {
     if (Status s = studio::runStudioScript(session, (*saved)->log, session_file, {}, c.progressBar()); !s) return s;
     c.endProgress();
-    c.info(session_file + ": reopened after " + std::to_string((*saved)->log.size()) + " actions");
+    std::string where;
+    if ((*saved)->view) {
+      view.restore(*(*saved)->view, session.ct().smoothed.geometry);
+      const Vec3& p = view.crosshair();
+      char text[160];
+      std::snprintf(text, sizeof text, "; the view at LPS (%.1f, %.1f, %.1f) mm, window %.0f, level %.0f HU", p[0],
+                    p[1], p[2], view.window().window, view.window().level);
+      where = text;
+    }
+    c.info(session_file + ": reopened after " + std::to_string((*saved)->log.size()) + " actions" + where);
   }
   if (!options.seeds.empty()) {
     formats::StudioAction open = formats::makeAction(formats::StudioActionKind::OpenSeeds);
@@ -82,7 +95,6 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
     c.info(*said);
     if (Status s = autosave(); !s) return s;
   }
-  studio_app::StudioView view(session.ct().smoothed.geometry);
   if (windowed) {
     studio_app::StudioWindowOptions window;
     window.files = studio_app::studioFilesBeside(input);

@@ -150,9 +150,13 @@ void StudioController::finish(const formats::StudioAction& action, const Expecte
   status_ = *said;
   slices_changed_ = true;
   if (changesLabels(action.kind)) labels_changed_ = true;
-  if (formats::isSaveAction(action.kind) || files_.session.empty()) return;
-  if (Status s = session_.saveSession(files_.session); !s)
-    status_ += "; the session could not be saved: " + s.error().message;
+  if (formats::isSaveAction(action.kind)) return;
+  if (Status s = saveSession(); !s) status_ += "; the session could not be saved: " + s.error().message;
+}
+
+Status StudioController::saveSession() const {
+  if (files_.session.empty()) return {};
+  return session_.saveSession(files_.session, view_.state());
 }
 
 }  // namespace osteon::studio_app

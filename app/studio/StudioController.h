@@ -56,6 +56,9 @@ class StudioController {
   void request(const formats::StudioAction& action);
   // Each frame: takes a finished worker's result onto the status line.
   void poll();
+  // The session file beside the CT (files().session), with the view as it is now;
+  // nothing without one. Saved after every action and when the window closes.
+  Status saveSession() const;
   bool busy() const { return busy_; }
   WorkProgress progress() const;
   void cancel() { cancel_requested_ = true; }

@@ -62,7 +62,7 @@ void StudioInput::saveAll() {
     said += (said.empty() ? "" : "; ") + controller_.status();
   }
   if (!files.session.empty()) {
-    Status s = controller_.session().saveSession(files.session);
+    Status s = controller_.saveSession();
     said += "; " + (s ? "session saved to " + files.session.string() : s.error().message);
   }
   controller_.say(said);

@@ -73,6 +73,18 @@ void StudioView::stepSlice(osgkit::SliceAxis axis, int steps, const VolumeGeomet
   crosshair_lps_mm_ = g.indexToLps(index);
 }
 
+formats::StudioViewState StudioView::state() const {
+  return {crosshair_lps_mm_, window_.window, window_.level, overlay_opacity_};
+}
+
+void StudioView::restore(const formats::StudioViewState& state, const VolumeGeometry& g) {
+  Vec3 index = g.lpsToIndex(state.crosshair_lps_mm);
+  for (int a = 0; a < 3; ++a) index[a] = std::clamp(index[a], 0.0, static_cast<double>(g.size[a] - 1));
+  crosshair_lps_mm_ = g.indexToLps(index);
+  window_ = {state.window, state.level};
+  overlay_opacity_ = std::clamp(state.overlay_opacity, 0.0, 1.0);
+}
+
 osg::ref_ptr<osg::Image> StudioView::draw(osgkit::SliceAxis axis, const studio::StudioSession& session,
                                           bool with_seeds_and_labels) const {
   const CtVolume& ct = session.ct().smoothed;

@@ -44,6 +44,10 @@ class StudioView {
   void setWindow(const osgkit::WindowLevel& window) { window_ = window; }
   double overlayOpacity() const { return overlay_opacity_; }
   void setOverlayOpacity(double opacity) { overlay_opacity_ = opacity; }
+  // What a session file keeps of the view, and the view set back from it (the
+  // crosshair kept inside the volume).
+  formats::StudioViewState state() const;
+  void restore(const formats::StudioViewState& state, const VolumeGeometry& geometry);
 
  private:
   osg::ref_ptr<osg::Image> draw(osgkit::SliceAxis axis, const studio::StudioSession& session,

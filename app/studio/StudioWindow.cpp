@@ -80,6 +80,7 @@ Status runStudioWindow(studio::StudioSession& session, StudioView& view, const S
     std::this_thread::sleep_for(std::chrono::milliseconds(idle ? 50 : 16));
   }
   controller.cancel();
+  if (!controller.busy()) return controller.saveSession();  // the view as it was left
   return {};
 }
 

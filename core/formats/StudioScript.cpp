@@ -229,6 +229,29 @@ Status writeStudioScript(const std::vector<StudioAction>& actions, const std::fi
   return writeTextFile(formatStudioScript(actions), path);
 }
 
+namespace {
+
+Expected<StudioViewState> readViewState(const json& view, const std::string& where) {
+  if (!view.is_object()) return badInput(where + " is not an object");
+  for (const char* key : {"crosshair_lps_mm", "window", "level", "overlay_opacity"})
+    if (!view.contains(key)) return badInput(where + " has no '" + key + "'");
+  StudioViewState state;
+  auto crosshair = readVec3(view["crosshair_lps_mm"], where + " crosshair_lps_mm");
+  if (!crosshair) return crosshair.error();
+  state.crosshair_lps_mm = *crosshair;
+  for (const char* key : {"window", "level", "overlay_opacity"})
+    if (!view[key].is_number()) return badInput(where + " " + key + " is not a number");
+  state.window = view["window"].get<double>();
+  state.level = view["level"].get<double>();
+  state.overlay_opacity = view["overlay_opacity"].get<double>();
+  if (!(state.window > 0)) return badInput(where + " window is not a positive number");
+  if (!(state.overlay_opacity >= 0 && state.overlay_opacity <= 1))
+    return badInput(where + " overlay_opacity is not in [0, 1]");
+  return state;
+}
+
+}  // namespace
+
 Expected<StudioSessionFile> parseStudioSession(const std::string& json_text, const std::string& file) {
   return guardedRead(file, [&]() -> Expected<StudioSessionFile> {
     auto parsed = parseJson(json_text, file);
@@ -260,6 +283,11 @@ Expected<StudioSessionFile> parseStudioSession(const std::string& json_text, con
       else
         (std::string(key) == "spacing_mm" ? session.ct.spacing_mm : session.ct.origin_lps_mm) = *v;
     }
+    if (root.contains("view")) {
+      auto view = readViewState(root["view"], file + ": view");
+      if (!view) return view.error();
+      session.view = *view;
+    }
     auto steps = readSteps(root["steps"], file);
     if (!steps) return steps.error();
     session.log = std::move(*steps);
@@ -285,7 +313,15 @@ Status writeStudioSession(const StudioSessionFile& session, const std::filesyste
                        {"origin_lps_mm", {ct.origin_lps_mm[0], ct.origin_lps_mm[1], ct.origin_lps_mm[2]}},
                        {"checksum", checksum}}},
                      {"steps", stepsJson(session.log)}};
-  return writeTextFile(root.dump(2) + "\n", path);
+  json with_view = root;
+  if (session.view) {
+    const StudioViewState& v = *session.view;
+    with_view["view"] = {{"crosshair_lps_mm", {v.crosshair_lps_mm[0], v.crosshair_lps_mm[1], v.crosshair_lps_mm[2]}},
+                         {"window", v.window},
+                         {"level", v.level},
+                         {"overlay_opacity", v.overlay_opacity}};
+  }
+  return writeTextFile(with_view.dump(2) + "\n", path);
 }
 
 }  // namespace osteon::formats

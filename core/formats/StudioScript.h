@@ -109,17 +109,27 @@ struct CtFingerprint {
   uint64_t checksum = 0;  // FNV-1a, 64 bits, over the int16 HU voxels in file order
 };
 
+// What the studio's views showed: the crosshair the three slices go through,
+// the window/level (HU) and the labels' opacity over the CT.
+struct StudioViewState {
+  Vec3 crosshair_lps_mm{0, 0, 0};
+  double window = 0, level = 0;
+  double overlay_opacity = 0;
+};
+
 // A studio session file (.session.json): its CT and the log of every action, so
 // reopening replays the session to exactly where the user left it, undo history
-// included.
+// included, and the view as it was last saved (optional: older files have none).
 //
 //   {"osteon_studio_session": 1,
 //    "ct": {"path": "knee.nrrd", "size": [512, 512, 156], "spacing_mm": [...],
 //           "origin_lps_mm": [...], "checksum": "9f3a…"},
+//    "view": {"crosshair_lps_mm": [...], "window": 1000, "level": 400, "overlay_opacity": 0.4},
 //    "steps": [...as a studio script's...]}
 struct StudioSessionFile {
   CtFingerprint ct;
   std::vector<StudioAction> log;
+  std::optional<StudioViewState> view;
 };
 Expected<StudioSessionFile> parseStudioSession(const std::string& json_text, const std::string& file);
 Expected<StudioSessionFile> readStudioSession(const std::filesystem::path& path);

@@ -57,8 +57,9 @@ Expected<std::unique_ptr<StudioSession>> StudioSession::open(const CtVolume& ct,
   return session;
 }
 
-Status StudioSession::saveSession(const std::filesystem::path& path) const {
-  return formats::writeStudioSession(sessionFile(), path);
+Status StudioSession::saveSession(const std::filesystem::path& path,
+                                  std::optional<formats::StudioViewState> view) const {
+  return formats::writeStudioSession(sessionFile(std::move(view)), path);
 }
 
 StudioSession::StudioSession(segmentation::PreparedCt ct, const segmentation::SegmentationParams& params)

@@ -37,8 +37,12 @@ class StudioSession {
 
   // The session file: its CT's fingerprint and the log. Saving it after every
   // action loses at most the action under way when the process is killed.
-  formats::StudioSessionFile sessionFile() const { return {fingerprint_, log_}; }
-  Status saveSession(const std::filesystem::path& path) const;
+  // `view`, when given, is what the studio's views show (the session has none of its own).
+  formats::StudioSessionFile sessionFile(std::optional<formats::StudioViewState> view = std::nullopt) const {
+    return {fingerprint_, log_, std::move(view)};
+  }
+  Status saveSession(const std::filesystem::path& path,
+                     std::optional<formats::StudioViewState> view = std::nullopt) const;
 
   // Does what the action says; the summary is what the status line shows ("accept
   // 7 seeds into femur"). An action that fails changes nothing and is not logged.

@@ -1,5 +1,5 @@
 // osteon studio as a user meets it today: a script run on a small phantom into a
-// session file, the session reopened where it was left, and refused on another CT.
+// session file, the session (and its view) reopened where it was left, and refused on another CT.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -35,6 +35,7 @@ TEST(StudioCli, AScriptedSessionIsSavedAfterEveryStepAndReopensOnlyOnItsOwnCt) {
   const std::string d = dir.path().string();
   writePhantomAndScript(dir, R"(
       {"do": "set_crosshair", "at_lps_mm": [0, 0, -10]},
+      {"do": "set_window", "preset": "soft_tissue"},
       {"do": "save_slices", "path": ")" +
                                  d + R"(/slices"},
       {"do": "save_labels", "path": ")" +
@@ -43,7 +44,7 @@ TEST(StudioCli, AScriptedSessionIsSavedAfterEveryStepAndReopensOnlyOnItsOwnCt) {
   const CommandResult run = osteon("studio " + d + "/knee.nrrd --script " + d + "/ui.studio.json --session " + session);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   for (const char* line : {"step 1 (find_seeds): find seeds: ", "step 2 (accept_near): accept ", " seeds into femur",
-                           "step 4 (segment): segment: 2 bones, ", "step 7 (save_labels): saved 2 bones to "})
+                           "step 4 (segment): segment: 2 bones, ", "step 8 (save_labels): saved 2 bones to "})
     EXPECT_NE(run.output.find(line), std::string::npos) << line << " missing from:\n" << run.output;
   // The slice views, one pixel a millimetre across (106 slices of 0.993 mm: 105 rows).
   for (const auto& [view, height] : {std::pair{"axial", 180}, std::pair{"coronal", 105}, std::pair{"sagittal", 105}}) {
@@ -65,6 +66,9 @@ TEST(StudioCli, AScriptedSessionIsSavedAfterEveryStepAndReopensOnlyOnItsOwnCt) {
   ASSERT_EQ(reopened.exit_code, 0) << reopened.output;
   EXPECT_NE(reopened.output.find("reopened after 4 actions"), std::string::npos) << reopened.output;
   EXPECT_NE(reopened.output.find("4 steps to undo"), std::string::npos) << reopened.output;  // the undo history too
+  // and the view where the script left it
+  EXPECT_NE(reopened.output.find("the view at LPS (0.0, 0.0, -10.0) mm, window 400, level 40 HU"), std::string::npos)
+      << reopened.output;
   // Another scan at the session's path: refused by name, exit 2.
   ASSERT_EQ(osteon("phantom -q --size 180,180,106 --seed 7 -o " + d + "/other").exit_code, 0);
   std::filesystem::copy_file(d + "/other/knee.nrrd", d + "/knee.nrrd",

@@ -203,6 +203,12 @@ TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSaves
   std::string exit_code;
   std::ifstream(dir / "exit.txt") >> exit_code;
   EXPECT_EQ(exit_code, "0");
+  // The view as the window was left, in the session file: the crosshair where it started.
+  auto left = formats::readStudioSession(session_file);
+  ASSERT_TRUE(left) << left.error().message;
+  ASSERT_TRUE(left->view) << "the session file keeps no view";
+  EXPECT_LT(norm(left->view->crosshair_lps_mm - view.crosshair()), 1e-6);
+  EXPECT_EQ(left->view->window, osgkit::kBoneWindow.window);
 
   // The seed clicked is the one accepted, in the window's first bone.
   auto seeds = formats::readSeeds(seeds_file);

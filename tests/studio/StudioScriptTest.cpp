@@ -2,7 +2,11 @@
 // with one line naming the step.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "formats/StudioScript.h"
+#include "support/TempDir.h"
 
 namespace osteon::formats {
 namespace {
@@ -115,6 +119,41 @@ TEST(StudioScript, NotAScriptOrAnotherVersionIsRefused) {
   ASSERT_FALSE(v2);
   EXPECT_EQ(v2.error().message, "ui.json: studio script version 2 is not supported (1)");
   EXPECT_FALSE(parseStudioScript("{\"osteon_studio_script\": 1, \"steps\": [", "ui.json"));
+}
+
+TEST(StudioScript, ASessionFileKeepsTheViewAndRefusesABadOne) {
+  StudioSessionFile session;
+  session.ct.path = "knee.nrrd";
+  session.ct.size = {4, 5, 6};
+  session.ct.checksum = 0x1234abcd;
+  session.log = {makeAction(StudioActionKind::FindSeeds)};
+  session.view = StudioViewState{{1.5, -2, 30.25}, 400, 40, 0.7};
+  const std::string text = [&] {
+    test::TempDir dir;
+    EXPECT_TRUE(writeStudioSession(session, dir / "s.session.json"));
+    std::ifstream in(dir / "s.session.json");
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }();
+  auto read = parseStudioSession(text, "s.session.json");
+  ASSERT_TRUE(read) << read.error().message;
+  ASSERT_TRUE(read->view);
+  EXPECT_EQ(read->view->crosshair_lps_mm, (Vec3{1.5, -2, 30.25}));
+  EXPECT_EQ(read->view->window, 400);
+  EXPECT_EQ(read->view->level, 40);
+  EXPECT_EQ(read->view->overlay_opacity, 0.7);
+  ASSERT_EQ(read->log.size(), 1u);
+
+  ASSERT_NE(text.find(",\n  \"view\""), std::string::npos) << text;  // the last key
+  const std::string without = text.substr(0, text.find(",\n  \"view\"")) + "\n}\n";
+  auto older = parseStudioSession(without, "old.session.json");  // a file from before views were kept
+  ASSERT_TRUE(older) << older.error().message << "\n" << without;
+  EXPECT_FALSE(older->view);
+
+  std::string bad = text;
+  bad.replace(bad.find("\"window\": 400"), 14, "\"window\": -4");
+  auto refused = parseStudioSession(bad, "bad.session.json");
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().message, "bad.session.json: view window is not a positive number");
 }
 
 }  // namespace
