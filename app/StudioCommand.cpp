@@ -1,7 +1,7 @@
 // osteon studio: the interactive segmentation's session, from CT to validated
 // labels. In its window (app/studio/StudioWindow.h) by default; with --script
 // it runs a studio script without one: find seeds, accept them into bones,
-// segment, correct, save.
+// segment, correct, save; --screenshot then draws the window once into a PNG.
 
 #include <cstdio>
 #include <filesystem>
@@ -23,6 +23,7 @@ struct StudioOptions {
   std::string script;
   std::string seeds;
   std::string session;
+  std::string screenshot;
 };
 
 // The session file's saved state, when the file exists; nothing for a new one.
@@ -42,7 +43,13 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
     if (!read) return read.error();
     script = std::move(*read);
   }
-  const bool windowed = options.script.empty();
+  if (!options.screenshot.empty()) {  // refused before any long work, as a bad script is
+    const std::filesystem::path folder = std::filesystem::path(options.screenshot).parent_path();
+    std::error_code ec;
+    if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
+      return badInput("--screenshot " + options.screenshot + ": the folder " + folder.string() + " does not exist");
+  }
+  const bool windowed = options.script.empty() && options.screenshot.empty();
   std::string input = options.input;
   std::string session_file = options.session;
   if (windowed && session_file.empty() && !input.empty())  // the window always keeps its work
@@ -111,6 +118,13 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
     c.info(step + ": " + *said);
     if (Status s = autosave(); !s) return s;  // after every action: a killed run loses at most one
   }
+  if (!options.screenshot.empty()) {
+    formats::StudioAction shot = formats::makeAction(formats::StudioActionKind::Screenshot);
+    shot.path = options.screenshot;
+    auto said = view.perform(shot, session);
+    if (!said) return Error{said.error().kind, "--screenshot " + options.screenshot + ": " + said.error().message};
+    c.info(*said);
+  }
   for (const std::string& name : session.historyNames()) c.detail("  history: " + name);
   const bool saved_now = !options.session.empty() && (!script.empty() || !options.seeds.empty());
   c.info(std::to_string(script.size()) + " steps in " + formatSeconds(total.seconds()) +
@@ -134,6 +148,9 @@ void addStudioCommand(CLI::App& cli, RunContext& /*context*/, CommandBody& body)
                       "session file (.session.json): reopened when it exists (its CT must be unchanged), saved after "
                       "every action (the window's default: INPUT's name with .session.json, beside it)");
   command->add_option("--seeds", options->seeds, "seeds (.mrk.json, with their states) to start from");
+  command->add_option("--screenshot", options->screenshot,
+                      "write the window (four-up: slices and the 3D view) as a PNG after the script, or after "
+                      "reopening, and exit: no interactive window (needs an X display)");
   command->callback([&body, options] { body = [options](RunContext& c) { return runStudio(c, *options); }; });
 }
 

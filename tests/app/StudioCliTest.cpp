@@ -79,6 +79,34 @@ TEST(StudioCli, AScriptedSessionIsSavedAfterEveryStepAndReopensOnlyOnItsOwnCt) {
   EXPECT_NE(refused.output.find("has changed since the session was saved"), std::string::npos) << refused.output;
 }
 
+// --screenshot: the window drawn once after opening (here: no script), then exit;
+// a folder that does not exist is refused before the CT is read.
+TEST(StudioCli, ScreenshotDrawsTheWindowOnceAndABadFolderIsRefusedFirst) {
+  OSTEON_REQUIRE_DISPLAY();
+  test::TempDir dir;
+  const std::string d = dir.path().string();
+  ASSERT_EQ(osteon("phantom -q --size 120,120,70 -o " + d).exit_code, 0);
+  const CommandResult shot = osteon("studio " + d + "/knee.nrrd --screenshot " + d + "/shot.png");
+  ASSERT_EQ(shot.exit_code, 0) << shot.output;
+  EXPECT_NE(shot.output.find("wrote " + d + "/shot.png"), std::string::npos) << shot.output;
+  osg::ref_ptr<osg::Image> image = osgDB::readImageFile(d + "/shot.png");
+  ASSERT_TRUE(image);
+  EXPECT_EQ(image->s(), 1280);
+  EXPECT_EQ(image->t(), 960);
+  // The axial view (top left) shows the CT: bright bone among darker pixels.
+  int bright = 0;
+  for (int y = 480; y < 960; y += 4)
+    for (int x = 0; x < 640; x += 4) bright += image->data(x, y)[0] > 200;
+  EXPECT_GT(bright, 50);
+
+  const CommandResult refused = osteon("studio " + d + "/knee.nrrd --screenshot " + d + "/no/such/shot.png");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.output.find("--screenshot " + d + "/no/such/shot.png: the folder " + d + "/no/such does not exist"),
+            std::string::npos)
+      << refused.output;
+  EXPECT_EQ(refused.output.find("knee.nrrd: "), std::string::npos) << "the CT was read first:\n" << refused.output;
+}
+
 // The studio's window, four-up as 3D Slicer lays a scan out: the slice views show
 // exactly the slice images (window/level, labels, seeds), and the 3D view the bones.
 TEST(StudioCli, TheWindowShowsTheSliceViewsAndTheBonesIn3d) {
