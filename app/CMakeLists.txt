@@ -18,7 +18,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(OpenGL REQUIRED)
 find_package(Threads REQUIRED)
-add_library(osteon_studio_app STATIC studio/ImGuiLayer.cpp studio/StudioController.cpp studio/StudioInput.cpp
+add_library(osteon_studio_app STATIC studio/BackgroundMesher.cpp studio/ImGuiLayer.cpp studio/StudioController.cpp studio/StudioInput.cpp
                                      studio/StudioPanels.cpp studio/StudioScene.cpp studio/StudioScreen.cpp
                                      studio/StudioView.cpp studio/StudioWindow.cpp)
 target_include_directories(osteon_studio_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/studio")

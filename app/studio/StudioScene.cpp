@@ -210,15 +210,26 @@ void StudioScene::showCtSlices(const StudioView& view, const studio::StudioSessi
 }
 
 Status StudioScene::showBones(const studio::StudioSession& session) {
-  bones_->removeChildren(0, bones_->getNumChildren());
-  graph_.reset();
-  if (session.labels().table.labels.empty()) return {};
+  if (session.labels().table.labels.empty()) {
+    showMeshes({});
+    return {};
+  }
   auto meshes = mesh::meshBones(session.labels(), mesh::BoneMeshParams{});
   if (!meshes) return meshes.error();
-  graph_ = std::make_unique<osgkit::InteractiveBoneGraph>(meshes->meshes);
-  bones_->addChild(graph_->root());
+  showMeshes(meshes->meshes);
   return {};
 }
+
+void StudioScene::showMeshes(const std::vector<TriangleMesh>& meshes) {
+  bones_->removeChildren(0, bones_->getNumChildren());
+  graph_.reset();
+  shown_bones_ = meshes.size();
+  if (meshes.empty()) return;
+  graph_ = std::make_unique<osgkit::InteractiveBoneGraph>(meshes);
+  bones_->addChild(graph_->root());
+}
+
+size_t StudioScene::bonesShown() const { return shown_bones_; }
 
 std::optional<PaneHit> StudioScene::hit(double x, double y) const {
   for (StudioPane pane : {StudioPane::Axial, StudioPane::ThreeD, StudioPane::Sagittal, StudioPane::Coronal}) {

@@ -57,6 +57,9 @@ class StudioScene {
   void showCtSlices(const StudioView& view, const studio::StudioSession& session);
   // The labels' bones as `osteon mesh` makes them; none when there are no labels.
   Status showBones(const studio::StudioSession& session);
+  // The bones' meshes made elsewhere (BackgroundMesher), in place of those shown.
+  void showMeshes(const std::vector<TriangleMesh>& meshes);
+  size_t bonesShown() const;
 
   // Window pixel (x from the left, y from the bottom) → pane, image fractions.
   std::optional<PaneHit> hit(double x, double y) const;
@@ -98,6 +101,7 @@ class StudioScene {
   std::array<int64_t, 3> plane_index_{-1, -1, -1};
   std::unique_ptr<osgkit::InteractiveBoneGraph> graph_;
   double azimuth_ = 0, elevation_ = 0;
+  size_t shown_bones_ = 0;
 };
 
 }  // namespace osteon::studio_app

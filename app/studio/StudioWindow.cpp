@@ -5,6 +5,7 @@
 
 #include <osgViewer/Viewer>
 
+#include "BackgroundMesher.h"
 #include "ImGuiLayer.h"
 #include "StudioInput.h"
 #include "StudioPanels.h"
@@ -23,6 +24,7 @@ Status runStudioWindow(studio::StudioSession& session, StudioView& view, const S
   if (!context) return context.error();
 
   StudioController controller(session, view, options.files);
+  BackgroundMesher mesher;  // the 3D view's meshes; waits for the meshing under way when the window closes
   StudioScene scene(session.ct().smoothed.geometry);
   osg::ref_ptr<osg::Group> root = new osg::Group;
   root->addChild(scene.root());
@@ -67,16 +69,21 @@ Status runStudioWindow(studio::StudioSession& session, StudioView& view, const S
     }
     controller.poll();
     if (!controller.busy()) {
-      if (controller.takeLabelsChanged())
-        if (Status s = scene.showBones(session); !s) controller.say("the 3D view's bones: " + s.error().message);
+      if (controller.takeLabelsChanged()) mesher.request(session.labels());
       if (controller.takeSlicesChanged()) scene.showSlices(view, session);
     } else if (controller.takeSlicesChanged()) {
       scene.showCtSlices(view, session);
     }
+    if (auto made = mesher.take()) {
+      if (*made)
+        scene.showMeshes(**made);
+      else
+        controller.say("the 3D view's bones: " + made->error().message);
+    }
     viewer.frame();
-    // At most 60 frames a second while something moves or the worker runs; idle, a
+    // At most 60 frames a second while something moves or a worker runs; idle, a
     // few a second (the events still come in at once): the studio does not burn a core.
-    const bool idle = !controller.busy() && !viewer.checkEvents();
+    const bool idle = !controller.busy() && !mesher.busy() && !viewer.checkEvents();
     std::this_thread::sleep_for(std::chrono::milliseconds(idle ? 50 : 16));
   }
   controller.cancel();

@@ -1,0 +1,63 @@
+#include "BackgroundMesher.h"
+
+#include "mesh/BoneMeshing.h"
+
+namespace osteon::studio_app {
+
+BackgroundMesher::~BackgroundMesher() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+    pending_.reset();
+  }
+  wake_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+void BackgroundMesher::request(const LabelledVolume& labels) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = labels;
+    if (!worker_.joinable()) worker_ = std::thread([this] { run(); });
+  }
+  wake_.notify_all();
+}
+
+std::optional<Expected<std::vector<TriangleMesh>>> BackgroundMesher::take() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto made = std::move(made_);
+  made_.reset();
+  return made;
+}
+
+bool BackgroundMesher::busy() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return meshing_ || pending_.has_value();
+}
+
+void BackgroundMesher::run() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [this] { return stop_ || pending_.has_value(); });
+    if (stop_) return;
+    LabelledVolume labels = std::move(*pending_);
+    pending_.reset();
+    meshing_ = true;
+    lock.unlock();
+    Expected<std::vector<TriangleMesh>> made = std::vector<TriangleMesh>();
+    if (!labels.table.labels.empty()) {
+      try {
+        auto meshes = mesh::meshBones(labels, mesh::BoneMeshParams{});
+        made = meshes ? Expected<std::vector<TriangleMesh>>(std::move(meshes->meshes))
+                      : Expected<std::vector<TriangleMesh>>(meshes.error());
+      } catch (const std::exception& e) {  // out of memory: the window goes on without new meshes
+        made = internalError(std::string("meshing the bones: ") + e.what());
+      }
+    }
+    lock.lock();
+    meshing_ = false;
+    made_ = std::move(made);
+  }
+}
+
+}  // namespace osteon::studio_app
