@@ -16,3 +16,7 @@ target_link_libraries(labelling_bench PRIVATE osteon_labelling osteon_phantom be
 
 add_executable(studio_bench StudioBench.cpp)
 target_link_libraries(studio_bench PRIVATE osteon_studio_app osteon_phantom benchmark::benchmark osteon_warnings)
+
+# Needs an X display: xvfb-run -a build/bench/studio_frame_bench
+add_executable(studio_frame_bench StudioFrameBench.cpp)
+target_link_libraries(studio_frame_bench PRIVATE osteon_studio_app osteon_phantom osteon_warnings)

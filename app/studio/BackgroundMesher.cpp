@@ -4,11 +4,14 @@
 
 namespace osteon::studio_app {
 
+BackgroundMesher::BackgroundMesher(const VolumeGeometry& geometry)
+    : pending_{LabelImage(geometry, 0), {}}, meshed_{LabelImage(geometry, 0), {}} {}
+
 BackgroundMesher::~BackgroundMesher() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
-    pending_.reset();
+    has_pending_ = false;
   }
   wake_.notify_all();
   if (worker_.joinable()) worker_.join();
@@ -17,7 +20,8 @@ BackgroundMesher::~BackgroundMesher() {
 void BackgroundMesher::request(const LabelledVolume& labels) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    pending_ = labels;
+    pending_ = labels;  // into the memory of an earlier request's copy
+    has_pending_ = true;
     if (!worker_.joinable()) worker_ = std::thread([this] { run(); });
   }
   wake_.notify_all();
@@ -32,19 +36,20 @@ std::optional<Expected<std::vector<TriangleMesh>>> BackgroundMesher::take() {
 
 bool BackgroundMesher::busy() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return meshing_ || pending_.has_value();
+  return meshing_ || has_pending_;
 }
 
 void BackgroundMesher::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    wake_.wait(lock, [this] { return stop_ || pending_.has_value(); });
+    wake_.wait(lock, [this] { return stop_ || has_pending_; });
     if (stop_) return;
-    LabelledVolume labels = std::move(*pending_);
-    pending_.reset();
+    std::swap(pending_, meshed_);
+    has_pending_ = false;
     meshing_ = true;
     lock.unlock();
     Expected<std::vector<TriangleMesh>> made = std::vector<TriangleMesh>();
+    const LabelledVolume& labels = meshed_;
     if (!labels.table.labels.empty()) {
       try {
         auto meshes = mesh::meshBones(labels, mesh::BoneMeshParams{});

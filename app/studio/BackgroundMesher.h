@@ -19,7 +19,9 @@ namespace osteon::studio_app {
 
 class BackgroundMesher {
  public:
-  BackgroundMesher() = default;
+  // The labels' grid: room for two copies of them is made (and touched) at once,
+  // so that no request pays for fresh memory while the window draws.
+  explicit BackgroundMesher(const VolumeGeometry& geometry);
   BackgroundMesher(const BackgroundMesher&) = delete;
   BackgroundMesher& operator=(const BackgroundMesher&) = delete;
   ~BackgroundMesher();  // waits for the meshing under way, drops what is pending
@@ -36,7 +38,11 @@ class BackgroundMesher {
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;
-  std::optional<LabelledVolume> pending_;
+  // The labels asked for, and those being meshed: swapped, never freed, so that a
+  // copy reuses their memory (a copy into fresh memory is mostly page faults:
+  // about 0.1 s for the default phantom's labels).
+  LabelledVolume pending_, meshed_;
+  bool has_pending_ = false;
   std::optional<Expected<std::vector<TriangleMesh>>> made_;
   bool meshing_ = false, stop_ = false;
   std::thread worker_;  // started by the first request

@@ -24,7 +24,8 @@ Status runStudioWindow(studio::StudioSession& session, StudioView& view, const S
   if (!context) return context.error();
 
   StudioController controller(session, view, options.files);
-  BackgroundMesher mesher;  // the 3D view's meshes; waits for the meshing under way when the window closes
+  BackgroundMesher mesher(
+      session.ct().smoothed.geometry);  // the 3D view's meshes; waits for the meshing under way when the window closes
   StudioScene scene(session.ct().smoothed.geometry);
   osg::ref_ptr<osg::Group> root = new osg::Group;
   root->addChild(scene.root());
@@ -67,6 +68,7 @@ Status runStudioWindow(studio::StudioSession& session, StudioView& view, const S
       scene.layout(
           {0, kStatusHeightPx, std::max(1, laid_out_w - kPanelWidthPx), std::max(1, laid_out_h - kStatusHeightPx)});
     }
+    const auto frame_start = std::chrono::steady_clock::now();
     controller.poll();
     if (!controller.busy()) {
       if (controller.takeLabelsChanged()) mesher.request(session.labels());
@@ -81,6 +83,11 @@ Status runStudioWindow(studio::StudioSession& session, StudioView& view, const S
         controller.say("the 3D view's bones: " + made->error().message);
     }
     viewer.frame();
+    if (options.after_frame) {
+      const double frame_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
+      if (!options.after_frame(controller, frame_ms)) break;
+    }
     // At most 60 frames a second while something moves or a worker runs; idle, a
     // few a second (the events still come in at once): the studio does not burn a core.
     const bool idle = !controller.busy() && !mesher.busy() && !viewer.checkEvents();

@@ -4,6 +4,7 @@
 // session's work (StudioController), until the user quits. Every action saves
 // the session file, so a killed window loses at most the action under way.
 
+#include <functional>
 #include <string>
 
 #include "StudioController.h"
@@ -15,6 +16,10 @@ struct StudioWindowOptions {
   StudioFiles files;
   int width = 1600, height = 1000;  // pixels
   std::string title = "Osteon studio";
+  // Called after every frame with the controller and the milliseconds the frame's
+  // work took (events, updates, drawing; not the wait before the next); false
+  // closes the window. For benchmarks and demos that drive the window themselves.
+  std::function<bool(StudioController&, double frame_ms)> after_frame;
 };
 
 // Needs an X display. Returns when the window is closed or Esc is pressed.

@@ -39,7 +39,7 @@ TEST(BackgroundMesher, MeshesEveryBoneOffTheCallersThreadAndHandsOverTheNewestLa
     if (v == last) v = 0;
   fewer.table.labels.pop_back();
 
-  BackgroundMesher mesher;
+  BackgroundMesher mesher(all.image.geometry);
   EXPECT_FALSE(mesher.take());
   mesher.request(all);
   mesher.request(fewer);  // while the first is meshed, or before: the newest is what counts
