@@ -25,7 +25,7 @@ target_include_directories(osteon_studio_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(osteon_studio_app PUBLIC osteon_studio osteon_osgkit osteon_mesh
                                         PRIVATE PkgConfig::IMGUI OpenGL::GL Threads::Threads osteon_warnings)
 
-add_library(osteon_cli STATIC Command.cpp Console.cpp ConvertCommand.cpp InfoCommand.cpp Parameters.cpp MeshCommand.cpp PhantomCommand.cpp ReportCommand.cpp SegmentCommand.cpp StudioCommand.cpp
+add_library(osteon_cli STATIC Command.cpp Console.cpp ConvertCommand.cpp DisplayOptions.cpp InfoCommand.cpp Parameters.cpp MeshCommand.cpp PhantomCommand.cpp ReportCommand.cpp SegmentCommand.cpp StudioCommand.cpp
                               ViewCommand.cpp VolumeLoading.cpp)
 target_include_directories(osteon_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(osteon_cli PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")

@@ -8,10 +8,13 @@
 #include <optional>
 
 #include "Command.h"
+#include "DisplayOptions.h"
+#include "Parameters.h"
 #include "StudioView.h"
 #include "StudioWindow.h"
 #include "VolumeLoading.h"
 #include "formats/StudioScript.h"
+#include "mesh/BoneMeshing.h"
 #include "segmentation/Segmenter.h"
 #include "studio/StudioSession.h"
 
@@ -24,6 +27,7 @@ struct StudioOptions {
   std::string seeds;
   std::string session;
   std::string screenshot;
+  DisplayCliOptions display;  // the handling view's, as osteon view takes them
 };
 
 // The session file's saved state, when the file exists; nothing for a new one.
@@ -33,6 +37,25 @@ Expected<std::optional<formats::StudioSessionFile>> readSessionIfAny(const std::
   auto saved = formats::readStudioSession(path);
   if (!saved) return saved.error();
   return std::optional<formats::StudioSessionFile>(std::move(*saved));
+}
+
+// Build models: every bone meshed as osteon mesh makes it, then the handling view
+// (osteon view's: pick, move, undo, distances, overlaps) until its Esc.
+Status buildAndHandle(RunContext& context, const studio::StudioSession& session, const mesh::BoneMeshParams& params,
+                      const viewer::ViewerOptions& handling) {
+  Console& c = context.console;
+  Stopwatch clock;
+  c.info("build models: meshing " + std::to_string(session.labels().table.labels.size()) + " bones …");
+  auto meshes = mesh::meshBones(session.labels(), params);
+  if (!meshes) return meshes.error();
+  std::vector<TriangleMesh> bones;  // a bone whose voxels were all erased has no surface
+  size_t triangles = 0;
+  for (TriangleMesh& m : meshes->meshes)
+    if (m.triangleCount() > 0) triangles += m.triangleCount(), bones.push_back(std::move(m));
+  if (bones.empty()) return badInput("build models: no bone has any voxels");
+  c.info("build models: " + std::to_string(bones.size()) + " bones, " + withThousands(triangles) + " triangles in " +
+         formatSeconds(clock.seconds()) + "; Esc in the handling view comes back");
+  return viewer::runViewer(bones, handling, [&](const std::string& line) { c.info(line); });
 }
 
 Status runStudio(RunContext& context, const StudioOptions& options) {
@@ -60,6 +83,15 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
   if (input.empty()) return badInput("studio: give the CT (INPUT), or a --session file that names it");
   auto params = segmentationParams(context.params);
   if (!params) return params.error();
+  auto mesh_params = meshParams(context.params);  // Build models: as osteon mesh makes them
+  if (!mesh_params) return mesh_params.error();
+  viewer::ViewerOptions handling;
+  if (Status s = applyDisplayOptions(options.display, handling); !s) return s;
+  studio_app::StudioWindowOptions window;
+  if (options.display.size && options.display.display.empty()) {  // --size: the studio's window too
+    window.width = handling.display.windows.front().width;
+    window.height = handling.display.windows.front().height;
+  }
 
   Stopwatch total;
   auto loaded = loadCt(context, input);
@@ -103,11 +135,19 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
     if (Status s = autosave(); !s) return s;
   }
   if (windowed) {
-    studio_app::StudioWindowOptions window;
     window.files = studio_app::studioFilesBeside(input);
     window.files.session = session_file;
     c.info("studio: the session is saved to " + session_file + " after every action; H shows the keys");
-    return studio_app::runStudioWindow(session, view, window);
+    handling.placements_file = viewer::defaultPlacementsFile(input);
+    while (true) {
+      auto ended = studio_app::runStudioWindow(session, view, window);
+      if (!ended) return ended.error();
+      if (*ended == studio_app::StudioWindowEnd::Closed) return {};
+      // The studio comes back whatever happened there: nothing of the session is lost.
+      const Status handled = buildAndHandle(context, session, *mesh_params, handling);
+      window.greeting = handled ? "back from the handling view" : handled.error().message;
+      c.info("studio: " + window.greeting);
+    }
   }
   for (size_t n = 0; n < script.size(); ++n) {
     const std::string step = studio::stepName(n, script[n]);
@@ -148,6 +188,7 @@ void addStudioCommand(CLI::App& cli, RunContext& /*context*/, CommandBody& body)
                       "session file (.session.json): reopened when it exists (its CT must be unchanged), saved after "
                       "every action (the window's default: INPUT's name with .session.json, beside it)");
   command->add_option("--seeds", options->seeds, "seeds (.mrk.json, with their states) to start from");
+  addDisplayOptions(*command, options->display);  // for the handling view (Build models)
   command->add_option("--screenshot", options->screenshot,
                       "write the window (four-up: slices and the 3D view) as a PNG after the script, or after "
                       "reopening, and exit: no interactive window (needs an X display)");

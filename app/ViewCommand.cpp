@@ -1,10 +1,8 @@
 // osteon view: the bones in 3D, to pick, move and check against each other.
 
 #include "Command.h"
+#include "DisplayOptions.h"
 #include "common/AtomicFile.h"
-#include "common/Text.h"
-#include "device/TrackerFactory.h"
-#include "formats/DisplayConfigFile.h"
 #include "viewer/ViewerInput.h"
 #include "viewer/ViewerRun.h"
 
@@ -15,78 +13,18 @@ struct ViewCliOptions {
   std::string input;
   std::string placements;
   std::string screenshot;
-  std::optional<std::string> size;  // default 1280x800
   std::string select;
   std::string view = "anterior";
   bool no_help = false;
-  std::string display;  // a display config file
-  std::optional<std::string> stereo, screen_mm, tracker;
-  std::optional<double> distance_mm, ipd_mm;
+  DisplayCliOptions display;
   std::optional<double> at_s;
   std::optional<double> replay_s;
   std::string write_placements;
 };
 
-// Where Ctrl+S saves when no --scene is given: beside the input.
-// "WIDTHxHEIGHT" with both within [low, high]; errors name the option.
-Expected<std::pair<double, double>> parseExtent(const std::string& text, const std::string& option, double low,
-                                               double high, const std::string& unit) {
-  const auto parts = split(toLower(text), 'x');
-  const auto w = parts.size() == 2 ? parseNumbers(parts[0], ',') : std::nullopt;
-  const auto h = parts.size() == 2 ? parseNumbers(parts[1], ',') : std::nullopt;
-  if (!w || !h || w->size() != 1 || h->size() != 1 || w->front() < low || h->front() < low || w->front() > high ||
-      h->front() > high)
-    return badInput(option + ": '" + text + "' is not WIDTHxHEIGHT in " + unit + " (" + formatNumber(low) + " to " +
-                    formatNumber(high) + " each)");
-  return std::pair<double, double>(w->front(), h->front());
-}
-
-// The display: a config file, or one monitor from --screen and --distance; then
-// --stereo, --ipd and --tracker override what the file says.
-Status applyDisplayOptions(const ViewCliOptions& cli, viewer::ViewerOptions& options) {
-  auto size = parseExtent(cli.size.value_or("1280x800"), "--size", 64, 8192, "pixels");
-  if (!size) return size.error();
-  const int width = static_cast<int>(size->first), height = static_cast<int>(size->second);
-  if (!cli.display.empty()) {
-    if (cli.screen_mm || cli.distance_mm)
-      return badInput("--screen and --distance describe one monitor; " + cli.display + " already gives the screens");
-    auto config = formats::readDisplayConfig(cli.display);
-    if (!config) return config.error();
-    options.display = std::move(*config);
-    options.life_size = true;
-    if (cli.size)  // every window this size, not fullscreen: a CAVE's config tried on a desktop
-      for (device::WindowConfig& w : options.display.windows) {
-        w.width = width;
-        w.height = height;
-        w.fullscreen = false;
-      }
-  } else {
-    auto screen = parseExtent(cli.screen_mm.value_or("520x325"), "--screen", 50, 20000, "mm");
-    if (!screen) return screen.error();
-    const double distance = cli.distance_mm.value_or(600);
-    if (distance < 100 || distance > 20000) return badInput("--distance: must be within 100 … 20000 mm");
-    options.display = device::singleScreenDisplay(screen->first, screen->second, distance, 64, width, height);
-  }
-  if (cli.ipd_mm) {
-    if (*cli.ipd_mm < 40 || *cli.ipd_mm > 90) return badInput("--ipd: must be within 40 … 90 mm");
-    options.display.interpupillary_mm = *cli.ipd_mm;
-  }
-  if (cli.stereo) {
-    auto stereo = device::parseStereoMode(*cli.stereo);
-    if (!stereo) return badInput("--stereo: unknown mode '" + *cli.stereo + "' (" + device::stereoModeNames() + ")");
-    options.display.stereo = *stereo;
-  }
-  if (cli.tracker) {
-    auto tracker = device::parseTrackerSpec(*cli.tracker, options.display.tracker);
-    if (!tracker) return tracker.error();
-    options.display.tracker = *tracker;
-  }
-  return {};
-}
-
 Status runView(RunContext& context, const ViewCliOptions& cli) {
   viewer::ViewerOptions options;
-  if (Status s = applyDisplayOptions(cli, options); !s) return s;
+  if (Status s = applyDisplayOptions(cli.display, options); !s) return s;
   options.tracker_time_s = cli.at_s;
   options.replay_s = cli.replay_s;
   options.write_placements = cli.write_placements;
@@ -127,18 +65,13 @@ void addViewCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_option(
       "--scene", options->placements,
       "scene file of bone transforms: loaded at start, Ctrl+S saves to it (default: INPUT's name + .scene.json)");
-  command->add_option("--screenshot", options->screenshot, "render once, write this PNG and exit (headless: use xvfb-run)");
-  command->add_option("--size", options->size, "window size in pixels, WIDTHxHEIGHT (default 1280x800; with --display: every window, not fullscreen)");
-  command->add_option("--display", options->display, "display config (YAML): screens, windows, stereo, eyes, tracker; see config/displays/");
+  command->add_option("--screenshot", options->screenshot,
+                      "render once, write this PNG and exit (headless: use xvfb-run)");
   command->add_option("--select", options->select, "select this bone at start");
   command->add_option("--view", options->view, "camera from: anterior, posterior, left, right, superior, inferior")
       ->capture_default_str();
   command->add_flag("--no-help", options->no_help, "start with the help overlay hidden");
-  command->add_option("--stereo", options->stereo, std::string("stereo mode (default mono): ") + device::stereoModeNames());
-  command->add_option("--screen", options->screen_mm, "one monitor: the image's size on the screen, WIDTHxHEIGHT mm (default 520x325)");
-  command->add_option("--distance", options->distance_mm, "one monitor: the untracked head's distance from the screen, mm (default 600)");
-  command->add_option("--ipd", options->ipd_mm, "interpupillary distance, mm (default 64)");
-  command->add_option("--tracker", options->tracker, "tracker (default none): none, desktop (the mouse is the stylus), simulated:TIMELINE.json, dtrack:PORT, opentrack:PORT");
+  addDisplayOptions(*command, options->display);
   command->add_option("--at", options->at_s, "poll the tracker at this time in seconds (screenshots of a timeline)");
   command->add_option("--replay", options->replay_s, "with --screenshot: play the tracker from 0 to this time first (60 Hz)");
   command->add_option("--write-scene", options->write_placements,

@@ -136,6 +136,9 @@ bool StudioInput::onKey(int key, bool ctrl, bool shift) {
     case 'd':
       wholeSlice(key == 'a');
       return true;
+    case 'm':
+      requestBuildModels();
+      return true;
     case GUIEventAdapter::KEY_Delete:
     case GUIEventAdapter::KEY_BackSpace:
       if (const auto seed = seedUnder(press_hit_))
@@ -271,6 +274,16 @@ void StudioInput::endToolDrag(const PaneHit& to, bool ctrl) {
     cut.axis = across;
     cut.new_bone = freeBoneName(labels.table, cut.bone + " part");
     controller_.request(cut);
+  }
+}
+
+void StudioInput::requestBuildModels() {
+  if (controller_.busy()) {
+    controller_.say("busy: building the models waits until the work under way is done");
+  } else if (controller_.session().labels().table.labels.empty()) {
+    controller_.say("build models: no bones yet: segment first (G)");
+  } else {
+    build_models_ = true;
   }
 }
 

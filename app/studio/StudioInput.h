@@ -14,7 +14,8 @@
 //   cuts the bone under the line's middle in two.
 //   3D view: drag turns it.
 //   Keys: Ctrl+Z undo, Ctrl+Y (or Ctrl+Shift+Z) redo, Ctrl+S saves labels, seeds
-//   and session; F finds seeds, G segments, A accepts the candidates of the slice
+//   and session; F finds seeds, G segments, M builds the models and hands them
+//   to the handling view (osteon view's), A accepts the candidates of the slice
 //   under the mouse, D discards its seeds, Delete deletes the seed under the
 //   mouse; B and T the bone and soft-tissue windows; S, P, E, I and C the seed,
 //   paint, erase, piece and cut tools, [ and ] the brush's size, H the help; Esc
@@ -41,7 +42,11 @@ class StudioInput : public osgGA::GUIEventHandler {
 
   // What is under the cursor, for the status line; empty off the slices.
   const std::string& cursorText() const { return cursor_text_; }
-  bool quitRequested() const { return quit_; }
+  bool quitRequested() const { return quit_ || build_models_; }
+  // Whether the user asked to build the bones' models and handle them (M, the
+  // panel's button): the window then closes for the handling view.
+  bool buildModelsRequested() const { return build_models_; }
+  void requestBuildModels();
   bool helpShown() const { return help_; }
   void toggleHelp() { help_ = !help_; }
   // Everything the user has, saved beside the CT (Ctrl+S, the panel's Save).
@@ -75,7 +80,7 @@ class StudioInput : public osgGA::GUIEventHandler {
   StudioScene& scene_;
   const ImGuiLayer& panels_;
   std::string cursor_text_;
-  bool quit_ = false, help_ = false;
+  bool quit_ = false, help_ = false, build_models_ = false;
   // The press a drag or a click started from; a release within a few pixels is a click.
   bool pressed_ = false, dragged_ = false;
   int button_ = 0;

@@ -52,6 +52,7 @@ constexpr HelpLine kHelp[] = {
     {"drag", "turn"},
     {"Keys", ""},
     {"F / G", "find seeds / segment"},
+    {"M", "build the models and handle them (Esc: back)"},
     {"A / D", "accept the slice's candidates / discard its seeds"},
     {"Delete", "delete the seed under the mouse"},
     {"B / T", "bone / soft-tissue window"},
@@ -82,6 +83,8 @@ void StudioPanels::workflow() {
   progressOrSegment();
   ImGui::Separator();
   correct();
+  ImGui::Separator();
+  buildAndHandle();
   ImGui::Separator();
   viewSettings();
   ImGui::Separator();
@@ -226,6 +229,15 @@ void StudioPanels::mergeBones() {
         merge_into_ = other.name;
     ImGui::EndCombo();
   }
+}
+
+void StudioPanels::buildAndHandle() {
+  ImGui::TextUnformatted("5. Build and handle");
+  const bool ready = !controller_.busy() && !controller_.session().labels().table.labels.empty();
+  if (button("Build models (M)",
+             "mesh every bone (as osteon mesh) and handle them: pick, move, distances, overlaps; Esc comes back here",
+             ready))
+    input_.requestBuildModels();
 }
 
 void StudioPanels::viewSettings() {

@@ -25,6 +25,7 @@ class StudioPanels {
   void progressOrSegment();
   void correct();
   void mergeBones();
+  void buildAndHandle();
   void viewSettings();
   void history();
   void saving();

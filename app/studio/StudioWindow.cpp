@@ -15,7 +15,8 @@
 
 namespace osteon::studio_app {
 
-Status runStudioWindow(studio::StudioSession& session, StudioView& view, const StudioWindowOptions& options) {
+Expected<StudioWindowEnd> runStudioWindow(studio::StudioSession& session, StudioView& view,
+                                          const StudioWindowOptions& options) {
   device::WindowConfig window;
   window.name = options.title;
   window.width = options.width;
@@ -24,6 +25,7 @@ Status runStudioWindow(studio::StudioSession& session, StudioView& view, const S
   if (!context) return context.error();
 
   StudioController controller(session, view, options.files);
+  if (!options.greeting.empty()) controller.say(options.greeting);
   BackgroundMesher mesher(
       session.ct().smoothed.geometry);  // the 3D view's meshes; waits for the meshing under way when the window closes
   StudioScene scene(session.ct().smoothed.geometry);
@@ -94,8 +96,9 @@ Status runStudioWindow(studio::StudioSession& session, StudioView& view, const S
     std::this_thread::sleep_for(std::chrono::milliseconds(idle ? 50 : 16));
   }
   controller.cancel();
-  if (!controller.busy()) return controller.saveSession();  // the view as it was left
-  return {};
+  if (!controller.busy())  // the view as it was left
+    if (Status s = controller.saveSession(); !s) return s.error();
+  return input->buildModelsRequested() ? StudioWindowEnd::BuildModels : StudioWindowEnd::Closed;
 }
 
 }  // namespace osteon::studio_app

@@ -16,13 +16,18 @@ struct StudioWindowOptions {
   StudioFiles files;
   int width = 1600, height = 1000;  // pixels
   std::string title = "Osteon studio";
+  std::string greeting;  // the status line's first words, when given
   // Called after every frame with the controller and the milliseconds the frame's
   // work took (events, updates, drawing; not the wait before the next); false
   // closes the window. For benchmarks and demos that drive the window themselves.
   std::function<bool(StudioController&, double frame_ms)> after_frame;
 };
 
-// Needs an X display. Returns when the window is closed or Esc is pressed.
-Status runStudioWindow(studio::StudioSession& session, StudioView& view, const StudioWindowOptions& options);
+enum class StudioWindowEnd { Closed, BuildModels };
+
+// Needs an X display. Returns when the window is closed or Esc is pressed
+// (Closed), or when the user asks to build the models and handle them.
+Expected<StudioWindowEnd> runStudioWindow(studio::StudioSession& session, StudioView& view,
+                                          const StudioWindowOptions& options);
 
 }  // namespace osteon::studio_app

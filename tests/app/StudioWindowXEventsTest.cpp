@@ -1,6 +1,7 @@
-// osteon studio's window driven by real X events (xdotool, under the suite's
-// Xvfb), as a user drives it: a click validates a seed, a drag paints, Ctrl+Z
-// undoes the stroke, Ctrl+S saves, Esc quits. What each did is read back from
+// osteon studio's window driven by real X events (xdotool, on an X server of the
+// test's own), as a user drives it: a click validates a seed, a drag paints, Ctrl+Z
+// undoes the stroke, Ctrl+S saves, M builds the models and opens the handling view
+// (whose Esc comes back), Esc quits. What each did is read back from
 // the session file the window saves after every action.
 #include <gtest/gtest.h>
 
@@ -86,7 +87,7 @@ class PrivateXServer {
 
 bool installed(const std::string& tool) { return std::system(("command -v " + tool + " >/dev/null").c_str()) == 0; }
 
-TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSavesEscQuits) {
+TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSavesMHandlesTheModelsEscQuits) {
   for (const char* tool : {"xdotool", "Xvfb"})
     if (!installed(tool)) {
       if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set";
@@ -146,30 +147,39 @@ TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSaves
       if (!pid.empty() && !std::filesystem::exists(exit_file)) std::system(("kill " + pid + " 2>/dev/null").c_str());
     }
   } kill_on_exit{dir / "pid.txt", dir / "exit.txt"};
-  // Mapped, and given the keyboard: without a window manager the keys would go to
-  // wherever the pointer is, and a window not yet mapped gets none.
-  const test::CommandResult found =
-      test::run(xserver.on("timeout 60 xdotool search --sync --onlyvisible --name 'Osteon studio' | head -1"));
-  ASSERT_EQ(found.exit_code, 0) << found.output;
-  const std::string window = found.output.substr(0, found.output.find('\n'));
-  ASSERT_FALSE(window.empty());
-  const test::CommandResult focused = test::run(xserver.on("timeout 20 xdotool windowfocus --sync " + window));
-  ASSERT_EQ(focused.exit_code, 0) << focused.output;
-  // The pointer over the axial view: keys go where the pointer is (no window manager).
-  ASSERT_TRUE(xdotool("mousemove --window " + window + " 300 300"));
-  // OpenSceneGraph drops the keys still queued when its window takes in the focus
-  // (GraphicsWindowX11 on FocusIn), which it does in its first frame after the
+  // The window named `name` mapped and given the keyboard: without a window manager
+  // the keys would go to wherever the pointer is, and a window not yet mapped gets
+  // none. OpenSceneGraph drops the keys still queued when its window takes in the
+  // focus (GraphicsWindowX11 on FocusIn), which it does in its first frame after the
   // focus came: keys are safe only once a key sent after the focus was handled.
-  // Ctrl+S is that key: harmless to repeat, and seen in the seeds file it writes.
+  // Ctrl+S is that key: harmless to repeat, and seen in the file it writes (then removed).
+  auto takeKeyboard = [&](const std::string& name, const std::filesystem::path& ctrl_s_writes) -> std::string {
+    const test::CommandResult found =
+        test::run(xserver.on("timeout 60 xdotool search --sync --onlyvisible --name '" + name + "' | head -1"));
+    const std::string id = found.output.substr(0, found.output.find('\n'));
+    if (found.exit_code != 0 || id.empty()) {
+      ADD_FAILURE() << "no window '" << name << "': " << found.output << studioSaid();
+      return "";
+    }
+    const test::CommandResult focused = test::run(xserver.on("timeout 20 xdotool windowfocus --sync " + id));
+    EXPECT_EQ(focused.exit_code, 0) << focused.output;
+    EXPECT_TRUE(xdotool("mousemove --window " + id + " 300 300"));  // over the axial view in the studio
+    bool handled = false;
+    for (int attempt = 0; attempt < 10 && !handled; ++attempt) {
+      EXPECT_TRUE(xdotool("key ctrl+s"));
+      handled = waitFor([&] { return std::filesystem::exists(ctrl_s_writes); }, 3);
+    }
+    if (!handled) {
+      ADD_FAILURE() << "Ctrl+S in '" << name << "' wrote no " << ctrl_s_writes << studioSaid();
+      return "";
+    }
+    std::filesystem::remove(ctrl_s_writes);
+    return id;
+  };
   const std::filesystem::path seeds_file = dir / "knee.mrk.json";
-  bool handled = false;
-  for (int attempt = 0; attempt < 10 && !handled; ++attempt) {
-    ASSERT_TRUE(xdotool("key ctrl+s"));
-    handled = waitFor([&] { return std::filesystem::exists(seeds_file); }, 3);
-  }
-  ASSERT_TRUE(handled) << "Ctrl+S at the start wrote no seeds file" << studioSaid();
+  const std::string window = takeKeyboard("Osteon studio", seeds_file);
+  ASSERT_FALSE(window.empty());
   ASSERT_TRUE(loggedKinds(session_file).empty());
-  std::filesystem::remove(seeds_file);  // the Ctrl+S below must write it again
 
   ASSERT_TRUE(xdotool("key f"));
   ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 1; }))
@@ -197,6 +207,20 @@ TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSaves
   EXPECT_EQ(loggedKinds(session_file)[4], StudioActionKind::Undo);
 
   ASSERT_TRUE(xdotool("key ctrl+s"));
+  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(seeds_file); })) << "Ctrl+S saved no seeds" << studioSaid();
+
+  // Ctrl+Y paints again; M builds the models and hands them to the handling view
+  // (osteon view's window, whose Ctrl+S saves the bones' poses); its Esc comes back.
+  ASSERT_TRUE(xdotool("key ctrl+y"));
+  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 6; }))
+      << "Ctrl+Y: nothing logged" << studioSaid();
+  ASSERT_TRUE(xdotool("key m"));
+  ASSERT_FALSE(takeKeyboard("Osteon: monitor", dir / "knee.scene.json").empty());
+  ASSERT_TRUE(xdotool("key Escape"));
+  ASSERT_FALSE(takeKeyboard("Osteon studio", seeds_file).empty()) << "the studio did not come back";
+  EXPECT_NE(studioSaid().find("build models: 1 bones, "), std::string::npos) << studioSaid();
+  EXPECT_NE(studioSaid().find("studio: back from the handling view"), std::string::npos);
+  ASSERT_TRUE(xdotool("key ctrl+s"));  // the seeds once more, for the checks below
   ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(seeds_file); })) << "Ctrl+S saved no seeds" << studioSaid();
   ASSERT_TRUE(xdotool("key Escape"));
   ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); })) << "Esc did not quit" << studioSaid();

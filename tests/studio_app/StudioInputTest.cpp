@@ -450,6 +450,19 @@ TEST_F(StudioInputTest, ThePieceToolGivesTheClickedPieceAwayTheCutToolSplitsABon
   EXPECT_EQ(count("bar part 2"), 0);
   EXPECT_TRUE(send(key('z', kCtrl)));
   EXPECT_EQ(count("bar part 2"), part);
+
+  // M: the models built for the handling view; the window closes for it.
+  EXPECT_FALSE(input->quitRequested());
+  EXPECT_TRUE(send(key('m')));
+  EXPECT_TRUE(input->buildModelsRequested());
+  EXPECT_TRUE(input->quitRequested());
+}
+
+TEST_F(StudioInputTest, MWithoutBonesSaysToSegmentFirstAndStays) {
+  EXPECT_TRUE(send(key('m')));
+  EXPECT_FALSE(input->buildModelsRequested());
+  EXPECT_FALSE(input->quitRequested());
+  EXPECT_EQ(controller->status(), "build models: no bones yet: segment first (G)");
 }
 
 // "Render" in its name: the sanitized suite runs it with the window tests
