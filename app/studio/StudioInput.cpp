@@ -139,6 +139,9 @@ bool StudioInput::onKey(int key, bool ctrl, bool shift) {
     case 'm':
       requestBuildModels();
       return true;
+    case 'l':
+      toggleOneBig();
+      return true;
     case GUIEventAdapter::KEY_Delete:
     case GUIEventAdapter::KEY_BackSpace:
       if (const auto seed = seedUnder(press_hit_))
@@ -275,6 +278,11 @@ void StudioInput::endToolDrag(const PaneHit& to, bool ctrl) {
     cut.new_bone = freeBoneName(labels.table, cut.bone + " part");
     controller_.request(cut);
   }
+}
+
+void StudioInput::toggleOneBig() {
+  scene_.showOneBig(scene_.bigPane() ? std::nullopt : std::optional<StudioPane>(press_hit_.pane));
+  controller_.say(scene_.bigPane() ? "one view: L again shows all four" : "four views");
 }
 
 void StudioInput::requestBuildModels() {

@@ -15,7 +15,8 @@
 //   3D view: drag turns it.
 //   Keys: Ctrl+Z undo, Ctrl+Y (or Ctrl+Shift+Z) redo, Ctrl+S saves labels, seeds
 //   and session; F finds seeds, G segments, M builds the models and hands them
-//   to the handling view (osteon view's), A accepts the candidates of the slice
+//   to the handling view (osteon view's), L one big view (the one under the
+//   mouse) or the four, A accepts the candidates of the slice
 //   under the mouse, D discards its seeds, Delete deletes the seed under the
 //   mouse; B and T the bone and soft-tissue windows; S, P, E, I and C the seed,
 //   paint, erase, piece and cut tools, [ and ] the brush's size, H the help; Esc
@@ -47,6 +48,9 @@ class StudioInput : public osgGA::GUIEventHandler {
   // panel's button): the window then closes for the handling view.
   bool buildModelsRequested() const { return build_models_; }
   void requestBuildModels();
+  // The view the mouse was last over alone, filling the views' area, or all four
+  // again (L, the panel's button).
+  void toggleOneBig();
   bool helpShown() const { return help_; }
   void toggleHelp() { help_ = !help_; }
   // Everything the user has, saved beside the CT (Ctrl+S, the panel's Save).

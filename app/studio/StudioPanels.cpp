@@ -56,6 +56,7 @@ constexpr HelpLine kHelp[] = {
     {"A / D", "accept the slice's candidates / discard its seeds"},
     {"Delete", "delete the seed under the mouse"},
     {"B / T", "bone / soft-tissue window"},
+    {"L", "the view under the mouse alone, or all four"},
     {"Ctrl+Z / Ctrl+Y", "undo / redo (seeds and labels)"},
     {"Ctrl+S", "save labels, seeds and session"},
     {"S / P / E / I / C", "seed / paint / erase / piece / cut tool"},
@@ -247,6 +248,8 @@ void StudioPanels::viewSettings() {
   ImGui::SameLine();
   if (button("Soft tissue (T)", "window 400, level 40 HU"))
     view.setWindow(osgkit::kSoftTissueWindow), controller_.viewChanged();
+  ImGui::SameLine();
+  if (button("1 / 4 views (L)", "the view the mouse was last over alone, or all four")) input_.toggleOneBig();
   osgkit::WindowLevel w = view.window();
   float window = static_cast<float>(w.window), level = static_cast<float>(w.level);
   bool changed = ImGui::SliderFloat("window", &window, 1, 4000, "%.0f HU");

@@ -151,20 +151,34 @@ StudioScene::StudioScene(const VolumeGeometry& geometry)
 }
 
 void StudioScene::layout(const PixelRect& area) {
+  area_ = area;
   const int half_w = area.width / 2, half_h = area.height / 2;
-  rects_[static_cast<size_t>(StudioPane::Axial)] = {area.x, area.y + half_h, half_w, area.height - half_h};
-  rects_[static_cast<size_t>(StudioPane::ThreeD)] = {area.x + half_w, area.y + half_h, area.width - half_w,
-                                                     area.height - half_h};
-  rects_[static_cast<size_t>(StudioPane::Sagittal)] = {area.x, area.y, half_w, half_h};
-  rects_[static_cast<size_t>(StudioPane::Coronal)] = {area.x + half_w, area.y, area.width - half_w, half_h};
+  if (big_) {  // one view fills the area; the others are not drawn and take no events
+    rects_.fill({area.x, area.y, 0, 0});
+    rects_[static_cast<size_t>(*big_)] = area;
+  } else {
+    rects_[static_cast<size_t>(StudioPane::Axial)] = {area.x, area.y + half_h, half_w, area.height - half_h};
+    rects_[static_cast<size_t>(StudioPane::ThreeD)] = {area.x + half_w, area.y + half_h, area.width - half_w,
+                                                       area.height - half_h};
+    rects_[static_cast<size_t>(StudioPane::Sagittal)] = {area.x, area.y, half_w, half_h};
+    rects_[static_cast<size_t>(StudioPane::Coronal)] = {area.x + half_w, area.y, area.width - half_w, half_h};
+  }
+  auto place = [](osg::Camera& camera, const PixelRect& r) {
+    camera.setViewport(r.x, r.y, std::max(1, r.width), std::max(1, r.height));
+    camera.setNodeMask(r.width > 0 && r.height > 0 ? ~0u : 0u);
+  };
   for (SliceAxis axis : kAxes) {
     const PixelRect& r = paneRect(paneOf(axis));
-    slice(axis).camera->setViewport(r.x, r.y, std::max(1, r.width), std::max(1, r.height));
+    place(*slice(axis).camera, r);
     project(slice(axis), r);
   }
-  const PixelRect& r = paneRect(StudioPane::ThreeD);
-  three_d_->setViewport(r.x, r.y, std::max(1, r.width), std::max(1, r.height));
+  place(*three_d_, paneRect(StudioPane::ThreeD));
   aimThreeD();
+}
+
+void StudioScene::showOneBig(std::optional<StudioPane> pane) {
+  big_ = pane;
+  layout(area_);
 }
 
 void StudioScene::project(SliceImage& s, const PixelRect& rect) const {

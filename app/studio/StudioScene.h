@@ -49,6 +49,9 @@ class StudioScene {
   osg::Group* root() { return root_.get(); }
   // Places the four views in `area` (the window's, less the panels).
   void layout(const PixelRect& area);
+  // One view filling the area (3D Slicer's "one up"), or, with none, the four.
+  void showOneBig(std::optional<StudioPane> pane);
+  std::optional<StudioPane> bigPane() const { return big_; }
   const PixelRect& paneRect(StudioPane pane) const { return rects_[static_cast<size_t>(pane)]; }
 
   // The slice images as the view shows them now, and the planes moved to them.
@@ -102,6 +105,8 @@ class StudioScene {
   std::unique_ptr<osgkit::InteractiveBoneGraph> graph_;
   double azimuth_ = 0, elevation_ = 0;
   size_t shown_bones_ = 0;
+  PixelRect area_;
+  std::optional<StudioPane> big_;
 };
 
 }  // namespace osteon::studio_app

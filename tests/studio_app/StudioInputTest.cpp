@@ -458,6 +458,32 @@ TEST_F(StudioInputTest, ThePieceToolGivesTheClickedPieceAwayTheCutToolSplitsABon
   EXPECT_TRUE(input->quitRequested());
 }
 
+TEST_F(StudioInputTest, LShowsTheViewUnderTheMouseAloneAndAgainAllFour) {
+  const auto [x, y] = scene->windowPixelOf(StudioPane::Coronal, 0.5, 0.5);
+  send(mouse(GUIEventAdapter::MOVE, x, y));
+  EXPECT_TRUE(send(key('l')));
+  ASSERT_EQ(scene->bigPane(), StudioPane::Coronal);
+  const PixelRect& r = scene->paneRect(StudioPane::Coronal);
+  EXPECT_EQ(r.width, kWidth);
+  EXPECT_EQ(r.height, kHeight);
+  for (double fx : {0.1, 0.5, 0.9})
+    for (double fy : {0.1, 0.5, 0.9}) {
+      const auto hit = scene->hit(fx * kWidth, fy * kHeight);
+      ASSERT_TRUE(hit);
+      EXPECT_EQ(hit->pane, StudioPane::Coronal);
+    }
+  // Its image still maps both ways, now across the whole area.
+  const auto [cx, cy] = scene->windowPixelOf(StudioPane::Coronal, 0.3, 0.6);
+  const auto back = scene->hit(cx, cy);
+  ASSERT_TRUE(back && back->on_image);
+  EXPECT_NEAR(back->u, 0.3, 2e-3);
+  EXPECT_NEAR(back->v, 0.6, 2e-3);
+  EXPECT_TRUE(send(key('l')));
+  EXPECT_FALSE(scene->bigPane());
+  EXPECT_EQ(scene->hit(kWidth * 0.25, kHeight * 0.75)->pane, StudioPane::Axial);
+  EXPECT_EQ(scene->paneRect(StudioPane::Coronal).width, kWidth / 2);
+}
+
 TEST_F(StudioInputTest, MWithoutBonesSaysToSegmentFirstAndStays) {
   EXPECT_TRUE(send(key('m')));
   EXPECT_FALSE(input->buildModelsRequested());
