@@ -9,7 +9,8 @@ namespace {
 using formats::StudioActionKind;
 
 bool runsLong(StudioActionKind kind) {
-  return kind == StudioActionKind::FindSeeds || kind == StudioActionKind::Segment;
+  return kind == StudioActionKind::FindSeeds || kind == StudioActionKind::Segment ||
+         kind == StudioActionKind::SetThreshold;
 }
 
 bool changesLabels(StudioActionKind kind) {
@@ -20,6 +21,7 @@ bool changesLabels(StudioActionKind kind) {
     case StudioActionKind::AssignPiece:
     case StudioActionKind::Merge:
     case StudioActionKind::Split:
+    case StudioActionKind::SetThreshold:
     case StudioActionKind::AddBone:
     case StudioActionKind::Undo:
     case StudioActionKind::Redo:

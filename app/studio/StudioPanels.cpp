@@ -200,6 +200,7 @@ void StudioPanels::correct() {
   tooltip("a line dragged across a bone cuts it in two: the smaller side becomes a new bone");
   if (changed) controller_.setTool(static_cast<StudioTool>(tool));
   mergeBones();
+  boneThreshold();
   BrushSettings& brush = controller_.brush();
   float radius = static_cast<float>(brush.radius_mm);
   if (ImGui::SliderFloat("brush", &radius, 0.5f, 50, "%.1f mm", ImGuiSliderFlags_Logarithmic)) brush.radius_mm = radius;
@@ -229,6 +230,24 @@ void StudioPanels::mergeBones() {
       if (other.name != from && ImGui::Selectable(other.name.c_str(), other.name == merge_into_))
         merge_into_ = other.name;
     ImGui::EndCombo();
+  }
+}
+
+void StudioPanels::boneThreshold() {
+  const std::string& bone = controller_.currentBone();
+  if (controller_.busy() || !controller_.session().labels().table.findByName(bone)) return;
+  if (!threshold_hu_) threshold_hu_ = controller_.session().params().bone_hu.lower;
+  ImGui::SetNextItemWidth(140);
+  ImGui::SliderInt("##threshold", &*threshold_hu_, -200, 1500, "%d HU");
+  tooltip("the current bone's own lower bone threshold");
+  ImGui::SameLine();
+  const std::string label = "Regrow " + bone;
+  if (button(label.c_str(),
+             "grow the current bone again from its accepted seeds at this threshold; other bones keep their voxels")) {
+    formats::StudioAction regrow = formats::makeAction(StudioActionKind::SetThreshold);
+    regrow.bone = bone;
+    regrow.lower_hu = *threshold_hu_;
+    controller_.request(regrow);
   }
 }
 

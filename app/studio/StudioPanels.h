@@ -4,6 +4,7 @@
 // (what the program is doing, and the HU and position under the cursor), and the
 // help over the views. Every button has a tooltip.
 
+#include <optional>
 #include <string>
 
 #include "StudioController.h"
@@ -26,6 +27,7 @@ class StudioPanels {
   void correct();
   void mergeBones();
   void buildAndHandle();
+  void boneThreshold();
   void viewSettings();
   void history();
   void saving();
@@ -36,6 +38,7 @@ class StudioPanels {
   StudioInput& input_;
   char new_bone_[64] = "";
   std::string merge_into_;
+  std::optional<int> threshold_hu_;  // the regrow slider's, from the session's bone threshold
 };
 
 }  // namespace osteon::studio_app

@@ -43,6 +43,7 @@ const std::vector<ActionKeys>& actionKeys() {
       {Kind::AssignPiece, "assign_piece", {"at_lps_mm", "bone"}, {}},
       {Kind::Merge, "merge", {"bone", "into"}, {}},
       {Kind::Split, "split", {"bone", "at_lps_mm", "to_lps_mm", "new_bone"}, {"axis"}},
+      {Kind::SetThreshold, "set_threshold", {"bone", "lower_hu"}, {}},
       {Kind::Undo, "undo", {}, {}},
       {Kind::Redo, "redo", {}, {}},
       {Kind::SaveLabels, "save_labels", {"path"}, {}},
@@ -123,6 +124,10 @@ Expected<StudioAction> readAction(const json& step, const std::string& where_ste
       if (!value.is_number_integer() || value.get<int64_t>() < 0 || value.get<int64_t>() > 2)
         return badInput(at + " is not 0, 1 or 2");
       action.axis = value.get<int>();
+    } else if (key == "lower_hu") {
+      if (!value.is_number_integer() || value.get<int64_t>() < -1024 || value.get<int64_t>() > 3071)
+        return badInput(at + " is not a whole number of HU in -1024 … 3071");
+      action.lower_hu = value.get<int>();
     } else if (key == "window" || key == "level") {
       if (!value.is_number() || (key == "window" && !(value.get<double>() > 0)))
         return badInput(at + (key == "window" ? " is not a positive number" : " is not a number"));
@@ -210,6 +215,7 @@ json stepsJson(const std::vector<StudioAction>& actions) {
       step["path_lps_mm"] = path;
     }
     if (has("axis")) step["axis"] = a.axis;
+    if (has("lower_hu")) step["lower_hu"] = a.lower_hu;
     if (has("preset") && !a.preset.empty()) step["preset"] = a.preset;
     if (has("window") && a.preset.empty()) step["window"] = a.window, step["level"] = a.level;
     if (has("colour") && a.colour) step["colour"] = {(*a.colour)[0], (*a.colour)[1], (*a.colour)[2]};

@@ -46,6 +46,7 @@ enum class StudioActionKind {
   AssignPiece,   // the connected piece under at_lps_mm to `bone`
   Merge,         // `bone` into `into`
   Split,         // `bone` cut from at_lps_mm to to_lps_mm across `axis`; the rest → new_bone
+  SetThreshold,  // `bone` grown again from its accepted seeds with lower_hu as its bone threshold
   Undo,
   Redo,
   SaveLabels,  // .seg.nrrd or .nii.gz at `path`
@@ -74,6 +75,7 @@ struct StudioAction {
   bool disc = false;  // paint/erase: a disc in one slice instead of a sphere
   std::vector<Vec3> path_lps_mm{};  // paint/erase: where the stroke went on to from at_lps_mm (a drag)
   int axis = 2;       // the slice's axis, for a disc and a split
+  int lower_hu = 0;   // set_threshold: the bone\'s lower threshold, HU
   std::optional<Rgb> colour;
 };
 

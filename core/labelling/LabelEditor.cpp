@@ -197,6 +197,26 @@ Expected<EditSummary> LabelEditor::merge(const std::string& from_name, const std
   return record(std::move(step));
 }
 
+Expected<EditSummary> LabelEditor::replaceBone(const std::string& bone_name, const std::vector<uint8_t>& inside,
+                                               const std::string& what) {
+  auto target = bone(bone_name);
+  if (!target) return target.error();
+  if (inside.size() != labels_.image.voxels.size())
+    return badInput("replace " + bone_name + ": the new voxels are not on the labels' grid");
+  const uint8_t value = (*target)->value;
+  std::vector<int64_t> gained, lost;
+  for (size_t v = 0; v < inside.size(); ++v) {
+    const uint8_t now = labels_.image.voxels[v];
+    if (inside[v] && now == 0) gained.push_back(static_cast<int64_t>(v));
+    if (!inside[v] && now == value) lost.push_back(static_cast<int64_t>(v));
+  }
+  Step step{"", {changeOf(labels_.image, gained, value), changeOf(labels_.image, lost, 0)}, {}, {}};
+  step.name = what + ": " + withThousands(static_cast<long long>(gained.size())) + " voxels gained, " +
+              withThousands(static_cast<long long>(lost.size())) + " lost";
+  for (const VoxelChange& c : step.changes) c.apply(labels_.image);
+  return record(std::move(step));
+}
+
 Expected<EditSummary> LabelEditor::split(const std::string& bone_name, const Vec3& cut_from, const Vec3& cut_to,
                                          int slice_axis, const std::string& new_bone) {
   auto target = bone(bone_name);

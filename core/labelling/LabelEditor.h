@@ -56,6 +56,12 @@ class LabelEditor {
   // the bone, or the segment is shorter than a voxel.
   Expected<EditSummary> split(const std::string& bone, const Vec3& cut_from, const Vec3& cut_to, int slice_axis,
                               const std::string& new_bone);
+  // `bone` becomes the voxels set in `inside` (one per voxel of the volume, as a
+  // regrowing of it gives them), where no other bone is: its voxels outside go to
+  // the background, the background inside comes to it, other bones keep theirs.
+  // `what` names the step ("threshold femur at 400 HU").
+  Expected<EditSummary> replaceBone(const std::string& bone, const std::vector<uint8_t>& inside,
+                                    const std::string& what);
 
   // The whole volume replaced (a segmentation's result), as one step named
   // `what` ("segment: 4 bones"); its grid must be this volume's.

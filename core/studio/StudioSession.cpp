@@ -191,6 +191,24 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
       return labelStep(labels_.merge(a.bone, a.into));
     case A::Split:
       return labelStep(labels_.split(a.bone, a.at_lps_mm, a.to_lps_mm, a.axis, a.new_bone));
+    case A::SetThreshold: {
+      if (!labels_.labels().table.findByName(a.bone))
+        return badInput("no bone named '" + a.bone + "' in the labels: segment first");
+      std::vector<BoneSeeds> own;
+      for (const BoneSeeds& bone : seeds_->acceptedBones())
+        if (bone.name == a.bone) own.push_back(bone);
+      if (own.empty()) return badInput("bone '" + a.bone + "' has no accepted seeds to grow from");
+      segmentation::SegmentationParams p = params_;
+      p.thresholds = segmentation::ThresholdMode::Fixed;  // this bone's own, as the user set it
+      p.bone_hu.lower = a.lower_hu;
+      p.cortical_hu.lower = std::max(p.cortical_hu.lower, a.lower_hu);
+      auto grown = segmentation::segmentFromSeeds(ct_, own, p, progress);
+      if (!grown) return grown.error();
+      std::vector<uint8_t>& inside = grown->labels.image.voxels;  // the one bone's label: any non-zero
+      for (uint8_t& v : inside) v = v != 0;
+      return labelStep(
+          labels_.replaceBone(a.bone, inside, "threshold " + a.bone + " at " + std::to_string(a.lower_hu) + " HU"));
+    }
     case A::Undo: {
       const auto names = historyNames();
       if (!undo()) return badInput("nothing to undo");

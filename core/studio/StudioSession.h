@@ -56,6 +56,7 @@ class StudioSession {
   const std::vector<formats::StudioAction>& log() const { return log_; }
 
   const segmentation::PreparedCt& ct() const { return ct_; }
+  const segmentation::SegmentationParams& params() const { return params_; }
   const segmentation::SeedSession& seeds() const { return *seeds_; }
   const LabelledVolume& labels() const { return labels_.labels(); }
   // The last segmentation's per-bone table and warnings; none before the first.

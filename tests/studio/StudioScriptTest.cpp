@@ -24,10 +24,13 @@ TEST(StudioScript, EveryActionReadsBackAsWritten) {
       {"do": "discard_in_box", "at_lps_mm": [-1, -2, -3], "to_lps_mm": [1, 2, 3]},
       {"do": "accept_group", "at_lps_mm": [4, 5, 6], "radius_mm": 0.5, "bone": "fibula"},
       {"do": "move_seed", "at_lps_mm": [4, 5, 6], "radius_mm": 1, "to_lps_mm": [7, 5, 6]},
-      {"do": "delete_near", "at_lps_mm": [7, 5, 6], "radius_mm": 2}]})",
+      {"do": "delete_near", "at_lps_mm": [7, 5, 6], "radius_mm": 2},
+      {"do": "set_threshold", "bone": "femur", "lower_hu": 350}]})",
                                    "ui.json");
   ASSERT_TRUE(actions) << actions.error().message;
-  ASSERT_EQ(actions->size(), 13u);
+  ASSERT_EQ(actions->size(), 14u);
+  EXPECT_EQ((*actions)[13].kind, StudioActionKind::SetThreshold);
+  EXPECT_EQ((*actions)[13].lower_hu, 350);
   EXPECT_EQ((*actions)[8].kind, StudioActionKind::AcceptInBox);
   EXPECT_EQ((*actions)[8].to_lps_mm, (Vec3{10, 10, 1.5}));
   EXPECT_EQ((*actions)[9].kind, StudioActionKind::DiscardInBox);
@@ -53,6 +56,7 @@ TEST(StudioScript, EveryActionReadsBackAsWritten) {
     EXPECT_EQ((*again)[n].kind, (*actions)[n].kind) << n;
     EXPECT_EQ((*again)[n].at_lps_mm, (*actions)[n].at_lps_mm) << n;
     EXPECT_EQ((*again)[n].to_lps_mm, (*actions)[n].to_lps_mm) << n;
+    EXPECT_EQ((*again)[n].lower_hu, (*actions)[n].lower_hu) << n;
     EXPECT_EQ((*again)[n].radius_mm, (*actions)[n].radius_mm) << n;
     EXPECT_EQ((*again)[n].bone, (*actions)[n].bone) << n;
     EXPECT_EQ((*again)[n].path, (*actions)[n].path) << n;
@@ -81,7 +85,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScript{R"({"do": "frobnicate"})",
                   "ui.json: step 2: unknown action 'frobnicate' (find_seeds, accept_near, discard_near, accept_in_box, "
                   "discard_in_box, accept_group, move_seed, delete_near, add_seed, "
-                  "open_seeds, segment, add_bone, paint, erase, assign_piece, merge, split, undo, redo, save_labels, "
+                  "open_seeds, segment, add_bone, paint, erase, assign_piece, merge, split, set_threshold, undo, redo, "
+                  "save_labels, "
                   "save_seeds, save_log, set_crosshair, set_window, save_slices, screenshot)"},
         BadScript{R"({"do": "accept_near", "at_lps_mm": [0, 0, 0], "radius_mm": 5})",
                   "ui.json: step 2 (accept_near): no 'bone'"},

@@ -245,5 +245,47 @@ TEST(StudioSession, SeedsGoInABoxOrAsAConnectedGroupAndAreMovedAndDeletedEachAsO
   }
 }
 
+// After the seed steps' test (it leaves the session as it found it): one bone
+// grown again at thresholds of its own, every other bone's voxels untouched.
+TEST(StudioSession, OneBonesOwnThresholdRegrowsOnlyItAndUndoRestoresEveryVoxel) {
+  StudioSession* session = scripted().session.get();
+  const LabelImage before = session->labels().image;
+  const uint8_t femur = session->labels().table.findByName("femur")->value;
+  auto count = [&](const LabelImage& image, uint8_t value) {
+    return std::count(image.voxels.begin(), image.voxels.end(), value);
+  };
+  auto othersUnchanged = [&] {
+    for (size_t v = 0; v < before.voxels.size(); ++v)
+      if (before.voxels[v] != femur && before.voxels[v] != 0 && session->labels().image.voxels[v] != before.voxels[v])
+        return false;
+    return true;
+  };
+  StudioAction low = act(Kind::SetThreshold, {0, 0, 0}, 0, "femur");
+  low.lower_hu = 300;
+  auto lowered = session->perform(low);
+  ASSERT_TRUE(lowered) << lowered.error().message;
+  const int64_t at_300 = count(session->labels().image, femur);
+  EXPECT_TRUE(othersUnchanged());
+  StudioAction high = low;
+  high.lower_hu = 1000;
+  auto raised = session->perform(high);
+  ASSERT_TRUE(raised) << raised.error().message;
+  const int64_t at_1000 = count(session->labels().image, femur);
+  EXPECT_TRUE(othersUnchanged());
+  std::printf("femur voxels: %lld segmented (500 HU), %lld regrown at 300 HU, %lld at 1000 HU\n",
+              static_cast<long long>(count(before, femur)), static_cast<long long>(at_300),
+              static_cast<long long>(at_1000));
+  EXPECT_GT(at_300, count(before, femur) / 2);
+  EXPECT_LT(at_1000, at_300) << "a higher threshold grew more";
+  EXPECT_NE(raised->find("threshold femur at 1000 HU: "), std::string::npos) << *raised;
+
+  StudioAction none = low;
+  none.bone = "ulna";
+  EXPECT_FALSE(session->perform(none));
+  ASSERT_TRUE(session->perform(act(Kind::Undo)));
+  ASSERT_TRUE(session->perform(act(Kind::Undo)));
+  EXPECT_EQ(session->labels().image.voxels, before.voxels);
+}
+
 }  // namespace
 }  // namespace osteon::studio
