@@ -1,7 +1,8 @@
 // The studio's session with 500 seeds and 30 bones on the default knee phantom
 // (512×512×156): how long the actions a user repeats take (accept seeds near a
 // click, discard, undo, redo, a brush stroke, saving the seeds) and drawing a
-// slice view with every seed and bone, so that the window can stay responsive.
+// slice view with every seed and bone, so that the window can stay responsive; and
+// the time from an edit of one bone's seeds to its updated overlay.
 // Run:
 //   build/bench/studio_bench
 
@@ -92,6 +93,53 @@ void fiveHundredSeedsThirtyBones(benchmark::State& state) {
   }
 }
 BENCHMARK(fiveHundredSeedsThirtyBones)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// From an edit of one bone's seeds to the updated overlay: a seed added to the
+// fibula, segment (that bone alone: the others as they are), the axial view drawn
+// again through it; beside it the whole pipeline (segment with "full") for the
+// same edit. Five edits, medians.
+void oneBonesSeedsChangedToTheOverlay(benchmark::State& state) {
+  const auto knee = phantom::makeKneePhantom(phantom::PhantomParams{});
+  auto opened = StudioSession::open(knee->ct, segmentation::SegmentationParams{});
+  if (!knee || !opened) {
+    state.SkipWithError("cannot make the phantom's session");
+    return;
+  }
+  StudioSession& session = **opened;
+  for (const StudioAction& a : {act(Kind::FindSeeds), act(Kind::AcceptNear, {-7.4, -11.6, 20.8}, 20, "femur"),
+                                act(Kind::AcceptNear, {-2.5, -14.9, -25.8}, 30, "tibia"),
+                                act(Kind::AcceptNear, {-32.9, 24.3, -45}, 10, "fibula"),
+                                act(Kind::AcceptNear, {-2.8, -34.4, 19.3}, 15, "patella"), act(Kind::Segment)})
+    if (auto said = session.perform(a); !said) {
+      state.SkipWithError(said.error().message.c_str());
+      return;
+    }
+  const Vec3 fibula = knee->interior_seeds[2].points_lps_mm[0];
+  studio_app::StudioView view(knee->ct.geometry);
+  view.setCrosshair(fibula);
+  StudioAction full = act(Kind::Segment);
+  full.full = true;
+  for (auto _ : state) {
+    std::vector<double> alone, whole;
+    for (int n = 0; n < 5; ++n) {
+      const Vec3 at = fibula + Vec3{0, 0, 3.0 * n};
+      (void)session.perform(full);  // the labels as a segmentation left them
+      (void)session.perform(act(Kind::AddSeed, at, 0, "fibula"));
+      alone.push_back(millisecondsOf([&] {
+        (void)session.perform(act(Kind::Segment));
+        benchmark::DoNotOptimize(view.render(osgkit::SliceAxis::Axial, session));
+      }));
+      (void)session.perform(act(Kind::Undo));  // the fibula's segment
+      whole.push_back(millisecondsOf([&] {
+        (void)session.perform(full);
+        benchmark::DoNotOptimize(view.render(osgkit::SliceAxis::Axial, session));
+      }));
+    }
+    state.counters["one_bone_to_overlay_ms"] = median(alone);
+    state.counters["full_pipeline_to_overlay_ms"] = median(whole);
+  }
+}
+BENCHMARK(oneBonesSeedsChangedToTheOverlay)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace osteon::studio

@@ -102,9 +102,12 @@ bool StudioInput::onKey(int key, bool ctrl, bool shift) {
     case 'f':
       controller_.request(formats::makeAction(StudioActionKind::FindSeeds));
       return true;
-    case 'g':
-      controller_.request(formats::makeAction(StudioActionKind::Segment));
+    case 'g': {  // Shift: every bone again, even when one bone's seeds changed
+      StudioAction segment = formats::makeAction(StudioActionKind::Segment);
+      segment.full = shift;
+      controller_.request(segment);
       return true;
+    }
     case 'b':
     case 't': {
       StudioAction window = formats::makeAction(StudioActionKind::SetWindow);

@@ -14,7 +14,7 @@
 //   cuts the bone under the line's middle in two.
 //   3D view: drag turns it.
 //   Keys: Ctrl+Z undo, Ctrl+Y (or Ctrl+Shift+Z) redo, Ctrl+S saves labels, seeds
-//   and session; F finds seeds, G segments, M builds the models and hands them
+//   and session; F finds seeds, G segments (Shift+G every bone), M builds the models and hands them
 //   to the handling view (osteon view's), L one big view (the one under the
 //   mouse) or the four, A accepts the candidates of the slice
 //   under the mouse, D discards its seeds, Delete deletes the seed under the

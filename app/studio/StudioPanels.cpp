@@ -51,7 +51,7 @@ constexpr HelpLine kHelp[] = {
     {"3D view", ""},
     {"drag", "turn"},
     {"Keys", ""},
-    {"F / G", "find seeds / segment"},
+    {"F / G", "find seeds / segment (Shift+G: every bone)"},
     {"M", "build the models and handle them (Esc: back)"},
     {"A / D", "accept the slice's candidates / discard its seeds"},
     {"Delete", "delete the seed under the mouse"},
@@ -175,8 +175,16 @@ void StudioPanels::progressOrSegment() {
     if (button("Cancel (Esc)", "stop it; the session stays as it was before")) controller_.cancel();
     return;
   }
-  if (button("Segment (G)", "grow, fill and label every bone from its accepted seeds"))
+  if (button("Segment (G)",
+             "grow, fill and label every bone from its accepted seeds; when one bone's seeds changed since the last "
+             "segmentation, that bone alone among the others as they are"))
     controller_.request(formats::makeAction(StudioActionKind::Segment));
+  ImGui::SameLine();
+  if (button("All bones (Shift+G)", "the whole pipeline, every bone, whatever changed")) {
+    formats::StudioAction segment = formats::makeAction(StudioActionKind::Segment);
+    segment.full = true;
+    controller_.request(segment);
+  }
   const auto& result = controller_.session().lastSegmentation();
   if (result)
     for (const std::string& warning : result->warnings) ImGui::TextColored({1, 0.6f, 0.2f, 1}, "%s", warning.c_str());

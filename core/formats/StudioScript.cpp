@@ -36,7 +36,7 @@ const std::vector<ActionKeys>& actionKeys() {
       {Kind::DeleteNear, "delete_near", {"at_lps_mm", "radius_mm"}, {}},
       {Kind::AddSeed, "add_seed", {"at_lps_mm", "bone"}, {}},
       {Kind::OpenSeeds, "open_seeds", {"path"}, {}},
-      {Kind::Segment, "segment", {}, {}},
+      {Kind::Segment, "segment", {}, {"full"}},
       {Kind::AddBone, "add_bone", {"bone"}, {"colour"}},
       {Kind::Paint, "paint", {"at_lps_mm", "radius_mm", "bone"}, {"shape", "axis", "path_lps_mm"}},
       {Kind::Erase, "erase", {"at_lps_mm", "radius_mm"}, {"bone", "shape", "axis", "path_lps_mm"}},
@@ -124,6 +124,9 @@ Expected<StudioAction> readAction(const json& step, const std::string& where_ste
       if (!value.is_number_integer() || value.get<int64_t>() < 0 || value.get<int64_t>() > 2)
         return badInput(at + " is not 0, 1 or 2");
       action.axis = value.get<int>();
+    } else if (key == "full") {
+      if (!value.is_boolean()) return badInput(at + " is not true or false");
+      action.full = value.get<bool>();
     } else if (key == "lower_hu") {
       if (!value.is_number_integer() || value.get<int64_t>() < -1024 || value.get<int64_t>() > 3071)
         return badInput(at + " is not a whole number of HU in -1024 … 3071");
@@ -216,6 +219,7 @@ json stepsJson(const std::vector<StudioAction>& actions) {
     }
     if (has("axis")) step["axis"] = a.axis;
     if (has("lower_hu")) step["lower_hu"] = a.lower_hu;
+    if (has("full") && a.full) step["full"] = true;
     if (has("preset") && !a.preset.empty()) step["preset"] = a.preset;
     if (has("window") && a.preset.empty()) step["window"] = a.window, step["level"] = a.level;
     if (has("colour") && a.colour) step["colour"] = {(*a.colour)[0], (*a.colour)[1], (*a.colour)[2]};

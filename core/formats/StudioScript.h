@@ -39,7 +39,8 @@ enum class StudioActionKind {
   DeleteNear,    // the seeds within radius_mm of at_lps_mm deleted
   AddSeed,       // a seed at at_lps_mm, accepted into `bone`
   OpenSeeds,     // the seeds of a .mrk.json file, with their states
-  Segment,       // the pipeline with the accepted seeds
+  Segment,       // the pipeline with the accepted seeds; when one bone's seeds changed since, that bone
+                 // alone (unless `full`)
   AddBone,       // a new bone named `bone` (colour optional)
   Paint,         // a brush stroke of `bone`: at_lps_mm, radius_mm, shape, axis
   Erase,         // a brush stroke of background; of `bone` only when given
@@ -73,6 +74,7 @@ struct StudioAction {
   double window = 0, level = 0;  // set_window, HU
   std::string preset;            // set_window: "bone" or "soft_tissue" instead
   bool disc = false;  // paint/erase: a disc in one slice instead of a sphere
+  bool full = false;  // segment: every bone, even when one bone's seeds changed
   std::vector<Vec3> path_lps_mm{};  // paint/erase: where the stroke went on to from at_lps_mm (a drag)
   int axis = 2;       // the slice's axis, for a disc and a split
   int lower_hu = 0;   // set_threshold: the bone\'s lower threshold, HU

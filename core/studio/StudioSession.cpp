@@ -1,5 +1,7 @@
 #include "studio/StudioSession.h"
 
+#include <algorithm>
+
 #include "formats/MarkupsJson.h"
 #include "io/LabelVolumeIO.h"
 
@@ -100,6 +102,41 @@ std::vector<std::string> StudioSession::historyNames() const {
   return names;
 }
 
+std::optional<std::string> StudioSession::onlyBoneChangedSinceSegment() const {
+  if (!last_segmentation_ || labels_.version() != segmented_version_) return std::nullopt;
+  const std::vector<BoneSeeds> now = seeds_->acceptedBones();
+  if (now.size() != segmented_from_.size()) return std::nullopt;
+  std::optional<std::string> changed;
+  for (const BoneSeeds& bone : now) {
+    const auto before = std::find_if(segmented_from_.begin(), segmented_from_.end(),
+                                     [&](const BoneSeeds& b) { return b.name == bone.name; });
+    if (before == segmented_from_.end() || !labels_.labels().table.findByName(bone.name)) return std::nullopt;
+    if (before->points_lps_mm == bone.points_lps_mm) continue;
+    if (changed) return std::nullopt;  // two bones: the whole pipeline
+    changed = bone.name;
+  }
+  return changed;
+}
+
+Expected<std::vector<uint8_t>> StudioSession::growAlone(const std::string& bone,
+                                                        const segmentation::SegmentationParams& params,
+                                                        const ProgressFn& progress) const {
+  std::vector<BoneSeeds> own;
+  for (const BoneSeeds& b : seeds_->acceptedBones())
+    if (b.name == bone) own.push_back(b);
+  if (own.empty()) return badInput("bone '" + bone + "' has no accepted seeds to grow from");
+  auto grown = segmentation::segmentFromSeeds(ct_, own, params, progress);
+  if (!grown) return grown.error();
+  std::vector<uint8_t> inside = std::move(grown->labels.image.voxels);  // the one bone's label: any non-zero
+  for (uint8_t& v : inside) v = v != 0;
+  return inside;
+}
+
+void StudioSession::noteSegmented() {
+  segmented_from_ = seeds_->acceptedBones();
+  segmented_version_ = labels_.version();
+}
+
 Expected<std::string> StudioSession::perform(const StudioAction& action, const ProgressFn& progress) {
   auto said = run(action, progress);
   if (said && !formats::isSaveAction(action.kind)) log_.push_back(action);
@@ -167,6 +204,33 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
       return seedStep(seeds_->load(*lists));
     }
     case A::Segment: {
+      if (const auto bone = a.full ? std::nullopt : onlyBoneChangedSinceSegment()) {
+        // Only what the change needs: that bone grown again at the thresholds the
+        // segmentation used, among the others as they are.
+        segmentation::SegmentationParams p = params_;
+        p.thresholds = segmentation::ThresholdMode::Fixed;
+        p.bone_hu = last_segmentation_->bone_hu;
+        p.cortical_hu = last_segmentation_->cortical_hu;
+        auto inside = growAlone(*bone, p, progress);
+        if (!inside) return inside.error();
+        const size_t others = labels_.labels().table.labels.size() - 1;
+        auto replaced = labels_.replaceBone(*bone, *inside,
+                                            "segment: " + *bone + " grown again, the other " + std::to_string(others) +
+                                                (others == 1 ? " bone" : " bones") + " as they were");
+        if (!replaced) return replaced.error();
+        const uint8_t value = labels_.labels().table.findByName(*bone)->value;
+        const auto& voxels = labels_.labels().image.voxels;
+        const VolumeGeometry& g = labels_.labels().image.geometry;
+        for (segmentation::BoneSummary& summary : last_segmentation_->bones)
+          if (summary.name == *bone) {
+            summary.voxels = std::count(voxels.begin(), voxels.end(), value);
+            summary.volume_ml =
+                static_cast<double>(summary.voxels) * g.spacing_mm[0] * g.spacing_mm[1] * g.spacing_mm[2] / 1000;
+          }
+        auto said = labelStep(std::move(replaced));
+        if (said) noteSegmented();
+        return said;
+      }
       auto result = segmentation::segmentFromSeeds(ct_, seeds_->acceptedBones(), params_, progress);
       if (!result) return result.error();
       const size_t bones = result->labels.table.labels.size();
@@ -174,7 +238,9 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
                                          "segment: " + std::to_string(bones) + (bones == 1 ? " bone" : " bones"));
       result->labels = LabelledVolume{};  // the editor holds them
       last_segmentation_ = std::move(*result);
-      return labelStep(std::move(replaced));
+      auto said = labelStep(std::move(replaced));
+      if (said) noteSegmented();
+      return said;
     }
     case A::AddBone:
       return labelStep(labels_.addBone(a.bone, a.colour));
@@ -194,20 +260,14 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
     case A::SetThreshold: {
       if (!labels_.labels().table.findByName(a.bone))
         return badInput("no bone named '" + a.bone + "' in the labels: segment first");
-      std::vector<BoneSeeds> own;
-      for (const BoneSeeds& bone : seeds_->acceptedBones())
-        if (bone.name == a.bone) own.push_back(bone);
-      if (own.empty()) return badInput("bone '" + a.bone + "' has no accepted seeds to grow from");
       segmentation::SegmentationParams p = params_;
       p.thresholds = segmentation::ThresholdMode::Fixed;  // this bone's own, as the user set it
       p.bone_hu.lower = a.lower_hu;
       p.cortical_hu.lower = std::max(p.cortical_hu.lower, a.lower_hu);
-      auto grown = segmentation::segmentFromSeeds(ct_, own, p, progress);
-      if (!grown) return grown.error();
-      std::vector<uint8_t>& inside = grown->labels.image.voxels;  // the one bone's label: any non-zero
-      for (uint8_t& v : inside) v = v != 0;
+      auto inside = growAlone(a.bone, p, progress);
+      if (!inside) return inside.error();
       return labelStep(
-          labels_.replaceBone(a.bone, inside, "threshold " + a.bone + " at " + std::to_string(a.lower_hu) + " HU"));
+          labels_.replaceBone(a.bone, *inside, "threshold " + a.bone + " at " + std::to_string(a.lower_hu) + " HU"));
     }
     case A::Undo: {
       const auto names = historyNames();

@@ -72,6 +72,13 @@ class StudioSession {
   Expected<std::string> run(const formats::StudioAction& action, const ProgressFn& progress);
   // Notes a step of `kind` when its history grew past `before`.
   void noteStep(Kind kind, size_t before);
+  // The one bone whose accepted seeds changed since the last segmentation, when
+  // the labels are as it left them and the bones are the same; none otherwise.
+  std::optional<std::string> onlyBoneChangedSinceSegment() const;
+  // The voxels `bone` would have grown alone from its accepted seeds (1 inside).
+  Expected<std::vector<uint8_t>> growAlone(const std::string& bone, const segmentation::SegmentationParams& params,
+                                           const ProgressFn& progress) const;
+  void noteSegmented();  // the seeds and labels a later segment compares against
 
   segmentation::PreparedCt ct_;
   segmentation::SegmentationParams params_;
@@ -79,6 +86,8 @@ class StudioSession {
   std::unique_ptr<segmentation::SeedSession> seeds_;
   labelling::LabelEditor labels_;
   std::optional<segmentation::SegmentationResult> last_segmentation_;
+  std::vector<BoneSeeds> segmented_from_;  // the accepted seeds the labels were grown from
+  uint64_t segmented_version_ = 0;         // the labels' version then
   std::vector<Kind> done_, undone_;
   std::vector<formats::StudioAction> log_;
   formats::CtFingerprint fingerprint_;

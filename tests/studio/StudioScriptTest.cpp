@@ -25,10 +25,11 @@ TEST(StudioScript, EveryActionReadsBackAsWritten) {
       {"do": "accept_group", "at_lps_mm": [4, 5, 6], "radius_mm": 0.5, "bone": "fibula"},
       {"do": "move_seed", "at_lps_mm": [4, 5, 6], "radius_mm": 1, "to_lps_mm": [7, 5, 6]},
       {"do": "delete_near", "at_lps_mm": [7, 5, 6], "radius_mm": 2},
-      {"do": "set_threshold", "bone": "femur", "lower_hu": 350}]})",
+      {"do": "set_threshold", "bone": "femur", "lower_hu": 350}, {"do": "segment", "full": true}]})",
                                    "ui.json");
   ASSERT_TRUE(actions) << actions.error().message;
-  ASSERT_EQ(actions->size(), 14u);
+  ASSERT_EQ(actions->size(), 15u);
+  EXPECT_TRUE((*actions)[14].full);
   EXPECT_EQ((*actions)[13].kind, StudioActionKind::SetThreshold);
   EXPECT_EQ((*actions)[13].lower_hu, 350);
   EXPECT_EQ((*actions)[8].kind, StudioActionKind::AcceptInBox);
@@ -57,6 +58,7 @@ TEST(StudioScript, EveryActionReadsBackAsWritten) {
     EXPECT_EQ((*again)[n].at_lps_mm, (*actions)[n].at_lps_mm) << n;
     EXPECT_EQ((*again)[n].to_lps_mm, (*actions)[n].to_lps_mm) << n;
     EXPECT_EQ((*again)[n].lower_hu, (*actions)[n].lower_hu) << n;
+    EXPECT_EQ((*again)[n].full, (*actions)[n].full) << n;
     EXPECT_EQ((*again)[n].radius_mm, (*actions)[n].radius_mm) << n;
     EXPECT_EQ((*again)[n].bone, (*actions)[n].bone) << n;
     EXPECT_EQ((*again)[n].path, (*actions)[n].path) << n;

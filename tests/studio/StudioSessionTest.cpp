@@ -287,5 +287,45 @@ TEST(StudioSession, OneBonesOwnThresholdRegrowsOnlyItAndUndoRestoresEveryVoxel) 
   EXPECT_EQ(session->labels().image.voxels, before.voxels);
 }
 
+// After the threshold test (it leaves the session as it found it): a seed added
+// to one bone, and segment grows that bone alone, as the full pipeline would.
+TEST(StudioSession, SegmentAfterOneBonesSeedsChangedGrowsOnlyThatBone) {
+  StudioSession* session = scripted().session.get();
+  const LabelImage start = session->labels().image;
+  const size_t steps = session->historyNames().size();
+  StudioAction full = act(Kind::Segment);
+  full.full = true;
+  ASSERT_TRUE(session->perform(full));  // the labels as a segmentation leaves them (earlier tests edited them)
+  const LabelImage before = session->labels().image;
+  const uint8_t fibula = session->labels().table.findByName("fibula")->value;
+  const Vec3 inside_fibula = knee().interior_seeds[2].points_lps_mm[0];
+  ASSERT_EQ(knee().interior_seeds[2].name, "fibula");
+  ASSERT_TRUE(session->perform(act(Kind::AddSeed, inside_fibula, 0, "fibula")));
+
+  auto segmented = session->perform(act(Kind::Segment));
+  ASSERT_TRUE(segmented) << segmented.error().message;
+  EXPECT_EQ(segmented->rfind("segment: fibula grown again, the other 3 bones as they were: ", 0), 0u) << *segmented;
+  for (size_t v = 0; v < before.voxels.size(); ++v) {
+    if (before.voxels[v] == 0 || before.voxels[v] == fibula) continue;
+    ASSERT_EQ(session->labels().image.voxels[v], before.voxels[v]) << "another bone's voxel " << v << " changed";
+  }
+  const double truth_dice = diceOf(*session, "fibula");
+  const LabelImage alone = session->labels().image;
+
+  auto everything = session->perform(full);
+  ASSERT_TRUE(everything) << everything.error().message;
+  EXPECT_EQ(everything->rfind("segment: 4 bones, ", 0), 0u) << *everything;
+  const double same_as_full = test::dice(alone, fibula, session->labels().image, fibula);
+  std::printf("fibula grown alone: Dice %.4f against the truth, %.4f against the full pipeline's\n", truth_dice,
+              same_as_full);
+  EXPECT_GE(truth_dice, 0.95);
+  EXPECT_GE(same_as_full, 0.98);
+
+  // Undone: the full segment, the fibula's, the seed, and the first full segment
+  // if it changed anything (the earlier tests left the segmentation's labels).
+  while (session->historyNames().size() > steps) ASSERT_TRUE(session->perform(act(Kind::Undo)));
+  EXPECT_EQ(session->labels().image.voxels, start.voxels);
+}
+
 }  // namespace
 }  // namespace osteon::studio
