@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 
 #include "StudioView.h"
 #include "phantom/KneePhantom.h"
@@ -38,14 +40,31 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-void fiveHundredSeedsThirtyBones(benchmark::State& state) {
-  const auto knee = phantom::makeKneePhantom(phantom::PhantomParams{});
-  auto opened = StudioSession::open(knee->ct, segmentation::SegmentationParams{});
-  if (!knee || !opened) {
-    state.SkipWithError("cannot make the phantom's session");
-    return;
+// The default knee phantom and a studio session on it; none, the benchmark
+// skipped with the reason, when either cannot be made.
+struct PhantomSession {
+  phantom::KneePhantom knee;
+  std::unique_ptr<StudioSession> session;
+};
+std::optional<PhantomSession> openPhantomSession(benchmark::State& state) {
+  auto knee = phantom::makeKneePhantom(phantom::PhantomParams{});
+  if (!knee) {
+    state.SkipWithError(knee.error().message.c_str());
+    return std::nullopt;
   }
-  StudioSession& session = **opened;
+  auto opened = StudioSession::open(knee->ct, segmentation::SegmentationParams{});
+  if (!opened) {
+    state.SkipWithError(opened.error().message.c_str());
+    return std::nullopt;
+  }
+  return PhantomSession{std::move(*knee), std::move(*opened)};
+}
+
+void fiveHundredSeedsThirtyBones(benchmark::State& state) {
+  auto made = openPhantomSession(state);
+  if (!made) return;
+  const phantom::KneePhantom* knee = &made->knee;
+  StudioSession& session = *made->session;
   (void)session.perform(act(Kind::FindSeeds));
   // 30 bones, each with a brush stroke of labels, and user seeds up to 500 in all,
   // spread over the knee's bones (their truth voxels, every n-th).
@@ -99,13 +118,10 @@ BENCHMARK(fiveHundredSeedsThirtyBones)->Unit(benchmark::kMillisecond)->Iteration
 // again through it; beside it the whole pipeline (segment with "full") for the
 // same edit. Five edits, medians.
 void oneBonesSeedsChangedToTheOverlay(benchmark::State& state) {
-  const auto knee = phantom::makeKneePhantom(phantom::PhantomParams{});
-  auto opened = StudioSession::open(knee->ct, segmentation::SegmentationParams{});
-  if (!knee || !opened) {
-    state.SkipWithError("cannot make the phantom's session");
-    return;
-  }
-  StudioSession& session = **opened;
+  auto made = openPhantomSession(state);
+  if (!made) return;
+  const phantom::KneePhantom* knee = &made->knee;
+  StudioSession& session = *made->session;
   for (const StudioAction& a : {act(Kind::FindSeeds), act(Kind::AcceptNear, {-7.4, -11.6, 20.8}, 20, "femur"),
                                 act(Kind::AcceptNear, {-2.5, -14.9, -25.8}, 30, "tibia"),
                                 act(Kind::AcceptNear, {-32.9, 24.3, -45}, 10, "fibula"),
