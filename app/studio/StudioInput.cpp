@@ -245,7 +245,7 @@ void StudioInput::dragGuide(const PaneHit& to) {
     scene_.showGuide(from.pane, from.u, from.v, to.u, to.v, GuideShape::Line);
 }
 
-void StudioInput::endToolDrag(const PaneHit& to, bool ctrl) {
+void StudioInput::endToolDrag(const PaneHit& to, bool ctrl, bool alt) {
   scene_.hideGuide();
   const auto from_lps = lpsOf(press_hit_), to_lps = to.pane == press_hit_.pane ? lpsOf(to) : std::nullopt;
   if (!from_lps || !to_lps) return;
@@ -264,8 +264,9 @@ void StudioInput::endToolDrag(const PaneHit& to, bool ctrl) {
     const double half = controller_.session().ct().smoothed.geometry.spacing_mm[across] / 2;
     lo[across] -= half;
     hi[across] += half;
-    StudioAction box = ctrl ? at(StudioActionKind::DiscardInBox, lo)
-                            : at(StudioActionKind::AcceptInBox, lo, 0, controller_.currentBone());
+    StudioAction box = ctrl  ? at(StudioActionKind::DiscardInBox, lo)
+                       : alt ? at(StudioActionKind::AssignInBox, lo, 0, controller_.currentBone())
+                             : at(StudioActionKind::AcceptInBox, lo, 0, controller_.currentBone());
     box.to_lps_mm = hi;
     controller_.request(box);
   } else if (controller_.tool() == StudioTool::Cut) {
@@ -383,6 +384,7 @@ void StudioInput::hover(double x, double y) {
 bool StudioInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& /*actions*/) {
   const bool ctrl = (event.getModKeyMask() & GUIEventAdapter::MODKEY_CTRL) != 0;
   const bool shift = (event.getModKeyMask() & GUIEventAdapter::MODKEY_SHIFT) != 0;
+  const bool alt = (event.getModKeyMask() & GUIEventAdapter::MODKEY_ALT) != 0;
   switch (event.getEventType()) {
     case GUIEventAdapter::KEYDOWN:
       if (panels_.wantsKeyboard()) return false;
@@ -459,7 +461,7 @@ bool StudioInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& 
       if (brushing() && !shift) {
         endStroke();
       } else if (dragged_ && toolDrags(shift)) {
-        if (const auto hit = scene_.hit(x, y)) endToolDrag(*hit, ctrl);
+        if (const auto hit = scene_.hit(x, y)) endToolDrag(*hit, ctrl, alt);
         scene_.hideGuide();
       } else if (!dragged_ && button_ == GUIEventAdapter::LEFT_MOUSE_BUTTON) {
         onClick(press_hit_, ctrl);

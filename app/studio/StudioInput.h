@@ -6,7 +6,8 @@
 //   discarded one placed again in the current bone; a double click on a seed
 //   accepts it with every candidate connected to it slice after slice; Ctrl+click
 //   adds a seed; a drag from a seed moves it; a drag elsewhere draws a box whose
-//   candidates are accepted (Ctrl+drag: whose seeds are discarded);
+//   candidates are accepted (Ctrl+drag: whose seeds are discarded; Alt+drag: whose
+//   candidates and accepted seeds all go to the current bone);
 //   Shift+drag sets window (across) and level (up and down); right drag zooms,
 //   middle drag pans. With the paint or erase tool, a click or a drag is a brush
 //   stroke (one undo step) of the current bone; with the piece tool a click gives
@@ -66,7 +67,7 @@ class StudioInput : public osgGA::GUIEventHandler {
   // A left drag without Shift on a slice view, by tool: the guide while it goes
   // on, the action at its end (release at `to`).
   void dragGuide(const PaneHit& to);
-  void endToolDrag(const PaneHit& to, bool ctrl);
+  void endToolDrag(const PaneHit& to, bool ctrl, bool alt);
   // The seed whose marker is under the point of a slice view, if any.
   std::optional<segmentation::SessionSeed> seedUnder(const PaneHit& hit) const;
   // The LPS point of a slice view's image point; none off the slices.

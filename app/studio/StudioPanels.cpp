@@ -41,6 +41,7 @@ constexpr HelpLine kHelp[] = {
     {"double click a seed", "accept it and the candidates connected to it"},
     {"drag from a seed", "move it"},
     {"drag / Ctrl+drag", "a box: accept its candidates / discard its seeds"},
+    {"Alt+drag", "a box: its candidates and accepted seeds to the current bone"},
     {"Ctrl+click", "a new seed, in the current bone"},
     {"Shift+drag", "window (across), level (up and down)"},
     {"right drag, Ctrl+wheel", "zoom"},

@@ -31,6 +31,7 @@ const std::vector<ActionKeys>& actionKeys() {
       {Kind::DiscardNear, "discard_near", {"at_lps_mm", "radius_mm"}, {}},
       {Kind::AcceptInBox, "accept_in_box", {"at_lps_mm", "to_lps_mm", "bone"}, {}},
       {Kind::DiscardInBox, "discard_in_box", {"at_lps_mm", "to_lps_mm"}, {}},
+      {Kind::AssignInBox, "assign_in_box", {"at_lps_mm", "to_lps_mm", "bone"}, {}},
       {Kind::AcceptGroup, "accept_group", {"at_lps_mm", "radius_mm", "bone"}, {}},
       {Kind::MoveSeed, "move_seed", {"at_lps_mm", "radius_mm", "to_lps_mm"}, {}},
       {Kind::DeleteNear, "delete_near", {"at_lps_mm", "radius_mm"}, {}},

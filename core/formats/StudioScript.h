@@ -34,6 +34,7 @@ enum class StudioActionKind {
   DiscardNear,   // the seeds within radius_mm of at_lps_mm
   AcceptInBox,   // the candidates in the box with corners at_lps_mm and to_lps_mm into `bone`
   DiscardInBox,  // the seeds in the box with corners at_lps_mm and to_lps_mm
+  AssignInBox,   // the candidates and accepted seeds in the box into `bone` (accepted ones move to it)
   AcceptGroup,   // the seed nearest at_lps_mm (within radius_mm) and the candidates connected to it into `bone`
   MoveSeed,      // the seed nearest at_lps_mm (within radius_mm) moved to to_lps_mm
   DeleteNear,    // the seeds within radius_mm of at_lps_mm deleted

@@ -181,6 +181,15 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
                         point(a.at_lps_mm) + " to " + point(a.to_lps_mm));
       return seedStep(accepting ? seeds_->accept(ids, a.bone) : seeds_->discard(ids));
     }
+    case A::AssignInBox: {
+      std::vector<size_t> ids;
+      for (size_t id : seeds_->inBox(a.at_lps_mm, a.to_lps_mm))
+        if (seeds_->seed(id)->state != SeedState::Discarded) ids.push_back(id);
+      if (ids.empty())
+        return badInput("no candidate or accepted seed in the box from " + point(a.at_lps_mm) + " to " +
+                        point(a.to_lps_mm));
+      return seedStep(seeds_->accept(ids, a.bone));
+    }
     case A::AcceptGroup:
     case A::MoveSeed: {
       const auto nearest = seeds_->nearest(a.at_lps_mm, a.radius_mm);

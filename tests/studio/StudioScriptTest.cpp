@@ -86,7 +86,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadScript{R"({"do": "frobnicate"})",
                   "ui.json: step 2: unknown action 'frobnicate' (find_seeds, accept_near, discard_near, accept_in_box, "
-                  "discard_in_box, accept_group, move_seed, delete_near, add_seed, "
+                  "discard_in_box, assign_in_box, accept_group, move_seed, delete_near, add_seed, "
                   "open_seeds, segment, add_bone, paint, erase, assign_piece, merge, split, set_threshold, undo, redo, "
                   "save_labels, "
                   "save_seeds, save_log, set_crosshair, set_window, save_slices, screenshot)"},

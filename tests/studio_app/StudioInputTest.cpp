@@ -296,7 +296,7 @@ std::vector<size_t> seedsInRect(const segmentation::SeedSession& seeds, const Ve
   return seeds.inBox({lo[0], lo[1], z - half_slice}, {hi[0], hi[1], z + half_slice}, state);
 }
 
-TEST_F(StudioInputTest, ABoxDragAcceptsItsCandidatesCtrlDragDiscardsThemADragFromASeedMovesIt) {
+TEST_F(StudioInputTest, ABoxDragAcceptsItsCandidatesAltDragRegroupsThemCtrlDragDiscardsThemADragFromASeedMovesIt) {
   const auto seed = findSeedsAndShowACandidate();
   controller->setCurrentBone("femur");
   const Vec3 c = seed.seed.lps_mm;
@@ -334,6 +334,13 @@ TEST_F(StudioInputTest, ABoxDragAcceptsItsCandidatesCtrlDragDiscardsThemADragFro
     }
   EXPECT_GE(accepted, inside.size());
   EXPECT_EQ(session->historyNames().back(), "accept " + seedsText(accepted) + " into femur");
+
+  // Alt: the box's accepted seeds (and candidates) go to the current bone: grouped into one.
+  controller->setCurrentBone("tibia");
+  drag(lo, hi, GUIEventAdapter::MODKEY_LEFT_ALT);
+  for (size_t id : inside) EXPECT_EQ(session->seeds().seed(id)->bone, "tibia") << controller->status();
+  EXPECT_EQ(session->historyNames().back(), "accept " + seedsText(accepted) + " into tibia");
+  controller->setCurrentBone("femur");
 
   drag(lo, hi, kCtrl);  // Ctrl: the box's seeds discarded
   for (size_t id : inside) EXPECT_EQ(session->seeds().seed(id)->state, SeedState::Discarded);
