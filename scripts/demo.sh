@@ -31,9 +31,11 @@ if [[ -d "$reference" ]]; then
   step real-3mm segment "$reference/ct.nii.gz" --seeds "$reference/seeds-interior.mrk.json" \
                         -o "$out/real-3mm-bones.seg.nrrd"
 fi
-# The studio, scripted (the interactive window comes next): from no seeds, the candidates near
-# one point on each bone accepted, segmented, saved with every seed's state and the
-# session's log (a studio script that replays it), the slice views and the window.
+# The studio, scripted (`osteon studio knee.nrrd` opens its window): from no seeds, the
+# candidates near one point on each bone accepted, segmented, a seed added in the fibula
+# and segmented again (the fibula alone: only what the change needs), saved with every
+# seed's state and the session's log (a studio script that replays it), the slice views
+# and the window.
 cat > "$out/knee.studio.json" <<JSON
 {"osteon_studio_script": 1, "steps": [
   {"do": "find_seeds"},
@@ -41,6 +43,8 @@ cat > "$out/knee.studio.json" <<JSON
   {"do": "accept_near", "at_lps_mm": [-2.5, -14.9, -25.8], "radius_mm": 30, "bone": "tibia"},
   {"do": "accept_near", "at_lps_mm": [-32.9, 24.3, -45], "radius_mm": 10, "bone": "fibula"},
   {"do": "accept_near", "at_lps_mm": [-2.8, -34.4, 19.3], "radius_mm": 15, "bone": "patella"},
+  {"do": "segment"},
+  {"do": "add_seed", "at_lps_mm": [-31.8, 31.8, -33.4], "bone": "fibula"},
   {"do": "segment"},
   {"do": "set_crosshair", "at_lps_mm": [-20, 10, -30]},
   {"do": "save_slices", "path": "$out/knee-studio"},
