@@ -12,7 +12,8 @@
 namespace osteon::studio_app {
 namespace {
 
-const phantom::KneePhantom& smallKnee() {
+// A small phantom: its bones mesh in a fraction of a second.
+const phantom::KneePhantom& tinyKnee() {
   static const phantom::KneePhantom knee = [] {
     phantom::PhantomParams params;
     params.size = {96, 96, 64};
@@ -32,7 +33,7 @@ std::optional<Expected<std::vector<TriangleMesh>>> next(BackgroundMesher& mesher
 }
 
 TEST(BackgroundMesher, MeshesEveryBoneOffTheCallersThreadAndHandsOverTheNewestLabels) {
-  const LabelledVolume& all = smallKnee().truth;
+  const LabelledVolume& all = tinyKnee().truth;
   LabelledVolume fewer = all;  // the last bone's voxels erased, and the bone with them
   const uint8_t last = fewer.table.labels.back().value;
   for (uint8_t& v : fewer.image.voxels)
