@@ -26,6 +26,17 @@ StudioAction at(StudioActionKind kind, const Vec3& lps_mm, double radius_mm = 0,
   return formats::makeAction(kind, lps_mm, radius_mm, std::move(bone));
 }
 
+// The box between two points of a slice, one voxel thick across it (`across`:
+// the slice's index axis), corners as the box actions take them.
+std::pair<Vec3, Vec3> sliceBox(const Vec3& a, const Vec3& b, int across, const VolumeGeometry& g) {
+  Vec3 lo = a, hi = b;
+  for (int axis = 0; axis < 3; ++axis)
+    if (lo[axis] > hi[axis]) std::swap(lo[axis], hi[axis]);
+  lo[across] -= g.spacing_mm[across] / 2;
+  hi[across] += g.spacing_mm[across] / 2;
+  return {lo, hi};
+}
+
 // `stem` with the first number that makes it no bone's name yet: "tibia part 2".
 std::string freeBoneName(const LabelTable& table, const std::string& stem) {
   for (int n = 2;; ++n) {
@@ -246,7 +257,6 @@ void StudioInput::dragGuide(const PaneHit& to) {
 }
 
 void StudioInput::endToolDrag(const PaneHit& to, bool ctrl, bool alt) {
-  scene_.hideGuide();
   const auto from_lps = lpsOf(press_hit_), to_lps = to.pane == press_hit_.pane ? lpsOf(to) : std::nullopt;
   if (!from_lps || !to_lps) return;
   const int across = osgkit::acrossAxis(*sliceAxisOf(press_hit_.pane));
@@ -257,13 +267,7 @@ void StudioInput::endToolDrag(const PaneHit& to, bool ctrl, bool alt) {
       controller_.request(move);
       return;
     }
-    // The box is the rectangle dragged on this slice, one voxel thick across it.
-    Vec3 lo = *from_lps, hi = *to_lps;
-    for (int a = 0; a < 3; ++a)
-      if (lo[a] > hi[a]) std::swap(lo[a], hi[a]);
-    const double half = controller_.session().ct().smoothed.geometry.spacing_mm[across] / 2;
-    lo[across] -= half;
-    hi[across] += half;
+    const auto [lo, hi] = sliceBox(*from_lps, *to_lps, across, controller_.session().ct().smoothed.geometry);
     StudioAction box = ctrl  ? at(StudioActionKind::DiscardInBox, lo)
                        : alt ? at(StudioActionKind::AssignInBox, lo, 0, controller_.currentBone())
                              : at(StudioActionKind::AcceptInBox, lo, 0, controller_.currentBone());
@@ -304,12 +308,7 @@ void StudioInput::wholeSlice(bool accept) {
   if (!axis) return;
   const VolumeGeometry& g = controller_.session().ct().smoothed.geometry;
   const StudioView& view = controller_.view();
-  Vec3 lo = view.lpsAt(*axis, 0, 0, g), hi = view.lpsAt(*axis, 1, 1, g);
-  for (int a = 0; a < 3; ++a)
-    if (lo[a] > hi[a]) std::swap(lo[a], hi[a]);
-  const int across = osgkit::acrossAxis(*axis);
-  lo[across] -= g.spacing_mm[across] / 2;
-  hi[across] += g.spacing_mm[across] / 2;
+  const auto [lo, hi] = sliceBox(view.lpsAt(*axis, 0, 0, g), view.lpsAt(*axis, 1, 1, g), osgkit::acrossAxis(*axis), g);
   StudioAction box = accept ? at(StudioActionKind::AcceptInBox, lo, 0, controller_.currentBone())
                             : at(StudioActionKind::DiscardInBox, lo);
   box.to_lps_mm = hi;

@@ -237,13 +237,10 @@ Status StudioScene::showBones(const studio::StudioSession& session) {
 void StudioScene::showMeshes(const std::vector<TriangleMesh>& meshes) {
   bones_->removeChildren(0, bones_->getNumChildren());
   graph_.reset();
-  shown_bones_ = meshes.size();
   if (meshes.empty()) return;
   graph_ = std::make_unique<osgkit::InteractiveBoneGraph>(meshes);
   bones_->addChild(graph_->root());
 }
-
-size_t StudioScene::bonesShown() const { return shown_bones_; }
 
 std::optional<PaneHit> StudioScene::hit(double x, double y) const {
   for (StudioPane pane : {StudioPane::Axial, StudioPane::ThreeD, StudioPane::Sagittal, StudioPane::Coronal}) {

@@ -62,7 +62,6 @@ class StudioScene {
   Status showBones(const studio::StudioSession& session);
   // The bones' meshes made elsewhere (BackgroundMesher), in place of those shown.
   void showMeshes(const std::vector<TriangleMesh>& meshes);
-  size_t bonesShown() const;
 
   // Window pixel (x from the left, y from the bottom) → pane, image fractions.
   std::optional<PaneHit> hit(double x, double y) const;
@@ -104,7 +103,6 @@ class StudioScene {
   std::array<int64_t, 3> plane_index_{-1, -1, -1};
   std::unique_ptr<osgkit::InteractiveBoneGraph> graph_;
   double azimuth_ = 0, elevation_ = 0;
-  size_t shown_bones_ = 0;
   PixelRect area_;
   std::optional<StudioPane> big_;
 };

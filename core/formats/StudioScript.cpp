@@ -316,23 +316,22 @@ Status writeStudioSession(const StudioSessionFile& session, const std::filesyste
   char checksum[17];
   std::snprintf(checksum, sizeof checksum, "%016llx", static_cast<unsigned long long>(session.ct.checksum));
   const CtFingerprint& ct = session.ct;
-  const json root = {{"osteon_studio_session", kScriptVersion},
-                     {"ct",
-                      {{"path", ct.path.string()},
-                       {"size", {ct.size[0], ct.size[1], ct.size[2]}},
-                       {"spacing_mm", {ct.spacing_mm[0], ct.spacing_mm[1], ct.spacing_mm[2]}},
-                       {"origin_lps_mm", {ct.origin_lps_mm[0], ct.origin_lps_mm[1], ct.origin_lps_mm[2]}},
-                       {"checksum", checksum}}},
-                     {"steps", stepsJson(session.log)}};
-  json with_view = root;
+  json root = {{"osteon_studio_session", kScriptVersion},
+               {"ct",
+                {{"path", ct.path.string()},
+                 {"size", {ct.size[0], ct.size[1], ct.size[2]}},
+                 {"spacing_mm", {ct.spacing_mm[0], ct.spacing_mm[1], ct.spacing_mm[2]}},
+                 {"origin_lps_mm", {ct.origin_lps_mm[0], ct.origin_lps_mm[1], ct.origin_lps_mm[2]}},
+                 {"checksum", checksum}}},
+               {"steps", stepsJson(session.log)}};
   if (session.view) {
     const StudioViewState& v = *session.view;
-    with_view["view"] = {{"crosshair_lps_mm", {v.crosshair_lps_mm[0], v.crosshair_lps_mm[1], v.crosshair_lps_mm[2]}},
-                         {"window", v.window},
-                         {"level", v.level},
-                         {"overlay_opacity", v.overlay_opacity}};
+    root["view"] = {{"crosshair_lps_mm", {v.crosshair_lps_mm[0], v.crosshair_lps_mm[1], v.crosshair_lps_mm[2]}},
+                    {"window", v.window},
+                    {"level", v.level},
+                    {"overlay_opacity", v.overlay_opacity}};
   }
-  return writeTextFile(with_view.dump(2) + "\n", path);
+  return writeTextFile(root.dump(2) + "\n", path);
 }
 
 }  // namespace osteon::formats

@@ -163,11 +163,11 @@ std::vector<size_t> SeedSession::near(const Vec3& lps_mm, double radius_mm, std:
 std::optional<size_t> SeedSession::nearest(const Vec3& lps_mm, double radius_mm) const {
   std::optional<size_t> best;
   double best_mm = radius_mm;
-  for (size_t id = 0; id < seeds_.size(); ++id)
-    if (seeds_[id] && norm(seeds_[id]->seed.lps_mm - lps_mm) <= best_mm) {
-      best_mm = norm(seeds_[id]->seed.lps_mm - lps_mm);
-      best = id;
-    }
+  for (size_t id = 0; id < seeds_.size(); ++id) {
+    if (!seeds_[id]) continue;
+    const double d = norm(seeds_[id]->seed.lps_mm - lps_mm);
+    if (d <= best_mm) best_mm = d, best = id;
+  }
   return best;
 }
 
@@ -190,14 +190,14 @@ std::vector<size_t> SeedSession::inSlice(int64_t k, std::optional<SeedState> onl
   return found;
 }
 
-std::vector<int32_t> SeedSession::regionOf(const CandidateSeed& seed) const {
+std::vector<int32_t> SeedSession::regionOf(const CandidateSeed& seed, std::vector<RegionId>& claimed) const {
   const VolumeGeometry& g = ct_.smoothed.geometry;
   const int64_t width = g.size[0], pixels = width * g.size[1];
   const SliceInputs slice{ct_.smoothed.voxels.data() + seed.slice * pixels,
                           ct_.body ? ct_.body->voxels.data() + seed.slice * pixels : nullptr, width, g.size[1]};
   const auto p = static_cast<int32_t>(seed.voxel[0] + seed.voxel[1] * width);
-  std::vector<RegionId> claimed(static_cast<size_t>(pixels), 0);
   std::vector<int32_t> region = growRegionInSlice(slice, claimed.data(), p, params_.cortical_hu, 1);
+  for (int32_t q : region) claimed[static_cast<size_t>(q)] = 0;  // clear again for the next region
   if (region.empty()) region.push_back(p);  // a seed the user placed off the cortex: its own pixel
   return region;
 }
@@ -208,13 +208,15 @@ std::vector<size_t> SeedSession::connectedGroup(size_t id) const {
   std::map<int64_t, std::vector<size_t>> by_slice;
   for (size_t n = 0; n < seeds_.size(); ++n)
     if (seeds_[n]) by_slice[seeds_[n]->seed.slice].push_back(n);
+  const auto pixels = static_cast<size_t>(g.size[0] * g.size[1]);
+  std::vector<RegionId> claimed(pixels, 0);        // growRegionInSlice's scratch, all 0 between regions
   std::map<size_t, std::vector<int32_t>> regions;  // grown once per seed reached
   auto region = [&](size_t n) -> const std::vector<int32_t>& {
     auto found = regions.find(n);
-    if (found == regions.end()) found = regions.emplace(n, regionOf(seeds_[n]->seed)).first;
+    if (found == regions.end()) found = regions.emplace(n, regionOf(seeds_[n]->seed, claimed)).first;
     return found->second;
   };
-  std::vector<uint8_t> mask(static_cast<size_t>(g.size[0] * g.size[1]), 0);
+  std::vector<uint8_t> mask(pixels, 0);
   std::set<size_t> group{id};
   std::vector<size_t> frontier{id};
   while (!frontier.empty()) {

@@ -19,6 +19,7 @@
 
 #include "common/BoneSeeds.h"
 #include "common/Expected.h"
+#include "segmentation/RegionGrowing.h"
 #include "segmentation/Segmenter.h"
 
 namespace osteon::segmentation {
@@ -101,8 +102,9 @@ class SeedSession {
 
   // The seed the user places at a point: its voxel, slice and HU; none outside the volume.
   std::optional<CandidateSeed> placedAt(const Vec3& lps_mm) const;
-  // The seed's region in its slice, pixel offsets i + j · width (connectedGroup).
-  std::vector<int32_t> regionOf(const CandidateSeed& seed) const;
+  // The seed's region in its slice, pixel offsets i + j · width (connectedGroup);
+  // `claimed` is growRegionInSlice's scratch, one slice of zeros, left as it came.
+  std::vector<int32_t> regionOf(const CandidateSeed& seed, std::vector<RegionId>& claimed) const;
   Status checkId(size_t id) const;
   Status checkIds(const std::vector<size_t>& ids) const;
   void perform(Step step);  // applies each change's `after` and records it

@@ -233,8 +233,7 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
         for (segmentation::BoneSummary& summary : last_segmentation_->bones)
           if (summary.name == *bone) {
             summary.voxels = std::count(voxels.begin(), voxels.end(), value);
-            summary.volume_ml =
-                static_cast<double>(summary.voxels) * g.spacing_mm[0] * g.spacing_mm[1] * g.spacing_mm[2] / 1000;
+            summary.volume_ml = static_cast<double>(summary.voxels) * g.voxelVolumeMm3() / 1000;
           }
         auto said = labelStep(std::move(replaced));
         if (said) noteSegmented();
