@@ -4,7 +4,7 @@ find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgGA osgText osgUtil 
 # The viewer's own: event handling (mouse, keys, stylus), drag geometry, undo
 # history, the device node, what it loads, and its run loop; the shared OSG
 # parts are in the kit (osgkit/).
-add_library(osteon_viewer STATIC viewer/BoneDrag.cpp viewer/BoneInteraction.cpp viewer/DesktopTrackerInput.cpp
+add_library(osteon_viewer STATIC viewer/BoneDrag.cpp viewer/BoneInteraction.cpp
                                  viewer/StylusInteraction.cpp viewer/TrackerNode.cpp
                                  viewer/ViewerInput.cpp viewer/ViewerRun.cpp)
 target_include_directories(osteon_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/viewer")
@@ -12,17 +12,20 @@ target_link_libraries(osteon_viewer PUBLIC osteon_common osteon_editing osteon_f
                                     PRIVATE osteon_warnings)
 
 # The studio's own: its window (the four views, Dear ImGui's panels, the mouse
-# and keys, the worker that finds seeds and segments) and what it shows; the
+# and keys, the worker that finds seeds and segments), the stereo seed view (the
+# planes in 3D, the tracked stylus) and what they show; the
 # session itself is core/studio. Dear ImGui is linked here only.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(OpenGL REQUIRED)
 find_package(Threads REQUIRED)
-add_library(osteon_studio_app STATIC studio/BackgroundMesher.cpp studio/ImGuiLayer.cpp studio/StudioController.cpp studio/StudioInput.cpp
-                                     studio/StudioPanels.cpp studio/StudioScene.cpp studio/StudioScreen.cpp
-                                     studio/StudioView.cpp studio/StudioWindow.cpp)
+add_library(osteon_studio_app STATIC studio/BackgroundMesher.cpp studio/ImGuiLayer.cpp studio/SeedPointing.cpp
+                                     studio/StereoSeedScene.cpp studio/StereoSeedWindow.cpp studio/StudioController.cpp
+                                     studio/StudioInput.cpp studio/StudioPanels.cpp studio/StudioScene.cpp
+                                     studio/StudioScreen.cpp studio/StudioView.cpp studio/StudioWindow.cpp
+                                     studio/StylusSeedTool.cpp)
 target_include_directories(osteon_studio_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/studio")
-target_link_libraries(osteon_studio_app PUBLIC osteon_studio osteon_osgkit osteon_mesh
+target_link_libraries(osteon_studio_app PUBLIC osteon_studio osteon_osgkit osteon_mesh osteon_device osteon_formats
                                         PRIVATE PkgConfig::IMGUI OpenGL::GL Threads::Threads osteon_warnings)
 
 add_library(osteon_cli STATIC Command.cpp Console.cpp ConvertCommand.cpp DisplayOptions.cpp InfoCommand.cpp Parameters.cpp MeshCommand.cpp PhantomCommand.cpp ReportCommand.cpp SegmentCommand.cpp StudioCommand.cpp

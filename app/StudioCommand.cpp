@@ -10,6 +10,7 @@
 #include "Command.h"
 #include "DisplayOptions.h"
 #include "Parameters.h"
+#include "StereoSeedWindow.h"
 #include "StudioView.h"
 #include "StudioWindow.h"
 #include "VolumeLoading.h"
@@ -27,7 +28,8 @@ struct StudioOptions {
   std::string seeds;
   std::string session;
   std::string screenshot;
-  DisplayCliOptions display;  // the handling view's, as osteon view takes them
+  std::optional<double> replay_s;  // with --screenshot: the stereo seed view's, after the tracker's replay
+  DisplayCliOptions display;       // the handling and stereo seed views', as osteon view takes them
 };
 
 // The session file's saved state, when the file exists; nothing for a new one.
@@ -66,6 +68,8 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
     if (!read) return read.error();
     script = std::move(*read);
   }
+  if (options.replay_s && options.screenshot.empty()) return badInput("--replay goes with --screenshot");
+  if (options.replay_s && *options.replay_s < 0) return badInput("--replay: a time from 0 on, seconds");
   if (!options.screenshot.empty()) {  // refused before any long work, as a bad script is
     const std::filesystem::path folder = std::filesystem::path(options.screenshot).parent_path();
     std::error_code ec;
@@ -109,6 +113,7 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
   studio::StudioSession& session = **opened;
   loaded->volume = CtVolume();
   studio_app::StudioView view(session.ct().smoothed.geometry);
+  const auto info = [&c](const std::string& line) { c.info(line); };
   const auto autosave = [&]() -> Status {
     return session_file.empty() ? Status{} : session.saveSession(session_file, view.state());
   };
@@ -134,19 +139,23 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
     c.info(*said);
     if (Status s = autosave(); !s) return s;
   }
+  studio_app::StudioFiles files = studio_app::studioFilesBeside(input);
+  files.session = session_file;
+  studio_app::StudioController controller(session, view, files);
   if (windowed) {
-    window.files = studio_app::studioFilesBeside(input);
-    window.files.session = session_file;
     c.info("studio: the session is saved to " + session_file + " after every action; H shows the keys");
     handling.placements_file = viewer::defaultPlacementsFile(input);
     while (true) {
-      auto ended = studio_app::runStudioWindow(session, view, window);
+      auto ended = studio_app::runStudioWindow(controller, window);
       if (!ended) return ended.error();
       if (*ended == studio_app::StudioWindowEnd::Closed) return {};
       // The studio comes back whatever happened there: nothing of the session is lost.
-      const Status handled = buildAndHandle(context, session, *mesh_params, handling);
-      window.greeting = handled ? "back from the handling view" : handled.error().message;
-      c.info("studio: " + window.greeting);
+      const bool stereo = *ended == studio_app::StudioWindowEnd::StereoSeeds;
+      const Status done = stereo ? studio_app::runStereoSeedView(controller, {handling.display, {}, 0}, info)
+                                 : buildAndHandle(context, session, *mesh_params, handling);
+      controller.say(done ? (stereo ? "back from the stereo seed view" : "back from the handling view")
+                          : done.error().message);
+      c.info("studio: " + controller.status());
     }
   }
   for (size_t n = 0; n < script.size(); ++n) {
@@ -158,7 +167,13 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
     c.info(step + ": " + *said);
     if (Status s = autosave(); !s) return s;  // after every action: a killed run loses at most one
   }
-  if (!options.screenshot.empty()) {
+  if (options.replay_s) {
+    if (Status s =
+            studio_app::runStereoSeedView(controller, {handling.display, options.screenshot, *options.replay_s}, info);
+        !s)
+      return s;
+    c.info("stereo seed view: " + controller.status());
+  } else if (!options.screenshot.empty()) {
     formats::StudioAction shot = formats::makeAction(formats::StudioActionKind::Screenshot);
     shot.path = options.screenshot;
     auto said = view.perform(shot, session);
@@ -188,10 +203,16 @@ void addStudioCommand(CLI::App& cli, RunContext& /*context*/, CommandBody& body)
                       "session file (.session.json): reopened when it exists (its CT must be unchanged), saved after "
                       "every action (the window's default: INPUT's name with .session.json, beside it)");
   command->add_option("--seeds", options->seeds, "seeds (.mrk.json, with their states) to start from");
-  addDisplayOptions(*command, options->display);  // for the handling view (Build models)
+  addDisplayOptions(*command, options->display);  // for the handling view (M) and the stereo seed view (V)
   command->add_option("--screenshot", options->screenshot,
                       "write the window (four-up: slices and the 3D view) as a PNG after the script, or after "
                       "reopening, and exit: no interactive window (needs an X display)");
+  command
+      ->add_option("--replay", options->replay_s,
+                   "with --screenshot: open the stereo seed view on the display (--stereo, --tracker, --display), "
+                   "play the tracker from 0 to this time (60 Hz; its stylus places and validates seeds), then "
+                   "write that view instead of the four-up")
+      ->check(CLI::NonNegativeNumber);
   command->callback([&body, options] { body = [options](RunContext& c) { return runStudio(c, *options); }; });
 }
 

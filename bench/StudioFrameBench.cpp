@@ -73,7 +73,8 @@ int run() {
     }
     return true;
   };
-  if (auto ended = runStudioWindow(session, view, options); !ended)
+  StudioController controller(session, view, {});
+  if (auto ended = runStudioWindow(controller, options); !ended)
     return std::fprintf(stderr, "window: %s\n", ended.error().message.c_str()), 1;
   std::printf("%-28s %8s %7s %22s %26s\n", "while", "seconds", "frames", "frame work ms (median, p95, max)",
               "frame interval ms (median, max)");

@@ -1,5 +1,7 @@
 #include "osgkit/DisplayWindows.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 
@@ -19,6 +21,15 @@ struct ScreenCameraUpdate : osg::View::Slave::UpdateSlaveCallback {
 };
 
 }  // namespace
+
+std::filesystem::path screenshotPath(const std::filesystem::path& screenshot, const std::string& window,
+                                     size_t window_count) {
+  if (window_count <= 1) return screenshot;
+  std::string name = window;  // a file name part: no folders, no spaces
+  std::replace_if(
+      name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)) && c != '-'; }, '_');
+  return screenshot.parent_path() / (screenshot.stem().string() + "-" + name + screenshot.extension().string());
+}
 
 Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const device::WindowConfig& window, bool quad_buffer,
                                                         bool headless) {

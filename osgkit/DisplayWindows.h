@@ -6,6 +6,7 @@
 // screens may share a window (each in its viewport) or have windows of their own,
 // on any X screen.
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,11 @@ struct DisplayOptions {
 // Errors name the window and the X display.
 Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const device::WindowConfig& window, bool quad_buffer,
                                                         bool headless);
+
+// Where a screenshot of `window` goes: `screenshot` itself with one window, else
+// "<stem>-<window name><extension>" beside it.
+std::filesystem::path screenshotPath(const std::filesystem::path& screenshot, const std::string& window,
+                                     size_t window_count);
 
 // Opens every window and sets up the cameras; call before viewer.realize().
 // Errors name the window ("cannot open window 'left' on X display ':0.1' …").

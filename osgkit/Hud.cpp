@@ -55,7 +55,8 @@ const std::string& viewerHelpText() {
   return text;
 }
 
-Hud::Hud(std::vector<std::string> bone_names) : names_(std::move(bone_names)), camera_(new osg::Camera) {
+Hud::Hud(std::vector<std::string> bone_names, const std::string& help_text)
+    : names_(std::move(bone_names)), camera_(new osg::Camera) {
   camera_->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
   camera_->setRenderOrder(osg::Camera::POST_RENDER);
   camera_->setClearMask(GL_DEPTH_BUFFER_BIT);
@@ -66,7 +67,7 @@ Hud::Hud(std::vector<std::string> bone_names) : names_(std::move(bone_names)), c
   camera_->getOrCreateStateSet()->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
 
   help_ = makeText(15, osg::Vec4(0.9f, 0.9f, 0.9f, 1), FontStyle::Monospace);
-  help_->setText(viewerHelpText());
+  help_->setText(help_text);
   help_->setAlignment(osgText::Text::LEFT_TOP);
   table_ = makeText(15, osg::Vec4(1, 1, 1, 1), FontStyle::Monospace);
   table_->setAlignment(osgText::Text::RIGHT_TOP);

@@ -14,9 +14,13 @@
 
 namespace osteon::osgkit {
 
+// The viewer's keys and mouse bindings, as the help overlay and --help list them.
+const std::string& viewerHelpText();
+
 class Hud {
  public:
-  explicit Hud(std::vector<std::string> bone_names);
+  // The help is the viewer's keys and mouse unless another text is given.
+  explicit Hud(std::vector<std::string> bone_names, const std::string& help_text = viewerHelpText());
 
   osg::Camera* camera() const { return camera_.get(); }
   void resize(int width, int height);
@@ -41,8 +45,5 @@ class Hud {
   bool help_visible_ = true;
   int width_ = 1, height_ = 1;
 };
-
-// The keys and mouse bindings, as the help overlay and --help list them.
-const std::string& viewerHelpText();
 
 }  // namespace osteon::osgkit

@@ -54,10 +54,28 @@ cat > "$out/knee.studio.json" <<JSON
   {"do": "save_log", "path": "$out/knee-studio-log.studio.json"}]}
 JSON
 if [[ -z "${DISPLAY:-}" ]]; then studio=(xvfb-run -a -s "-screen 0 1280x1024x24" "$osteon"); else studio=("$osteon"); fi
-echo "== studio: osteon studio $out/knee.nrrd --script $out/knee.studio.json"
+echo "== studio: osteon studio $out/knee.nrrd --script $out/knee.studio.json --session $out/knee-studio.session.json"
 t0=$EPOCHREALTIME
-"${studio[@]}" studio "$out/knee.nrrd" --script "$out/knee.studio.json"
+rm -f "$out/knee-studio.session.json"  # a session there would be reopened, and the script run after it
+"${studio[@]}" studio "$out/knee.nrrd" --script "$out/knee.studio.json" --session "$out/knee-studio.session.json"
 echo "   (studio: $(elapsed "$t0") s)"
+echo
+# The studio's stereo seed view (V in the window), headless: the session reopened, the
+# slice planes standing in 3D in anaglyph stereo, a simulated stylus whose big button
+# places a seed in the fibula (the bone the session last seeded) on the axial plane,
+# 3 mm under the tip, then the view written.
+cat > "$out/knee-stylus.timeline.json" <<'JSON'
+{"osteon_timeline": 1, "keys": [
+  {"t": 0.0, "stylus": {"position_mm": [-12.5, -9.3, -50.1]}, "big_button": 0},
+  {"t": 0.5, "stylus": {"position_mm": [-12.5, -9.3, -50.1]}, "big_button": 1},
+  {"t": 0.8, "stylus": {"position_mm": [-12.5, -9.3, -50.1]}, "big_button": 0},
+  {"t": 1.2, "stylus": {"position_mm": [40, -10, 60]}}]}
+JSON
+echo "== studio-stereo: osteon studio --session $out/knee-studio.session.json --tracker simulated:… --stereo anaglyph --replay 1.5 --screenshot …"
+t0=$EPOCHREALTIME
+"${studio[@]}" studio --session "$out/knee-studio.session.json" --tracker "simulated:$out/knee-stylus.timeline.json" \
+               --stereo anaglyph --replay 1.5 --screenshot "$out/knee-studio-stereo.png"
+echo "   (studio-stereo: $(elapsed "$t0") s)"
 echo
 step mesh     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format stl
 step osgb     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format osgb

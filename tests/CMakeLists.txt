@@ -53,7 +53,8 @@ target_compile_definitions(formats_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CON
 osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io osteon_formats
             ONE_PROCESS KneePhantom)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp
-            app/ViewRenderTest.cpp app/StereoRenderTest.cpp app/CaveRenderTest.cpp app/StudioCliTest.cpp app/StudioWindowXEventsTest.cpp LIBS osteon_cli)
+            app/ViewRenderTest.cpp app/StereoRenderTest.cpp app/CaveRenderTest.cpp app/StudioCliTest.cpp app/StudioWindowXEventsTest.cpp
+            app/StereoSeedViewTest.cpp LIBS osteon_cli)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
                                              OSTEON_CONFIG_FILE="${OSTEON_CONFIG_DIR}/osteon.yaml"
                                              OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
@@ -88,12 +89,12 @@ osteon_test(editing_tests SOURCES editing/CommandHistoryTest.cpp editing/BoneEdi
 osteon_test(labelling_tests SOURCES labelling/LabelEditorTest.cpp LIBS osteon_labelling)
 osteon_test(studio_tests SOURCES studio/StudioScriptTest.cpp studio/StudioSessionTest.cpp LIBS osteon_studio osteon_phantom
             ONE_PROCESS StudioSession COST 100)
-osteon_test(studio_app_tests SOURCES studio_app/BackgroundMesherTest.cpp studio_app/StudioInputTest.cpp LIBS osteon_studio_app osteon_phantom)
-osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/HudTest.cpp osgkit/NodeMeshesTest.cpp osgkit/SliceImagesTest.cpp
+osteon_test(studio_app_tests SOURCES studio_app/BackgroundMesherTest.cpp studio_app/StudioInputTest.cpp studio_app/StylusSeedsTest.cpp LIBS osteon_studio_app osteon_phantom)
+osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/HudTest.cpp osgkit/DesktopTrackerInputTest.cpp osgkit/NodeMeshesTest.cpp osgkit/SliceImagesTest.cpp
             LIBS osteon_osgkit osteon_formats)
 target_compile_definitions(osgkit_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
 osteon_test(viewer_tests SOURCES viewer/BoneDragTest.cpp viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp
-            viewer/DesktopTrackerInputTest.cpp viewer/StylusInteractionTest.cpp LIBS osteon_viewer osteon_io)
+            viewer/StylusInteractionTest.cpp LIBS osteon_viewer osteon_io)
 osteon_test(device_tests SOURCES device/DesktopTrackerTest.cpp device/HeadFollowerTest.cpp device/TrackerFactoryTest.cpp device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp LIBS osteon_device osteon_formats)
 add_subdirectory(boundaries)
 # The fuzzers' seed files are valid files (fuzz/; scripts/fuzz.sh runs the fuzzers).

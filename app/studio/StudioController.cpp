@@ -31,6 +31,17 @@ bool changesLabels(StudioActionKind kind) {
   }
 }
 
+// The bone the user last gave seeds or voxels to, so that a reopened session goes on with it.
+std::optional<std::string> lastBoneWorkedOn(const std::vector<formats::StudioAction>& log) {
+  constexpr StudioActionKind kGivesABone[] = {StudioActionKind::AcceptNear,  StudioActionKind::AcceptInBox,
+                                              StudioActionKind::AssignInBox, StudioActionKind::AcceptGroup,
+                                              StudioActionKind::AddSeed,     StudioActionKind::AddBone,
+                                              StudioActionKind::Paint,       StudioActionKind::AssignPiece};
+  for (auto a = log.rbegin(); a != log.rend(); ++a)
+    if (std::find(std::begin(kGivesABone), std::end(kGivesABone), a->kind) != std::end(kGivesABone)) return a->bone;
+  return std::nullopt;
+}
+
 }  // namespace
 
 StudioFiles studioFilesBeside(const std::filesystem::path& input) {
@@ -51,7 +62,9 @@ StudioFiles studioFilesBeside(const std::filesystem::path& input) {
 }
 
 StudioController::StudioController(studio::StudioSession& session, StudioView& view, StudioFiles files)
-    : session_(session), view_(view), files_(std::move(files)) {}
+    : session_(session), view_(view), files_(std::move(files)) {
+  if (auto bone = lastBoneWorkedOn(session.log())) current_bone_ = *bone;
+}
 
 StudioController::~StudioController() {
   cancel_requested_ = true;
@@ -154,6 +167,25 @@ void StudioController::finish(const formats::StudioAction& action, const Expecte
   if (changesLabels(action.kind)) labels_changed_ = true;
   if (formats::isSaveAction(action.kind)) return;
   if (Status s = saveSession(); !s) status_ += "; the session could not be saved: " + s.error().message;
+}
+
+void StudioController::saveAll() {
+  const StudioFiles& files = files_;
+  formats::StudioAction labels = formats::makeAction(StudioActionKind::SaveLabels);
+  labels.path = files.labels;
+  formats::StudioAction seeds = formats::makeAction(StudioActionKind::SaveSeeds);
+  seeds.path = files.seeds;
+  std::string said;
+  for (const formats::StudioAction& save : {labels, seeds}) {
+    if (save.kind == StudioActionKind::SaveLabels && session_.labels().table.labels.empty()) continue;
+    request(save);
+    said += (said.empty() ? "" : "; ") + status_;
+  }
+  if (!files.session.empty()) {
+    Status s = saveSession();
+    said += "; " + (s ? "session saved to " + files.session.string() : s.error().message);
+  }
+  status_ = said;
 }
 
 Status StudioController::saveSession() const {

@@ -59,6 +59,9 @@ class StudioController {
   // The session file beside the CT (files().session), with the view as it is now;
   // nothing without one. Saved after every action and when the window closes.
   Status saveSession() const;
+  // Everything the user has, saved to files(): the labels (when there are any),
+  // the seeds and the session; the status line says where (Ctrl+S in either view).
+  void saveAll();
   bool busy() const { return busy_; }
   WorkProgress progress() const;
   void cancel() { cancel_requested_ = true; }
@@ -71,12 +74,15 @@ class StudioController {
   bool takeSlicesChanged() { return std::exchange(slices_changed_, false); }
   bool takeLabelsChanged() { return std::exchange(labels_changed_, false); }
   void viewChanged() { slices_changed_ = true; }
+  // Both, for a window that opens on the session and draws it all anew.
+  void showAllAgain() { slices_changed_ = labels_changed_ = true; }
 
   StudioTool tool() const { return tool_; }
   void setTool(StudioTool tool) { tool_ = tool; }
   BrushSettings& brush() { return brush_; }
 
-  // The bone that accepted and added seeds, and paint, go to; "bone-1" until named.
+  // The bone that accepted and added seeds, and paint, go to: the one the
+  // session's log last gave seeds or voxels to, else "bone-1" until named.
   const std::string& currentBone() const { return current_bone_; }
   void setCurrentBone(std::string name) { current_bone_ = std::move(name); }
   // The bones the user has: of accepted seeds and of labels, each once, in order.

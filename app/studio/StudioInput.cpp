@@ -6,6 +6,7 @@
 #include <map>
 
 #include "EventPixels.h"
+#include "SeedPointing.h"
 #include "common/Text.h"
 
 namespace osteon::studio_app {
@@ -20,7 +21,6 @@ constexpr double kSeedPickVoxels = 4;  // a click this near a seed's marker, in-
 constexpr double kWindowHuPerPx = 4;   // Shift+drag across
 constexpr double kLevelHuPerPx = 2;    // Shift+drag up and down
 constexpr double kOrbitRadPerPx = 0.01;
-constexpr double kJustThisSeedMm = 1e-3;  // an action at a seed's own position takes that seed only
 
 StudioAction at(StudioActionKind kind, const Vec3& lps_mm, double radius_mm = 0, std::string bone = {}) {
   return formats::makeAction(kind, lps_mm, radius_mm, std::move(bone));
@@ -60,25 +60,6 @@ std::string describePoint(const CtVolume& ct, const Vec3& lps_mm) {
 StudioInput::StudioInput(StudioController& controller, StudioScene& scene, const ImGuiLayer& panels)
     : controller_(controller), scene_(scene), panels_(panels) {}
 
-void StudioInput::saveAll() {
-  const StudioFiles& files = controller_.files();
-  StudioAction labels = formats::makeAction(StudioActionKind::SaveLabels);
-  labels.path = files.labels;
-  StudioAction seeds = formats::makeAction(StudioActionKind::SaveSeeds);
-  seeds.path = files.seeds;
-  std::string said;
-  for (const StudioAction& save : {labels, seeds}) {
-    if (save.kind == StudioActionKind::SaveLabels && controller_.session().labels().table.labels.empty()) continue;
-    controller_.request(save);
-    said += (said.empty() ? "" : "; ") + controller_.status();
-  }
-  if (!files.session.empty()) {
-    Status s = controller_.saveSession();
-    said += "; " + (s ? "session saved to " + files.session.string() : s.error().message);
-  }
-  controller_.say(said);
-}
-
 bool StudioInput::onKey(int key, bool ctrl, bool shift) {
   if (key == GUIEventAdapter::KEY_Escape) {
     if (controller_.busy()) {
@@ -101,7 +82,7 @@ bool StudioInput::onKey(int key, bool ctrl, bool shift) {
         if (controller_.busy()) {
           controller_.say("busy: saving waits until the work under way is done");
         } else {
-          saveAll();
+          controller_.saveAll();
         }
         return true;
       default:
@@ -152,6 +133,9 @@ bool StudioInput::onKey(int key, bool ctrl, bool shift) {
       return true;
     case 'm':
       requestBuildModels();
+      return true;
+    case 'v':
+      requestStereoSeeds();
       return true;
     case 'l':
       toggleOneBig();
@@ -223,18 +207,8 @@ void StudioInput::onClick(const PaneHit& hit, bool ctrl) {
   }
   if (controller_.tool() == StudioTool::Seeds && !controller_.busy())
     if (const auto seed = seedUnder(hit)) {
-      const Vec3& p = seed->seed.lps_mm;
-      switch (seed->state) {
-        case SeedState::Candidate:
-          controller_.request(at(StudioActionKind::AcceptNear, p, kJustThisSeedMm, controller_.currentBone()));
-          return;
-        case SeedState::Accepted:
-          controller_.request(at(StudioActionKind::DiscardNear, p, kJustThisSeedMm));
-          return;
-        case SeedState::Discarded:
-          controller_.request(at(StudioActionKind::AddSeed, p, 0, controller_.currentBone()));
-          return;
-      }
+      controller_.request(toggleSeedAction(*seed, controller_.currentBone()));
+      return;
     }
   controller_.view().setCrosshair(*lps);
   controller_.viewChanged();
@@ -301,6 +275,13 @@ void StudioInput::requestBuildModels() {
   } else {
     build_models_ = true;
   }
+}
+
+void StudioInput::requestStereoSeeds() {
+  if (controller_.busy())
+    controller_.say("busy: the stereo view waits until the work under way is done");
+  else
+    stereo_seeds_ = true;
 }
 
 void StudioInput::wholeSlice(bool accept) {

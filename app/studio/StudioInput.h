@@ -16,7 +16,7 @@
 //   3D view: drag turns it.
 //   Keys: Ctrl+Z undo, Ctrl+Y (or Ctrl+Shift+Z) redo, Ctrl+S saves labels, seeds
 //   and session; F finds seeds, G segments (Shift+G every bone), M builds the models and hands them
-//   to the handling view (osteon view's), L one big view (the one under the
+//   to the handling view (osteon view's), V opens the stereo seed view, L one big view (the one under the
 //   mouse) or the four, A accepts the candidates of the slice
 //   under the mouse, D discards its seeds, Delete deletes the seed under the
 //   mouse; B and T the bone and soft-tissue windows; S, P, E, I and C the seed,
@@ -44,18 +44,20 @@ class StudioInput : public osgGA::GUIEventHandler {
 
   // What is under the cursor, for the status line; empty off the slices.
   const std::string& cursorText() const { return cursor_text_; }
-  bool quitRequested() const { return quit_ || build_models_; }
+  bool quitRequested() const { return quit_ || build_models_ || stereo_seeds_; }
   // Whether the user asked to build the bones' models and handle them (M, the
   // panel's button): the window then closes for the handling view.
   bool buildModelsRequested() const { return build_models_; }
   void requestBuildModels();
+  // Whether the user asked for the stereo seed view (V, the panel's button): the
+  // window then closes for it.
+  bool stereoSeedsRequested() const { return stereo_seeds_; }
+  void requestStereoSeeds();
   // The view the mouse was last over alone, filling the views' area, or all four
   // again (L, the panel's button).
   void toggleOneBig();
   bool helpShown() const { return help_; }
   void toggleHelp() { help_ = !help_; }
-  // Everything the user has, saved beside the CT (Ctrl+S, the panel's Save).
-  void saveAll();
   // Every seed of the slice the mouse was last over accepted (the candidates,
   // into the current bone) or discarded (A and D, the panel's buttons).
   void wholeSlice(bool accept);
@@ -85,7 +87,7 @@ class StudioInput : public osgGA::GUIEventHandler {
   StudioScene& scene_;
   const ImGuiLayer& panels_;
   std::string cursor_text_;
-  bool quit_ = false, help_ = false, build_models_ = false;
+  bool quit_ = false, help_ = false, build_models_ = false, stereo_seeds_ = false;
   // The press a drag or a click started from; a release within a few pixels is a click.
   bool pressed_ = false, dragged_ = false;
   int button_ = 0;

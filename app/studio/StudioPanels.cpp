@@ -54,6 +54,7 @@ constexpr HelpLine kHelp[] = {
     {"Keys", ""},
     {"F / G", "find seeds / segment (Shift+G: every bone)"},
     {"M", "build the models and handle them (Esc: back)"},
+    {"V", "seeds in stereo: the planes in 3D, the stylus (Esc: back)"},
     {"A / D", "accept the slice's candidates / discard its seeds"},
     {"Delete", "delete the seed under the mouse"},
     {"B / T", "bone / soft-tissue window"},
@@ -121,6 +122,11 @@ void StudioPanels::seedsAndBones() {
     input_.wholeSlice(true);
   ImGui::SameLine();
   if (button("Discard slice (D)", "every seed of the slice the mouse was last over")) input_.wholeSlice(false);
+  if (button("Seeds in stereo (V)",
+             "the slice planes standing in 3D on the display (--stereo, --tracker, --display): the stylus's big "
+             "button places a seed at its tip on a plane, the small one changes the state of the seed at its tip; "
+             "Esc comes back here"))
+    input_.requestStereoSeeds();
 
   ImGui::TextUnformatted("2. Bones");
   ImGui::TextWrapped("Click a candidate seed to accept it into the current bone (selected below).");
@@ -311,7 +317,7 @@ void StudioPanels::saving() {
               ", the session to " + controller_.files().session.string())
                  .c_str(),
              !busy))
-    input_.saveAll();
+    controller_.saveAll();
 }
 
 void StudioPanels::statusLine() {

@@ -9,46 +9,17 @@
 #include <osg/LineWidth>
 
 #include "mesh/BoneMeshing.h"
+#include "osgkit/SliceQuads.h"
 
 namespace osteon::studio_app {
 namespace {
 
 using osgkit::SliceAxis;
+using osgkit::slicePlane;
+using osgkit::sliceTexture;
+using osgkit::texturedQuad;
 
 constexpr double kMaxZoom = 16;
-
-// A quad with corners as the image shows them (top left, top right, bottom
-// right, bottom left) textured with `texture`, unlit, both sides.
-osg::ref_ptr<osg::Geode> texturedQuad(osg::Texture2D* texture, const osg::Vec3& top_left, const osg::Vec3& top_right,
-                                      const osg::Vec3& bottom_right, const osg::Vec3& bottom_left) {
-  osg::ref_ptr<osg::Geometry> quad = new osg::Geometry;
-  auto corners = new osg::Vec3Array;
-  for (const osg::Vec3& v : {bottom_left, bottom_right, top_right, top_left}) corners->push_back(v);
-  auto uv = new osg::Vec2Array;
-  for (const osg::Vec2& t : {osg::Vec2(0, 0), osg::Vec2(1, 0), osg::Vec2(1, 1), osg::Vec2(0, 1)}) uv->push_back(t);
-  quad->setVertexArray(corners);
-  quad->setTexCoordArray(0, uv);
-  auto white = new osg::Vec4Array(1);
-  (*white)[0].set(1, 1, 1, 1);
-  quad->setColorArray(white, osg::Array::BIND_OVERALL);
-  quad->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, 4));
-  osg::StateSet* state = quad->getOrCreateStateSet();
-  state->setTextureAttributeAndModes(0, texture);
-  state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
-  state->setMode(GL_CULL_FACE, osg::StateAttribute::OFF);
-  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-  geode->addDrawable(quad);
-  return geode;
-}
-
-osg::ref_ptr<osg::Texture2D> sliceTexture() {
-  osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D;
-  texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
-  texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
-  texture->setResizeNonPowerOfTwoHint(false);
-  texture->setDataVariance(osg::Object::DYNAMIC);
-  return texture;
-}
 
 // A camera drawing into part of the window after the window is cleared.
 osg::ref_ptr<osg::Camera> paneCamera() {
@@ -58,24 +29,6 @@ osg::ref_ptr<osg::Camera> paneCamera() {
   camera->setClearMask(GL_DEPTH_BUFFER_BIT);
   camera->setViewMatrix(osg::Matrix::identity());
   return camera;
-}
-
-// The slice plane in place (LPS mm), textured with its slice image.
-osg::ref_ptr<osg::Geode> slicePlane(const VolumeGeometry& g, SliceAxis axis, int64_t index, osg::Texture2D* texture) {
-  const double nx = g.size[0] - 0.5, ny = g.size[1] - 0.5, nz = g.size[2] - 0.5, s = static_cast<double>(index);
-  auto lps = [&](double i, double j, double k) {
-    const Vec3 p = g.indexToLps({i, j, k});
-    return osg::Vec3(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
-  };
-  switch (axis) {
-    case SliceAxis::Axial:
-      return texturedQuad(texture, lps(-0.5, -0.5, s), lps(nx, -0.5, s), lps(nx, ny, s), lps(-0.5, ny, s));
-    case SliceAxis::Coronal:
-      return texturedQuad(texture, lps(-0.5, s, nz), lps(nx, s, nz), lps(nx, s, -0.5), lps(-0.5, s, -0.5));
-    case SliceAxis::Sagittal:
-      return texturedQuad(texture, lps(s, -0.5, nz), lps(s, ny, nz), lps(s, ny, -0.5), lps(s, -0.5, -0.5));
-  }
-  return nullptr;
 }
 
 // An empty yellow line drawing over whatever the camera drew before it, hidden.

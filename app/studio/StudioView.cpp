@@ -85,18 +85,24 @@ void StudioView::restore(const formats::StudioViewState& state, const VolumeGeom
   overlay_opacity_ = std::clamp(state.overlay_opacity, 0.0, 1.0);
 }
 
-osg::ref_ptr<osg::Image> StudioView::draw(osgkit::SliceAxis axis, const studio::StudioSession& session,
-                                          bool with_seeds_and_labels) const {
-  const CtVolume& ct = session.ct().smoothed;
-  const VolumeGeometry& g = ct.geometry;
+std::vector<osgkit::SeedMarker> seedMarkers(const studio::StudioSession& session) {
   std::vector<osgkit::SeedMarker> markers;
-  const auto bones = with_seeds_and_labels ? session.seeds().acceptedBones() : std::vector<BoneSeeds>();
-  for (size_t id : with_seeds_and_labels ? session.seeds().ids() : std::vector<size_t>()) {
+  const auto bones = session.seeds().acceptedBones();
+  for (size_t id : session.seeds().ids()) {
     const segmentation::SessionSeed seed = *session.seeds().seed(id);
     size_t bone_index = 0;
     while (bone_index < bones.size() && bones[bone_index].name != seed.bone) ++bone_index;
     markers.push_back({seed.seed.lps_mm, seedColour(seed, session.labels().table, bone_index)});
   }
+  return markers;
+}
+
+osg::ref_ptr<osg::Image> StudioView::draw(osgkit::SliceAxis axis, const studio::StudioSession& session,
+                                          bool with_seeds_and_labels) const {
+  const CtVolume& ct = session.ct().smoothed;
+  const VolumeGeometry& g = ct.geometry;
+  const std::vector<osgkit::SeedMarker> markers =
+      with_seeds_and_labels ? seedMarkers(session) : std::vector<osgkit::SeedMarker>();
   const bool labelled = with_seeds_and_labels && !session.labels().table.labels.empty();
   const osgkit::LabelOverlay overlay{labelled ? &session.labels() : nullptr, overlay_opacity_};
   const auto image =

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "common/Expected.h"
 #include "formats/StudioScript.h"
@@ -17,6 +18,8 @@ namespace osteon::studio_app {
 // Seed marker colours by state: a candidate yellow, a discarded one grey, an
 // accepted one in its bone's colour (the palette's until the bone has labels).
 Rgb seedColour(const segmentation::SessionSeed& seed, const LabelTable& table, size_t bone_index);
+// Every seed of the session where it is, in its state's colour.
+std::vector<osgkit::SeedMarker> seedMarkers(const studio::StudioSession& session);
 
 class StudioView {
  public:

@@ -15,8 +15,7 @@
 
 namespace osteon::studio_app {
 
-Expected<StudioWindowEnd> runStudioWindow(studio::StudioSession& session, StudioView& view,
-                                          const StudioWindowOptions& options) {
+Expected<StudioWindowEnd> runStudioWindow(StudioController& controller, const StudioWindowOptions& options) {
   device::WindowConfig window;
   window.name = options.title;
   window.width = options.width;
@@ -24,8 +23,9 @@ Expected<StudioWindowEnd> runStudioWindow(studio::StudioSession& session, Studio
   auto context = osgkit::openWindow(window, false, false);
   if (!context) return context.error();
 
-  StudioController controller(session, view, options.files);
-  if (!options.greeting.empty()) controller.say(options.greeting);
+  const studio::StudioSession& session = controller.session();
+  StudioView& view = controller.view();
+  controller.showAllAgain();
   BackgroundMesher mesher(
       session.ct().smoothed.geometry);  // the 3D view's meshes; waits for the meshing under way when the window closes
   StudioScene scene(session.ct().smoothed.geometry);
@@ -98,7 +98,8 @@ Expected<StudioWindowEnd> runStudioWindow(studio::StudioSession& session, Studio
   controller.cancel();
   if (!controller.busy())  // the view as it was left
     if (Status s = controller.saveSession(); !s) return s.error();
-  return input->buildModelsRequested() ? StudioWindowEnd::BuildModels : StudioWindowEnd::Closed;
+  if (input->buildModelsRequested()) return StudioWindowEnd::BuildModels;
+  return input->stereoSeedsRequested() ? StudioWindowEnd::StereoSeeds : StudioWindowEnd::Closed;
 }
 
 }  // namespace osteon::studio_app

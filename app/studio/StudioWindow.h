@@ -13,21 +13,21 @@
 namespace osteon::studio_app {
 
 struct StudioWindowOptions {
-  StudioFiles files;
   int width = 1600, height = 1000;  // pixels
   std::string title = "Osteon studio";
-  std::string greeting;  // the status line's first words, when given
   // Called after every frame with the controller and the milliseconds the frame's
   // work took (events, updates, drawing; not the wait before the next); false
   // closes the window. For benchmarks and demos that drive the window themselves.
   std::function<bool(StudioController&, double frame_ms)> after_frame;
 };
 
-enum class StudioWindowEnd { Closed, BuildModels };
+// Why the window closed: the user quit (Esc, the close button), or asked for
+// another view of the session (Build models: the handling view; Seeds in stereo:
+// the stereo seed view), after which the caller opens the studio again.
+enum class StudioWindowEnd { Closed, BuildModels, StereoSeeds };
 
-// Needs an X display. Returns when the window is closed or Esc is pressed
-// (Closed), or when the user asks to build the models and handle them.
-Expected<StudioWindowEnd> runStudioWindow(studio::StudioSession& session, StudioView& view,
-                                          const StudioWindowOptions& options);
+// Needs an X display. The controller (its session, view, files, current bone and
+// status) outlives the window, so that the user finds the studio as left.
+Expected<StudioWindowEnd> runStudioWindow(StudioController& controller, const StudioWindowOptions& options);
 
 }  // namespace osteon::studio_app

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "MousePointer.h"
 #include "osgkit/BonePicking.h"
+#include "osgkit/MousePointer.h"
 
 namespace osteon::viewer {
 namespace {
@@ -116,7 +116,7 @@ void BoneInteraction::redo() {
 
 bool BoneInteraction::startDrag(Drag mode, const GUIEventAdapter& event) {
   message_.clear();
-  const MousePointer pointer = mousePointer(event, camera_.get());
+  const osgkit::MousePointer pointer = osgkit::mousePointer(event, camera_.get());
   const auto pick = osgkit::pickBone(*pointer.camera, graph_, pointer.x, pointer.y);
   if (pick) {
     if (editor_.selected() != pick->bone) editor_.select(pick->bone);
@@ -207,7 +207,7 @@ bool BoneInteraction::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapt
       const bool left = event.getButton() == GUIEventAdapter::LEFT_MOUSE_BUTTON;
       const bool right = event.getButton() == GUIEventAdapter::RIGHT_MOUSE_BUTTON;
       pressed_plain_ = left && !ctrlHeld(event) && !shiftHeld(event);
-      const MousePointer pointer = mousePointer(event, camera_.get());
+      const osgkit::MousePointer pointer = osgkit::mousePointer(event, camera_.get());
       press_x_ = pointer.x;
       press_y_ = pointer.y;
       if (left && ctrlHeld(event)) return startDrag(Drag::InViewPlane, event);
@@ -217,7 +217,7 @@ bool BoneInteraction::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapt
     }
     case GUIEventAdapter::DRAG: {
       if (drag_ == Drag::None || !editor_.moving()) return false;
-      const MousePointer pointer = mousePointer(event, camera_.get(), drag_camera_.get());
+      const osgkit::MousePointer pointer = osgkit::mousePointer(event, camera_.get(), drag_camera_.get());
       const double x = pointer.x, y = pointer.y;
       const CameraFrame camera = cameraFrame();
       Pose to = drag_start_pose_;
@@ -238,7 +238,7 @@ bool BoneInteraction::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapt
         editor_.finishMove();
         return true;
       }
-      const MousePointer pointer = mousePointer(event, camera_.get());
+      const osgkit::MousePointer pointer = osgkit::mousePointer(event, camera_.get());
       const bool click = pressed_plain_ && std::hypot(pointer.x - press_x_, pointer.y - press_y_) < kClickTolerance;
       pressed_plain_ = false;
       if (click) {

@@ -1,46 +1,21 @@
 #include "StylusInteraction.h"
 
-#include <osg/Geode>
-#include <osg/Geometry>
-#include <osg/LineWidth>
-#include <osg/ShapeDrawable>
-
 #include "osgkit/BonePicking.h"
+#include "osgkit/StylusModel.h"
 
 namespace osteon::viewer {
 namespace {
 
 constexpr double kRayLengthMm = 2000;
 
-osg::ref_ptr<osg::MatrixTransform> stylusModel(osg::ref_ptr<osg::Geometry>& ray) {
-  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-  // The body: 8 mm thick, 120 mm long, behind the tip (+z).
-  osg::ref_ptr<osg::ShapeDrawable> body = new osg::ShapeDrawable(new osg::Cylinder(osg::Vec3(0, 0, 60), 4, 120));
-  body->setColor(osg::Vec4(0.85f, 0.85f, 0.9f, 1));
-  geode->addDrawable(body);
-  ray = new osg::Geometry;
-  ray->setDataVariance(osg::Object::DYNAMIC);  // its length follows what it points at
-  auto ends = new osg::Vec3Array(2);
-  (*ends)[1].set(0, 0, -static_cast<float>(kRayLengthMm));
-  ray->setVertexArray(ends);
-  auto colour = new osg::Vec4Array(1);
-  (*colour)[0].set(0.3f, 0.9f, 1, 1);
-  ray->setColorArray(colour, osg::Array::BIND_OVERALL);
-  ray->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, 2));
-  ray->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
-  ray->getOrCreateStateSet()->setAttributeAndModes(new osg::LineWidth(2));
-  geode->addDrawable(ray);
-  osg::ref_ptr<osg::MatrixTransform> cursor = new osg::MatrixTransform;
-  cursor->setName("stylus");
-  cursor->addChild(geode);
-  cursor->setNodeMask(0);  // shown once a stylus is tracked
-  return cursor;
-}
-
 }  // namespace
 
 StylusInteraction::StylusInteraction(osgkit::InteractiveBoneGraph& graph, editing::BoneEditor& editor)
-    : graph_(graph), editor_(editor), cursor_(stylusModel(ray_)) {}
+    : graph_(graph), editor_(editor) {
+  osgkit::StylusModel model = osgkit::makeStylusModel(kRayLengthMm);
+  cursor_ = model.cursor;
+  ray_ = model.ray;
+}
 
 void StylusInteraction::update(const device::DeviceState& state, const osg::Matrixd& display_to_world) {
   const bool tracked = state.connected && state.stylus;
@@ -58,13 +33,9 @@ void StylusInteraction::update(const device::DeviceState& state, const osg::Matr
                         : osgkit::pickAlongSegment(graph_, {tip.x(), tip.y(), tip.z()}, {end.x(), end.y(), end.z()});
   graph_.setHovered(pick ? std::optional<size_t>(pick->bone) : std::nullopt);
   if (!grabbed_) {
-    auto& ends = static_cast<osg::Vec3Array&>(*ray_->getVertexArray());
-    const double length =
-        pick ? (osg::Vec3d(pick->point_world[0], pick->point_world[1], pick->point_world[2]) - tip).length()
-             : kRayLengthMm;
-    ends[1].set(0, 0, -static_cast<float>(length));
-    ends.dirty();
-    ray_->dirtyBound();
+    osgkit::setRayLength(
+        *ray_, pick ? (osg::Vec3d(pick->point_world[0], pick->point_world[1], pick->point_world[2]) - tip).length()
+                    : kRayLengthMm);
   }
 
   const bool small_down = state.small_button;

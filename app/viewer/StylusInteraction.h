@@ -30,8 +30,8 @@ class StylusInteraction {
  private:
   osgkit::InteractiveBoneGraph& graph_;
   editing::BoneEditor& editor_;
-  osg::ref_ptr<osg::Geometry> ray_;  // before cursor_: the model made for cursor_ sets it
   osg::ref_ptr<osg::MatrixTransform> cursor_;
+  osg::ref_ptr<osg::Geometry> ray_;
   std::optional<size_t> grabbed_;
   osg::Matrixd grab_offset_;  // bone = offset · stylus while held (OSG row vectors)
   bool big_was_held_ = false, small_was_down_ = false;

@@ -1,7 +1,5 @@
 #include "ViewerRun.h"
 
-#include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 
@@ -10,12 +8,12 @@
 #include <osgViewer/ViewerEventHandlers>
 
 #include "BoneInteraction.h"
-#include "DesktopTrackerInput.h"
 #include "TrackerNode.h"
 #include "common/Text.h"
 #include "device/TrackerFactory.h"
 #include "formats/TimelineFile.h"
 #include "osgkit/BoneGraphFollower.h"
+#include "osgkit/DesktopTrackerInput.h"
 #include "osgkit/DisplayWindows.h"
 #include "osgkit/Hud.h"
 #include "osgkit/InteractiveBoneGraph.h"
@@ -55,14 +53,6 @@ std::filesystem::path autosavePlacementsFile(const std::filesystem::path& placem
   const std::string suffix = ".scene.json";
   if (endsWith(name, suffix)) name.resize(name.size() - suffix.size());
   return placements_file.parent_path() / (name + ".autosave.scene.json");
-}
-
-std::filesystem::path screenshotPath(const std::filesystem::path& screenshot, const std::string& window,
-                                     size_t window_count) {
-  if (window_count <= 1) return screenshot;
-  std::string name = window;  // a file name part: no folders, no spaces
-  std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)) && c != '-'; }, '_');
-  return screenshot.parent_path() / (screenshot.stem().string() + "-" + name + screenshot.extension().string());
 }
 
 std::filesystem::path defaultPlacementsFile(const std::filesystem::path& input) {
@@ -150,7 +140,7 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   viewer.setCameraManipulator(manipulator);
   viewer.addEventHandler(interaction);
   if (display->tracked()) root->addChild(new TrackerNode(*display, graph, editor, hud));
-  if (desktop) viewer.addEventHandler(new DesktopTrackerInput(*desktop, camera));
+  if (desktop) viewer.addEventHandler(new osgkit::DesktopTrackerInput(*desktop, camera));
   viewer.addEventHandler(new osgViewer::WindowSizeHandler);
   viewer.realize();
   if (!viewer.isRealized()) return badInput("cannot start OpenGL rendering in the window");
@@ -183,7 +173,7 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   std::string wrote;
   for (const osgkit::DisplayWindow& w : *windows) {
     if (!w.capture->captured()) return internalError("window '" + w.name + "': the rendered frame could not be read back");
-    const auto path = screenshotPath(options.screenshot, w.name, windows->size());
+    const auto path = osgkit::screenshotPath(options.screenshot, w.name, windows->size());
     if (Status s = osgkit::writeImage(*w.capture->image(), path); !s) return s;
     wrote += (wrote.empty() ? "" : ", ") + path.string();
   }

@@ -43,11 +43,6 @@ struct ViewerOptions {
   std::filesystem::path write_placements;  // screenshot: then save the bones' poses here
 };
 
-// Where a screenshot of `window` goes: `screenshot` itself with one window, else
-// "<stem>-<window name><extension>" beside it.
-std::filesystem::path screenshotPath(const std::filesystem::path& screenshot, const std::string& window,
-                                     size_t window_count);
-
 // `info` receives lines for the user (timings, the distance table of a screenshot).
 Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& options,
                  const std::function<void(const std::string&)>& info);

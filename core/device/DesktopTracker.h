@@ -5,7 +5,7 @@
 // under the cursor; the big button is full pressure while held, the small button
 // as pressed; the plane moves nearer or further in steps. The head stays at the
 // config's head_mm. The window's events reach it through the OSG side's
-// DesktopTrackerInput (app/viewer); every member may be called from any thread.
+// DesktopTrackerInput (osgkit); every member may be called from any thread.
 
 #include <mutex>
 #include <string>

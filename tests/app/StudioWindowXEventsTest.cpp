@@ -1,7 +1,8 @@
 // osteon studio's window driven by real X events (xdotool, on an X server of the
 // test's own), as a user drives it: a click validates a seed, a drag paints, Ctrl+Z
 // undoes the stroke, Ctrl+S saves, M builds the models and opens the handling view
-// (whose Esc comes back), Esc quits. What each did is read back from
+// (whose Esc comes back), V the stereo seed view (the desktop stylus places a seed
+// there; Esc comes back), Esc quits. What each did is read back from
 // the session file the window saves after every action.
 #include <gtest/gtest.h>
 
@@ -87,7 +88,8 @@ class PrivateXServer {
 
 bool installed(const std::string& tool) { return std::system(("command -v " + tool + " >/dev/null").c_str()) == 0; }
 
-TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSavesMHandlesTheModelsEscQuits) {
+TEST(StudioWindowXEvents,
+     AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSavesMHandlesTheModelsVPlacesAStylusSeedEscQuits) {
   for (const char* tool : {"xdotool", "Xvfb"})
     if (!installed(tool)) {
       if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set";
@@ -135,7 +137,7 @@ TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSaves
   };
   // The window runs beside the test, off ctest's output pipe (which it would
   // otherwise hold open after a failed assertion), and is killed whatever happens.
-  std::system(("(" + xserver.on(OSTEON_EXECUTABLE) + " studio " + d + "/knee.nrrd > " + d +
+  std::system(("(" + xserver.on(OSTEON_EXECUTABLE) + " studio " + d + "/knee.nrrd --tracker desktop > " + d +
                "/out.txt 2>&1 & echo $! > " + d + "/pid.txt; wait $!; echo $? > " + d +
                "/exit.txt) < /dev/null > /dev/null 2>&1 &")
                   .c_str());
@@ -220,6 +222,31 @@ TEST(StudioWindowXEvents, AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSaves
   ASSERT_FALSE(takeKeyboard("Osteon studio", seeds_file).empty()) << "the studio did not come back";
   EXPECT_NE(studioSaid().find("build models: 1 bones, "), std::string::npos) << studioSaid();
   EXPECT_NE(studioSaid().find("studio: back from the handling view"), std::string::npos);
+
+  // V opens the stereo seed view; with --tracker desktop the mouse is the stylus,
+  // its tip on the screen-facing plane through the volume's centre, where the
+  // three slice planes cross. Holding G (the big button) places a seed at the tip,
+  // Ctrl+Z takes it back, Esc comes back to the studio.
+  const size_t before_stylus = loggedKinds(session_file).size();
+  ASSERT_TRUE(xdotool("key v"));
+  const std::string stereo = takeKeyboard("Osteon: monitor", seeds_file);
+  ASSERT_FALSE(stereo.empty()) << "no stereo seed view";
+  ASSERT_TRUE(xdotool("mousemove --window " + stereo + " 640 400"));  // the screen's centre: the volume's
+  ASSERT_TRUE(xdotool("keydown g"));
+  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == before_stylus + 1; }))
+      << "the stylus placed no seed" << studioSaid();
+  ASSERT_TRUE(xdotool("keyup g"));
+  EXPECT_EQ(loggedKinds(session_file)[before_stylus], StudioActionKind::AddSeed);
+  if (auto placed = formats::readStudioSession(session_file); placed && placed->log.size() > before_stylus) {
+    EXPECT_LT(norm(placed->log[before_stylus].at_lps_mm - view.crosshair()), 2.0) << "not where the planes cross";
+  }
+  ASSERT_TRUE(xdotool("key ctrl+z"));
+  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == before_stylus + 2; }))
+      << "Ctrl+Z in the stereo seed view: nothing logged" << studioSaid();
+  EXPECT_EQ(loggedKinds(session_file)[before_stylus + 1], StudioActionKind::Undo);
+  ASSERT_TRUE(xdotool("key Escape"));
+  ASSERT_FALSE(takeKeyboard("Osteon studio", seeds_file).empty()) << "the studio did not come back";
+  EXPECT_NE(studioSaid().find("studio: back from the stereo seed view"), std::string::npos) << studioSaid();
   ASSERT_TRUE(xdotool("key ctrl+s"));  // the seeds once more, for the checks below
   ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(seeds_file); })) << "Ctrl+S saved no seeds" << studioSaid();
   ASSERT_TRUE(xdotool("key Escape"));

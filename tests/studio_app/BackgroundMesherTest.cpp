@@ -7,20 +7,13 @@
 
 #include "BackgroundMesher.h"
 #include "mesh/MeshMetrics.h"
-#include "phantom/KneePhantom.h"
+#include "support/SmallKnee.h"
 
 namespace osteon::studio_app {
 namespace {
 
 // A small phantom: its bones mesh in a fraction of a second.
-const phantom::KneePhantom& tinyKnee() {
-  static const phantom::KneePhantom knee = [] {
-    phantom::PhantomParams params;
-    params.size = {96, 96, 64};
-    return std::move(*phantom::makeKneePhantom(params));
-  }();
-  return knee;
-}
+const phantom::KneePhantom& tinyKnee() { return test::smallKnee({96, 96, 64}); }
 
 // What the mesher hands over next, waiting for it up to two minutes.
 std::optional<Expected<std::vector<TriangleMesh>>> next(BackgroundMesher& mesher) {

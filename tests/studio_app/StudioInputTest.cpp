@@ -21,7 +21,7 @@
 #include "StudioScreen.h"
 #include "common/Text.h"
 #include "osgkit/SliceImages.h"
-#include "phantom/KneePhantom.h"
+#include "support/SmallKnee.h"
 #include "support/TempDir.h"
 
 namespace osteon::studio_app {
@@ -34,14 +34,7 @@ constexpr int kCtrl = GUIEventAdapter::MODKEY_LEFT_CTRL;
 constexpr int kShift = GUIEventAdapter::MODKEY_LEFT_SHIFT;
 
 // A small phantom: the same knee at a quarter of the voxels along x and y.
-const phantom::KneePhantom& smallKnee() {
-  static const phantom::KneePhantom knee = [] {
-    phantom::PhantomParams params;
-    params.size = {192, 192, 64};
-    return std::move(*phantom::makeKneePhantom(params));
-  }();
-  return knee;
-}
+const phantom::KneePhantom& smallKnee() { return test::smallKnee({192, 192, 64}); }
 
 struct NoAction : osgGA::GUIActionAdapter {
   void requestRedraw() override {}

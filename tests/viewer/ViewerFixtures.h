@@ -1,48 +1,16 @@
 #pragma once
-// A camera, input events and an action adapter for viewer tests without a window.
+// A camera frame, input events and an action adapter for viewer tests without a window.
 
 #include <osg/Camera>
-#include <osgGA/GUIActionAdapter>
-#include <osgGA/GUIEventAdapter>
 
 #include "BoneDrag.h"
 #include "support/OsgCameras.h"
+#include "support/OsgEvents.h"
 
 namespace osteon::test {
 
 inline viewer::CameraFrame frameOf(const osg::Camera& camera) {
   return {camera.getViewMatrix(), camera.getProjectionMatrix()};
 }
-
-// Events in normalised device coordinates (the input range is [-1, 1], y up).
-inline osg::ref_ptr<osgGA::GUIEventAdapter> mouseEvent(osgGA::GUIEventAdapter::EventType type, double x, double y,
-                                                        int button = osgGA::GUIEventAdapter::LEFT_MOUSE_BUTTON,
-                                                        int modifiers = 0) {
-  osg::ref_ptr<osgGA::GUIEventAdapter> e = new osgGA::GUIEventAdapter;
-  e->setEventType(type);
-  e->setInputRange(-1, -1, 1, 1);
-  e->setMouseYOrientation(osgGA::GUIEventAdapter::Y_INCREASING_UPWARDS);
-  e->setX(static_cast<float>(x));
-  e->setY(static_cast<float>(y));
-  e->setButton(button);
-  e->setButtonMask(type == osgGA::GUIEventAdapter::RELEASE ? 0 : static_cast<unsigned>(button));
-  e->setModKeyMask(static_cast<unsigned>(modifiers));
-  return e;
-}
-
-inline osg::ref_ptr<osgGA::GUIEventAdapter> keyEvent(int key, int modifiers = 0) {
-  osg::ref_ptr<osgGA::GUIEventAdapter> e = new osgGA::GUIEventAdapter;
-  e->setEventType(osgGA::GUIEventAdapter::KEYDOWN);
-  e->setKey(key);
-  e->setUnmodifiedKey(key);
-  e->setModKeyMask(static_cast<unsigned>(modifiers));
-  return e;
-}
-
-struct NoAction : osgGA::GUIActionAdapter {
-  void requestRedraw() override {}
-  void requestContinuousUpdate(bool) override {}
-  void requestWarpPointer(float, float) override {}
-};
 
 }  // namespace osteon::test

@@ -9,7 +9,7 @@
 
 #include "device/DesktopTracker.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 
 // Consumes only its own keys. `first_screen` is the camera of the first screen,
 // whose coordinates the mouse is taken in wherever it is.
@@ -24,4 +24,4 @@ class DesktopTrackerInput : public osgGA::GUIEventHandler {
   osg::observer_ptr<osg::Camera> first_screen_;
 };
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

@@ -1,10 +1,10 @@
 // The desktop back-end's OSG side: the window's keys and wheel drive it.
 #include <gtest/gtest.h>
 
-#include "DesktopTrackerInput.h"
-#include "ViewerFixtures.h"
+#include "osgkit/DesktopTrackerInput.h"
+#include "support/OsgEvents.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 namespace {
 
 using osgGA::GUIEventAdapter;
@@ -47,4 +47,4 @@ TEST(DesktopTracker, KeysAreTheButtonsAndAltWheelMovesTheStylusInDepth) {
 }
 
 }  // namespace
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

@@ -1,8 +1,8 @@
-#include "DesktopTrackerInput.h"
+#include "osgkit/DesktopTrackerInput.h"
 
-#include "MousePointer.h"
+#include "osgkit/MousePointer.h"
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 namespace {
 
 using osgGA::GUIEventAdapter;
@@ -40,4 +40,4 @@ bool DesktopTrackerInput::handle(const GUIEventAdapter& event, osgGA::GUIActionA
   }
 }
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit

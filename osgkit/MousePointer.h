@@ -7,7 +7,7 @@
 #include <osg/Camera>
 #include <osgGA/GUIEventAdapter>
 
-namespace osteon::viewer {
+namespace osteon::osgkit {
 
 struct MousePointer {
   osg::Camera* camera;
@@ -30,4 +30,4 @@ inline MousePointer mousePointer(const osgGA::GUIEventAdapter& event, osg::Camer
   return under.camera ? under : MousePointer{fallback, event.getXnormalized(), event.getYnormalized()};
 }
 
-}  // namespace osteon::viewer
+}  // namespace osteon::osgkit
