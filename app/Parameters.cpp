@@ -29,6 +29,10 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "variant: where 2 mm value noise is below this, the cortical shell is trabecular bone (broken cortex; 0.15 "
         "opens about 2 % of it in 1-2 mm patches)");
   r.add("phantom.contrast_vessel", &ph.contrast_vessel, "variant: a 350 HU popliteal artery against the femur's back");
+  r.add("phantom.fracture", &ph.fracture,
+        "a tibial plateau fracture: the anterolateral and medial plateau split off and displaced (one knee only)");
+  r.add("phantom.fracture_gap_mm", &ph.fracture_gap_mm, 0.1, 5.0,
+        "the bone a fracture line takes, mm; the fragments' displacement opens each line 1.5 mm more");
   r.add("phantom.legs", &ph.legs, 1, 2,
         "1: a right knee; 2: both knees side by side on one table (size and field of view in x are per leg)");
   r.add("phantom.femur_tibia_gap_mm", &ph.anatomy.femur_tibia_gap_mm, 0.5, 20.0,

@@ -7,6 +7,7 @@
 #include "VolumeLoading.h"
 #include "common/Text.h"
 #include "formats/MarkupsJson.h"
+#include "formats/PlacementsFile.h"
 #include "io/LabelVolumeIO.h"
 #include "io/VolumeIO.h"
 
@@ -54,6 +55,12 @@ Status runPhantom(RunContext& context, const PhantomOptions& options) {
   if (Status s = io::writeLabelVolume(made->truth, truth_path); !s) return s;
   if (Status s = formats::writeSeeds(made->seeds, seeds_path); !s) return s;
   if (Status s = formats::writeSeeds(made->interior_seeds, interior_path); !s) return s;
+  const std::filesystem::path reduction_path = dir / (options.name + "-reduction.scene.json");
+  if (!made->reductions.empty()) {
+    std::vector<formats::BonePlacement> reductions;
+    for (const phantom::FragmentReduction& r : made->reductions) reductions.push_back({r.name, r.pose});
+    if (Status s = formats::writePlacements(reductions, reduction_path); !s) return s;
+  }
 
   Console& c = context.console;
   c.info("knee phantom: " + describeGeometry(made->ct.geometry));
@@ -65,6 +72,9 @@ Status runPhantom(RunContext& context, const PhantomOptions& options) {
   for (const BoneSeeds& b : made->seeds) seed_count += b.points_lps_mm.size();
   c.info("wrote " + describeWrittenFile(seeds_path) + ", " + std::to_string(seed_count) + " seeds on the cortex");
   c.info("wrote " + describeWrittenFile(interior_path) + ", one seed per bone at its deepest point");
+  if (!made->reductions.empty())
+    c.info("wrote " + describeWrittenFile(reduction_path) +
+           ", each fragment's truth reduction (osteon view --scene puts them back)");
   return {};
 }
 
@@ -100,6 +110,11 @@ void addPhantomCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
           "what real scans do to bone: " + join(variant_names, ", ") + " (comma list)")
       ->delimiter(',')
       ->check(CLI::IsMember(variant_names));
+  command->add_flag_function(
+      "--fracture",
+      [&context](int64_t) { context.option_overrides.emplace_back("phantom.fracture", "true", "--fracture"); },
+      "a tibial plateau fracture (config key phantom.fracture): two displaced fragments with their own truth labels "
+      "and seeds, and each one's truth reduction in NAME-reduction.scene.json");
   command->callback([&body, options] { body = [options](RunContext& c) { return runPhantom(c, *options); }; });
 }
 

@@ -20,6 +20,8 @@ phantom:
   cortex_hu_scale: 1.0                 # dim cortex (low dose)
   cortex_gap_fraction: 0.0             # broken cortex: 0.15 opens about 2 % of the shell in 1-2 mm gaps
   contrast_vessel: false               # a contrast-filled artery against the femur
+  fracture: false                      # osteon phantom --fracture: a tibial plateau fracture, two fragments
+  fracture_gap_mm: 0.3                 # the bone a fracture line takes, mm (the displacement opens it 1.5 mm more)
   femur_tibia_gap_mm: 3.0              # narrowest cartilage space, condyles to plateau
   femur_patella_gap_mm: 3.5            # narrowest space behind the patella
   tibia_fibula_gap_mm: 1.0             # proximal tibiofibular joint: a plain threshold bridges it

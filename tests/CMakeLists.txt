@@ -50,8 +50,8 @@ osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io
 osteon_test(formats_tests SOURCES formats/MarkupsJsonTest.cpp formats/PlacementsFileTest.cpp formats/TimelineFileTest.cpp
             formats/DisplayConfigFileTest.cpp LIBS osteon_formats)
 target_compile_definitions(formats_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
-osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp LIBS osteon_phantom osteon_io osteon_formats
-            ONE_PROCESS KneePhantom)
+osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp phantom/PlateauFractureTest.cpp LIBS osteon_phantom osteon_io osteon_formats
+            ONE_PROCESS KneePhantom PlateauFracture)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp
             app/ViewRenderTest.cpp app/StereoRenderTest.cpp app/CaveRenderTest.cpp app/StudioCliTest.cpp app/StudioWindowXEventsTest.cpp
             app/StereoSeedViewTest.cpp LIBS osteon_cli)
@@ -63,7 +63,7 @@ osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmen
             segmentation/SeedPropagationTest.cpp segmentation/ContoursTest.cpp segmentation/ContourFillingTest.cpp segmentation/DimBoneEdgesTest.cpp segmentation/EscapedRaysTest.cpp segmentation/NearBrightBoneTest.cpp
             segmentation/TouchingBonesTest.cpp segmentation/ThinContactsTest.cpp segmentation/ScanThresholdsTest.cpp segmentation/BoneChecksTest.cpp segmentation/LabelCleanupTest.cpp segmentation/BodyMaskTest.cpp
             segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp
-            segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp LIBS osteon_segmentation osteon_phantom osteon_io osteon_formats
+            segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp segmentation/FracturedKneeSegmentationTest.cpp LIBS osteon_segmentation osteon_phantom osteon_io osteon_formats
             osteon_mesh osteon_collision ONE_PROCESS PhantomSegmentation BothLegsSegmentation RealCtAutomaticBones COST 100)
 osteon_test(mesh_tests SOURCES mesh/KeepVolumeTest.cpp mesh/MarchingCubesTest.cpp mesh/MeshFileCheckTest.cpp mesh/MeshProcessingTest.cpp
             mesh/ReconstructionReportTest.cpp mesh/SegmentedPhantomMeshesTest.cpp

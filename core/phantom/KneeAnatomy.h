@@ -38,6 +38,8 @@ class KneeAnatomy {
   bool inMedullaryCanal(Bone bone, const Vec3& p) const;
   // A box that holds the bone with a margin of a few mm.
   const Box& bounds(Bone bone) const { return bounds_[static_cast<int>(bone)]; }
+  // The height of the tibial plateau's top (its articular surface), mm.
+  double plateauTopZ() const { return plateau_top_z_; }
 
   // Signed distance to the skin, and to the inner edge of the subcutaneous fat.
   double skinSdf(const Vec3& p) const;

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <ostream>
 #include <random>
 #include <string>
@@ -11,6 +12,7 @@
 #include "common/DistanceTransform.h"
 #include "common/Parallel.h"
 #include "phantom/GaussianBlur.h"
+#include "phantom/PlateauFracture.h"
 #include "phantom/ValueNoise.h"
 
 namespace osteon::phantom {
@@ -28,8 +30,10 @@ struct Sample {
 // Classifies one point of the noise-free phantom and gives its HU before blur.
 class Rasterizer {
  public:
-  Rasterizer(const KneeAnatomy& anatomy, const std::vector<Vec3>& specks, uint64_t seed, const PhantomParams& params)
+  Rasterizer(const KneeAnatomy& anatomy, const PlateauFracture* fracture, const std::vector<Vec3>& specks,
+             uint64_t seed, const PhantomParams& params)
       : anatomy_(anatomy),
+        fracture_(fracture),
         specks_(specks),
         texture_(splitMix64(seed)),
         coarse_(splitMix64(seed + 1)),
@@ -61,26 +65,18 @@ class Rasterizer {
     double nearest[kBoneCount];
     for (int b = 0; b < kBoneCount; ++b) {
       const Bone bone = static_cast<Bone>(b);
-      nearest[b] = anatomy_.bounds(bone).contains(p) ? anatomy_.boneSdf(bone, p) : 1e3;
-      if (nearest[b] > 0) continue;
-      s.label = static_cast<uint8_t>(b + 1);
-      const bool in_gap = params_.cortex_gap_fraction > 0 && gaps_.at(p, 2.0) < params_.cortex_gap_fraction;
-      if (nearest[b] > -anatomy_.corticalThickness(bone, p) * params_.cortex_thickness_scale && !in_gap) {
-        s.tissue = Tissue::Cortical;
-        const double hu = std::clamp(1450 + 900 * (coarse_.fractal(p, 3.0) - 0.5), 1000.0, 1900.0);
-        s.hu = static_cast<float>(50 + params_.cortex_hu_scale * (hu - 50));
-      } else if (anatomy_.inMedullaryCanal(bone, p)) {
-        s.tissue = Tissue::Marrow;
-        s.hu = static_cast<float>(-20 + 60 * (texture_.at(p, 2.0) - 0.5));
-      } else {
-        // Porous trabecular bone: contrast-stretched noise spanning 100–400 HU, so a
-        // bone threshold around 200–300 HU leaves holes inside the bone.
-        const double n = std::clamp(0.5 + 2.4 * (texture_.fractal(p, 1.6) - 0.5), 0.0, 1.0);
-        s.tissue = Tissue::Trabecular;
-        s.hu = static_cast<float>(100 + 300 * n);
-      }
-      return s;
+      nearest[b] = !anatomy_.bounds(bone).contains(p) ? 1e3
+                   : fracture_ && bone == Bone::Tibia ? fracture_->remainingTibiaSdf(p)
+                                                      : anatomy_.boneSdf(bone, p);
+      if (nearest[b] <= 0) return inBone(bone, static_cast<uint8_t>(b + 1), nearest[b], p);
     }
+    if (fracture_)
+      for (int f = 0; f < PlateauFracture::kFragmentCount; ++f) {
+        Vec3 intact;
+        const double d = fracture_->fragmentSdf(f, p, &intact);
+        if (d <= 0) return inBone(Bone::Tibia, static_cast<uint8_t>(kBoneCount + 1 + f), d, intact);
+        nearest[1] = std::min(nearest[1], d);  // the joint spaces see every piece of the tibia
+      }
     for (const Vec3& c : specks_)
       if (norm(p - c) <= kSpeckRadiusMm) {
         s.tissue = Tissue::Speck;
@@ -106,10 +102,35 @@ class Rasterizer {
     return s;
   }
 
+  // Inside `bone` (or a fragment of it), `sdf` from its surface; its tissue is that
+  // of the intact bone at `intact` (where a displaced fragment's point came from).
+  Sample inBone(Bone bone, uint8_t label, double sdf, const Vec3& intact) const {
+    Sample s;
+    s.label = label;
+    const Vec3& q = intact;
+    const bool in_gap = params_.cortex_gap_fraction > 0 && gaps_.at(q, 2.0) < params_.cortex_gap_fraction;
+    if (sdf > -anatomy_.corticalThickness(bone, q) * params_.cortex_thickness_scale && !in_gap) {
+      s.tissue = Tissue::Cortical;
+      const double hu = std::clamp(1450 + 900 * (coarse_.fractal(q, 3.0) - 0.5), 1000.0, 1900.0);
+      s.hu = static_cast<float>(50 + params_.cortex_hu_scale * (hu - 50));
+    } else if (anatomy_.inMedullaryCanal(bone, q)) {
+      s.tissue = Tissue::Marrow;
+      s.hu = static_cast<float>(-20 + 60 * (texture_.at(q, 2.0) - 0.5));
+    } else {
+      // Porous trabecular bone: contrast-stretched noise spanning 100–400 HU, so a
+      // bone threshold around 200–300 HU leaves holes inside the bone.
+      const double n = std::clamp(0.5 + 2.4 * (texture_.fractal(q, 1.6) - 0.5), 0.0, 1.0);
+      s.tissue = Tissue::Trabecular;
+      s.hu = static_cast<float>(100 + 300 * n);
+    }
+    return s;
+  }
+
   // Behind the femoral shaft (axis (0, 2), radius 13 mm), touching its back.
   static bool inPoplitealArtery(const Vec3& p) { return p[2] > 20 && std::hypot(p[0], p[1] - 18.0) <= 3.0; }
 
   const KneeAnatomy& anatomy_;
+  const PlateauFracture* fracture_;  // none: the tibia is whole
   const std::vector<Vec3>& specks_;
   ValueNoise texture_, coarse_, gaps_;
   const PhantomParams& params_;
@@ -221,7 +242,10 @@ std::ostream& operator<<(std::ostream& out, const PhantomParams& p) {
              << (p.legs == 1 ? " leg" : " legs") << ", noise " << p.noise_sigma_hu << " HU, blur " << p.blur_sigma_mm
              << " mm, " << p.seeds_per_bone << " seeds/bone, " << p.speck_count << " specks, gaps femur-tibia "
              << p.anatomy.femur_tibia_gap_mm << " / femur-patella " << p.anatomy.femur_patella_gap_mm
-             << " / tibia-fibula " << p.anatomy.tibia_fibula_gap_mm << " mm";
+             << " / tibia-fibula " << p.anatomy.tibia_fibula_gap_mm << " mm"
+             << (p.fracture
+                     ? ", tibial plateau fracture (gap " + std::to_string(p.fracture_gap_mm).substr(0, 4) + " mm)"
+                     : std::string());
 }
 
 const char* tissueName(Tissue tissue) {
@@ -246,6 +270,9 @@ Status validate(const PhantomParams& p) {
   if (!(p.cortex_hu_scale > 0) || p.cortex_hu_scale > 2) return badInput("phantom.cortex_hu_scale: must be in (0, 2]");
   if (p.cortex_gap_fraction < 0 || p.cortex_gap_fraction > 0.9)
     return badInput("phantom.cortex_gap_fraction: must be in [0, 0.9]");
+  if (p.fracture && p.legs != 1) return badInput("phantom.fracture: one knee only (phantom.legs 1)");
+  if (!(p.fracture_gap_mm >= 0.1) || p.fracture_gap_mm > 5)
+    return badInput("phantom.fracture_gap_mm: must be in [0.1, 5]");
   return {};
 }
 
@@ -254,9 +281,13 @@ Expected<KneePhantom> makeKneePhantom(const PhantomParams& params, const Progres
   const VolumeGeometry g = params.geometry();
   const KneeAnatomy anatomy(params.anatomy);
 
+  const std::optional<PlateauFracture> fracture =
+      params.fracture ? std::optional<PlateauFracture>(std::in_place, anatomy, params.fracture_gap_mm) : std::nullopt;
+
   KneePhantom phantom;
   phantom.speck_centres_lps_mm = placeSpecks(anatomy, g, params.speck_count, params.seed);
-  const Rasterizer rasterizer(anatomy, phantom.speck_centres_lps_mm, params.seed, params);
+  const Rasterizer rasterizer(anatomy, fracture ? &*fracture : nullptr, phantom.speck_centres_lps_mm, params.seed,
+                              params);
 
   std::vector<float> hu(static_cast<size_t>(g.voxelCount()));
   phantom.tissue = Volume<uint8_t>(g);
@@ -296,6 +327,12 @@ Expected<KneePhantom> makeKneePhantom(const PhantomParams& params, const Progres
   for (int b = 0; b < kBoneCount * params.legs; ++b)
     phantom.truth.table.labels.push_back(
         {static_cast<uint8_t>(b + 1), boneLabelName(b), KneeAnatomy::boneColor(static_cast<Bone>(b % kBoneCount))});
+  if (fracture)
+    for (int f = 0; f < PlateauFracture::kFragmentCount; ++f) {
+      phantom.truth.table.labels.push_back({static_cast<uint8_t>(kBoneCount + 1 + f), PlateauFracture::fragmentName(f),
+                                            PlateauFracture::fragmentColor(f)});
+      phantom.reductions.push_back({PlateauFracture::fragmentName(f), fracture->reduction(f)});
+    }
   phantom.seeds =
       pickSeeds(phantom.tissue, phantom.truth.image, phantom.truth.table, params.seeds_per_bone, params.seed);
   phantom.interior_seeds = deepestPoints(phantom.truth.image, phantom.truth.table);

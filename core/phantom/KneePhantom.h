@@ -5,11 +5,13 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <string>
 #include <vector>
 
 #include "common/BoneSeeds.h"
 #include "common/Expected.h"
 #include "common/LabelTable.h"
+#include "common/Pose.h"
 #include "common/Progress.h"
 #include "common/Volume.h"
 #include "phantom/KneeAnatomy.h"
@@ -33,6 +35,9 @@ struct PhantomParams {
   double cortex_hu_scale = 1.0;         // dim cortex (low dose, thick slices): its excess over muscle scaled
   double cortex_gap_fraction = 0.0;     // broken cortex: where 2 mm value noise is below this, the shell is trabecular
   bool contrast_vessel = false;         // a 350 HU popliteal artery against the femur's back
+  // A tibial plateau fracture (PlateauFracture.h): two displaced fragments, labels 5 and 6. One knee only.
+  bool fracture = false;
+  double fracture_gap_mm = 0.3;  // the bone a fracture line takes; the displacement opens it 1.5 mm more
   AnatomyParams anatomy;
 
   VolumeGeometry geometry() const;  // centred on the knee, identity direction
@@ -44,13 +49,22 @@ enum class Tissue : uint8_t { Air, Fat, Muscle, Cartilage, Cortical, Trabecular,
 inline constexpr int kTissueCount = 10;
 const char* tissueName(Tissue tissue);
 
+// The pose that puts a displaced fragment back where it broke off (placements:
+// world = pose.apply(the fragment as segmented)).
+struct FragmentReduction {
+  std::string name;
+  Pose pose;
+};
+
 struct KneePhantom {
   CtVolume ct;                            // int16 HU, blurred and noisy
-  LabelledVolume truth;                   // femur = 1, tibia = 2, fibula = 3, patella = 4; the left knee 5–8
+  LabelledVolume truth;                   // femur = 1, tibia = 2, fibula = 3, patella = 4; the left knee 5–8,
+                                          // or the fracture's fragments 5 and 6
   Volume<uint8_t> tissue;                 // a Tissue per voxel
   std::vector<BoneSeeds> seeds;           // voxel centres in mid-cortex, per bone
   std::vector<BoneSeeds> interior_seeds;  // one per bone at its deepest point (marrow or trabecular bone)
   std::vector<Vec3> speck_centres_lps_mm;
+  std::vector<FragmentReduction> reductions;  // with a fracture: each fragment's truth reduction
 };
 
 // Errors name the parameter at fault.

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "CliRunner.h"
+#include "formats/PlacementsFile.h"
 #include "support/SyntheticDicom.h"
 #include "support/TempDir.h"
 
@@ -119,6 +120,26 @@ TEST(Cli, PhantomWithBothLegsHoldsEightBones) {
   for (const char* bone : {"femur", "patella", "femur-left", "tibia-left", "fibula-left", "patella-left"})
     EXPECT_NE(r.output.find(bone), std::string::npos) << bone << ": " << r.output;
   EXPECT_EQ(osteon("phantom --legs 3 -o " + out).exit_code, 2);
+}
+
+TEST(Cli, PhantomWithAFractureWritesItsFragmentsAndTheirTruthReductions) {
+  test::TempDir dir;
+  const std::string out = dir.path().string();
+  CommandResult r = osteon("phantom --fracture --size 96,96,60 -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("knee-reduction.scene.json"), std::string::npos) << r.output;
+  auto reductions = formats::readPlacements(dir / "knee-reduction.scene.json");
+  ASSERT_TRUE(reductions) << reductions.error().message;
+  ASSERT_EQ(reductions->size(), 2u);
+  EXPECT_EQ((*reductions)[0].name, "tibia-lateral-fragment");
+  EXPECT_EQ((*reductions)[1].name, "tibia-medial-fragment");
+  EXPECT_GT(norm((*reductions)[0].pose.translation_mm), 1.0);  // the fragments were displaced
+  r = osteon("info " + out + "/knee-truth.seg.nrrd");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("tibia-medial-fragment"), std::string::npos) << r.output;
+  r = osteon("phantom --fracture --legs 2 -o " + out);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("phantom.fracture: one knee only"), std::string::npos) << r.output;
 }
 
 TEST(Cli, PhantomVariantsAreNamedAndCheckedOnTheCommandLine) {
