@@ -69,7 +69,6 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
     script = std::move(*read);
   }
   if (options.replay_s && options.screenshot.empty()) return badInput("--replay goes with --screenshot");
-  if (options.replay_s && *options.replay_s < 0) return badInput("--replay: a time from 0 on, seconds");
   if (!options.screenshot.empty()) {  // refused before any long work, as a bad script is
     const std::filesystem::path folder = std::filesystem::path(options.screenshot).parent_path();
     std::error_code ec;

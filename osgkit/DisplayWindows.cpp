@@ -31,6 +31,19 @@ std::filesystem::path screenshotPath(const std::filesystem::path& screenshot, co
   return screenshot.parent_path() / (screenshot.stem().string() + "-" + name + screenshot.extension().string());
 }
 
+Expected<std::string> writeWindowScreenshots(const std::vector<DisplayWindow>& windows,
+                                             const std::filesystem::path& screenshot) {
+  std::string wrote;
+  for (const DisplayWindow& w : windows) {
+    if (!w.capture->captured())
+      return internalError("window '" + w.name + "': the rendered frame could not be read back");
+    const auto path = screenshotPath(screenshot, w.name, windows.size());
+    if (Status s = writeImage(*w.capture->image(), path); !s) return s.error();
+    wrote += (wrote.empty() ? "" : ", ") + path.string();
+  }
+  return wrote;
+}
+
 Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const device::WindowConfig& window, bool quad_buffer,
                                                         bool headless) {
   osg::ref_ptr<osg::GraphicsContext::Traits> traits = new osg::GraphicsContext::Traits;

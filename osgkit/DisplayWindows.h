@@ -41,6 +41,11 @@ Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const device::WindowConf
 std::filesystem::path screenshotPath(const std::filesystem::path& screenshot, const std::string& window,
                                      size_t window_count);
 
+// Each window's frame as its capture read it back, written to screenshotPath();
+// the paths written, comma-separated. Call after a frame drawn with the captures armed.
+Expected<std::string> writeWindowScreenshots(const std::vector<DisplayWindow>& windows,
+                                             const std::filesystem::path& screenshot);
+
 // Opens every window and sets up the cameras; call before viewer.realize().
 // Errors name the window ("cannot open window 'left' on X display ':0.1' …").
 Expected<std::vector<DisplayWindow>> openDisplayWindows(osgViewer::Viewer& viewer, HeadTrackedDisplay& display,

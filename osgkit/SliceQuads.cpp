@@ -1,8 +1,19 @@
 #include "osgkit/SliceQuads.h"
 
+#include <cmath>
+
 #include <osg/Geometry>
 
 namespace osteon::osgkit {
+
+osg::BoundingSphere volumeBounds(const VolumeGeometry& g) {
+  const Vec3 centre = g.indexToLps({(g.size[0] - 1) / 2.0, (g.size[1] - 1) / 2.0, (g.size[2] - 1) / 2.0});
+  const double radius =
+      0.5 * std::sqrt(std::pow(g.size[0] * g.spacing_mm[0], 2) + std::pow(g.size[1] * g.spacing_mm[1], 2) +
+                      std::pow(g.size[2] * g.spacing_mm[2], 2));
+  return {osg::Vec3(static_cast<float>(centre[0]), static_cast<float>(centre[1]), static_cast<float>(centre[2])),
+          static_cast<float>(radius)};
+}
 
 osg::ref_ptr<osg::Texture2D> sliceTexture() {
   osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D;

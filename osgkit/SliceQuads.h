@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include <osg/BoundingSphere>
 #include <osg/Geode>
 #include <osg/Texture2D>
 
@@ -11,6 +12,10 @@
 #include "osgkit/SliceImages.h"
 
 namespace osteon::osgkit {
+
+// The volume's centre (LPS mm) and half its diagonal: what a 3D view of its
+// slices centres on and keeps in sight.
+osg::BoundingSphere volumeBounds(const VolumeGeometry& geometry);
 
 // A texture for slice images that change: nearest-voxel filtering, any size.
 osg::ref_ptr<osg::Texture2D> sliceTexture();

@@ -1,7 +1,6 @@
 #include "StereoSeedScene.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include <osg/ShapeDrawable>
 
@@ -63,16 +62,6 @@ void StereoSeedScene::showMeshes(const std::vector<TriangleMesh>& meshes) {
   if (meshes.empty()) return;
   graph_ = std::make_unique<osgkit::InteractiveBoneGraph>(meshes);
   bones_->addChild(graph_->root());
-}
-
-osg::BoundingSphere StereoSeedScene::volumeBounds() const {
-  const VolumeGeometry& g = geometry_;
-  const Vec3 centre = g.indexToLps({(g.size[0] - 1) / 2.0, (g.size[1] - 1) / 2.0, (g.size[2] - 1) / 2.0});
-  const double radius =
-      0.5 * std::sqrt(std::pow(g.size[0] * g.spacing_mm[0], 2) + std::pow(g.size[1] * g.spacing_mm[1], 2) +
-                      std::pow(g.size[2] * g.spacing_mm[2], 2));
-  return {osg::Vec3(static_cast<float>(centre[0]), static_cast<float>(centre[1]), static_cast<float>(centre[2])),
-          static_cast<float>(radius)};
 }
 
 }  // namespace osteon::studio_app

@@ -27,8 +27,6 @@ class StereoSeedScene {
   // The planes through the view's crosshair with its slice images, and the seeds.
   void showSlices(const StudioView& view, const studio::StudioSession& session);
   void showMeshes(const std::vector<TriangleMesh>& meshes);
-  // The volume's bounds: the scene's centre and size, whatever is shown.
-  osg::BoundingSphere volumeBounds() const;
   size_t seedsShown() const { return seeds_->getNumDrawables(); }
 
  private:

@@ -17,6 +17,7 @@
 #include "osgkit/DisplayWindows.h"
 #include "osgkit/Hud.h"
 #include "osgkit/ScreenCapture.h"
+#include "osgkit/SliceQuads.h"
 
 namespace osteon::studio_app {
 namespace {
@@ -150,7 +151,7 @@ Status runStereoSeedView(StudioController& controller, const StereoSeedOptions& 
   // Life size, the volume's centre on the screen, seen as the studio's 3D view first
   // shows it (from the front, the patient's left and above): all three planes face the eyes.
   osg::ref_ptr<osgkit::HeadTrackedManipulator> manipulator = new osgkit::HeadTrackedManipulator(*display);
-  const osg::Vec3d centre = scene.volumeBounds().center();
+  const osg::Vec3d centre = osgkit::volumeBounds(geometry).center();
   osg::Vec3d towards_eye(0.55, -1, 0.45);
   towards_eye.normalize();
   manipulator->setHomePosition(centre + towards_eye * options.display.sceneDistance(), centre, {0, 0, 1});
@@ -208,15 +209,9 @@ Status runStereoSeedView(StudioController& controller, const StereoSeedOptions& 
   for (int f = 0; f < kWarmUpFrames; ++f) frame(end_s);
   for (osgkit::DisplayWindow& w : *windows) w.capture->arm();
   frame(end_s);
-  std::string wrote;
-  for (const osgkit::DisplayWindow& w : *windows) {
-    if (!w.capture->captured())
-      return internalError("window '" + w.name + "': the rendered frame could not be read back");
-    const auto path = osgkit::screenshotPath(options.screenshot, w.name, windows->size());
-    if (Status s = osgkit::writeImage(*w.capture->image(), path); !s) return s;
-    wrote += (wrote.empty() ? "" : ", ") + path.string();
-  }
-  info("stereo seed view: " + std::to_string(scene.seedsShown()) + " seeds shown; wrote " + wrote);
+  auto wrote = osgkit::writeWindowScreenshots(*windows, options.screenshot);
+  if (!wrote) return wrote.error();
+  info("stereo seed view: " + std::to_string(scene.seedsShown()) + " seeds shown; wrote " + *wrote);
   return {};
 }
 

@@ -292,12 +292,9 @@ bool StudioScene::guideShown(StudioPane pane) const {
 }
 
 void StudioScene::aimThreeD() {
-  const VolumeGeometry& g = geometry_;
-  const Vec3 centre = g.indexToLps({(g.size[0] - 1) / 2.0, (g.size[1] - 1) / 2.0, (g.size[2] - 1) / 2.0});
-  const double radius =
-      0.5 * std::sqrt(std::pow(g.size[0] * g.spacing_mm[0], 2) + std::pow(g.size[1] * g.spacing_mm[1], 2) +
-                      std::pow(g.size[2] * g.spacing_mm[2], 2));
-  const osg::Vec3d c(centre[0], centre[1], centre[2]);
+  const osg::BoundingSphere bounds = osgkit::volumeBounds(geometry_);
+  const double radius = bounds.radius();
+  const osg::Vec3d c = bounds.center();
   const osg::Vec3d towards_eye(std::cos(elevation_) * std::sin(azimuth_), -std::cos(elevation_) * std::cos(azimuth_),
                                std::sin(elevation_));
   three_d_->setViewMatrixAsLookAt(c + towards_eye * (radius / std::sin(osg::DegreesToRadians(15.0)) * 0.8), c,

@@ -170,14 +170,9 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   for (int f = 0; f < kWarmUpFrames; ++f) viewer.frame();
   for (osgkit::DisplayWindow& w : *windows) w.capture->arm();
   viewer.frame();
-  std::string wrote;
-  for (const osgkit::DisplayWindow& w : *windows) {
-    if (!w.capture->captured()) return internalError("window '" + w.name + "': the rendered frame could not be read back");
-    const auto path = osgkit::screenshotPath(options.screenshot, w.name, windows->size());
-    if (Status s = osgkit::writeImage(*w.capture->image(), path); !s) return s;
-    wrote += (wrote.empty() ? "" : ", ") + path.string();
-  }
-  info(osgkit::Hud::distanceTable(report->report, names) + "wrote " + wrote);
+  auto wrote = osgkit::writeWindowScreenshots(*windows, options.screenshot);
+  if (!wrote) return wrote.error();
+  info(osgkit::Hud::distanceTable(report->report, names) + "wrote " + *wrote);
   if (!options.write_placements.empty())
     if (Status s = editor.savePlacements(options.write_placements); !s) return s;
   return {};

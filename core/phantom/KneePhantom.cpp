@@ -107,19 +107,18 @@ class Rasterizer {
   Sample inBone(Bone bone, uint8_t label, double sdf, const Vec3& intact) const {
     Sample s;
     s.label = label;
-    const Vec3& q = intact;
-    const bool in_gap = params_.cortex_gap_fraction > 0 && gaps_.at(q, 2.0) < params_.cortex_gap_fraction;
-    if (sdf > -anatomy_.corticalThickness(bone, q) * params_.cortex_thickness_scale && !in_gap) {
+    const bool in_gap = params_.cortex_gap_fraction > 0 && gaps_.at(intact, 2.0) < params_.cortex_gap_fraction;
+    if (sdf > -anatomy_.corticalThickness(bone, intact) * params_.cortex_thickness_scale && !in_gap) {
       s.tissue = Tissue::Cortical;
-      const double hu = std::clamp(1450 + 900 * (coarse_.fractal(q, 3.0) - 0.5), 1000.0, 1900.0);
+      const double hu = std::clamp(1450 + 900 * (coarse_.fractal(intact, 3.0) - 0.5), 1000.0, 1900.0);
       s.hu = static_cast<float>(50 + params_.cortex_hu_scale * (hu - 50));
-    } else if (anatomy_.inMedullaryCanal(bone, q)) {
+    } else if (anatomy_.inMedullaryCanal(bone, intact)) {
       s.tissue = Tissue::Marrow;
-      s.hu = static_cast<float>(-20 + 60 * (texture_.at(q, 2.0) - 0.5));
+      s.hu = static_cast<float>(-20 + 60 * (texture_.at(intact, 2.0) - 0.5));
     } else {
       // Porous trabecular bone: contrast-stretched noise spanning 100–400 HU, so a
       // bone threshold around 200–300 HU leaves holes inside the bone.
-      const double n = std::clamp(0.5 + 2.4 * (texture_.fractal(q, 1.6) - 0.5), 0.0, 1.0);
+      const double n = std::clamp(0.5 + 2.4 * (texture_.fractal(intact, 1.6) - 0.5), 0.0, 1.0);
       s.tissue = Tissue::Trabecular;
       s.hu = static_cast<float>(100 + 300 * n);
     }
