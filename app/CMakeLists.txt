@@ -28,11 +28,18 @@ target_include_directories(osteon_studio_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(osteon_studio_app PUBLIC osteon_studio osteon_osgkit osteon_mesh osteon_device osteon_formats
                                         PRIVATE PkgConfig::IMGUI OpenGL::GL Threads::Threads osteon_warnings)
 
-add_library(osteon_cli STATIC Command.cpp Console.cpp ConvertCommand.cpp DisplayOptions.cpp InfoCommand.cpp Parameters.cpp MeshCommand.cpp PhantomCommand.cpp ReportCommand.cpp SegmentCommand.cpp StudioCommand.cpp
+# Scene scripts' runs on the viewer's display (the run itself is core/scene): the
+# bones they name, the window or headless loop, and the run's look over the bones.
+add_library(osteon_scene_app STATIC scene/SceneBones.cpp scene/SceneWindow.cpp)
+target_include_directories(osteon_scene_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/scene")
+target_link_libraries(osteon_scene_app PUBLIC osteon_scene osteon_viewer osteon_osgkit osteon_phantom osteon_mesh
+                                       PRIVATE osteon_warnings)
+
+add_library(osteon_cli STATIC Command.cpp Console.cpp ConvertCommand.cpp DisplayOptions.cpp InfoCommand.cpp Parameters.cpp MeshCommand.cpp PhantomCommand.cpp ReportCommand.cpp RunCommand.cpp SegmentCommand.cpp StudioCommand.cpp
                               ViewCommand.cpp VolumeLoading.cpp)
 target_include_directories(osteon_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(osteon_cli PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
-target_link_libraries(osteon_cli PUBLIC osteon_common osteon_config osteon_formats osteon_io osteon_phantom osteon_segmentation osteon_studio osteon_studio_app osteon_mesh osteon_osgkit osteon_viewer CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(osteon_cli PUBLIC osteon_common osteon_config osteon_formats osteon_io osteon_phantom osteon_segmentation osteon_studio osteon_studio_app osteon_scene_app osteon_mesh osteon_osgkit osteon_viewer CLI11::CLI11 nlohmann_json::nlohmann_json
                                  PRIVATE osteon_warnings)
 
 add_executable(osteon main.cpp)

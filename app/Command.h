@@ -42,6 +42,7 @@ void addMeshCommand(CLI::App& cli, RunContext& context, CommandBody& body);
 void addReportCommand(CLI::App& cli, RunContext& context, CommandBody& body);
 void addViewCommand(CLI::App& cli, RunContext& context, CommandBody& body);
 void addStudioCommand(CLI::App& cli, RunContext& context, CommandBody& body);
+void addRunCommand(CLI::App& cli, RunContext& context, CommandBody& body);
 
 // An option whose value overrides config key `key`, e.g. --seed → phantom.seed.
 void addKeyOption(CLI::App& command, RunContext& context, const std::string& flag, const std::string& key,

@@ -55,6 +55,11 @@ Status applyDisplayOptions(const DisplayCliOptions& cli, viewer::ViewerOptions& 
     if (!stereo) return badInput("--stereo: unknown mode '" + *cli.stereo + "' (" + device::stereoModeNames() + ")");
     options.display.stereo = *stereo;
   }
+  if (cli.overlay_screen) {
+    options.display.overlay_screen = *cli.overlay_screen;
+    if (Status s = device::validateDisplay(options.display); !s)
+      return badInput("--overlay-screen: " + s.error().message);
+  }
   if (cli.tracker) {
     auto tracker = device::parseTrackerSpec(*cli.tracker, options.display.tracker);
     if (!tracker) return tracker.error();
@@ -76,6 +81,8 @@ void addDisplayOptions(CLI::App& command, DisplayCliOptions& options) {
   command.add_option("--distance", options.distance_mm,
                      "one monitor: the untracked head's distance from the screen, mm (default 600)");
   command.add_option("--ipd", options.ipd_mm, "interpupillary distance, mm (default 64)");
+  command.add_option("--overlay-screen", options.overlay_screen,
+                     "the screen (by its name in the display config) that shows the text overlay (default: the first)");
   command.add_option("--tracker", options.tracker,
                      "tracker (default none): none, desktop (the mouse is the stylus), simulated:TIMELINE.json, "
                      "dtrack:PORT, opentrack:PORT");

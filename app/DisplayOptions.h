@@ -16,7 +16,7 @@ namespace osteon::app {
 struct DisplayCliOptions {
   std::optional<std::string> size;  // default 1280x800
   std::string display;              // a display config file
-  std::optional<std::string> stereo, screen_mm, tracker;
+  std::optional<std::string> stereo, screen_mm, tracker, overlay_screen;
   std::optional<double> distance_mm, ipd_mm;
 };
 

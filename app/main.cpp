@@ -62,6 +62,7 @@ int run(int argc, char** argv) {
   addReportCommand(cli, context, body);
   addViewCommand(cli, context, body);
   addStudioCommand(cli, context, body);
+  addRunCommand(cli, context, body);
 
   if (const std::string unknown = unknownCommand(cli, argc, argv); !unknown.empty()) {
     context.console.error(unknown);
@@ -85,7 +86,15 @@ int run(int argc, char** argv) {
   context.console.endProgress();
   if (!status) {
     context.console.error(status.error().message);
-    return status.error().kind == ErrorKind::BadInput ? 2 : 1;
+    switch (status.error().kind) {
+      case ErrorKind::BadInput:
+        return 2;
+      case ErrorKind::CheckFailed:
+        return 3;
+      case ErrorKind::Internal:
+        break;
+    }
+    return 1;
   }
   return 0;
 }

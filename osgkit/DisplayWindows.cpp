@@ -7,7 +7,12 @@
 
 #include <osg/Notify>
 
+#include <osg/Geode>
+#include <osgText/Text>
+
+#include "common/Text.h"
 #include "osgkit/InteractiveBoneGraph.h"
+#include "osgkit/ViewerFont.h"
 
 namespace osteon::osgkit {
 namespace {
@@ -20,7 +25,84 @@ struct ScreenCameraUpdate : osg::View::Slave::UpdateSlaveCallback {
   size_t screen;
 };
 
+// The viewport's largest centred part in the screen's physical aspect; the note
+// says what was cut and the window size (same width) that needs no bars.
+osg::ref_ptr<osg::Viewport> letterboxed(int x, int y, int w, int h, const device::ScreenConfig& screen,
+                                        const device::WindowConfig& window, int window_width, std::string& note) {
+  const device::ScreenRect& c = screen.corners;
+  const double aspect = norm(c.lower_right - c.lower_left) / norm(c.upper_left - c.lower_left);
+  const double shown = static_cast<double>(w) / h;
+  if (std::abs(shown / aspect - 1) < 0.01) return new osg::Viewport(x, y, w, h);
+  int nw = w, nh = h;
+  if (shown > aspect)
+    nw = static_cast<int>(std::lround(h * aspect));
+  else
+    nh = static_cast<int>(std::lround(w / aspect));
+  const int whole_height =
+      static_cast<int>(std::lround(window_width * screen.viewport.width / aspect / screen.viewport.height));
+  note += "screen '" + screen.name + "': " + std::to_string(w) + "×" + std::to_string(h) + " px for " +
+          formatNumber(norm(c.lower_right - c.lower_left)) + "×" + formatNumber(norm(c.upper_left - c.lower_left)) +
+          " mm, drawn " + std::to_string(nw) + "×" + std::to_string(nh) + " (letterboxed; window '" + window.name +
+          "' at " + std::to_string(window_width) + "×" + std::to_string(whole_height) + " shows it whole)\n";
+  return new osg::Viewport(x + (w - nw) / 2, y + (h - nh) / 2, nw, nh);
+}
+
 }  // namespace
+
+size_t overlayScreen(const device::DisplayConfig& config) {
+  for (size_t s = 0; s < config.screens.size(); ++s)
+    if (config.screens[s].name == config.overlay_screen) return s;
+  return 0;
+}
+
+osg::Camera* screenCamera(osgViewer::Viewer& viewer, size_t screen) {
+  return screen == 0 ? viewer.getCamera() : viewer.getSlave(static_cast<unsigned>(screen - 1))._camera.get();
+}
+
+osg::ref_ptr<osg::Node> makeScreenLabels(osgViewer::Viewer& viewer, const device::DisplayConfig& config) {
+  const bool preview =
+      config.screens.size() > 1 && std::none_of(config.windows.begin(), config.windows.end(),
+                                                [](const device::WindowConfig& w) { return w.fullscreen; });
+  if (!preview) return nullptr;
+  osg::ref_ptr<osg::Group> labels = new osg::Group;
+  for (size_t s = 0; s < config.screens.size(); ++s) {
+    // Its own camera over its screen's viewport, one unit per pixel.
+    const osg::Viewport& viewport = *screenCamera(viewer, s)->getViewport();
+    osg::ref_ptr<osg::Camera> camera = new osg::Camera;
+    camera->setViewport(new osg::Viewport(viewport));
+    camera->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
+    camera->setRenderOrder(osg::Camera::POST_RENDER);
+    camera->setClearMask(0);
+    camera->setAllowEventFocus(false);
+    camera->setProjectionMatrixAsOrtho2D(0, viewport.width(), 0, viewport.height());
+    camera->setViewMatrix(osg::Matrix::identity());
+    camera->setNodeMask(screenLabelMask(s));
+    camera->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    camera->getOrCreateStateSet()->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+    osg::ref_ptr<osgText::Text> text = makeText(16, osg::Vec4(0.6f, 0.75f, 0.9f, 1));
+    text->setText(config.screens[s].name);
+    text->setAlignment(osgText::Text::CENTER_TOP);
+    text->setCharacterSizeMode(osgText::Text::OBJECT_COORDS);
+    text->setPosition({static_cast<float>(viewport.width() / 2), static_cast<float>(viewport.height() - 4), 0});
+    text->setBackdropType(osgText::Text::OUTLINE);
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(text);
+    camera->addChild(geode);
+    labels->addChild(camera);
+  }
+  return labels;
+}
+
+std::string placeOverlay(osgViewer::Viewer& viewer, const device::DisplayConfig& config,
+                         const std::vector<DisplayWindow>& windows, Hud& hud, osg::Group& root) {
+  const osg::Viewport* shown = screenCamera(viewer, overlayScreen(config))->getViewport();
+  hud.resize(static_cast<int>(shown->width()), static_cast<int>(shown->height()));
+  if (osg::ref_ptr<osg::Node> labels = makeScreenLabels(viewer, config)) root.addChild(labels);
+  std::string notes;
+  for (const DisplayWindow& w : windows) notes += w.letterbox_note;
+  if (!notes.empty()) notes.pop_back();
+  return notes;
+}
 
 std::filesystem::path screenshotPath(const std::filesystem::path& screenshot, const std::string& window,
                                      size_t window_count) {
@@ -95,7 +177,7 @@ Expected<std::vector<DisplayWindow>> openDisplayWindows(osgViewer::Viewer& viewe
     auto context = openWindow(w, options.life_size && config.stereo == StereoMode::QuadBuffer, options.headless);
     if (!context) return context.error();
     const osg::GraphicsContext::Traits* traits = (*context)->getTraits();
-    windows.push_back({w.name, *context, traits->width, traits->height, new ScreenCapture});
+    windows.push_back({w.name, *context, traits->width, traits->height, new ScreenCapture, ""});
   }
   if (options.life_size) configureStereo(config);
   std::vector<osg::Camera*> last_in_window(windows.size(), nullptr);
@@ -107,18 +189,24 @@ Expected<std::vector<DisplayWindow>> openDisplayWindows(osgViewer::Viewer& viewe
     const device::ViewportFraction& v = screen.viewport;
     const int x = static_cast<int>(std::lround(v.x * window.width)),
               y = static_cast<int>(std::lround(v.y * window.height));
-    camera->setViewport(new osg::Viewport(x, y, std::lround((v.x + v.width) * window.width) - x,
-                                          std::lround((v.y + v.height) * window.height) - y));
+    const int w = static_cast<int>(std::lround((v.x + v.width) * window.width)) - x,
+              h = static_cast<int>(std::lround((v.y + v.height) * window.height)) - y;
+    camera->setViewport(options.life_size ? letterboxed(x, y, w, h, screen, config.windows[screen.window], window.width,
+                                                        window.letterbox_note)
+                                          : osg::ref_ptr<osg::Viewport>(new osg::Viewport(x, y, w, h)));
     camera->setClearColor(options.background);
     const GLenum buffer = window.context->getTraits()->doubleBuffer ? GL_BACK : GL_FRONT;
     camera->setDrawBuffer(buffer);
     camera->setReadBuffer(buffer);
     camera->setRenderOrder(osg::Camera::NESTED_RENDER, static_cast<int>(s));  // screens in a window drawn in order
+    // The text overlay on one screen only, each screen's label on its own (stereo
+    // culls with the per-eye masks).
+    const unsigned mask =
+        (~(kHudMask | kScreenLabelMask)) | (s == overlayScreen(config) ? kHudMask : 0u) | screenLabelMask(s);
+    camera->setCullMask(mask);
+    camera->setCullMaskLeft(mask);
+    camera->setCullMaskRight(mask);
     if (s > 0) {
-      // The text overlay stays on the first screen (stereo culls with the per-eye masks).
-      camera->setCullMask(~kHudMask);
-      camera->setCullMaskLeft(~kHudMask);
-      camera->setCullMaskRight(~kHudMask);
       viewer.addSlave(camera.get(), osg::Matrixd(), osg::Matrixd(), true);
       viewer.getSlave(viewer.getNumSlaves() - 1)._updateSlaveCallback = new ScreenCameraUpdate(display, s);
     }

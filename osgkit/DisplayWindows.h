@@ -14,6 +14,7 @@
 
 #include "common/Expected.h"
 #include "osgkit/HeadTrackedDisplay.h"
+#include "osgkit/Hud.h"
 #include "osgkit/ScreenCapture.h"
 
 namespace osteon::osgkit {
@@ -23,7 +24,30 @@ struct DisplayWindow {
   osg::ref_ptr<osg::GraphicsContext> context;
   int width = 0, height = 0;            // pixels
   osg::ref_ptr<ScreenCapture> capture;  // on the camera drawn last in this window
+  // Life size, each screen's pixels keep its physical aspect: a viewport of
+  // another shape is letterboxed. One line per screen so drawn, saying the window
+  // size that would show it whole ("" when none was).
+  std::string letterbox_note;
 };
+
+// Screen s's name label (makeScreenLabels) is drawn by its camera alone.
+inline constexpr unsigned kScreenLabelMask = 0xff00;
+inline constexpr unsigned screenLabelMask(size_t screen) { return 0x100u << (screen % 8); }
+
+// The screen the text overlay is drawn on (DisplayConfig::overlay_screen).
+size_t overlayScreen(const device::DisplayConfig& config);
+// The camera that shows `screen`: the viewer's own for the first, its slaves in order.
+osg::Camera* screenCamera(osgViewer::Viewer& viewer, size_t screen);
+// Each screen's name at its top edge, for a desktop preview of several screens
+// (no window fullscreen: a CAVE's walls side by side); null otherwise. Add it to
+// the scene's root; after openDisplayWindows (each label takes its screen's viewport).
+osg::ref_ptr<osg::Node> makeScreenLabels(osgViewer::Viewer& viewer, const device::DisplayConfig& config);
+
+// After openDisplayWindows: the overlay sized to its screen's viewport, and the
+// screens' labels under `root` when they are previewed side by side. Returns the
+// windows' letterbox notes (empty when every screen is drawn whole).
+std::string placeOverlay(osgViewer::Viewer& viewer, const device::DisplayConfig& config,
+                         const std::vector<DisplayWindow>& windows, Hud& hud, osg::Group& root);
 
 struct DisplayOptions {
   bool life_size = true;  // false: one screen, a plain perspective camera (no head, no stereo)

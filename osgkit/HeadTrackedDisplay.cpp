@@ -85,11 +85,27 @@ void HeadTrackedDisplay::poll(double time_s) {
   head_.update(state_, t);
 }
 
-void HeadTrackedDisplay::place(const osg::Matrixd& trackball_view) {
+void HeadTrackedDisplay::place(const osg::Matrixd& trackball_view, double trackball_distance) {
   // The trackball's eye is the un-tracked head looking along −z: display = its eye
   // space moved to head_mm (row vectors: the translation comes last).
   const Vec3& h = config_.head_mm;
-  world_to_display_ = trackball_view * osg::Matrixd::translate(h[0], h[1], h[2]);
+  const osg::Vec3d head(h[0], h[1], h[2]);
+  if (magnification_ == 1 && !magnified_centre_mm_) {
+    world_to_display_ = trackball_view * osg::Matrixd::translate(head);
+    return;
+  }
+  // The trackball's centre is at (0, 0, −distance) in its eye space.
+  const osg::Vec3d centre = magnified_centre_mm_.value_or(head + osg::Vec3d(0, 0, -trackball_distance));
+  world_to_display_ = trackball_view * osg::Matrixd::translate(0, 0, trackball_distance) *
+                      osg::Matrixd::scale(magnification_, magnification_, magnification_) *
+                      osg::Matrixd::translate(centre);
+}
+
+void HeadTrackedDisplay::setMagnification(double magnification, std::optional<osg::Vec3d> centre_mm) {
+  magnification_ = magnification;
+  magnified_centre_mm_ = centre_mm;
+  // The far plane must reach past the magnified scene.
+  far_mm_ = std::max(far_mm_, kFarFactor * (centre_mm ? centre_mm->length() : 0.0));
 }
 
 void HeadTrackedDisplay::applyTo(osg::Camera& camera, size_t screen) const {
@@ -134,7 +150,7 @@ std::string HeadTrackedDisplay::trackerStatus() const {
 }
 
 void HeadTrackedManipulator::updateCamera(osg::Camera& camera) {
-  display_->place(getInverseMatrix());
+  display_->place(getInverseMatrix(), getDistance());
   display_->applyTo(camera, 0);
 }
 

@@ -8,6 +8,7 @@
 // looking along display −z, with the scene's centre sceneDistance() in front.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,8 +34,15 @@ class HeadTrackedDisplay : public osg::Referenced {
   // Reads the tracker at `time_s` (or the pollAt time): the head moves the eyes.
   // The device node calls it once per frame, before the cameras are placed.
   void poll(double time_s);
-  // Places the scene by the trackball's view (world → the un-tracked head's eye space).
-  void place(const osg::Matrixd& trackball_view);
+  // Places the scene by the trackball's view (world → the un-tracked head's eye
+  // space), its centre `trackball_distance` in front of that eye.
+  void place(const osg::Matrixd& trackball_view, double trackball_distance = 0);
+  // A magnified scene (a knee that fills a CAVE): the trackball's centre stays the
+  // centre, the scene around it `magnification` times its size, and that centre
+  // put at `centre_mm` in display space (none: where the trackball puts it).
+  // 1 and none: life size, the default.
+  void setMagnification(double magnification, std::optional<osg::Vec3d> centre_mm);
+  double magnification() const { return magnification_; }
   // The centre eye's view and projection of `screen`, as of the last poll and place.
   void applyTo(osg::Camera& camera, size_t screen) const;
   // Eye −1 (left), 0 (centre) or +1 (right).
@@ -66,6 +74,8 @@ class HeadTrackedDisplay : public osg::Referenced {
   osg::Matrixd world_to_display_;
   std::vector<osg::Matrixd> screen_rotations_;  // display space → each screen's eye axes
   double far_mm_;
+  double magnification_ = 1;
+  std::optional<osg::Vec3d> magnified_centre_mm_;
   double fixed_time_s_ = 0;
   bool has_fixed_time_ = false;
 };

@@ -15,6 +15,7 @@ constexpr float kMargin = 12;
 constexpr float kLine = 18;
 const osg::Vec4 kPanelColour(0.05f, 0.06f, 0.08f, 0.72f);
 constexpr float kPanelMargin = 8;
+constexpr float kHelpSize = 15, kStatusSize = 16, kCaptionSize = 22;  // pixels, on a screen wide enough
 
 // A dark, translucent rectangle, drawn before the text: readable over the bones,
 // which still show faintly through it. Its corners follow the help's extent.
@@ -66,23 +67,27 @@ Hud::Hud(std::vector<std::string> bone_names, const std::string& help_text)
   camera_->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
   camera_->getOrCreateStateSet()->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
 
-  help_ = makeText(15, osg::Vec4(0.9f, 0.9f, 0.9f, 1), FontStyle::Monospace);
+  help_ = makeText(kHelpSize, osg::Vec4(0.9f, 0.9f, 0.9f, 1), FontStyle::Monospace);
   help_->setText(help_text);
   help_->setAlignment(osgText::Text::LEFT_TOP);
-  table_ = makeText(15, osg::Vec4(1, 1, 1, 1), FontStyle::Monospace);
+  table_ = makeText(kHelpSize, osg::Vec4(1, 1, 1, 1), FontStyle::Monospace);
   table_->setAlignment(osgText::Text::RIGHT_TOP);
   table_->setBackdropType(osgText::Text::OUTLINE);
   help_->setBackdropType(osgText::Text::OUTLINE);
   help_panel_ = makePanel();
-  status_ = makeText(16, osg::Vec4(0.8f, 0.9f, 1, 1));
+  status_ = makeText(kStatusSize, osg::Vec4(0.8f, 0.9f, 1, 1));
   status_->setAlignment(osgText::Text::LEFT_BOTTOM);
   status_->setBackdropType(osgText::Text::OUTLINE);
-  tracker_ = makeText(16, osg::Vec4(0.8f, 0.9f, 1, 1));
+  tracker_ = makeText(kStatusSize, osg::Vec4(0.8f, 0.9f, 1, 1));
   tracker_->setAlignment(osgText::Text::RIGHT_BOTTOM);
   tracker_->setBackdropType(osgText::Text::OUTLINE);
+  caption_ = makeText(kCaptionSize, osg::Vec4(1, 0.95f, 0.7f, 1));
+  caption_->setAlignment(osgText::Text::CENTER_BOTTOM);
+  caption_->setBackdropType(osgText::Text::OUTLINE);
   osg::ref_ptr<osg::Geode> geode = new osg::Geode;
   geode->addDrawable(help_panel_);
-  for (osgText::Text* t : {help_.get(), table_.get(), status_.get(), tracker_.get()}) geode->addDrawable(t);
+  for (osgText::Text* t : {help_.get(), table_.get(), status_.get(), tracker_.get(), caption_.get()})
+    geode->addDrawable(t);
   camera_->addChild(geode);
   resize(1280, 800);
 }
@@ -91,6 +96,16 @@ void Hud::resize(int width, int height) {
   width_ = width;
   height_ = height;
   camera_->setProjectionMatrixAsOrtho2D(0, width, 0, height);
+  // On a narrow screen (a CAVE wall's share of a desktop window) the text shrinks
+  // until the help fits across it, to half its size at most.
+  help_->setCharacterSize(kHelpSize);
+  const float natural = help_->getBoundingBox().xMax() - help_->getBoundingBox().xMin();
+  scale_ = std::clamp((width - 2 * kMargin - 2 * kPanelMargin) / std::max(natural, 1.0f), 0.5f, 1.0f);
+  help_->setCharacterSize(kHelpSize * scale_);
+  table_->setCharacterSize(kHelpSize * scale_);
+  status_->setCharacterSize(kStatusSize * scale_);
+  tracker_->setCharacterSize(kStatusSize * scale_);
+  caption_->setCharacterSize(kCaptionSize * scale_);
   help_->setPosition({kMargin, height - kMargin, 0});
   const osg::BoundingBox box = help_->getBoundingBox();
   auto& corners = static_cast<osg::Vec3Array&>(*help_panel_->getVertexArray());
@@ -102,15 +117,38 @@ void Hud::resize(int width, int height) {
   corners[3].set(x0, y1, 0);
   corners.dirty();
   help_panel_->dirtyBound();
-  table_->setPosition({width - kMargin, height - kMargin, 0});
+  help_right_ = x1;
+  help_bottom_ = y0;
+  placeTable();
   status_->setPosition({kMargin, kMargin, 0});
   tracker_->setPosition({width - kMargin, kMargin, 0});
+  caption_->setPosition({width / 2.0f, kMargin + 2 * kLine * scale_, 0});
+}
+
+void Hud::placeTable() {
+  // Right of the help, or under it where both do not fit side by side.
+  const float table_width = table_->getBoundingBox().xMax() - table_->getBoundingBox().xMin();
+  const bool beside = !help_visible_ || help_right_ + kMargin + table_width <= width_ - kMargin;
+  table_->setPosition({width_ - kMargin, beside ? height_ - kMargin : help_bottom_ - kMargin, 0});
+}
+
+void Hud::setHelpText(const std::string& text) {
+  help_->setText(text, osgText::String::ENCODING_UTF8);
+  resize(width_, height_);  // the backdrop follows the text's extent
+}
+
+void Hud::setTableVisible(bool visible) { table_->setNodeMask(visible ? ~0u : 0u); }
+
+void Hud::showCaption(const std::string& caption) {
+  caption_text_ = caption;
+  caption_->setText(caption, osgText::String::ENCODING_UTF8);
 }
 
 void Hud::setHelpVisible(bool visible) {
   help_visible_ = visible;
   help_->setNodeMask(visible ? ~0u : 0u);
   help_panel_->setNodeMask(visible ? ~0u : 0u);
+  resize(width_, height_);  // the table moves up when the help goes
 }
 
 std::string Hud::distanceTable(const collision::ProximityReport& report, const std::vector<std::string>& names) {
@@ -146,6 +184,7 @@ void Hud::showDistances(const collision::TimedReport& timed) {
   std::snprintf(footer, sizeof footer, "proximity %.2f ms, %lld of %zu pairs recomputed", timed.seconds * 1e3,
                 static_cast<long long>(timed.report.pairs_computed), timed.report.pairs.size());
   table_->setText(distanceTable(timed.report, names_) + footer);
+  placeTable();
 }
 
 void Hud::showStatus(const std::string& status) {

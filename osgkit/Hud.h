@@ -25,7 +25,15 @@ class Hud {
   osg::Camera* camera() const { return camera_.get(); }
   void resize(int width, int height);
   void setHelpVisible(bool visible);
+  // Whether the help fits across the screen at its full size (else it is shrunk).
+  bool helpFits() const { return scale_ >= 1; }
   bool helpVisible() const { return help_visible_; }
+  // The help panel's text (a scene shows its step list there).
+  void setHelpText(const std::string& text);
+  void setTableVisible(bool visible);
+  // A line or two for the viewer, large, centred above the status line ("": none).
+  void showCaption(const std::string& caption);
+  const std::string& captionText() const { return caption_text_; }
 
   void showDistances(const collision::TimedReport& report);
   void showStatus(const std::string& status);
@@ -37,12 +45,16 @@ class Hud {
   static std::string distanceTable(const collision::ProximityReport& report, const std::vector<std::string>& names);
 
  private:
+  void placeTable();
+
   std::vector<std::string> names_;
   osg::ref_ptr<osg::Camera> camera_;
-  osg::ref_ptr<osgText::Text> help_, table_, status_, tracker_;
+  osg::ref_ptr<osgText::Text> help_, table_, status_, tracker_, caption_;
   osg::ref_ptr<osg::Geometry> help_panel_;  // the dark backdrop behind the help
-  std::string status_text_;
+  std::string status_text_, caption_text_;
   bool help_visible_ = true;
+  float scale_ = 1;  // of the text, to fit a narrow screen
+  float help_right_ = 0, help_bottom_ = 0;
   int width_ = 1, height_ = 1;
 };
 

@@ -46,6 +46,30 @@ osg::ref_ptr<osg::Geometry> overlapGeometry(const osg::Geometry& bone, osg::Draw
   return g;
 }
 
+// The bone's name at its centre: facing the viewer, drawn last without the depth
+// test, never picked. Hidden until names are asked for.
+osg::ref_ptr<osg::Geode> nameTag(const std::string& name, const Vec3& centre) {
+  osg::ref_ptr<osgText::Text> text = makeText(18, osg::Vec4(1, 1, 1, 1));
+  text->setText(name);
+  text->setAxisAlignment(osgText::Text::SCREEN);
+  text->setCharacterSizeMode(osgText::Text::SCREEN_COORDS);
+  text->setAlignment(osgText::Text::CENTER_CENTER);
+  text->setBackdropType(osgText::Text::OUTLINE);
+  text->setPosition(
+      osg::Vec3(static_cast<float>(centre[0]), static_cast<float>(centre[1]), static_cast<float>(centre[2])));
+  osg::ref_ptr<osg::Geode> tag = new osg::Geode;
+  tag->addDrawable(text);
+  osg::StateSet* state = tag->getOrCreateStateSet();
+  state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  state->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+  state->setRenderBinDetails(101, "RenderBin");
+  // A screen-sized text has no bound before its first draw: never culled, it gets one.
+  tag->setCullingActive(false);
+  text->setCullingActive(false);
+  tag->setNodeMask(0);
+  return tag;
+}
+
 }  // namespace
 
 osg::Matrixd toMatrix(const Pose& pose) {
@@ -80,7 +104,9 @@ InteractiveBoneGraph::InteractiveBoneGraph(const std::vector<TriangleMesh>& bone
     bone.transform->setName(bone.name);
     bone.transform->setNodeMask(kPickableMask);
     bone.transform->addChild(geode);
+    bone.name_tag = nameTag(bone.name, bone.centre);
     root_->addChild(bone.transform);
+    root_->addChild(bone.name_tag);
     bones_.push_back(std::move(bone));
   }
 
@@ -115,7 +141,12 @@ osg::BoundingSphere InteractiveBoneGraph::bounds() const {
 }
 
 void InteractiveBoneGraph::setPose(size_t bone, const Pose& pose) {
-  bones_.at(bone).transform->setMatrix(toMatrix(pose));
+  Bone& b = bones_.at(bone);
+  b.transform->setMatrix(toMatrix(pose));
+  const Vec3 centre = pose.apply(b.centre);
+  static_cast<osgText::Text*>(b.name_tag->getDrawable(0))
+      ->setPosition(
+          osg::Vec3(static_cast<float>(centre[0]), static_cast<float>(centre[1]), static_cast<float>(centre[2])));
 }
 
 std::optional<size_t> InteractiveBoneGraph::boneOf(const osg::NodePath& path) const {
@@ -137,7 +168,27 @@ void InteractiveBoneGraph::setHovered(std::optional<size_t> bone) {
 }
 
 float InteractiveBoneGraph::glow(size_t bone) const {
-  return selected_ == bone ? kSelectedGlow : hovered_ == bone ? kHoverGlow : 0.0f;
+  return bones_[bone].highlighted ? kHighlightGlow
+         : selected_ == bone      ? kSelectedGlow
+         : hovered_ == bone       ? kHoverGlow
+                                  : 0.0f;
+}
+
+void InteractiveBoneGraph::setHighlighted(size_t bone, bool highlighted) {
+  bones_.at(bone).highlighted = highlighted;
+  showGlow();
+}
+
+void InteractiveBoneGraph::setVisible(size_t bone, bool visible) {
+  bones_.at(bone).transform->setNodeMask(visible ? kPickableMask : 0u);
+  bones_.at(bone).name_tag->setNodeMask(visible && names_visible_ ? kOverlayMask : 0u);
+}
+
+bool InteractiveBoneGraph::visible(size_t bone) const { return bones_.at(bone).transform->getNodeMask() != 0; }
+
+void InteractiveBoneGraph::setNamesVisible(bool visible) {
+  names_visible_ = visible;
+  for (Bone& b : bones_) b.name_tag->setNodeMask(visible && b.transform->getNodeMask() ? kOverlayMask : 0u);
 }
 
 void InteractiveBoneGraph::showGlow() {
@@ -172,10 +223,16 @@ void InteractiveBoneGraph::showProximity(const collision::ProximityReport& repor
   }
 
   const collision::PairProximity* nearest = nullptr;
-  if (selected)
+  if (shown_pair_) {
+    const auto [a, b] = std::minmax(shown_pair_->first, shown_pair_->second);
+    for (const collision::PairProximity& pair : report.pairs)
+      if (pair.a == a && pair.b == b) nearest = &pair;
+    selected = a;
+  } else if (selected) {
     for (const collision::PairProximity& pair : report.pairs)
       if ((pair.a == *selected || pair.b == *selected) && (!nearest || pair.distance_mm < nearest->distance_mm))
         nearest = &pair;
+  }
   nearest_node_->setNodeMask(nearest ? kOverlayMask : 0);
   if (!nearest) return;
   auto* ends = static_cast<osg::Vec3Array*>(nearest_line_->getVertexArray());

@@ -52,9 +52,19 @@ class InteractiveBoneGraph {
   // selected one, so the user sees what a grab would take.
   void setHovered(std::optional<size_t> bone);
   std::optional<size_t> hovered() const { return hovered_; }
-  // How strongly `bone` glows: 0 (not at all), kHoverGlow or kSelectedGlow.
+  // How strongly `bone` glows: 0 (not at all), kHoverGlow, kSelectedGlow or
+  // kHighlightGlow (a scene points at it).
   float glow(size_t bone) const;
-  static constexpr float kSelectedGlow = 0.35f, kHoverGlow = 0.18f;
+  static constexpr float kSelectedGlow = 0.35f, kHoverGlow = 0.18f, kHighlightGlow = 0.5f;
+  void setHighlighted(size_t bone, bool highlighted);
+  // A hidden bone is neither drawn nor picked.
+  void setVisible(size_t bone, bool visible);
+  bool visible(size_t bone) const;
+  // Each bone's name in 3D at its centre, over whatever is in front.
+  void setNamesVisible(bool visible);
+  // The pair whose nearest-points line and distance showProximity draws, whatever
+  // is selected; none: the selected bone's nearest neighbour.
+  void setShownPair(std::optional<std::pair<size_t, size_t>> pair) { shown_pair_ = pair; }
 
   // Draws the report's overlapping triangles red on both bones and, when a bone
   // is selected, the line to its nearest neighbour with the distance.
@@ -69,13 +79,17 @@ class InteractiveBoneGraph {
     osg::ref_ptr<osg::MatrixTransform> transform;
     osg::ref_ptr<osg::Material> material;
     osg::ref_ptr<osg::DrawElementsUInt> overlap;  // triangles drawn red
+    osg::ref_ptr<osg::Geode> name_tag;
     osg::Vec4 colour;
+    bool highlighted = false;
   };
   void showGlow();
 
   osg::ref_ptr<osg::Group> root_;
   std::vector<Bone> bones_;
   std::optional<size_t> selected_, hovered_;
+  std::optional<std::pair<size_t, size_t>> shown_pair_;
+  bool names_visible_ = false;
   osg::ref_ptr<osg::Geometry> nearest_line_;
   osg::ref_ptr<osgText::Text> nearest_label_;
   osg::ref_ptr<osg::Geode> nearest_node_;

@@ -48,13 +48,13 @@ osteon_test(config_tests SOURCES config/ParameterRegistryTest.cpp LIBS osteon_co
 osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp
             io/RealCtTest.cpp LIBS osteon_io_internals osteon_formats)
 osteon_test(formats_tests SOURCES formats/MarkupsJsonTest.cpp formats/PlacementsFileTest.cpp formats/TimelineFileTest.cpp
-            formats/DisplayConfigFileTest.cpp LIBS osteon_formats)
+            formats/DisplayConfigFileTest.cpp formats/SceneScriptTest.cpp LIBS osteon_formats)
 target_compile_definitions(formats_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
 osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBlurTest.cpp phantom/PlateauFractureTest.cpp LIBS osteon_phantom osteon_io osteon_formats
             ONE_PROCESS KneePhantom PlateauFracture)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp
             app/ViewRenderTest.cpp app/StereoRenderTest.cpp app/CaveRenderTest.cpp app/StudioCliTest.cpp app/StudioWindowXEventsTest.cpp
-            app/StereoSeedViewTest.cpp LIBS osteon_cli)
+            app/StereoSeedViewTest.cpp app/SceneRenderTest.cpp LIBS osteon_cli ONE_PROCESS SceneRender)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
                                              OSTEON_CONFIG_FILE="${OSTEON_CONFIG_DIR}/osteon.yaml"
                                              OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
@@ -86,6 +86,7 @@ find_package(fcl 0.7 REQUIRED)  # the differential test calls the public fcl::di
 osteon_test(collision_tests SOURCES collision/ProximityEngineTest.cpp collision/PenetrationTest.cpp collision/WarmStartedDistanceTest.cpp
             LIBS osteon_collision osteon_mesh osteon_phantom fcl)
 osteon_test(editing_tests SOURCES editing/CommandHistoryTest.cpp editing/BoneEditorTest.cpp LIBS osteon_editing)
+osteon_test(scene_tests SOURCES scene/SceneRunTest.cpp LIBS osteon_scene)
 osteon_test(labelling_tests SOURCES labelling/LabelEditorTest.cpp LIBS osteon_labelling)
 osteon_test(studio_tests SOURCES studio/StudioScriptTest.cpp studio/StudioSessionTest.cpp LIBS osteon_studio osteon_phantom
             ONE_PROCESS StudioSession COST 100)

@@ -145,8 +145,8 @@ Status runStereoSeedView(StudioController& controller, const StereoSeedOptions& 
   auto windows = osgkit::openDisplayWindows(viewer, *display, {true, headless});
   if (!windows) return windows.error();
   osg::Camera* camera = viewer.getCamera();
-  const osg::Viewport* first_screen = camera->getViewport();
-  hud.resize(static_cast<int>(first_screen->width()), static_cast<int>(first_screen->height()));
+  if (const std::string notes = osgkit::placeOverlay(viewer, display->config(), *windows, hud, *root); !notes.empty())
+    info(notes);
   viewer.setSceneData(root);
   // Life size, the volume's centre on the screen, seen as the studio's 3D view first
   // shows it (from the front, the patient's left and above): all three planes face the eyes.

@@ -28,10 +28,10 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The home camera: from `view`, the whole scene in sight, or its centre at
-// `distance_mm` (a life-size display puts it on the screen plane).
+}  // namespace
+
 void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere& bounds, ViewDirection view,
-             std::optional<double> distance_mm) {
+             std::optional<double> distance_mm, double turn_deg) {
   osg::Vec3d towards_scene(0, 1, 0), up(0, 0, 1);  // LPS: anterior view looks along +y (posterior), head up
   switch (view) {
     case ViewDirection::Anterior: break;
@@ -41,12 +41,12 @@ void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere
     case ViewDirection::Superior: towards_scene = {0, 0, -1}; up = {0, -1, 0}; break;
     case ViewDirection::Inferior: towards_scene = {0, 0, 1}; up = {0, -1, 0}; break;
   }
+  towards_scene = osg::Quat(osg::DegreesToRadians(turn_deg), osg::Vec3d(0, 0, 1)) * towards_scene;
+  up = osg::Quat(osg::DegreesToRadians(turn_deg), osg::Vec3d(0, 0, 1)) * up;
   const double distance =
       distance_mm ? *distance_mm : bounds.radius() / std::sin(osg::DegreesToRadians(kFieldOfViewDegrees / 2)) * 1.05;
   manipulator.setHomePosition(bounds.center() - towards_scene * distance, bounds.center(), up);
 }
-
-}  // namespace
 
 std::filesystem::path autosavePlacementsFile(const std::filesystem::path& placements_file) {
   std::string name = placements_file.filename().string();
@@ -127,9 +127,10 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   const osg::Viewport* first_screen = camera->getViewport();
   camera->setProjectionMatrixAsPerspective(kFieldOfViewDegrees, first_screen->width() / first_screen->height(), 1,
                                            10000);
-  hud.resize(static_cast<int>(first_screen->width()), static_cast<int>(first_screen->height()));
-
   osg::ref_ptr<osg::Group> root = new osg::Group;
+  if (const std::string notes = osgkit::placeOverlay(viewer, options.display, *windows, hud, *root); !notes.empty())
+    info(notes);
+  if (!hud.helpFits()) hud.setHelpVisible(false);  // it would cover a narrow screen: h shows it
   root->addChild(graph.root());
   root->addChild(hud.camera());
   viewer.setSceneData(root);

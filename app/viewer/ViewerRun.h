@@ -8,14 +8,22 @@
 #include <string>
 #include <vector>
 
+#include <osgGA/TrackballManipulator>
 #include "common/Expected.h"
 #include "common/TriangleMesh.h"
+
 #include "osgkit/HeadTrackedDisplay.h"
 
 namespace osteon::viewer {
 
 enum class ViewDirection { Anterior, Posterior, Left, Right, Superior, Inferior };
 Expected<ViewDirection> parseViewDirection(const std::string& name);
+
+// The home camera: from `view` (then turned `turn_deg` about the head–foot axis),
+// the whole scene in sight, or its centre at `distance_mm` (a life-size display
+// puts it on the screen plane).
+void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere& bounds, ViewDirection view,
+             std::optional<double> distance_mm, double turn_deg = 0);
 
 // Where Ctrl+S saves when no --scene is given: beside the input, named as it is
 // up to its first dot (knee-bones.seg.nrrd → knee-bones.scene.json; a folder

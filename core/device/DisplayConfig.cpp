@@ -1,5 +1,6 @@
 #include "device/DisplayConfig.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/Text.h"
@@ -93,6 +94,9 @@ Status validateDisplay(const DisplayConfig& c) {
   if (c.windows.empty()) return badInput("windows: at least one window is needed");
   for (size_t s = 0; s < c.screens.size(); ++s)
     if (Status status = checkScreen(c, s); !status) return status;
+  if (!c.overlay_screen.empty() && std::none_of(c.screens.begin(), c.screens.end(),
+                                                [&](const ScreenConfig& s) { return s.name == c.overlay_screen; }))
+    return badInput("overlay_screen: no screen named '" + c.overlay_screen + "'");
   for (size_t w = 0; w < c.windows.size(); ++w) {
     bool shown = false;
     for (const ScreenConfig& s : c.screens) shown = shown || s.window == w;

@@ -79,7 +79,8 @@ struct DisplayConfig {
   std::optional<double> scene_distance_mm;
   TrackerConfig tracker;
   std::vector<WindowConfig> windows;
-  std::vector<ScreenConfig> screens;  // the first one is where the mouse works and the overlay is drawn
+  std::vector<ScreenConfig> screens;  // the first one is where the mouse works and, by default, the overlay is drawn
+  std::string overlay_screen;         // the screen the text overlay is drawn on, by name; empty: the first
 
   double headToFirstScreen() const;  // mm, from head_mm to the first screen's plane
   double sceneDistance() const;

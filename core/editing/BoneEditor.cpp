@@ -6,7 +6,7 @@
 namespace osteon::editing {
 
 BoneEditor::BoneEditor(std::vector<EditedBone> bones)
-    : bones_(std::move(bones)), poses_(bones_.size()), saved_poses_(poses_) {}
+    : bones_(std::move(bones)), poses_(bones_.size()), saved_poses_(poses_), locked_(bones_.size(), false) {}
 
 const std::string& BoneEditor::name(size_t bone) const {
   assert(bone < bones_.size());
@@ -33,13 +33,33 @@ const Pose& BoneEditor::pose(size_t bone) const {
 
 void BoneEditor::select(std::optional<size_t> bone) {
   assert(!bone || *bone < bones_.size());
+  if (bone && locked_[*bone]) bone.reset();
   selected_ = bone;
   for (EditorObserver* o : observers_) o->selectionChanged(selected_);
 }
 
 void BoneEditor::selectNext() {
-  if (bones_.empty()) return;
-  select(selected_ ? (*selected_ + 1) % bones_.size() : 0);
+  const size_t count = bones_.size();
+  const size_t first = selected_ ? *selected_ + 1 : 0;
+  for (size_t step = 0; step < count; ++step)
+    if (!locked_[(first + step) % count]) return select((first + step) % count);
+}
+
+void BoneEditor::setLocked(size_t bone, bool locked) {
+  assert(bone < bones_.size());
+  if (moving_ == bone) finishMove();
+  locked_[bone] = locked;
+  if (locked && selected_ == bone) select(std::nullopt);
+}
+
+bool BoneEditor::locked(size_t bone) const {
+  assert(bone < bones_.size());
+  return locked_[bone];
+}
+
+void BoneEditor::place(const std::vector<BoneMove>& moves) {
+  finishMove();
+  apply(PoseCommand("", moves));
 }
 
 void BoneEditor::apply(const PoseCommand& command) {
@@ -59,7 +79,7 @@ void BoneEditor::perform(const PoseCommand& command) {
   notifyHistory();
 }
 
-void BoneEditor::moveSelected(const Pose& to) {
+void BoneEditor::moveSelected(const Pose& to) {  // a locked bone is never selected
   if (selected_) perform({"move " + name(*selected_), {{*selected_, poses_[*selected_], to}}});
 }
 
@@ -69,13 +89,15 @@ void BoneEditor::resetSelected() {
 
 void BoneEditor::resetAll() {
   std::vector<BoneMove> moves;
-  for (size_t b = 0; b < poses_.size(); ++b) moves.push_back({b, poses_[b], Pose{}});
+  for (size_t b = 0; b < poses_.size(); ++b)
+    if (!locked_[b]) moves.push_back({b, poses_[b], Pose{}});
   perform({"reset all", std::move(moves)});
 }
 
 void BoneEditor::beginMove(size_t bone) {
   assert(bone < bones_.size());
   finishMove();
+  if (locked_[bone]) return;
   moving_ = bone;
   move_start_ = poses_[bone];
 }

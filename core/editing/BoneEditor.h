@@ -58,6 +58,9 @@ class BoneEditor {
 
   // Applies each move's `after` and records the command as one undo step.
   void perform(const PoseCommand& command);
+  // Poses a script sets (a scene's steps): shown at once and not recorded, so the
+  // undo history stays the user's own moves. Finishes a gesture in progress.
+  void place(const std::vector<BoneMove>& moves);
   // The selected bone to `to`, as one step; nothing when none is selected.
   void moveSelected(const Pose& to);
   void resetSelected();  // back to as segmented
@@ -72,6 +75,12 @@ class BoneEditor {
   void finishMove();
   void cancelMove();
   std::optional<size_t> moving() const { return moving_; }
+
+  // A locked bone cannot be selected, picked or moved by the user (a lesson's
+  // fixed reference); locking the selected bone clears the selection. Scripts
+  // (place) still move it.
+  void setLocked(size_t bone, bool locked);
+  bool locked(size_t bone) const;
 
   bool undo();  // false when there is nothing to undo
   bool redo();
@@ -100,6 +109,7 @@ class BoneEditor {
   std::vector<EditedBone> bones_;
   std::vector<Pose> poses_;
   std::vector<Pose> saved_poses_;
+  std::vector<bool> locked_;
   std::optional<size_t> selected_;
   CommandHistory history_;
   uint64_t poses_version_ = 1;

@@ -118,6 +118,7 @@ Expected<DisplayConfig> readDisplayConfigNodes(const std::string& yaml_text, con
     return readScreen(std::move(map), c.windows, screen);
   };
   if (Status s = readList(root, "screens", c.screens, read_screen); !s) return s.error();
+  root.text("overlay_screen", c.overlay_screen);
   if (Status s = root.finish(); !s) return s.error();
   if (Status s = device::validateDisplay(c); !s) return badInput(file + ": " + s.error().message);
   return c;

@@ -281,7 +281,9 @@ Expected<KneePhantom> makeKneePhantom(const PhantomParams& params, const Progres
   const KneeAnatomy anatomy(params.anatomy);
 
   const std::optional<PlateauFracture> fracture =
-      params.fracture ? std::optional<PlateauFracture>(std::in_place, anatomy, params.fracture_gap_mm) : std::nullopt;
+      params.fracture
+          ? std::optional<PlateauFracture>(std::in_place, anatomy, params.fracture_gap_mm, params.fracture_displaced)
+          : std::nullopt;
 
   KneePhantom phantom;
   phantom.speck_centres_lps_mm = placeSpecks(anatomy, g, params.speck_count, params.seed);
@@ -331,6 +333,7 @@ Expected<KneePhantom> makeKneePhantom(const PhantomParams& params, const Progres
       phantom.truth.table.labels.push_back({static_cast<uint8_t>(kBoneCount + 1 + f), PlateauFracture::fragmentName(f),
                                             PlateauFracture::fragmentColor(f)});
       phantom.reductions.push_back({PlateauFracture::fragmentName(f), fracture->reduction(f)});
+      phantom.injuries.push_back({PlateauFracture::fragmentName(f), fracture->injury(f)});
     }
   phantom.seeds =
       pickSeeds(phantom.tissue, phantom.truth.image, phantom.truth.table, params.seeds_per_bone, params.seed);

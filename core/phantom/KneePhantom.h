@@ -38,6 +38,7 @@ struct PhantomParams {
   // A tibial plateau fracture (PlateauFracture.h): two displaced fragments, labels 5 and 6. One knee only.
   bool fracture = false;
   double fracture_gap_mm = 0.3;  // the bone a fracture line takes; the displacement opens it 1.5 mm more
+  bool fracture_displaced = true;  // false: the fragments where they broke off (KneePhantom::injuries moves them)
   AnatomyParams anatomy;
 
   VolumeGeometry geometry() const;  // centred on the knee, identity direction
@@ -65,6 +66,8 @@ struct KneePhantom {
   std::vector<BoneSeeds> interior_seeds;  // one per bone at its deepest point (marrow or trabecular bone)
   std::vector<Vec3> speck_centres_lps_mm;
   std::vector<FragmentReduction> reductions;  // with a fracture: each fragment's truth reduction
+  std::vector<FragmentReduction> injuries;    // and the pose that displaces it as the injury did (fracture_displaced
+                                              // false; else none)
 };
 
 // Errors name the parameter at fault.

@@ -22,7 +22,7 @@ Pose hingeTilt(const Vec3& hinge, const Vec3& axis, double degrees, const Vec3& 
 
 }  // namespace
 
-PlateauFracture::PlateauFracture(const KneeAnatomy& anatomy, double gap_mm)
+PlateauFracture::PlateauFracture(const KneeAnatomy& anatomy, double gap_mm, bool displaced)
     : anatomy_(anatomy), gap_mm_(gap_mm), plateau_top_z_(anatomy.plateauTopZ()) {
   const double top = plateau_top_z_;
   // Each fragment is moved away from every fracture face it has (opened 1.5 mm along
@@ -36,7 +36,10 @@ PlateauFracture::PlateauFracture(const KneeAnatomy& anatomy, double gap_mm)
   // top (which closes the line by up to 1 mm at its deep end).
   const Vec3 medial_n = normalized(Vec3{-1, 0, -0.2}), down_medial = normalized(Vec3{0.2, 0, -1});
   displacement_[kMedial] = hingeTilt({14, 6, top}, {0, 1, 0}, 1.5, -1.5 * medial_n + 2.5 * down_medial);
+  if (!displaced) std::swap(displacement_, injury_);
 }
+
+Pose PlateauFracture::injury(int fragment) const { return injury_[static_cast<size_t>(fragment)]; }
 
 const char* PlateauFracture::fragmentName(int fragment) {
   return fragment == kLateral ? "tibia-lateral-fragment" : "tibia-medial-fragment";

@@ -17,8 +17,9 @@ class PlateauFracture {
   static constexpr int kFragmentCount = 2;
 
   // `gap_mm`: the bone the fracture line itself takes (its width before the
-  // displacement opens it further).
-  PlateauFracture(const KneeAnatomy& anatomy, double gap_mm);
+  // displacement opens it further). Not `displaced`: the fragments stay where they
+  // broke off (a reduction lesson meshes them there and starts from injury()).
+  PlateauFracture(const KneeAnatomy& anatomy, double gap_mm, bool displaced = true);
 
   static const char* fragmentName(int fragment);  // "tibia-lateral-fragment", "tibia-medial-fragment"
   static Rgb fragmentColor(int fragment);
@@ -33,6 +34,9 @@ class PlateauFracture {
   const Pose& displacement(int fragment) const { return displacement_[static_cast<size_t>(fragment)]; }
   // The pose that puts the displaced fragment back: its truth reduction.
   Pose reduction(int fragment) const;
+  // Where the injury moves the fragment as rasterized: the displacement when the
+  // fragments stay in place, else none.
+  Pose injury(int fragment) const;
 
  private:
   // Signed distance to the fragment's part of space in the intact tibia (beyond
@@ -42,7 +46,7 @@ class PlateauFracture {
   const KneeAnatomy& anatomy_;
   double gap_mm_;
   double plateau_top_z_;
-  std::array<Pose, kFragmentCount> displacement_;
+  std::array<Pose, kFragmentCount> displacement_, injury_;
 };
 
 }  // namespace osteon::phantom

@@ -24,11 +24,15 @@ namespace {
 using test::CommandResult;
 using test::osteon;
 
-constexpr int kWallPx = 400, kHeightPx = 300;  // each wall's viewport: 4:3, as its 3000 × 2250 mm image
+// Each wall's viewport: 400 × 300 px. The front wall and the floor (3000 × 2250 mm)
+// fill theirs; the side walls (2250 × 2250 mm) are letterboxed to 300 × 300 in it.
+constexpr int kWallPx = 400, kHeightPx = 300;
 constexpr float kHalfMm = 100;                 // 200 mm cubes
 // The first screen carries the text overlay: its status line ends below this row,
 // and the distance table begins above this one.
 constexpr int kTextBelowPx = 30, kTextAbovePx = 252;
+// Each wall's name (a desktop preview's label) lies above this row.
+constexpr int kLabelBelowPx = kHeightPx - 24;
 
 struct PixelBox {
   int count = 0;
@@ -46,6 +50,7 @@ PixelBox drawnPixels(const osg::Image& image, int x0, int x1, int y0 = 0, int y1
       const unsigned char* p = image.data(x, y);
       if (std::abs(p[0] - background[0]) + std::abs(p[1] - background[1]) + std::abs(p[2] - background[2]) < 24)
         continue;
+      if (p[0] + p[1] + p[2] == 0) continue;  // a letterbox bar beside a side wall
       ++box.count;
       box.x0 = std::min<double>(box.x0, x - x0);
       box.x1 = std::max<double>(box.x1, x + 1 - x0);
@@ -66,7 +71,10 @@ PixelBox predictedBox(const device::ScreenRect& wall, const Vec3& head, const Ve
         centre + Vec3{c & 1 ? kHalfMm : -kHalfMm, c & 2 ? kHalfMm : -kHalfMm, c & 4 ? kHalfMm : -kHalfMm};
     const double t = dot(wall.lower_left - head, normal) / dot(corner - head, normal);
     const Vec3 on_wall = head + t * (corner - head) - wall.lower_left;
-    const double x = dot(on_wall, right) / dot(right, right) * kWallPx, y = dot(on_wall, up) / dot(up, up) * kHeightPx;
+    // The wall's pixels keep its aspect: as wide as its height allows, centred.
+    const double width_px = std::min<double>(kWallPx, kHeightPx * norm(right) / norm(up));
+    const double x = (kWallPx - width_px) / 2 + dot(on_wall, right) / dot(right, right) * width_px,
+                 y = dot(on_wall, up) / dot(up, up) * kHeightPx;
     box.x0 = std::min(box.x0, x);
     box.x1 = std::max(box.x1, x);
     box.y0 = std::min(box.y0, y);
@@ -123,10 +131,14 @@ class CaveRender : public ::testing::Test {
   void expectWalls(const osg::Image& image, const Vec3& head, const std::string& what) {
     expectSameBox(drawnPixels(image, 0, kWallPx, kTextBelowPx, kTextAbovePx),
                   predictedBox(cave.screens[0].corners, head, displayOf({800, 400, 0})), what + ": front wall");
-    expectSameBox(drawnPixels(image, kWallPx, 2 * kWallPx),
+    expectSameBox(drawnPixels(image, kWallPx, 2 * kWallPx, 0, kLabelBelowPx),
                   predictedBox(cave.screens[1].corners, head, displayOf({-800, -400, 0})), what + ": left wall");
-    EXPECT_EQ(drawnPixels(image, 2 * kWallPx, 3 * kWallPx).count, 0) << what << ": right wall";
-    EXPECT_EQ(drawnPixels(image, 3 * kWallPx, 4 * kWallPx).count, 0) << what << ": floor";
+    EXPECT_EQ(drawnPixels(image, 2 * kWallPx, 3 * kWallPx, 0, kLabelBelowPx).count, 0) << what << ": right wall";
+    EXPECT_EQ(drawnPixels(image, 3 * kWallPx, 4 * kWallPx, 0, kLabelBelowPx).count, 0) << what << ": floor";
+    // Each wall is named at its top.
+    for (int w = 0; w < 4; ++w)
+      EXPECT_GT(drawnPixels(image, w * kWallPx, (w + 1) * kWallPx, kLabelBelowPx, kHeightPx).count, 20)
+          << what << ": the label of wall " << w;
   }
 
   test::TempDir dir;
@@ -185,8 +197,47 @@ TEST_F(CaveRender, WallsInWindowsOfTheirOwnShowTheSameAsInViewports) {
   EXPECT_FALSE(std::filesystem::exists(dir / "two.png"));
   expectSameBox(drawnPixels(*front, 0, kWallPx, kTextBelowPx, kTextAbovePx),
                 predictedBox(cave.screens[0].corners, cave.head_mm, displayOf({800, 400, 0})), "front window");
-  expectSameBox(drawnPixels(*left, 0, kWallPx),
+  expectSameBox(drawnPixels(*left, 0, kWallPx, 0, kLabelBelowPx),
                 predictedBox(cave.screens[1].corners, cave.head_mm, displayOf({-800, -400, 0})), "left window");
+}
+
+TEST_F(CaveRender, AWindowOfAnotherShapeIsLetterboxedAndSaysWhichSizeFits) {
+  OSTEON_REQUIRE_DISPLAY();
+  // The README's first try of old: 1600 × 1000, each wall a 400 × 1000 column.
+  const CommandResult r =
+      osteon("view " + (dir / "bones").string() + " --display " + kCave.string() +
+             " --stereo mono --no-help --tracker none --size 1600x1000 --screenshot " + (dir / "tall.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("screen 'front': 400×1000 px for 3000×2250 mm, drawn 400×300 (letterboxed; window 'cave' at "
+                          "1600×300 shows it whole)"),
+            std::string::npos)
+      << r.output;
+  auto image = readImage(dir / "tall.png");
+  ASSERT_TRUE(image);
+  // Black above and below the front wall's 400 × 300, its background inside.
+  const unsigned char* bar = image->data(200, 20);
+  const unsigned char* inside = image->data(200, 500);
+  EXPECT_EQ(bar[0] + bar[1] + bar[2], 0);
+  EXPECT_EQ(inside[0], 31);
+  EXPECT_EQ(inside[2], 41);
+}
+
+TEST_F(CaveRender, TheOverlayGoesOnTheChosenWallOnly) {
+  OSTEON_REQUIRE_DISPLAY();
+  CommandResult r = osteon("view " + (dir / "bones").string() + " --display " + kCave.string() +
+                           " --stereo mono --tracker none --size 1600x300 --overlay-screen floor --screenshot " +
+                           (dir / "floor.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto image = readImage(dir / "floor.png");
+  ASSERT_TRUE(image);
+  // The status line (bottom left) and the distance table (top right) on the floor, none on the front wall.
+  EXPECT_GT(drawnPixels(*image, 3 * kWallPx, 4 * kWallPx, 0, kTextBelowPx).count, 50);
+  EXPECT_EQ(drawnPixels(*image, 0, kWallPx, 0, kTextBelowPx).count, 0);
+  const CommandResult bad = osteon("view " + (dir / "bones").string() + " --display " + kCave.string() +
+                                   " --stereo mono --overlay-screen ceiling --screenshot " + (dir / "x.png").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("--overlay-screen: overlay_screen: no screen named 'ceiling'"), std::string::npos)
+      << bad.output;
 }
 
 }  // namespace

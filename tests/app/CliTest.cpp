@@ -47,7 +47,7 @@ TEST(Cli, AMistypedCommandIsNamedOnceWithTheCommandsThereAre) {
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(countLines(r.output), 1) << r.output;
     EXPECT_NE(r.output.find("unknown command '"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("(phantom, info, convert, segment, mesh, report, view, studio)"), std::string::npos)
+    EXPECT_NE(r.output.find("(phantom, info, convert, segment, mesh, report, view, studio, run)"), std::string::npos)
         << r.output;
   }
   // A subcommand's own help, not the main one.

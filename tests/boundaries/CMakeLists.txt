@@ -20,4 +20,5 @@ set_tests_properties(Boundaries.ModulesReachOnlyTheHeadersOfWhatTheyLink PROPERT
 # OpenSceneGraph.
 add_test(NAME Boundaries.FormatsAndEditingLinkNoItkNorOsg
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/check-linked-libraries.sh" "$<TARGET_FILE:formats_tests>"
-                 "$<TARGET_FILE:editing_tests>" "$<TARGET_FILE:io_tests>" "$<TARGET_FILE:osgkit_tests>")
+                 "$<TARGET_FILE:editing_tests>" "$<TARGET_FILE:io_tests>" "$<TARGET_FILE:osgkit_tests>"
+                 "$<TARGET_FILE:scene_tests>")

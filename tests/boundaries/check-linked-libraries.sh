@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# The text formats link without ITK or GDCM, and the editing model without
-# OpenSceneGraph. Checked on the test executables' loaded libraries, against two
+# The text formats link without ITK or GDCM, and the editing model and scene runs
+# without OpenSceneGraph. Checked on the test executables' loaded libraries, against two
 # that must load them (so that the pattern is known to match).
-# Usage: check-linked-libraries.sh FORMATS_TESTS EDITING_TESTS IO_TESTS OSGKIT_TESTS
+# Usage: check-linked-libraries.sh FORMATS_TESTS EDITING_TESTS IO_TESTS OSGKIT_TESTS [MORE_LIGHT_TESTS...]
 set -euo pipefail
 heavy='libITK|gdcm|libosg'
-for light in "$1" "$2"; do
+for light in "$1" "$2" "${@:5}"; do
   libraries=$(ldd "$light")
   if grep -iE "$heavy" <<<"$libraries"; then echo "FAIL $light loads the above"; exit 1; fi
   echo "ok   $(basename "$light") loads no ITK, GDCM or OpenSceneGraph"

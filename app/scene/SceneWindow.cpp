@@ -1,0 +1,249 @@
+#include "SceneWindow.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include <osgGA/TrackballManipulator>
+#include <osgViewer/Viewer>
+#include <osgViewer/ViewerEventHandlers>
+
+#include "BoneInteraction.h"
+#include "TrackerNode.h"
+#include "device/TrackerFactory.h"
+#include "formats/TimelineFile.h"
+#include "osgkit/BoneGraphFollower.h"
+#include "osgkit/DesktopTrackerInput.h"
+#include "osgkit/DisplayWindows.h"
+#include "osgkit/Hud.h"
+#include "osgkit/InteractiveBoneGraph.h"
+
+namespace osteon::scene_app {
+namespace {
+
+constexpr double kFieldOfViewDegrees = 30;
+constexpr int kWarmUpFrames = 2;  // fonts and buffers are built on the first frames
+
+// The trackball centre's place and the magnification that make the bones' bounds
+// fill `fill` of the first screen's smaller side, just in front of it: a knee as
+// tall as a CAVE's front wall, or filling a monitor, a quarter of it out of the screen.
+void magnify(osgkit::HeadTrackedDisplay& display, const osg::BoundingSphere& bounds, double fill,
+             const std::optional<Vec3>& centre_mm) {
+  const device::DisplayConfig& c = display.config();
+  const device::ScreenRect& s = c.screens.front().corners;
+  const Vec3 right = s.lower_right - s.lower_left, up = s.upper_left - s.lower_left;
+  const Vec3 centre = s.lower_left + 0.5 * right + 0.5 * up;
+  const double radius = fill * std::min(norm(right), norm(up)) / 2;
+  const Vec3 towards_head = normalized(c.head_mm - centre);
+  const Vec3 place = centre_mm ? *centre_mm : centre + (radius / 4) * towards_head;
+  display.setMagnification(radius / std::max(1e-3, static_cast<double>(bounds.radius())),
+                           osg::Vec3d(place[0], place[1], place[2]));
+}
+
+// Enter: on (ends a wait, re-judges a held check, finishes an animation); Backspace:
+// back to the last wait. Before the viewer's handler, which has the other keys.
+class SceneKeys : public osgGA::GUIEventHandler {
+ public:
+  explicit SceneKeys(scene::SceneRun& run) : run_(run) {}
+  bool handle(const osgGA::GUIEventAdapter& event, osgGA::GUIActionAdapter&) override {
+    if (event.getEventType() != osgGA::GUIEventAdapter::KEYDOWN) return false;
+    switch (event.getKey()) {
+      case osgGA::GUIEventAdapter::KEY_Return:
+      case osgGA::GUIEventAdapter::KEY_KP_Enter:
+        run_.press(formats::WaitFor::Key);
+        return true;
+      case osgGA::GUIEventAdapter::KEY_BackSpace:
+        run_.back();
+        return true;
+      default:
+        return false;
+    }
+  }
+
+ private:
+  scene::SceneRun& run_;
+};
+
+// Shows the run's look on the graph and the overlay, and the script's views.
+class ScenePresenter {
+ public:
+  ScenePresenter(const scene::SceneRun& run, osgkit::InteractiveBoneGraph& graph, osgkit::Hud& hud,
+                 osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere& home_bounds,
+                 std::optional<double> distance_mm)
+      : run_(run),
+        graph_(graph),
+        hud_(hud),
+        manipulator_(manipulator),
+        bounds_(home_bounds),
+        distance_mm_(distance_mm) {}
+
+  // Only what changed since the last call: the look, the step, a verdict, the report.
+  void show(const viewer::BoneInteraction& interaction) {
+    const scene::SceneLook& look = run_.look();
+    const auto report = interaction.shownReport();
+    const std::string list = stepList(run_);
+    if (shown_look_ && *shown_look_ == look && list == shown_list_ && report == shown_report_) return;
+    shown_look_ = look;
+    shown_list_ = list;
+    shown_report_ = report;
+    for (size_t b = 0; b < graph_.boneCount(); ++b) {
+      graph_.setVisible(b, look.visible[b]);
+      graph_.setHighlighted(b, look.highlighted[b]);
+    }
+    graph_.setNamesVisible(look.names);
+    graph_.setShownPair(look.distance);
+    if (report) graph_.showProximity(report->report, std::nullopt);
+    hud_.showCaption(look.caption);
+    hud_.setHelpText(list);
+    if (look.view != shown_view_) {
+      shown_view_ = look.view;
+      formats::SceneView view;
+      if (auto it = run_.script().views.find(look.view); it != run_.script().views.end()) view = it->second;
+      viewer::setHome(manipulator_, bounds_, *viewer::parseViewDirection(view.from), distance_mm_, view.turn_deg);
+      manipulator_.home(0);
+    }
+  }
+
+ private:
+  const scene::SceneRun& run_;
+  osgkit::InteractiveBoneGraph& graph_;
+  osgkit::Hud& hud_;
+  osgGA::TrackballManipulator& manipulator_;
+  osg::BoundingSphere bounds_;
+  std::optional<double> distance_mm_;
+  std::optional<std::string> shown_view_;
+  std::optional<scene::SceneLook> shown_look_;
+  std::string shown_list_;
+  std::shared_ptr<const collision::TimedReport> shown_report_;
+};
+
+}  // namespace
+
+std::string stepList(const scene::SceneRun& run) {
+  const formats::SceneScript& script = run.script();
+  std::string text = (script.title.empty() ? script.file.filename().string() : script.title) + "\n";
+  // The steps around the current one: a long lesson's list must not cover the bones.
+  constexpr size_t kBefore = 3, kAfter = 6;
+  const size_t first = run.current() > kBefore ? run.current() - kBefore : 0;
+  const size_t last = std::min(script.steps.size(), first + kBefore + kAfter + 1);
+  if (first > 0) text += "  …\n";
+  for (size_t s = first; s < last; ++s) {
+    const formats::SceneStep& step = script.steps[s];
+    std::string mark = s == run.current() ? "> " : "  ";
+    std::string verdict;
+    if (auto it = run.outcomes().find(step.number); it != run.outcomes().end())
+      verdict = it->second.passed ? "   ok" : "   NOT YET: " + it->second.message.substr(step.where().size() + 2);
+    text += mark + std::to_string(step.number) + ". " + scene::stepSummary(step) + verdict + "\n";
+  }
+  if (last < script.steps.size()) text += "  … " + std::to_string(script.steps.size() - last) + " more\n";
+  text += run.finished() ? "(done: Backspace goes back, Esc quits)"
+                         : "Enter: on     Backspace: back     h: hide this     Esc: quit";
+  return text;
+}
+
+Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& script, const SceneRunOptions& options,
+                               const std::function<void(const std::string&)>& info) {
+  const viewer::ViewerOptions& shown = options.display;
+  auto tracker = device::openTracker(shown.display, formats::readTimeline);
+  if (!tracker) return tracker.error();
+  auto* desktop = dynamic_cast<device::DesktopTracker*>(tracker->get());
+  const bool life_size = shown.life_size || *tracker || shown.display.stereo != device::StereoMode::Mono;
+  osg::ref_ptr<osgkit::HeadTrackedDisplay> display = new osgkit::HeadTrackedDisplay(shown.display, std::move(*tracker));
+
+  auto worker_engine = collision::ProximityEngine::create(bones.meshes);
+  if (!worker_engine) return worker_engine.error();
+  auto check_engine = collision::ProximityEngine::create(bones.meshes);
+  if (!check_engine) return check_engine.error();
+  collision::ProximityWorker worker(std::move(*worker_engine));
+
+  osgkit::InteractiveBoneGraph graph(bones.meshes);
+  const osg::BoundingSphere home_bounds = graph.bounds();  // as segmented: views do not jump as bones move
+  editing::BoneEditor editor(osgkit::editedBones(graph));
+  osgkit::BoneGraphFollower follower(editor, graph);
+  osgkit::Hud hud(bones.names(), "");
+  hud.setTableVisible(!options.headless);
+  hud.setHelpVisible(script.step_list);
+  scene::SceneRun run(script, std::move(bones.placements), editor, **check_engine, options.headless);
+
+  osgViewer::Viewer viewer;
+  viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
+  const std::filesystem::path placements_file = options.output / (script.file.stem().stem().string() + ".scene.json");
+  osg::ref_ptr<viewer::BoneInteraction> interaction =
+      new viewer::BoneInteraction(editor, graph, hud, worker, *viewer.getCamera(), placements_file);
+  auto windows = osgkit::openDisplayWindows(viewer, *display, {life_size, options.headless});
+  if (!windows) return windows.error();
+  osg::Camera* camera = viewer.getCamera();
+  const osg::Viewport* first_screen = camera->getViewport();
+  camera->setProjectionMatrixAsPerspective(kFieldOfViewDegrees, first_screen->width() / first_screen->height(), 1,
+                                           10000);
+  osg::ref_ptr<osg::Group> root = new osg::Group;
+  if (const std::string notes = osgkit::placeOverlay(viewer, shown.display, *windows, hud, *root); !notes.empty())
+    info(notes);
+  root->addChild(graph.root());
+  root->addChild(hud.camera());
+  root->getOrCreateStateSet()->setMode(GL_RESCALE_NORMAL, osg::StateAttribute::ON);  // magnified scenes
+  viewer.setSceneData(root);
+  osg::ref_ptr<osgGA::TrackballManipulator> manipulator =
+      life_size ? new osgkit::HeadTrackedManipulator(*display) : new osgGA::TrackballManipulator;
+  const std::optional<double> distance =
+      life_size ? std::optional<double>(shown.display.sceneDistance()) : std::nullopt;
+  if (script.fill && life_size) magnify(*display, home_bounds, *script.fill, script.fill_centre_mm);
+  viewer::setHome(*manipulator, home_bounds, viewer::ViewDirection::Anterior, distance);
+  viewer.setCameraManipulator(manipulator);
+  viewer.addEventHandler(new SceneKeys(run));
+  viewer.addEventHandler(interaction);
+  if (display->tracked()) root->addChild(new viewer::TrackerNode(*display, graph, editor, hud));
+  if (desktop) viewer.addEventHandler(new osgkit::DesktopTrackerInput(*desktop, camera));
+  viewer.addEventHandler(new osgViewer::WindowSizeHandler);
+  viewer.realize();
+  if (!viewer.isRealized()) return badInput("cannot start OpenGL rendering in the window");
+
+  ScenePresenter presenter(run, graph, hud, *manipulator, home_bounds, distance);
+  SceneResult result;
+  auto screenshot = [&](const std::string& name) -> Status {
+    presenter.show(*interaction);
+    interaction->waitForProximity();
+    presenter.show(*interaction);
+    for (int f = 0; f < kWarmUpFrames; ++f) viewer.frame();
+    for (osgkit::DisplayWindow& w : *windows) w.capture->arm();
+    viewer.frame();
+    auto wrote = osgkit::writeWindowScreenshots(*windows, options.output / name);
+    if (!wrote) return wrote.error();
+    result.screenshots.push_back(*wrote);
+    info("wrote " + *wrote);
+    return {};
+  };
+
+  if (options.headless) {
+    while (!run.finished()) {
+      run.update(0);
+      if (auto shot = run.pendingScreenshot()) {
+        if (Status s = screenshot(*shot); !s) return s.error();
+        run.screenshotTaken();
+      }
+    }
+  } else {
+    viewer.setKeyEventSetsDone(0);
+    interaction->onQuit([&viewer] { viewer.setDone(true); });
+    info("scene open: Enter steps on, Backspace back, h hides the step list, Esc quits");
+    auto last = std::chrono::steady_clock::now();
+    bool small_button = false;
+    while (!viewer.done()) {
+      const auto now = std::chrono::steady_clock::now();
+      run.update(std::chrono::duration<double>(now - last).count());
+      last = now;
+      if (auto shot = run.pendingScreenshot()) {
+        if (Status s = screenshot(*shot); !s) return s.error();
+        run.screenshotTaken();
+      }
+      const bool pressed = display->deviceState().small_button;
+      if (pressed && !small_button) run.press(formats::WaitFor::Button);
+      small_button = pressed;
+      presenter.show(*interaction);
+      viewer.frame();
+    }
+  }
+  for (const auto& [number, outcome] : run.outcomes()) result.outcomes.push_back(outcome);
+  return result;
+}
+
+}  // namespace osteon::scene_app
