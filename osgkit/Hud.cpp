@@ -50,6 +50,9 @@ const std::string& viewerHelpText() {
       "  [ ]                 rotate it 1 degree about the view axis (Shift: 0.1)\n"
       "  Ctrl+Z / Ctrl+Y     undo / redo\n"
       "  r / R               reset the selected bone / all bones\n"
+      "  l / L               lock the selected bone (no picking, no moving) / unlock all\n"
+      "  m / M               measure: click two points on the bones / clear the measurements\n"
+      "  u                   a 100 mm ruler under the bones (true size)\n"
       "  Ctrl+S / Ctrl+L     save / load the scene file (bone transforms)\n"
       "  G (hold) / N        the stylus (--tracker desktop: the mouse): grab / next bone\n"
       "  Space               home camera     h  this help     Esc  quit";

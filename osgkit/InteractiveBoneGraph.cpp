@@ -70,6 +70,56 @@ osg::ref_ptr<osg::Geode> nameTag(const std::string& name, const Vec3& centre) {
   return tag;
 }
 
+const osg::Vec4 kMeasurementColour(0.3f, 1, 1, 1);
+
+osg::Vec3 toOsg(const Vec3& v) {
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+}
+
+// Lines and text over everything, unlit, never picked: the nearest-points line's look.
+void overlayState(osg::Node& node, int bin) {
+  osg::StateSet* state = node.getOrCreateStateSet();
+  state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  state->setAttributeAndModes(new osg::LineWidth(2.5f));
+  state->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+  state->setRenderBinDetails(bin, "RenderBin");
+}
+
+// 100 mm along x under the bones (LPS: z is up), its middle below their middle;
+// a tick every 10 mm, longer at 0, 50 and 100.
+osg::ref_ptr<osg::Geode> makeRuler(const std::vector<TriangleMesh>& bones) {
+  osg::BoundingBox box;
+  for (const TriangleMesh& m : bones)
+    for (const Point3f& p : m.positions) box.expandBy(p[0], p[1], p[2]);
+  const float x0 = box.center().x() - 50, y = box.center().y(), z = box.zMin() - 12;
+  osg::ref_ptr<osg::Vec3Array> ends = new osg::Vec3Array;
+  ends->push_back({x0, y, z});
+  ends->push_back({x0 + 100, y, z});
+  for (int mm = 0; mm <= 100; mm += 10) {
+    const float tick = mm % 50 == 0 ? 6.0f : 3.0f;
+    ends->push_back({x0 + mm, y, z});
+    ends->push_back({x0 + mm, y, z + tick});
+  }
+  osg::ref_ptr<osg::Geometry> lines = new osg::Geometry;
+  lines->setVertexArray(ends);
+  auto colour = new osg::Vec4Array(1);
+  (*colour)[0] = osg::Vec4(1, 1, 1, 1);
+  lines->setColorArray(colour, osg::Array::BIND_OVERALL);
+  lines->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, static_cast<int>(ends->size())));
+  osg::ref_ptr<osgText::Text> label = makeText(16, osg::Vec4(1, 1, 1, 1));
+  label->setText("100 mm");
+  label->setAxisAlignment(osgText::Text::SCREEN);
+  label->setAlignment(osgText::Text::CENTER_TOP);
+  label->setPosition({x0 + 50, y, z - 2});
+  label->setCullingActive(false);
+  osg::ref_ptr<osg::Geode> ruler = new osg::Geode;
+  ruler->addDrawable(lines);
+  ruler->addDrawable(label);
+  overlayState(*ruler, 99);
+  ruler->setNodeMask(0);
+  return ruler;
+}
+
 }  // namespace
 
 osg::Matrixd toMatrix(const Pose& pose) {
@@ -132,7 +182,46 @@ InteractiveBoneGraph::InteractiveBoneGraph(const std::vector<TriangleMesh>& bone
   state->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
   state->setRenderBinDetails(100, "RenderBin");
   root_->addChild(nearest_node_);
+  measurement_node_ = new osg::Geode;
+  measurement_node_->setNodeMask(kOverlayMask);
+  measurement_node_->setCullingActive(false);
+  overlayState(*measurement_node_, 100);
+  root_->addChild(measurement_node_);
+  ruler_ = makeRuler(bones);
+  root_->addChild(ruler_);
 }
+
+void InteractiveBoneGraph::showMeasurements(const std::vector<std::pair<Vec3, Vec3>>& segments) {
+  measurement_node_->removeDrawables(0, measurement_node_->getNumDrawables());
+  measurement_labels_.clear();
+  if (segments.empty()) return;
+  osg::ref_ptr<osg::Vec3Array> ends = new osg::Vec3Array;
+  for (const auto& [a, b] : segments) {
+    ends->push_back(toOsg(a));
+    ends->push_back(toOsg(b));
+    osg::ref_ptr<osgText::Text> label = makeText(18, kMeasurementColour);
+    char text[64];
+    std::snprintf(text, sizeof text, " %.2f mm", norm(b - a));
+    label->setText(text);
+    label->setAxisAlignment(osgText::Text::SCREEN);
+    label->setAlignment(osgText::Text::LEFT_BOTTOM);
+    label->setPosition(toOsg(0.5 * (a + b)));
+    label->setCullingActive(false);
+    measurement_node_->addDrawable(label);
+    measurement_labels_.push_back(label);
+  }
+  osg::ref_ptr<osg::Geometry> lines = new osg::Geometry;
+  lines->setVertexArray(ends);
+  auto colour = new osg::Vec4Array(1);
+  (*colour)[0] = kMeasurementColour;
+  lines->setColorArray(colour, osg::Array::BIND_OVERALL);
+  lines->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, static_cast<int>(ends->size())));
+  measurement_node_->addDrawable(lines);
+}
+
+void InteractiveBoneGraph::setRulerVisible(bool visible) { ruler_->setNodeMask(visible ? kOverlayMask : 0u); }
+
+bool InteractiveBoneGraph::rulerVisible() const { return ruler_->getNodeMask() != 0; }
 
 osg::BoundingSphere InteractiveBoneGraph::bounds() const {
   osg::BoundingSphere sphere;

@@ -62,6 +62,14 @@ class InteractiveBoneGraph {
   bool visible(size_t bone) const;
   // Each bone's name in 3D at its centre, over whatever is in front.
   void setNamesVisible(bool visible);
+  // Measured segments (world ends): a line each, its length in mm beside it.
+  void showMeasurements(const std::vector<std::pair<Vec3, Vec3>>& segments);
+  size_t measurementsShown() const { return measurement_labels_.size(); }
+  // A 100 mm ruler with 10 mm ticks under the bones as segmented: the scene's true
+  // size, readable also when the scene is magnified.
+  void setRulerVisible(bool visible);
+  bool rulerVisible() const;
+
   // The pair whose nearest-points line and distance showProximity draws, whatever
   // is selected; none: the selected bone's nearest neighbour.
   void setShownPair(std::optional<std::pair<size_t, size_t>> pair) { shown_pair_ = pair; }
@@ -93,6 +101,8 @@ class InteractiveBoneGraph {
   osg::ref_ptr<osg::Geometry> nearest_line_;
   osg::ref_ptr<osgText::Text> nearest_label_;
   osg::ref_ptr<osg::Geode> nearest_node_;
+  osg::ref_ptr<osg::Geode> measurement_node_, ruler_;
+  std::vector<osg::ref_ptr<osgText::Text>> measurement_labels_;
 };
 
 }  // namespace osteon::osgkit

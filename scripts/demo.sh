@@ -100,6 +100,14 @@ view monitor  view "$out/meshes" --display config/displays/stereo-monitor.yaml -
                    --tracker none --no-help --screenshot "$out/knee-stereo-monitor.png"
 view cave     view "$out/meshes" --display config/displays/cave.yaml --size 2000x375 --stereo anaglyph --tracker none \
                    --no-help --screenshot "$out/knee-cave.png"
+# Scenes and lessons (config/scenes/, osteon run): the fracture-reduction lesson
+# headless (the fragments as the injury left them, the lateral one impacted and red
+# where it overlaps; then reduced, its checks passing), the knee tour (names, a true-size
+# ruler, the distance across each joint), and the CAVE demo (the knee magnified to fill
+# the front wall, standing on the floor, the walls labelled).
+view lesson    run --headless config/scenes/fracture-reduction.scene.yaml -o "$out/lesson"
+view tour      run --headless config/scenes/knee-tour.scene.yaml -o "$out/tour"
+view cave-demo run --headless config/scenes/cave-demo.scene.yaml -o "$out/cave-demo"
 
 echo "== summary: files in $out"
 (cd "$out" && find . -type f | sort | xargs ls -l) | awk '{printf "   %-32s %10d bytes\n", $9, $5}'

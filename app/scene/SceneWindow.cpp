@@ -90,6 +90,7 @@ class ScenePresenter {
       graph_.setHighlighted(b, look.highlighted[b]);
     }
     graph_.setNamesVisible(look.names);
+    graph_.setRulerVisible(look.ruler);
     graph_.setShownPair(look.distance);
     if (report) graph_.showProximity(report->report, std::nullopt);
     hud_.showCaption(look.caption);

@@ -42,7 +42,34 @@ CameraFrame BoneInteraction::cameraFrame() const {
   return {camera.getViewMatrix(), camera.getProjectionMatrix()};
 }
 
-void BoneInteraction::posesChanged(const std::vector<size_t>& /*bones*/) { refreshStatus(); }
+void BoneInteraction::posesChanged(const std::vector<size_t>& /*bones*/) {
+  if (!editor_.measurements().empty()) measurementsChanged();
+  refreshStatus();
+}
+
+void BoneInteraction::measurementsChanged() {
+  std::vector<std::pair<Vec3, Vec3>> segments;
+  for (const editing::Measurement& m : editor_.measurements())
+    segments.emplace_back(editor_.worldPoint(m.from_bone, m.from_mm), editor_.worldPoint(m.to_bone, m.to_mm));
+  graph_.showMeasurements(segments);
+}
+
+void BoneInteraction::measureAt(const osgkit::Pick& pick) {
+  const Pose& pose = editor_.pose(pick.bone);
+  const Vec3 segmented = transposed(pose.rotation) * (pick.point_world - pose.translation_mm);
+  if (!measure_from_) {
+    measure_from_ = std::make_pair(pick.bone, segmented);
+    say("measuring from " + editor_.name(pick.bone) + ": click the second point");
+    return;
+  }
+  const editing::Measurement m{measure_from_->first, pick.bone, measure_from_->second, segmented};
+  measure_from_.reset();
+  editor_.addMeasurement(m);
+  char distance[32];
+  std::snprintf(distance, sizeof distance, "%.2f mm", editor_.distance(m));
+  say(editor_.name(m.from_bone) + " to " + editor_.name(m.to_bone) + ": " + distance +
+      " (Ctrl+S saves it with the scene; m again to stop measuring)");
+}
 
 void BoneInteraction::selectionChanged(std::optional<size_t> bone) {
   if (shown_) graph_.showProximity(shown_->report, bone);
@@ -100,6 +127,10 @@ void BoneInteraction::refreshStatus() {
   } else {
     status = "no bone selected: click one";
   }
+  std::string locked;
+  for (size_t b = 0; b < editor_.boneCount(); ++b)
+    if (editor_.locked(b)) locked += (locked.empty() ? "" : ", ") + editor_.name(b);
+  if (!locked.empty()) status += "   locked: " + locked;
   status += "   undo " + std::to_string(editor_.history().undoCount()) + ", redo " +
             std::to_string(editor_.history().redoCount());
   if (!message_.empty()) status += "   " + message_;
@@ -118,6 +149,10 @@ bool BoneInteraction::startDrag(Drag mode, const GUIEventAdapter& event) {
   message_.clear();
   const osgkit::MousePointer pointer = osgkit::mousePointer(event, camera_.get());
   const auto pick = osgkit::pickBone(*pointer.camera, graph_, pointer.x, pointer.y);
+  if (pick && editor_.locked(pick->bone)) {
+    say(editor_.name(pick->bone) + " is locked (L unlocks every bone)");
+    return false;
+  }
   if (pick) {
     if (editor_.selected() != pick->bone) editor_.select(pick->bone);
     drag_anchor_ = pick->point_world;
@@ -171,6 +206,30 @@ bool BoneInteraction::handleKey(const GUIEventAdapter& event) {
         say("no bone selected: click one (R resets every bone)");
       return true;
     case 'R': editor_.resetAll(); return true;
+    case 'l':
+      if (const auto selected = editor_.selected()) {
+        editor_.setLocked(*selected, true);
+        say(editor_.name(*selected) + " locked: it cannot be picked or moved (L unlocks every bone)");
+      } else {
+        say("no bone selected: click the one to lock");
+      }
+      return true;
+    case 'L':
+      for (size_t b = 0; b < editor_.boneCount(); ++b) editor_.setLocked(b, false);
+      say("every bone unlocked");
+      return true;
+    case 'm':
+      measuring_ = !measuring_;
+      measure_from_.reset();
+      say(measuring_ ? "measuring: click two points on the bones" : "measuring off");
+      return true;
+    case 'M':
+      editor_.clearMeasurements();
+      say("measurements cleared");
+      return true;
+    case 'u':
+      graph_.setRulerVisible(!graph_.rulerVisible());
+      return true;
     default: break;
   }
   const auto selected = editor_.selected();
@@ -243,7 +302,14 @@ bool BoneInteraction::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapt
       pressed_plain_ = false;
       if (click) {
         const auto pick = osgkit::pickBone(*pointer.camera, graph_, pointer.x, pointer.y);
-        editor_.select(pick ? std::optional<size_t>(pick->bone) : std::nullopt);
+        if (measuring_) {
+          if (pick) measureAt(*pick);
+        } else if (pick && editor_.locked(pick->bone)) {
+          editor_.select(std::nullopt);
+          say(editor_.name(pick->bone) + " is locked (L unlocks every bone)");
+        } else {
+          editor_.select(pick ? std::optional<size_t>(pick->bone) : std::nullopt);
+        }
       }
       return false;
     }

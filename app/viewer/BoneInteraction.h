@@ -17,6 +17,7 @@
 #include "collision/ProximityWorker.h"
 #include "common/Expected.h"
 #include "editing/BoneEditor.h"
+#include "osgkit/BonePicking.h"
 #include "osgkit/Hud.h"
 #include "osgkit/InteractiveBoneGraph.h"
 
@@ -54,6 +55,7 @@ class BoneInteraction : public osgGA::GUIEventHandler, public editing::EditorObs
   void posesChanged(const std::vector<size_t>& bones) override;
   void selectionChanged(std::optional<size_t> bone) override;
   void historyChanged() override;
+  void measurementsChanged() override;
 
  private:
   enum class Drag { None, InViewPlane, AlongView, Rotate };
@@ -65,6 +67,7 @@ class BoneInteraction : public osgGA::GUIEventHandler, public editing::EditorObs
   void redo();
   void refreshStatus();
   void say(const std::string& message);
+  void measureAt(const osgkit::Pick& pick);  // the first or the second point of a measurement
 
   editing::BoneEditor& editor_;
   osgkit::InteractiveBoneGraph& graph_;
@@ -86,6 +89,8 @@ class BoneInteraction : public osgGA::GUIEventHandler, public editing::EditorObs
   Vec3 drag_anchor_{0, 0, 0};
   double press_x_ = 0, press_y_ = 0;
   bool pressed_plain_ = false;
+  bool measuring_ = false;
+  std::optional<std::pair<size_t, Vec3>> measure_from_;  // the first point: its bone, as segmented
 };
 
 }  // namespace osteon::viewer

@@ -13,6 +13,7 @@ views:
 steps:
   - view: three-quarter
   - names: on
+  - ruler: on
   - caption: "The knee, 9 times its size."
   - check: {no_overlap: all}
   - screenshot: cave.png

@@ -11,6 +11,7 @@ views:
 steps:
   - view: front
   - names: on
+  - ruler: on
   - caption: "The right knee: femur, tibia, fibula and patella."
   - check: {no_overlap: all}
   - screenshot: 1-bones.png

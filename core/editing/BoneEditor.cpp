@@ -159,20 +159,50 @@ Status BoneEditor::applyPlacements(const std::vector<formats::BonePlacement>& pl
 }
 
 Status BoneEditor::savePlacements(const std::filesystem::path& path) {
-  Status s = formats::writePlacements(placements(), path);
-  if (s) saved_poses_ = poses_;
+  formats::SceneFileContents contents{placements(), {}};
+  for (const Measurement& m : measurements_)
+    contents.measurements.push_back({name(m.from_bone), name(m.to_bone), m.from_mm, m.to_mm, distance(m)});
+  Status s = formats::writeSceneFile(contents, path);
+  if (s) saved_poses_ = poses_, measurements_saved_ = true;
   return s;
 }
 
 Status BoneEditor::loadPlacements(const std::filesystem::path& path) {
-  auto placements = formats::readPlacements(path);
-  if (!placements) return placements.error();
-  Status s = applyPlacements(*placements, path.string());
-  if (s) saved_poses_ = poses_;
+  auto contents = formats::readSceneFile(path);
+  if (!contents) return contents.error();
+  std::vector<Measurement> measured;
+  for (const formats::PointMeasurement& m : contents->measurements) {
+    const auto from = boneNamed(m.from_bone), to = boneNamed(m.to_bone);
+    if (!from || !to)
+      return badInput(path.string() + ": a measurement's bone '" + (from ? m.to_bone : m.from_bone) +
+                      "' is not in this scene");
+    measured.push_back({*from, *to, m.from_mm, m.to_mm});
+  }
+  Status s = applyPlacements(contents->bones, path.string());
+  if (!s) return s;
+  saved_poses_ = poses_;
+  measurements_ = std::move(measured);
+  measurements_saved_ = true;
+  for (EditorObserver* o : observers_) o->measurementsChanged();
   return s;
 }
 
+void BoneEditor::addMeasurement(const Measurement& measurement) {
+  assert(measurement.from_bone < bones_.size() && measurement.to_bone < bones_.size());
+  measurements_.push_back(measurement);
+  measurements_saved_ = false;
+  for (EditorObserver* o : observers_) o->measurementsChanged();
+}
+
+void BoneEditor::clearMeasurements() {
+  if (measurements_.empty()) return;
+  measurements_.clear();
+  measurements_saved_ = false;
+  for (EditorObserver* o : observers_) o->measurementsChanged();
+}
+
 bool BoneEditor::hasUnsavedMoves() const {
+  if (!measurements_saved_) return true;
   for (size_t b = 0; b < poses_.size(); ++b)
     if (poses_[b].rotation != saved_poses_[b].rotation || poses_[b].translation_mm != saved_poses_[b].translation_mm)
       return true;

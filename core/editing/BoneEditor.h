@@ -27,6 +27,13 @@ struct EditedBone {
   Vec3 centre_mm{0, 0, 0};  // what it turns about, as segmented (LPS mm)
 };
 
+// A distance the user measured: a point on each of two bones (maybe the same
+// one), as segmented, so that it follows the bones as they move.
+struct Measurement {
+  size_t from_bone = 0, to_bone = 0;
+  Vec3 from_mm{0, 0, 0}, to_mm{0, 0, 0};
+};
+
 // Told of every change, after it is made. Observers must outlive the editor's
 // changes or remove themselves first.
 class EditorObserver {
@@ -35,6 +42,7 @@ class EditorObserver {
   virtual void posesChanged(const std::vector<size_t>& /*bones*/) {}
   virtual void selectionChanged(std::optional<size_t> /*bone*/) {}
   virtual void historyChanged() {}  // a command recorded, undone or redone
+  virtual void measurementsChanged() {}
 };
 
 class BoneEditor {
@@ -82,6 +90,15 @@ class BoneEditor {
   void setLocked(size_t bone, bool locked);
   bool locked(size_t bone) const;
 
+  // Measurements are saved and loaded with the placements (not undo steps).
+  void addMeasurement(const Measurement& measurement);
+  void clearMeasurements();
+  const std::vector<Measurement>& measurements() const { return measurements_; }
+  Vec3 worldPoint(size_t bone, const Vec3& segmented) const { return pose(bone).apply(segmented); }
+  double distance(const Measurement& m) const {
+    return norm(worldPoint(m.to_bone, m.to_mm) - worldPoint(m.from_bone, m.from_mm));
+  }
+
   bool undo();  // false when there is nothing to undo
   bool redo();
   const CommandHistory& history() const { return history_; }
@@ -94,7 +111,8 @@ class BoneEditor {
   Status applyPlacements(const std::vector<formats::BonePlacement>& placements, const std::string& source);
   Status savePlacements(const std::filesystem::path& path);  // through a temporary file
   Status loadPlacements(const std::filesystem::path& path);  // a bad file changes nothing
-  // Whether the poses differ from those last saved or loaded (at first: as segmented).
+  // Whether the poses (or the measurements) differ from those last saved or loaded
+  // (at first: as segmented, none).
   // Undoing back to the saved poses makes them saved again.
   bool hasUnsavedMoves() const;
 
@@ -110,6 +128,8 @@ class BoneEditor {
   std::vector<Pose> poses_;
   std::vector<Pose> saved_poses_;
   std::vector<bool> locked_;
+  std::vector<Measurement> measurements_;
+  bool measurements_saved_ = true;
   std::optional<size_t> selected_;
   CommandHistory history_;
   uint64_t poses_version_ = 1;

@@ -6,9 +6,13 @@
 //   {"osteon_scene": 1, "frame": "LPS", "units": "mm",
 //    "bones": [{"name": "femur",
 //               "rotation": [[1,0,0],[0,1,0],[0,0,1]],   // row-major, proper rotation
-//               "translation_mm": [0, 0, -2.5]}]}
+//               "translation_mm": [0, 0, -2.5]}],
+//    "measurements": [{"from": {"bone": "femur", "at_mm": [1, 2, 3]},      // optional
+//                      "to": {"bone": "tibia", "at_mm": [4, 5, 6]}, "distance_mm": 12.3}]}
 //
 // world = rotation · p + translation, p the bone's point as segmented (LPS mm).
+// A measurement's points are on its bones as segmented, so it follows them;
+// distance_mm is what it measured when saved (for the reader; loading recomputes it).
 
 #include <filesystem>
 #include <string>
@@ -23,6 +27,21 @@ struct BonePlacement {
   std::string name;
   Pose pose;
 };
+
+struct PointMeasurement {
+  std::string from_bone, to_bone;
+  Vec3 from_mm{0, 0, 0}, to_mm{0, 0, 0};  // on each bone as segmented
+  double distance_mm = 0;                 // as placed when saved
+};
+
+struct SceneFileContents {
+  std::vector<BonePlacement> bones;
+  std::vector<PointMeasurement> measurements;
+};
+Expected<SceneFileContents> readSceneFile(const std::filesystem::path& path);
+Expected<SceneFileContents> parseSceneFile(const std::string& json_text, const std::string& file);
+Status writeSceneFile(const SceneFileContents& contents, const std::filesystem::path& path);
+std::string formatSceneFile(const SceneFileContents& contents);
 
 // Errors name the file and the bone; a rotation must be orthonormal with
 // determinant +1 to within 1e-6.

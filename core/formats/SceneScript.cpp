@@ -20,11 +20,14 @@ struct StepName {
   const char* name;
 };
 constexpr StepName kStepNames[] = {
-    {StepKind::Caption, "caption"},   {StepKind::View, "view"},           {StepKind::Show, "show"},
-    {StepKind::Hide, "hide"},         {StepKind::Highlight, "highlight"}, {StepKind::Names, "names"},
-    {StepKind::Distance, "distance"}, {StepKind::Lock, "lock"},           {StepKind::Unlock, "unlock"},
-    {StepKind::Pose, "pose"},         {StepKind::Move, "move"},           {StepKind::Rotate, "rotate"},
-    {StepKind::Wait, "wait"},         {StepKind::Check, "check"},         {StepKind::Screenshot, "screenshot"},
+    {StepKind::Caption, "caption"},     {StepKind::View, "view"},
+    {StepKind::Show, "show"},           {StepKind::Hide, "hide"},
+    {StepKind::Highlight, "highlight"}, {StepKind::Names, "names"},
+    {StepKind::Ruler, "ruler"},         {StepKind::Distance, "distance"},
+    {StepKind::Lock, "lock"},           {StepKind::Unlock, "unlock"},
+    {StepKind::Pose, "pose"},           {StepKind::Move, "move"},
+    {StepKind::Rotate, "rotate"},       {StepKind::Wait, "wait"},
+    {StepKind::Check, "check"},         {StepKind::Screenshot, "screenshot"},
 };
 
 std::string stepNames() {
@@ -181,6 +184,7 @@ Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step
         step.bones = *pair;
       return {};
     case StepKind::Names:
+    case StepKind::Ruler:
       try {
         step.on = value.as<bool>();
         return {};

@@ -67,6 +67,7 @@ enum class SceneStepKind {
   Hide,        // bones
   Highlight,   // bones (empty: none)
   Names,       // on: each bone's name beside it in 3D
+  Ruler,       // on: a 100 mm ruler under the bones (their true size, also when magnified)
   Distance,    // bones: a pair whose distance and nearest points are shown; empty: none
   Lock,        // bones: cannot be picked or moved by the user
   Unlock,      // bones (each must be locked)

@@ -42,7 +42,7 @@ Pose targetPose(const PlacementSets& placements, const std::string& set, const s
 
 bool SceneLook::operator==(const SceneLook& o) const {
   return visible == o.visible && highlighted == o.highlighted && locked == o.locked && names == o.names &&
-         distance == o.distance && caption == o.caption && view == o.view;
+         ruler == o.ruler && distance == o.distance && caption == o.caption && view == o.view;
 }
 
 std::pair<double, double> poseDifference(const Pose& now, const Pose& target, const Vec3& local_centre) {
@@ -124,8 +124,11 @@ std::string stepSummary(const SceneStep& step) {
   };
   const std::string name = formats::sceneStepName(step.kind);
   switch (step.kind) {
-    case Kind::Caption:
-      return step.text.size() > 40 ? "caption \"" + step.text.substr(0, 37) + "…\"" : "caption \"" + step.text + "\"";
+    case Kind::Caption: {
+      // Long captions cut at a word (never inside a UTF-8 character).
+      const size_t cut = step.text.size() > 40 ? step.text.rfind(' ', 37) : std::string::npos;
+      return "caption \"" + (cut == std::string::npos ? step.text : step.text.substr(0, cut) + " …") + "\"";
+    }
     case Kind::View:
       return "view " + step.text;
     case Kind::Screenshot:
@@ -139,6 +142,8 @@ std::string stepSummary(const SceneStep& step) {
       return "highlight " + bones(step.bones, "none");
     case Kind::Names:
       return std::string("names ") + (step.on ? "on" : "off");
+    case Kind::Ruler:
+      return std::string("ruler ") + (step.on ? "on" : "off");
     case Kind::Distance:
       return "distance " + bones(step.bones, "none");
     case Kind::Pose:
@@ -226,6 +231,9 @@ void SceneRun::start() {
       break;
     case Kind::Names:
       look_.names = step.on;
+      break;
+    case Kind::Ruler:
+      look_.ruler = step.on;
       break;
     case Kind::Distance:
       look_.distance.reset();

@@ -124,6 +124,24 @@ TEST_F(SceneRender, WithoutItsReductionStepsTheLessonExits3NamingTheFragments) {
       << r.output;
 }
 
+TEST_F(SceneRender, TheTourNamesTheBonesAndShowsATrueSizeRuler) {
+  OSTEON_REQUIRE_DISPLAY();
+  const osg::ref_ptr<osg::Image> shot = image(out("knee-tour") / "1-bones.png");
+  ASSERT_TRUE(shot);
+  // The ruler: white lines across the band between the bones and the caption.
+  int white_columns = 0;
+  for (int x = 0; x < shot->s(); ++x) {
+    bool white = false;
+    for (int y = 90; y < 160 && !white; ++y) {
+      const unsigned char* p = shot->data(x, y);
+      white = p[0] == 255 && p[1] == 255 && p[2] == 255;
+    }
+    white_columns += white;
+  }
+  RecordProperty("ruler_columns", white_columns);
+  EXPECT_GT(white_columns, 300);  // 100 mm at the tour's view: about 470 px
+}
+
 TEST_F(SceneRender, TheCaveDemosKneeFillsTheFrontWallAndShowsOnAnother) {
   OSTEON_REQUIRE_DISPLAY();
   const osg::ref_ptr<osg::Image> cave = image(out("cave-demo") / "cave.png");

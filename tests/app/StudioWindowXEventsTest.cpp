@@ -16,6 +16,7 @@
 #include "RenderTestSupport.h"
 #include "StudioPanels.h"
 #include "StudioScene.h"
+#include "XWindowDriver.h"
 #include "formats/MarkupsJson.h"
 #include "io/VolumeIO.h"
 #include "studio/StudioSession.h"
@@ -28,17 +29,6 @@ using formats::StudioActionKind;
 using studio_app::StudioPane;
 constexpr int kWidth = 1600, kHeight = 1000;  // the studio window's default size
 
-// Polls `done` every 50 ms for up to `seconds`.
-template <class Done>
-bool waitFor(Done done, int seconds = 60) {
-  const auto start = std::chrono::steady_clock::now();
-  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(seconds)) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return false;
-}
-
 // The kinds of the actions the session file has logged so far (none while it is unwritten).
 std::vector<StudioActionKind> loggedKinds(const std::filesystem::path& session) {
   std::vector<StudioActionKind> kinds;
@@ -48,56 +38,16 @@ std::vector<StudioActionKind> loggedKinds(const std::filesystem::path& session) 
   return kinds;
 }
 
-// An X server of the test's own, as big as the studio's window. The suite's other
-// window tests run beside this one; on a shared display a window of theirs mapped
-// over the studio's would take its clicks. Killed when the test ends, however it ends.
-class PrivateXServer {
- public:
-  explicit PrivateXServer(const std::filesystem::path& dir) : pid_file_(dir / "xvfb-pid.txt") {
-    const std::filesystem::path number = dir / "xvfb-display.txt";
-    // -displayfd: Xvfb picks a free display and writes its number once it accepts clients.
-    std::system(("(Xvfb -displayfd 3 -nolisten tcp -screen 0 " + std::to_string(kWidth) + "x" +
-                 std::to_string(kHeight) + "x24 3>" + number.string() + " >/dev/null 2>&1 & echo $! > " +
-                 pid_file_.string() + ") < /dev/null")
-                    .c_str());
-    const auto start = std::chrono::steady_clock::now();
-    while (std::chrono::steady_clock::now() - start < std::chrono::seconds(30)) {
-      std::ifstream in(number);
-      std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      if (!text.empty() && text.back() == '\n') {
-        display_ = ":" + text.substr(0, text.size() - 1);
-        return;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  }
-  ~PrivateXServer() {
-    std::string pid;
-    std::ifstream(pid_file_) >> pid;
-    if (!pid.empty()) std::system(("kill " + pid + " 2>/dev/null").c_str());
-  }
-  // ":N", or empty when the server did not start.
-  const std::string& display() const { return display_; }
-  // `command` run with this server as its display.
-  std::string on(const std::string& command) const { return "DISPLAY=" + display_ + " " + command; }
-
- private:
-  std::filesystem::path pid_file_;
-  std::string display_;
-};
-
-bool installed(const std::string& tool) { return std::system(("command -v " + tool + " >/dev/null").c_str()) == 0; }
-
 TEST(StudioWindowXEvents,
      AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSavesMHandlesTheModelsVPlacesAStylusSeedEscQuits) {
   for (const char* tool : {"xdotool", "Xvfb"})
-    if (!installed(tool)) {
+    if (!test::installed(tool)) {
       if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set";
       GTEST_SKIP() << tool << " is not installed";
     }
   test::TempDir dir;
   const std::string d = dir.path().string();
-  const PrivateXServer xserver(dir.path());
+  const test::PrivateXServer xserver(dir.path(), kWidth, kHeight);
   ASSERT_FALSE(xserver.display().empty()) << "Xvfb did not start";
   auto xdotool = [&xserver](const std::string& arguments) {
     return std::system(xserver.on("xdotool " + arguments).c_str()) == 0;
@@ -131,52 +81,11 @@ TEST(StudioWindowXEvents,
   };
 
   const std::filesystem::path session_file = dir / "knee.session.json";
-  auto studioSaid = [&] {  // for a failure's message
-    std::ifstream in(dir / "out.txt");
-    return "\nthe studio printed: " + std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
-  // The window runs beside the test, off ctest's output pipe (which it would
-  // otherwise hold open after a failed assertion), and is killed whatever happens.
-  std::system(("(" + xserver.on(OSTEON_EXECUTABLE) + " studio " + d + "/knee.nrrd --tracker desktop > " + d +
-               "/out.txt 2>&1 & echo $! > " + d + "/pid.txt; wait $!; echo $? > " + d +
-               "/exit.txt) < /dev/null > /dev/null 2>&1 &")
-                  .c_str());
-  struct KillOnExit {
-    std::filesystem::path pid_file, exit_file;
-    ~KillOnExit() {
-      std::string pid;
-      std::ifstream(pid_file) >> pid;
-      if (!pid.empty() && !std::filesystem::exists(exit_file)) std::system(("kill " + pid + " 2>/dev/null").c_str());
-    }
-  } kill_on_exit{dir / "pid.txt", dir / "exit.txt"};
-  // The window named `name` mapped and given the keyboard: without a window manager
-  // the keys would go to wherever the pointer is, and a window not yet mapped gets
-  // none. OpenSceneGraph drops the keys still queued when its window takes in the
-  // focus (GraphicsWindowX11 on FocusIn), which it does in its first frame after the
-  // focus came: keys are safe only once a key sent after the focus was handled.
-  // Ctrl+S is that key: harmless to repeat, and seen in the file it writes (then removed).
-  auto takeKeyboard = [&](const std::string& name, const std::filesystem::path& ctrl_s_writes) -> std::string {
-    const test::CommandResult found =
-        test::run(xserver.on("timeout 60 xdotool search --sync --onlyvisible --name '" + name + "' | head -1"));
-    const std::string id = found.output.substr(0, found.output.find('\n'));
-    if (found.exit_code != 0 || id.empty()) {
-      ADD_FAILURE() << "no window '" << name << "': " << found.output << studioSaid();
-      return "";
-    }
-    const test::CommandResult focused = test::run(xserver.on("timeout 20 xdotool windowfocus --sync " + id));
-    EXPECT_EQ(focused.exit_code, 0) << focused.output;
-    EXPECT_TRUE(xdotool("mousemove --window " + id + " 300 300"));  // over the axial view in the studio
-    bool handled = false;
-    for (int attempt = 0; attempt < 10 && !handled; ++attempt) {
-      EXPECT_TRUE(xdotool("key ctrl+s"));
-      handled = waitFor([&] { return std::filesystem::exists(ctrl_s_writes); }, 3);
-    }
-    if (!handled) {
-      ADD_FAILURE() << "Ctrl+S in '" << name << "' wrote no " << ctrl_s_writes << studioSaid();
-      return "";
-    }
-    std::filesystem::remove(ctrl_s_writes);
-    return id;
+  const test::WindowProcess studio(
+      xserver, std::string(OSTEON_EXECUTABLE) + " studio " + d + "/knee.nrrd --tracker desktop", dir.path());
+  auto studioSaid = [&] { return studio.printed(); };
+  auto takeKeyboard = [&](const std::string& name, const std::filesystem::path& ctrl_s_writes) {
+    return test::takeKeyboard(xserver, name, ctrl_s_writes, studio);
   };
   const std::filesystem::path seeds_file = dir / "knee.mrk.json";
   const std::string window = takeKeyboard("Osteon studio", seeds_file);
@@ -184,11 +93,11 @@ TEST(StudioWindowXEvents,
   ASSERT_TRUE(loggedKinds(session_file).empty());
 
   ASSERT_TRUE(xdotool("key f"));
-  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 1; }))
+  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == 1; }))
       << "find seeds: nothing logged" << studioSaid();
 
   ASSERT_TRUE(xdotool("mousemove --window " + window + " " + pixelOf(seed) + " click 1"));
-  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 2; }))
+  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == 2; }))
       << "the click: nothing logged" << studioSaid();
   EXPECT_EQ(loggedKinds(session_file)[1], StudioActionKind::AcceptNear);
 
@@ -198,23 +107,24 @@ TEST(StudioWindowXEvents,
   for (double x : {-4.0, 0.0, 4.0, 8.0})
     ASSERT_TRUE(xdotool("mousemove --window " + window + " " + pixelOf(centre + Vec3{x, 0, 0})));
   ASSERT_TRUE(xdotool("mouseup 1"));
-  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 4; }))
+  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == 4; }))
       << "the drag: nothing logged" << studioSaid();
   EXPECT_EQ(loggedKinds(session_file)[2], StudioActionKind::AddBone);  // the bone's first paint makes it
   EXPECT_EQ(loggedKinds(session_file)[3], StudioActionKind::Paint);
 
   ASSERT_TRUE(xdotool("key ctrl+z"));
-  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 5; }))
+  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == 5; }))
       << "Ctrl+Z: nothing logged" << studioSaid();
   EXPECT_EQ(loggedKinds(session_file)[4], StudioActionKind::Undo);
 
   ASSERT_TRUE(xdotool("key ctrl+s"));
-  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(seeds_file); })) << "Ctrl+S saved no seeds" << studioSaid();
+  ASSERT_TRUE(test::waitFor([&] { return std::filesystem::exists(seeds_file); }))
+      << "Ctrl+S saved no seeds" << studioSaid();
 
   // Ctrl+Y paints again; M builds the models and hands them to the handling view
   // (osteon view's window, whose Ctrl+S saves the bones' poses); its Esc comes back.
   ASSERT_TRUE(xdotool("key ctrl+y"));
-  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == 6; }))
+  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == 6; }))
       << "Ctrl+Y: nothing logged" << studioSaid();
   ASSERT_TRUE(xdotool("key m"));
   ASSERT_FALSE(takeKeyboard("Osteon: monitor", dir / "knee.scene.json").empty());
@@ -233,7 +143,7 @@ TEST(StudioWindowXEvents,
   ASSERT_FALSE(stereo.empty()) << "no stereo seed view";
   ASSERT_TRUE(xdotool("mousemove --window " + stereo + " 640 400"));  // the screen's centre: the volume's
   ASSERT_TRUE(xdotool("keydown g"));
-  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == before_stylus + 1; }))
+  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == before_stylus + 1; }))
       << "the stylus placed no seed" << studioSaid();
   ASSERT_TRUE(xdotool("keyup g"));
   EXPECT_EQ(loggedKinds(session_file)[before_stylus], StudioActionKind::AddSeed);
@@ -241,16 +151,18 @@ TEST(StudioWindowXEvents,
     EXPECT_LT(norm(placed->log[before_stylus].at_lps_mm - view.crosshair()), 2.0) << "not where the planes cross";
   }
   ASSERT_TRUE(xdotool("key ctrl+z"));
-  ASSERT_TRUE(waitFor([&] { return loggedKinds(session_file).size() == before_stylus + 2; }))
+  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == before_stylus + 2; }))
       << "Ctrl+Z in the stereo seed view: nothing logged" << studioSaid();
   EXPECT_EQ(loggedKinds(session_file)[before_stylus + 1], StudioActionKind::Undo);
   ASSERT_TRUE(xdotool("key Escape"));
   ASSERT_FALSE(takeKeyboard("Osteon studio", seeds_file).empty()) << "the studio did not come back";
   EXPECT_NE(studioSaid().find("studio: back from the stereo seed view"), std::string::npos) << studioSaid();
   ASSERT_TRUE(xdotool("key ctrl+s"));  // the seeds once more, for the checks below
-  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(seeds_file); })) << "Ctrl+S saved no seeds" << studioSaid();
+  ASSERT_TRUE(test::waitFor([&] { return std::filesystem::exists(seeds_file); }))
+      << "Ctrl+S saved no seeds" << studioSaid();
   ASSERT_TRUE(xdotool("key Escape"));
-  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); })) << "Esc did not quit" << studioSaid();
+  ASSERT_TRUE(test::waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); }))
+      << "Esc did not quit" << studioSaid();
   std::string exit_code;
   std::ifstream(dir / "exit.txt") >> exit_code;
   EXPECT_EQ(exit_code, "0");

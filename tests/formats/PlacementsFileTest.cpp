@@ -59,6 +59,32 @@ TEST(PlacementsFile, BadFilesAreRefusedNamingTheFileAndTheBone) {
   }
 }
 
+TEST(PlacementsFile, MeasurementsRoundTripBesideThePoses) {
+  test::TempDir dir;
+  const SceneFileContents saved{{{"femur", {kIdentity3, {1, 2, 3}}}},
+                                {{"femur", "tibia", {1.5, -2, 30}, {0, 4.25, -8}, 38.5}}};
+  ASSERT_TRUE(writeSceneFile(saved, dir / "m.scene.json"));
+  auto read = readSceneFile(dir / "m.scene.json");
+  ASSERT_TRUE(read) << read.error().message;
+  ASSERT_EQ(read->measurements.size(), 1u);
+  const PointMeasurement& m = read->measurements[0];
+  EXPECT_EQ(m.from_bone, "femur");
+  EXPECT_EQ(m.to_bone, "tibia");
+  EXPECT_EQ(m.from_mm, (Vec3{1.5, -2, 30}));
+  EXPECT_EQ(m.to_mm, (Vec3{0, 4.25, -8}));
+  EXPECT_EQ(m.distance_mm, 38.5);
+  EXPECT_EQ(read->bones[0].pose.translation_mm, (Vec3{1, 2, 3}));
+  // A file without measurements (every file before them) reads as none.
+  auto plain = parseSceneFile(formatPlacements(saved.bones), "plain.scene.json");
+  ASSERT_TRUE(plain);
+  EXPECT_TRUE(plain->measurements.empty());
+  auto bad = parseSceneFile(
+      R"({"osteon_scene": 1, "bones": [], "measurements": [{"from": {"bone": "femur", "at_mm": [1, 2]}, "to": {}}]})",
+      "bad.scene.json");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("bad.scene.json: measurement 1"), std::string::npos) << bad.error().message;
+}
+
 TEST(PlacementsFile, AMissingFileIsNamed) {
   auto r = readPlacements("/nonexistent/x.scene.json");
   ASSERT_FALSE(r);

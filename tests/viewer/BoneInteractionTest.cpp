@@ -89,6 +89,66 @@ TEST_F(BoneInteractionTest, CtrlDragMovesTheGrabbedBoneWithTheCursorAndUndoRedoR
   EXPECT_NEAR(editor.poses()[0].translation_mm[0], 5, 1e-4);
 }
 
+TEST_F(BoneInteractionTest, ALockedBoneCannotBePickedOrMovedUntilUnlocked) {
+  click({-15, -10, 0});
+  EXPECT_TRUE(send(test::keyEvent('l')));
+  EXPECT_TRUE(editor.locked(0));
+  EXPECT_EQ(editor.selected(), std::nullopt);
+  EXPECT_NE(hud.statusText().find("locked: left"), std::string::npos) << hud.statusText();
+  click({-15, -10, 0});
+  EXPECT_EQ(editor.selected(), std::nullopt);
+  EXPECT_NE(hud.statusText().find("left is locked"), std::string::npos) << hud.statusText();
+  click({15, -10, 0});  // with another bone selected, a Ctrl+drag starting on the locked one moves nothing
+  const Vec3 a = ndc({-13, -10, -3}), b = ndc({-8, -10, 0});
+  EXPECT_FALSE(send(test::mouseEvent(GUIEventAdapter::PUSH, a[0], a[1], GUIEventAdapter::LEFT_MOUSE_BUTTON, kCtrl)));
+  send(test::mouseEvent(GUIEventAdapter::DRAG, b[0], b[1], GUIEventAdapter::LEFT_MOUSE_BUTTON, kCtrl));
+  send(test::mouseEvent(GUIEventAdapter::RELEASE, b[0], b[1], GUIEventAdapter::LEFT_MOUSE_BUTTON, kCtrl));
+  EXPECT_EQ(editor.poses()[0].translation_mm, (Vec3{0, 0, 0}));
+  EXPECT_EQ(editor.poses()[1].translation_mm, (Vec3{0, 0, 0}));
+  send(test::keyEvent('R'));  // reset all leaves it too
+  EXPECT_TRUE(send(test::keyEvent('L')));
+  EXPECT_FALSE(editor.locked(0));
+  click({-15, -10, 0});
+  EXPECT_EQ(editor.selected(), std::optional<size_t>(0));
+}
+
+TEST_F(BoneInteractionTest, TwoClicksInMeasuringModeMeasureBetweenSurfacePointsThatFollowTheBones) {
+  EXPECT_TRUE(send(test::keyEvent('m')));
+  click({-13, -10, 2});  // the left cube's front face, 2 mm right of its middle
+  click({13, -10, 2});   // the right one's, 2 mm left of its middle: 26 mm apart
+  ASSERT_EQ(editor.measurements().size(), 1u);
+  EXPECT_NEAR(editor.distance(editor.measurements()[0]), 26, 1e-3);
+  EXPECT_EQ(editor.selected(), std::nullopt) << "measuring clicks select nothing";
+  EXPECT_EQ(scene.measurementsShown(), 1u);
+  EXPECT_NE(hud.statusText().find("left to right: 26.00 mm"), std::string::npos) << hud.statusText();
+  // Move the right cube 4 mm left: the measurement follows it.
+  editor.select(1);
+  editor.moveSelected({kIdentity3, {-4, 0, 0}});
+  EXPECT_NEAR(editor.distance(editor.measurements()[0]), 22, 1e-3);
+  // Saved with the scene, and back after clearing.
+  EXPECT_TRUE(editor.hasUnsavedMoves());
+  EXPECT_TRUE(send(test::keyEvent('s', kCtrl)));
+  auto file = formats::readSceneFile(dir / "cubes.scene.json");
+  ASSERT_TRUE(file) << file.error().message;
+  ASSERT_EQ(file->measurements.size(), 1u);
+  EXPECT_EQ(file->measurements[0].from_bone, "left");
+  EXPECT_NEAR(file->measurements[0].distance_mm, 22, 1e-3);
+  EXPECT_TRUE(send(test::keyEvent('M')));
+  EXPECT_EQ(scene.measurementsShown(), 0u);
+  EXPECT_TRUE(send(test::keyEvent('l', kCtrl)));
+  ASSERT_EQ(editor.measurements().size(), 1u);
+  EXPECT_EQ(scene.measurementsShown(), 1u);
+  EXPECT_NEAR(editor.distance(editor.measurements()[0]), 22, 1e-3);
+}
+
+TEST_F(BoneInteractionTest, UShowsAndHidesTheRuler) {
+  EXPECT_FALSE(scene.rulerVisible());
+  EXPECT_TRUE(send(test::keyEvent('u')));
+  EXPECT_TRUE(scene.rulerVisible());
+  send(test::keyEvent('u'));
+  EXPECT_FALSE(scene.rulerVisible());
+}
+
 TEST_F(BoneInteractionTest, OverlapIsHighlightedOnBothBonesExactlyWhileTheyOverlap) {
   click({15, -10, 0});
   drag({17, -10, -3}, {5, -10, -3}, kCtrl);  // 12 mm to the left: 2 mm into the left cube
