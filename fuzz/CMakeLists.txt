@@ -54,6 +54,7 @@ osteon_fuzz_target(placements_json osteon_formats)
 osteon_fuzz_target(timeline_json osteon_formats)
 osteon_fuzz_target(display_config_yaml osteon_formats)
 osteon_fuzz_target(studio_script_json osteon_formats)
+osteon_fuzz_target(scene_script_yaml osteon_formats)
 # The volume targets' seeds are made, not committed (VolumeSeeds.h).
 add_executable(write_volume_seeds targets/write_volume_seeds.cpp)
 target_include_directories(write_volume_seeds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -180,6 +180,10 @@ Expected<std::vector<DisplayWindow>> openDisplayWindows(osgViewer::Viewer& viewe
     windows.push_back({w.name, *context, traits->width, traits->height, new ScreenCapture, ""});
   }
   if (options.life_size) configureStereo(config);
+  // Several screens around the head: the headlight at the eye, not along each screen's
+  // normal, so a bone seen on the floor is lit as it is on the front wall (a light
+  // straight down left the sides of a shaft seen on the floor black).
+  if (config.screens.size() > 1) viewer.getLight()->setPosition(osg::Vec4(0, 0, 0, 1));
   std::vector<osg::Camera*> last_in_window(windows.size(), nullptr);
   for (size_t s = 0; s < config.screens.size(); ++s) {
     const device::ScreenConfig& screen = config.screens[s];

@@ -12,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 targets=(dtrack_packet opentrack_packet mesh_stl mesh_obj mesh_ply markups_json placements_json timeline_json
-         display_config_yaml studio_script_json dicom_probe nifti_check metaimage_check seg_nrrd_header)
+         display_config_yaml studio_script_json scene_script_yaml dicom_probe nifti_check metaimage_check seg_nrrd_header)
 if (($# == 0)); then
   chosen=("${targets[@]}") seconds=3
 elif (($# == 2)); then

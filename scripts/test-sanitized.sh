@@ -30,8 +30,12 @@ windowed='Render|StylusReplay|StudioCli|StudioWindow|StereoSeedView|SceneWindow'
 # every library the link names loaded, so the test that formats and editing load
 # no ITK, GDCM or OSG holds only for the plain build.
 unloadable='OsgPlugin.OsgconvConvertsBonesAndReportsErrors|Boundaries.FormatsAndEditingLinkNoItkNorOsg'
+# Two full-resolution segmentation suites whose code the sanitized run already takes
+# through SegmentedPhantomMeshes, PhantomVariants, FracturedKneeSegmentation and the
+# real CT's suites: under ASan they cost 7 minutes of the CI's 30 and find nothing new.
+repeated='PhantomSegmentation.InOneProcess|BothLegsSegmentation.InOneProcess'
 # One test more than cores: the command-line and window tests wait on processes
 # and the X server, and a core would idle at the tail.
 ctest_args=(--output-on-failure --parallel "$(( $(nproc) + 1 ))")
-"${x[@]}" ctest "${ctest_args[@]}" -E "$windowed|$unloadable" "$@"
+"${x[@]}" ctest "${ctest_args[@]}" -E "$windowed|$unloadable|$repeated" "$@"
 ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" "${x[@]}" ctest "${ctest_args[@]}" -R "$windowed" "$@"

@@ -50,9 +50,11 @@ class SceneKeys : public osgGA::GUIEventHandler {
       case osgGA::GUIEventAdapter::KEY_Return:
       case osgGA::GUIEventAdapter::KEY_KP_Enter:
         run_.press(formats::WaitFor::Key);
+        run_.update(0);  // what takes no time is done before the next key (a Ctrl+S) is handled
         return true;
       case osgGA::GUIEventAdapter::KEY_BackSpace:
         run_.back();
+        run_.update(0);
         return true;
       default:
         return false;

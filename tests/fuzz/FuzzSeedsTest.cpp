@@ -13,6 +13,7 @@
 #include "formats/DisplayConfigFile.h"
 #include "formats/MarkupsJson.h"
 #include "formats/PlacementsFile.h"
+#include "formats/SceneScript.h"
 #include "formats/StudioScript.h"
 #include "formats/TimelineFile.h"
 #include "mesh/MeshFileCheck.h"
@@ -67,6 +68,10 @@ TEST(FuzzSeeds, TextFormatsRead) {
   for (const auto& f : seedsOf("display_config_yaml")) {
     auto config = formats::parseDisplayConfig(bytesOf(f), f.string(), f.parent_path());
     EXPECT_TRUE(config) << config.error().message;
+  }
+  for (const auto& f : seedsOf("scene_script_yaml")) {
+    auto script = formats::parseSceneScript(bytesOf(f), f);
+    EXPECT_TRUE(script) << script.error().message;
   }
   for (const auto& f : seedsOf("studio_script_json")) {
     const std::string text = bytesOf(f);
