@@ -2,7 +2,10 @@
 
 #include "Command.h"
 #include "DisplayOptions.h"
+#include "SceneWindow.h"
 #include "common/AtomicFile.h"
+#include "common/Text.h"
+#include "osgkit/Hud.h"
 #include "viewer/ViewerInput.h"
 #include "viewer/ViewerRun.h"
 
@@ -22,12 +25,32 @@ struct ViewCliOptions {
   std::string write_placements;
 };
 
+// A screenshot is a scene script's run, headless: the view, the selection, the
+// tracker's replay, the screenshot, the placements saved.
+formats::SceneScript screenshotScript(const ViewCliOptions& cli) {
+  formats::SceneScript script;
+  script.file = cli.input;
+  script.bones = {formats::SceneBonesSource::Kind::Labels, cli.input};
+  script.views["home"] = {toLower(cli.view), 0};
+  auto add = [&](formats::SceneStepKind kind) -> formats::SceneStep& {
+    formats::SceneStep& step = script.steps.emplace_back();
+    step.kind = kind;
+    step.number = script.steps.size();
+    return step;
+  };
+  add(formats::SceneStepKind::View).text = "home";
+  if (!cli.select.empty()) add(formats::SceneStepKind::Select).bones = {cli.select};
+  if (cli.replay_s) add(formats::SceneStepKind::Replay).seconds = *cli.replay_s;
+  add(formats::SceneStepKind::Screenshot).text = std::filesystem::absolute(cli.screenshot).string();
+  if (!cli.write_placements.empty())
+    add(formats::SceneStepKind::SavePlacements).text = std::filesystem::absolute(cli.write_placements).string();
+  return script;
+}
+
 Status runView(RunContext& context, const ViewCliOptions& cli) {
   viewer::ViewerOptions options;
   if (Status s = applyDisplayOptions(cli.display, options); !s) return s;
   options.tracker_time_s = cli.at_s;
-  options.replay_s = cli.replay_s;
-  options.write_placements = cli.write_placements;
   if ((cli.replay_s || !cli.write_placements.empty()) && cli.screenshot.empty())
     return badInput("--replay and --write-scene go with --screenshot");
   auto view = viewer::parseViewDirection(cli.view);
@@ -35,12 +58,11 @@ Status runView(RunContext& context, const ViewCliOptions& cli) {
   options.view = *view;
   if (!cli.select.empty()) options.select = cli.select;
   options.show_help = !cli.no_help;
-  options.screenshot = cli.screenshot;
   options.load_placements = !cli.placements.empty();
   options.placements_file =
       cli.placements.empty() ? viewer::defaultPlacementsFile(cli.input) : std::filesystem::path(cli.placements);
-  if (!options.screenshot.empty())
-    if (Status s = prepareOutputFolder(options.screenshot); !s) return s;  // before the long work
+  if (!cli.screenshot.empty())
+    if (Status s = prepareOutputFolder(cli.screenshot); !s) return s;  // before the long work
 
   auto params = meshParams(context.params);
   if (!params) return params.error();
@@ -51,7 +73,23 @@ Status runView(RunContext& context, const ViewCliOptions& cli) {
   if (!bones) return bones.error();
   for (const std::string& w : warnings) context.console.warning(w);
   context.console.info(std::to_string(bones->size()) + " bones in " + formatSeconds(clock.seconds()));
-  return viewer::runViewer(*bones, options, [&](const std::string& line) { context.console.info(line); });
+  auto info = [&](const std::string& line) { context.console.info(line); };
+  if (cli.screenshot.empty()) return viewer::runViewer(*bones, options, info);
+
+  if (options.select &&
+      std::none_of(bones->begin(), bones->end(), [&](const TriangleMesh& b) { return b.name == *options.select; }))
+    return badInput("--select: no bone named '" + *options.select + "' here");
+  scene_app::SceneRunOptions run;
+  run.display = options;
+  run.headless = true;
+  run.help_text = osgkit::viewerHelpText();
+  run.show_help = options.show_help;
+  run.show_table = true;
+  run.print_distances = true;
+  if (options.load_placements) run.placements = options.placements_file;
+  scene_app::SceneBones scene{std::move(*bones), {{"segmented", {}}}};
+  auto ran = scene_app::runScene(std::move(scene), screenshotScript(cli), run, info);
+  return ran ? Status() : Status(ran.error());
 }
 
 }  // namespace

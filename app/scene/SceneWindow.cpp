@@ -68,25 +68,31 @@ class SceneKeys : public osgGA::GUIEventHandler {
 // Shows the run's look on the graph and the overlay, and the script's views.
 class ScenePresenter {
  public:
-  ScenePresenter(const scene::SceneRun& run, osgkit::InteractiveBoneGraph& graph, osgkit::Hud& hud,
-                 osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere& home_bounds,
-                 std::optional<double> distance_mm)
+  // `step_list`: the overlay's help shows the run's steps (else it keeps its text).
+  ScenePresenter(const scene::SceneRun& run, const editing::BoneEditor& editor, osgkit::InteractiveBoneGraph& graph,
+                 osgkit::Hud& hud, osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere& home_bounds,
+                 std::optional<double> distance_mm, bool step_list)
       : run_(run),
+        editor_(editor),
         graph_(graph),
         hud_(hud),
         manipulator_(manipulator),
         bounds_(home_bounds),
-        distance_mm_(distance_mm) {}
+        distance_mm_(distance_mm),
+        step_list_(step_list) {}
 
-  // Only what changed since the last call: the look, the step, a verdict, the report.
+  // Only what changed since the last call: the look, the step, a verdict, the report, the selection.
   void show(const viewer::BoneInteraction& interaction) {
     const scene::SceneLook& look = run_.look();
     const auto report = interaction.shownReport();
-    const std::string list = stepList(run_);
-    if (shown_look_ && *shown_look_ == look && list == shown_list_ && report == shown_report_) return;
+    const std::string list = step_list_ ? stepList(run_) : "";
+    if (shown_look_ && *shown_look_ == look && list == shown_list_ && report == shown_report_ &&
+        editor_.selected() == shown_selection_)
+      return;
     shown_look_ = look;
     shown_list_ = list;
     shown_report_ = report;
+    shown_selection_ = editor_.selected();
     for (size_t b = 0; b < graph_.boneCount(); ++b) {
       graph_.setVisible(b, look.visible[b]);
       graph_.setHighlighted(b, look.highlighted[b]);
@@ -94,9 +100,9 @@ class ScenePresenter {
     graph_.setNamesVisible(look.names);
     graph_.setRulerVisible(look.ruler);
     graph_.setShownPair(look.distance);
-    if (report) graph_.showProximity(report->report, std::nullopt);
+    if (report) graph_.showProximity(report->report, editor_.selected());
     hud_.showCaption(look.caption);
-    hud_.setHelpText(list);
+    if (step_list_) hud_.setHelpText(list);
     if (look.view != shown_view_) {
       shown_view_ = look.view;
       formats::SceneView view;
@@ -108,15 +114,18 @@ class ScenePresenter {
 
  private:
   const scene::SceneRun& run_;
+  const editing::BoneEditor& editor_;
   osgkit::InteractiveBoneGraph& graph_;
   osgkit::Hud& hud_;
   osgGA::TrackballManipulator& manipulator_;
   osg::BoundingSphere bounds_;
   std::optional<double> distance_mm_;
+  bool step_list_;
   std::optional<std::string> shown_view_;
   std::optional<scene::SceneLook> shown_look_;
   std::string shown_list_;
   std::shared_ptr<const collision::TimedReport> shown_report_;
+  std::optional<size_t> shown_selection_;
 };
 
 }  // namespace
@@ -151,6 +160,7 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
   auto* desktop = dynamic_cast<device::DesktopTracker*>(tracker->get());
   const bool life_size = shown.life_size || *tracker || shown.display.stereo != device::StereoMode::Mono;
   osg::ref_ptr<osgkit::HeadTrackedDisplay> display = new osgkit::HeadTrackedDisplay(shown.display, std::move(*tracker));
+  if (shown.tracker_time_s) display->pollAt(*shown.tracker_time_s);
 
   auto worker_engine = collision::ProximityEngine::create(bones.meshes);
   if (!worker_engine) return worker_engine.error();
@@ -162,9 +172,9 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
   const osg::BoundingSphere home_bounds = graph.bounds();  // as segmented: views do not jump as bones move
   editing::BoneEditor editor(osgkit::editedBones(graph));
   osgkit::BoneGraphFollower follower(editor, graph);
-  osgkit::Hud hud(bones.names(), "");
-  hud.setTableVisible(!options.headless);
-  hud.setHelpVisible(script.step_list);
+  osgkit::Hud hud(bones.names(), options.help_text.value_or(""));
+  hud.setTableVisible(options.show_table.value_or(!options.headless));
+  hud.setHelpVisible(options.show_help.value_or(script.step_list));
   scene::SceneRun run(script, std::move(bones.placements), editor, **check_engine, options.headless);
 
   osgViewer::Viewer viewer;
@@ -172,6 +182,8 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
   const std::filesystem::path placements_file = options.output / (script.file.stem().stem().string() + ".scene.json");
   osg::ref_ptr<viewer::BoneInteraction> interaction =
       new viewer::BoneInteraction(editor, graph, hud, worker, *viewer.getCamera(), placements_file);
+  if (options.placements)
+    if (Status s = editor.loadPlacements(*options.placements); !s) return s.error();
   auto windows = osgkit::openDisplayWindows(viewer, *display, {life_size, options.headless});
   if (!windows) return windows.error();
   osg::Camera* camera = viewer.getCamera();
@@ -181,6 +193,7 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
   osg::ref_ptr<osg::Group> root = new osg::Group;
   if (const std::string notes = osgkit::placeOverlay(viewer, shown.display, *windows, hud, *root); !notes.empty())
     info(notes);
+  if (!hud.helpFits()) hud.setHelpVisible(false);  // it would cover a narrow screen: h shows it
   root->addChild(graph.root());
   root->addChild(hud.camera());
   root->getOrCreateStateSet()->setMode(GL_RESCALE_NORMAL, osg::StateAttribute::ON);  // magnified scenes
@@ -200,28 +213,44 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
   viewer.realize();
   if (!viewer.isRealized()) return badInput("cannot start OpenGL rendering in the window");
 
-  ScenePresenter presenter(run, graph, hud, *manipulator, home_bounds, distance);
+  ScenePresenter presenter(run, editor, graph, hud, *manipulator, home_bounds, distance, !options.help_text);
   SceneResult result;
-  auto screenshot = [&](const std::string& name) -> Status {
+  // The steps only this loop can do: a screenshot, a tracker replay, saving placements.
+  auto driverStep = [&](const formats::SceneStep& step) -> Status {
+    if (step.kind == formats::SceneStepKind::Replay) {
+      constexpr double kStep = 1.0 / 60;
+      for (double t = 0; t <= step.seconds + kStep / 2; t += kStep) {
+        display->pollAt(t);
+        viewer.frame();
+      }
+      return {};
+    }
+    if (step.kind == formats::SceneStepKind::SavePlacements) {
+      const std::filesystem::path path = options.output / step.text;
+      if (Status s = editor.savePlacements(path); !s) return s;
+      info("saved the placements in " + path.string());
+      return {};
+    }
     presenter.show(*interaction);
-    interaction->waitForProximity();
+    auto report = interaction->waitForProximity();
     presenter.show(*interaction);
     for (int f = 0; f < kWarmUpFrames; ++f) viewer.frame();
     for (osgkit::DisplayWindow& w : *windows) w.capture->arm();
     viewer.frame();
-    auto wrote = osgkit::writeWindowScreenshots(*windows, options.output / name);
+    auto wrote = osgkit::writeWindowScreenshots(*windows, options.output / step.text);
     if (!wrote) return wrote.error();
     result.screenshots.push_back(*wrote);
-    info("wrote " + *wrote);
+    info((options.print_distances ? osgkit::Hud::distanceTable(report->report, bones.names()) : "") + "wrote " +
+         *wrote);
     return {};
   };
 
   if (options.headless) {
     while (!run.finished()) {
       run.update(0);
-      if (auto shot = run.pendingScreenshot()) {
-        if (Status s = screenshot(*shot); !s) return s.error();
-        run.screenshotTaken();
+      if (const formats::SceneStep* step = run.pendingDriverStep()) {
+        if (Status s = driverStep(*step); !s) return s.error();
+        run.driverStepDone();
       }
     }
   } else {
@@ -234,9 +263,9 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
       const auto now = std::chrono::steady_clock::now();
       run.update(std::chrono::duration<double>(now - last).count());
       last = now;
-      if (auto shot = run.pendingScreenshot()) {
-        if (Status s = screenshot(*shot); !s) return s.error();
-        run.screenshotTaken();
+      if (const formats::SceneStep* step = run.pendingDriverStep()) {
+        if (Status s = driverStep(*step); !s) return s.error();
+        run.driverStepDone();
       }
       const bool pressed = display->deviceState().small_button;
       if (pressed && !small_button) run.press(formats::WaitFor::Button);

@@ -22,7 +22,6 @@ namespace osteon::viewer {
 namespace {
 
 constexpr double kFieldOfViewDegrees = 30;
-constexpr int kWarmUpFrames = 2;  // fonts and buffers are built on the first frames
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -114,14 +113,14 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   osg::ref_ptr<BoneInteraction> interaction =
       new BoneInteraction(editor, graph, hud, worker, *viewer.getCamera(), options.placements_file);
   std::error_code ec;
-  if (options.load_placements && options.screenshot.empty() && !std::filesystem::exists(options.placements_file, ec)) {
+  if (options.load_placements && !std::filesystem::exists(options.placements_file, ec)) {
     info(options.placements_file.string() + " does not exist yet: the bones start as segmented, Ctrl+S creates it");
   } else if (options.load_placements) {
     if (Status s = interaction->loadPlacements(); !s) return s;
   }
   editor.select(selected);
 
-  auto windows = osgkit::openDisplayWindows(viewer, *display, {life_size, !options.screenshot.empty()});
+  auto windows = osgkit::openDisplayWindows(viewer, *display, {life_size, false});
   if (!windows) return windows.error();
   osg::Camera* camera = viewer.getCamera();
   const osg::Viewport* first_screen = camera->getViewport();
@@ -146,36 +145,16 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   viewer.realize();
   if (!viewer.isRealized()) return badInput("cannot start OpenGL rendering in the window");
 
-  if (options.screenshot.empty()) {
-    viewer.setKeyEventSetsDone(0);  // Esc goes to the interaction: it asks first about unsaved moves
-    interaction->onQuit([&viewer] { viewer.setDone(true); });
-    info("viewer open: press h for keys and mouse, Esc to quit");
-    viewer.run();
-    // Closed some other way (the window's close button) with moves not saved: keep them.
-    if (editor.hasUnsavedMoves() && !interaction->quitWithoutSaving()) {
-      const std::filesystem::path kept = autosavePlacementsFile(options.placements_file);
-      if (Status s = editor.savePlacements(kept); !s) return s;
-      info("unsaved moves kept in " + kept.string() + " (open them with --scene " + kept.string() + ")");
-    }
-    return {};
+  viewer.setKeyEventSetsDone(0);  // Esc goes to the interaction: it asks first about unsaved moves
+  interaction->onQuit([&viewer] { viewer.setDone(true); });
+  info("viewer open: press h for keys and mouse, Esc to quit");
+  viewer.run();
+  // Closed some other way (the window's close button) with moves not saved: keep them.
+  if (editor.hasUnsavedMoves() && !interaction->quitWithoutSaving()) {
+    const std::filesystem::path kept = autosavePlacementsFile(options.placements_file);
+    if (Status s = editor.savePlacements(kept); !s) return s;
+    info("unsaved moves kept in " + kept.string() + " (open them with --scene " + kept.string() + ")");
   }
-
-  if (options.replay_s) {
-    constexpr double kStep = 1.0 / 60;
-    for (double t = 0; t <= *options.replay_s + kStep / 2; t += kStep) {
-      display->pollAt(t);
-      viewer.frame();
-    }
-  }
-  auto report = interaction->waitForProximity();
-  for (int f = 0; f < kWarmUpFrames; ++f) viewer.frame();
-  for (osgkit::DisplayWindow& w : *windows) w.capture->arm();
-  viewer.frame();
-  auto wrote = osgkit::writeWindowScreenshots(*windows, options.screenshot);
-  if (!wrote) return wrote.error();
-  info(osgkit::Hud::distanceTable(report->report, names) + "wrote " + *wrote);
-  if (!options.write_placements.empty())
-    if (Status s = editor.savePlacements(options.write_placements); !s) return s;
   return {};
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// Runs the viewer over loaded bones: interactively in a window, or headless for
-// one screenshot (render, read back, write, exit).
+// Runs the viewer over loaded bones, interactively in a window. Its screenshots
+// (osteon view --screenshot) are scene script runs (app/scene).
 
 #include <filesystem>
 #include <functional>
@@ -37,7 +37,6 @@ std::filesystem::path autosavePlacementsFile(const std::filesystem::path& placem
 struct ViewerOptions {
   std::filesystem::path placements_file;  // Ctrl+S / Ctrl+L
   bool load_placements = false;           // at start; interactively a missing file is created by Ctrl+S
-  std::filesystem::path screenshot;      // non-empty: render once, write this image, exit
   std::optional<std::string> select;     // bone selected at start
   ViewDirection view = ViewDirection::Anterior;  // where the camera looks from
   bool show_help = true;
@@ -46,12 +45,10 @@ struct ViewerOptions {
   // display config) one window and a plain 30° perspective camera.
   device::DisplayConfig display = device::singleScreenDisplay(520, 325, 600, 64, 1280, 800);
   bool life_size = false;
-  std::optional<double> tracker_time_s;  // poll the tracker at this time (headless timelines)
-  std::optional<double> replay_s;        // screenshot: first play the tracker from 0 to this time, 60 Hz
-  std::filesystem::path write_placements;  // screenshot: then save the bones' poses here
+  std::optional<double> tracker_time_s;  // poll the tracker at this time (screenshots of a timeline)
 };
 
-// `info` receives lines for the user (timings, the distance table of a screenshot).
+// `info` receives lines for the user (timings, where unsaved moves were kept).
 Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& options,
                  const std::function<void(const std::string&)>& info);
 

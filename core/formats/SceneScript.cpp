@@ -20,14 +20,25 @@ struct StepName {
   const char* name;
 };
 constexpr StepName kStepNames[] = {
-    {StepKind::Caption, "caption"},     {StepKind::View, "view"},
-    {StepKind::Show, "show"},           {StepKind::Hide, "hide"},
-    {StepKind::Highlight, "highlight"}, {StepKind::Names, "names"},
-    {StepKind::Ruler, "ruler"},         {StepKind::Distance, "distance"},
-    {StepKind::Lock, "lock"},           {StepKind::Unlock, "unlock"},
-    {StepKind::Pose, "pose"},           {StepKind::Move, "move"},
-    {StepKind::Rotate, "rotate"},       {StepKind::Wait, "wait"},
-    {StepKind::Check, "check"},         {StepKind::Screenshot, "screenshot"},
+    {StepKind::Caption, "caption"},
+    {StepKind::View, "view"},
+    {StepKind::Show, "show"},
+    {StepKind::Hide, "hide"},
+    {StepKind::Highlight, "highlight"},
+    {StepKind::Names, "names"},
+    {StepKind::Ruler, "ruler"},
+    {StepKind::Distance, "distance"},
+    {StepKind::Lock, "lock"},
+    {StepKind::Unlock, "unlock"},
+    {StepKind::Pose, "pose"},
+    {StepKind::Move, "move"},
+    {StepKind::Rotate, "rotate"},
+    {StepKind::Select, "select"},
+    {StepKind::Replay, "replay"},
+    {StepKind::SavePlacements, "save_placements"},
+    {StepKind::Wait, "wait"},
+    {StepKind::Check, "check"},
+    {StepKind::Screenshot, "screenshot"},
 };
 
 std::string stepNames() {
@@ -156,6 +167,29 @@ Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step
       if (value.IsNull()) return {};
       auto text = scalar("a line of text");
       if (!text) return text.error();
+      step.text = *text;
+      return {};
+    }
+    case StepKind::Select: {
+      if (value.IsScalar() && value.as<std::string>() == "none") return {};
+      auto text = scalar("a bone or none");
+      if (!text) return text.error();
+      step.bones = {*text};
+      return {};
+    }
+    case StepKind::Replay: {
+      try {
+        step.seconds = value.as<double>();
+      } catch (const YAML::Exception&) {
+        return badInput(where + ": must be seconds");
+      }
+      if (!(step.seconds >= 0 && step.seconds <= 3600)) return badInput(where + ": seconds must be within 0 … 3600");
+      return {};
+    }
+    case StepKind::SavePlacements: {
+      auto text = scalar("a .scene.json file name");
+      if (!text) return text.error();
+      if (!endsWith(*text, ".json")) return badInput(where + ": '" + *text + "' is not a .scene.json file name");
       step.text = *text;
       return {};
     }

@@ -61,22 +61,25 @@ struct SceneView {
 };
 
 enum class SceneStepKind {
-  Caption,     // text: shown until the next caption ("" clears it)
-  View,        // name: one of the script's views
-  Show,        // bones
-  Hide,        // bones
-  Highlight,   // bones (empty: none)
-  Names,       // on: each bone's name beside it in 3D
-  Ruler,       // on: a 100 mm ruler under the bones (their true size, also when magnified)
-  Distance,    // bones: a pair whose distance and nearest points are shown; empty: none
-  Lock,        // bones: cannot be picked or moved by the user
-  Unlock,      // bones (each must be locked)
-  Pose,        // bones (empty: every bone the placement names) to `placement` over `seconds`
-  Move,        // bones by `vector` mm over `seconds`
-  Rotate,      // bones about `vector` by `degrees` over `seconds`, each about its centre or all about `pivot`
-  Wait,        // `seconds`, or until a key / the stylus's small button (`wait_for`)
-  Check,       // see SceneCheck
-  Screenshot,  // path (in the run's output folder)
+  Caption,         // text: shown until the next caption ("" clears it)
+  View,            // name: one of the script's views
+  Show,            // bones
+  Hide,            // bones
+  Highlight,       // bones (empty: none)
+  Names,           // on: each bone's name beside it in 3D
+  Ruler,           // on: a 100 mm ruler under the bones (their true size, also when magnified)
+  Distance,        // bones: a pair whose distance and nearest points are shown; empty: none
+  Lock,            // bones: cannot be picked or moved by the user
+  Unlock,          // bones (each must be locked)
+  Pose,            // bones (empty: every bone the placement names) to `placement` over `seconds`
+  Move,            // bones by `vector` mm over `seconds`
+  Rotate,          // bones about `vector` by `degrees` over `seconds`, each about its centre or all about `pivot`
+  Wait,            // `seconds`, or until a key / the stylus's small button (`wait_for`)
+  Check,           // see SceneCheck
+  Screenshot,      // path (in the run's output folder)
+  Select,          // bones: the one selected as a click selects it (its nearest neighbour's line); empty: none
+  Replay,          // the display's tracker played from 0 to `seconds` at 60 Hz, the stylus acting (timelines)
+  SavePlacements,  // path: every bone's pose (and the measurements) as a .scene.json file
 };
 const char* sceneStepName(SceneStepKind kind);
 

@@ -133,6 +133,12 @@ std::string stepSummary(const SceneStep& step) {
       return "view " + step.text;
     case Kind::Screenshot:
       return "screenshot " + step.text;
+    case Kind::Select:
+      return "select " + bones(step.bones, "none");
+    case Kind::Replay:
+      return "replay the tracker " + formatNumber(step.seconds) + " s";
+    case Kind::SavePlacements:
+      return "save placements " + step.text;
     case Kind::Show:
     case Kind::Hide:
     case Kind::Lock:
@@ -201,7 +207,7 @@ std::vector<size_t> SceneRun::bonesOf(const SceneStep& step) const {
     return bones;
   }
   for (const std::string& name : step.bones) bones.push_back(*editor_.boneNamed(name));
-  if (step.bones.empty() && step.kind != Kind::Highlight && step.kind != Kind::Distance)
+  if (step.bones.empty() && step.kind != Kind::Highlight && step.kind != Kind::Distance && step.kind != Kind::Select)
     for (size_t b = 0; b < editor_.boneCount(); ++b) bones.push_back(b);
   return bones;
 }
@@ -271,7 +277,12 @@ void SceneRun::start() {
       judgeCurrent();
       break;
     case Kind::Screenshot:
-      screenshot_ = step.text;
+    case Kind::Replay:
+    case Kind::SavePlacements:
+      driver_step_ = true;
+      break;
+    case Kind::Select:
+      editor_.select(bones.empty() ? std::nullopt : std::optional<size_t>(bones.front()));
       break;
   }
   if (!moves.empty()) {
@@ -299,12 +310,12 @@ void SceneRun::finishStep() {
 
 bool SceneRun::update(double seconds) {
   bool changed = false;
-  while (!finished() && !screenshot_) {
+  while (!finished() && !driver_step_) {
     if (!started_) {
       start();
       changed = true;
     }
-    if (screenshot_ || holding_) return changed;
+    if (driver_step_ || holding_) return changed;
     const SceneStep& step = script_.steps[current_];
     if (animation_) {
       animation_->elapsed += seconds;
@@ -359,7 +370,7 @@ void SceneRun::back() {
   current_ = to;
   started_ = holding_ = false;
   animation_.reset();
-  screenshot_.reset();
+  driver_step_ = false;
   waited_ = 0;
 }
 

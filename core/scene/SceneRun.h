@@ -82,10 +82,11 @@ class SceneRun {
   // Waiting for the user (a key or button wait, or a failed check in a window).
   bool waitingForUser() const { return started_ && holding_; }
 
-  // A screenshot the run asks for: the driver renders the scene as it is now,
-  // writes it, then calls screenshotTaken() (the run does not go on before).
-  std::optional<std::string> pendingScreenshot() const { return screenshot_; }
-  void screenshotTaken() { screenshot_.reset(); }
+  // A step only the driver can do (a screenshot, a tracker replay, saving the
+  // placements where it writes): it does it with the scene as it is now, then
+  // calls driverStepDone(); the run does not go on before.
+  const formats::SceneStep* pendingDriverStep() const { return driver_step_ ? &script_.steps[current_] : nullptr; }
+  void driverStepDone() { driver_step_ = false; }
 
   // Each check step's latest verdict, in step order.
   const std::map<size_t, CheckOutcome>& outcomes() const { return outcomes_; }
@@ -117,7 +118,7 @@ class SceneRun {
   bool started_ = false, holding_ = false;
   double waited_ = 0;
   std::optional<Animation> animation_;
-  std::optional<std::string> screenshot_;
+  bool driver_step_ = false;
   std::vector<Snapshot> snapshots_;  // as each step began
   std::map<size_t, CheckOutcome> outcomes_;
 };

@@ -17,7 +17,7 @@
 namespace osteon {
 namespace {
 
-constexpr int kWidth = 800, kHeight = 600;
+constexpr int kLessonWidth = 800, kLessonHeight = 600;
 
 // The patella's translation in the placements Ctrl+S wrote (then removed).
 std::optional<Vec3> savedPatella(const std::filesystem::path& file) {
@@ -43,7 +43,7 @@ TEST(SceneWindowXEvents, EnterStepsOnBackspaceStepsBackAndTheStudentsUndoableMov
       GTEST_SKIP() << tool << " is not installed";
     }
   test::TempDir dir;
-  const test::PrivateXServer xserver(dir.path(), kWidth, kHeight);
+  const test::PrivateXServer xserver(dir.path(), kLessonWidth, kLessonHeight);
   ASSERT_FALSE(xserver.display().empty()) << "Xvfb did not start";
   auto key = [&](const std::string& keys) { return std::system(xserver.on("xdotool key " + keys).c_str()) == 0; };
   std::ofstream(dir / "lesson.scene.yaml") << "osteon_scene_script: 1\n"

@@ -86,6 +86,20 @@ TEST(SceneScript, ReadsEachKindOfStep) {
   EXPECT_TRUE(checkSceneScript(*script, kBones, kPlacements));
 }
 
+TEST(SceneScript, ReadsTheDriversStepsAsOsteonViewsScreenshotsUseThem) {
+  auto script = parse(
+      "steps:\n  - select: femur\n  - select: none\n  - replay: 2.2\n"
+      "  - save_placements: after.scene.json\n");
+  ASSERT_TRUE(script) << script.error().message;
+  EXPECT_EQ(script->steps[0].bones, std::vector<std::string>{"femur"});
+  EXPECT_TRUE(script->steps[1].bones.empty());
+  EXPECT_EQ(script->steps[2].seconds, 2.2);
+  EXPECT_EQ(script->steps[3].text, "after.scene.json");
+  EXPECT_NE(refusal("steps:\n  - replay: soon\n").find("step 1 (replay): must be seconds"), std::string::npos);
+  EXPECT_NE(refusal("steps:\n  - save_placements: a.txt\n").find("not a .scene.json"), std::string::npos);
+  EXPECT_NE(misfit("steps:\n  - select: radius\n").find("step 1 (select): no bone named 'radius'"), std::string::npos);
+}
+
 TEST(SceneScript, AnUnknownKeyIsNamedWithItsStep) {
   const std::string m = refusal("steps:\n  - caption: a\n  - move: {bone: femur, by: [1, 2, 3]}\n");
   EXPECT_NE(m.find("lesson.scene.yaml:5"), std::string::npos) << m;

@@ -180,14 +180,24 @@ TEST_F(SceneRunTest, ALockedBoneCannotBeSelectedOrMovedByTheUser) {
   EXPECT_FALSE(editor.locked(0));
 }
 
+TEST_F(SceneRunTest, SelectSelectsAsAClickDoes) {
+  auto run = start("  - select: loose\n  - wait: key\n  - select: none\n", false);
+  run->update(0);
+  EXPECT_EQ(editor.selected(), 1u);
+  run->press(WaitFor::Key);
+  run->update(0);
+  EXPECT_EQ(editor.selected(), std::nullopt);
+}
+
 TEST_F(SceneRunTest, HeadlessScreenshotsHoldTheRunUntilTaken) {
   auto run = start("  - screenshot: a.png\n  - caption: after\n", true);
   run->update(0);
-  ASSERT_EQ(run->pendingScreenshot(), std::optional<std::string>("a.png"));
+  ASSERT_TRUE(run->pendingDriverStep());
+  EXPECT_EQ(run->pendingDriverStep()->text, "a.png");
   EXPECT_EQ(run->look().caption, "");
   run->update(0);
   EXPECT_FALSE(run->finished());
-  run->screenshotTaken();
+  run->driverStepDone();
   run->update(0);
   EXPECT_TRUE(run->finished());
 }
