@@ -20,7 +20,6 @@
 namespace osteon::scene_app {
 namespace {
 
-constexpr double kFieldOfViewDegrees = 30;
 constexpr int kWarmUpFrames = 2;  // fonts and buffers are built on the first frames
 
 // The trackball centre's place and the magnification that make the bones' bounds
@@ -184,20 +183,11 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
       new viewer::BoneInteraction(editor, graph, hud, worker, *viewer.getCamera(), placements_file);
   if (options.placements)
     if (Status s = editor.loadPlacements(*options.placements); !s) return s.error();
-  auto windows = osgkit::openDisplayWindows(viewer, *display, {life_size, options.headless});
-  if (!windows) return windows.error();
+  auto opened = viewer::openViewerWindows(viewer, *display, graph, hud, life_size, options.headless, info);
+  if (!opened) return opened.error();
+  std::vector<osgkit::DisplayWindow>& windows = opened->windows;
   osg::Camera* camera = viewer.getCamera();
-  const osg::Viewport* first_screen = camera->getViewport();
-  camera->setProjectionMatrixAsPerspective(kFieldOfViewDegrees, first_screen->width() / first_screen->height(), 1,
-                                           10000);
-  osg::ref_ptr<osg::Group> root = new osg::Group;
-  if (const std::string notes = osgkit::placeOverlay(viewer, shown.display, *windows, hud, *root); !notes.empty())
-    info(notes);
-  if (!hud.helpFits()) hud.setHelpVisible(false);  // it would cover a narrow screen: h shows it
-  root->addChild(graph.root());
-  root->addChild(hud.camera());
-  root->getOrCreateStateSet()->setMode(GL_RESCALE_NORMAL, osg::StateAttribute::ON);  // magnified scenes
-  viewer.setSceneData(root);
+  osg::ref_ptr<osg::Group> root = opened->root;
   osg::ref_ptr<osgGA::TrackballManipulator> manipulator =
       life_size ? new osgkit::HeadTrackedManipulator(*display) : new osgGA::TrackballManipulator;
   const std::optional<double> distance =
@@ -235,9 +225,9 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
     auto report = interaction->waitForProximity();
     presenter.show(*interaction);
     for (int f = 0; f < kWarmUpFrames; ++f) viewer.frame();
-    for (osgkit::DisplayWindow& w : *windows) w.capture->arm();
+    for (osgkit::DisplayWindow& w : windows) w.capture->arm();
     viewer.frame();
-    auto wrote = osgkit::writeWindowScreenshots(*windows, options.output / step.text);
+    auto wrote = osgkit::writeWindowScreenshots(windows, options.output / step.text);
     if (!wrote) return wrote.error();
     result.screenshots.push_back(*wrote);
     info((options.print_distances ? osgkit::Hud::distanceTable(report->report, bones.names()) : "") + "wrote " +

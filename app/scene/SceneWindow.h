@@ -24,14 +24,13 @@ namespace osteon::scene_app {
 struct SceneRunOptions {
   viewer::ViewerOptions display;  // the display, stereo and tracker (and the time to poll it at)
   bool headless = false;
-  std::filesystem::path output;  // screenshots, saved placements and Ctrl+S's go here
+  std::filesystem::path output;  // screenshots, saved placements and Ctrl+S's (OUTPUT/SCRIPT-NAME.scene.json) go here
   // What the overlay shows. Unset: the step list (help) as the script says, the
   // distance table in a window only. A help text replaces the step list.
   std::optional<std::string> help_text;
   std::optional<bool> show_help, show_table;
   bool print_distances = false;                      // the distance table with each screenshot's line
   std::optional<std::filesystem::path> placements;   // loaded at the start as Ctrl+L loads (with measurements)
-  std::optional<std::filesystem::path> ctrl_s_file;  // where Ctrl+S saves; default OUTPUT/SCRIPT-NAME.scene.json
 };
 
 struct SceneResult {

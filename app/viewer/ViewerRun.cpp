@@ -47,6 +47,27 @@ void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere
   manipulator.setHomePosition(bounds.center() - towards_scene * distance, bounds.center(), up);
 }
 
+Expected<ViewerWindows> openViewerWindows(osgViewer::Viewer& viewer, osgkit::HeadTrackedDisplay& display,
+                                          osgkit::InteractiveBoneGraph& graph, osgkit::Hud& hud, bool life_size,
+                                          bool headless, const std::function<void(const std::string&)>& info) {
+  auto windows = osgkit::openDisplayWindows(viewer, display, {life_size, headless});
+  if (!windows) return windows.error();
+  osg::Camera* camera = viewer.getCamera();
+  const osg::Viewport* first_screen = camera->getViewport();
+  camera->setProjectionMatrixAsPerspective(kFieldOfViewDegrees, first_screen->width() / first_screen->height(), 1,
+                                           10000);
+  ViewerWindows opened{std::move(*windows), new osg::Group};
+  if (const std::string notes = osgkit::placeOverlay(viewer, display.config(), opened.windows, hud, *opened.root);
+      !notes.empty())
+    info(notes);
+  if (!hud.helpFits()) hud.setHelpVisible(false);  // it would cover a narrow screen: h shows it
+  opened.root->addChild(graph.root());
+  opened.root->addChild(hud.camera());
+  opened.root->getOrCreateStateSet()->setMode(GL_RESCALE_NORMAL, osg::StateAttribute::ON);  // magnified scenes
+  viewer.setSceneData(opened.root);
+  return opened;
+}
+
 std::filesystem::path autosavePlacementsFile(const std::filesystem::path& placements_file) {
   std::string name = placements_file.filename().string();
   const std::string suffix = ".scene.json";
@@ -120,19 +141,10 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   }
   editor.select(selected);
 
-  auto windows = osgkit::openDisplayWindows(viewer, *display, {life_size, false});
+  auto windows = openViewerWindows(viewer, *display, graph, hud, life_size, false, info);
   if (!windows) return windows.error();
   osg::Camera* camera = viewer.getCamera();
-  const osg::Viewport* first_screen = camera->getViewport();
-  camera->setProjectionMatrixAsPerspective(kFieldOfViewDegrees, first_screen->width() / first_screen->height(), 1,
-                                           10000);
-  osg::ref_ptr<osg::Group> root = new osg::Group;
-  if (const std::string notes = osgkit::placeOverlay(viewer, options.display, *windows, hud, *root); !notes.empty())
-    info(notes);
-  if (!hud.helpFits()) hud.setHelpVisible(false);  // it would cover a narrow screen: h shows it
-  root->addChild(graph.root());
-  root->addChild(hud.camera());
-  viewer.setSceneData(root);
+  osg::ref_ptr<osg::Group> root = windows->root;
   osg::ref_ptr<osgGA::TrackballManipulator> manipulator =
       life_size ? new osgkit::HeadTrackedManipulator(*display) : new osgGA::TrackballManipulator;
   setHome(*manipulator, graph.bounds(), options.view,

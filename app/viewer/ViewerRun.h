@@ -12,7 +12,12 @@
 #include "common/Expected.h"
 #include "common/TriangleMesh.h"
 
+#include <osgViewer/Viewer>
+
+#include "osgkit/DisplayWindows.h"
 #include "osgkit/HeadTrackedDisplay.h"
+#include "osgkit/Hud.h"
+#include "osgkit/InteractiveBoneGraph.h"
 
 namespace osteon::viewer {
 
@@ -47,6 +52,18 @@ struct ViewerOptions {
   bool life_size = false;
   std::optional<double> tracker_time_s;  // poll the tracker at this time (screenshots of a timeline)
 };
+
+// The display's windows over the bones' graph and the overlay, for the viewer and
+// scene runs: the plain camera's perspective when not life size, the overlay on its
+// screen (its help hidden where it does not fit), the root holding both (given to
+// the viewer). Call before viewer.realize(); `info` gets the letterbox notes.
+struct ViewerWindows {
+  std::vector<osgkit::DisplayWindow> windows;
+  osg::ref_ptr<osg::Group> root;
+};
+Expected<ViewerWindows> openViewerWindows(osgViewer::Viewer& viewer, osgkit::HeadTrackedDisplay& display,
+                                          osgkit::InteractiveBoneGraph& graph, osgkit::Hud& hud, bool life_size,
+                                          bool headless, const std::function<void(const std::string&)>& info);
 
 // `info` receives lines for the user (timings, where unsaved moves were kept).
 Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& options,
