@@ -121,10 +121,16 @@ class WindowProcess {
 inline std::string takeKeyboard(const PrivateXServer& xserver, const std::string& name,
                                 const std::filesystem::path& ctrl_s_writes, const WindowProcess& process, int x = 300,
                                 int y = 300) {
-  const CommandResult found =
-      run(xserver.on("timeout 60 xdotool search --sync --onlyvisible --name '" + name + "' | head -1"));
-  const std::string id = found.output.substr(0, found.output.find('\n'));
-  if (found.exit_code != 0 || id.empty()) {
+  // xdotool dies of an X error (BadWindow) when a window it is looking at goes away
+  // meanwhile (another of the program's windows closing as this one opens): search again.
+  CommandResult found;
+  std::string id;
+  for (int attempt = 0; attempt < 5 && id.empty(); ++attempt) {
+    found = run(xserver.on("timeout 30 xdotool search --sync --onlyvisible --name '" + name + "' 2>&1 | head -1"));
+    const std::string first = found.output.substr(0, found.output.find('\n'));
+    if (!first.empty() && first.find_first_not_of("0123456789") == std::string::npos) id = first;
+  }
+  if (id.empty()) {
     ADD_FAILURE() << "no window '" << name << "': " << found.output << process.printed();
     return "";
   }
