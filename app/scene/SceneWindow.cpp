@@ -80,16 +80,13 @@ class ScenePresenter {
         distance_mm_(distance_mm),
         step_list_(step_list) {}
 
-  // Only what changed since the last call: the look, the step, a verdict, the report, the selection.
+  // Only when something changed since the last call: the run (look, step, a
+  // verdict), the report, the selection.
   void show(const viewer::BoneInteraction& interaction) {
     const scene::SceneLook& look = run_.look();
     const auto report = interaction.shownReport();
-    const std::string list = step_list_ ? stepList(run_) : "";
-    if (shown_look_ && *shown_look_ == look && list == shown_list_ && report == shown_report_ &&
-        editor_.selected() == shown_selection_)
-      return;
-    shown_look_ = look;
-    shown_list_ = list;
+    if (shown_revision_ == run_.revision() && report == shown_report_ && editor_.selected() == shown_selection_) return;
+    shown_revision_ = run_.revision();
     shown_report_ = report;
     shown_selection_ = editor_.selected();
     for (size_t b = 0; b < graph_.boneCount(); ++b) {
@@ -101,7 +98,7 @@ class ScenePresenter {
     graph_.setShownPair(look.distance);
     if (report) graph_.showProximity(report->report, editor_.selected());
     hud_.showCaption(look.caption);
-    if (step_list_) hud_.setHelpText(list);
+    if (step_list_) hud_.setHelpText(stepList(run_));
     if (look.view != shown_view_) {
       shown_view_ = look.view;
       formats::SceneView view;
@@ -121,8 +118,7 @@ class ScenePresenter {
   std::optional<double> distance_mm_;
   bool step_list_;
   std::optional<std::string> shown_view_;
-  std::optional<scene::SceneLook> shown_look_;
-  std::string shown_list_;
+  std::optional<uint64_t> shown_revision_;
   std::shared_ptr<const collision::TimedReport> shown_report_;
   std::optional<size_t> shown_selection_;
 };

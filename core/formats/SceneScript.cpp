@@ -427,11 +427,7 @@ Status checkSceneScript(const SceneScript& script, const std::vector<std::string
   const std::string file = script.file.string() + ": ";
   auto is_bone = [&](const std::string& b) { return std::count(bones.begin(), bones.end(), b) > 0; };
   auto is_placement = [&](const std::string& p) { return std::count(placements.begin(), placements.end(), p) > 0; };
-  auto bone_list = [&](const std::vector<std::string>& names) {
-    std::string list;
-    for (const std::string& b : names) list += (list.empty() ? "" : ", ") + b;
-    return list;
-  };
+  auto bone_list = [](const std::vector<std::string>& names) { return join(names, ", "); };
   if (!script.start.empty() && !is_placement(script.start))
     return badInput(file + "start: no placement named '" + script.start + "' (" + bone_list(placements) + ")");
   std::set<std::string> locked;

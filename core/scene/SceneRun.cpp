@@ -40,16 +40,9 @@ Pose targetPose(const PlacementSets& placements, const std::string& set, const s
 
 }  // namespace
 
-bool SceneLook::operator==(const SceneLook& o) const {
-  return visible == o.visible && highlighted == o.highlighted && locked == o.locked && names == o.names &&
-         ruler == o.ruler && distance == o.distance && caption == o.caption && view == o.view;
-}
-
 std::pair<double, double> poseDifference(const Pose& now, const Pose& target, const Vec3& local_centre) {
   const double centre = norm(now.apply(local_centre) - target.apply(local_centre));
-  const Mat3 between = now.rotation * transposed(target.rotation);
-  const double cosine = std::clamp((between[0][0] + between[1][1] + between[2][2] - 1) / 2, -1.0, 1.0);
-  return {centre, std::acos(cosine) * 180 / M_PI};
+  return {centre, rotationAngle(now.rotation * transposed(target.rotation)) * 180 / M_PI};
 }
 
 CheckOutcome judge(const SceneStep& step, const editing::BoneEditor& editor, collision::ProximityEngine& engine,
@@ -112,11 +105,8 @@ CheckOutcome judge(const SceneStep& step, const editing::BoneEditor& editor, col
 }
 
 std::string stepSummary(const SceneStep& step) {
-  auto bones = [&](const std::vector<std::string>& names, const std::string& none) {
-    if (names.empty()) return none;
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    return list;
+  auto bones = [](const std::vector<std::string>& names, const std::string& none) {
+    return names.empty() ? none : join(names, ", ");
   };
   auto over = [&] {
     return (step.seconds > 0 ? " (" + formatNumber(step.seconds) + " s)" : std::string()) +
@@ -213,6 +203,7 @@ std::vector<size_t> SceneRun::bonesOf(const SceneStep& step) const {
 }
 
 void SceneRun::start() {
+  ++revision_;
   const SceneStep& step = script_.steps[current_];
   snapshots_.resize(current_ + 1);
   snapshots_[current_] = {editor_.poses(), look_};
@@ -294,6 +285,7 @@ void SceneRun::start() {
 }
 
 void SceneRun::judgeCurrent() {
+  ++revision_;
   const SceneStep& step = script_.steps[current_];
   const CheckOutcome outcome = judge(step, editor_, engine_, placements_);
   outcomes_[step.number] = outcome;
@@ -301,6 +293,7 @@ void SceneRun::judgeCurrent() {
 }
 
 void SceneRun::finishStep() {
+  ++revision_;
   animation_.reset();
   holding_ = false;
   started_ = false;
@@ -375,6 +368,7 @@ void SceneRun::back() {
 }
 
 void SceneRun::restore(const Snapshot& snapshot) {
+  ++revision_;
   std::vector<editing::BoneMove> moves;
   for (size_t b = 0; b < snapshot.poses.size(); ++b) moves.push_back({b, editor_.pose(b), snapshot.poses[b]});
   editor_.place(moves);

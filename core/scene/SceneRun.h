@@ -12,6 +12,7 @@
 // bones and presses to be judged again) and is passed over headless. `headless`
 // runs take no time: animations end at once, waits are skipped.
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -35,7 +36,6 @@ struct SceneLook {
   std::optional<std::pair<size_t, size_t>> distance;  // the pair whose distance is shown
   std::string caption;
   std::string view;  // the script's view in use; empty: the run's first
-  bool operator==(const SceneLook& other) const;
 };
 
 struct CheckOutcome {
@@ -69,6 +69,9 @@ class SceneRun {
   size_t current() const { return current_; }
   bool finished() const { return current_ >= script_.steps.size(); }
   const SceneLook& look() const { return look_; }
+  // Grows whenever the look, the current step or a verdict changes (not with
+  // poses): what a window redraws its overlay on.
+  uint64_t revision() const { return revision_; }
 
   // Moves time on: starts the next step, moves its animation or wait on, and goes
   // on through every step that finishes without time passing. Returns whether
@@ -119,6 +122,7 @@ class SceneRun {
   double waited_ = 0;
   std::optional<Animation> animation_;
   bool driver_step_ = false;
+  uint64_t revision_ = 0;
   std::vector<Snapshot> snapshots_;  // as each step began
   std::map<size_t, CheckOutcome> outcomes_;
 };
