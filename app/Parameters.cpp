@@ -81,9 +81,10 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "automatic seeds, touching bones: steps in which the cortical threshold is raised, HU");
   r.add("segmentation.auto_split_max_hu", &sg.auto_split_max_hu, -1024, 4000,
         "automatic seeds, touching bones: highest threshold tried; at or below cortical_lower_hu = never split");
-  r.add("segmentation.auto_split_depth_mm", &sg.auto_split_depth_mm, 0.0, 50.0,
-        "automatic seeds, touching bones: a group whose filled shape has two or more cores this deep is split at "
-        "its thin contacts, mm; 0 = never");
+  r.add("segmentation.touching_core_depth_mm", &sg.touching_core_depth_mm, 0.0, 50.0,
+        "touching bones: the parts of a group deeper than this are cores; with --auto a group with two or more is "
+        "split at its thin contacts, with seeds a core holding one bone's seeds is that bone's from the start, mm; "
+        "0 = never");
   r.add("segmentation.thresholds", &p.threshold_mode, {"fixed", "scan", "auto"},
         "bone and cortical lower bounds: fixed (the values above), scan (estimated from the scan's histogram), "
         "or auto (fixed unless they find no bone at the seeds, or none with --auto)");

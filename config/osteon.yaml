@@ -46,7 +46,7 @@ segmentation:
   auto_min_bone_volume_ml: 1.0   # automatic seeds: smaller groups are not bones
   auto_split_step_hu: 100        # touching bones: raise the cortical threshold in these steps...
   auto_split_max_hu: 1000        # ...up to here, until a group falls apart into bones
-  auto_split_depth_mm: 2.5       # ...or, failing that, at contacts thinner than twice this, mm
+  touching_core_depth_mm: 2.5    # ...or, failing that, at contacts thinner than twice this, mm; seeds: cores keep their bone
   thresholds: auto               # fixed: the bounds above; scan: from the histogram; auto: fixed unless they find no bone
   restrict_to_body: true         # never label the table or anything outside the patient
   body_threshold_hu: -300        # the body: every sizeable area above this per slice, holes filled

@@ -193,7 +193,7 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
   viewer.setCameraManipulator(manipulator);
   viewer.addEventHandler(new SceneKeys(run));
   viewer.addEventHandler(interaction);
-  if (display->tracked()) root->addChild(new viewer::TrackerNode(*display, graph, editor, hud));
+  if (display->tracked()) root->addChild(new viewer::TrackerNode(*display, graph, editor, hud, *interaction));
   if (desktop) viewer.addEventHandler(new osgkit::DesktopTrackerInput(*desktop, camera));
   viewer.addEventHandler(new osgViewer::WindowSizeHandler);
   viewer.realize();

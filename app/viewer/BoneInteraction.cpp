@@ -59,7 +59,7 @@ void BoneInteraction::measureAt(const osgkit::Pick& pick) {
   const Vec3 segmented = transposed(pose.rotation) * (pick.point_world - pose.translation_mm);
   if (!measure_from_) {
     measure_from_ = std::make_pair(pick.bone, segmented);
-    say("measuring from " + editor_.name(pick.bone) + ": click the second point");
+    say("measuring from " + editor_.name(pick.bone) + ": click (or press the stylus on) the second point");
     return;
   }
   const editing::Measurement m{measure_from_->first, pick.bone, measure_from_->second, segmented};
@@ -69,6 +69,12 @@ void BoneInteraction::measureAt(const osgkit::Pick& pick) {
   std::snprintf(distance, sizeof distance, "%.2f mm", editor_.distance(m));
   say(editor_.name(m.from_bone) + " to " + editor_.name(m.to_bone) + ": " + distance +
       " (Ctrl+S saves it with the scene; m again to stop measuring)");
+}
+
+bool BoneInteraction::takeStylusPress(const osgkit::Pick& pick) {
+  if (!measuring_) return false;
+  measureAt(pick);
+  return true;
 }
 
 void BoneInteraction::selectionChanged(std::optional<size_t> bone) {
@@ -221,7 +227,7 @@ bool BoneInteraction::handleKey(const GUIEventAdapter& event) {
     case 'm':
       measuring_ = !measuring_;
       measure_from_.reset();
-      say(measuring_ ? "measuring: click two points on the bones" : "measuring off");
+      say(measuring_ ? "measuring: click two points on the bones, or press the stylus on them" : "measuring off");
       return true;
     case 'M':
       editor_.clearMeasurements();

@@ -52,6 +52,10 @@ class BoneInteraction : public osgGA::GUIEventHandler, public editing::EditorObs
   std::shared_ptr<const collision::TimedReport> waitForProximity();
   std::shared_ptr<const collision::TimedReport> shownReport() const { return shown_; }
 
+  // A stylus press on a bone: in measuring mode, one point of a measurement (and
+  // true); otherwise false, the stylus grabs.
+  bool takeStylusPress(const osgkit::Pick& pick);
+
   void posesChanged(const std::vector<size_t>& bones) override;
   void selectionChanged(std::optional<size_t> bone) override;
   void historyChanged() override;

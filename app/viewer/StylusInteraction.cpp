@@ -1,6 +1,5 @@
 #include "StylusInteraction.h"
 
-#include "osgkit/BonePicking.h"
 #include "osgkit/StylusModel.h"
 
 namespace osteon::viewer {
@@ -44,7 +43,7 @@ void StylusInteraction::update(const device::DeviceState& state, const osg::Matr
 
   const bool big_held = state.big_button >= device::kBigButtonHeld;
   if (big_held && !big_was_held_) {
-    if (pick) {
+    if (pick && !(press_handler_ && press_handler_(*pick))) {
       grabbed_ = pick->bone;
       grab_offset_ = osgkit::toMatrix(editor_.pose(pick->bone)) * osg::Matrixd::inverse(stylus);
       editor_.beginMove(pick->bone);

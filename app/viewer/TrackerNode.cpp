@@ -16,9 +16,10 @@ struct ReadDeviceEachFrame : osg::NodeCallback {
 }  // namespace
 
 TrackerNode::TrackerNode(osgkit::HeadTrackedDisplay& display, osgkit::InteractiveBoneGraph& graph,
-                         editing::BoneEditor& editor, osgkit::Hud& hud)
+                         editing::BoneEditor& editor, osgkit::Hud& hud, BoneInteraction& interaction)
     : display_(&display), hud_(hud), stylus_(graph, editor) {
   setName("tracker");
+  stylus_.onBigPress([&interaction](const osgkit::Pick& pick) { return interaction.takeStylusPress(pick); });
   addChild(stylus_.cursor());
   setUpdateCallback(new ReadDeviceEachFrame);
 }

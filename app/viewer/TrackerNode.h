@@ -10,6 +10,7 @@
 
 #include <osg/Group>
 
+#include "BoneInteraction.h"
 #include "StylusInteraction.h"
 #include "osgkit/HeadTrackedDisplay.h"
 #include "osgkit/Hud.h"
@@ -18,8 +19,9 @@ namespace osteon::viewer {
 
 class TrackerNode : public osg::Group {
  public:
+  // `interaction` takes the stylus's presses while it measures (BoneInteraction::takeStylusPress).
   TrackerNode(osgkit::HeadTrackedDisplay& display, osgkit::InteractiveBoneGraph& graph, editing::BoneEditor& editor,
-              osgkit::Hud& hud);
+              osgkit::Hud& hud, BoneInteraction& interaction);
 
   StylusInteraction& stylus() { return stylus_; }
   // One frame's work, at time `time_s` on the viewer's clock.

@@ -151,7 +151,7 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
           life_size ? std::optional<double>(options.display.sceneDistance()) : std::nullopt);
   viewer.setCameraManipulator(manipulator);
   viewer.addEventHandler(interaction);
-  if (display->tracked()) root->addChild(new TrackerNode(*display, graph, editor, hud));
+  if (display->tracked()) root->addChild(new TrackerNode(*display, graph, editor, hud, *interaction));
   if (desktop) viewer.addEventHandler(new osgkit::DesktopTrackerInput(*desktop, camera));
   viewer.addEventHandler(new osgViewer::WindowSizeHandler);
   viewer.realize();

@@ -106,14 +106,77 @@ void fillHolesBehindGaps(RegionId id, const std::vector<uint8_t>& mask, int64_t 
   }
 }
 
-// Algorithm 3 for one id in one slice, within the id's bounding box plus a
+Box unitedBox(const Box& a, const Box& b) {
+  return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+}
+
+Box grownBox(const Box& b, int64_t margin, int64_t width, int64_t height) {
+  return {std::max<int64_t>(0, b.x0 - margin), std::max<int64_t>(0, b.y0 - margin), std::min(width - 1, b.x1 + margin),
+          std::min(height - 1, b.y1 + margin)};
+}
+
+// The claimed pixels of a slice in 8-connected pieces, whatever their ids: a
+// bone's pixels and the neighbour's that wall them in are one piece.
+struct SlicePieces {
+  std::vector<int32_t> piece;  // per pixel, -1 unclaimed
+  std::vector<Box> boxes;      // per piece
+};
+
+SlicePieces claimedPieces(const RegionId* claim, int64_t width, int64_t height) {
+  SlicePieces out;
+  out.piece.assign(static_cast<size_t>(width * height), -1);
+  std::vector<int64_t> stack;
+  for (int64_t start = 0; start < width * height; ++start) {
+    if (claim[start] == 0 || out.piece[static_cast<size_t>(start)] >= 0) continue;
+    const int32_t id = static_cast<int32_t>(out.boxes.size());
+    out.boxes.push_back({start % width, start / width, start % width, start / width});
+    out.piece[static_cast<size_t>(start)] = id;
+    stack.assign(1, start);
+    while (!stack.empty()) {
+      const int64_t p = stack.back(), x = p % width, y = p / width;
+      stack.pop_back();
+      out.boxes.back() = unitedBox(out.boxes.back(), {x, y, x, y});
+      for (int64_t dy = -1; dy <= 1; ++dy)
+        for (int64_t dx = -1; dx <= 1; ++dx) {
+          const int64_t nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+          const int64_t q = ny * width + nx;
+          if (claim[q] == 0 || out.piece[static_cast<size_t>(q)] >= 0) continue;
+          out.piece[static_cast<size_t>(q)] = id;
+          stack.push_back(q);
+        }
+    }
+  }
+  return out;
+}
+
+// Where an id's holes are looked for: its box and the gap closing's reach, grown
+// over every piece of claimed pixels that reaches into it. A neighbour's pixels
+// in the rim wall the bone's interior in only when the whole wall is inside the
+// box: cut at the box's edge, the interior would open onto the outside there
+// (a fibula's front that took an arc of the tibia's cortex: at 0.35 mm, 15 % of
+// a fractured tibia was lost so).
+Box holeSearchBox(const Box& box, const SlicePieces& pieces, int64_t margin, int64_t width, int64_t height) {
+  const Box reach = grownBox(box, margin, width, height);
+  Box out = box;
+  std::vector<bool> seen(pieces.boxes.size(), false);
+  for (int64_t y = reach.y0; y <= reach.y1; ++y)
+    for (int64_t x = reach.x0; x <= reach.x1; ++x) {
+      const int32_t p = pieces.piece[static_cast<size_t>(y * width + x)];
+      if (p < 0 || seen[static_cast<size_t>(p)]) continue;
+      seen[static_cast<size_t>(p)] = true;
+      out = unitedBox(out, pieces.boxes[static_cast<size_t>(p)]);
+    }
+  return out;
+}
+
+// Algorithm 3 for one id in one slice, within the id's hole-search box plus a
 // margin (one pixel, so the interpolation sees the pixels around it, and the
 // gap closing's reach).
 void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const RegionId* const beside[2],
                    const int16_t* hu, int64_t width, int64_t height, const FillOptions& options, RegionId* out) {
-  const int64_t margin = 1 + options.close_gaps_px;
-  const int64_t x0 = std::max<int64_t>(0, box.x0 - margin), y0 = std::max<int64_t>(0, box.y0 - margin);
-  const int64_t x1 = std::min(width - 1, box.x1 + margin), y1 = std::min(height - 1, box.y1 + margin);
+  const Box area = grownBox(box, 1 + options.close_gaps_px, width, height);
+  const int64_t x0 = area.x0, y0 = area.y0, x1 = area.x1, y1 = area.y1;
   const int64_t w = x1 - x0 + 1, h = y1 - y0 + 1;
   // The id's own pixels keep their HU; every other pixel is pushed below the level,
   // so the contours are this id's and nobody else's.
@@ -217,16 +280,16 @@ RegionVolume fillExternalContours(const RegionVolume& regions, const CtVolume& s
         const RegionId id = claim[y * width + x];
         if (id == 0) continue;
         auto [it, fresh] = boxes.try_emplace(id, Box{x, y, x, y});
-        if (!fresh) {
-          Box& b = it->second;
-          b = {std::min(b.x0, x), std::min(b.y0, y), std::max(b.x1, x), std::max(b.y1, y)};
-        }
+        if (!fresh) it->second = unitedBox(it->second, {x, y, x, y});
       }
     const RegionId* const beside[2] = {k > 0 ? claim - slice_pixels : nullptr,
                                        k + 1 < g.size[2] ? claim + slice_pixels : nullptr};
+    const SlicePieces pieces = options.close_gaps_px > 0 ? claimedPieces(claim, width, height) : SlicePieces{};
     for (const auto& [id, box] : boxes)
-      fillIdInSlice(id, box, claim, beside, smoothed.voxels.data() + k * slice_pixels, width, height, options,
-                    out.voxels.data() + k * slice_pixels);
+      fillIdInSlice(
+          id, options.close_gaps_px > 0 ? holeSearchBox(box, pieces, 1 + options.close_gaps_px, width, height) : box,
+          claim, beside, smoothed.voxels.data() + k * slice_pixels, width, height, options,
+          out.voxels.data() + k * slice_pixels);
     const int64_t finished = ++done;
     if (finished % 8 == 0 || finished == g.size[2]) {
       std::lock_guard<std::mutex> lock(progress_mutex);

@@ -78,7 +78,7 @@ SeedGrouping groupSeedsIntoBones(const CtVolume& smoothed, const std::vector<Can
 
   // Touching bones: each group's voxels looked at with a rising threshold, then,
   // if that does not take it apart, for cores beyond thin contacts.
-  if (params.auto_split_max_hu <= params.cortical_hu.lower && params.auto_split_depth_mm <= 0) return result;
+  if (params.auto_split_max_hu <= params.cortical_hu.lower && params.touching_core_depth_mm <= 0) return result;
   std::vector<std::vector<int64_t>> members(result.bones.size());
   for (size_t v = 0; v < groups.voxels.size(); ++v) {
     const RegionId id = groups.voxels[v];
@@ -97,8 +97,8 @@ SeedGrouping groupSeedsIntoBones(const CtVolume& smoothed, const std::vector<Can
       if (pieces.size() >= 2) break;
     }
     for (int64_t v : members[b]) allowed.voxels[static_cast<size_t>(v)] = 0;
-    if (pieces.size() < 2 && params.auto_split_depth_mm > 0)
-      pieces = coresBeyondThinContacts(g, members[b], params.auto_split_depth_mm, min_voxels);
+    if (pieces.size() < 2 && params.touching_core_depth_mm > 0)
+      pieces = coresBeyondThinContacts(g, members[b], params.touching_core_depth_mm, min_voxels);
     if (pieces.size() >= 2) {
       ++result.split;
       for (std::vector<int64_t>& piece : pieces) bones.push_back({std::move(piece)});

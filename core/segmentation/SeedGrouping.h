@@ -24,7 +24,7 @@ struct SeedGrouping {
 // smaller than params.auto_min_bone_volume_ml is dropped. A group is split when
 // raising the cortical threshold (params.auto_split_*) breaks it into two or more
 // pieces of that volume, or, failing that, when its filled shape has two or more
-// such cores deeper than params.auto_split_depth_mm (ThinContacts.h): each piece
+// such cores deeper than params.touching_core_depth_mm (ThinContacts.h): each piece
 // is a bone, marked by its own voxels; the voxels between them are shared out
 // later by competitive growth.
 SeedGrouping groupSeedsIntoBones(const CtVolume& smoothed, const std::vector<CandidateSeed>& seeds,

@@ -68,7 +68,7 @@ std::ostream& operator<<(std::ostream& out, const SegmentationParams& p) {
       << p.propagation_window << "; dim edges within " << p.dim_edge_reach_mm << " mm; at the scan's thresholds within "
       << p.scan_bone_reach_mm << " mm of bright bone; contours " << toString(p.contour_method)
       << "; auto bones >= " << p.auto_min_bone_volume_ml << " mL, split up to " << p.auto_split_max_hu
-      << " HU in steps of " << p.auto_split_step_hu << " or at contacts thinner than " << 2 * p.auto_split_depth_mm
+      << " HU in steps of " << p.auto_split_step_hu << " or at contacts thinner than " << 2 * p.touching_core_depth_mm
       << " mm";
   if (p.restrict_to_body)
     out << "; body above " << p.body_threshold_hu << " HU, areas >= " << p.body_min_area_mm2 << " mm2 and "

@@ -67,10 +67,12 @@ struct SegmentationParams {
   // cortical lower bound = never split.
   int auto_split_step_hu = 100;
   int auto_split_max_hu = 1000;
-  // --auto, bones that touch through a thin contact: a group whose filled shape
-  // has two or more cores of auto_min_bone_volume_ml deeper than this inside it
-  // is split at the contacts, mm; 0 = never.
-  double auto_split_depth_mm = 2.5;
+  // Bones that touch through a thin contact: the parts of a group's filled shape
+  // deeper than this inside it are cores (ThinContacts.h), mm; 0 = none. With
+  // --auto, a group with two or more cores of auto_min_bone_volume_ml is split at
+  // the contacts; with seeds, a core that holds the seeds of one bone only is
+  // that bone's from the start of the split (TouchingBones.h).
+  double touching_core_depth_mm = 2.5;
   ThresholdMode thresholds = ThresholdMode::Automatic;
   // Only voxels inside the patient's body can be bone: the body is, per slice,
   // every connected area above body_threshold_hu of at least body_min_area_mm2

@@ -186,7 +186,10 @@ SegmentationResult labelBones(const PreparedCt& ct, const GrowthDomain& domain, 
   for (const std::vector<BoneMarkers>& group : touching) {
     if (group.size() < 2) continue;
     ++result.touching_groups;
-    result.voxels_reassigned += splitTouchingBones(domain, claim, group);
+    SplitOptions split;
+    split.core_depth_mm = params.touching_core_depth_mm;
+    split.min_core_voxels = params.auto_min_bone_volume_ml * 1000.0 / g.voxelVolumeMm3();
+    result.voxels_reassigned += splitTouchingBones(domain, claim, group, split);
   }
   report(progress, "splitting", 1.0);
   clock.finish("splitting touching bones");

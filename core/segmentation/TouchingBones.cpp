@@ -7,11 +7,48 @@
 #include <queue>
 
 #include "segmentation/GreyMorphology.h"
+#include "segmentation/ThinContacts.h"
 
 namespace osteon::segmentation {
 namespace {
 
 constexpr RegionId kUnassigned = std::numeric_limits<RegionId>::max();
+
+// Each bone's seeds, and every voxel of a core beyond the group's thin contacts
+// that holds seeds of that bone and of no other. A bone is thick where no
+// neighbour reaches, so its front starts all over its own core and only the
+// contacts are contested: a few seeds on one side of a tibia no longer lose the
+// far side of its cortex to a fibula whose seed lies by the joint. A core with
+// the seeds of several bones, or none, is left to the fronts.
+std::vector<BoneMarkers> withCoresOfOneBone(const VolumeGeometry& g, const std::vector<int64_t>& members,
+                                            const RegionVolume& claim, const std::vector<BoneMarkers>& bones,
+                                            const SplitOptions& options) {
+  std::vector<BoneMarkers> starts = bones;
+  const std::vector<std::vector<int64_t>> cores =
+      coresBeyondThinContacts(g, members, options.core_depth_mm, options.min_core_voxels);
+  if (cores.empty()) return starts;
+  std::vector<std::pair<int64_t, size_t>> core_of;  // (voxel, core), sorted
+  for (size_t c = 0; c < cores.size(); ++c)
+    for (int64_t v : cores[c]) core_of.emplace_back(v, c);
+  std::sort(core_of.begin(), core_of.end());
+  std::vector<std::vector<size_t>> bones_in(cores.size());
+  for (size_t b = 0; b < bones.size(); ++b)
+    for (int64_t s : bones[b].seeds) {
+      if (s < 0 || s >= static_cast<int64_t>(claim.voxels.size()) ||
+          claim.voxels[static_cast<size_t>(s)] != kUnassigned)
+        continue;
+      const auto at = std::lower_bound(core_of.begin(), core_of.end(), std::pair<int64_t, size_t>{s, 0});
+      if (at == core_of.end() || at->first != s) continue;
+      std::vector<size_t>& in = bones_in[at->second];
+      if (std::find(in.begin(), in.end(), b) == in.end()) in.push_back(b);
+    }
+  for (size_t c = 0; c < cores.size(); ++c)
+    if (bones_in[c].size() == 1) {
+      std::vector<int64_t>& seeds = starts[bones_in[c].front()].seeds;
+      seeds.insert(seeds.end(), cores[c].begin(), cores[c].end());
+    }
+  return starts;
+}
 
 }  // namespace
 
@@ -64,11 +101,13 @@ int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, cons
       }
   closing.values = std::vector<int>();
 
+  const std::vector<BoneMarkers> starts =
+      options.core_depth_mm > 0 ? withCoresOfOneBone(g, members, claim, bones, options) : bones;
   std::vector<float> arrival(cost_per_mm.size(), std::numeric_limits<float>::infinity());  // by box offset
   using Entry = std::pair<float, int64_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
   std::vector<RegionId> owner(cost_per_mm.size(), 0);
-  for (const BoneMarkers& b : bones)
+  for (const BoneMarkers& b : starts)
     for (int64_t s : b.seeds) {
       if (s < 0 || s >= static_cast<int64_t>(claim.voxels.size()) || claim.voxels[static_cast<size_t>(s)] != kUnassigned)
         continue;

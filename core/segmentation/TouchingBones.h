@@ -18,6 +18,11 @@ struct BoneMarkers {
 struct SplitOptions {
   double valley_radius_mm = 1.5;  // dark valleys up to twice this wide slow the fronts
   double barrier_factor = 20;     // how much: see splitTouchingBones
+  // Cores beyond thin contacts (ThinContacts.h) deeper than this, of at least
+  // min_core_voxels, that hold the seeds of one bone only start that bone's
+  // front from the whole core at once, mm; 0 = from the seeds alone.
+  double core_depth_mm = 0;
+  double min_core_voxels = 0;
 };
 
 // Re-distributes every voxel of `claim` whose id is one of the bones' ids among

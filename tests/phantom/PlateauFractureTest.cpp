@@ -65,47 +65,22 @@ TEST(PlateauFracture, TheTruthReductionsPutTheFragmentsBackIntoTheIntactTibia) {
   auto intact = makeKneePhantom(whole);
   ASSERT_TRUE(intact) << intact.error().message;
   const LabelImage& broken = knee.truth.image;
-  const VolumeGeometry& g = broken.geometry;
   const uint8_t tibia = knee.truth.table.findByName("tibia")->value;
-  // Each voxel of the reduced tibia: what stays of it, or a fragment whose
-  // displaced voxel (reduction⁻¹ of this point) holds it.
-  struct Back {
-    uint8_t label;
-    Pose displaced;  // the reduction's inverse: intact → displaced
-  };
-  std::vector<Back> fragments;
+  std::vector<test::PieceReduction> pieces;
   for (const FragmentReduction& r : knee.reductions) {
-    const Mat3 inverse = transposed(r.pose.rotation);
-    fragments.push_back(
-        {knee.truth.table.findByName(r.name)->value, {inverse, -1.0 * (inverse * r.pose.translation_mm)}});
-    const Pose& moved = fragments.back().displaced;
-    RecordProperty(r.name + "_displaced_mm", std::to_string(norm(moved.translation_mm)));
+    pieces.push_back({knee.truth.table.findByName(r.name)->value, r.pose});
+    RecordProperty(r.name + "_displaced_mm", std::to_string(norm(r.pose.translation_mm)));
   }
-  int64_t both = 0, reduced = 0, whole_tibia = 0;
-  for (int64_t k = 0; k < g.size[2]; ++k)
-    for (int64_t j = 0; j < g.size[1]; ++j)
-      for (int64_t i = 0; i < g.size[0]; ++i) {
-        const Vec3 p = g.indexToLps({double(i), double(j), double(k)});
-        bool in = broken.at(i, j, k) == tibia;
-        for (const Back& f : fragments) {
-          if (in) break;
-          const Vec3 idx = g.lpsToIndex(f.displaced.apply(p));
-          const Index3 v{std::llround(idx[0]), std::llround(idx[1]), std::llround(idx[2])};
-          in = g.contains(v) && broken.at(v[0], v[1], v[2]) == f.label;
-        }
-        const bool truth = intact->truth.image.at(i, j, k) == tibia;
-        reduced += in;
-        whole_tibia += truth;
-        both += in && truth;
-      }
-  const double dice = 2.0 * static_cast<double>(both) / static_cast<double>(reduced + whole_tibia);
+  const double dice = test::reducedDice(broken, tibia, pieces, intact->truth.image, tibia);
   RecordProperty("reduced_dice", std::to_string(dice));
   EXPECT_GE(dice, 0.98);
   // And displaced, they are not where they belong: the fracture's own Dice is lower.
   int64_t kept = 0;
   for (size_t v = 0; v < broken.voxels.size(); ++v)
     kept += broken.voxels[v] == tibia && intact->truth.image.voxels[v] == tibia;
-  EXPECT_LT(2.0 * static_cast<double>(kept) / static_cast<double>(countLabel(broken, tibia) + whole_tibia), 0.97);
+  EXPECT_LT(2.0 * static_cast<double>(kept) /
+                static_cast<double>(countLabel(broken, tibia) + countLabel(intact->truth.image, tibia)),
+            0.97);
 }
 
 TEST(PlateauFracture, OneKneeOnlyAndAGapOfSenseAreRequired) {

@@ -135,6 +135,28 @@ TEST(FillBrokenCortex, ARimPartlyTakenByANeighbourStillEnclosesItsBody) {
   EXPECT_EQ(filled.at(2, 2, 0), 0);
 }
 
+// The neighbour took the ring's whole left third, so the bone's own pixels (and
+// its box) start right of where its body does: the body must still be filled,
+// walled in by both bones, not opened onto the outside by the box's edge.
+TEST(FillBrokenCortex, ABodyWalledPartlyByANeighbourBeyondTheBonesOwnBoxIsFilled) {
+  const CtVolume ct = makeCt({40, 40, 1}, [](int64_t i, int64_t j, int64_t) {
+    const double r = distance2d(i, j, 20, 20);
+    return r >= 8 && r <= 11 ? 600 : r < 8 ? 300 : -50;
+  });
+  RegionVolume regions = thresholded(ct, 2);
+  for (int64_t j = 0; j < 40; ++j)
+    for (int64_t i = 0; i <= 16; ++i)
+      if (regions.at(i, j, 0) == 2) regions.at(i, j, 0) = 1;
+  FillOptions options{ContourMethod::MarchingSquares, 500};
+  options.close_gaps_px = 2;
+  options.min_hole_hu = 150;
+  const RegionVolume filled = fillExternalContours(regions, ct, options);
+  EXPECT_EQ(filled.at(20, 20, 0), 2) << "the body's centre";
+  EXPECT_EQ(filled.at(13, 20, 0), 2) << "the body left of the bone's own pixels";
+  EXPECT_EQ(filled.at(10, 20, 0), 1) << "the neighbour keeps its pixels";
+  EXPECT_EQ(filled.at(2, 2, 0), 0);
+}
+
 // A shaft (cortex 600 HU, radius 9–11, trabecular bone inside at 300 HU) whose
 // cortex has a gap 7 pixels wide in slices 4–6, too wide for the closing: those
 // slices are left open, but across the other two axes the cortex is whole.

@@ -89,7 +89,7 @@ TEST(Segmenter, AutomaticSeedsFindBothTouchingBones) {
 TEST(Segmenter, WithoutSplittingAutomaticSeedsMergeTouchingBones) {
   SegmentationParams params = plainParams();
   params.auto_split_max_hu = params.cortical_hu.lower;  // never split by threshold
-  params.auto_split_depth_mm = 0;                       // nor at thin contacts
+  params.touching_core_depth_mm = 0;                    // nor at thin contacts
   auto ct = prepareCt(twoTouchingBones(), params);
   ASSERT_TRUE(ct.ok());
   auto result = segmentAutomatically(*ct, params);

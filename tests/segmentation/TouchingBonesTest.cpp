@@ -133,5 +133,42 @@ TEST(TouchingBones, ASeedInADimBodyKeepsItsOwnArch) {
   }
 }
 
+// A thick block (x 2..31) whose only seed is on its far side, joined by a bright
+// 3-pixel neck (x 32..35) to a small disc whose seed lies by the neck: from the
+// seeds alone the disc's front takes the block's near half; started from the
+// block's core beyond the thin contact, the block keeps all of itself.
+TEST(TouchingBones, ACoreHoldingOneBonesSeedsIsThatBonesFromTheStart) {
+  const CtVolume ct = makeCt({52, 40, 9}, [](int64_t i, int64_t j, int64_t k) {
+    if (k < 1 || k > 7) return 0;
+    if (i >= 2 && i <= 31 && j >= 5 && j <= 34) return 1200;
+    if (i >= 32 && i <= 35 && std::abs(j - 20) <= 1) return 1200;
+    return distance2d(i, j, 42, 20) <= 6 ? 1200 : 0;
+  });
+  const GrowthDomain domain{&ct, nullptr, {500, 3071}, 3};
+  const int64_t block_seed = ct.geometry.offset(2, 20, 4), disc_seed = ct.geometry.offset(37, 20, 4);
+  auto split = [&](const SplitOptions& options) {
+    RegionVolume claim(ct.geometry);
+    propagateSeeds(domain, claim, {block_seed}, 1);
+    splitTouchingBones(domain, claim, {{1, {block_seed}}, {2, {disc_seed}}}, options);
+    int64_t block_lost = 0, disc_lost = 0;
+    for (int64_t k = 1; k <= 7; ++k)
+      for (int64_t j = 0; j < 40; ++j)
+        for (int64_t i = 0; i < 52; ++i) {
+          block_lost += i <= 31 && ct.at(i, j, k) > 0 && claim.at(i, j, k) != 1;
+          disc_lost += i >= 36 && ct.at(i, j, k) > 0 && claim.at(i, j, k) != 2;
+        }
+    return std::pair{block_lost, disc_lost};
+  };
+  const auto [seeds_only_block_lost, seeds_only_disc_lost] = split({});
+  EXPECT_GT(seeds_only_block_lost, 1000);
+  EXPECT_EQ(seeds_only_disc_lost, 0);
+  SplitOptions cores;
+  cores.core_depth_mm = 2.5;
+  cores.min_core_voxels = 20;
+  const auto [block_lost, disc_lost] = split(cores);
+  EXPECT_EQ(block_lost, 0);
+  EXPECT_EQ(disc_lost, 0);
+}
+
 }  // namespace
 }  // namespace osteon::segmentation

@@ -126,4 +126,35 @@ double minimumGapMm(const LabelImage& labels, uint8_t a, uint8_t b) {
   return best;
 }
 
+double reducedDice(const LabelImage& broken, uint8_t bone, const std::vector<PieceReduction>& pieces,
+                   const LabelImage& intact, uint8_t whole) {
+  const VolumeGeometry& g = broken.geometry;
+  // Each voxel of the reduced bone: what stays of it, or a piece whose displaced
+  // voxel (the reduction's inverse of this point) holds it.
+  std::vector<std::pair<uint8_t, Pose>> displaced;
+  for (const PieceReduction& p : pieces) {
+    const Mat3 inverse = transposed(p.reduction.rotation);
+    displaced.emplace_back(p.label, Pose{inverse, -1.0 * (inverse * p.reduction.translation_mm)});
+  }
+  int64_t both = 0, reduced = 0, truth = 0;
+  for (int64_t k = 0; k < g.size[2]; ++k)
+    for (int64_t j = 0; j < g.size[1]; ++j)
+      for (int64_t i = 0; i < g.size[0]; ++i) {
+        bool in = broken.at(i, j, k) == bone;
+        if (!in) {
+          const Vec3 p = g.indexToLps({double(i), double(j), double(k)});
+          for (const auto& [label, pose] : displaced) {
+            const Vec3 idx = g.lpsToIndex(pose.apply(p));
+            const Index3 v{std::llround(idx[0]), std::llround(idx[1]), std::llround(idx[2])};
+            if ((in = g.contains(v) && broken.at(v[0], v[1], v[2]) == label)) break;
+          }
+        }
+        const bool t = intact.at(i, j, k) == whole;
+        reduced += in;
+        truth += t;
+        both += in && t;
+      }
+  return reduced + truth == 0 ? 0 : 2.0 * static_cast<double>(both) / static_cast<double>(reduced + truth);
+}
+
 }  // namespace osteon::test

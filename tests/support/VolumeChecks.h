@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/Pose.h"
 #include "common/Volume.h"
 
 namespace osteon::test {
@@ -32,6 +33,18 @@ int64_t countCavities(const LabelImage& labels, uint8_t label);
 // (clamped to the volume), the label's voxels 1, everything else 0. Components
 // and cavities of the label are the same in the crop as in the whole volume.
 LabelImage cropAroundLabel(const LabelImage& labels, uint8_t label);
+
+// A piece of a broken bone and the pose that puts it back where it broke off.
+struct PieceReduction {
+  uint8_t label;
+  Pose reduction;
+};
+
+// The broken bone put back together: every voxel that is `bone` in `broken`, or
+// that a piece's reduction carries one of the piece's voxels to (nearest
+// voxel), against `whole` in `intact` (same grid): Dice.
+double reducedDice(const LabelImage& broken, uint8_t bone, const std::vector<PieceReduction>& pieces,
+                   const LabelImage& intact, uint8_t whole);
 
 template <class T, class Mask>
 int64_t countComponents(const Volume<T>& volume, Mask mask) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "BoneInteraction.h"
+#include "StylusInteraction.h"
 #include "ViewerFixtures.h"
 #include "formats/PlacementsFile.h"
 #include "osgkit/BoneGraphFollower.h"
@@ -139,6 +140,34 @@ TEST_F(BoneInteractionTest, TwoClicksInMeasuringModeMeasureBetweenSurfacePointsT
   ASSERT_EQ(editor.measurements().size(), 1u);
   EXPECT_EQ(scene.measurementsShown(), 1u);
   EXPECT_NEAR(editor.distance(editor.measurements()[0]), 22, 1e-3);
+}
+
+// The tracked stylus measures too: in measuring mode its big button marks the
+// point where its ray meets a bone, and grabs nothing.
+TEST_F(BoneInteractionTest, InMeasuringModeTheStylusMarksPointsWhereItsRayMeetsTheBones) {
+  StylusInteraction stylus{scene, editor};
+  stylus.onBigPress([this](const osgkit::Pick& pick) { return interaction->takeStylusPress(pick); });
+  // The stylus 200 mm in front (−y, the anterior camera's side) of (x, 2), pointing along +y.
+  auto press = [&](double x) {
+    device::DeviceState s;
+    s.connected = true;
+    s.stylus = Pose{axisAngleRotation({1, 0, 0}, M_PI / 2), {x, -200, 2}};
+    for (double big : {0.0, 1.0, 0.0}) {
+      s.big_button = big;
+      stylus.update(s, osg::Matrixd::identity());
+    }
+  };
+  press(-13);  // not measuring: the press grabs (and lets go)
+  EXPECT_EQ(editor.selected(), std::optional<size_t>(0));
+  EXPECT_TRUE(editor.measurements().empty());
+  editor.select(std::nullopt);
+  EXPECT_TRUE(send(test::keyEvent('m')));
+  press(-13);
+  EXPECT_EQ(stylus.grabbed(), std::nullopt);
+  press(13);
+  ASSERT_EQ(editor.measurements().size(), 1u);
+  EXPECT_NEAR(editor.distance(editor.measurements()[0]), 26, 1e-3);
+  EXPECT_EQ(editor.selected(), std::nullopt) << "measuring presses select nothing";
 }
 
 TEST_F(BoneInteractionTest, UShowsAndHidesTheRuler) {
