@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "SyntheticCt.h"
 
 namespace osteon::segmentation {
@@ -112,45 +114,51 @@ TEST(FillBrokenCortex, ACreaseInsideTheBoneIsFilledAGrooveAlongItIsNot) {
   for (int64_t i = 17; i <= 22; ++i) EXPECT_EQ(filled.at(i, 14, 1), 0) << "the groove at " << i;
 }
 
-// A vertebral body at 3 mm: a rim (bone 2, 600 HU) round a trabecular interior
-// (300 HU), with a 7-pixel stretch of the rim taken by the neighbour across the
-// disc (bone 1): too wide for the closing, but another bone's pixels wall the
-// body in too, and the body goes to the bone whose rim walls it.
-TEST(FillBrokenCortex, ARimPartlyTakenByANeighbourStillEnclosesItsBody) {
-  const CtVolume ct = makeCt({30, 30, 1}, [](int64_t i, int64_t j, int64_t) {
-    const double r = distance2d(i, j, 15, 15);
-    return r >= 5 && r <= 8 ? 600 : r < 5 ? 300 : -50;
+// One slice of `size` × `size` pixels: a rim (600 HU) from radius `inner` to
+// `outer` round a trabecular body (300 HU) at the centre.
+CtVolume rimAroundBody(int64_t size, double inner, double outer) {
+  return makeCt({size, size, 1}, [=](int64_t i, int64_t j, int64_t) {
+    const double r = distance2d(i, j, size / 2, size / 2);
+    return r >= inner && r <= outer ? 600 : r < inner ? 300 : -50;
   });
+}
+
+// The rim is bone 2's except where `taken(i, j)`: there it is the neighbour's, bone 1.
+RegionVolume rimTakenWhere(const CtVolume& ct, const std::function<bool(int64_t, int64_t)>& taken) {
   RegionVolume regions = thresholded(ct, 2);
-  for (int64_t j = 0; j < 30; ++j)
-    for (int64_t i = 12; i <= 18; ++i)
-      if (j < 15 && regions.at(i, j, 0) == 2) regions.at(i, j, 0) = 1;
+  for (int64_t j = 0; j < ct.geometry.size[1]; ++j)
+    for (int64_t i = 0; i < ct.geometry.size[0]; ++i)
+      if (taken(i, j) && regions.at(i, j, 0) == 2) regions.at(i, j, 0) = 1;
+  return regions;
+}
+
+RegionVolume fillClosingGaps(const RegionVolume& regions, const CtVolume& ct) {
   FillOptions options{ContourMethod::MarchingSquares, 500};
   options.close_gaps_px = 2;
   options.min_hole_hu = 150;
-  const RegionVolume filled = fillExternalContours(regions, ct, options);
+  return fillExternalContours(regions, ct, options);
+}
+
+// A vertebral body at 3 mm: a rim (bone 2) round a trabecular interior, with a
+// 7-pixel stretch of the rim taken by the neighbour across the disc (bone 1):
+// too wide for the closing, but another bone's pixels wall the body in too, and
+// the body goes to the bone whose rim walls it.
+TEST(FillBrokenCortex, ARimPartlyTakenByANeighbourStillEnclosesItsBody) {
+  const CtVolume ct = rimAroundBody(30, 5, 8);
+  const RegionVolume filled =
+      fillClosingGaps(rimTakenWhere(ct, [](int64_t i, int64_t j) { return j < 15 && i >= 12 && i <= 18; }), ct);
   EXPECT_EQ(filled.at(15, 15, 0), 2) << "the body's centre";
   EXPECT_EQ(filled.at(13, 16, 0), 2);
   EXPECT_EQ(filled.at(15, 8, 0), 1) << "the neighbour keeps its pixels";
   EXPECT_EQ(filled.at(2, 2, 0), 0);
 }
 
-// The neighbour took the ring's whole left third, so the bone's own pixels (and
+// The neighbour took the rim's whole left third, so the bone's own pixels (and
 // its box) start right of where its body does: the body must still be filled,
 // walled in by both bones, not opened onto the outside by the box's edge.
 TEST(FillBrokenCortex, ABodyWalledPartlyByANeighbourBeyondTheBonesOwnBoxIsFilled) {
-  const CtVolume ct = makeCt({40, 40, 1}, [](int64_t i, int64_t j, int64_t) {
-    const double r = distance2d(i, j, 20, 20);
-    return r >= 8 && r <= 11 ? 600 : r < 8 ? 300 : -50;
-  });
-  RegionVolume regions = thresholded(ct, 2);
-  for (int64_t j = 0; j < 40; ++j)
-    for (int64_t i = 0; i <= 16; ++i)
-      if (regions.at(i, j, 0) == 2) regions.at(i, j, 0) = 1;
-  FillOptions options{ContourMethod::MarchingSquares, 500};
-  options.close_gaps_px = 2;
-  options.min_hole_hu = 150;
-  const RegionVolume filled = fillExternalContours(regions, ct, options);
+  const CtVolume ct = rimAroundBody(40, 8, 11);
+  const RegionVolume filled = fillClosingGaps(rimTakenWhere(ct, [](int64_t i, int64_t) { return i <= 16; }), ct);
   EXPECT_EQ(filled.at(20, 20, 0), 2) << "the body's centre";
   EXPECT_EQ(filled.at(13, 20, 0), 2) << "the body left of the bone's own pixels";
   EXPECT_EQ(filled.at(10, 20, 0), 1) << "the neighbour keeps its pixels";
