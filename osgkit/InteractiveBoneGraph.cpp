@@ -46,6 +46,10 @@ osg::ref_ptr<osg::Geometry> overlapGeometry(const osg::Geometry& bone, osg::Draw
   return g;
 }
 
+osg::Vec3 toOsg(const Vec3& v) {
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+}
+
 // The bone's name at its centre: facing the viewer, drawn last without the depth
 // test, never picked. Hidden until names are asked for.
 osg::ref_ptr<osg::Geode> nameTag(const std::string& name, const Vec3& centre) {
@@ -55,8 +59,7 @@ osg::ref_ptr<osg::Geode> nameTag(const std::string& name, const Vec3& centre) {
   text->setCharacterSizeMode(osgText::Text::SCREEN_COORDS);
   text->setAlignment(osgText::Text::CENTER_CENTER);
   text->setBackdropType(osgText::Text::OUTLINE);
-  text->setPosition(
-      osg::Vec3(static_cast<float>(centre[0]), static_cast<float>(centre[1]), static_cast<float>(centre[2])));
+  text->setPosition(toOsg(centre));
   osg::ref_ptr<osg::Geode> tag = new osg::Geode;
   tag->addDrawable(text);
   osg::StateSet* state = tag->getOrCreateStateSet();
@@ -71,10 +74,6 @@ osg::ref_ptr<osg::Geode> nameTag(const std::string& name, const Vec3& centre) {
 }
 
 const osg::Vec4 kMeasurementColour(0.3f, 1, 1, 1);
-
-osg::Vec3 toOsg(const Vec3& v) {
-  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
-}
 
 // Lines and text over everything, unlit, never picked: the nearest-points line's look.
 void overlayState(osg::Node& node, int bin) {
@@ -192,31 +191,45 @@ InteractiveBoneGraph::InteractiveBoneGraph(const std::vector<TriangleMesh>& bone
 }
 
 void InteractiveBoneGraph::showMeasurements(const std::vector<std::pair<Vec3, Vec3>>& segments) {
-  measurement_node_->removeDrawables(0, measurement_node_->getNumDrawables());
-  measurement_labels_.clear();
-  if (segments.empty()) return;
-  osg::ref_ptr<osg::Vec3Array> ends = new osg::Vec3Array;
-  for (const auto& [a, b] : segments) {
-    ends->push_back(toOsg(a));
-    ends->push_back(toOsg(b));
-    osg::ref_ptr<osgText::Text> label = makeText(18, kMeasurementColour);
+  // As many as shown (the bones moved): the lines and labels moved in place, as
+  // each frame of a drag does; otherwise made anew.
+  if (segments.empty()) {
+    measurement_node_->removeDrawables(0, measurement_node_->getNumDrawables());
+    measurement_labels_.clear();
+    measurement_ends_ = nullptr;
+    return;
+  }
+  if (segments.size() != measurement_labels_.size()) {
+    measurement_node_->removeDrawables(0, measurement_node_->getNumDrawables());
+    measurement_labels_.clear();
+    for (size_t s = 0; s < segments.size(); ++s) {
+      osg::ref_ptr<osgText::Text> label = makeText(18, kMeasurementColour);
+      label->setAxisAlignment(osgText::Text::SCREEN);
+      label->setAlignment(osgText::Text::LEFT_BOTTOM);
+      label->setCullingActive(false);
+      measurement_node_->addDrawable(label);
+      measurement_labels_.push_back(label);
+    }
+    measurement_ends_ = new osg::Vec3Array(static_cast<unsigned>(2 * segments.size()));
+    osg::ref_ptr<osg::Geometry> lines = new osg::Geometry;
+    lines->setVertexArray(measurement_ends_);
+    auto colour = new osg::Vec4Array(1);
+    (*colour)[0] = kMeasurementColour;
+    lines->setColorArray(colour, osg::Array::BIND_OVERALL);
+    lines->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, static_cast<int>(measurement_ends_->size())));
+    measurement_node_->addDrawable(lines);
+  }
+  for (size_t s = 0; s < segments.size(); ++s) {
+    const auto& [a, b] = segments[s];
+    (*measurement_ends_)[2 * s] = toOsg(a);
+    (*measurement_ends_)[2 * s + 1] = toOsg(b);
     char text[64];
     std::snprintf(text, sizeof text, " %.2f mm", norm(b - a));
-    label->setText(text);
-    label->setAxisAlignment(osgText::Text::SCREEN);
-    label->setAlignment(osgText::Text::LEFT_BOTTOM);
-    label->setPosition(toOsg(0.5 * (a + b)));
-    label->setCullingActive(false);
-    measurement_node_->addDrawable(label);
-    measurement_labels_.push_back(label);
+    measurement_labels_[s]->setText(text);
+    measurement_labels_[s]->setPosition(toOsg(0.5 * (a + b)));
   }
-  osg::ref_ptr<osg::Geometry> lines = new osg::Geometry;
-  lines->setVertexArray(ends);
-  auto colour = new osg::Vec4Array(1);
-  (*colour)[0] = kMeasurementColour;
-  lines->setColorArray(colour, osg::Array::BIND_OVERALL);
-  lines->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, static_cast<int>(ends->size())));
-  measurement_node_->addDrawable(lines);
+  measurement_ends_->dirty();
+  measurement_node_->getDrawable(measurement_node_->getNumDrawables() - 1)->dirtyBound();
 }
 
 void InteractiveBoneGraph::setRulerVisible(bool visible) { ruler_->setNodeMask(visible ? kOverlayMask : 0u); }
@@ -232,10 +245,7 @@ osg::BoundingSphere InteractiveBoneGraph::bounds() const {
 void InteractiveBoneGraph::setPose(size_t bone, const Pose& pose) {
   Bone& b = bones_.at(bone);
   b.transform->setMatrix(toMatrix(pose));
-  const Vec3 centre = pose.apply(b.centre);
-  static_cast<osgText::Text*>(b.name_tag->getDrawable(0))
-      ->setPosition(
-          osg::Vec3(static_cast<float>(centre[0]), static_cast<float>(centre[1]), static_cast<float>(centre[2])));
+  static_cast<osgText::Text*>(b.name_tag->getDrawable(0))->setPosition(toOsg(pose.apply(b.centre)));
 }
 
 std::optional<size_t> InteractiveBoneGraph::boneOf(const osg::NodePath& path) const {

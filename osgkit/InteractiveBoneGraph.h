@@ -103,6 +103,7 @@ class InteractiveBoneGraph {
   osg::ref_ptr<osg::Geode> nearest_node_;
   osg::ref_ptr<osg::Geode> measurement_node_, ruler_;
   std::vector<osg::ref_ptr<osgText::Text>> measurement_labels_;
+  osg::ref_ptr<osg::Vec3Array> measurement_ends_;  // two per measurement
 };
 
 }  // namespace osteon::osgkit

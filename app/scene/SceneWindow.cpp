@@ -80,23 +80,20 @@ class ScenePresenter {
         distance_mm_(distance_mm),
         step_list_(step_list) {}
 
-  // Only when something changed since the last call: the run (look, step, a
-  // verdict), the report, the selection.
+  // Only when the run changed since the last call (its look, step or a verdict):
+  // the viewer's interaction already shows each new report and selection.
   void show(const viewer::BoneInteraction& interaction) {
-    const scene::SceneLook& look = run_.look();
-    const auto report = interaction.shownReport();
-    if (shown_revision_ == run_.revision() && report == shown_report_ && editor_.selected() == shown_selection_) return;
+    if (shown_revision_ == run_.revision()) return;
     shown_revision_ = run_.revision();
-    shown_report_ = report;
-    shown_selection_ = editor_.selected();
+    const scene::SceneLook& look = run_.look();
     for (size_t b = 0; b < graph_.boneCount(); ++b) {
       graph_.setVisible(b, look.visible[b]);
       graph_.setHighlighted(b, look.highlighted[b]);
     }
     graph_.setNamesVisible(look.names);
     graph_.setRulerVisible(look.ruler);
-    graph_.setShownPair(look.distance);
-    if (report) graph_.showProximity(report->report, editor_.selected());
+    graph_.setShownPair(look.distance);  // drawn from the report shown now, and every one after
+    if (const auto report = interaction.shownReport()) graph_.showProximity(report->report, editor_.selected());
     hud_.showCaption(look.caption);
     if (step_list_) hud_.setHelpText(stepList(run_));
     if (look.view != shown_view_) {
@@ -119,8 +116,6 @@ class ScenePresenter {
   bool step_list_;
   std::optional<std::string> shown_view_;
   std::optional<uint64_t> shown_revision_;
-  std::shared_ptr<const collision::TimedReport> shown_report_;
-  std::optional<size_t> shown_selection_;
 };
 
 }  // namespace
@@ -157,11 +152,9 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
   osg::ref_ptr<osgkit::HeadTrackedDisplay> display = new osgkit::HeadTrackedDisplay(shown.display, std::move(*tracker));
   if (shown.tracker_time_s) display->pollAt(*shown.tracker_time_s);
 
-  auto worker_engine = collision::ProximityEngine::create(bones.meshes);
-  if (!worker_engine) return worker_engine.error();
-  auto check_engine = collision::ProximityEngine::create(bones.meshes);
-  if (!check_engine) return check_engine.error();
-  collision::ProximityWorker worker(std::move(*worker_engine));
+  auto engine = collision::ProximityEngine::create(bones.meshes);
+  if (!engine) return engine.error();
+  collision::ProximityWorker worker(std::move(*engine));
 
   osgkit::InteractiveBoneGraph graph(bones.meshes);
   const osg::BoundingSphere home_bounds = graph.bounds();  // as segmented: views do not jump as bones move
@@ -170,13 +163,16 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
   osgkit::Hud hud(bones.names(), options.help_text.value_or(""));
   hud.setTableVisible(options.show_table.value_or(!options.headless));
   hud.setHelpVisible(options.show_help.value_or(script.step_list));
-  scene::SceneRun run(script, std::move(bones.placements), editor, **check_engine, options.headless);
 
   osgViewer::Viewer viewer;
   viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
   const std::filesystem::path placements_file = options.output / (script.file.stem().stem().string() + ".scene.json");
   osg::ref_ptr<viewer::BoneInteraction> interaction =
       new viewer::BoneInteraction(editor, graph, hud, worker, *viewer.getCamera(), placements_file);
+  // The checks judge the report the window shows: the viewer's own proximity thread.
+  scene::SceneRun run(
+      script, std::move(bones.placements), editor, [&interaction] { return interaction->waitForProximity()->report; },
+      options.headless);
   if (options.placements)
     if (Status s = editor.loadPlacements(*options.placements); !s) return s.error();
   auto opened = viewer::openViewerWindows(viewer, *display, graph, hud, life_size, options.headless, info);
@@ -219,7 +215,6 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
     }
     presenter.show(*interaction);
     auto report = interaction->waitForProximity();
-    presenter.show(*interaction);
     for (int f = 0; f < kWarmUpFrames; ++f) viewer.frame();
     for (osgkit::DisplayWindow& w : windows) w.capture->arm();
     viewer.frame();

@@ -45,7 +45,14 @@ std::pair<double, double> poseDifference(const Pose& now, const Pose& target, co
   return {centre, rotationAngle(now.rotation * transposed(target.rotation)) * 180 / M_PI};
 }
 
-CheckOutcome judge(const SceneStep& step, const editing::BoneEditor& editor, collision::ProximityEngine& engine,
+ProximityNow proximityFrom(collision::ProximityEngine& engine, const editing::BoneEditor& editor) {
+  return [&engine, &editor] {
+    for (size_t b = 0; b < editor.boneCount(); ++b) engine.setPose(b, editor.pose(b));
+    return engine.query();
+  };
+}
+
+CheckOutcome judge(const SceneStep& step, const editing::BoneEditor& editor, const ProximityNow& proximity,
                    const PlacementSets& placements) {
   const formats::SceneCheck& check = step.check;
   CheckOutcome outcome{step.number, true, ""};
@@ -72,8 +79,7 @@ CheckOutcome judge(const SceneStep& step, const editing::BoneEditor& editor, col
     return outcome;
   }
 
-  for (size_t b = 0; b < editor.boneCount(); ++b) engine.setPose(b, editor.pose(b));
-  const collision::ProximityReport report = engine.query();
+  const collision::ProximityReport report = proximity();
   if (check.kind == SceneCheckKind::Distance) {
     const collision::PairProximity& p = *findPair(report, bones[0], bones[1]);
     const double d = p.overlapping() ? 0 : p.distance_mm;
@@ -172,11 +178,11 @@ std::string stepSummary(const SceneStep& step) {
 }
 
 SceneRun::SceneRun(formats::SceneScript script, PlacementSets placements, editing::BoneEditor& editor,
-                   collision::ProximityEngine& engine, bool headless)
+                   ProximityNow proximity, bool headless)
     : script_(std::move(script)),
       placements_(std::move(placements)),
       editor_(editor),
-      engine_(engine),
+      proximity_(std::move(proximity)),
       headless_(headless) {
   const size_t n = editor_.boneCount();
   look_.visible.assign(n, true);
@@ -287,7 +293,7 @@ void SceneRun::start() {
 void SceneRun::judgeCurrent() {
   ++revision_;
   const SceneStep& step = script_.steps[current_];
-  const CheckOutcome outcome = judge(step, editor_, engine_, placements_);
+  const CheckOutcome outcome = judge(step, editor_, proximity_, placements_);
   outcomes_[step.number] = outcome;
   holding_ = !headless_ && !outcome.passed;
 }

@@ -2,7 +2,7 @@
 // A scene script's run over the editing model: no OpenSceneGraph and no events.
 // It moves the bones through the editor (scripted poses are not the user's undo
 // steps), keeps what the scene shows besides poses (SceneLook), animates, waits,
-// judges checks with its own proximity engine, and asks for screenshots. A window
+// judges checks on the proximity it is given, and asks for screenshots. A window
 // (app/scene) and a headless run drive the same run: each frame update(seconds),
 // the user's presses press(), stepping back back().
 //
@@ -13,6 +13,7 @@
 // runs take no time: animations end at once, waits are skipped.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -44,10 +45,14 @@ struct CheckOutcome {
   std::string message;  // "step 9 (check): tibia-lateral-fragment 2.91 mm and 1.52° from 'truth' (asked 0.5 mm, 1°)"
 };
 
-// A check's verdict on the bones as placed now (the engine's poses are set from
-// the editor's first).
-CheckOutcome judge(const formats::SceneStep& step, const editing::BoneEditor& editor,
-                   collision::ProximityEngine& engine, const PlacementSets& placements);
+// The proximity of the editor's bones as they are placed now.
+using ProximityNow = std::function<collision::ProximityReport()>;
+// An engine of the editor's bones (in order) as that: its poses set from the editor's, then queried.
+ProximityNow proximityFrom(collision::ProximityEngine& engine, const editing::BoneEditor& editor);
+
+// A check's verdict on the bones as placed now.
+CheckOutcome judge(const formats::SceneStep& step, const editing::BoneEditor& editor, const ProximityNow& proximity,
+                   const PlacementSets& placements);
 
 // How far a bone is from a pose: its centre's distance (mm) and the angle (degrees)
 // of the rotation between the two.
@@ -59,9 +64,9 @@ std::string stepSummary(const formats::SceneStep& step);
 class SceneRun {
  public:
   // The script must have passed formats::checkSceneScript against the editor's
-  // bones and `placements`' names. The engine has the editor's bones, in order.
-  SceneRun(formats::SceneScript script, PlacementSets placements, editing::BoneEditor& editor,
-           collision::ProximityEngine& engine, bool headless);
+  // bones and `placements`' names. The checks judge what `proximity` reports.
+  SceneRun(formats::SceneScript script, PlacementSets placements, editing::BoneEditor& editor, ProximityNow proximity,
+           bool headless);
 
   const formats::SceneScript& script() const { return script_; }
   size_t stepCount() const { return script_.steps.size(); }
@@ -113,7 +118,7 @@ class SceneRun {
   formats::SceneScript script_;
   PlacementSets placements_;
   editing::BoneEditor& editor_;
-  collision::ProximityEngine& engine_;
+  ProximityNow proximity_;
   bool headless_;
 
   SceneLook look_;

@@ -30,7 +30,7 @@ class SceneRunTest : public ::testing::Test {
         "t.scene.yaml");
     EXPECT_TRUE(script) << script.error().message;
     EXPECT_TRUE(formats::checkSceneScript(*script, {"fixed", "loose"}, {"segmented", "home"}));
-    return std::make_unique<SceneRun>(*script, placements, editor, *engine, headless);
+    return std::make_unique<SceneRun>(*script, placements, editor, proximityFrom(*engine, editor), headless);
   }
   double looseX() const { return editor.centre(1)[0]; }
 
