@@ -2,6 +2,7 @@
 
 #include "Command.h"
 #include "DisplayOptions.h"
+#include "SceneBones.h"
 #include "SceneWindow.h"
 #include "common/AtomicFile.h"
 #include "common/Text.h"
@@ -87,7 +88,7 @@ Status runView(RunContext& context, const ViewCliOptions& cli) {
   run.show_table = true;
   run.print_distances = true;
   if (options.load_placements) run.placements = options.placements_file;
-  scene_app::SceneBones scene{std::move(*bones), {{"segmented", {}}}};
+  scene_app::SceneBones scene{std::move(*bones), {{scene_app::kSegmentedPlacement, {}}}};
   auto ran = scene_app::runScene(std::move(scene), screenshotScript(cli), run, info);
   return ran ? Status() : Status(ran.error());
 }

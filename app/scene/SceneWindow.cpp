@@ -5,14 +5,9 @@
 
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/Viewer>
-#include <osgViewer/ViewerEventHandlers>
 
 #include "BoneInteraction.h"
-#include "TrackerNode.h"
-#include "device/TrackerFactory.h"
-#include "formats/TimelineFile.h"
 #include "osgkit/BoneGraphFollower.h"
-#include "osgkit/DesktopTrackerInput.h"
 #include "osgkit/DisplayWindows.h"
 #include "osgkit/Hud.h"
 #include "osgkit/InteractiveBoneGraph.h"
@@ -144,13 +139,9 @@ std::string stepList(const scene::SceneRun& run) {
 
 Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& script, const SceneRunOptions& options,
                                const std::function<void(const std::string&)>& info) {
-  const viewer::ViewerOptions& shown = options.display;
-  auto tracker = device::openTracker(shown.display, formats::readTimeline);
-  if (!tracker) return tracker.error();
-  auto* desktop = dynamic_cast<device::DesktopTracker*>(tracker->get());
-  const bool life_size = shown.life_size || *tracker || shown.display.stereo != device::StereoMode::Mono;
-  osg::ref_ptr<osgkit::HeadTrackedDisplay> display = new osgkit::HeadTrackedDisplay(shown.display, std::move(*tracker));
-  if (shown.tracker_time_s) display->pollAt(*shown.tracker_time_s);
+  auto shown = viewer::openRunDisplay(options.display);
+  if (!shown) return shown.error();
+  osgkit::HeadTrackedDisplay& display = *shown->display;
 
   auto engine = collision::ProximityEngine::create(bones.meshes);
   if (!engine) return engine.error();
@@ -175,25 +166,17 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
       options.headless);
   if (options.placements)
     if (Status s = editor.loadPlacements(*options.placements); !s) return s.error();
-  auto opened = viewer::openViewerWindows(viewer, *display, graph, hud, life_size, options.headless, info);
+  auto opened = viewer::openViewerWindows(viewer, display, graph, hud, shown->life_size, options.headless, info);
   if (!opened) return opened.error();
   std::vector<osgkit::DisplayWindow>& windows = opened->windows;
-  osg::Camera* camera = viewer.getCamera();
-  osg::ref_ptr<osg::Group> root = opened->root;
-  osg::ref_ptr<osgGA::TrackballManipulator> manipulator =
-      life_size ? new osgkit::HeadTrackedManipulator(*display) : new osgGA::TrackballManipulator;
-  const std::optional<double> distance =
-      life_size ? std::optional<double>(shown.display.sceneDistance()) : std::nullopt;
-  if (script.fill && life_size) magnify(*display, home_bounds, *script.fill, script.fill_centre_mm);
+  osg::ref_ptr<osgGA::TrackballManipulator> manipulator = shown->makeManipulator();
+  const std::optional<double> distance = shown->homeDistance();
+  if (script.fill && shown->life_size) magnify(display, home_bounds, *script.fill, script.fill_centre_mm);
   viewer::setHome(*manipulator, home_bounds, viewer::ViewDirection::Anterior, distance);
   viewer.setCameraManipulator(manipulator);
-  viewer.addEventHandler(new SceneKeys(run));
-  viewer.addEventHandler(interaction);
-  if (display->tracked()) root->addChild(new viewer::TrackerNode(*display, graph, editor, hud, *interaction));
-  if (desktop) viewer.addEventHandler(new osgkit::DesktopTrackerInput(*desktop, camera));
-  viewer.addEventHandler(new osgViewer::WindowSizeHandler);
-  viewer.realize();
-  if (!viewer.isRealized()) return badInput("cannot start OpenGL rendering in the window");
+  viewer.addEventHandler(new SceneKeys(run));  // before the interaction, which has the other keys
+  if (Status s = viewer::realizeViewer(viewer, *shown, graph, editor, hud, *interaction, *opened->root); !s)
+    return s.error();
 
   ScenePresenter presenter(run, editor, graph, hud, *manipulator, home_bounds, distance, !options.help_text);
   SceneResult result;
@@ -202,7 +185,7 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
     if (step.kind == formats::SceneStepKind::Replay) {
       constexpr double kStep = 1.0 / 60;
       for (double t = 0; t <= step.seconds + kStep / 2; t += kStep) {
-        display->pollAt(t);
+        display.pollAt(t);
         viewer.frame();
       }
       return {};
@@ -248,7 +231,7 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
         if (Status s = driverStep(*step); !s) return s.error();
         run.driverStepDone();
       }
-      const bool pressed = display->deviceState().small_button;
+      const bool pressed = display.deviceState().small_button;
       if (pressed && !small_button) run.press(formats::WaitFor::Button);
       small_button = pressed;
       presenter.show(*interaction);

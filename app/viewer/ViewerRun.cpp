@@ -68,6 +68,37 @@ Expected<ViewerWindows> openViewerWindows(osgViewer::Viewer& viewer, osgkit::Hea
   return opened;
 }
 
+osg::ref_ptr<osgGA::TrackballManipulator> RunDisplay::makeManipulator() const {
+  if (life_size) return new osgkit::HeadTrackedManipulator(*display);
+  return new osgGA::TrackballManipulator;
+}
+
+std::optional<double> RunDisplay::homeDistance() const {
+  return life_size ? std::optional<double>(display->config().sceneDistance()) : std::nullopt;
+}
+
+Expected<RunDisplay> openRunDisplay(const ViewerOptions& options) {
+  auto tracker = device::openTracker(options.display, formats::readTimeline);
+  if (!tracker) return tracker.error();
+  RunDisplay shown;
+  shown.desktop = dynamic_cast<device::DesktopTracker*>(tracker->get());
+  shown.life_size = options.life_size || *tracker || options.display.stereo != device::StereoMode::Mono;
+  shown.display = new osgkit::HeadTrackedDisplay(options.display, std::move(*tracker));
+  if (options.tracker_time_s) shown.display->pollAt(*options.tracker_time_s);
+  return shown;
+}
+
+Status realizeViewer(osgViewer::Viewer& viewer, const RunDisplay& shown, osgkit::InteractiveBoneGraph& graph,
+                     editing::BoneEditor& editor, osgkit::Hud& hud, BoneInteraction& interaction, osg::Group& root) {
+  viewer.addEventHandler(&interaction);
+  if (shown.display->tracked()) root.addChild(new TrackerNode(*shown.display, graph, editor, hud, interaction));
+  if (shown.desktop) viewer.addEventHandler(new osgkit::DesktopTrackerInput(*shown.desktop, viewer.getCamera()));
+  viewer.addEventHandler(new osgViewer::WindowSizeHandler);
+  viewer.realize();
+  if (!viewer.isRealized()) return badInput("cannot start OpenGL rendering in the window");
+  return {};
+}
+
 std::filesystem::path autosavePlacementsFile(const std::filesystem::path& placements_file) {
   std::string name = placements_file.filename().string();
   const std::string suffix = ".scene.json";
@@ -106,13 +137,8 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
     if (!selected) return badInput("--select: no bone named '" + *options.select + "' here");
   }
 
-  auto tracker = device::openTracker(options.display, formats::readTimeline);
-  if (!tracker) return tracker.error();
-  auto* desktop = dynamic_cast<device::DesktopTracker*>(tracker->get());  // owned by the display below
-  const bool life_size = options.life_size || *tracker || options.display.stereo != device::StereoMode::Mono;
-  osg::ref_ptr<osgkit::HeadTrackedDisplay> display =
-      new osgkit::HeadTrackedDisplay(options.display, std::move(*tracker));
-  if (options.tracker_time_s) display->pollAt(*options.tracker_time_s);
+  auto shown = openRunDisplay(options);
+  if (!shown) return shown.error();
 
   auto start = std::chrono::steady_clock::now();
   auto engine = collision::ProximityEngine::create(bones);
@@ -141,21 +167,12 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   }
   editor.select(selected);
 
-  auto windows = openViewerWindows(viewer, *display, graph, hud, life_size, false, info);
+  auto windows = openViewerWindows(viewer, *shown->display, graph, hud, shown->life_size, false, info);
   if (!windows) return windows.error();
-  osg::Camera* camera = viewer.getCamera();
-  osg::ref_ptr<osg::Group> root = windows->root;
-  osg::ref_ptr<osgGA::TrackballManipulator> manipulator =
-      life_size ? new osgkit::HeadTrackedManipulator(*display) : new osgGA::TrackballManipulator;
-  setHome(*manipulator, graph.bounds(), options.view,
-          life_size ? std::optional<double>(options.display.sceneDistance()) : std::nullopt);
+  osg::ref_ptr<osgGA::TrackballManipulator> manipulator = shown->makeManipulator();
+  setHome(*manipulator, graph.bounds(), options.view, shown->homeDistance());
   viewer.setCameraManipulator(manipulator);
-  viewer.addEventHandler(interaction);
-  if (display->tracked()) root->addChild(new TrackerNode(*display, graph, editor, hud, *interaction));
-  if (desktop) viewer.addEventHandler(new osgkit::DesktopTrackerInput(*desktop, camera));
-  viewer.addEventHandler(new osgViewer::WindowSizeHandler);
-  viewer.realize();
-  if (!viewer.isRealized()) return badInput("cannot start OpenGL rendering in the window");
+  if (Status s = realizeViewer(viewer, *shown, graph, editor, hud, *interaction, *windows->root); !s) return s;
 
   viewer.setKeyEventSetsDone(0);  // Esc goes to the interaction: it asks first about unsaved moves
   interaction->onQuit([&viewer] { viewer.setDone(true); });

@@ -9,17 +9,20 @@
 #include <vector>
 
 #include <osgGA/TrackballManipulator>
-#include "common/Expected.h"
-#include "common/TriangleMesh.h"
-
 #include <osgViewer/Viewer>
 
+#include "common/Expected.h"
+#include "common/TriangleMesh.h"
+#include "device/DesktopTracker.h"
+#include "editing/BoneEditor.h"
 #include "osgkit/DisplayWindows.h"
 #include "osgkit/HeadTrackedDisplay.h"
 #include "osgkit/Hud.h"
 #include "osgkit/InteractiveBoneGraph.h"
 
 namespace osteon::viewer {
+
+class BoneInteraction;
 
 enum class ViewDirection { Anterior, Posterior, Left, Right, Superior, Inferior };
 Expected<ViewDirection> parseViewDirection(const std::string& name);
@@ -64,6 +67,26 @@ struct ViewerWindows {
 Expected<ViewerWindows> openViewerWindows(osgViewer::Viewer& viewer, osgkit::HeadTrackedDisplay& display,
                                           osgkit::InteractiveBoneGraph& graph, osgkit::Hud& hud, bool life_size,
                                           bool headless, const std::function<void(const std::string&)>& info);
+
+// The display the viewer and scene runs show on: its tracker opened (polled at
+// options.tracker_time_s when given), and whether the scene is life size (a
+// display config, a tracker or stereo) or in a plain perspective window.
+struct RunDisplay {
+  osg::ref_ptr<osgkit::HeadTrackedDisplay> display;
+  device::DesktopTracker* desktop = nullptr;  // the mouse as the stylus, if that is the tracker (display owns it)
+  bool life_size = false;
+  // Life size: the head-tracked trackball, its home the scene's distance in front
+  // of the screen; else a plain trackball, its home far enough to see everything.
+  osg::ref_ptr<osgGA::TrackballManipulator> makeManipulator() const;
+  std::optional<double> homeDistance() const;
+};
+Expected<RunDisplay> openRunDisplay(const ViewerOptions& options);
+
+// What both runs add after their own handlers: `interaction`'s mouse and keys, the
+// tracked stylus (its presses offered to `interaction`), the desktop tracker's
+// mouse, window resizing; then the windows realized.
+Status realizeViewer(osgViewer::Viewer& viewer, const RunDisplay& shown, osgkit::InteractiveBoneGraph& graph,
+                     editing::BoneEditor& editor, osgkit::Hud& hud, BoneInteraction& interaction, osg::Group& root);
 
 // `info` receives lines for the user (timings, where unsaved moves were kept).
 Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& options,

@@ -87,9 +87,9 @@ Expected<SceneFileContents> readSceneFile(const std::filesystem::path& path) {
 }
 
 Expected<std::vector<BonePlacement>> readPlacements(const std::filesystem::path& path) {
-  auto text = readTextFile(path);
-  if (!text) return text.error();
-  return parsePlacements(*text, path.string());
+  auto contents = readSceneFile(path);
+  if (!contents) return contents.error();
+  return std::move(contents->bones);
 }
 
 std::string formatPlacements(const std::vector<BonePlacement>& bones) { return formatSceneFile({bones, {}}); }
@@ -117,7 +117,7 @@ std::string formatSceneFile(const SceneFileContents& contents) {
 }
 
 Status writePlacements(const std::vector<BonePlacement>& bones, const std::filesystem::path& path) {
-  return writeTextFile(formatPlacements(bones), path);
+  return writeSceneFile({bones, {}}, path);
 }
 
 Status writeSceneFile(const SceneFileContents& contents, const std::filesystem::path& path) {

@@ -90,6 +90,18 @@ void readMovedBones(MapReader& map, SceneStep& step, bool required) {
   if (required) map.fail(map.where("bone") + ": which bone?");
 }
 
+// A step's value given as seconds (a replay's, a timed wait's), or `what` it should be.
+Expected<double> secondsValue(const YAML::Node& value, const std::string& where, const std::string& what) {
+  double seconds = 0;
+  try {
+    seconds = value.as<double>();
+  } catch (const YAML::Exception&) {
+    return badInput(where + ": " + what);
+  }
+  if (!(seconds >= 0 && seconds <= 3600)) return badInput(where + ": seconds must be within 0 … 3600");
+  return seconds;
+}
+
 void readSeconds(MapReader& map, SceneStep& step) {
   map.range("seconds", step.seconds, 0, 3600);
   map.flag("headless_only", step.headless_only);
@@ -178,12 +190,9 @@ Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step
       return {};
     }
     case StepKind::Replay: {
-      try {
-        step.seconds = value.as<double>();
-      } catch (const YAML::Exception&) {
-        return badInput(where + ": must be seconds");
-      }
-      if (!(step.seconds >= 0 && step.seconds <= 3600)) return badInput(where + ": seconds must be within 0 … 3600");
+      auto seconds = secondsValue(value, where, "must be seconds");
+      if (!seconds) return seconds.error();
+      step.seconds = *seconds;
       return {};
     }
     case StepKind::SavePlacements: {
@@ -233,12 +242,9 @@ Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step
       } else if (*text == "button") {
         step.wait_for = WaitFor::Button;
       } else {
-        try {
-          step.seconds = value.as<double>();
-        } catch (const YAML::Exception&) {
-          return badInput(where + ": '" + *text + "' is not seconds, key or button");
-        }
-        if (!(step.seconds >= 0 && step.seconds <= 3600)) return badInput(where + ": seconds must be within 0 … 3600");
+        auto seconds = secondsValue(value, where, "'" + *text + "' is not seconds, key or button");
+        if (!seconds) return seconds.error();
+        step.seconds = *seconds;
       }
       return {};
     }
@@ -427,22 +433,21 @@ Status checkSceneScript(const SceneScript& script, const std::vector<std::string
   const std::string file = script.file.string() + ": ";
   auto is_bone = [&](const std::string& b) { return std::count(bones.begin(), bones.end(), b) > 0; };
   auto is_placement = [&](const std::string& p) { return std::count(placements.begin(), placements.end(), p) > 0; };
-  auto bone_list = [](const std::vector<std::string>& names) { return join(names, ", "); };
   if (!script.start.empty() && !is_placement(script.start))
-    return badInput(file + "start: no placement named '" + script.start + "' (" + bone_list(placements) + ")");
+    return badInput(file + "start: no placement named '" + script.start + "' (" + join(placements, ", ") + ")");
   std::set<std::string> locked;
   for (const SceneStep& step : script.steps) {
     const std::string where = file + step.where() + ": ";
     const std::vector<std::string>& named = step.kind == SceneStepKind::Check ? step.check.bones : step.bones;
     for (const std::string& b : named)
-      if (!is_bone(b)) return badInput(where + "no bone named '" + b + "' in this scene (" + bone_list(bones) + ")");
+      if (!is_bone(b)) return badInput(where + "no bone named '" + b + "' in this scene (" + join(bones, ", ") + ")");
     if (step.kind == SceneStepKind::View && !script.views.count(step.text))
       return badInput(where + "no view named '" + step.text + "' in the script's views");
     const std::string& placement = step.kind == SceneStepKind::Pose    ? step.text
                                    : step.kind == SceneStepKind::Check ? step.check.target
                                                                        : std::string();
     if (!placement.empty() && !is_placement(placement))
-      return badInput(where + "no placement named '" + placement + "' (" + bone_list(placements) + ")");
+      return badInput(where + "no placement named '" + placement + "' (" + join(placements, ", ") + ")");
     const std::vector<std::string> each = step.bones.empty() ? bones : step.bones;
     if (step.kind == SceneStepKind::Lock) locked.insert(each.begin(), each.end());
     if (step.kind == SceneStepKind::Unlock && step.bones.empty()) {
