@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
-
-#include <osg/Notify>
+#include <thread>
 
 #include <osg/Geode>
+#include <osg/Notify>
 #include <osgText/Text>
 
 #include "common/Text.h"
@@ -159,6 +160,13 @@ Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const device::WindowConf
   const osg::NotifySeverity level = osg::getNotifyLevel();
   osg::setNotifyLevel(osg::FATAL);
   osg::ref_ptr<osg::GraphicsContext> context = osg::GraphicsContext::createGraphicsContext(traits.get());
+  // An X server busy with other GL clients has refused a window once in a while
+  // (a sanitized CI run: one of 21 window tests, cause not found); two more tries
+  // a moment apart before saying so.
+  for (int retry = 0; !context && retry < 2 && std::getenv("DISPLAY"); ++retry) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    context = osg::GraphicsContext::createGraphicsContext(traits.get());
+  }
   osg::setNotifyLevel(level);
   if (!context)
     return badInput(
