@@ -7,8 +7,6 @@
 namespace osteon::collision {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
 // Six times the signed volume of the tetrahedron (origin, a, b, c).
 double sixTetra(const Vec3& a, const Vec3& b, const Vec3& c) { return dot(a, cross(b, c)); }
 
@@ -34,19 +32,13 @@ double sixTetraInside(const Vec3& p0, const Vec3& p1, const Vec3& p2, double s0,
   return sixTetra(ab, *b, *c) + sixTetra(ab, *c, ac);  // a corner outside: a quadrilateral
 }
 
-// One surface's part inside the other bone.
-struct SurfaceInside {
-  double least_distance = kInfinity;  // the field's value at the deepest sample (negative inside)
-  Vec3 deepest_lps_mm{0, 0, 0};
-  double six_volume = 0;  // six times the signed volume the part spans with the shared origin
-};
-
 // Walks x's surface, from the `seeds` triangles (or every triangle when `every`)
 // over the triangles with a sample inside y, each sampled on a grid of
 // sub-triangles at most y's field spacing across (its corners once, however many
 // triangles share them). `origin_lps_mm`: the point the volume is taken about.
 SurfaceInside walkInside(const SolidBone& x, const Pose& pose_x, const SolidBone& y, const Pose& pose_y,
-                         const std::vector<uint32_t>& seeds, bool every, const Vec3& origin_lps_mm) {
+                         const std::vector<uint32_t>& seeds, bool every, const Vec3& origin_lps_mm,
+                         WalkScratch& scratch) {
   const SignedDistanceField& field = y.distanceField();
   const double h = field.spacingMm();
   const Mat3 to_y = transposed(pose_y.rotation);
@@ -54,21 +46,27 @@ SurfaceInside walkInside(const SolidBone& x, const Pose& pose_x, const SolidBone
   const Vec3 shift = to_y * (pose_x.translation_mm - pose_y.translation_mm);
   const Vec3 origin = to_y * (origin_lps_mm - pose_y.translation_mm);  // in y's frame
   const size_t count = x.triangles().size();
-  std::vector<uint8_t> queued(count, 0);
-  std::vector<uint32_t> queue;
+  if (++scratch.stamp == 0 || scratch.queued_at.size() < count || scratch.sampled_at.size() < x.vertices().size()) {
+    // A new stamp no entry holds: on wrap-around, or for a larger bone, start clean.
+    scratch.stamp = 1;
+    scratch.queued_at.assign(std::max(count, scratch.queued_at.size()), 0);
+    scratch.sampled_at.assign(std::max(x.vertices().size(), scratch.sampled_at.size()), 0);
+    scratch.vertex_value.resize(scratch.sampled_at.size());
+  }
+  const uint32_t stamp = scratch.stamp;
+  std::vector<uint32_t>& queue = scratch.queue;
+  queue.clear();
   if (every) {
     queue.resize(count);
     for (uint32_t t = 0; t < count; ++t) queue[t] = t;
   } else {
     for (uint32_t t : seeds)
-      if (t < count && !queued[t]) queued[t] = 1, queue.push_back(t);
+      if (t < count && scratch.queued_at[t] != stamp) scratch.queued_at[t] = stamp, queue.push_back(t);
   }
   const size_t seed_count = queue.size();
   SurfaceInside found;
-  constexpr float kUnsampled = std::numeric_limits<float>::max();
-  std::vector<float> at_vertex(x.vertices().size(), kUnsampled);
-  std::vector<Vec3> points;
-  std::vector<double> values;
+  std::vector<Vec3>& points = scratch.points;
+  std::vector<double>& values = scratch.values;
   for (size_t q = 0; q < queue.size(); ++q) {
     const Triangle& tri = x.triangles()[queue[q]];
     Vec3 corner[3];
@@ -76,8 +74,9 @@ SurfaceInside walkInside(const SolidBone& x, const Pose& pose_x, const SolidBone
     for (int e = 0; e < 3; ++e) {
       const uint32_t v = tri[static_cast<size_t>(e)];
       corner[e] = rotation * x.vertices()[v] + shift - origin;
-      if (at_vertex[v] == kUnsampled) at_vertex[v] = static_cast<float>(field.at(corner[e] + origin));
-      corner_value[e] = at_vertex[v];
+      if (scratch.sampled_at[v] != stamp)
+        scratch.sampled_at[v] = stamp, scratch.vertex_value[v] = static_cast<float>(field.at(corner[e] + origin));
+      corner_value[e] = scratch.vertex_value[v];
     }
     const double longest =
         std::max({norm(corner[1] - corner[0]), norm(corner[2] - corner[1]), norm(corner[0] - corner[2])});
@@ -114,7 +113,7 @@ SurfaceInside walkInside(const SolidBone& x, const Pose& pose_x, const SolidBone
         }
     if (every || !(inside || q < seed_count)) continue;
     x.forEachNeighbour(queue[q], [&](uint32_t t) {
-      if (!queued[t]) queued[t] = 1, queue.push_back(t);
+      if (scratch.queued_at[t] != stamp) scratch.queued_at[t] = stamp, queue.push_back(t);
     });
   }
   if (x.inwardFacing()) found.six_volume = -found.six_volume;
@@ -148,18 +147,21 @@ const SignedDistanceField& SolidBone::distanceField() const {
   return *field_;
 }
 
-Penetration measurePenetration(const SolidBone& a, const Pose& pose_a, const SolidBone& b, const Pose& pose_b,
-                               const std::vector<std::pair<uint32_t, uint32_t>>& crossing, bool a_inside_b,
-                               bool b_inside_a) {
-  Penetration result;
-  if (crossing.empty() && !a_inside_b && !b_inside_a) return result;
-  std::vector<uint32_t> seeds_a, seeds_b;
-  for (const auto& [ta, tb] : crossing) seeds_a.push_back(ta), seeds_b.push_back(tb);
+SurfaceInside measureSurfaceInside(OverlapSide side, const SolidBone& a, const Pose& pose_a, const SolidBone& b,
+                                   const Pose& pose_b, const std::vector<std::pair<uint32_t, uint32_t>>& crossing,
+                                   bool a_inside_b, bool b_inside_a, WalkScratch& scratch) {
+  if (crossing.empty() && !a_inside_b && !b_inside_a) return {};
+  std::vector<uint32_t> seeds;
+  for (const auto& [ta, tb] : crossing) seeds.push_back(side == OverlapSide::kAInsideB ? ta : tb);
   // Near the overlap, so that the two open parts' volumes do not cancel large terms.
   const Triangle& near = a.triangles()[crossing.empty() ? 0 : crossing[0].first];
   const Vec3 origin = pose_a.apply(a.vertices()[near[0]]);
-  const SurfaceInside a_in_b = walkInside(a, pose_a, b, pose_b, seeds_a, a_inside_b, origin);
-  const SurfaceInside b_in_a = walkInside(b, pose_b, a, pose_a, seeds_b, b_inside_a, origin);
+  if (side == OverlapSide::kAInsideB) return walkInside(a, pose_a, b, pose_b, seeds, a_inside_b, origin, scratch);
+  return walkInside(b, pose_b, a, pose_a, seeds, b_inside_a, origin, scratch);
+}
+
+Penetration combineSides(const SurfaceInside& a_in_b, const SurfaceInside& b_in_a) {
+  Penetration result;
   const bool on_a = a_in_b.least_distance <= b_in_a.least_distance;
   const SurfaceInside& deepest = on_a ? a_in_b : b_in_a;
   if (deepest.least_distance < 0) {
@@ -171,6 +173,17 @@ Penetration measurePenetration(const SolidBone& a, const Pose& pose_a, const Sol
   // divergence theorem its volume is the sum of what each part spans with one origin.
   result.overlap_ml = std::max(0.0, (a_in_b.six_volume + b_in_a.six_volume) / 6) / 1000;
   return result;
+}
+
+Penetration measurePenetration(const SolidBone& a, const Pose& pose_a, const SolidBone& b, const Pose& pose_b,
+                               const std::vector<std::pair<uint32_t, uint32_t>>& crossing, bool a_inside_b,
+                               bool b_inside_a) {
+  WalkScratch scratch;
+  const SurfaceInside a_in_b =
+      measureSurfaceInside(OverlapSide::kAInsideB, a, pose_a, b, pose_b, crossing, a_inside_b, b_inside_a, scratch);
+  const SurfaceInside b_in_a =
+      measureSurfaceInside(OverlapSide::kBInsideA, a, pose_a, b, pose_b, crossing, a_inside_b, b_inside_a, scratch);
+  return combineSides(a_in_b, b_in_a);
 }
 
 }  // namespace osteon::collision

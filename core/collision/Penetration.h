@@ -3,6 +3,8 @@
 // share: what a surgeon pushing a fragment needs ("0.8 mm too deep"), which FCL
 // (distance 0 at contact, depth for convex shapes only) and PQP do not give.
 
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <utility>
@@ -50,6 +52,36 @@ struct Penetration {
   bool deepest_on_a = true;      // it lies on a's surface (inside b); false: on b's, inside a
   double overlap_ml = 0;         // the volume inside both
 };
+
+// One surface's part inside the other bone: half of what measurePenetration
+// combines, so that the two halves can run on two threads.
+struct SurfaceInside {
+  double least_distance =
+      std::numeric_limits<double>::infinity();  // the field's value at the deepest sample (< 0 inside)
+  Vec3 deepest_lps_mm{0, 0, 0};
+  double six_volume = 0;  // six times the signed volume the part spans with the overlap's origin
+};
+
+// What one walk marks, kept between walks so that each starts without clearing
+// (or allocating) arrays the size of the bone: an entry is set when it holds the
+// walk's stamp. One per thread at a time.
+struct WalkScratch {
+  uint32_t stamp = 0;
+  std::vector<uint32_t> queued_at, sampled_at;  // per triangle, per vertex: the stamp of the walk that reached it
+  std::vector<float> vertex_value;
+  std::vector<uint32_t> queue;
+  std::vector<Vec3> points;
+  std::vector<double> values;
+};
+
+enum class OverlapSide { kAInsideB, kBInsideA };
+
+// One side of measurePenetration (same arguments): a's surface inside b, or b's inside a.
+SurfaceInside measureSurfaceInside(OverlapSide side, const SolidBone& a, const Pose& pose_a, const SolidBone& b,
+                                   const Pose& pose_b, const std::vector<std::pair<uint32_t, uint32_t>>& crossing,
+                                   bool a_inside_b, bool b_inside_a, WalkScratch& scratch);
+// The depth and volume from the two sides.
+Penetration combineSides(const SurfaceInside& a_in_b, const SurfaceInside& b_in_a);
 
 // For two bones whose surfaces cross (`crossing`: pairs of triangle indices, a's
 // then b's, as ProximityEngine lists them) or of which one lies wholly inside the

@@ -1,4 +1,5 @@
-// The only translation unit that includes FCL.
+// FCL is included here and in TrackedFront (the nearest-triangle search kept
+// between queries); its types stay in the collision module.
 #include "collision/ProximityEngine.h"
 
 #include <algorithm>
@@ -6,23 +7,23 @@
 #include <limits>
 
 #include "collision/Penetration.h"
+#include "collision/TrackedFront.h"
 #include "common/Parallel.h"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/detail/primitive_shape_algorithm/triangle_distance.h>
 #include <fcl/narrowphase/detail/traversal/collision_node.h>
-#include <fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node.h>
-#include <fcl/narrowphase/distance.h>
 
 namespace osteon::collision {
 namespace {
 
-using Model = fcl::BVHModel<fcl::OBBRSSd>;
+using Model = BoneHierarchy;
 
 // Surfaces closer than this may touch or cross: only then are crossing triangles listed.
 constexpr double kContactDistanceMm = 1e-9;
+// Each pair in contact's crossing search is cut into about this many parts: enough
+// for the cores to share one large contact evenly.
+constexpr size_t kCrossingSearchParts = 16;
 
 fcl::Vector3d toFcl(const Vec3& v) { return {v[0], v[1], v[2]}; }
 Vec3 fromFcl(const fcl::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -70,6 +71,7 @@ Vec3 pointOfContact(const std::array<Vec3, 3>& s, const std::array<Vec3, 3>& t) 
 struct ProximityEngine::Impl {
   struct Bone {
     std::shared_ptr<Model> model;
+    std::vector<NodeSphere> spheres;  // one per hierarchy node: the distance front's motion bounds
     std::unique_ptr<fcl::CollisionObjectd> object;
     Pose pose;
     // Its vertices and triangles in its own frame (the warm start, the containment
@@ -82,16 +84,17 @@ struct ProximityEngine::Impl {
   std::vector<Bone> bones;
   ProximityOptions options;
   mutable fcl::DynamicAABBTreeCollisionManagerd manager;
-  // Per pair (a · n + b), the triangles found nearest last time: the next query
-  // starts from them (PQP's trick), so after a small motion the traversal prunes
-  // almost everything at once. FCL's public distance() always starts from
-  // triangles 0 and 0, hence the traversal node is driven by hand below.
-  mutable std::vector<std::pair<int, int>> last_nearest;
+  // Per pair (a · n + b), where the last distance traversal stopped: the next
+  // query looks again only where the motion since may have brought the bones
+  // nearer (collision/TrackedFront.h).
+  mutable std::vector<NearestFront> nearest_fronts;
   // The last report's pairs and the pose versions they were computed for: a pair
   // whose two bones have not moved since is not computed again (while a user drags
   // one bone, only its pairs change).
   mutable std::vector<PairProximity> cached;
   mutable std::vector<std::pair<uint64_t, uint64_t>> cached_versions;
+  // Per report pair and side (a in b, b in a), what its depth walk marks (made on first overlap).
+  mutable std::vector<std::unique_ptr<WalkScratch>> walk_scratch;
 
   // Whether world point p lies inside bone b's closed surface (ray parity along +x
   // in b's own frame).
@@ -112,62 +115,98 @@ struct ProximityEngine::Impl {
     return crossings % 2 == 1;
   }
 
-  void narrowPhase(PairProximity& pair, bool boxes_touch) const {
+  // Distance and nearest points (or 0 where the surfaces cross).
+  void measureDistance(PairProximity& pair) const {
     const Bone &a = bones[pair.a], &b = bones[pair.b];
-    // Distance first: it is cheap from the warm start, and surfaces apart cannot
-    // cross, so the costly enumeration of crossing triangles runs only at contact.
-    fcl::DistanceRequestd request;
-    request.enable_nearest_points = true;
-    fcl::DistanceResultd result;
     const fcl::Transform3d& tf_a = a.object->getTransform();
-    const fcl::Transform3d& tf_b = b.object->getTransform();
-    fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> node;
-    if (!fcl::detail::initialize(node, *a.model, tf_a, *b.model, tf_b, request, result)) {
-      fcl::distance(a.object.get(), b.object.get(), request, result);
-    } else {
-      std::pair<int, int>& seed = last_nearest[pair.a * bones.size() + pair.b];
-      const fcl::Transform3d relative = tf_a.inverse(Eigen::Isometry) * tf_b;
-      fcl::Vector3d ta[3], tb[3], pa, pb;
-      for (int e = 0; e < 3; ++e) {
-        ta[e] = toFcl(a.vertices()[a.triangles()[static_cast<size_t>(seed.first)][static_cast<size_t>(e)]]);
-        tb[e] = toFcl(b.vertices()[b.triangles()[static_cast<size_t>(seed.second)][static_cast<size_t>(e)]]);
-      }
-      // Points in a's frame, as the traversal keeps them until it turns them into world.
-      const double d = fcl::detail::TriangleDistance<double>::triDistance(ta, tb, relative, pa, pb);
-      result.update(d, a.model.get(), b.model.get(), seed.first, seed.second, pa, pb);
-      fcl::detail::distance(&node);
-      seed = {static_cast<int>(result.b1), static_cast<int>(result.b2)};
-    }
-    pair.distance_mm = std::max(0.0, result.min_distance);
-    pair.nearest_a = fromFcl(result.nearest_points[0]);
-    pair.nearest_b = fromFcl(result.nearest_points[1]);
+    const NearestTriangles nearest = nearest_fronts[pair.a * bones.size() + pair.b].query(
+        *a.model, *b.model, b.spheres, tf_a.inverse(Eigen::Isometry) * b.object->getTransform());
+    pair.distance_mm = std::max(0.0, nearest.distance_mm);
+    pair.nearest_a = fromFcl(tf_a * nearest.point_a);
+    pair.nearest_b = fromFcl(tf_a * nearest.point_b);
+  }
 
-    if (boxes_touch && pair.distance_mm <= kContactDistanceMm) {
-      fcl::CollisionRequestd contact_request;
-      contact_request.num_max_contacts = std::numeric_limits<size_t>::max();
-      // Only which triangles cross: FCL's contact points and depths per pair cost
-      // more than the whole search; the one point shown is found below.
-      contact_request.enable_contact = false;
-      fcl::CollisionResultd contacts;
-      fcl::collide(a.object.get(), b.object.get(), contact_request, contacts);
-      for (size_t c = 0; c < contacts.numContacts(); ++c) {
-        const fcl::Contactd& contact = contacts.getContact(c);
-        pair.overlapping_triangles.emplace_back(static_cast<uint32_t>(contact.b1), static_cast<uint32_t>(contact.b2));
+  // Surfaces apart cannot cross: the costly listing of crossing triangles runs
+  // only where the distance is 0 and the boxes touch.
+  static bool inContact(const PairProximity& pair, bool boxes_touch) {
+    return boxes_touch && pair.distance_mm <= kContactDistanceMm;
+  }
+
+  // A pair of hierarchy nodes (a's, b's) from which to list crossing triangles.
+  struct SearchStart {
+    size_t pair;  // index in the report
+    int node_a, node_b;
+  };
+
+  // Node pairs whose subtrees together hold every crossing of the pair, about
+  // `parts` of them (the top of FCL's own descent, boxes apart dropped), so that
+  // one pair's search can be shared by all cores.
+  void addSearchStarts(size_t index, const PairProximity& pair, size_t parts, std::vector<SearchStart>& starts) const {
+    Node node;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    initializeSearch(node, pair, request, result);
+    std::vector<std::pair<int, int>> open{{0, 0}}, leaves;
+    while (!open.empty() && open.size() + leaves.size() < parts) {
+      const auto [na, nb] = open.front();
+      open.erase(open.begin());
+      if (node.BVTesting(na, nb)) continue;  // their boxes are apart
+      if (node.isFirstNodeLeaf(na) && node.isSecondNodeLeaf(nb)) {
+        leaves.emplace_back(na, nb);
+      } else if (node.firstOverSecond(na, nb)) {
+        open.emplace_back(node.getFirstLeftChild(na), nb);
+        open.emplace_back(node.getFirstRightChild(na), nb);
+      } else {
+        open.emplace_back(na, node.getSecondLeftChild(nb));
+        open.emplace_back(na, node.getSecondRightChild(nb));
       }
-      std::sort(pair.overlapping_triangles.begin(), pair.overlapping_triangles.end());
-      if (!pair.overlapping_triangles.empty()) {
-        pair.intersecting = true;
-        pair.distance_mm = 0;
-        const auto [ta, tb] = pair.overlapping_triangles.front();
-        std::array<Vec3, 3> sa, sb;
-        for (size_t e = 0; e < 3; ++e) {
-          sa[e] = a.pose.apply(a.vertices()[a.triangles()[ta][e]]);
-          sb[e] = b.pose.apply(b.vertices()[b.triangles()[tb][e]]);
-        }
-        pair.nearest_a = pair.nearest_b = pointOfContact(sa, sb);
-        measureDepth(pair, false, false);
-        return;
+    }
+    for (const auto& [na, nb] : open) starts.push_back({index, na, nb});
+    for (const auto& [na, nb] : leaves) starts.push_back({index, na, nb});
+  }
+
+  // Every pair of crossing triangles under one search start.
+  std::vector<std::pair<uint32_t, uint32_t>> crossingsFrom(const PairProximity& pair, int node_a, int node_b) const {
+    Node node;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    initializeSearch(node, pair, request, result);
+    fcl::detail::collisionRecurse(&node, node_a, node_b, nullptr);
+    std::vector<std::pair<uint32_t, uint32_t>> crossing;
+    for (size_t c = 0; c < result.numContacts(); ++c)
+      crossing.emplace_back(static_cast<uint32_t>(result.getContact(c).b1),
+                            static_cast<uint32_t>(result.getContact(c).b2));
+    return crossing;
+  }
+
+  using Node = fcl::detail::MeshCollisionTraversalNodeOBBRSS<double>;
+  void initializeSearch(Node& node, const PairProximity& pair, fcl::CollisionRequestd& request,
+                        fcl::CollisionResultd& result) const {
+    request.num_max_contacts = std::numeric_limits<size_t>::max();
+    // Only which triangles cross: FCL's contact points and depths per pair cost
+    // more than the whole search; the one point shown is found in settleContact.
+    request.enable_contact = false;
+    const Bone &a = bones[pair.a], &b = bones[pair.b];
+    fcl::detail::initialize(node, *a.model, a.object->getTransform(), *b.model, b.object->getTransform(), request,
+                            result);
+  }
+
+  // Once the pair's crossing triangles are listed (sorted): whether the surfaces
+  // cross and where, else whether one bone lies wholly inside the other. Returns
+  // whether the pair overlaps.
+  bool settleContact(PairProximity& pair, bool boxes_touch) const {
+    const Bone &a = bones[pair.a], &b = bones[pair.b];
+    if (!pair.overlapping_triangles.empty()) {
+      pair.intersecting = true;
+      pair.distance_mm = 0;
+      const auto [ta, tb] = pair.overlapping_triangles.front();
+      std::array<Vec3, 3> sa, sb;
+      for (size_t e = 0; e < 3; ++e) {
+        sa[e] = a.pose.apply(a.vertices()[a.triangles()[ta][e]]);
+        sb[e] = b.pose.apply(b.vertices()[b.triangles()[tb][e]]);
       }
+      pair.nearest_a = pair.nearest_b = pointOfContact(sa, sb);
+      return true;
     }
     // A bone can only lie inside another whose box holds its box.
     const fcl::AABBd &box_a = a.object->getAABB(), &box_b = b.object->getAABB();
@@ -175,18 +214,26 @@ struct ProximityEngine::Impl {
     if (boxes_touch && box_b.contain(box_a)) a_in_b = contains(b, a.pose.apply(a.vertices().front()));
     if (boxes_touch && !a_in_b && box_a.contain(box_b)) b_in_a = contains(a, b.pose.apply(b.vertices().front()));
     pair.inside = a_in_b || b_in_a;
-    if (pair.inside) measureDepth(pair, a_in_b, b_in_a);
+    pair.a_inside_b = a_in_b;
+    return pair.inside;
   }
 
-  void measureDepth(PairProximity& pair, bool a_in_b, bool b_in_a) const {
-    if (!options.measure_penetration) return;
+  // One side of an overlapping pair's penetration depth and volume.
+  SurfaceInside measureSide(const PairProximity& pair, OverlapSide side, WalkScratch& scratch) const {
     const Bone &a = bones[pair.a], &b = bones[pair.b];
-    const Penetration p =
-        measurePenetration(*a.solid, a.pose, *b.solid, b.pose, pair.overlapping_triangles, a_in_b, b_in_a);
-    pair.penetration_mm = p.depth_mm;
-    pair.deepest_point = p.deepest_lps_mm;
-    pair.deepest_on_a = p.deepest_on_a;
-    pair.overlap_ml = p.overlap_ml;
+    const bool a_in_b = pair.inside && pair.a_inside_b, b_in_a = pair.inside && !pair.a_inside_b;
+    return measureSurfaceInside(side, *a.solid, a.pose, *b.solid, b.pose, pair.overlapping_triangles, a_in_b, b_in_a,
+                                scratch);
+  }
+
+  // Distance, crossings and containment of one pair, on this thread (no depth).
+  void narrowPhase(PairProximity& pair, bool boxes_touch) const {
+    measureDistance(pair);
+    if (inContact(pair, boxes_touch)) {
+      pair.overlapping_triangles = crossingsFrom(pair, 0, 0);
+      std::sort(pair.overlapping_triangles.begin(), pair.overlapping_triangles.end());
+    }
+    settleContact(pair, boxes_touch);
   }
 };
 
@@ -221,12 +268,13 @@ Expected<std::unique_ptr<ProximityEngine>> ProximityEngine::create(const std::ve
     if (bone.model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size())) != fcl::BVH_OK ||
         bone.model->addSubModel(vertices, triangles) != fcl::BVH_OK || bone.model->endModel() != fcl::BVH_OK)
       return internalError("bone '" + m.name + "': FCL could not build its bounding-volume hierarchy");
+    bone.spheres = nodeSpheresOf(*bone.model);
     bone.object = std::make_unique<fcl::CollisionObjectd>(bone.model, fcl::Transform3d::Identity());
     bone.object->setUserData(reinterpret_cast<void*>(n));
     bone.solid = std::make_unique<SolidBone>(std::move(local), std::move(faces));
     impl->bones.push_back(std::move(bone));
   }
-  impl->last_nearest.assign(meshes.size() * meshes.size(), {0, 0});
+  impl->nearest_fronts.resize(meshes.size() * meshes.size());
   for (Impl::Bone& b : impl->bones) impl->manager.registerObject(b.object.get());
   impl->manager.setup();
   return std::unique_ptr<ProximityEngine>(new ProximityEngine(std::move(impl)));
@@ -280,14 +328,80 @@ ProximityReport ProximityEngine::query() const {
       impl_->cached_versions[i] = versions;
     }
   }
-  // The pairs that overlapped last time first: they cost the most (crossing
-  // triangles, depth), and started last they would finish last, alone on one core.
-  std::stable_partition(stale.begin(), stale.end(), [&](size_t i) { return impl_->cached[i].overlapping(); });
   // Pairs only read the shared models and transforms, so they run on all cores.
-  parallelFor(0, static_cast<int64_t>(stale.size()), [&](int64_t s) {
-    PairProximity& pair = report.pairs[stale[static_cast<size_t>(s)]];
-    impl_->narrowPhase(pair, boxes_touch[pair.a * n + pair.b]);
+  // Round one: the crossing search of each pair that crossed last time (most
+  // likely it still does, and then its distance is 0 and not needed), cut into
+  // parts, and every other pair's distance, all shared out at once. Round two,
+  // what round one showed is needed: the distance of a pair that no longer
+  // crosses, the crossing search of a pair newly in contact. Then depth and volume.
+  const Impl& engine = *impl_;
+  std::vector<Impl::SearchStart> first_searches, second_searches;
+  std::vector<size_t> first_distances, second_distances;
+  std::vector<bool> searched(report.pairs.size(), false);
+  for (size_t i : stale) {
+    const PairProximity& pair = report.pairs[i];
+    if (boxes_touch[pair.a * n + pair.b] && impl_->cached[i].intersecting) {
+      engine.addSearchStarts(i, pair, kCrossingSearchParts, first_searches);
+      searched[i] = true;
+    } else {
+      first_distances.push_back(i);
+    }
+  }
+  auto runRound = [&](const std::vector<size_t>& distances, const std::vector<Impl::SearchStart>& searches) {
+    std::vector<std::vector<std::pair<uint32_t, uint32_t>>> found(searches.size());
+    parallelFor(0, static_cast<int64_t>(searches.size() + distances.size()), [&](int64_t t) {
+      const size_t k = static_cast<size_t>(t);
+      if (k < searches.size()) {
+        const Impl::SearchStart& start = searches[k];
+        found[k] = engine.crossingsFrom(report.pairs[start.pair], start.node_a, start.node_b);
+      } else {
+        engine.measureDistance(report.pairs[distances[k - searches.size()]]);
+      }
+    });
+    for (size_t k = 0; k < searches.size(); ++k) {
+      auto& crossing = report.pairs[searches[k].pair].overlapping_triangles;
+      crossing.insert(crossing.end(), found[k].begin(), found[k].end());
+    }
+  };
+  runRound(first_distances, first_searches);
+  for (size_t i : stale) {
+    const PairProximity& pair = report.pairs[i];
+    if (searched[i] && pair.overlapping_triangles.empty())
+      second_distances.push_back(i);
+    else if (!searched[i] && Impl::inContact(pair, boxes_touch[pair.a * n + pair.b]))
+      engine.addSearchStarts(i, pair, kCrossingSearchParts, second_searches);
+  }
+  runRound(second_distances, second_searches);
+  struct SideTask {
+    size_t pair;
+    OverlapSide side;
+  };
+  std::vector<SideTask> sides;
+  for (size_t i : stale) {
+    PairProximity& pair = report.pairs[i];
+    std::sort(pair.overlapping_triangles.begin(), pair.overlapping_triangles.end());
+    if (engine.settleContact(pair, boxes_touch[pair.a * n + pair.b]) && engine.options.measure_penetration)
+      for (OverlapSide side : {OverlapSide::kAInsideB, OverlapSide::kBInsideA}) sides.push_back({i, side});
+  }
+  impl_->walk_scratch.resize(2 * report.pairs.size());
+  for (const SideTask& t : sides) {
+    auto& scratch = impl_->walk_scratch[2 * t.pair + (t.side == OverlapSide::kBInsideA)];
+    if (!scratch) scratch = std::make_unique<WalkScratch>();
+  }
+  std::vector<SurfaceInside> inside(sides.size());
+  parallelFor(0, static_cast<int64_t>(sides.size()), [&](int64_t s) {
+    const SideTask& t = sides[static_cast<size_t>(s)];
+    inside[static_cast<size_t>(s)] = engine.measureSide(
+        report.pairs[t.pair], t.side, *engine.walk_scratch[2 * t.pair + (t.side == OverlapSide::kBInsideA)]);
   });
+  for (size_t s = 0; s + 1 < sides.size(); s += 2) {
+    PairProximity& pair = report.pairs[sides[s].pair];
+    const Penetration p = combineSides(inside[s], inside[s + 1]);
+    pair.penetration_mm = p.depth_mm;
+    pair.deepest_point = p.deepest_lps_mm;
+    pair.deepest_on_a = p.deepest_on_a;
+    pair.overlap_ml = p.overlap_ml;
+  }
   for (size_t i : stale) impl_->cached[i] = report.pairs[i];
   report.pairs_computed = static_cast<int64_t>(stale.size());
   return report;

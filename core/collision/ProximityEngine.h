@@ -1,6 +1,6 @@
 #pragma once
 // Distances, nearest points and overlapping triangles between bones (FCL).
-// FCL's types stay inside ProximityEngine.cpp.
+// FCL's types stay inside the collision module's sources.
 
 #include <cstdint>
 #include <memory>
@@ -20,6 +20,7 @@ struct PairProximity {
   Vec3 nearest_b{0, 0, 0};
   bool intersecting = false;    // the surfaces cross
   bool inside = false;          // no crossing, but one bone lies wholly inside the other
+  bool a_inside_b = false;      // with inside: a lies in b (false: b in a)
   // Every pair of crossing triangles: (triangle index in bone a, in bone b).
   std::vector<std::pair<uint32_t, uint32_t>> overlapping_triangles;
   // When they overlap (the surfaces closed): how deep the deepest point of one
@@ -50,7 +51,8 @@ struct ProximityOptions {
 // engine serves one thread at a time; ProximityWorker gives it a thread of its own.
 class ProximityEngine {
  public:
-  // Builds one OBBRSS bounding-volume hierarchy per bone, once. Errors name the
+  // Builds one OBBRSS bounding-volume hierarchy per bone (and a sphere per node
+  // for the distance search's motion bounds), once. Errors name the
   // bone whose mesh FCL refuses (empty, bad indices).
   static Expected<std::unique_ptr<ProximityEngine>> create(const std::vector<TriangleMesh>& bones,
                                                            const ProximityOptions& options = {});
