@@ -56,6 +56,12 @@ std::vector<TriangleMesh> phantomBones() {
   return meshed->meshes;
 }
 
+std::vector<std::shared_ptr<Model>> modelsOf(const std::vector<TriangleMesh>& bones) {
+  std::vector<std::shared_ptr<Model>> models;
+  for (const TriangleMesh& b : bones) models.push_back(modelOf(b));
+  return models;
+}
+
 // Compares every pair of the report with fcl::distance and fcl::collide at the
 // same poses: distance and nearest points within 1e-6 mm; overlapping pairs at
 // distance 0; the crossing triangles (searched in parts) exactly FCL's list.
@@ -97,8 +103,7 @@ TEST(WarmStartedDistance, AgreesWithFclDistanceOverARandomWalk) {
   ASSERT_EQ(bones.size(), 4u);
   auto engine = ProximityEngine::create(bones);
   ASSERT_TRUE(engine.ok()) << engine.error().message;
-  std::vector<std::shared_ptr<Model>> models;
-  for (const TriangleMesh& b : bones) models.push_back(modelOf(b));
+  const std::vector<std::shared_ptr<Model>> models = modelsOf(bones);
 
   std::mt19937 rng(2024);
   std::uniform_int_distribution<size_t> which(0, bones.size() - 1);
@@ -137,8 +142,7 @@ TEST(WarmStartedDistance, AgreesWithFclDistanceWhenAllBonesMoveAndSomeJump) {
   ASSERT_EQ(bones.size(), 4u);
   auto engine = ProximityEngine::create(bones);
   ASSERT_TRUE(engine.ok()) << engine.error().message;
-  std::vector<std::shared_ptr<Model>> models;
-  for (const TriangleMesh& b : bones) models.push_back(modelOf(b));
+  const std::vector<std::shared_ptr<Model>> models = modelsOf(bones);
 
   std::mt19937 rng(77);
   std::uniform_real_distribution<double> u(-1, 1);
