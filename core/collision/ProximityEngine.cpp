@@ -1,18 +1,21 @@
-// FCL is included here and in TrackedFront (the nearest-triangle search kept
-// between queries); its types stay in the collision module.
+// FCL is included here, in TrackedFront (the nearest-triangle search kept
+// between queries) and in CrossingSearch; its types stay in the collision module.
 #include "collision/ProximityEngine.h"
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <limits>
+#include <thread>
 
+#include "collision/CrossingSearch.h"
 #include "collision/Penetration.h"
 #include "collision/TrackedFront.h"
 #include "common/Parallel.h"
+#include "common/WorkerPool.h"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/narrowphase/detail/traversal/collision_node.h>
 
 namespace osteon::collision {
 namespace {
@@ -93,6 +96,8 @@ struct ProximityEngine::Impl {
   // one bone, only its pairs change).
   mutable std::vector<PairProximity> cached;
   mutable std::vector<std::pair<uint64_t, uint64_t>> cached_versions;
+  // Kept between queries: a thread started per round would cost ≈ 50 µs of each.
+  mutable WorkerPool pool;
   // Per report pair and side (a in b, b in a), what its depth walk marks (made on first overlap).
   mutable std::vector<std::unique_ptr<WalkScratch>> walk_scratch;
 
@@ -115,12 +120,14 @@ struct ProximityEngine::Impl {
     return crossings % 2 == 1;
   }
 
+  NearestFront& nearestFront(const PairProximity& pair) const { return nearest_fronts[pair.a * bones.size() + pair.b]; }
+
   // Distance and nearest points (or 0 where the surfaces cross).
   void measureDistance(PairProximity& pair) const {
     const Bone &a = bones[pair.a], &b = bones[pair.b];
     const fcl::Transform3d& tf_a = a.object->getTransform();
-    const NearestTriangles nearest = nearest_fronts[pair.a * bones.size() + pair.b].query(
-        *a.model, *b.model, b.spheres, tf_a.inverse(Eigen::Isometry) * b.object->getTransform());
+    const NearestTriangles nearest = nearestFront(pair).query(*a.model, *b.model, b.spheres,
+                                                              tf_a.inverse(Eigen::Isometry) * b.object->getTransform());
     pair.distance_mm = std::max(0.0, nearest.distance_mm);
     pair.nearest_a = fromFcl(tf_a * nearest.point_a);
     pair.nearest_b = fromFcl(tf_a * nearest.point_b);
@@ -138,57 +145,23 @@ struct ProximityEngine::Impl {
     int node_a, node_b;
   };
 
-  // Node pairs whose subtrees together hold every crossing of the pair, about
-  // `parts` of them (the top of FCL's own descent, boxes apart dropped), so that
-  // one pair's search can be shared by all cores.
+  CrossingSearch crossingSearch(const PairProximity& pair) const {
+    const Bone &a = bones[pair.a], &b = bones[pair.b];
+    return CrossingSearch(*a.model, *b.model,
+                          a.object->getTransform().inverse(Eigen::Isometry) * b.object->getTransform());
+  }
+
+  // The pair's crossing search cut into about `parts` parts, so that one pair's
+  // search can be shared by all cores.
   void addSearchStarts(size_t index, const PairProximity& pair, size_t parts, std::vector<SearchStart>& starts) const {
-    Node node;
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    initializeSearch(node, pair, request, result);
-    std::vector<std::pair<int, int>> open{{0, 0}}, leaves;
-    while (!open.empty() && open.size() + leaves.size() < parts) {
-      const auto [na, nb] = open.front();
-      open.erase(open.begin());
-      if (node.BVTesting(na, nb)) continue;  // their boxes are apart
-      if (node.isFirstNodeLeaf(na) && node.isSecondNodeLeaf(nb)) {
-        leaves.emplace_back(na, nb);
-      } else if (node.firstOverSecond(na, nb)) {
-        open.emplace_back(node.getFirstLeftChild(na), nb);
-        open.emplace_back(node.getFirstRightChild(na), nb);
-      } else {
-        open.emplace_back(na, node.getSecondLeftChild(nb));
-        open.emplace_back(na, node.getSecondRightChild(nb));
-      }
-    }
-    for (const auto& [na, nb] : open) starts.push_back({index, na, nb});
-    for (const auto& [na, nb] : leaves) starts.push_back({index, na, nb});
+    for (const auto& [na, nb] : crossingSearch(pair).parts(parts)) starts.push_back({index, na, nb});
   }
 
   // Every pair of crossing triangles under one search start.
-  std::vector<std::pair<uint32_t, uint32_t>> crossingsFrom(const PairProximity& pair, int node_a, int node_b) const {
-    Node node;
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    initializeSearch(node, pair, request, result);
-    fcl::detail::collisionRecurse(&node, node_a, node_b, nullptr);
-    std::vector<std::pair<uint32_t, uint32_t>> crossing;
-    for (size_t c = 0; c < result.numContacts(); ++c)
-      crossing.emplace_back(static_cast<uint32_t>(result.getContact(c).b1),
-                            static_cast<uint32_t>(result.getContact(c).b2));
+  CrossingList crossingsFrom(const PairProximity& pair, int node_a, int node_b) const {
+    CrossingList crossing;
+    crossingSearch(pair).collect(node_a, node_b, crossing);
     return crossing;
-  }
-
-  using Node = fcl::detail::MeshCollisionTraversalNodeOBBRSS<double>;
-  void initializeSearch(Node& node, const PairProximity& pair, fcl::CollisionRequestd& request,
-                        fcl::CollisionResultd& result) const {
-    request.num_max_contacts = std::numeric_limits<size_t>::max();
-    // Only which triangles cross: FCL's contact points and depths per pair cost
-    // more than the whole search; the one point shown is found in settleContact.
-    request.enable_contact = false;
-    const Bone &a = bones[pair.a], &b = bones[pair.b];
-    fcl::detail::initialize(node, *a.model, a.object->getTransform(), *b.model, b.object->getTransform(), request,
-                            result);
   }
 
   // Once the pair's crossing triangles are listed (sorted): whether the surfaces
@@ -329,79 +302,137 @@ ProximityReport ProximityEngine::query() const {
     }
   }
   // Pairs only read the shared models and transforms, so they run on all cores.
-  // Round one: the crossing search of each pair that crossed last time (most
-  // likely it still does, and then its distance is 0 and not needed), cut into
-  // parts, and every other pair's distance, all shared out at once. Round two,
-  // what round one showed is needed: the distance of a pair that no longer
-  // crosses, the crossing search of a pair newly in contact. Then depth and volume.
+  // Round one shares out at once: the crossing search of each pair that crossed
+  // last time (most likely it still does, and then its distance is 0 and not
+  // needed), cut into parts; that pair's depth and volume, a side per task, each
+  // waiting for the pair's last part; every other pair's distance. Round two, what
+  // round one showed is needed: the distance of a pair that no longer crosses, the
+  // crossing search of a pair newly in contact, and then their depth and volume.
   const Impl& engine = *impl_;
-  std::vector<Impl::SearchStart> first_searches, second_searches;
-  std::vector<size_t> first_distances, second_distances;
-  std::vector<bool> searched(report.pairs.size(), false);
+  const bool depth = engine.options.measure_penetration;
+  std::vector<Impl::SearchStart> searches;
+  std::vector<size_t> searched, distances;
   for (size_t i : stale) {
     const PairProximity& pair = report.pairs[i];
     if (boxes_touch[pair.a * n + pair.b] && impl_->cached[i].intersecting) {
-      engine.addSearchStarts(i, pair, kCrossingSearchParts, first_searches);
-      searched[i] = true;
+      engine.addSearchStarts(i, pair, kCrossingSearchParts, searches);
+      searched.push_back(i);
     } else {
-      first_distances.push_back(i);
+      distances.push_back(i);
     }
   }
-  auto runRound = [&](const std::vector<size_t>& distances, const std::vector<Impl::SearchStart>& searches) {
-    std::vector<std::vector<std::pair<uint32_t, uint32_t>>> found(searches.size());
-    parallelFor(0, static_cast<int64_t>(searches.size() + distances.size()), [&](int64_t t) {
-      const size_t k = static_cast<size_t>(t);
-      if (k < searches.size()) {
-        const Impl::SearchStart& start = searches[k];
-        found[k] = engine.crossingsFrom(report.pairs[start.pair], start.node_a, start.node_b);
-      } else {
-        engine.measureDistance(report.pairs[distances[k - searches.size()]]);
-      }
-    });
-    for (size_t k = 0; k < searches.size(); ++k) {
-      auto& crossing = report.pairs[searches[k].pair].overlapping_triangles;
-      crossing.insert(crossing.end(), found[k].begin(), found[k].end());
-    }
+  std::vector<SurfaceInside> inside(2 * report.pairs.size());
+  impl_->walk_scratch.resize(2 * report.pairs.size());
+  auto scratchFor = [&](size_t i, int side) -> WalkScratch& {
+    std::unique_ptr<WalkScratch>& scratch = impl_->walk_scratch[2 * i + static_cast<size_t>(side)];
+    if (!scratch) scratch = std::make_unique<WalkScratch>();
+    return *scratch;
   };
-  runRound(first_distances, first_searches);
-  for (size_t i : stale) {
-    const PairProximity& pair = report.pairs[i];
-    if (searched[i] && pair.overlapping_triangles.empty())
-      second_distances.push_back(i);
-    else if (!searched[i] && Impl::inContact(pair, boxes_touch[pair.a * n + pair.b]))
-      engine.addSearchStarts(i, pair, kCrossingSearchParts, second_searches);
-  }
-  runRound(second_distances, second_searches);
   struct SideTask {
     size_t pair;
-    OverlapSide side;
+    int side;  // 0: a inside b, 1: b inside a
+    WalkScratch* scratch;
   };
-  std::vector<SideTask> sides;
+  auto measureSide = [&](const SideTask& t) {
+    inside[2 * t.pair + static_cast<size_t>(t.side)] =
+        engine.measureSide(report.pairs[t.pair], t.side ? OverlapSide::kBInsideA : OverlapSide::kAInsideB, *t.scratch);
+  };
+  std::vector<SideTask> first_sides;
+  if (depth)
+    for (size_t i : searched)
+      for (int side : {0, 1}) first_sides.push_back({i, side, &scratchFor(i, side)});
+
+  // Per searched pair: its parts still running, and whether its crossings are settled.
+  std::vector<std::atomic<int>> parts_left(report.pairs.size());
+  std::vector<std::atomic<bool>> settled(report.pairs.size());
+  for (const Impl::SearchStart& start : searches) ++parts_left[start.pair];
+  for (size_t i : searched) settled[i] = parts_left[i] == 0;  // no part: the hierarchies' top boxes are apart
+  std::vector<CrossingList> found(searches.size());
+  std::vector<std::vector<size_t>> parts_of(report.pairs.size());
+  for (size_t k = 0; k < searches.size(); ++k) parts_of[searches[k].pair].push_back(k);
+  auto search = [&](size_t k) {
+    const Impl::SearchStart& start = searches[k];
+    try {
+      found[k] = engine.crossingsFrom(report.pairs[start.pair], start.node_a, start.node_b);
+    } catch (...) {
+      settled[start.pair] = true;  // no side waits for ever; parallelFor rethrows
+      throw;
+    }
+    if (parts_left[start.pair].fetch_sub(1) != 1) return;
+    // The pair's last part gathers them all.
+    PairProximity& pair = report.pairs[start.pair];
+    for (size_t part : parts_of[start.pair])
+      pair.overlapping_triangles.insert(pair.overlapping_triangles.end(), found[part].begin(), found[part].end());
+    std::sort(pair.overlapping_triangles.begin(), pair.overlapping_triangles.end());
+    if (!pair.overlapping_triangles.empty()) engine.settleContact(pair, true);
+    settled[start.pair] = true;
+  };
+  // The largest distances first (their fronts' sizes, the work they had last
+  // time), so that the round does not end on one core. Searches first, then
+  // one distance for each other core (so that no core waits while the last
+  // parts end), then the sides that wait on them (by then every part has
+  // started), then the other distances.
+  std::stable_sort(distances.begin(), distances.end(), [&](size_t x, size_t y) {
+    return engine.nearestFront(report.pairs[x]).size() > engine.nearestFront(report.pairs[y]).size();
+  });
+  const size_t early = first_sides.empty() ? 0 : std::min(distances.size(), size_t{defaultThreadCount() - 1});
+  const size_t tasks = searches.size() + first_sides.size() + distances.size();
+  impl_->pool.parallelFor(0, static_cast<int64_t>(tasks), [&](int64_t t) {
+    size_t k = static_cast<size_t>(t);
+    if (k < searches.size()) return search(k);
+    k -= searches.size();
+    if (k < early) return engine.measureDistance(report.pairs[distances[k]]);
+    k -= early;
+    if (k < first_sides.size()) {
+      const SideTask& side = first_sides[k];
+      while (!settled[side.pair]) std::this_thread::yield();
+      if (report.pairs[side.pair].intersecting) measureSide(side);
+      return;
+    }
+    engine.measureDistance(report.pairs[distances[early + k - first_sides.size()]]);
+  });
+
+  std::vector<size_t> second_distances;
+  std::vector<Impl::SearchStart> second_searches;
+  for (size_t i : searched)
+    if (!report.pairs[i].intersecting) second_distances.push_back(i);
+  for (size_t i : distances)
+    if (Impl::inContact(report.pairs[i], boxes_touch[report.pairs[i].a * n + report.pairs[i].b]))
+      engine.addSearchStarts(i, report.pairs[i], kCrossingSearchParts, second_searches);
+  std::vector<CrossingList> second_found(second_searches.size());
+  impl_->pool.parallelFor(0, static_cast<int64_t>(second_searches.size() + second_distances.size()), [&](int64_t t) {
+    const size_t k = static_cast<size_t>(t);
+    if (k < second_searches.size()) {
+      const Impl::SearchStart& start = second_searches[k];
+      second_found[k] = engine.crossingsFrom(report.pairs[start.pair], start.node_a, start.node_b);
+    } else {
+      engine.measureDistance(report.pairs[second_distances[k - second_searches.size()]]);
+    }
+  });
+  for (size_t k = 0; k < second_searches.size(); ++k) {
+    CrossingList& crossing = report.pairs[second_searches[k].pair].overlapping_triangles;
+    crossing.insert(crossing.end(), second_found[k].begin(), second_found[k].end());
+  }
+  std::vector<SideTask> second_sides;
   for (size_t i : stale) {
     PairProximity& pair = report.pairs[i];
+    if (pair.intersecting) continue;  // settled in round one
     std::sort(pair.overlapping_triangles.begin(), pair.overlapping_triangles.end());
-    if (engine.settleContact(pair, boxes_touch[pair.a * n + pair.b]) && engine.options.measure_penetration)
-      for (OverlapSide side : {OverlapSide::kAInsideB, OverlapSide::kBInsideA}) sides.push_back({i, side});
+    if (engine.settleContact(pair, boxes_touch[pair.a * n + pair.b]) && depth)
+      for (int side : {0, 1}) second_sides.push_back({i, side, &scratchFor(i, side)});
   }
-  impl_->walk_scratch.resize(2 * report.pairs.size());
-  for (const SideTask& t : sides) {
-    auto& scratch = impl_->walk_scratch[2 * t.pair + (t.side == OverlapSide::kBInsideA)];
-    if (!scratch) scratch = std::make_unique<WalkScratch>();
-  }
-  std::vector<SurfaceInside> inside(sides.size());
-  parallelFor(0, static_cast<int64_t>(sides.size()), [&](int64_t s) {
-    const SideTask& t = sides[static_cast<size_t>(s)];
-    inside[static_cast<size_t>(s)] = engine.measureSide(
-        report.pairs[t.pair], t.side, *engine.walk_scratch[2 * t.pair + (t.side == OverlapSide::kBInsideA)]);
-  });
-  for (size_t s = 0; s + 1 < sides.size(); s += 2) {
-    PairProximity& pair = report.pairs[sides[s].pair];
-    const Penetration p = combineSides(inside[s], inside[s + 1]);
-    pair.penetration_mm = p.depth_mm;
-    pair.deepest_point = p.deepest_lps_mm;
-    pair.deepest_on_a = p.deepest_on_a;
-    pair.overlap_ml = p.overlap_ml;
-  }
+  impl_->pool.parallelFor(0, static_cast<int64_t>(second_sides.size()),
+                          [&](int64_t t) { measureSide(second_sides[static_cast<size_t>(t)]); });
+  if (depth)
+    for (size_t i : stale) {
+      PairProximity& pair = report.pairs[i];
+      if (!pair.overlapping()) continue;
+      const Penetration p = combineSides(inside[2 * i], inside[2 * i + 1]);
+      pair.penetration_mm = p.depth_mm;
+      pair.deepest_point = p.deepest_lps_mm;
+      pair.deepest_on_a = p.deepest_on_a;
+      pair.overlap_ml = p.overlap_ml;
+    }
   for (size_t i : stale) impl_->cached[i] = report.pairs[i];
   report.pairs_computed = static_cast<int64_t>(stale.size());
   return report;

@@ -24,12 +24,29 @@ class Traversal {
             std::vector<Entry>& front)
       : a_(a), b_(b), rotation_(b_in_a.linear()), shift_(b_in_a.translation()), pose_(pose), front_(front) {}
 
-  // The two nodes' rectangle-swept-sphere distance, or two triangles' distance.
-  double bound(int node_a, int node_b) {
+  // A node of b, its rectangle carried into a's frame (once for all the nodes
+  // of a it is measured against).
+  struct CarriedRectangle {
+    fcl::Matrix3d axis;
+    fcl::Vector3d corner;
+  };
+  CarriedRectangle carry(int node_b) const {
+    const fcl::RSSd& rss = b_.getBV(node_b).bv.rss;
+    return {rotation_ * rss.axis, rotation_ * rss.To + shift_};
+  }
+
+  // The two nodes' rectangle-swept-sphere distance (as fcl::distance(R, T, RSS,
+  // RSS)), or two triangles' distance.
+  double bound(int node_a, int node_b) { return bound(node_a, node_b, carry(node_b)); }
+  double bound(int node_a, int node_b, const CarriedRectangle& carried) {
     const fcl::BVNode<fcl::OBBRSSd>& na = a_.getBV(node_a);
     const fcl::BVNode<fcl::OBBRSSd>& nb = b_.getBV(node_b);
-    if (!na.isLeaf() || !nb.isLeaf()) return fcl::distance(rotation_, shift_, na.bv.rss, nb.bv.rss);
-    return triangles(na.primitiveId(), nb.primitiveId());
+    if (na.isLeaf() && nb.isLeaf()) return triangles(na.primitiveId(), nb.primitiveId());
+    const fcl::RSSd &ra = na.bv.rss, &rb = nb.bv.rss;
+    const fcl::Matrix3d relative = ra.axis.transpose() * carried.axis;
+    const fcl::Vector3d offset = (carried.corner - ra.To).transpose() * ra.axis;
+    const double d = fcl::rectDistance(relative, offset, ra.l, rb.l) - (ra.r + rb.r);
+    return d < 0 ? 0 : d;
   }
 
   // Two triangles' distance; the nearest so far recorded.
@@ -62,7 +79,13 @@ class Traversal {
     } else {
       first[0] = first[1] = node_a, second[0] = nb.leftChild(), second[1] = nb.rightChild();
     }
-    const double d0 = bound(first[0], second[0]), d1 = bound(first[1], second[1]);
+    double d0, d1;
+    if (split_a) {
+      const CarriedRectangle carried = carry(node_b);
+      d0 = bound(first[0], node_b, carried), d1 = bound(first[1], node_b, carried);
+    } else {
+      d0 = bound(node_a, second[0]), d1 = bound(node_a, second[1]);
+    }
     const int near = d1 < d0 ? 1 : 0;
     descend(first[near], second[near], near ? d1 : d0);
     descend(first[1 - near], second[1 - near], near ? d0 : d1);
