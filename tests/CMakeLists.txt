@@ -42,7 +42,7 @@ function(osteon_test name)
                        PROPERTIES ENVIRONMENT "${environment}" LABELS ${name} COST ${T_COST})
 endfunction()
 
-osteon_test(common_tests SOURCES common/VolumeTest.cpp common/ParallelTest.cpp common/TextTest.cpp common/DistanceTransformTest.cpp common/AtomicFileTest.cpp common/PoseTest.cpp
+osteon_test(common_tests SOURCES common/VolumeTest.cpp common/ParallelTest.cpp common/WorkerPoolTest.cpp common/TextTest.cpp common/DistanceTransformTest.cpp common/AtomicFileTest.cpp common/PoseTest.cpp
             LIBS osteon_common)
 osteon_test(config_tests SOURCES config/ParameterRegistryTest.cpp LIBS osteon_config)
 osteon_test(io_tests SOURCES io/DicomIntegrityTest.cpp io/DicomSeriesTest.cpp io/ImageFilesTest.cpp io/LabelVolumeIOTest.cpp

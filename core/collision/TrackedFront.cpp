@@ -157,8 +157,8 @@ double TrackedFront::movedSince(const Entry& e, const NodeSphere& b_node) const 
 NearestTriangles NearestFront::query(const BoneHierarchy& a, const BoneHierarchy& b,
                                      const std::vector<NodeSphere>& spheres_b, const fcl::Transform3d& b_in_a) {
   const bool fresh = beginQuery(b_in_a);
-  std::vector<Entry> next;
-  next.reserve(front_.size() + kFrontGrowthSlack);
+  std::vector<Entry>& next = spare_;  // kept, so that no query allocates (or faults in) a new front
+  next.clear();
   Traversal traversal(a, b, b_in_a, currentPose(), next);
   traversal.triangles(last_a_, last_b_);
   if (fresh) {

@@ -3,14 +3,15 @@
 // every frame), where starting a thread per loop, as parallelFor does (≈ 50 µs
 // on a 2-core virtual machine), is a large part of each.
 
-#include <atomic>
 #include <condition_variable>
 #include <cstdint>
-#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 #include <vector>
+
+#include "common/Parallel.h"
 
 namespace osteon {
 
@@ -28,23 +29,13 @@ class WorkerPool {
   template <class Body>
   void parallelFor(int64_t begin, int64_t end, Body&& body) {
     if (end <= begin) return;
-    std::atomic<int64_t> next{begin};
-    std::exception_ptr failure;
-    std::mutex failure_mutex;
-    const std::function<void()> work = [&] {
-      try {
-        for (int64_t i; (i = next++) < end;) body(i);
-      } catch (...) {
-        next = end;
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-      }
-    };
+    IndexDealer<std::remove_reference_t<Body>> dealer(begin, end, body);
+    const std::function<void()> work = [&dealer] { dealer.run(); };
     if (workers_.empty() || end - begin == 1)
       work();
     else
       runEverywhere(work);
-    if (failure) std::rethrow_exception(failure);
+    dealer.rethrowFailure();
   }
 
  private:
