@@ -43,6 +43,15 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "narrowest gap of the proximal tibiofibular joint, mm");
 
   segmentation::SegmentationParams& sg = p.segmentation;
+  r.add("segmentation.method", &p.method, {"watershed", "paper"},
+        "seeds to bones: watershed (3D: the filled bone mask cut at its thin contacts, seeds competing where bones "
+        "touch) or paper (slice by slice: growing, propagation, contour filling)");
+  r.add("segmentation.structure_merge_ratio", &sg.structure_merge_ratio, 0.0, 1.0,
+        "watershed method: two parts of the filled bone are one bone when the contact between them is at least this "
+        "fraction as deep as the thinner part; 0 = every connected piece is one bone");
+  r.add("segmentation.working_spacing_mm", &sg.working_spacing_mm, 0.0, 50.0,
+        "watershed method: contacts are looked for on the CT interpolated onto voxels split into as many whole "
+        "parts as stay at least this wide (a 4 mm voxel into two), mm; 0 = the CT's own grid");
   r.add("segmentation.smoothing.mode", &p.smoothing_mode, {"none", "slice", "volume"},
         "curvature-flow smoothing per slice (as in the paper), in 3D, or none");
   r.add("segmentation.smoothing.filter", &p.smoothing_filter, {"curvature_flow", "min_max_curvature_flow"},
@@ -140,6 +149,9 @@ Expected<segmentation::SegmentationParams> segmentationParams(const OsteonParame
   auto thresholds = segmentation::parseThresholdMode(params.threshold_mode);
   if (!thresholds) return thresholds.error();
   out.thresholds = *thresholds;
+  auto method = segmentation::parseSegmentationMethod(params.method);
+  if (!method) return method.error();
+  out.method = *method;
   out.smoothing.mode = *mode;
   out.smoothing.filter = *filter;
   out.contour_method = *contours;

@@ -20,6 +20,7 @@ struct OsteonParameters {
   std::string smoothing_filter = "curvature_flow";
   std::string contour_method = "marching_squares";
   std::string threshold_mode = "auto";
+  std::string method = "paper";
   mesh::BoneMeshParams mesh;           // its smoothing method is set from the text below
   std::string mesh_smoothing = "taubin";
   double report_iso_hu = 500;          // direct isosurfacing of the raw CT, for the report

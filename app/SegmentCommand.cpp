@@ -116,6 +116,9 @@ Status runSegment(RunContext& context, const SegmentOptions& options) {
     if (!b.flags.empty()) c.info("      flags: " + join(b.flags, ", "));
   }
   c.info("wrote " + describeWrittenFile(options.output) + "; " + formatSeconds(total.seconds()) + " in all");
+  if (!result->failed_bones.empty())
+    return partlyWritten(options.output + ": written without " + std::to_string(result->failed_bones.size()) +
+                         " bone(s) whose seeds lie on no bone: " + join(result->failed_bones, ", "));
   return {};
 }
 

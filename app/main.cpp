@@ -1,5 +1,5 @@
 // osteon: CT to labelled, closed bone models. Exit codes: 0 success, 2 bad input
-// or usage, 1 internal failure.
+// or usage, 1 internal failure, 3 a check failed, 4 written with bones missing.
 
 #include <exception>
 #include <iostream>
@@ -91,6 +91,8 @@ int run(int argc, char** argv) {
         return 2;
       case ErrorKind::CheckFailed:
         return 3;
+      case ErrorKind::PartlyWritten:
+        return 4;
       case ErrorKind::Internal:
         break;
     }

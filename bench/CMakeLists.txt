@@ -20,3 +20,7 @@ target_link_libraries(studio_bench PRIVATE osteon_studio_app osteon_phantom benc
 # Needs an X display: xvfb-run -a build/bench/studio_frame_bench
 add_executable(studio_frame_bench StudioFrameBench.cpp)
 target_link_libraries(studio_frame_bench PRIVATE osteon_studio_app osteon_phantom osteon_warnings)
+
+# Dice over the shared labelled cases, per case and per data set (README, Segmentation).
+add_executable(segmentation_population SegmentationPopulation.cpp)
+target_link_libraries(segmentation_population PRIVATE osteon_evaluation osteon_segmentation osteon_warnings)

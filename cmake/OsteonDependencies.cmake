@@ -2,7 +2,8 @@
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(ITK 5.2 REQUIRED COMPONENTS
-  ITKCommon ITKIOImageBase ITKIOGDCM ITKIONRRD ITKIONIFTI ITKIOMeta ITKCurvatureFlow)
+  ITKCommon ITKIOImageBase ITKIOGDCM ITKIONRRD ITKIONIFTI ITKIOMeta ITKCurvatureFlow
+  ITKWatersheds ITKMathematicalMorphology ITKConnectedComponents)
 find_package(GDCM REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

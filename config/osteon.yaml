@@ -27,6 +27,9 @@ phantom:
   tibia_fibula_gap_mm: 1.0             # proximal tibiofibular joint: a plain threshold bridges it
 
 segmentation:
+  method: paper                  # paper (slice by slice, as published) or watershed (3D; README: the 3D method)
+  structure_merge_ratio: 0.6     # watershed: parts of bone meeting at a contact this fraction as deep are one bone
+  working_spacing_mm: 2.0        # watershed: coarse voxels split into parts at least this wide to find thin contacts
   smoothing:
     mode: slice                  # slice (as in the paper), volume (3D) or none
     filter: curvature_flow       # or min_max_curvature_flow

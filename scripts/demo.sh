@@ -31,6 +31,14 @@ if [[ -d "$reference" ]]; then
   step real-3mm segment "$reference/ct.nii.gz" --seeds "$reference/seeds-interior.mrk.json" \
                         -o "$out/real-3mm-bones.seg.nrrd"
 fi
+# The 3D method (segmentation.method: watershed) on a real 4 mm head-and-neck CT, when
+# ../shared is there: one click in the mandible, the skull and spine it touches left out
+# (OpenKBP data, MIT: see its LICENSE.txt and CITATION.txt).
+mandible=../shared/data/ct-head-neck-mandible-30/pt_1
+if [[ -d "$mandible" ]]; then
+  step mandible-3d --set segmentation.method=watershed segment "$mandible/ct.nii.gz" \
+                   --seeds "$mandible/seeds-interior.mrk.json" -o "$out/mandible-3d.seg.nrrd"
+fi
 # The studio, scripted (`osteon studio knee.nrrd` opens its window): from no seeds, the
 # candidates near one point on each bone accepted, segmented, a seed added in the fibula
 # and segmented again (the fibula alone: only what the change needs), saved with every

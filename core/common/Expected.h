@@ -13,6 +13,7 @@ enum class ErrorKind {
   BadInput,     // the user's file, folder or parameter is wrong: exit code 2
   Internal,     // a bug or an environment failure (disk full, library error): exit code 1
   CheckFailed,  // what was asked of the result does not hold (a scene's check): exit code 3
+  PartlyWritten,  // the output is written but lacks some of what was asked (a bone whose seeds failed): exit code 4
 };
 
 struct Error {
@@ -23,6 +24,7 @@ struct Error {
 inline Error badInput(std::string message) { return Error{ErrorKind::BadInput, std::move(message)}; }
 inline Error internalError(std::string message) { return Error{ErrorKind::Internal, std::move(message)}; }
 inline Error checkFailed(std::string message) { return Error{ErrorKind::CheckFailed, std::move(message)}; }
+inline Error partlyWritten(std::string message) { return Error{ErrorKind::PartlyWritten, std::move(message)}; }
 
 template <class T>
 class [[nodiscard]] Expected {

@@ -24,6 +24,9 @@ constexpr std::pair<const char*, ContourMethod> kContours[] = {
 constexpr std::pair<const char*, ThresholdMode> kThresholdModes[] = {
     {"fixed", ThresholdMode::Fixed}, {"scan", ThresholdMode::Scan}, {"auto", ThresholdMode::Automatic}};
 
+constexpr std::pair<const char*, SegmentationMethod> kMethods[] = {
+    {"watershed", SegmentationMethod::Watershed}, {"paper", SegmentationMethod::Paper}};
+
 template <class Enum, size_t N>
 const char* nameOf(Enum value, const std::pair<const char*, Enum> (&choices)[N]) {
   for (const auto& [name, v] : choices)
@@ -44,6 +47,10 @@ const char* toString(SmoothingMode mode) { return nameOf(mode, kModes); }
 const char* toString(SmoothingFilter filter) { return nameOf(filter, kFilters); }
 const char* toString(ContourMethod method) { return nameOf(method, kContours); }
 const char* toString(ThresholdMode mode) { return nameOf(mode, kThresholdModes); }
+const char* toString(SegmentationMethod method) { return nameOf(method, kMethods); }
+Expected<SegmentationMethod> parseSegmentationMethod(const std::string& text) {
+  return parseChoice(text, kMethods, "segmentation.method");
+}
 Expected<ThresholdMode> parseThresholdMode(const std::string& text) {
   return parseChoice(text, kThresholdModes, "segmentation.thresholds");
 }
@@ -59,7 +66,7 @@ Expected<ContourMethod> parseContourMethod(const std::string& text) {
 
 std::ostream& operator<<(std::ostream& out, const SegmentationParams& p) {
   const SmoothingParams& s = p.smoothing;
-  out << "smoothing " << toString(s.mode);
+  out << "method " << toString(p.method) << "; smoothing " << toString(s.mode);
   if (s.mode != SmoothingMode::None)
     out << " (" << toString(s.filter) << ", " << s.iterations << " iterations, time step " << s.time_step << ")";
   out << "; thresholds " << toString(p.thresholds) << ", bone " << p.bone_hu.lower << ".." << p.bone_hu.upper
@@ -69,7 +76,7 @@ std::ostream& operator<<(std::ostream& out, const SegmentationParams& p) {
       << p.scan_bone_reach_mm << " mm of bright bone; contours " << toString(p.contour_method)
       << "; auto bones >= " << p.auto_min_bone_volume_ml << " mL, split up to " << p.auto_split_max_hu
       << " HU in steps of " << p.auto_split_step_hu << " or at contacts thinner than " << 2 * p.touching_core_depth_mm
-      << " mm";
+      << " mm; structures merged across contacts >= " << p.structure_merge_ratio << " of their depth, on voxels of at least " << p.working_spacing_mm << " mm";
   if (p.restrict_to_body)
     out << "; body above " << p.body_threshold_hu << " HU, areas >= " << p.body_min_area_mm2 << " mm2 and "
         << p.body_min_thickness_mm << " mm thick";
@@ -88,6 +95,10 @@ Status validate(const SegmentationParams& p) {
   if (p.propagation_window < 1 || p.propagation_window % 2 == 0)
     return badInput("segmentation.propagation_window: must be an odd number of pixels, got " +
                     std::to_string(p.propagation_window));
+  if (p.structure_merge_ratio < 0 || p.structure_merge_ratio > 1)
+    return badInput("segmentation.structure_merge_ratio: must lie in [0, 1], got " + std::to_string(p.structure_merge_ratio));
+  if (p.working_spacing_mm < 0)
+    return badInput("segmentation.working_spacing_mm: must not be negative");
   if (p.auto_split_step_hu < 1) return badInput("segmentation.auto_split_step_hu: must be at least 1");
   if (p.cortical_hu.lower < p.bone_hu.lower)
     return badInput("segmentation.cortical_lower_hu: must not be below segmentation.bone_lower_hu (cortical seeds "

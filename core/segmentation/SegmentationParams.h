@@ -15,6 +15,11 @@ enum class ContourMethod { MarchingSquares, EdgeTracking };
 // scan (ScanThresholds.h). Automatic: fixed, unless they find no bone (no seed of
 // a bone in or on bone, or --auto finding nothing); then the scan's.
 enum class ThresholdMode { Fixed, Scan, Automatic };
+// Seeds to bones: Watershed, the 3D method (the filled bone mask cut at thin
+// contacts, BoneStructures.h), or the paper's slice-by-slice growing,
+// propagation and contour filling (the default until the 3D method holds the
+// phantom's figures; README, Segmentation: the 3D method).
+enum class SegmentationMethod { Watershed, Paper };
 
 // An inclusive HU interval: lower <= value <= upper.
 struct HuRange {
@@ -32,6 +37,7 @@ struct SmoothingParams {
 };
 
 struct SegmentationParams {
+  SegmentationMethod method = SegmentationMethod::Paper;
   SmoothingParams smoothing;
   // Region growing and the bone outline: smoothed voxels within this range,
   // inclusive, are bone. The lower bound is also the contour level.
@@ -73,6 +79,13 @@ struct SegmentationParams {
   // the contacts; with seeds, a core that holds the seeds of one bone only is
   // that bone's from the start of the split (TouchingBones.h).
   double touching_core_depth_mm = 2.5;
+  // The 3D method: neighbouring basins of the filled mask's distance map are one
+  // bone when their contact is at least this fraction as deep as the shallower
+  // basin (BoneStructures.h); 0 = every connected piece of bone is one bone.
+  double structure_merge_ratio = 0.6;
+  // The 3D method looks for contacts on a grid of at most this spacing, the CT
+  // interpolated onto it (WorkingGrid.h), mm; 0 = the CT's own grid.
+  double working_spacing_mm = 2.0;
   ThresholdMode thresholds = ThresholdMode::Automatic;
   // Only voxels inside the patient's body can be bone: the body is, per slice,
   // every connected area above body_threshold_hu of at least body_min_area_mm2
@@ -97,9 +110,11 @@ const char* toString(SmoothingMode mode);
 const char* toString(SmoothingFilter filter);
 const char* toString(ContourMethod method);
 const char* toString(ThresholdMode mode);
+const char* toString(SegmentationMethod method);
 Expected<SmoothingMode> parseSmoothingMode(const std::string& text);
 Expected<SmoothingFilter> parseSmoothingFilter(const std::string& text);
 Expected<ContourMethod> parseContourMethod(const std::string& text);
 Expected<ThresholdMode> parseThresholdMode(const std::string& text);
+Expected<SegmentationMethod> parseSegmentationMethod(const std::string& text);
 
 }  // namespace osteon::segmentation

@@ -8,10 +8,13 @@
 #include <mutex>
 #include <numeric>
 #include <sstream>
+#include <unordered_map>
 
 #include "common/Parallel.h"
 #include "common/Text.h"
 #include "segmentation/BodyMask.h"
+#include "segmentation/BoneStructures.h"
+#include "segmentation/FilledBoneMask.h"
 #include "segmentation/BoneChecks.h"
 #include "segmentation/ContourFilling.h"
 #include "segmentation/DimBoneEdges.h"
@@ -23,6 +26,7 @@
 #include "segmentation/SeedPropagation.h"
 #include "segmentation/Smoothing.h"
 #include "segmentation/TouchingBones.h"
+#include "segmentation/WorkingGrid.h"
 
 namespace osteon::segmentation {
 namespace {
@@ -161,6 +165,69 @@ std::vector<BoneSummary> summarize(const LabelledVolume& labels) {
   return bones;
 }
 
+// Labels, names, colours, summaries and flags of bones given as region ids (bone
+// n is id n + 1). With `rank_by_volume` the labels are renumbered by decreasing
+// volume and named bone-1, bone-2, …; then bones under the smallest bone volume are dropped.
+SegmentationResult finishLabels(const PreparedCt& ct, const RegionVolume& filled, const std::vector<BoneInput>& bones,
+                                const SegmentationParams& params, bool rank_by_volume, SegmentationResult result) {
+  StageClock clock(result.timings);
+  const VolumeGeometry& g = ct.smoothed.geometry;
+
+  std::vector<int64_t> counts(bones.size() + 1, 0);
+  for (RegionId id : filled.voxels) ++counts[id];
+  std::vector<size_t> order;
+  // --auto: a candidate that lost its voxels to its neighbours in the split is no bone.
+  const double min_voxels = params.auto_min_bone_volume_ml * 1000.0 / g.voxelVolumeMm3();
+  int64_t lost = 0;
+  for (size_t b = 0; b < bones.size(); ++b) {
+    if (rank_by_volume && static_cast<double>(counts[b + 1]) < min_voxels) {
+      lost += counts[b + 1] > 0 || !bones[b].seeds.empty();
+      continue;
+    }
+    order.push_back(b);
+  }
+  if (lost > 0)
+    result.warnings.push_back("automatic seeds: dropped " + std::to_string(lost) + " candidate bone(s) left under " +
+                              formatNumber(params.auto_min_bone_volume_ml) + " mL once touching bones were split");
+  if (rank_by_volume)
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return counts[a + 1] > counts[b + 1]; });
+  if (order.size() > kMaxBones) {
+    result.warnings.push_back("found " + std::to_string(order.size()) + " bones; kept the " +
+                              std::to_string(kMaxBones) + " largest, a label volume holds no more");
+    order.resize(kMaxBones);
+  }
+  std::vector<uint8_t> value_of(bones.size() + 1, 0);
+  LabelledVolume& labels = result.labels;
+  for (size_t n = 0; n < order.size(); ++n) {
+    const BoneInput& bone = bones[order[n]];
+    LabelInfo info;
+    info.value = static_cast<uint8_t>(n + 1);
+    info.name = rank_by_volume ? "bone-" + std::to_string(n + 1) : bone.name;
+    info.color = bone.color ? *bone.color : defaultLabelColor(n);
+    labels.table.labels.push_back(info);
+    value_of[order[n] + 1] = info.value;
+  }
+  labels.image = LabelImage(g);
+  for (size_t v = 0; v < filled.voxels.size(); ++v) labels.image.voxels[v] = value_of[filled.voxels[v]];
+  result.bones = summarize(labels);
+  const std::vector<BoneChecks> checks = checkBones(labels.image, ct.smoothed);
+  result.bone_hu = params.bone_hu;
+  result.cortical_hu = params.cortical_hu;
+  const std::string thresholds = std::to_string(params.bone_hu.lower) + ".." + std::to_string(params.bone_hu.upper) +
+                                 " HU" + (result.thresholds_from_scan ? " (from the scan)" : " (fixed)");
+  for (size_t n = 0; n < order.size(); ++n) {
+    BoneSummary& bone = result.bones[n];
+    bone.seeds = static_cast<int64_t>(bones[order[n]].seeds.size());
+    if (bone.voxels == 0) result.warnings.push_back("bone '" + bone.name + "': nothing grew from its seeds");
+    bone.flags = checks[bone.label].flags(labels.table);
+    LabelTags& tags = labels.table.tags[bone.label];
+    tags.emplace_back("Osteon.Thresholds", thresholds);
+    tags.emplace_back("Osteon.Flags", bone.flags.empty() ? "none" : join(bone.flags, ","));
+  }
+  clock.finish("labels and summary");
+  return result;
+}
+
 // Growth (in `domain`), splitting, filling and clean-up for bones given as seed
 // voxels; bone n grows as region id n + 1. With `rank_by_volume` the labels are
 // renumbered by decreasing volume and named bone-1, bone-2, …; empty bones are dropped.
@@ -227,60 +294,7 @@ SegmentationResult labelBones(const PreparedCt& ct, const GrowthDomain& domain, 
   keepLargestPieceAndFillCavities(filled);
   report(progress, "clean-up", 1.0);
   clock.finish("one piece per bone");
-
-  std::vector<int64_t> counts(bones.size() + 1, 0);
-  for (RegionId id : filled.voxels) ++counts[id];
-  std::vector<size_t> order;
-  // --auto: a candidate that lost its voxels to its neighbours in the split is no bone.
-  const double min_voxels = params.auto_min_bone_volume_ml * 1000.0 / g.voxelVolumeMm3();
-  int64_t lost = 0;
-  for (size_t b = 0; b < bones.size(); ++b) {
-    if (rank_by_volume && static_cast<double>(counts[b + 1]) < min_voxels) {
-      lost += counts[b + 1] > 0 || !bones[b].seeds.empty();
-      continue;
-    }
-    order.push_back(b);
-  }
-  if (lost > 0)
-    result.warnings.push_back("automatic seeds: dropped " + std::to_string(lost) + " candidate bone(s) left under " +
-                              formatNumber(params.auto_min_bone_volume_ml) + " mL once touching bones were split");
-  if (rank_by_volume)
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return counts[a + 1] > counts[b + 1]; });
-  if (order.size() > kMaxBones) {
-    result.warnings.push_back("found " + std::to_string(order.size()) + " bones; kept the " +
-                              std::to_string(kMaxBones) + " largest, a label volume holds no more");
-    order.resize(kMaxBones);
-  }
-  std::vector<uint8_t> value_of(bones.size() + 1, 0);
-  LabelledVolume& labels = result.labels;
-  for (size_t n = 0; n < order.size(); ++n) {
-    const BoneInput& bone = bones[order[n]];
-    LabelInfo info;
-    info.value = static_cast<uint8_t>(n + 1);
-    info.name = rank_by_volume ? "bone-" + std::to_string(n + 1) : bone.name;
-    info.color = bone.color ? *bone.color : defaultLabelColor(n);
-    labels.table.labels.push_back(info);
-    value_of[order[n] + 1] = info.value;
-  }
-  labels.image = LabelImage(g);
-  for (size_t v = 0; v < filled.voxels.size(); ++v) labels.image.voxels[v] = value_of[filled.voxels[v]];
-  result.bones = summarize(labels);
-  const std::vector<BoneChecks> checks = checkBones(labels.image, ct.smoothed);
-  result.bone_hu = params.bone_hu;
-  result.cortical_hu = params.cortical_hu;
-  const std::string thresholds = std::to_string(params.bone_hu.lower) + ".." + std::to_string(params.bone_hu.upper) +
-                                 " HU" + (result.thresholds_from_scan ? " (from the scan)" : " (fixed)");
-  for (size_t n = 0; n < order.size(); ++n) {
-    BoneSummary& bone = result.bones[n];
-    bone.seeds = static_cast<int64_t>(bones[order[n]].seeds.size());
-    if (bone.voxels == 0) result.warnings.push_back("bone '" + bone.name + "': nothing grew from its seeds");
-    bone.flags = checks[bone.label].flags(labels.table);
-    LabelTags& tags = labels.table.tags[bone.label];
-    tags.emplace_back("Osteon.Thresholds", thresholds);
-    tags.emplace_back("Osteon.Flags", bone.flags.empty() ? "none" : join(bone.flags, ","));
-  }
-  clock.finish("labels and summary");
-  return result;
+  return finishLabels(ct, filled, bones, params, rank_by_volume, std::move(result));
 }
 
 }  // namespace
@@ -403,6 +417,166 @@ std::string describeThresholds(const SegmentationParams& params) {
          std::to_string(params.cortical_hu.lower) + " HU";
 }
 
+
+// The 3D method (SegmentationMethod::Watershed): the filled bone mask
+// (FilledBoneMask.h) cut at its thin contacts into structures (BoneStructures.h);
+// each bone is the structures its seeds lie in, and a structure holding the seeds
+// of several bones is shared out between them by competitive growth
+// (TouchingBones.h). A bone none of whose seeds lies in or on bone is reported
+// by name and left empty; the others are written.
+Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std::vector<BoneSeeds>& bones,
+                                                 const SegmentationParams& given, bool inside_body,
+                                                 SegmentationResult result, const ProgressFn& progress) {
+  StageClock clock(result.timings);
+  const VolumeGeometry& g = ct.smoothed.geometry;
+  SegmentationParams params = given;
+  result.thresholds_from_scan = given.thresholds != ThresholdMode::Fixed && ct.thresholds.has_value();
+  if (result.thresholds_from_scan) params = withScanThresholds(ct, given);
+  const double soft_tissue = ct.thresholds ? ct.thresholds->soft_tissue_hu : 40.0;
+  FilledMaskOptions fill;
+  fill.threshold_hu = params.bone_hu.lower;
+  fill.close_gaps_mm = params.fill_close_gaps_mm;
+  fill.min_hole_hu = static_cast<int>(std::lround(0.5 * (soft_tissue + params.bone_hu.lower)));
+  const Volume<uint8_t>* body = ct.body && inside_body ? &*ct.body : nullptr;
+  const Index3 factor = workingGridFactor(g, params.working_spacing_mm);
+  BoneStructures structures;
+  FilledMask mask;
+  if (factor == Index3{1, 1, 1}) {
+    mask = filledBoneMask(ct.smoothed, body, fill);
+    clock.finish("filled bone mask");
+    structures = boneStructures(mask.inside, {params.structure_merge_ratio});
+  } else {
+    const CtVolume fine_hu = upsampled(ct.smoothed, factor);
+    const Volume<uint8_t> fine_body = body ? upsampledNearest(*body, factor) : Volume<uint8_t>();
+    FilledMaskOptions fine_fill = fill;
+    fine_fill.close_gaps_mm = fill.close_gaps_mm;
+    const FilledMask fine_mask = filledBoneMask(fine_hu, body ? &fine_body : nullptr, fine_fill);
+    clock.finish("filled bone mask (finer grid)");
+    BoneStructures fine = boneStructures(fine_mask.inside, {params.structure_merge_ratio});
+    mask = filledBoneMask(ct.smoothed, body, fill);
+    structures.count = fine.count;
+    structures.basins = fine.basins;
+    structures.ids = coarseIdsOf(fine.ids, factor, mask.inside);
+  }
+  report(progress, "structures", 1.0);
+  clock.finish("structures (distance watershed)");
+
+  GrowthDomain domain;
+  domain.hu = &ct.smoothed;
+  domain.allowed = &mask.inside;
+  domain.range = params.bone_hu;
+  domain.window = params.propagation_window;
+  const SeedPlacementOptions placement = seedPlacementOptions(params);
+  std::vector<BoneInput> inputs;
+  std::vector<std::vector<uint32_t>> structures_of(bones.size());
+  for (size_t b = 0; b < bones.size(); ++b) {
+    BoneInput input{bones[b].name, bones[b].color, {}};
+    std::string refusal_text;
+    for (const Vec3& p : bones[b].points_lps_mm) {
+      const Index3 voxel = nearestVoxel(g, p);
+      const int64_t v = g.offset(voxel[0], voxel[1], voxel[2]);
+      std::vector<int64_t> starts;
+      if (mask.inside.voxels[static_cast<size_t>(v)]) {
+        starts.push_back(v);
+      } else {
+        SeedRefusal refusal;
+        const std::optional<PlacedSeed> placed = placeSeed(domain, v, placement, &refusal);
+        if (!placed) {
+          refusal_text = describeRefusal(refusal, params, placement);
+          result.warnings.push_back("bone '" + bones[b].name + "': seed at " + formatPoint(p) +
+                                    " ignored: " + refusal_text);
+          continue;
+        }
+        starts = placed->voxels;
+        result.notes.push_back("bone '" + bones[b].name + "': seed at " + formatPoint(p) + " lies off bone (" +
+                               std::to_string(ct.smoothed.voxels[static_cast<size_t>(v)]) + " HU); it starts from " +
+                               std::to_string(starts.size()) + " bone voxel(s), the nearest " +
+                               formatMm(placed->moved_mm) + " away");
+      }
+      // A click belongs to one structure: the one most of its starting voxels lie in
+      // (a ray through a thin cortex onto the next bone is outvoted).
+      std::unordered_map<uint32_t, int> votes;
+      for (int64_t s : starts) ++votes[structures.ids.voxels[static_cast<size_t>(s)]];
+      uint32_t best = 0;
+      int most = 0;
+      for (const auto& [id, n] : votes)
+        if (id != 0 && (n > most || (n == most && id < best))) best = id, most = n;
+      if (best == 0) continue;
+      structures_of[b].push_back(best);
+      for (int64_t s : starts)
+        if (structures.ids.voxels[static_cast<size_t>(s)] == best) input.seeds.push_back(s);
+    }
+    if (input.seeds.empty()) {
+      result.failed_bones.push_back(bones[b].name);
+      result.warnings.push_back("bone '" + bones[b].name + "' FAILED: none of its seeds lies in or on bone" +
+                                (refusal_text.empty() ? std::string() : "; the last: " + refusal_text));
+    }
+    inputs.push_back(std::move(input));
+  }
+  if (result.failed_bones.size() == bones.size()) {
+    if (bones.size() == 1 && bones.front().points_lps_mm.size() == 1)
+      return badInput("bone '" + bones.front().name + "': its seed at " +
+                      formatPoint(bones.front().points_lps_mm.front()) + " is not in or on a bone: " +
+                      (result.warnings.empty() ? std::string() : result.warnings.front()));
+    return badInput("no bone could be grown: none of the seeds lies in or on bone (" +
+                    describeThresholds(params) + ")");
+  }
+
+  // Which bones each structure holds.
+  std::vector<std::vector<size_t>> owners(size_t{structures.count} + 1);
+  for (size_t b = 0; b < bones.size(); ++b)
+    for (uint32_t s : structures_of[b])
+      if (std::find(owners[s].begin(), owners[s].end(), b) == owners[s].end()) owners[s].push_back(b);
+  RegionVolume claim(g, 0);
+  for (size_t v = 0; v < claim.voxels.size(); ++v) {
+    const uint32_t s = structures.ids.voxels[v];
+    if (s != 0 && !owners[s].empty()) claim.voxels[v] = static_cast<RegionId>(owners[s].front() + 1);
+  }
+  SplitOptions split;
+  split.core_depth_mm = params.touching_core_depth_mm;
+  split.min_core_voxels = params.auto_min_bone_volume_ml * 1000.0 / g.voxelVolumeMm3();
+  for (uint32_t s = 1; s <= structures.count; ++s) {
+    if (owners[s].size() < 2) continue;
+    ++result.touching_groups;
+    // Only this structure's voxels take part: the others keep their bone.
+    RegionVolume shared(g, 0);
+    for (size_t v = 0; v < claim.voxels.size(); ++v)
+      if (structures.ids.voxels[v] == s) shared.voxels[v] = claim.voxels[v];
+    std::vector<BoneMarkers> group;
+    for (size_t b : owners[s]) {
+      BoneMarkers markers{static_cast<RegionId>(b + 1), {}};
+      for (int64_t v : inputs[b].seeds)
+        if (structures.ids.voxels[static_cast<size_t>(v)] == s) markers.seeds.push_back(v);
+      group.push_back(std::move(markers));
+    }
+    result.voxels_reassigned += splitTouchingBones(domain, shared, group, split);
+    for (size_t v = 0; v < claim.voxels.size(); ++v)
+      if (structures.ids.voxels[v] == s) claim.voxels[v] = shared.voxels[v];
+  }
+  report(progress, "splitting", 1.0);
+  clock.finish("splitting touching bones");
+  if (params.dim_edge_reach_mm > 0) {
+    // The outline at the local half-maximum of its edge (DimBoneEdges.h): a scan's
+    // own threshold lies below a bright cortex's half-maximum, and the
+    // partial-volume layer it keeps leaves. Nothing joins from another structure.
+    Volume<uint8_t> edge_allowed(g, 0);
+    for (size_t v = 0; v < edge_allowed.voxels.size(); ++v) {
+      const uint32_t s = structures.ids.voxels[v];
+      edge_allowed.voxels[v] = (!body || body->voxels[v]) && (s == 0 || !owners[s].empty());
+    }
+    GrowthDomain edge_domain = domain;
+    edge_domain.allowed = &edge_allowed;
+    const double bone_level = ct.thresholds ? ct.thresholds->bone_lower_hu : params.bone_hu.lower;
+    const EdgeFit edges = fitBoneEdges(edge_domain, claim, {soft_tissue, bone_level, params.dim_edge_reach_mm});
+    result.dim_edge_voxels = edges.added;
+    result.trimmed_edge_voxels = edges.trimmed;
+    clock.finish("bone edges at half-maximum");
+  }
+  keepLargestPieceAndFillCavities(claim);
+  report(progress, "clean-up", 1.0);
+  clock.finish("one piece per bone");
+  return finishLabels(ct, claim, inputs, params, false, std::move(result));
+}
 }  // namespace
 
 Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::vector<BoneSeeds>& lists,
@@ -428,6 +602,8 @@ Expected<SegmentationResult> segmentFromSeeds(const PreparedCt& ct, const std::v
                                   " lies outside the body mask; bones are grown without the mask");
       }
     }
+  if (given.method == SegmentationMethod::Watershed)
+    return segmentByStructures(ct, bones, given, inside_body, std::move(result), progress);
   SegmentationResult attempt = result;
   SegmentationParams params = startingThresholds(ct, given, attempt);
   Volume<uint8_t> near_bright;

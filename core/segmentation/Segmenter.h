@@ -48,6 +48,7 @@ struct SegmentationResult {
   LabelledVolume labels;
   std::vector<BoneSummary> bones;    // in label order
   std::vector<std::string> warnings;
+  std::vector<std::string> failed_bones;  // bones none of whose seeds lay in or on bone: written empty
   std::vector<std::string> notes;    // what was decided for the user's input (a seed moved onto its cortex)
   std::vector<StageTiming> timings;  // every stage run, in order
   int64_t candidate_seeds = 0;       // --auto: seeds the search found

@@ -55,6 +55,29 @@ TEST(SegmentCli, SeedsOnTheCommandLine) {
   EXPECT_EQ(labels->table.labels[0].name, "thigh");
 }
 
+TEST(SegmentCli, TheThreeDMethodWritesTheOtherBonesWhenOneSeedFailsAndExitsFour) {
+  test::TempDir dir;
+  const std::string knee = writeSmallPhantom(dir);
+  const std::string out = dir.path().string() + "/partly.seg.nrrd";
+  auto seeds = formats::readSeeds(knee + "-seeds-interior.mrk.json");
+  ASSERT_TRUE(seeds.ok());
+  const Vec3 p = seeds->front().points_lps_mm.front();
+  const std::string xyz = std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]);
+  // "air": a corner of the scan, far from any bone.
+  const CommandResult r = osteon("--set segmentation.method=watershed segment " + knee + ".nrrd --seed femur:" + xyz +
+                                 " --seed air:-89,-89,-52 -o " + out);
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find("bone 'air' FAILED"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("written without 1 bone(s)"), std::string::npos) << r.output;
+  auto labels = io::readLabelVolume(out);
+  ASSERT_TRUE(labels.ok()) << labels.error().message;
+  ASSERT_EQ(labels->table.labels.size(), 2u);
+  int64_t femur = 0, air = 0;
+  for (uint8_t v : labels->image.voxels) femur += v == 1, air += v == 2;
+  EXPECT_GT(femur, 50000) << "the femur is written";
+  EXPECT_EQ(air, 0);
+}
+
 TEST(SegmentCli, BadRequestsExitTwoWithOneLineAndNoOutput) {
   test::TempDir dir;
   const std::string knee = writeSmallPhantom(dir);

@@ -9,66 +9,20 @@
 #include <map>
 #include <sstream>
 
-#include "formats/MarkupsJson.h"
-#include "io/VolumeIO.h"
+#include "evaluation/ReferenceCase.h"
 #include "segmentation/Segmenter.h"
 #include "support/SharedData.h"
 
 namespace osteon::segmentation {
 namespace {
 
-struct Reference {
-  CtVolume ct;
-  Volume<int16_t> labels;            // reference values, as in labels.tsv
-  std::map<std::string, int> value;  // by structure name
-  std::map<int, bool> is_bone;       // by value
-  std::vector<BoneSeeds> interior_seeds;
-};
+using evaluation::dice;
+using Reference = evaluation::ReferenceCase;
 
 Reference readReference(const std::filesystem::path& folder) {
-  Reference r;
-  auto ct = io::readCtVolume(folder / "ct.nii.gz");
-  EXPECT_TRUE(ct.ok()) << ct.error().message;
-  r.ct = std::move(ct->volume);
-  auto labels = io::readCtVolume(folder / "reference-labels.nii.gz");
-  EXPECT_TRUE(labels.ok()) << labels.error().message;
-  r.labels = std::move(labels->volume);
-  std::ifstream tsv(folder / "labels.tsv");
-  std::string line;
-  std::getline(tsv, line);  // header
-  while (std::getline(tsv, line)) {
-    std::istringstream fields(line);
-    int value = 0;
-    std::string name, bone;
-    fields >> value >> name >> bone;
-    r.value[name] = value;
-    r.is_bone[value] = bone == "yes";
-  }
-  auto seeds = formats::readSeeds(folder / "seeds-interior.mrk.json");
-  EXPECT_TRUE(seeds.ok()) << seeds.error().message;
-  r.interior_seeds = *seeds;
-  return r;
-}
-
-double dice(const LabelImage& out, uint8_t label, const Volume<int16_t>& reference, int value) {
-  int64_t a = 0, b = 0, both = 0;
-  for (size_t v = 0; v < out.voxels.size(); ++v) {
-    const bool x = out.voxels[v] == label, y = reference.voxels[v] == value;
-    a += x, b += y, both += x && y;
-  }
-  return a + b == 0 ? 0 : 2.0 * static_cast<double>(both) / static_cast<double>(a + b);
-}
-
-// Labelled voxels that the reference gives to a structure that is not bone.
-double fractionInNonBone(const Reference& r, const LabelImage& out) {
-  int64_t labelled = 0, wrong = 0;
-  for (size_t v = 0; v < out.voxels.size(); ++v) {
-    if (out.voxels[v] == 0) continue;
-    ++labelled;
-    const int ref = r.labels.voxels[v];
-    wrong += ref != 0 && !r.is_bone.at(ref);
-  }
-  return labelled == 0 ? 1 : static_cast<double>(wrong) / static_cast<double>(labelled);
+  auto r = evaluation::readReferenceCase(folder);
+  EXPECT_TRUE(r.ok()) << r.error().message;
+  return r ? std::move(*r) : Reference{};
 }
 
 SegmentationResult segment(const Reference& r, const std::vector<BoneSeeds>* seeds) {
@@ -111,7 +65,7 @@ TEST(ReferenceCtSegmentation, InteriorSeedsFindTheDimVertebraeAndTheRibs) {
   std::printf("ribs: mean Dice %.3f over %d\n", rib_mean, ribs);
   RecordProperty("dice_ribs_mean", std::to_string(rib_mean));
   EXPECT_GE(rib_mean, 0.60);
-  const double wrong = fractionInNonBone(r, result.labels.image);
+  const double wrong = evaluation::nonBoneShare(r, result.labels.image);
   std::printf("labelled voxels in non-bone structures: %.2f %%\n", 100 * wrong);
   RecordProperty("non_bone_percent", std::to_string(100 * wrong));
   EXPECT_LT(wrong, 0.02) << "costal cartilage grows from the rib ends unless bone stays near bright bone";

@@ -22,4 +22,8 @@ std::optional<std::filesystem::path> realCtFolder() { return sharedFolder("ct-ab
 
 std::optional<std::filesystem::path> referenceLabelsFolder() { return sharedFolder("ct-abdomen-3mm-reference-labels"); }
 
+std::optional<std::filesystem::path> mandiblePopulationFolder() { return sharedFolder("ct-head-neck-mandible-30"); }
+
+std::optional<std::filesystem::path> labelledVertebraFolder() { return sharedFolder("ct-vertebra-dicom-3slices"); }
+
 }  // namespace osteon::test

@@ -12,6 +12,12 @@ std::optional<std::filesystem::path> realCtFolder();
 // The real 3 mm CT with reference labels, or nullopt when it is not there.
 std::optional<std::filesystem::path> referenceLabelsFolder();
 
+// The 30 head-and-neck CTs with mandible contours, or nullopt when they are not there.
+std::optional<std::filesystem::path> mandiblePopulationFolder();
+
+// The 3-slice 0.81 mm vertebra with its hand label, or nullopt when it is not there.
+std::optional<std::filesystem::path> labelledVertebraFolder();
+
 // In a test body: binds `var` to the folder `finder()` returns; skips when it is
 // missing, but fails when the CI environment variable is set, so CI never passes
 // by skipping.

@@ -1,0 +1,60 @@
+// The 3D method (segmentation.method: watershed) over the shared labelled
+// populations, one interior seed per bone, default parameters otherwise: the
+// figures of the README's comparison table, as floors a change must keep
+// (README, Segmentation: the 3D method; build/bench/segmentation_population prints them all).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <vector>
+
+#include "evaluation/ReferenceCase.h"
+#include "segmentation/Segmenter.h"
+#include "support/SharedData.h"
+
+namespace osteon::segmentation {
+namespace {
+
+SegmentationParams watershed() {
+  SegmentationParams p;
+  p.method = SegmentationMethod::Watershed;
+  return p;
+}
+
+// Each case's Dice of `bone`; a case whose segmentation is refused counts 0.
+std::vector<double> diceOver(const std::vector<std::filesystem::path>& cases, const std::string& bone) {
+  std::vector<double> dice;
+  const SegmentationParams params = watershed();
+  for (const auto& folder : cases) {
+    auto reference = evaluation::readReferenceCase(folder);
+    EXPECT_TRUE(reference.ok()) << reference.error().message;
+    if (!reference) continue;
+    auto prepared = prepareCt(reference->ct, params);
+    EXPECT_TRUE(prepared.ok());
+    auto result = segmentFromSeeds(*prepared, reference->interior_seeds, params);
+    const double d = result ? evaluation::boneDice(*reference, result->labels)[bone] : 0.0;
+    std::printf("%s %s: Dice %.3f\n", reference->name.c_str(), bone.c_str(), d);
+    dice.push_back(d);
+  }
+  return dice;
+}
+
+TEST(SegmentationPopulation, ThirtyMandiblesFromOneInteriorSeedEach) {
+  OSTEON_REQUIRE_SHARED_FOLDER(folder, test::mandiblePopulationFolder, "mandible population");
+  const std::vector<double> dice = diceOver(evaluation::caseFolders(folder), "mandible");
+  ASSERT_EQ(dice.size(), 30u);
+  const double median = evaluation::percentile(dice, 50), p10 = evaluation::percentile(dice, 10);
+  std::printf("mandibles: median %.3f, 10th percentile %.3f\n", median, p10);
+  // Measured 0.800 and 0.593 (the paper's path: 0.170 and 0.000).
+  EXPECT_GE(median, 0.78);
+  EXPECT_GE(p10, 0.55);
+}
+
+TEST(SegmentationPopulation, TheThreeSliceVertebraIsFilledAndWhole) {
+  OSTEON_REQUIRE_SHARED_FOLDER(folder, test::labelledVertebraFolder, "labelled vertebra");
+  const std::vector<double> dice = diceOver({folder}, "vertebra");
+  ASSERT_EQ(dice.size(), 1u);
+  EXPECT_GE(dice.front(), 0.62);  // measured 0.655 (the paper's path: 0.324)
+}
+
+}  // namespace
+}  // namespace osteon::segmentation
