@@ -24,6 +24,15 @@ std::string writeSmallPhantom(const test::TempDir& dir) {
   return dir.path().string() + "/knee";
 }
 
+// The first seed of the first bone in a seeds file, as --seed takes it ("X,Y,Z", LPS mm).
+std::string firstSeedOf(const std::string& seeds_file) {
+  auto seeds = formats::readSeeds(seeds_file);
+  EXPECT_TRUE(seeds.ok() && !seeds->empty());
+  if (!seeds || seeds->empty()) return "0,0,0";
+  const Vec3 p = seeds->front().points_lps_mm.front();
+  return std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]);
+}
+
 TEST(SegmentCli, SeedsFileGivesNamedBonesAndASummary) {
   test::TempDir dir;
   const std::string knee = writeSmallPhantom(dir);
@@ -43,10 +52,7 @@ TEST(SegmentCli, SeedsOnTheCommandLine) {
   const std::string knee = writeSmallPhantom(dir);
   const std::string out = dir.path().string() + "/one.nii.gz";
   // A femur seed from the phantom's own seeds file, given on the command line.
-  auto seeds = formats::readSeeds(knee + "-seeds.mrk.json");
-  ASSERT_TRUE(seeds.ok());
-  const Vec3 p = seeds->front().points_lps_mm.front();
-  const std::string xyz = std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]);
+  const std::string xyz = firstSeedOf(knee + "-seeds.mrk.json");
   const CommandResult r = osteon("segment " + knee + ".nrrd --seed thigh:" + xyz + " -o " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto labels = io::readLabelVolume(out);
@@ -59,10 +65,7 @@ TEST(SegmentCli, TheThreeDMethodWritesTheOtherBonesWhenOneSeedFailsAndExitsFour)
   test::TempDir dir;
   const std::string knee = writeSmallPhantom(dir);
   const std::string out = dir.path().string() + "/partly.seg.nrrd";
-  auto seeds = formats::readSeeds(knee + "-seeds-interior.mrk.json");
-  ASSERT_TRUE(seeds.ok());
-  const Vec3 p = seeds->front().points_lps_mm.front();
-  const std::string xyz = std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]);
+  const std::string xyz = firstSeedOf(knee + "-seeds-interior.mrk.json");
   // "air": a corner of the scan, far from any bone.
   const CommandResult r = osteon("--set segmentation.method=watershed segment " + knee + ".nrrd --seed femur:" + xyz +
                                  " --seed air:-89,-89,-52 -o " + out);
