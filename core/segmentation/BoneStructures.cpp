@@ -57,42 +57,7 @@ std::vector<Contact> contactsBetween(const std::vector<uint32_t>& basin, const s
   return contacts;
 }
 
-
-
-// The structures of the mask within its own box (grown by one voxel of
-// background where the volume allows): the work scales with the bone, not the scan.
-BoneStructures structuresInBox(const Volume<uint8_t>& filled_mask, const StructureOptions& options);
-
-}  // namespace
-
-BoneStructures boneStructures(const Volume<uint8_t>& filled_mask, const StructureOptions& options) {
-  const VolumeGeometry& g = filled_mask.geometry;
-  IndexBox box;
-  for (int64_t z = 0; z < g.size[2]; ++z)
-    for (int64_t y = 0; y < g.size[1]; ++y)
-      for (int64_t x = 0; x < g.size[0]; ++x)
-        if (filled_mask.at(x, y, z)) box.include({x, y, z});
-  BoneStructures out;
-  out.ids = Volume<uint32_t>(g, 0);
-  if (box.empty()) return out;
-  for (int a = 0; a < 3; ++a) box.lo[a] = std::max<int64_t>(0, box.lo[a] - 1), box.hi[a] = std::min(g.size[a] - 1, box.hi[a] + 1);
-  VolumeGeometry cropped = g;
-  for (int a = 0; a < 3; ++a) cropped.size[a] = box.hi[a] - box.lo[a] + 1;
-  Volume<uint8_t> part(cropped, 0);
-  for (int64_t z = 0; z < cropped.size[2]; ++z)
-    for (int64_t y = 0; y < cropped.size[1]; ++y)
-      for (int64_t x = 0; x < cropped.size[0]; ++x) part.at(x, y, z) = filled_mask.at(x + box.lo[0], y + box.lo[1], z + box.lo[2]);
-  BoneStructures inner = structuresInBox(part, options);
-  out.count = inner.count;
-  out.basins = inner.basins;
-  for (int64_t z = 0; z < cropped.size[2]; ++z)
-    for (int64_t y = 0; y < cropped.size[1]; ++y)
-      for (int64_t x = 0; x < cropped.size[0]; ++x) out.ids.at(x + box.lo[0], y + box.lo[1], z + box.lo[2]) = inner.ids.at(x, y, z);
-  return out;
-}
-
-namespace {
-
+// The structures of a mask that fills its own box.
 BoneStructures structuresInBox(const Volume<uint8_t>& filled_mask, const StructureOptions& options) {
   const VolumeGeometry& g = filled_mask.geometry;
   std::vector<float> depth = squaredDistanceToOutside(filled_mask);
@@ -117,7 +82,6 @@ BoneStructures structuresInBox(const Volume<uint8_t>& filled_mask, const Structu
     peak[rb] = std::max(peak[ra], peak[rb]);
   }
   BoneStructures out;
-  out.basins = basins;
   std::vector<uint32_t> number(size_t{basins} + 1, 0);
   for (uint32_t b = 1; b <= basins; ++b)
     if (find(b) == b) number[b] = ++out.count;
@@ -128,5 +92,32 @@ BoneStructures structuresInBox(const Volume<uint8_t>& filled_mask, const Structu
 }
 
 }  // namespace
+
+BoneStructures boneStructures(const Volume<uint8_t>& filled_mask, const StructureOptions& options) {
+  const VolumeGeometry& g = filled_mask.geometry;
+  IndexBox box;
+  for (int64_t z = 0; z < g.size[2]; ++z)
+    for (int64_t y = 0; y < g.size[1]; ++y)
+      for (int64_t x = 0; x < g.size[0]; ++x)
+        if (filled_mask.at(x, y, z)) box.include({x, y, z});
+  BoneStructures out;
+  out.ids = Volume<uint32_t>(g, 0);
+  if (box.empty()) return out;
+  // One voxel of background around the bone where the volume allows: the work
+  // scales with the bone, not the scan, and the distances stay as in the whole.
+  box = box.grownBy({1, 1, 1}).clippedTo(g);
+  VolumeGeometry cropped = g;
+  cropped.size = box.extent();
+  Volume<uint8_t> part(cropped, 0);
+  for (int64_t z = 0; z < cropped.size[2]; ++z)
+    for (int64_t y = 0; y < cropped.size[1]; ++y)
+      for (int64_t x = 0; x < cropped.size[0]; ++x) part.at(x, y, z) = filled_mask.at(x + box.lo[0], y + box.lo[1], z + box.lo[2]);
+  BoneStructures inner = structuresInBox(part, options);
+  out.count = inner.count;
+  for (int64_t z = 0; z < cropped.size[2]; ++z)
+    for (int64_t y = 0; y < cropped.size[1]; ++y)
+      for (int64_t x = 0; x < cropped.size[0]; ++x) out.ids.at(x + box.lo[0], y + box.lo[1], z + box.lo[2]) = inner.ids.at(x, y, z);
+  return out;
+}
 
 }  // namespace osteon::segmentation

@@ -23,7 +23,6 @@ struct StructureOptions {
 struct BoneStructures {
   Volume<uint32_t> ids;  // 1..count inside the mask, 0 outside
   uint32_t count = 0;
-  int64_t basins = 0;    // watershed basins before merging
 };
 
 BoneStructures boneStructures(const Volume<uint8_t>& filled_mask, const StructureOptions& options);

@@ -4,48 +4,20 @@
 #include <cmath>
 #include <vector>
 
+#include "common/FaceNeighbours.h"
 #include "common/Parallel.h"
 #include "segmentation/GreyMorphology.h"
+#include "segmentation/SliceOutside.h"
 
 namespace osteon::segmentation {
 namespace {
 
-// One plane of the volume (axis = the one held fixed), u fastest.
-struct Plane {
-  int axis = 2;
-  int64_t u_size = 0, v_size = 0;
-  int64_t u_stride = 0, v_stride = 0;  // voxel offsets per step along u and v
-  int64_t start = 0;                   // offset of (0, 0)
-  int64_t offset(int64_t u, int64_t v) const { return start + u * u_stride + v * v_stride; }
-};
-
-Plane planeOf(const VolumeGeometry& g, int axis, int64_t index) {
-  const int64_t stride[3] = {1, g.size[0], g.size[0] * g.size[1]};
-  const int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;
-  return {axis, g.size[u], g.size[v], stride[u], stride[v], index * stride[axis]};
-}
-
-// Pixels not in `wall` that cannot reach the plane's border through 4-connected
-// pixels not in `wall`.
+// Pixels not in `wall` that the slice's border cannot reach (SliceOutside.h).
 std::vector<uint8_t> enclosedBy(const std::vector<uint8_t>& wall, int64_t w, int64_t h) {
-  std::vector<uint8_t> reached(wall.size(), 0);
-  std::vector<int64_t> stack;
-  auto push = [&](int64_t p) {
-    if (!wall[static_cast<size_t>(p)] && !reached[static_cast<size_t>(p)]) reached[static_cast<size_t>(p)] = 1, stack.push_back(p);
-  };
-  for (int64_t x = 0; x < w; ++x) push(x), push((h - 1) * w + x);
-  for (int64_t y = 0; y < h; ++y) push(y * w), push(y * w + w - 1);
-  while (!stack.empty()) {
-    const int64_t p = stack.back();
-    stack.pop_back();
-    const int64_t x = p % w, y = p / w;
-    if (x > 0) push(p - 1);
-    if (x + 1 < w) push(p + 1);
-    if (y > 0) push(p - w);
-    if (y + 1 < h) push(p + w);
-  }
+  std::vector<uint8_t> outside;
+  markOutside(w, h, [&](int64_t p) { return wall[static_cast<size_t>(p)] != 0; }, outside);
   std::vector<uint8_t> enclosed(wall.size(), 0);
-  for (size_t p = 0; p < wall.size(); ++p) enclosed[p] = !wall[p] && !reached[p];
+  for (size_t p = 0; p < wall.size(); ++p) enclosed[p] = !wall[p] && !outside[p];
   return enclosed;
 }
 
@@ -86,24 +58,6 @@ std::vector<uint8_t> axialHoles(const std::vector<uint8_t>& bone, const int16_t*
   return holes;
 }
 
-// Voxels of no bone that `bone` encloses within their plane across `axis`.
-std::vector<uint8_t> enclosedAcross(const Volume<uint8_t>& bone, int axis) {
-  const VolumeGeometry& g = bone.geometry;
-  std::vector<uint8_t> out(bone.voxels.size(), 0);
-  parallelFor(0, g.size[axis], [&](int64_t index) {
-    const Plane plane = planeOf(g, axis, index);
-    std::vector<uint8_t> wall(static_cast<size_t>(plane.u_size * plane.v_size));
-    for (int64_t v = 0; v < plane.v_size; ++v)
-      for (int64_t u = 0; u < plane.u_size; ++u)
-        wall[static_cast<size_t>(v * plane.u_size + u)] = bone.voxels[static_cast<size_t>(plane.offset(u, v))];
-    const std::vector<uint8_t> enclosed = enclosedBy(wall, plane.u_size, plane.v_size);
-    for (int64_t v = 0; v < plane.v_size; ++v)
-      for (int64_t u = 0; u < plane.u_size; ++u)
-        if (enclosed[static_cast<size_t>(v * plane.u_size + u)]) out[static_cast<size_t>(plane.offset(u, v))] = 1;
-  });
-  return out;
-}
-
 // Background the bone encloses in 3D: what cannot reach the volume's border
 // through face-connected non-bone voxels.
 int64_t fillCavities(Volume<uint8_t>& bone) {
@@ -118,15 +72,10 @@ int64_t fillCavities(Volume<uint8_t>& bone) {
       for (int64_t x = 0; x < g.size[0]; ++x)
         if (x == 0 || y == 0 || z == 0 || x + 1 == g.size[0] || y + 1 == g.size[1] || z + 1 == g.size[2])
           push(g.offset(x, y, z));
-  const int64_t stride[3] = {1, g.size[0], g.size[0] * g.size[1]};
   while (!stack.empty()) {
     const int64_t v = stack.back();
     stack.pop_back();
-    const Index3 at = g.indexOf(v);
-    for (int a = 0; a < 3; ++a) {
-      if (at[a] > 0) push(v - stride[a]);
-      if (at[a] + 1 < g.size[a]) push(v + stride[a]);
-    }
+    forEachFaceNeighbour(g, v, [&](int64_t n, int) { push(n); });
   }
   int64_t filled = 0;
   for (size_t v = 0; v < bone.voxels.size(); ++v)
@@ -156,9 +105,11 @@ FilledMask filledBoneMask(const CtVolume& smoothed, const Volume<uint8_t>* allow
     for (size_t p = 0; p < holes.size(); ++p)
       if (holes[p]) bone.voxels[first + p] = 1;
   });
-  const std::vector<uint8_t> coronal = enclosedAcross(bone, 1), sagittal = enclosedAcross(bone, 0);
+  Volume<uint8_t> coronal(g, 0), sagittal(g, 0);
+  fillHolesAcross(bone, 1, coronal);
+  fillHolesAcross(bone, 0, sagittal);
   for (size_t v = 0; v < bone.voxels.size(); ++v)
-    if (coronal[v] && sagittal[v]) bone.voxels[v] = 1;
+    if (coronal.voxels[v] && sagittal.voxels[v]) bone.voxels[v] = 1;
   fillCavities(bone);
   if (allowed)
     for (size_t v = 0; v < bone.voxels.size(); ++v) bone.voxels[v] &= allowed->voxels[v] ? 1 : 0;

@@ -417,7 +417,6 @@ std::string describeThresholds(const SegmentationParams& params) {
          std::to_string(params.cortical_hu.lower) + " HU";
 }
 
-
 // The 3D method (SegmentationMethod::Watershed): the filled bone mask
 // (FilledBoneMask.h) cut at its thin contacts into structures (BoneStructures.h);
 // each bone is the structures its seeds lie in, and a structure holding the seeds
@@ -439,24 +438,18 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
   fill.min_hole_hu = static_cast<int>(std::lround(0.5 * (soft_tissue + params.bone_hu.lower)));
   const Volume<uint8_t>* body = ct.body && inside_body ? &*ct.body : nullptr;
   const Index3 factor = workingGridFactor(g, params.working_spacing_mm);
+  // The seeds, the split and the labels work on the scan's own grid; on a coarse
+  // scan only the structures come from the finer one.
+  const FilledMask mask = filledBoneMask(ct.smoothed, body, fill);
+  clock.finish("filled bone mask");
   BoneStructures structures;
-  FilledMask mask;
   if (factor == Index3{1, 1, 1}) {
-    mask = filledBoneMask(ct.smoothed, body, fill);
-    clock.finish("filled bone mask");
     structures = boneStructures(mask.inside, {params.structure_merge_ratio});
   } else {
-    const CtVolume fine_hu = upsampled(ct.smoothed, factor);
     const Volume<uint8_t> fine_body = body ? upsampledNearest(*body, factor) : Volume<uint8_t>();
-    FilledMaskOptions fine_fill = fill;
-    fine_fill.close_gaps_mm = fill.close_gaps_mm;
-    const FilledMask fine_mask = filledBoneMask(fine_hu, body ? &fine_body : nullptr, fine_fill);
-    clock.finish("filled bone mask (finer grid)");
-    BoneStructures fine = boneStructures(fine_mask.inside, {params.structure_merge_ratio});
-    mask = filledBoneMask(ct.smoothed, body, fill);
-    structures.count = fine.count;
-    structures.basins = fine.basins;
-    structures.ids = coarseIdsOf(fine.ids, factor, mask.inside);
+    const FilledMask fine_mask = filledBoneMask(upsampled(ct.smoothed, factor), body ? &fine_body : nullptr, fill);
+    structures = boneStructures(fine_mask.inside, {params.structure_merge_ratio});
+    structures.ids = coarseIdsOf(structures.ids, factor, mask.inside);
   }
   report(progress, "structures", 1.0);
   clock.finish("structures (distance watershed)");
@@ -469,9 +462,10 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
   const SeedPlacementOptions placement = seedPlacementOptions(params);
   std::vector<BoneInput> inputs;
   std::vector<std::vector<uint32_t>> structures_of(bones.size());
+  std::string refusal_text;  // why the last refused seed was refused
   for (size_t b = 0; b < bones.size(); ++b) {
     BoneInput input{bones[b].name, bones[b].color, {}};
-    std::string refusal_text;
+    refusal_text.clear();
     for (const Vec3& p : bones[b].points_lps_mm) {
       const Index3 voxel = nearestVoxel(g, p);
       const int64_t v = g.offset(voxel[0], voxel[1], voxel[2]);
@@ -516,8 +510,7 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
   if (result.failed_bones.size() == bones.size()) {
     if (bones.size() == 1 && bones.front().points_lps_mm.size() == 1)
       return badInput("bone '" + bones.front().name + "': its seed at " +
-                      formatPoint(bones.front().points_lps_mm.front()) + " is not in or on a bone: " +
-                      (result.warnings.empty() ? std::string() : result.warnings.front()));
+                      formatPoint(bones.front().points_lps_mm.front()) + " is not in or on a bone: " + refusal_text);
     return badInput("no bone could be grown: none of the seeds lies in or on bone (" +
                     describeThresholds(params) + ")");
   }
@@ -535,13 +528,17 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
   SplitOptions split;
   split.core_depth_mm = params.touching_core_depth_mm;
   split.min_core_voxels = params.auto_min_bone_volume_ml * 1000.0 / g.voxelVolumeMm3();
+  // The voxels of each structure that several bones' seeds lie in, gathered in one pass.
+  std::vector<std::vector<int64_t>> shared_voxels(size_t{structures.count} + 1);
+  for (size_t v = 0; v < claim.voxels.size(); ++v) {
+    const uint32_t s = structures.ids.voxels[v];
+    if (s != 0 && owners[s].size() >= 2) shared_voxels[s].push_back(static_cast<int64_t>(v));
+  }
+  RegionVolume shared(g, 0);  // one structure at a time: the others keep their bone
   for (uint32_t s = 1; s <= structures.count; ++s) {
     if (owners[s].size() < 2) continue;
     ++result.touching_groups;
-    // Only this structure's voxels take part: the others keep their bone.
-    RegionVolume shared(g, 0);
-    for (size_t v = 0; v < claim.voxels.size(); ++v)
-      if (structures.ids.voxels[v] == s) shared.voxels[v] = claim.voxels[v];
+    for (int64_t v : shared_voxels[s]) shared.voxels[static_cast<size_t>(v)] = claim.voxels[static_cast<size_t>(v)];
     std::vector<BoneMarkers> group;
     for (size_t b : owners[s]) {
       BoneMarkers markers{static_cast<RegionId>(b + 1), {}};
@@ -550,8 +547,10 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
       group.push_back(std::move(markers));
     }
     result.voxels_reassigned += splitTouchingBones(domain, shared, group, split);
-    for (size_t v = 0; v < claim.voxels.size(); ++v)
-      if (structures.ids.voxels[v] == s) claim.voxels[v] = shared.voxels[v];
+    for (int64_t v : shared_voxels[s]) {
+      claim.voxels[static_cast<size_t>(v)] = shared.voxels[static_cast<size_t>(v)];
+      shared.voxels[static_cast<size_t>(v)] = 0;
+    }
   }
   report(progress, "splitting", 1.0);
   clock.finish("splitting touching bones");

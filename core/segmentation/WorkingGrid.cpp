@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
+#include "common/FaceNeighbours.h"
 #include "common/Parallel.h"
 
 namespace osteon::segmentation {
@@ -122,21 +122,15 @@ Volume<uint32_t> coarseIdsOf(const Volume<uint32_t>& fine, const Index3& factor,
   std::vector<int64_t> front;
   for (size_t v = 0; v < out.voxels.size(); ++v)
     if (out.voxels[v] != 0) front.push_back(static_cast<int64_t>(v));
-  const int64_t stride[3] = {1, coarse.size[0], coarse.size[0] * coarse.size[1]};
   std::vector<int64_t> next;
   while (!front.empty()) {
     next.clear();
-    for (int64_t v : front) {
-      const Index3 at = coarse.indexOf(v);
-      for (int a = 0; a < 3; ++a)
-        for (int step : {-1, 1}) {
-          if (at[a] + step < 0 || at[a] + step >= coarse.size[a]) continue;
-          const int64_t n = v + step * stride[a];
-          if (!inside.voxels[static_cast<size_t>(n)] || out.voxels[static_cast<size_t>(n)] != 0) continue;
-          out.voxels[static_cast<size_t>(n)] = out.voxels[static_cast<size_t>(v)];
-          next.push_back(n);
-        }
-    }
+    for (int64_t v : front)
+      forEachFaceNeighbour(coarse, v, [&](int64_t n, int) {
+        if (!inside.voxels[static_cast<size_t>(n)] || out.voxels[static_cast<size_t>(n)] != 0) return;
+        out.voxels[static_cast<size_t>(n)] = out.voxels[static_cast<size_t>(v)];
+        next.push_back(n);
+      });
     front.swap(next);
   }
   return out;
