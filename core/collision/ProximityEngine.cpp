@@ -8,9 +8,9 @@
 #include <limits>
 #include <thread>
 
-#include "collision/CrossingSearch.h"
+#include "detail/CrossingSearch.h"
 #include "collision/Penetration.h"
-#include "collision/TrackedFront.h"
+#include "detail/TrackedFront.h"
 #include "common/Parallel.h"
 #include "common/WorkerPool.h"
 
@@ -89,7 +89,7 @@ struct ProximityEngine::Impl {
   mutable fcl::DynamicAABBTreeCollisionManagerd manager;
   // Per pair (a · n + b), where the last distance traversal stopped: the next
   // query looks again only where the motion since may have brought the bones
-  // nearer (collision/TrackedFront.h).
+  // nearer (detail/TrackedFront.h).
   mutable std::vector<NearestFront> nearest_fronts;
   // The last report's pairs and the pose versions they were computed for: a pair
   // whose two bones have not moved since is not computed again (while a user drags

@@ -1,5 +1,5 @@
 // ProximityEngine computes distances with its own traversal of FCL's hierarchies,
-// kept from query to query (collision/TrackedFront.h); this compares it, step by
+// kept from query to query (core/collision/detail/TrackedFront.h); this compares it, step by
 // step of random walks of real bone meshes, with FCL's public fcl::distance.
 #include <gtest/gtest.h>
 

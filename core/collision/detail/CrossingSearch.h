@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "collision/TrackedFront.h"
+#include "detail/TrackedFront.h"
 
 namespace osteon::collision {
 

@@ -1,4 +1,4 @@
-#include "collision/CrossingSearch.h"
+#include "detail/CrossingSearch.h"
 
 #include <deque>
 

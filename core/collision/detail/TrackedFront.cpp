@@ -1,4 +1,4 @@
-#include "collision/TrackedFront.h"
+#include "detail/TrackedFront.h"
 
 #include <algorithm>
 #include <limits>
