@@ -73,8 +73,16 @@ void addMeshCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_option("input", options->input, "label volume (.seg.nrrd or .nii.gz)")->required();
   command->add_option("-o,--output", options->output_dir, "output folder: one file per bone, and bones.<format>")
       ->required();
-  command->add_option("--format", options->format, "stl, obj, ply, osgb or osgt")
-      ->check(CLI::IsMember({"stl", "obj", "ply", "osgb", "osgt"}))
+  std::vector<std::string> formats;
+  std::string format_help;
+  for (const mesh::MeshFileFormat& f : mesh::meshFileFormats()) {
+    formats.push_back(f.name);
+    format_help += std::string("\n  ") + f.name + ": " + f.description;
+  }
+  formats.insert(formats.end(), {"osgb", "osgt"});
+  format_help += "\n  osgb, osgt: OpenSceneGraph's binary and text scene files, with colours and names";
+  command->add_option("--format", options->format, "the files' format:" + format_help)
+      ->check(CLI::IsMember(formats))
       ->capture_default_str();
   command->add_option("--labels", options->labels, "only these bones, comma separated");
   addKeyOption(*command, context, "--smooth", "mesh.smoothing", "taubin, laplacian or none");

@@ -87,6 +87,9 @@ echo "   (studio-stereo: $(elapsed "$t0") s)"
 echo
 step mesh     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format stl
 step osgb     mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes" --format osgb
+# glTF 2.0 binary, for web viewers and game engines (a separate folder: the viewer
+# below reads meshes/ and would take the glTF files over the STLs).
+step glb      mesh "$out/knee-bones.seg.nrrd" -o "$out/meshes-gltf" --format glb
 step report   report "$out/knee.nrrd" "$out/knee-bones.seg.nrrd" --truth "$out/knee-truth.seg.nrrd" -o "$out/report.md" --json "$out/report.json"
 
 # The viewer, headless: one screenshot as segmented, one with the patella pushed

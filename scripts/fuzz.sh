@@ -11,8 +11,13 @@
 # in build-fuzz/crashes/TARGET/: copy it to fuzz/regressions/TARGET/, fix the bug.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(dtrack_packet opentrack_packet mesh_stl mesh_obj mesh_ply markups_json placements_json timeline_json
-         display_config_yaml studio_script_json scene_script_yaml dicom_probe nifti_check metaimage_check seg_nrrd_header)
+# The targets as fuzz/CMakeLists.txt makes them: one per fuzz/targets/NAME.cpp, and
+# one per mesh format with seeds (fuzz/seeds/mesh_NAME/, built from targets/mesh_file.cpp).
+targets=()
+for f in fuzz/targets/*.cpp fuzz/seeds/mesh_*/; do
+  name=$(basename "$f" .cpp)
+  [[ $name == write_volume_seeds || $name == mesh_file ]] || targets+=("$name")
+done
 if (($# == 0)); then
   chosen=("${targets[@]}") seconds=3
 elif (($# == 2)); then

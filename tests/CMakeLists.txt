@@ -66,9 +66,9 @@ osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmen
             segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp
             segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp segmentation/WatershedSegmentationTest.cpp segmentation/SegmentationPopulationTest.cpp segmentation/FracturedKneeSegmentationTest.cpp LIBS osteon_segmentation osteon_evaluation osteon_phantom osteon_io osteon_formats
             osteon_mesh osteon_collision ONE_PROCESS PhantomSegmentation BothLegsSegmentation RealCtAutomaticBones COST 100)
-osteon_test(mesh_tests SOURCES mesh/KeepVolumeTest.cpp mesh/MarchingCubesTest.cpp mesh/MeshFileCheckTest.cpp mesh/MeshProcessingTest.cpp
+osteon_test(mesh_tests SOURCES mesh/GlbFileTest.cpp mesh/KeepVolumeTest.cpp mesh/MarchingCubesTest.cpp mesh/MeshFileCheckTest.cpp mesh/MeshProcessingTest.cpp
             mesh/ReconstructionReportTest.cpp mesh/SegmentedPhantomMeshesTest.cpp
-            LIBS osteon_mesh osteon_phantom osteon_segmentation osteon_collision ONE_PROCESS SegmentedPhantomMeshes COST 100)
+            LIBS osteon_mesh osteon_phantom osteon_segmentation osteon_collision nlohmann_json::nlohmann_json ONE_PROCESS SegmentedPhantomMeshes COST 100)
 
 # `osteon view` loads no plugin: the binary names no plugin folder of this build.
 add_test(NAME Binary.NamesNoPluginFolderOfTheBuild

@@ -13,18 +13,14 @@
 
 #include "common/Expected.h"
 #include "common/TriangleMesh.h"
-#include "mesh/MeshExport.h"
+#include "mesh/MeshFormats.h"
 
 namespace osteon::mesh {
 
-struct MeshFileFacts {
-  uint64_t triangles = 0;  // polygons split into fans: n − 2 triangles each
-  uint64_t vertices = 0;   // as the file lists them (STL: three per triangle)
-};
-
 // The file's facts, or what is wrong with it ("truncated binary STL: …"), without
-// the file's name. A file with no triangles is an error.
-Expected<MeshFileFacts> checkMeshBytes(std::string_view bytes, MeshFormat format);
+// the file's name, by the check of the format named ("stl", mesh/MeshFormats.h).
+// A file with no triangles is an error.
+Expected<MeshFileFacts> checkMeshBytes(std::string_view bytes, std::string_view format_name);
 
 // The same for a file on disk (by extension), errors as "FILE: problem".
 Expected<MeshFileFacts> checkMeshFile(const std::filesystem::path& file);

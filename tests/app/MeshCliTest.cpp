@@ -9,6 +9,7 @@
 
 #include "CliRunner.h"
 #include "common/TextFile.h"
+#include "mesh/MeshFormats.h"
 #include "support/TempDir.h"
 
 namespace osteon {
@@ -42,7 +43,7 @@ TEST(MeshCli, OneFilePerBoneAndASceneInEachFormat) {
   }
   EXPECT_EQ(stlTriangleCount(dir.path() / "stl" / "bones.stl"), sum);
 
-  for (const char* format : {"obj", "ply", "osgb", "osgt"}) {
+  for (const char* format : {"obj", "ply", "glb", "osgb", "osgt"}) {
     r = osteon("mesh " + d + "/knee-truth.seg.nrrd --labels femur,patella --format " + std::string(format) + " -o " +
                d + "/" + format);
     ASSERT_EQ(r.exit_code, 0) << format << ": " << r.output;
@@ -55,6 +56,15 @@ TEST(MeshCli, OneFilePerBoneAndASceneInEachFormat) {
   auto mtl = readTextFile(dir.path() / "obj" / "bones.mtl");
   ASSERT_TRUE(mtl.ok());
   EXPECT_NE(mtl->find("newmtl patella"), std::string::npos);
+  auto glb = readTextFile(dir.path() / "glb" / "bones.glb");
+  ASSERT_TRUE(glb.ok());
+  auto glb_bones = mesh::meshFormatNamed("glb")->read(*glb);  // read back: the same bones and triangles as the STLs
+  ASSERT_TRUE(glb_bones) << glb_bones.error().message;
+  ASSERT_EQ(glb_bones->size(), 2u);
+  EXPECT_EQ((*glb_bones)[0].name, "femur");
+  EXPECT_EQ((*glb_bones)[1].name, "patella");
+  EXPECT_EQ((*glb_bones)[0].triangleCount(), stlTriangleCount(dir.path() / "stl" / "femur.stl"));
+  EXPECT_EQ((*glb_bones)[1].triangleCount(), stlTriangleCount(dir.path() / "stl" / "patella.stl"));
 
   r = osteon("mesh " + d + "/knee-truth.seg.nrrd --labels ulna -o " + d + "/bad");
   EXPECT_EQ(r.exit_code, 2);

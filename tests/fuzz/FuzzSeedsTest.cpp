@@ -51,14 +51,15 @@ TEST(FuzzSeeds, TrackerDatagramsParse) {
 }
 
 TEST(FuzzSeeds, MeshFilesPassTheirChecks) {
-  for (const auto& [target, format] : {std::pair{"mesh_stl", mesh::MeshFormat::Stl},
-                                       {"mesh_obj", mesh::MeshFormat::Obj},
-                                       {"mesh_ply", mesh::MeshFormat::Ply}})
-    for (const auto& f : seedsOf(target)) {
-      auto facts = mesh::checkMeshBytes(bytesOf(f), format);
+  for (const mesh::MeshFileFormat& format : mesh::meshFileFormats()) {
+    const auto seeds = seedsOf(std::string("mesh_") + format.name);
+    EXPECT_FALSE(seeds.empty()) << format.name << ": fuzz/seeds/mesh_" << format.name << "/ has no seed";
+    for (const auto& f : seeds) {
+      auto facts = format.check(bytesOf(f));
       ASSERT_TRUE(facts) << f << ": " << facts.error().message;
       EXPECT_GE(facts->triangles, 2u) << f;
     }
+  }
 }
 
 TEST(FuzzSeeds, TextFormatsRead) {

@@ -40,12 +40,17 @@ TEST(ViewerInput, AFolderGivesOneBonePerMeshFileNamedByTheFile) {
   ASSERT_TRUE(mesh::writeMeshes({red}, dir / "beta.ply"));
   ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 9)}, dir / "beta.stl"));  // beta again: the PLY wins
   ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 5), red}, dir / "bones.stl"));  // the all-in-one file: skipped
+  TriangleMesh green = test::cubeMesh("ignored", 5, {-20, 0, 0});
+  green.color = {0, 1, 0};
+  ASSERT_TRUE(mesh::writeMeshes({green}, dir / "gamma.glb"));  // osgDB has no glTF reader: Osteon's reads it
+  ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 9)}, dir / "gamma.obj"));  // gamma again: the glTF wins
   test::writeBytes(dir / "notes.txt", "not a mesh");
   auto bones = loadViewerBones(dir.path(), mesh::BoneMeshParams{});
   ASSERT_TRUE(bones) << bones.error().message;
-  ASSERT_EQ(bones->size(), 2u);
+  ASSERT_EQ(bones->size(), 3u);
   EXPECT_EQ((*bones)[0].name, "alpha");
   EXPECT_EQ((*bones)[1].name, "beta");
+  EXPECT_EQ((*bones)[2].name, "gamma");
   for (const TriangleMesh& b : *bones) {
     EXPECT_EQ(b.triangleCount(), 12u) << b.name;
     EXPECT_EQ(b.positions.size(), 8u) << b.name;  // STL's per-triangle vertices welded
@@ -53,6 +58,7 @@ TEST(ViewerInput, AFolderGivesOneBonePerMeshFileNamedByTheFile) {
     EXPECT_NEAR(mesh::measure(b).volume_ml, 1.0, 1e-6) << b.name;
   }
   EXPECT_EQ((*bones)[1].color, (Rgb{1, 0, 0}));           // PLY brings its colour
+  EXPECT_EQ((*bones)[2].color, (Rgb{0, 1, 0}));           // glTF too
   EXPECT_EQ((*bones)[0].color, defaultLabelColor(0));     // STL has none: the palette's
 }
 
