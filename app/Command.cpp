@@ -25,7 +25,8 @@ Status RunContext::resolveParameters() {
 void addKeyOption(CLI::App& command, RunContext& context, const std::string& flag, const std::string& key,
                   const std::string& help) {
   command.add_option_function<std::string>(
-      flag, [&context, key, flag](const std::string& value) { context.option_overrides.emplace_back(key, value, flag); },
+      flag,
+      [&context, key, flag](const std::string& value) { context.option_overrides.emplace_back(key, value, flag); },
       help + " (config key " + key + ")");
 }
 

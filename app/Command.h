@@ -2,8 +2,8 @@
 // Shared state of one osteon run, and the subcommands that use it.
 
 #include <functional>
-#include <tuple>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <CLI/CLI.hpp>

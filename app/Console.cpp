@@ -1,10 +1,10 @@
 #include "Console.h"
 
+#include <unistd.h>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
-#include <unistd.h>
 
 namespace osteon::app {
 namespace {
@@ -59,8 +59,8 @@ ProgressFn Console::progressBar() const {
     state->drawn_percent = percent;
     constexpr int kWidth = 30;
     const int filled = percent * kWidth / 100;
-    std::cerr << '\r' << '[' << std::string(filled, '#') << std::string(kWidth - filled, ' ') << "] " << percent
-              << "% " << stage << "\x1b[K" << std::flush;
+    std::cerr << '\r' << '[' << std::string(filled, '#') << std::string(kWidth - filled, ' ') << "] " << percent << "% "
+              << stage << "\x1b[K" << std::flush;
     state->visible = true;
   };
 }

@@ -131,9 +131,12 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
 
 Expected<mesh::BoneMeshParams> meshParams(const OsteonParameters& params) {
   mesh::BoneMeshParams out = params.mesh;
-  if (params.mesh_smoothing == "taubin") out.smoothing.method = mesh::SmoothingMethod::Taubin;
-  else if (params.mesh_smoothing == "laplacian") out.smoothing.method = mesh::SmoothingMethod::Laplacian;
-  else out.smoothing.method = mesh::SmoothingMethod::None;
+  if (params.mesh_smoothing == "taubin")
+    out.smoothing.method = mesh::SmoothingMethod::Taubin;
+  else if (params.mesh_smoothing == "laplacian")
+    out.smoothing.method = mesh::SmoothingMethod::Laplacian;
+  else
+    out.smoothing.method = mesh::SmoothingMethod::None;
   if (Status s = mesh::validate(out); !s) return s.error();
   return out;
 }

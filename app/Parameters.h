@@ -21,9 +21,9 @@ struct OsteonParameters {
   std::string contour_method = "marching_squares";
   std::string threshold_mode = "auto";
   std::string method = "paper";
-  mesh::BoneMeshParams mesh;           // its smoothing method is set from the text below
+  mesh::BoneMeshParams mesh;  // its smoothing method is set from the text below
   std::string mesh_smoothing = "taubin";
-  double report_iso_hu = 500;          // direct isosurfacing of the raw CT, for the report
+  double report_iso_hu = 500;  // direct isosurfacing of the raw CT, for the report
 };
 
 // The meshing parameters with the smoothing method parsed.

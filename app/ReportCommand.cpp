@@ -75,7 +75,8 @@ std::string jsonOf(const mesh::ReconstructionReport& r, const std::string& ct, c
                  {"components", r.direct_components},
                  {"triangles_off_bone", r.direct_triangles_off_bone},
                  {"seconds", r.seconds_direct}};
-  j["segmented"] = {{"points", r.segmented.points}, {"triangles", r.segmented.triangles}, {"reduction_pct", r.reduction_pct}};
+  j["segmented"] = {
+      {"points", r.segmented.points}, {"triangles", r.segmented.triangles}, {"reduction_pct", r.reduction_pct}};
   j["finished"] = {{"points", r.finished.points},
                    {"triangles", r.finished.triangles},
                    {"reduction_pct", r.finished_reduction_pct},

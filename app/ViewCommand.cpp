@@ -97,9 +97,11 @@ Status runView(RunContext& context, const ViewCliOptions& cli) {
 
 void addViewCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   auto options = std::make_shared<ViewCliOptions>();
-  CLI::App* command = cli.add_subcommand(
-      "view", "Show the bones in 3D: pick, move and rotate them; see overlaps and distances live");
-  command->add_option("input", options->input, "label volume (.seg.nrrd or .nii.gz, meshed as osteon mesh does) or a folder of meshes")
+  CLI::App* command =
+      cli.add_subcommand("view", "Show the bones in 3D: pick, move and rotate them; see overlaps and distances live");
+  command
+      ->add_option("input", options->input,
+                   "label volume (.seg.nrrd or .nii.gz, meshed as osteon mesh does) or a folder of meshes")
       ->required();
   command->add_option(
       "--scene", options->placements,
@@ -112,11 +114,13 @@ void addViewCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_flag("--no-help", options->no_help, "start with the help overlay hidden");
   addDisplayOptions(*command, options->display);
   command->add_option("--at", options->at_s, "poll the tracker at this time in seconds (screenshots of a timeline)");
-  command->add_option("--replay", options->replay_s, "with --screenshot: play the tracker from 0 to this time first (60 Hz)");
+  command->add_option("--replay", options->replay_s,
+                      "with --screenshot: play the tracker from 0 to this time first (60 Hz)");
   command->add_option("--write-scene", options->write_placements,
                       "with --screenshot: save the bones' poses here afterwards");
   addKeyOption(*command, context, "--smooth", "mesh.smoothing", "taubin, laplacian or none (label volumes)");
-  addKeyOption(*command, context, "--simplify", "mesh.simplify_ratio", "keep this fraction of the triangles (label volumes)");
+  addKeyOption(*command, context, "--simplify", "mesh.simplify_ratio",
+               "keep this fraction of the triangles (label volumes)");
   command->callback([&body, options] { body = [options](RunContext& c) { return runView(c, *options); }; });
 }
 

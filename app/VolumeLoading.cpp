@@ -36,11 +36,10 @@ std::string describeGeometry(const VolumeGeometry& g) {
   std::snprintf(line, sizeof line,
                 "size %lld x %lld x %lld voxels, spacing %.4g x %.4g x %.4g mm, origin (%.2f, %.2f, %.2f) mm LPS\n"
                 "direction [%.3f %.3f %.3f; %.3f %.3f %.3f; %.3f %.3f %.3f]",
-                static_cast<long long>(g.size[0]), static_cast<long long>(g.size[1]),
-                static_cast<long long>(g.size[2]), g.spacing_mm[0], g.spacing_mm[1], g.spacing_mm[2],
-                g.origin_lps_mm[0], g.origin_lps_mm[1], g.origin_lps_mm[2], g.direction[0][0], g.direction[0][1],
-                g.direction[0][2], g.direction[1][0], g.direction[1][1], g.direction[1][2], g.direction[2][0],
-                g.direction[2][1], g.direction[2][2]);
+                static_cast<long long>(g.size[0]), static_cast<long long>(g.size[1]), static_cast<long long>(g.size[2]),
+                g.spacing_mm[0], g.spacing_mm[1], g.spacing_mm[2], g.origin_lps_mm[0], g.origin_lps_mm[1],
+                g.origin_lps_mm[2], g.direction[0][0], g.direction[0][1], g.direction[0][2], g.direction[1][0],
+                g.direction[1][1], g.direction[1][2], g.direction[2][0], g.direction[2][1], g.direction[2][2]);
   return line;
 }
 

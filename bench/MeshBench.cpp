@@ -33,7 +33,8 @@ const LabelledVolume& phantomLabels() {
 const LabelledVolume& realCtLabels() {
   static const LabelledVolume labels = [] {
     LabelledVolume out;
-    const std::filesystem::path folder = std::filesystem::path(OSTEON_SHARED_DATA_DIR) / "ct-abdomen-pancreas-512x512x134";
+    const std::filesystem::path folder =
+        std::filesystem::path(OSTEON_SHARED_DATA_DIR) / "ct-abdomen-pancreas-512x512x134";
     auto ct = io::readCtVolume(folder);
     if (!ct) return out;
     const segmentation::SegmentationParams params;
@@ -137,11 +138,24 @@ void simplifyTo20Percent(benchmark::State& state) {
   state.counters["error_mm"] = error;
 }
 
-BENCHMARK(phantomMeshing)->Name("mesh phantom labels/threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(realCtMeshing)->Name("mesh real-CT 10 bones/threads")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(phantomMeshing)
+    ->Name("mesh phantom labels/threads")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(realCtMeshing)
+    ->Name("mesh real-CT 10 bones/threads")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(taubin20)->Name("taubin 20 iterations")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(laplacian20)->Name("laplacian 20 iterations")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(isosurfaceRawCt)->Name("direct isosurface of the phantom CT at 500 HU")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(isosurfaceRawCt)
+    ->Name("direct isosurface of the phantom CT at 500 HU")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(simplifyTo20Percent)->Name("simplify femur to 20%")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -85,7 +85,11 @@ BENCHMARK(bodyMaskStage)->Name("body mask")->Unit(benchmark::kSecond)->Iteration
 BENCHMARK(seedSearch)->Name("seed search")->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 BENCHMARK(seededLabelling)->Name("labelling from seeds")->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 BENCHMARK(automaticLabelling)->Name("labelling, automatic")->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
-BENCHMARK(wholeSegmentationFromSeeds)->Name("whole, from seeds")->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
+BENCHMARK(wholeSegmentationFromSeeds)
+    ->Name("whole, from seeds")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(2)
+    ->UseRealTime();
 BENCHMARK(wholeSegmentationAutomatic)->Name("whole, automatic")->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 
 }  // namespace

@@ -14,11 +14,11 @@
 // or one case (../shared/data/ct-abdomen-3mm-reference-labels); see ReferenceCase.h.
 #include <algorithm>
 #include <chrono>
-#include <random>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -51,7 +51,8 @@ void perturb(CtVolume& ct, const Options& o) {
 int usage(const char* why) {
   std::cerr << "segmentation_population: " << why
             << "\nusage: segmentation_population [--method paper|watershed] [--merge-ratio R] [--working-spacing MM]\n"
-               "       [--hu-scale F] [--hu-offset HU] [--noise SIGMA_HU] [--noise-seed N] [--json FILE] DATA_SET_OR_CASE...\n";
+               "       [--hu-scale F] [--hu-offset HU] [--noise SIGMA_HU] [--noise-seed N] [--json FILE] "
+               "DATA_SET_OR_CASE...\n";
   return 2;
 }
 

@@ -29,8 +29,8 @@ struct SceneRunOptions {
   // distance table in a window only. A help text replaces the step list.
   std::optional<std::string> help_text;
   std::optional<bool> show_help, show_table;
-  bool print_distances = false;                      // the distance table with each screenshot's line
-  std::optional<std::filesystem::path> placements;   // loaded at the start as Ctrl+L loads (with measurements)
+  bool print_distances = false;                     // the distance table with each screenshot's line
+  std::optional<std::filesystem::path> placements;  // loaded at the start as Ctrl+L loads (with measurements)
 };
 
 struct SceneResult {

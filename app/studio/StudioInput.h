@@ -94,7 +94,7 @@ class StudioInput : public osgGA::GUIEventHandler {
   double press_x_ = 0, press_y_ = 0, last_x_ = 0, last_y_ = 0;
   PaneHit press_hit_;
   std::optional<Vec3> press_seed_;  // the seeds tool's press on a seed: a drag moves it
-  std::vector<Vec3> stroke_;  // the brush stroke under way, LPS mm
+  std::vector<Vec3> stroke_;        // the brush stroke under way, LPS mm
 };
 
 }  // namespace osteon::studio_app

@@ -12,7 +12,7 @@ namespace {
 
 using osgGA::GUIEventAdapter;
 
-constexpr double kClickTolerance = 0.01;     // NDC: a press and release closer than this is a click
+constexpr double kClickTolerance = 0.01;       // NDC: a press and release closer than this is a click
 constexpr double kRotateDegreesPerUnit = 180;  // a drag across half the window turns 180°
 constexpr double kDepthMmPerUnit = 100;
 constexpr double kWheelStepMm = 2;
@@ -193,25 +193,38 @@ bool BoneInteraction::handleKey(const GUIEventAdapter& event) {
   }
   if (ctrlHeld(event)) {
     switch (std::tolower(key)) {
-      case 'z': shiftHeld(event) ? redo() : undo(); return true;
-      case 'y': redo(); return true;
-      case 's': (void)savePlacements(); return true;
-      case 'l': (void)loadPlacements(); return true;
-      default: return false;
+      case 'z':
+        shiftHeld(event) ? redo() : undo();
+        return true;
+      case 'y':
+        redo();
+        return true;
+      case 's':
+        (void)savePlacements();
+        return true;
+      case 'l':
+        (void)loadPlacements();
+        return true;
+      default:
+        return false;
     }
   }
   switch (event.getKey()) {
     case GUIEventAdapter::KEY_Tab:
       editor_.selectNext();
       return true;
-    case 'h': hud_.setHelpVisible(!hud_.helpVisible()); return true;
+    case 'h':
+      hud_.setHelpVisible(!hud_.helpVisible());
+      return true;
     case 'r':
       if (editor_.selected())
         editor_.resetSelected();
       else
         say("no bone selected: click one (R resets every bone)");
       return true;
-    case 'R': editor_.resetAll(); return true;
+    case 'R':
+      editor_.resetAll();
+      return true;
     case 'l':
       if (const auto selected = editor_.selected()) {
         editor_.setLocked(*selected, true);
@@ -236,7 +249,8 @@ bool BoneInteraction::handleKey(const GUIEventAdapter& event) {
     case 'u':
       graph_.setRulerVisible(!graph_.rulerVisible());
       return true;
-    default: break;
+    default:
+      break;
   }
   const auto selected = editor_.selected();
   if (!selected) return false;
@@ -244,15 +258,34 @@ bool BoneInteraction::handleKey(const GUIEventAdapter& event) {
   const double step = shiftHeld(event) ? 0.1 : 1.0;
   Pose to = editor_.pose(*selected);
   switch (event.getKey()) {
-    case GUIEventAdapter::KEY_Left: to.translation_mm = to.translation_mm - step * axes.right; break;
-    case GUIEventAdapter::KEY_Right: to.translation_mm = to.translation_mm + step * axes.right; break;
-    case GUIEventAdapter::KEY_Up: to.translation_mm = to.translation_mm + step * axes.up; break;
-    case GUIEventAdapter::KEY_Down: to.translation_mm = to.translation_mm - step * axes.up; break;
-    case GUIEventAdapter::KEY_Page_Up: to.translation_mm = to.translation_mm + step * axes.back; break;
-    case GUIEventAdapter::KEY_Page_Down: to.translation_mm = to.translation_mm - step * axes.back; break;
-    case '[': case '{': to = rotatedAbout(to, editor_.centre(*selected), axes.back, step); break;
-    case ']': case '}': to = rotatedAbout(to, editor_.centre(*selected), axes.back, -step); break;
-    default: return false;
+    case GUIEventAdapter::KEY_Left:
+      to.translation_mm = to.translation_mm - step * axes.right;
+      break;
+    case GUIEventAdapter::KEY_Right:
+      to.translation_mm = to.translation_mm + step * axes.right;
+      break;
+    case GUIEventAdapter::KEY_Up:
+      to.translation_mm = to.translation_mm + step * axes.up;
+      break;
+    case GUIEventAdapter::KEY_Down:
+      to.translation_mm = to.translation_mm - step * axes.up;
+      break;
+    case GUIEventAdapter::KEY_Page_Up:
+      to.translation_mm = to.translation_mm + step * axes.back;
+      break;
+    case GUIEventAdapter::KEY_Page_Down:
+      to.translation_mm = to.translation_mm - step * axes.back;
+      break;
+    case '[':
+    case '{':
+      to = rotatedAbout(to, editor_.centre(*selected), axes.back, step);
+      break;
+    case ']':
+    case '}':
+      to = rotatedAbout(to, editor_.centre(*selected), axes.back, -step);
+      break;
+    default:
+      return false;
   }
   editor_.moveSelected(to);
   return true;

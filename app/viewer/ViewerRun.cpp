@@ -33,12 +33,25 @@ void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere
              std::optional<double> distance_mm, double turn_deg) {
   osg::Vec3d towards_scene(0, 1, 0), up(0, 0, 1);  // LPS: anterior view looks along +y (posterior), head up
   switch (view) {
-    case ViewDirection::Anterior: break;
-    case ViewDirection::Posterior: towards_scene = {0, -1, 0}; break;
-    case ViewDirection::Left: towards_scene = {-1, 0, 0}; break;   // from the patient's left (+x)
-    case ViewDirection::Right: towards_scene = {1, 0, 0}; break;
-    case ViewDirection::Superior: towards_scene = {0, 0, -1}; up = {0, -1, 0}; break;
-    case ViewDirection::Inferior: towards_scene = {0, 0, 1}; up = {0, -1, 0}; break;
+    case ViewDirection::Anterior:
+      break;
+    case ViewDirection::Posterior:
+      towards_scene = {0, -1, 0};
+      break;
+    case ViewDirection::Left:
+      towards_scene = {-1, 0, 0};
+      break;  // from the patient's left (+x)
+    case ViewDirection::Right:
+      towards_scene = {1, 0, 0};
+      break;
+    case ViewDirection::Superior:
+      towards_scene = {0, 0, -1};
+      up = {0, -1, 0};
+      break;
+    case ViewDirection::Inferior:
+      towards_scene = {0, 0, 1};
+      up = {0, -1, 0};
+      break;
   }
   towards_scene = osg::Quat(osg::DegreesToRadians(turn_deg), osg::Vec3d(0, 0, 1)) * towards_scene;
   up = osg::Quat(osg::DegreesToRadians(turn_deg), osg::Vec3d(0, 0, 1)) * up;

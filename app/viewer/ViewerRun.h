@@ -43,9 +43,9 @@ std::filesystem::path defaultPlacementsFile(const std::filesystem::path& input);
 std::filesystem::path autosavePlacementsFile(const std::filesystem::path& placements_file);
 
 struct ViewerOptions {
-  std::filesystem::path placements_file;  // Ctrl+S / Ctrl+L
-  bool load_placements = false;           // at start; interactively a missing file is created by Ctrl+S
-  std::optional<std::string> select;     // bone selected at start
+  std::filesystem::path placements_file;         // Ctrl+S / Ctrl+L
+  bool load_placements = false;                  // at start; interactively a missing file is created by Ctrl+S
+  std::optional<std::string> select;             // bone selected at start
   ViewDirection view = ViewDirection::Anterior;  // where the camera looks from
   bool show_help = true;
   // Screens, windows, stereo, eyes and tracker. Life size: each screen shows the

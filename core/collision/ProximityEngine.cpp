@@ -8,11 +8,11 @@
 #include <limits>
 #include <thread>
 
-#include "detail/CrossingSearch.h"
 #include "collision/Penetration.h"
-#include "detail/TrackedFront.h"
 #include "common/Parallel.h"
 #include "common/WorkerPool.h"
+#include "detail/CrossingSearch.h"
+#include "detail/TrackedFront.h"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -233,7 +233,8 @@ Expected<std::unique_ptr<ProximityEngine>> ProximityEngine::create(const std::ve
     std::vector<Triangle> faces;
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
       if (std::max({m.indices[t], m.indices[t + 1], m.indices[t + 2]}) >= m.positions.size())
-        return badInput("bone '" + m.name + "': triangle " + std::to_string(t / 3) + " names a vertex that is not there");
+        return badInput("bone '" + m.name + "': triangle " + std::to_string(t / 3) +
+                        " names a vertex that is not there");
       triangles.emplace_back(m.indices[t], m.indices[t + 1], m.indices[t + 2]);
       faces.push_back({m.indices[t], m.indices[t + 1], m.indices[t + 2]});
     }

@@ -7,20 +7,20 @@
 #include <utility>
 #include <vector>
 
-#include "common/Pose.h"
 #include "common/Expected.h"
+#include "common/Pose.h"
 #include "common/TriangleMesh.h"
 
 namespace osteon::collision {
 
 struct PairProximity {
-  size_t a = 0, b = 0;          // bone indices, a < b
-  double distance_mm = 0;       // between the surfaces; 0 when they intersect
-  Vec3 nearest_a{0, 0, 0};      // world (LPS mm): the closest points, or a point of contact
+  size_t a = 0, b = 0;      // bone indices, a < b
+  double distance_mm = 0;   // between the surfaces; 0 when they intersect
+  Vec3 nearest_a{0, 0, 0};  // world (LPS mm): the closest points, or a point of contact
   Vec3 nearest_b{0, 0, 0};
-  bool intersecting = false;    // the surfaces cross
-  bool inside = false;          // no crossing, but one bone lies wholly inside the other
-  bool a_inside_b = false;      // with inside: a lies in b (false: b in a)
+  bool intersecting = false;  // the surfaces cross
+  bool inside = false;        // no crossing, but one bone lies wholly inside the other
+  bool a_inside_b = false;    // with inside: a lies in b (false: b in a)
   // Every pair of crossing triangles: (triangle index in bone a, in bone b).
   std::vector<std::pair<uint32_t, uint32_t>> overlapping_triangles;
   // When they overlap (the surfaces closed): how deep the deepest point of one
@@ -34,7 +34,7 @@ struct PairProximity {
 };
 
 struct ProximityReport {
-  std::vector<PairProximity> pairs;  // every pair (a, b), a < b, in order
+  std::vector<PairProximity> pairs;    // every pair (a, b), a < b, in order
   int64_t broad_phase_candidates = 0;  // pairs whose bounding boxes touched
   int64_t pairs_computed = 0;          // the rest were unchanged since the last query
 };

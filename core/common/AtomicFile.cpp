@@ -1,9 +1,9 @@
 #include "common/AtomicFile.h"
 
+#include <unistd.h>
 #include <atomic>
 #include <string>
 #include <system_error>
-#include <unistd.h>
 
 #include "common/Text.h"
 
@@ -22,8 +22,7 @@ std::filesystem::path makeTempPath(const std::filesystem::path& target) {
 
 }  // namespace
 
-AtomicOutput::AtomicOutput(std::filesystem::path target)
-    : target_(std::move(target)), temp_(makeTempPath(target_)) {}
+AtomicOutput::AtomicOutput(std::filesystem::path target) : target_(std::move(target)), temp_(makeTempPath(target_)) {}
 
 AtomicOutput::~AtomicOutput() {
   if (!committed_) {
@@ -34,8 +33,7 @@ AtomicOutput::~AtomicOutput() {
 
 Status AtomicOutput::commit() {
   std::error_code ec;
-  if (!std::filesystem::exists(temp_, ec))
-    return internalError(target_.string() + ": the writer produced no file");
+  if (!std::filesystem::exists(temp_, ec)) return internalError(target_.string() + ": the writer produced no file");
   std::filesystem::rename(temp_, target_, ec);
   if (ec) return internalError(target_.string() + ": cannot move the finished file into place: " + ec.message());
   committed_ = true;
@@ -53,8 +51,7 @@ Status prepareOutputFolder(const std::filesystem::path& target) {
     std::filesystem::create_directories(folder, ec);
     if (ec) return badInput(folder.string() + ": cannot create output folder: " + ec.message());
   }
-  if (::access(folder.c_str(), W_OK) != 0)
-    return badInput(folder.string() + ": output folder is not writable");
+  if (::access(folder.c_str(), W_OK) != 0) return badInput(folder.string() + ": output folder is not writable");
   return {};
 }
 

@@ -15,10 +15,10 @@ namespace osteon {
 enum class SeedState { Candidate, Accepted, Discarded };
 
 struct BoneSeeds {
-  std::string name;                  // the bone's name, e.g. "tibia"
-  std::vector<Vec3> points_lps_mm;   // seed positions in LPS millimetres
-  std::optional<Rgb> color;          // display colour, when the file gives one
-  std::vector<SeedState> states{};   // one per point; empty: every point is accepted
+  std::string name;                 // the bone's name, e.g. "tibia"
+  std::vector<Vec3> points_lps_mm;  // seed positions in LPS millimetres
+  std::optional<Rgb> color;         // display colour, when the file gives one
+  std::vector<SeedState> states{};  // one per point; empty: every point is accepted
 };
 
 // The lists with their accepted points only; lists left without any are dropped.

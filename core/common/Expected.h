@@ -10,9 +10,9 @@
 namespace osteon {
 
 enum class ErrorKind {
-  BadInput,     // the user's file, folder or parameter is wrong: exit code 2
-  Internal,     // a bug or an environment failure (disk full, library error): exit code 1
-  CheckFailed,  // what was asked of the result does not hold (a scene's check): exit code 3
+  BadInput,       // the user's file, folder or parameter is wrong: exit code 2
+  Internal,       // a bug or an environment failure (disk full, library error): exit code 1
+  CheckFailed,    // what was asked of the result does not hold (a scene's check): exit code 3
   PartlyWritten,  // the output is written but lacks some of what was asked (a bone whose seeds failed): exit code 4
 };
 
@@ -35,15 +35,27 @@ class [[nodiscard]] Expected {
   bool ok() const { return std::holds_alternative<T>(state_); }
   explicit operator bool() const { return ok(); }
 
-  T& value() & { assert(ok()); return std::get<T>(state_); }
-  const T& value() const& { assert(ok()); return std::get<T>(state_); }
-  T&& value() && { assert(ok()); return std::get<T>(std::move(state_)); }
+  T& value() & {
+    assert(ok());
+    return std::get<T>(state_);
+  }
+  const T& value() const& {
+    assert(ok());
+    return std::get<T>(state_);
+  }
+  T&& value() && {
+    assert(ok());
+    return std::get<T>(std::move(state_));
+  }
   T* operator->() { return &value(); }
   const T* operator->() const { return &value(); }
   T& operator*() & { return value(); }
   const T& operator*() const& { return value(); }
 
-  const Error& error() const { assert(!ok()); return std::get<Error>(state_); }
+  const Error& error() const {
+    assert(!ok());
+    return std::get<Error>(state_);
+  }
 
  private:
   std::variant<T, Error> state_;
@@ -57,7 +69,10 @@ class [[nodiscard]] Expected<void> {
 
   bool ok() const { return ok_; }
   explicit operator bool() const { return ok_; }
-  const Error& error() const { assert(!ok_); return error_; }
+  const Error& error() const {
+    assert(!ok_);
+    return error_;
+  }
 
  private:
   Error error_;

@@ -26,7 +26,7 @@ struct LabelInfo {
 using LabelTags = std::vector<std::pair<std::string, std::string>>;
 
 struct LabelTable {
-  std::vector<LabelInfo> labels;  // in ascending order of value
+  std::vector<LabelInfo> labels;      // in ascending order of value
   std::map<uint8_t, LabelTags> tags;  // by label value; labels without notes have none
 
   const LabelInfo* findByValue(uint8_t value) const;

@@ -14,10 +14,10 @@ namespace osteon {
 using Point3f = std::array<float, 3>;
 
 struct TriangleMesh {
-  std::string name;                 // the bone's name
+  std::string name;  // the bone's name
   Rgb color{1, 1, 1};
-  std::vector<Point3f> positions;   // #V points, LPS mm
-  std::vector<uint32_t> indices;    // #T × 3 vertex indices; counter-clockwise seen from outside
+  std::vector<Point3f> positions;  // #V points, LPS mm
+  std::vector<uint32_t> indices;   // #T × 3 vertex indices; counter-clockwise seen from outside
 
   size_t triangleCount() const { return indices.size() / 3; }
 };

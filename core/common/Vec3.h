@@ -29,9 +29,7 @@ inline Vec3 normalized(const Vec3& a) {
   return n > 0 ? (1.0 / n) * a : a;
 }
 
-inline Vec3 operator*(const Mat3& m, const Vec3& v) {
-  return {dot(m[0], v), dot(m[1], v), dot(m[2], v)};
-}
+inline Vec3 operator*(const Mat3& m, const Vec3& v) { return {dot(m[0], v), dot(m[1], v), dot(m[2], v)}; }
 inline Mat3 transposed(const Mat3& m) {
   Mat3 t{};
   for (int r = 0; r < 3; ++r)

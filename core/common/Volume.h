@@ -11,10 +11,10 @@
 namespace osteon {
 
 struct VolumeGeometry {
-  Index3 size{0, 0, 0};          // voxels along i, j, k
-  Vec3 spacing_mm{1, 1, 1};      // distance between voxel centres along i, j, k
-  Vec3 origin_lps_mm{0, 0, 0};   // centre of voxel (0, 0, 0)
-  Mat3 direction = kIdentity3;   // orthonormal; columns are the i, j, k axes in LPS
+  Index3 size{0, 0, 0};         // voxels along i, j, k
+  Vec3 spacing_mm{1, 1, 1};     // distance between voxel centres along i, j, k
+  Vec3 origin_lps_mm{0, 0, 0};  // centre of voxel (0, 0, 0)
+  Mat3 direction = kIdentity3;  // orthonormal; columns are the i, j, k axes in LPS
 
   int64_t voxelCount() const { return size[0] * size[1] * size[2]; }
   double voxelVolumeMm3() const { return spacing_mm[0] * spacing_mm[1] * spacing_mm[2]; }
@@ -52,9 +52,7 @@ struct Volume {
       : geometry(g), voxels(static_cast<size_t>(g.voxelCount()), fill) {}
 
   T& at(int64_t i, int64_t j, int64_t k) { return voxels[static_cast<size_t>(geometry.offset(i, j, k))]; }
-  const T& at(int64_t i, int64_t j, int64_t k) const {
-    return voxels[static_cast<size_t>(geometry.offset(i, j, k))];
-  }
+  const T& at(int64_t i, int64_t j, int64_t k) const { return voxels[static_cast<size_t>(geometry.offset(i, j, k))]; }
 };
 
 // CT intensities in Hounsfield units.

@@ -50,7 +50,8 @@ Status flatten(const YAML::Node& node, const std::string& prefix, const std::str
                std::vector<std::pair<std::string, std::string>>& out) {
   if (node.IsMap()) {
     for (const auto& item : node) {
-      const std::string key = prefix.empty() ? item.first.as<std::string>() : prefix + "." + item.first.as<std::string>();
+      const std::string key =
+          prefix.empty() ? item.first.as<std::string>() : prefix + "." + item.first.as<std::string>();
       if (Status s = flatten(item.second, key, source, out); !s) return s;
     }
     return {};
@@ -79,7 +80,8 @@ void ParameterRegistry::add(const std::string& key, int64_t* target, int64_t min
   entries_.push_back({key, help,
                       [=](const std::string& text, const std::string& where) -> Status {
                         long long v = 0;
-                        if (!parseInteger(text, v)) return badInput(where + " = " + trim(text) + " is not a whole number");
+                        if (!parseInteger(text, v))
+                          return badInput(where + " = " + trim(text) + " is not a whole number");
                         if (v < min || v > max) return outOfRange(where, text, min, max);
                         *target = v;
                         return {};
@@ -91,7 +93,8 @@ void ParameterRegistry::add(const std::string& key, int* target, int min, int ma
   entries_.push_back({key, help,
                       [=](const std::string& text, const std::string& where) -> Status {
                         long long v = 0;
-                        if (!parseInteger(text, v)) return badInput(where + " = " + trim(text) + " is not a whole number");
+                        if (!parseInteger(text, v))
+                          return badInput(where + " = " + trim(text) + " is not a whole number");
                         if (v < min || v > max) return outOfRange(where, text, min, max);
                         *target = static_cast<int>(v);
                         return {};
@@ -113,8 +116,7 @@ void ParameterRegistry::add(const std::string& key, uint64_t* target, uint64_t m
                       [=] { return std::to_string(*target); }});
 }
 
-void ParameterRegistry::add(const std::string& key, double* target, double min, double max,
-                            const std::string& help) {
+void ParameterRegistry::add(const std::string& key, double* target, double min, double max, const std::string& help) {
   entries_.push_back({key, help,
                       [=](const std::string& text, const std::string& where) -> Status {
                         double v = 0;
@@ -126,14 +128,14 @@ void ParameterRegistry::add(const std::string& key, double* target, double min, 
                       [=] { return formatNumber(*target); }});
 }
 
-void ParameterRegistry::add(const std::string& key, Index3* target, int64_t min, int64_t max,
-                            const std::string& help) {
+void ParameterRegistry::add(const std::string& key, Index3* target, int64_t min, int64_t max, const std::string& help) {
   entries_.push_back({key, help,
                       [=](const std::string& text, const std::string& where) -> Status {
                         const std::vector<std::string> parts = split(text, ',');
                         Index3 v{};
                         long long x = 0;
-                        if (parts.size() != 3) return badInput(where + " = " + trim(text) + " is not three whole numbers");
+                        if (parts.size() != 3)
+                          return badInput(where + " = " + trim(text) + " is not three whole numbers");
                         for (int a = 0; a < 3; ++a) {
                           if (!parseInteger(parts[a], x))
                             return badInput(where + " = " + trim(text) + " is not three whole numbers");
@@ -227,16 +229,17 @@ Status ParameterRegistry::set(const std::string& key, const std::string& text, c
     const std::string section = key.substr(0, key.find('.'));
     std::string known;
     for (const Entry& other : entries_)
-      if (other.key.compare(0, section.size() + 1, section + ".") == 0) known += (known.empty() ? "" : ", ") + other.key;
-    return badInput(source + ": unknown key '" + key + "'" + (known.empty() ? "" : " (known in " + section + ": " + known + ")"));
+      if (other.key.compare(0, section.size() + 1, section + ".") == 0)
+        known += (known.empty() ? "" : ", ") + other.key;
+    return badInput(source + ": unknown key '" + key + "'" +
+                    (known.empty() ? "" : " (known in " + section + ": " + known + ")"));
   }
   return e->parse(text, source + ": " + key);
 }
 
 Status ParameterRegistry::setAssignment(const std::string& assignment, const std::string& source) {
   const size_t eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    return badInput(source + ": expected key=value, got '" + assignment + "'");
+  if (eq == std::string::npos || eq == 0) return badInput(source + ": expected key=value, got '" + assignment + "'");
   return set(trim(assignment.substr(0, eq)), assignment.substr(eq + 1), source);
 }
 

@@ -42,9 +42,9 @@ struct TrackerConfig {
   // DTrack2 as the identity; opentrack, whose zero is the user's rest pose, as a
   // shift to head_mm, so that its zero is the rest head in front of the screen.
   Pose tracker_to_display;
-  bool calibrated = false;         // tracker_to_display was given
-  int head_body_id = 0;            // dtrack: the glasses' body …
-  int stylus_flystick_id = 0;      // … and the Flystick that is the stylus
+  bool calibrated = false;     // tracker_to_display was given
+  int head_body_id = 0;        // dtrack: the glasses' body …
+  int stylus_flystick_id = 0;  // … and the Flystick that is the stylus
   // desktop: the stylus plane, this far in front of the first screen; unset: 150 mm
   // nearer than the scene's centre, so the ray reaches the bones from in front.
   std::optional<double> stylus_depth_mm;

@@ -36,8 +36,8 @@ Status validate(const NetworkTrackerParams& p) {
 
 Expected<std::unique_ptr<NetworkTracker>> NetworkTracker::open(const NetworkTrackerParams& params) {
   if (Status s = validate(params); !s) return s.error();
-  const std::string what = std::string(protocolName(params.protocol)) + " tracker on UDP port " +
-                           std::to_string(params.port);
+  const std::string what =
+      std::string(protocolName(params.protocol)) + " tracker on UDP port " + std::to_string(params.port);
   const int s = ::socket(AF_INET, SOCK_DGRAM, 0);
   if (s < 0) return badInput(what + ": cannot create a socket (" + std::strerror(errno) + ")");
   sockaddr_in address{};

@@ -20,10 +20,10 @@ enum class NetworkProtocol { DTrack2, Opentrack };
 
 struct NetworkTrackerParams {
   NetworkProtocol protocol = NetworkProtocol::DTrack2;
-  uint16_t port = 5000;               // UDP port to listen on; 0 = any free port (tests)
-  bool loopback_only = false;         // listen on 127.0.0.1 only
-  double lost_after_s = 0.5;          // no datagram for this long: reported lost
-  Pose tracker_to_display;            // calibration, measured at set-up: tracker space → display space (mm)
+  uint16_t port = 5000;        // UDP port to listen on; 0 = any free port (tests)
+  bool loopback_only = false;  // listen on 127.0.0.1 only
+  double lost_after_s = 0.5;   // no datagram for this long: reported lost
+  Pose tracker_to_display;     // calibration, measured at set-up: tracker space → display space (mm)
   // DTrack2: which body is the glasses and which Flystick the stylus (its button 0,
   // the trigger, is the big button; button 1 the small one).
   int head_body_id = 0;
@@ -56,7 +56,7 @@ class NetworkTracker : public TrackerDevice {
   uint16_t port_;
   std::atomic<bool> stop_{false};
   mutable std::mutex mutex_;
-  DeviceState state_;       // the newest accepted sample (connected is decided in poll)
+  DeviceState state_;  // the newest accepted sample (connected is decided in poll)
   double last_packet_s_ = -1e300;
   std::thread thread_;
 };

@@ -22,14 +22,19 @@ double distanceToScreen(const ScreenRect& screen, const Vec3& eye_mm) {
 OffAxisView offAxisView(const ScreenRect& screen, const Vec3& eye_mm, double near_mm, double far_mm) {
   const ScreenBasis b = basisOf(screen);
   // From the eye to the corners; the distance to the plane scales them to the near plane.
-  const Vec3 to_ll = screen.lower_left - eye_mm, to_lr = screen.lower_right - eye_mm, to_ul = screen.upper_left - eye_mm;
+  const Vec3 to_ll = screen.lower_left - eye_mm, to_lr = screen.lower_right - eye_mm,
+             to_ul = screen.upper_left - eye_mm;
   const double distance = -dot(to_ll, b.normal);
   const double scale = near_mm / distance;
   OffAxisView view;
   view.rotation = {b.right, b.up, b.normal};
   view.eye_mm = eye_mm;
-  view.frustum = {dot(b.right, to_ll) * scale, dot(b.right, to_lr) * scale, dot(b.up, to_ll) * scale,
-                  dot(b.up, to_ul) * scale,    near_mm,                      far_mm};
+  view.frustum = {dot(b.right, to_ll) * scale,
+                  dot(b.right, to_lr) * scale,
+                  dot(b.up, to_ll) * scale,
+                  dot(b.up, to_ul) * scale,
+                  near_mm,
+                  far_mm};
   return view;
 }
 

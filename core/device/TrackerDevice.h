@@ -14,16 +14,16 @@
 namespace osteon::device {
 
 struct DeviceState {
-  double time_s = 0;                 // when the newest sample was taken, on the device's clock
-  bool connected = false;            // a sample arrived within the back-end's timeout
-  std::optional<Pose> stylus; // display space (after calibration), mm
-  std::optional<Pose> head;   // the glasses: the point between the eyes, display space;
-                              // none in a connected sample: the glasses' body is not seen
-  double big_button = 0;             // pressure, 0 (released) … 1 (fully pressed)
+  double time_s = 0;           // when the newest sample was taken, on the device's clock
+  bool connected = false;      // a sample arrived within the back-end's timeout
+  std::optional<Pose> stylus;  // display space (after calibration), mm
+  std::optional<Pose> head;    // the glasses: the point between the eyes, display space;
+                               // none in a connected sample: the glasses' body is not seen
+  double big_button = 0;       // pressure, 0 (released) … 1 (fully pressed)
   bool small_button = false;
-  uint64_t packets = 0;              // network back-ends: datagrams accepted …
-  uint64_t dropped = 0;              // … and malformed or truncated ones counted and dropped
-  uint64_t bad_lines = 0;            // DTrack2: malformed lines skipped in accepted datagrams
+  uint64_t packets = 0;    // network back-ends: datagrams accepted …
+  uint64_t dropped = 0;    // … and malformed or truncated ones counted and dropped
+  uint64_t bad_lines = 0;  // DTrack2: malformed lines skipped in accepted datagrams
 };
 
 // The big button counts as held from this pressure on.

@@ -20,7 +20,7 @@ namespace osteon::device {
 // --- ART DTrack2 ASCII output (the common tracker of CAVEs) ------------------
 struct DTrackBody {
   int id = 0;
-  double quality = 0;               // 0..1; negative when the body is not tracked
+  double quality = 0;        // 0..1; negative when the body is not tracked
   std::optional<Pose> pose;  // none when not tracked
 };
 
@@ -33,9 +33,9 @@ struct DTrackFlystick {
 };
 
 struct DTrackFrame {
-  uint64_t frame = 0;                  // "fr": DTrack's frame counter
-  std::optional<double> timestamp_s;   // "ts": seconds since midnight (UTC)
-  std::vector<DTrackBody> bodies;      // "6d"
+  uint64_t frame = 0;                     // "fr": DTrack's frame counter
+  std::optional<double> timestamp_s;      // "ts": seconds since midnight (UTC)
+  std::vector<DTrackBody> bodies;         // "6d"
   std::vector<DTrackFlystick> flysticks;  // "6df2"
   std::vector<std::string> bad_lines;     // why each malformed 6d or 6df2 line was skipped
 };

@@ -17,7 +17,7 @@
 namespace osteon::evaluation {
 
 struct ReferenceCase {
-  std::string name;                  // the folder's name
+  std::string name;  // the folder's name
   CtVolume ct;
   Volume<int16_t> labels;            // reference values, as in labels.tsv, on the CT's grid
   std::map<std::string, int> value;  // by structure name

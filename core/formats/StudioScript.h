@@ -72,13 +72,13 @@ struct StudioAction {
   double radius_mm = 0;
   std::string bone, into, new_bone;
   std::filesystem::path path;
-  double window = 0, level = 0;  // set_window, HU
-  std::string preset;            // set_window: "bone" or "soft_tissue" instead
-  bool disc = false;  // paint/erase: a disc in one slice instead of a sphere
-  bool full = false;  // segment: every bone, even when one bone's seeds changed
+  double window = 0, level = 0;     // set_window, HU
+  std::string preset;               // set_window: "bone" or "soft_tissue" instead
+  bool disc = false;                // paint/erase: a disc in one slice instead of a sphere
+  bool full = false;                // segment: every bone, even when one bone's seeds changed
   std::vector<Vec3> path_lps_mm{};  // paint/erase: where the stroke went on to from at_lps_mm (a drag)
-  int axis = 2;       // the slice's axis, for a disc and a split
-  int lower_hu = 0;   // set_threshold: the bone\'s lower threshold, HU
+  int axis = 2;                     // the slice's axis, for a disc and a split
+  int lower_hu = 0;                 // set_threshold: the bone\'s lower threshold, HU
   std::optional<Rgb> colour;
 };
 

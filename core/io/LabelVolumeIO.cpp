@@ -16,8 +16,8 @@ void completeTable(const LabelImage& image, LabelTable& table) {
   const std::vector<int64_t> counts = countLabels(image);
   for (int v = 1; v < 256; ++v) {
     if (counts[v] == 0 || table.findByValue(static_cast<uint8_t>(v))) continue;
-    table.labels.push_back({static_cast<uint8_t>(v), "label-" + std::to_string(v),
-                            defaultLabelColor(static_cast<size_t>(v - 1))});
+    table.labels.push_back(
+        {static_cast<uint8_t>(v), "label-" + std::to_string(v), defaultLabelColor(static_cast<size_t>(v - 1))});
   }
   std::sort(table.labels.begin(), table.labels.end(),
             [](const LabelInfo& a, const LabelInfo& b) { return a.value < b.value; });

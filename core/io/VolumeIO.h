@@ -42,9 +42,9 @@ struct DicomSeriesSummary {
 };
 
 struct LoadedCt {
-  CtVolume volume;                      // HU, rescale slope and intercept applied
-  std::string format;                   // "DICOM", "NRRD", "NIfTI" or "MetaImage"
-  std::string modality;                 // from DICOM; empty for other formats
+  CtVolume volume;                         // HU, rescale slope and intercept applied
+  std::string format;                      // "DICOM", "NRRD", "NIfTI" or "MetaImage"
+  std::string modality;                    // from DICOM; empty for other formats
   std::vector<DicomSeriesSummary> series;  // every series found in a DICOM folder
   std::string series_uid;                  // the one read
   std::string series_grouping;             // how its files were gathered (DicomSeriesSummary::grouped_by)

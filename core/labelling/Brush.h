@@ -18,7 +18,7 @@ struct BrushStroke {
   Vec3 centre_lps_mm{0, 0, 0};
   double radius_mm = 5;  // > 0
   BrushShape shape = BrushShape::Sphere;
-  int slice_axis = 2;  // Disc: the slice lies across this index axis (2: axial for an axial CT)
+  int slice_axis = 2;               // Disc: the slice lies across this index axis (2: axial for an axial CT)
   std::vector<Vec3> path_lps_mm{};  // where the stroke went on to, in order; empty: one dab
 };
 

@@ -15,7 +15,7 @@
 namespace osteon::mesh {
 
 struct BoneMeshParams {
-  MeshSmoothingParams smoothing;        // default Taubin, 20 λ|μ iterations
+  MeshSmoothingParams smoothing;                  // default Taubin, 20 λ|μ iterations
   SimplificationParams simplification{0.2, 0.0};  // keep 20 % of the triangles
   // Meshes of labels that touch are held this far apart (in finest voxel
   // spacings), each on its own side of the labels' shared boundary, after
@@ -25,7 +25,7 @@ struct BoneMeshParams {
   // out along its normals until it holds its voxels' volume (mesh/KeepVolume.h),
   // except where that would bring it nearer a touching bone than the gap.
   bool keep_voxel_volume = true;
-  std::vector<std::string> labels;      // bone names to mesh; empty = all
+  std::vector<std::string> labels;  // bone names to mesh; empty = all
 };
 
 struct BoneMeshStats {

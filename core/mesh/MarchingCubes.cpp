@@ -14,8 +14,7 @@ namespace {
 constexpr int kEdgeCorners[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
                                      {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
 // Faces, corners counter-clockwise seen from outside the cube.
-constexpr int kFaceCorners[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
-                                    {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+constexpr int kFaceCorners[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
 constexpr int kCentre = 12;  // a triangle corner >= kCentre names the centre of loop (ref - kCentre)
 
 int edgeBetween(int a, int b) {
@@ -82,8 +81,8 @@ std::array<CaseEntry, 256> buildCaseTable() {
       }
       if (fan_start >= 0) {
         for (size_t i = 1; i + 1 < m; ++i)
-          entry.triangles.push_back({loop[static_cast<size_t>(fan_start)], loop[(fan_start + i) % m],
-                                     loop[(fan_start + i + 1) % m]});
+          entry.triangles.push_back(
+              {loop[static_cast<size_t>(fan_start)], loop[(fan_start + i) % m], loop[(fan_start + i + 1) % m]});
       } else {
         const uint8_t centre = static_cast<uint8_t>(kCentre + entry.centre_loops.size());
         entry.centre_loops.push_back(loop);
@@ -220,7 +219,8 @@ TriangleMesh march(const VolumeGeometry& g, Index3 lo, Index3 hi, const Field& f
   // The table's loops run clockwise seen from outside in index space; a
   // direction matrix that mirrors (determinant < 0) turns them the other way.
   const Mat3& d = g.direction;
-  const double det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) - d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
+  const double det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) -
+                     d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
                      d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
   const int second = det < 0 ? 1 : 2, third = det < 0 ? 2 : 1;
   TriangleMesh mesh;
@@ -404,10 +404,13 @@ std::vector<TriangleMesh> meshLabels(const LabelImage& image, const std::vector<
 std::vector<TriangleMesh> meshLabels(const LabelImage& image, const std::vector<LabelInfo>& labels,
                                      const std::vector<LabelBox>& boxes, unsigned threads) {
   std::vector<TriangleMesh> meshes(labels.size());
-  parallelFor(0, static_cast<int64_t>(meshes.size()), [&](int64_t n) {
-    const LabelInfo& info = labels[static_cast<size_t>(n)];
-    meshes[static_cast<size_t>(n)] = meshInBox(image, info, boxes[info.value]);
-  }, threads);
+  parallelFor(
+      0, static_cast<int64_t>(meshes.size()),
+      [&](int64_t n) {
+        const LabelInfo& info = labels[static_cast<size_t>(n)];
+        meshes[static_cast<size_t>(n)] = meshInBox(image, info, boxes[info.value]);
+      },
+      threads);
   return meshes;
 }
 

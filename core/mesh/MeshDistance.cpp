@@ -21,7 +21,10 @@ P at(const Point3f& p) { return {p[0], p[1], p[2]}; }
 double pointTriangle2(P p, P a, P b, P c) {
   const P ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
   const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  auto dist2 = [&](P q) { const P d = sub(p, q); return dot(d, d); };
+  auto dist2 = [&](P q) {
+    const P d = sub(p, q);
+    return dot(d, d);
+  };
   auto lerp = [](P o, P d, double t) { return P{o.x + t * d.x, o.y + t * d.y, o.z + t * d.z}; };
   if (d1 <= 0 && d2 <= 0) return dist2(a);
   const P bp = sub(p, b);
@@ -35,7 +38,8 @@ double pointTriangle2(P p, P a, P b, P c) {
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return dist2(lerp(a, ac, d2 / (d2 - d6)));
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return dist2(lerp(b, sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6))));
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return dist2(lerp(b, sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6))));
   const double denom = 1.0 / (va + vb + vc);
   const double v = vb * denom, w = vc * denom;
   return dist2({a.x + ab.x * v + ac.x * w, a.y + ab.y * v + ac.y * w, a.z + ab.z * v + ac.z * w});
@@ -59,7 +63,8 @@ SurfaceDistance vertexToSurfaceDistance(const TriangleMesh& from, const Triangle
   const double cell = std::max(edge_sum / static_cast<double>(to.triangleCount()), 1e-3);
   auto cellOf = [&](double v, double origin) { return static_cast<int64_t>(std::floor((v - origin) / cell)); };
   auto key = [](int64_t i, int64_t j, int64_t k) {
-    return static_cast<int64_t>((static_cast<uint64_t>(i) << 42) ^ (static_cast<uint64_t>(j) << 21) ^ static_cast<uint64_t>(k));
+    return static_cast<int64_t>((static_cast<uint64_t>(i) << 42) ^ (static_cast<uint64_t>(j) << 21) ^
+                                static_cast<uint64_t>(k));
   };
   std::vector<std::pair<int64_t, uint32_t>> filed;
   for (size_t t = 0; t + 2 < to.indices.size(); t += 3) {
@@ -89,8 +94,9 @@ SurfaceDistance vertexToSurfaceDistance(const TriangleMesh& from, const Triangle
             auto it = std::lower_bound(filed.begin(), filed.end(), std::make_pair(key(i, j, k), uint32_t{0}));
             for (; it != filed.end() && it->first == key(i, j, k); ++it) {
               const uint32_t t = it->second;
-              best = std::min(best, pointTriangle2(p, at(to.positions[to.indices[t]]), at(to.positions[to.indices[t + 1]]),
-                                                   at(to.positions[to.indices[t + 2]])));
+              best =
+                  std::min(best, pointTriangle2(p, at(to.positions[to.indices[t]]), at(to.positions[to.indices[t + 1]]),
+                                                at(to.positions[to.indices[t + 2]])));
             }
           }
       if (best < std::numeric_limits<double>::max() && std::sqrt(best) <= static_cast<double>(ring) * cell) break;

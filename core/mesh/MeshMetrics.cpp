@@ -34,12 +34,16 @@ EdgeTopology edgeTopology(const std::vector<uint32_t>& indices) {
   for (size_t i = 0; i < edges.size();) {
     size_t j = i;
     int forward = 0;
-    while (j < edges.size() && edges[j].low == edges[i].low && edges[j].high == edges[i].high) forward += edges[j++].forward;
+    while (j < edges.size() && edges[j].low == edges[i].low && edges[j].high == edges[i].high)
+      forward += edges[j++].forward;
     const size_t count = j - i;
     ++topology.edges;
-    if (count == 1) ++topology.boundary_edges;
-    else if (count > 2) ++topology.non_manifold_edges;
-    else if (forward != 1) ++topology.misoriented_edges;
+    if (count == 1)
+      ++topology.boundary_edges;
+    else if (count > 2)
+      ++topology.non_manifold_edges;
+    else if (forward != 1)
+      ++topology.misoriented_edges;
     i = j;
   }
   return topology;

@@ -75,9 +75,12 @@ void step(const Adjacency& a, const std::vector<Point3f>& from, std::vector<Poin
 
 const char* toString(SmoothingMethod method) {
   switch (method) {
-    case SmoothingMethod::None: return "none";
-    case SmoothingMethod::Laplacian: return "laplacian";
-    case SmoothingMethod::Taubin: return "taubin";
+    case SmoothingMethod::None:
+      return "none";
+    case SmoothingMethod::Laplacian:
+      return "laplacian";
+    case SmoothingMethod::Taubin:
+      return "taubin";
   }
   return "?";
 }

@@ -10,9 +10,9 @@ enum class SmoothingMethod { None, Laplacian, Taubin };
 
 struct MeshSmoothingParams {
   SmoothingMethod method = SmoothingMethod::Taubin;
-  int iterations = 20;   // Laplacian: steps; Taubin: λ|μ pairs of steps
-  double lambda = 0.5;   // weight of the step towards the neighbours' mean, (0, 1]
-  double mu = -0.53;     // Taubin's inflating step, negative, |mu| > lambda
+  int iterations = 20;  // Laplacian: steps; Taubin: λ|μ pairs of steps
+  double lambda = 0.5;  // weight of the step towards the neighbours' mean, (0, 1]
+  double mu = -0.53;    // Taubin's inflating step, negative, |mu| > lambda
 };
 
 // The ranges above: iterations ≥ 0; λ in (0, 1] unless None; Taubin: μ < 0 and

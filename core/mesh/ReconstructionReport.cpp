@@ -5,7 +5,6 @@
 
 #include "mesh/MarchingCubes.h"
 
-
 namespace osteon::mesh {
 namespace {
 
@@ -15,7 +14,8 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 SurfaceCount count(const std::vector<TriangleMesh>& meshes) {
   SurfaceCount c;
-  for (const TriangleMesh& m : meshes) c.points += static_cast<int64_t>(m.positions.size()), c.triangles += static_cast<int64_t>(m.triangleCount());
+  for (const TriangleMesh& m : meshes)
+    c.points += static_cast<int64_t>(m.positions.size()), c.triangles += static_cast<int64_t>(m.triangleCount());
   return c;
 }
 
@@ -68,7 +68,9 @@ Expected<ReconstructionReport> makeReconstructionReport(const CtVolume& ct, cons
   r.segmented = count(raw);
   r.finished = count(bones->meshes);
   const auto reduction = [&](const SurfaceCount& c) {
-    return r.direct.triangles == 0 ? 0.0 : 100.0 * (1.0 - static_cast<double>(c.triangles) / static_cast<double>(r.direct.triangles));
+    return r.direct.triangles == 0
+               ? 0.0
+               : 100.0 * (1.0 - static_cast<double>(c.triangles) / static_cast<double>(r.direct.triangles));
   };
   r.reduction_pct = reduction(r.segmented);
   r.finished_reduction_pct = reduction(r.finished);

@@ -20,8 +20,8 @@ struct SurfaceCount {
 
 struct BoneReport {
   std::string name;
-  MeshMetrics raw;        // marching cubes of the label
-  MeshMetrics finished;   // after smoothing and simplification
+  MeshMetrics raw;       // marching cubes of the label
+  MeshMetrics finished;  // after smoothing and simplification
   double voxel_volume_ml = 0;
   // With truth labels: from the finished mesh's vertices to the surface of the
   // truth label of the same name (its marching cubes).
@@ -30,13 +30,13 @@ struct BoneReport {
 
 struct ReconstructionReport {
   float iso_hu = 0;
-  SurfaceCount direct;                 // the raw CT isosurfaced at iso_hu
+  SurfaceCount direct;  // the raw CT isosurfaced at iso_hu
   int64_t direct_components = 0;
   int64_t direct_triangles_off_bone = 0;  // centroid farther than one voxel from every label
-  SurfaceCount segmented;              // marching cubes of the labels
-  SurfaceCount finished;               // after smoothing and simplification
-  double reduction_pct = 0;            // triangles: segmented vs direct
-  double finished_reduction_pct = 0;   // finished vs direct
+  SurfaceCount segmented;                 // marching cubes of the labels
+  SurfaceCount finished;                  // after smoothing and simplification
+  double reduction_pct = 0;               // triangles: segmented vs direct
+  double finished_reduction_pct = 0;      // finished vs direct
   std::vector<BoneReport> bones;
   double seconds_direct = 0, seconds_bones = 0;
 };

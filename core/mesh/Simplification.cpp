@@ -159,8 +159,9 @@ Expected<SimplificationResult> simplifyMesh(TriangleMesh& mesh, const Simplifica
         ratio >= 1.0 ? mesh.indices.size()
                      : static_cast<size_t>(std::llround(ratio * static_cast<double>(mesh.triangleCount()))) * 3;
     simplified.assign(mesh.indices.size(), 0);
-    const size_t count = meshopt_simplify(simplified.data(), mesh.indices.data(), mesh.indices.size(), positions,
-                                          mesh.positions.size(), stride, target_indices, target_error, 0, &relative_error);
+    const size_t count =
+        meshopt_simplify(simplified.data(), mesh.indices.data(), mesh.indices.size(), positions, mesh.positions.size(),
+                         stride, target_indices, target_error, 0, &relative_error);
     simplified.resize(count);
     removeFoldedPairs(simplified);
     result.fragments_removed = removePinchedFragments(simplified, mesh.positions.size());
@@ -174,8 +175,8 @@ Expected<SimplificationResult> simplifyMesh(TriangleMesh& mesh, const Simplifica
   }
   // Keep only the vertices still in use, in their order of first use.
   std::vector<uint32_t> remap(mesh.positions.size());
-  const size_t vertices = meshopt_optimizeVertexFetchRemap(remap.data(), simplified.data(), simplified.size(),
-                                                           mesh.positions.size());
+  const size_t vertices =
+      meshopt_optimizeVertexFetchRemap(remap.data(), simplified.data(), simplified.size(), mesh.positions.size());
   std::vector<Point3f> kept(vertices);
   meshopt_remapVertexBuffer(kept.data(), mesh.positions.data(), mesh.positions.size(), stride, remap.data());
   meshopt_remapIndexBuffer(simplified.data(), simplified.data(), simplified.size(), remap.data());

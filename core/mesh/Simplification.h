@@ -7,8 +7,8 @@
 namespace osteon::mesh {
 
 struct SimplificationParams {
-  double target_ratio = 1.0;   // keep this fraction of the triangles, (0, 1]; 1 = no simplification
-  double max_error_mm = 0.0;   // stop before any vertex moves further than this; 0 = only the ratio counts
+  double target_ratio = 1.0;  // keep this fraction of the triangles, (0, 1]; 1 = no simplification
+  double max_error_mm = 0.0;  // stop before any vertex moves further than this; 0 = only the ratio counts
 };
 
 // target_ratio outside (0, 1] or a negative max_error_mm is refused, by name.
@@ -16,7 +16,7 @@ Status validate(const SimplificationParams& params);
 
 struct SimplificationResult {
   size_t triangles_before = 0, triangles_after = 0;
-  double error_mm = 0;  // meshoptimizer's estimate of the largest deviation
+  double error_mm = 0;           // meshoptimizer's estimate of the largest deviation
   size_t fragments_removed = 0;  // tiny closed pieces the collapses pinched off
   int retries = 0;               // results refused because they were no longer closed
 };

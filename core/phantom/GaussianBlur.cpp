@@ -12,7 +12,8 @@ std::vector<float> kernel(double sigma_voxels) {
   const int radius = std::max(1, static_cast<int>(std::ceil(3.0 * sigma_voxels)));
   std::vector<float> k(2 * radius + 1);
   double sum = 0;
-  for (int i = -radius; i <= radius; ++i) sum += k[i + radius] = static_cast<float>(std::exp(-0.5 * i * i / (sigma_voxels * sigma_voxels)));
+  for (int i = -radius; i <= radius; ++i)
+    sum += k[i + radius] = static_cast<float>(std::exp(-0.5 * i * i / (sigma_voxels * sigma_voxels)));
   for (float& v : k) v = static_cast<float>(v / sum);
   return k;
 }
@@ -33,8 +34,7 @@ void blurAxis(std::vector<float>& values, const Index3& size, int axis, const st
       for (int64_t t = 0; t < length; ++t) line[t] = base[t * stride];
       for (int64_t t = 0; t < length; ++t) {
         float acc = 0;
-        for (int o = -radius; o <= radius; ++o)
-          acc += k[o + radius] * line[std::clamp<int64_t>(t + o, 0, length - 1)];
+        for (int o = -radius; o <= radius; ++o) acc += k[o + radius] * line[std::clamp<int64_t>(t + o, 0, length - 1)];
         base[t * stride] = acc;
       }
     }

@@ -79,8 +79,8 @@ Rgb KneeAnatomy::boneColor(Bone bone) {
 }
 
 double KneeAnatomy::femurSdf(const Vec3& p) const {
-  const double shaft = sdf::capsule(p, {kShaftAxis[0], kShaftAxis[1], 20}, {kShaftAxis[0], kShaftAxis[1], kFar},
-                                    kFemurShaftRadius);
+  const double shaft =
+      sdf::capsule(p, {kShaftAxis[0], kShaftAxis[1], 20}, {kShaftAxis[0], kShaftAxis[1], kFar}, kFemurShaftRadius);
   const double flare = sdf::ellipsoid(p, kFlareCentre, kFlareRadii);
   const double condyles = sdf::smoothUnion(sdf::ellipsoid(p, kMedialCondyle, kCondyleRadii),
                                            sdf::ellipsoid(p, kLateralCondyle, kCondyleRadii), 4.0);
@@ -88,8 +88,8 @@ double KneeAnatomy::femurSdf(const Vec3& p) const {
 }
 
 double KneeAnatomy::tibiaSdf(const Vec3& p) const {
-  const double plateau = sdf::roundedEllipticCylinder(p, 0, 6, 40, 27, plateau_top_z_ - kPlateauThickness,
-                                                      plateau_top_z_, 3.0);
+  const double plateau =
+      sdf::roundedEllipticCylinder(p, 0, 6, 40, 27, plateau_top_z_ - kPlateauThickness, plateau_top_z_, 3.0);
   const double shaft = sdf::capsule(p, {kTibiaShaftAxis[0], kTibiaShaftAxis[1], plateau_top_z_ - 10},
                                     {kTibiaShaftAxis[0], kTibiaShaftAxis[1], -kFar}, kTibiaShaftRadius);
   const double tuberosity = sdf::ellipsoid(p, {0, -16, plateau_top_z_ - 24}, {10, 6, 10});
@@ -107,10 +107,14 @@ double KneeAnatomy::patellaSdf(const Vec3& p) const { return sdf::ellipsoid(p, p
 
 double KneeAnatomy::boneSdf(Bone bone, const Vec3& p) const {
   switch (bone) {
-    case Bone::Femur: return femurSdf(p);
-    case Bone::Tibia: return tibiaSdf(p);
-    case Bone::Fibula: return fibulaSdf(p);
-    case Bone::Patella: return patellaSdf(p);
+    case Bone::Femur:
+      return femurSdf(p);
+    case Bone::Tibia:
+      return tibiaSdf(p);
+    case Bone::Fibula:
+      return fibulaSdf(p);
+    case Bone::Patella:
+      return patellaSdf(p);
   }
   return kFar;
 }
@@ -172,10 +176,14 @@ void KneeAnatomy::computeBounds() {
 
 double KneeAnatomy::corticalThickness(Bone bone, const Vec3& p) const {
   switch (bone) {
-    case Bone::Femur: return 1.2 + 1.8 * sdf::smoothstep(25, 45, p[2]);
-    case Bone::Tibia: return 1.2 + 1.5 * sdf::smoothstep(plateau_top_z_ - 16, plateau_top_z_ - 36, p[2]);
-    case Bone::Fibula: return 1.3 + 0.7 * sdf::smoothstep(fibula_head_[2] - 8, fibula_head_[2] - 18, p[2]);
-    case Bone::Patella: return 1.3;
+    case Bone::Femur:
+      return 1.2 + 1.8 * sdf::smoothstep(25, 45, p[2]);
+    case Bone::Tibia:
+      return 1.2 + 1.5 * sdf::smoothstep(plateau_top_z_ - 16, plateau_top_z_ - 36, p[2]);
+    case Bone::Fibula:
+      return 1.3 + 0.7 * sdf::smoothstep(fibula_head_[2] - 8, fibula_head_[2] - 18, p[2]);
+    case Bone::Patella:
+      return 1.3;
   }
   return 1.0;
 }

@@ -19,14 +19,14 @@
 namespace osteon::phantom {
 
 struct PhantomParams {
-  Index3 size{512, 512, 156};                 // voxels along x, y, z
+  Index3 size{512, 512, 156};                  // voxels along x, y, z
   Vec3 field_of_view_mm{180.0, 180.0, 105.3};  // extent covered when spacing_mm is 0
-  Vec3 spacing_mm{0, 0, 0};                   // voxel spacing; 0 on an axis = field of view / size
-  uint64_t seed = 1;                          // same seed, same phantom, on any machine and thread count
-  double noise_sigma_hu = 30.0;               // Gaussian noise added after the blur, HU
-  double blur_sigma_mm = 0.5;                 // partial-volume blur (scanner PSF), mm; 0 = none
-  int seeds_per_bone = 3;                     // seeds written per bone, spread over its slices
-  int speck_count = 8;                        // bright noise specks in the muscle
+  Vec3 spacing_mm{0, 0, 0};                    // voxel spacing; 0 on an axis = field of view / size
+  uint64_t seed = 1;                           // same seed, same phantom, on any machine and thread count
+  double noise_sigma_hu = 30.0;                // Gaussian noise added after the blur, HU
+  double blur_sigma_mm = 0.5;                  // partial-volume blur (scanner PSF), mm; 0 = none
+  int seeds_per_bone = 3;                      // seeds written per bone, spread over its slices
+  int speck_count = 8;                         // bright noise specks in the muscle
   // 1: one right knee. 2: both knees side by side (the right one and its mirror
   // image), one table under both; size[0] and field_of_view_mm[0] are then per leg.
   int legs = 1;
@@ -37,7 +37,7 @@ struct PhantomParams {
   bool contrast_vessel = false;         // a 350 HU popliteal artery against the femur's back
   // A tibial plateau fracture (PlateauFracture.h): two displaced fragments, labels 5 and 6. One knee only.
   bool fracture = false;
-  double fracture_gap_mm = 0.3;  // the bone a fracture line takes; the displacement opens it 1.5 mm more
+  double fracture_gap_mm = 0.3;    // the bone a fracture line takes; the displacement opens it 1.5 mm more
   bool fracture_displaced = true;  // false: the fragments where they broke off (KneePhantom::injuries moves them)
   AnatomyParams anatomy;
 

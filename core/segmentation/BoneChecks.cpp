@@ -70,8 +70,7 @@ std::vector<BoneChecks> checkBones(const LabelImage& labels, const CtVolume& smo
     const IndexBox around = box.grownBy(reach).clippedTo(g);
     for (int64_t k = around.lo[2]; k <= around.hi[2]; ++k)
       for (int64_t j = around.lo[1]; j <= around.hi[1]; ++j)
-        for (int64_t i = around.lo[0]; i <= around.hi[0]; ++i)
-          c.max_hu = std::max<int>(c.max_hu, smoothed.at(i, j, k));
+        for (int64_t i = around.lo[0]; i <= around.hi[0]; ++i) c.max_hu = std::max<int>(c.max_hu, smoothed.at(i, j, k));
     c.metal_nearby = c.max_hu >= limits.metal_hu;
     for (int m = 1; m < 256; ++m) {
       const double shared = contact[static_cast<size_t>(l)][static_cast<size_t>(m)] +

@@ -111,12 +111,14 @@ BoneStructures boneStructures(const Volume<uint8_t>& filled_mask, const Structur
   Volume<uint8_t> part(cropped, 0);
   for (int64_t z = 0; z < cropped.size[2]; ++z)
     for (int64_t y = 0; y < cropped.size[1]; ++y)
-      for (int64_t x = 0; x < cropped.size[0]; ++x) part.at(x, y, z) = filled_mask.at(x + box.lo[0], y + box.lo[1], z + box.lo[2]);
+      for (int64_t x = 0; x < cropped.size[0]; ++x)
+        part.at(x, y, z) = filled_mask.at(x + box.lo[0], y + box.lo[1], z + box.lo[2]);
   BoneStructures inner = structuresInBox(part, options);
   out.count = inner.count;
   for (int64_t z = 0; z < cropped.size[2]; ++z)
     for (int64_t y = 0; y < cropped.size[1]; ++y)
-      for (int64_t x = 0; x < cropped.size[0]; ++x) out.ids.at(x + box.lo[0], y + box.lo[1], z + box.lo[2]) = inner.ids.at(x, y, z);
+      for (int64_t x = 0; x < cropped.size[0]; ++x)
+        out.ids.at(x + box.lo[0], y + box.lo[1], z + box.lo[2]) = inner.ids.at(x, y, z);
   return out;
 }
 

@@ -27,5 +27,4 @@ struct BoneStructures {
 
 BoneStructures boneStructures(const Volume<uint8_t>& filled_mask, const StructureOptions& options);
 
-
 }  // namespace osteon::segmentation

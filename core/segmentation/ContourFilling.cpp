@@ -185,7 +185,8 @@ void fillIdInSlice(RegionId id, const Box& box, const RegionId* claim, const Reg
     for (int64_t x = 0; x < w; ++x) {
       const int64_t p = (y0 + y) * width + (x0 + x);
       const float v = static_cast<float>(hu[p]);
-      values[static_cast<size_t>(y * w + x)] = claim[p] == id ? std::max(v, options.level) : std::min(v, options.level - 1);
+      values[static_cast<size_t>(y * w + x)] =
+          claim[p] == id ? std::max(v, options.level) : std::min(v, options.level - 1);
     }
   const ContourField field{values.data(), w, h, options.level};
   const std::vector<Contour> contours = extractContours(field, options.method);

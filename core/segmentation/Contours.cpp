@@ -93,7 +93,7 @@ constexpr std::array<CellCase, 16> buildCaseTable() {
   constexpr int kTL = 1, kTR = 2, kBR = 4, kBL = 8;
   constexpr int arrive_inside[4] = {kBL, kTL, kTR, kBR};
   constexpr int arrive_outside[4] = {kTL, kTR, kBR, kBL};
-  constexpr int leave_inside[4] = {kBR, kBL, kTL, kTR};    // inside pixel of a crack leaving in d
+  constexpr int leave_inside[4] = {kBR, kBL, kTL, kTR};  // inside pixel of a crack leaving in d
   constexpr int leave_outside[4] = {kTR, kBR, kBL, kTL};
   std::array<CellCase, 16> table{};
   for (int c = 0; c < 16; ++c)
@@ -101,8 +101,9 @@ constexpr std::array<CellCase, 16> buildCaseTable() {
       if (!(c & arrive_inside[d]) || (c & arrive_outside[d])) continue;
       const bool ahead_left = c & leave_outside[d];
       const bool ahead_right = c & leave_inside[d];
-      table[static_cast<size_t>(c)].leave_for_arrival[static_cast<size_t>(d)] =
-          ahead_left ? (d + 3) % 4 : ahead_right ? d : (d + 1) % 4;
+      table[static_cast<size_t>(c)].leave_for_arrival[static_cast<size_t>(d)] = ahead_left    ? (d + 3) % 4
+                                                                                : ahead_right ? d
+                                                                                              : (d + 1) % 4;
     }
   return table;
 }

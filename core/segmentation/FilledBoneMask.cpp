@@ -15,7 +15,8 @@ namespace {
 // Pixels not in `wall` that the slice's border cannot reach (SliceOutside.h).
 std::vector<uint8_t> enclosedBy(const std::vector<uint8_t>& wall, int64_t w, int64_t h) {
   std::vector<uint8_t> outside;
-  markOutside(w, h, [&](int64_t p) { return wall[static_cast<size_t>(p)] != 0; }, outside);
+  markOutside(
+      w, h, [&](int64_t p) { return wall[static_cast<size_t>(p)] != 0; }, outside);
   std::vector<uint8_t> enclosed(wall.size(), 0);
   for (size_t p = 0; p < wall.size(); ++p) enclosed[p] = !wall[p] && !outside[p];
   return enclosed;
@@ -65,7 +66,8 @@ int64_t fillCavities(Volume<uint8_t>& bone) {
   std::vector<uint8_t> reached(bone.voxels.size(), 0);
   std::vector<int64_t> stack;
   auto push = [&](int64_t v) {
-    if (!bone.voxels[static_cast<size_t>(v)] && !reached[static_cast<size_t>(v)]) reached[static_cast<size_t>(v)] = 1, stack.push_back(v);
+    if (!bone.voxels[static_cast<size_t>(v)] && !reached[static_cast<size_t>(v)])
+      reached[static_cast<size_t>(v)] = 1, stack.push_back(v);
   };
   for (int64_t z = 0; z < g.size[2]; ++z)
     for (int64_t y = 0; y < g.size[1]; ++y)

@@ -17,7 +17,7 @@ struct FilledMaskOptions {
 };
 
 struct FilledMask {
-  Volume<uint8_t> inside;      // 1 = bone
+  Volume<uint8_t> inside;       // 1 = bone
   int64_t above_threshold = 0;  // voxels at or above the threshold
   int64_t filled = 0;           // voxels below it that the cortex encloses
 };

@@ -80,8 +80,8 @@ int64_t fillCavities(RegionVolume& regions, RegionId id, const Box3& box) {
   std::vector<uint8_t> reached(static_cast<size_t>(box.voxelCount()), 0);
   std::vector<int64_t> queue;
   forEachInBox(g, box, [&](int64_t v, int64_t x, int64_t y, int64_t z) {
-    const bool on_face = x == box.lo[0] || x == box.hi[0] || y == box.lo[1] || y == box.hi[1] || z == box.lo[2] ||
-                         z == box.hi[2];
+    const bool on_face =
+        x == box.lo[0] || x == box.hi[0] || y == box.lo[1] || y == box.hi[1] || z == box.lo[2] || z == box.hi[2];
     if (on_face && regions.voxels[static_cast<size_t>(v)] != id) {
       reached[box.local(g, v)] = 1;
       queue.push_back(v);

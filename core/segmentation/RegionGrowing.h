@@ -15,8 +15,8 @@ using RegionVolume = Volume<RegionId>;
 
 // One slice of the inputs, row-major (i fastest), width × height pixels.
 struct SliceInputs {
-  const int16_t* hu = nullptr;        // smoothed HU
-  const uint8_t* allowed = nullptr;   // non-zero where growing may go; nullptr = everywhere
+  const int16_t* hu = nullptr;       // smoothed HU
+  const uint8_t* allowed = nullptr;  // non-zero where growing may go; nullptr = everywhere
   int64_t width = 0, height = 0;
 };
 

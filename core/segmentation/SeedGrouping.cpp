@@ -82,7 +82,8 @@ SeedGrouping groupSeedsIntoBones(const CtVolume& smoothed, const std::vector<Can
   std::vector<std::vector<int64_t>> members(result.bones.size());
   for (size_t v = 0; v < groups.voxels.size(); ++v) {
     const RegionId id = groups.voxels[v];
-    if (id != 0 && bone_of_group[id] >= 0) members[static_cast<size_t>(bone_of_group[id])].push_back(static_cast<int64_t>(v));
+    if (id != 0 && bone_of_group[id] >= 0)
+      members[static_cast<size_t>(bone_of_group[id])].push_back(static_cast<int64_t>(v));
   }
   groups = RegionVolume();
   Volume<uint8_t> allowed(g, 0);

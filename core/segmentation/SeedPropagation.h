@@ -13,19 +13,19 @@ namespace osteon::segmentation {
 // Where regions may grow: voxels of `hu` within `range` and, when `allowed` is
 // given, where it is non-zero. Both volumes outlive the domain.
 struct GrowthDomain {
-  const CtVolume* hu = nullptr;                 // smoothed CT
-  const Volume<uint8_t>* allowed = nullptr;     // e.g. the body mask; nullptr = everywhere
+  const CtVolume* hu = nullptr;              // smoothed CT
+  const Volume<uint8_t>* allowed = nullptr;  // e.g. the body mask; nullptr = everywhere
   HuRange range;
-  int window = 3;                               // propagation window n (odd)
+  int window = 3;  // propagation window n (odd)
 
   SliceInputs slice(int64_t k) const;
-  bool qualifies(int64_t voxel) const;          // in range and allowed
+  bool qualifies(int64_t voxel) const;  // in range and allowed
 };
 
 struct PropagationResult {
-  int64_t voxels = 0;                 // voxels newly claimed by this call
-  int64_t regions = 0;                // slice regions grown
-  std::vector<RegionId> seeds_met;    // ids that had already claimed one of the seeds
+  int64_t voxels = 0;               // voxels newly claimed by this call
+  int64_t regions = 0;              // slice regions grown
+  std::vector<RegionId> seeds_met;  // ids that had already claimed one of the seeds
 };
 
 // Grows `id` from the seed voxels (linear offsets) through all slices it reaches,

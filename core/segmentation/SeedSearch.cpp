@@ -8,8 +8,8 @@ std::vector<CandidateSeed> findSeedsInSlice(const CtVolume& smoothed, const Volu
                                             const SegmentationParams& params, uint8_t* kept_regions) {
   const VolumeGeometry& g = smoothed.geometry;
   const int64_t width = g.size[0], height = g.size[1], pixels = width * height;
-  const SliceInputs slice{smoothed.voxels.data() + k * pixels, body ? body->voxels.data() + k * pixels : nullptr,
-                          width, height};
+  const SliceInputs slice{smoothed.voxels.data() + k * pixels, body ? body->voxels.data() + k * pixels : nullptr, width,
+                          height};
   const double pixel_area = g.spacing_mm[0] * g.spacing_mm[1];
   std::vector<RegionId> covered(static_cast<size_t>(pixels), 0);
   std::vector<CandidateSeed> seeds;
@@ -24,8 +24,8 @@ std::vector<CandidateSeed> findSeedsInSlice(const CtVolume& smoothed, const Volu
     CandidateSeed seed;
     seed.slice = k;
     seed.voxel = {p % width, p / width, k};
-    seed.lps_mm = g.indexToLps({static_cast<double>(seed.voxel[0]), static_cast<double>(seed.voxel[1]),
-                                static_cast<double>(k)});
+    seed.lps_mm =
+        g.indexToLps({static_cast<double>(seed.voxel[0]), static_cast<double>(seed.voxel[1]), static_cast<double>(k)});
     seed.area_mm2 = area;
     seed.mean_hu = sum / static_cast<double>(region.size());
     seeds.push_back(seed);

@@ -10,11 +10,11 @@
 namespace osteon::segmentation {
 
 struct CandidateSeed {
-  int64_t slice = 0;       // k
-  Index3 voxel{0, 0, 0};   // (i, j, k) of the pixel that started the region
-  Vec3 lps_mm{0, 0, 0};    // its centre in LPS mm
-  double area_mm2 = 0;     // area of its region in the slice
-  double mean_hu = 0;      // mean smoothed HU over the region
+  int64_t slice = 0;      // k
+  Index3 voxel{0, 0, 0};  // (i, j, k) of the pixel that started the region
+  Vec3 lps_mm{0, 0, 0};   // its centre in LPS mm
+  double area_mm2 = 0;    // area of its region in the slice
+  double mean_hu = 0;     // mean smoothed HU over the region
 };
 
 // Scans slice k in raster order: every pixel within params.cortical_hu (and inside

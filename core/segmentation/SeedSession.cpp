@@ -198,7 +198,7 @@ std::vector<int32_t> SeedSession::regionOf(const CandidateSeed& seed, std::vecto
   const auto p = static_cast<int32_t>(seed.voxel[0] + seed.voxel[1] * width);
   std::vector<int32_t> region = growRegionInSlice(slice, claimed.data(), p, params_.cortical_hu, 1);
   for (int32_t q : region) claimed[static_cast<size_t>(q)] = 0;  // clear again for the next region
-  if (region.empty()) region.push_back(p);  // a seed the user placed off the cortex: its own pixel
+  if (region.empty()) region.push_back(p);                       // a seed the user placed off the cortex: its own pixel
   return region;
 }
 

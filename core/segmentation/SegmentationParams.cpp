@@ -18,14 +18,15 @@ Expected<Enum> parseChoice(const std::string& text, const std::pair<const char*,
 constexpr std::pair<const char*, SmoothingMode> kModes[] = {
     {"none", SmoothingMode::None}, {"slice", SmoothingMode::PerSlice}, {"volume", SmoothingMode::Volume}};
 constexpr std::pair<const char*, SmoothingFilter> kFilters[] = {
-    {"curvature_flow", SmoothingFilter::CurvatureFlow}, {"min_max_curvature_flow", SmoothingFilter::MinMaxCurvatureFlow}};
-constexpr std::pair<const char*, ContourMethod> kContours[] = {
-    {"marching_squares", ContourMethod::MarchingSquares}, {"edge_tracking", ContourMethod::EdgeTracking}};
+    {"curvature_flow", SmoothingFilter::CurvatureFlow},
+    {"min_max_curvature_flow", SmoothingFilter::MinMaxCurvatureFlow}};
+constexpr std::pair<const char*, ContourMethod> kContours[] = {{"marching_squares", ContourMethod::MarchingSquares},
+                                                               {"edge_tracking", ContourMethod::EdgeTracking}};
 constexpr std::pair<const char*, ThresholdMode> kThresholdModes[] = {
     {"fixed", ThresholdMode::Fixed}, {"scan", ThresholdMode::Scan}, {"auto", ThresholdMode::Automatic}};
 
-constexpr std::pair<const char*, SegmentationMethod> kMethods[] = {
-    {"watershed", SegmentationMethod::Watershed}, {"paper", SegmentationMethod::Paper}};
+constexpr std::pair<const char*, SegmentationMethod> kMethods[] = {{"watershed", SegmentationMethod::Watershed},
+                                                                   {"paper", SegmentationMethod::Paper}};
 
 template <class Enum, size_t N>
 const char* nameOf(Enum value, const std::pair<const char*, Enum> (&choices)[N]) {
@@ -76,7 +77,8 @@ std::ostream& operator<<(std::ostream& out, const SegmentationParams& p) {
       << p.scan_bone_reach_mm << " mm of bright bone; contours " << toString(p.contour_method)
       << "; auto bones >= " << p.auto_min_bone_volume_ml << " mL, split up to " << p.auto_split_max_hu
       << " HU in steps of " << p.auto_split_step_hu << " or at contacts thinner than " << 2 * p.touching_core_depth_mm
-      << " mm; structures merged across contacts >= " << p.structure_merge_ratio << " of their depth, on voxels of at least " << p.working_spacing_mm << " mm";
+      << " mm; structures merged across contacts >= " << p.structure_merge_ratio
+      << " of their depth, on voxels of at least " << p.working_spacing_mm << " mm";
   if (p.restrict_to_body)
     out << "; body above " << p.body_threshold_hu << " HU, areas >= " << p.body_min_area_mm2 << " mm2 and "
         << p.body_min_thickness_mm << " mm thick";
@@ -96,13 +98,14 @@ Status validate(const SegmentationParams& p) {
     return badInput("segmentation.propagation_window: must be an odd number of pixels, got " +
                     std::to_string(p.propagation_window));
   if (p.structure_merge_ratio < 0 || p.structure_merge_ratio > 1)
-    return badInput("segmentation.structure_merge_ratio: must lie in [0, 1], got " + std::to_string(p.structure_merge_ratio));
-  if (p.working_spacing_mm < 0)
-    return badInput("segmentation.working_spacing_mm: must not be negative");
+    return badInput("segmentation.structure_merge_ratio: must lie in [0, 1], got " +
+                    std::to_string(p.structure_merge_ratio));
+  if (p.working_spacing_mm < 0) return badInput("segmentation.working_spacing_mm: must not be negative");
   if (p.auto_split_step_hu < 1) return badInput("segmentation.auto_split_step_hu: must be at least 1");
   if (p.cortical_hu.lower < p.bone_hu.lower)
-    return badInput("segmentation.cortical_lower_hu: must not be below segmentation.bone_lower_hu (cortical seeds "
-                    "have to lie on bone)");
+    return badInput(
+        "segmentation.cortical_lower_hu: must not be below segmentation.bone_lower_hu (cortical seeds "
+        "have to lie on bone)");
   return {};
 }
 

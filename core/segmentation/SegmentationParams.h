@@ -31,9 +31,9 @@ struct HuRange {
 struct SmoothingParams {
   SmoothingMode mode = SmoothingMode::PerSlice;  // per slice as in the paper, or in 3D
   SmoothingFilter filter = SmoothingFilter::CurvatureFlow;
-  int iterations = 3;        // curvature-flow steps; 0 = no smoothing
-  double time_step = 0.1;    // per step, mm² (ITK's units), capped at half the grid's stability limit
-  int min_max_radius = 1;    // stencil radius of the min-max variant, voxels
+  int iterations = 3;      // curvature-flow steps; 0 = no smoothing
+  double time_step = 0.1;  // per step, mm² (ITK's units), capped at half the grid's stability limit
+  int min_max_radius = 1;  // stencil radius of the min-max variant, voxels
 };
 
 struct SegmentationParams {

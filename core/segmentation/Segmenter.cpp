@@ -13,12 +13,12 @@
 #include "common/Parallel.h"
 #include "common/Text.h"
 #include "segmentation/BodyMask.h"
-#include "segmentation/BoneStructures.h"
-#include "segmentation/FilledBoneMask.h"
 #include "segmentation/BoneChecks.h"
+#include "segmentation/BoneStructures.h"
 #include "segmentation/ContourFilling.h"
 #include "segmentation/DimBoneEdges.h"
 #include "segmentation/EscapedRays.h"
+#include "segmentation/FilledBoneMask.h"
 #include "segmentation/LabelCleanup.h"
 #include "segmentation/NearBrightBone.h"
 #include "segmentation/SeedGrouping.h"
@@ -511,8 +511,8 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
     if (bones.size() == 1 && bones.front().points_lps_mm.size() == 1)
       return badInput("bone '" + bones.front().name + "': its seed at " +
                       formatPoint(bones.front().points_lps_mm.front()) + " is not in or on a bone: " + refusal_text);
-    return badInput("no bone could be grown: none of the seeds lies in or on bone (" +
-                    describeThresholds(params) + ")");
+    return badInput("no bone could be grown: none of the seeds lies in or on bone (" + describeThresholds(params) +
+                    ")");
   }
 
   // Which bones each structure holds.

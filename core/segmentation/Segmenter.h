@@ -27,7 +27,7 @@ struct StageTiming {
 // The CT made ready for seeds and growth.
 struct PreparedCt {
   CtVolume smoothed;
-  std::optional<Volume<uint8_t>> body;  // when params.restrict_to_body
+  std::optional<Volume<uint8_t>> body;       // when params.restrict_to_body
   std::optional<ScanThresholds> thresholds;  // unless thresholds are fixed, when the scan shows bone
   std::vector<StageTiming> timings;
 };
@@ -46,19 +46,19 @@ struct BoneSummary {
 
 struct SegmentationResult {
   LabelledVolume labels;
-  std::vector<BoneSummary> bones;    // in label order
+  std::vector<BoneSummary> bones;  // in label order
   std::vector<std::string> warnings;
   std::vector<std::string> failed_bones;  // bones none of whose seeds lay in or on bone: written empty
-  std::vector<std::string> notes;    // what was decided for the user's input (a seed moved onto its cortex)
-  std::vector<StageTiming> timings;  // every stage run, in order
-  int64_t candidate_seeds = 0;       // --auto: seeds the search found
-  int64_t split_groups = 0;         // --auto: seed groups taken apart into several bones
-  int64_t touching_groups = 0;       // groups of bones whose seeds reached one region
-  int64_t voxels_reassigned = 0;     // voxels the split moved to another bone
-  int64_t dim_edge_voxels = 0;       // voxels below the threshold that joined a bone (DimBoneEdges.h)
-  int64_t trimmed_edge_voxels = 0;   // outer voxels above it but below their local half-maximum, removed
-  HuRange bone_hu, cortical_hu;      // the thresholds used
-  bool thresholds_from_scan = false;  // whether they are the scan's own (ScanThresholds.h)
+  std::vector<std::string> notes;         // what was decided for the user's input (a seed moved onto its cortex)
+  std::vector<StageTiming> timings;       // every stage run, in order
+  int64_t candidate_seeds = 0;            // --auto: seeds the search found
+  int64_t split_groups = 0;               // --auto: seed groups taken apart into several bones
+  int64_t touching_groups = 0;            // groups of bones whose seeds reached one region
+  int64_t voxels_reassigned = 0;          // voxels the split moved to another bone
+  int64_t dim_edge_voxels = 0;            // voxels below the threshold that joined a bone (DimBoneEdges.h)
+  int64_t trimmed_edge_voxels = 0;        // outer voxels above it but below their local half-maximum, removed
+  HuRange bone_hu, cortical_hu;           // the thresholds used
+  bool thresholds_from_scan = false;      // whether they are the scan's own (ScanThresholds.h)
 };
 
 // The parameters with the scan's own thresholds in place, when it has them.

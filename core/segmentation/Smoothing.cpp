@@ -15,8 +15,7 @@ namespace osteon::segmentation {
 namespace {
 
 void toHu(const float* in, size_t count, int16_t* out) {
-  for (size_t i = 0; i < count; ++i)
-    out[i] = static_cast<int16_t>(std::clamp(std::lround(in[i]), -32768L, 32767L));
+  for (size_t i = 0; i < count; ++i) out[i] = static_cast<int16_t>(std::clamp(std::lround(in[i]), -32768L, 32767L));
 }
 
 // ITK takes the derivatives in mm, so the time step is in mm² and a step fine on

@@ -109,7 +109,8 @@ int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, cons
   std::vector<RegionId> owner(cost_per_mm.size(), 0);
   for (const BoneMarkers& b : starts)
     for (int64_t s : b.seeds) {
-      if (s < 0 || s >= static_cast<int64_t>(claim.voxels.size()) || claim.voxels[static_cast<size_t>(s)] != kUnassigned)
+      if (s < 0 || s >= static_cast<int64_t>(claim.voxels.size()) ||
+          claim.voxels[static_cast<size_t>(s)] != kUnassigned)
         continue;
       if (arrival[boxOffset(s)] == 0) continue;
       arrival[boxOffset(s)] = 0;

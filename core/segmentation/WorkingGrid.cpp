@@ -85,8 +85,7 @@ Volume<uint8_t> upsampledNearest(const Volume<uint8_t>& mask, const Index3& fact
   const VolumeGeometry& f = fine.geometry;
   for (int64_t z = 0; z < f.size[2]; ++z)
     for (int64_t y = 0; y < f.size[1]; ++y)
-      for (int64_t x = 0; x < f.size[0]; ++x)
-        fine.at(x, y, z) = mask.at(x / factor[0], y / factor[1], z / factor[2]);
+      for (int64_t x = 0; x < f.size[0]; ++x) fine.at(x, y, z) = mask.at(x / factor[0], y / factor[1], z / factor[2]);
   return fine;
 }
 

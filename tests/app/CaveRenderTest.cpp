@@ -27,7 +27,7 @@ using test::osteon;
 // Each wall's viewport: 400 × 300 px. The front wall and the floor (3000 × 2250 mm)
 // fill theirs; the side walls (2250 × 2250 mm) are letterboxed to 300 × 300 in it.
 constexpr int kWallPx = 400, kHeightPx = 300;
-constexpr float kHalfMm = 100;                 // 200 mm cubes
+constexpr float kHalfMm = 100;  // 200 mm cubes
 // The first screen carries the text overlay: its status line ends below this row,
 // and the distance table begins above this one.
 constexpr int kTextBelowPx = 30, kTextAbovePx = 252;

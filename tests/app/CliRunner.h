@@ -1,10 +1,10 @@
 #pragma once
 // Running the osteon executable from tests, capturing what it prints.
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 namespace osteon::test {
 

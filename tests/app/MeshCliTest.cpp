@@ -77,8 +77,8 @@ TEST(ReportCli, MarkdownAndJsonTable) {
   test::TempDir dir;
   const std::string d = dir.path().string();
   ASSERT_EQ(osteon("phantom -q --size 128,128,60 -o " + d).exit_code, 0);
-  const CommandResult r = osteon("report " + d + "/knee.nrrd " + d + "/knee-truth.seg.nrrd -o " + d + "/r.md --json " +
-                                 d + "/r.json");
+  const CommandResult r =
+      osteon("report " + d + "/knee.nrrd " + d + "/knee-truth.seg.nrrd -o " + d + "/r.md --json " + d + "/r.json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("| direct isosurfacing of the raw CT at 500 HU |"), std::string::npos) << r.output;
   auto json_text = readTextFile(dir.path() / "r.json");

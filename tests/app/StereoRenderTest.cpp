@@ -91,8 +91,8 @@ TEST_F(StereoRender, AnaglyphParallaxIsCrossedInFrontAndUncrossedBehind) {
   RecordProperty("near_parallax_px", std::to_string(in_front));
   EXPECT_LT(behind, 0);
   EXPECT_GT(in_front, 0);
-  EXPECT_NEAR(behind, crossedParallaxMm(-kDepthMm) * px_per_mm, 3);    // −12.8 mm ≈ −11.8 px
-  EXPECT_NEAR(in_front, crossedParallaxMm(kDepthMm) * px_per_mm, 4);   // +21.3 mm ≈ +19.7 px
+  EXPECT_NEAR(behind, crossedParallaxMm(-kDepthMm) * px_per_mm, 3);   // −12.8 mm ≈ −11.8 px
+  EXPECT_NEAR(in_front, crossedParallaxMm(kDepthMm) * px_per_mm, 4);  // +21.3 mm ≈ +19.7 px
 }
 
 TEST_F(StereoRender, SideBySideGivesEachEyeItsHalfWithTheSameParallax) {
@@ -103,7 +103,8 @@ TEST_F(StereoRender, SideBySideGivesEachEyeItsHalfWithTheSameParallax) {
   const Centroids left_eye = centroids(dir / "sbs.png", 0, kWidth / 2);
   const Centroids right_eye = centroids(dir / "sbs.png", kWidth / 2, kWidth);
   const double px_per_mm = kWidth / 2 / kScreenWidthMm;
-  const double behind = left_eye.green_left - right_eye.green_left, in_front = left_eye.green_right - right_eye.green_right;
+  const double behind = left_eye.green_left - right_eye.green_left,
+               in_front = left_eye.green_right - right_eye.green_right;
   RecordProperty("far_parallax_px", std::to_string(behind));
   RecordProperty("near_parallax_px", std::to_string(in_front));
   EXPECT_NEAR(behind, crossedParallaxMm(-kDepthMm) * px_per_mm, 2);

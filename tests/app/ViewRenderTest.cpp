@@ -24,9 +24,9 @@ using test::osteon;
 // In a test body: render tests need an X display (test.sh runs ctest under
 // xvfb-run); without one they skip, but fail when CI is set.
 struct PixelCensus {
-  int red = 0;           // the overlap highlight: pure red
-  int yellow = 0;        // the nearest-points line and its label
-  int left = 0, right = 0;  // lit bone surfaces: ivory (R > B) and blue (B > R)
+  int red = 0;                                // the overlap highlight: pure red
+  int yellow = 0;                             // the nearest-points line and its label
+  int left = 0, right = 0;                    // lit bone surfaces: ivory (R > B) and blue (B > R)
   double red_x = 0, left_x = 0, right_x = 0;  // mean column of each
 };
 
@@ -115,7 +115,7 @@ TEST_F(ViewRender, OverlapTurnsRedExactlyWhileTheBoxesOverlap) {
       if (dx == 0) apart_mm = distance;
       EXPECT_NEAR(apart_mm, 6, 0.5) << r.output;
       EXPECT_NEAR(distance, apart_mm + dx, 0.01) << r.output;  // flat faces: the gap shrinks by the move
-      EXPECT_GT(c.yellow, 20) << name;  // the nearest-points line and its label
+      EXPECT_GT(c.yellow, 20) << name;                         // the nearest-points line and its label
     }
   }
 }
@@ -151,8 +151,9 @@ TEST_F(ViewRender, BadRequestsExitWithOneLineAndWriteNothing) {
   const std::string shot = " --screenshot " + (dir / "x.png").string();
   ASSERT_TRUE(formats::writePlacements({{"femur", {}}}, dir / "wrong.scene.json"));
   test::writeBytes(dir / "broken.scene.json", "{\"osteon_scene\": 1, \"bones\": [");
-  test::writeBytes(dir / "typo.display.yaml", "osteon_display: 1\nstreo: anaglyph\nscreens: [{lower_left_mm: [-1, -1, 0], "
-                                              "lower_right_mm: [1, -1, 0], upper_left_mm: [-1, 1, 0]}]\n");
+  test::writeBytes(dir / "typo.display.yaml",
+                   "osteon_display: 1\nstreo: anaglyph\nscreens: [{lower_left_mm: [-1, -1, 0], "
+                   "lower_right_mm: [1, -1, 0], upper_left_mm: [-1, 1, 0]}]\n");
   const std::string cave = " --display " + std::string(OSTEON_CONFIG_DIR) + "/displays/cave.yaml";
   const std::pair<std::string, std::string> cases[] = {
       {"view " + (dir / "missing.seg.nrrd").string() + shot, "no such file or folder"},
@@ -169,8 +170,10 @@ TEST_F(ViewRender, BadRequestsExitWithOneLineAndWriteNothing) {
       {"view " + labels + " --ipd 10" + shot, "--ipd"},
       {"view " + labels + " --screen 5x5" + shot, "--screen"},
       {"view " + labels + " --replay 2", "go with --screenshot"},
-      {"view " + labels + " --display " + (dir / "none.display.yaml").string() + shot, "none.display.yaml: no such file"},
-      {"view " + labels + " --display " + (dir / "typo.display.yaml").string() + shot, "typo.display.yaml:2: streo: unknown key"},
+      {"view " + labels + " --display " + (dir / "none.display.yaml").string() + shot,
+       "none.display.yaml: no such file"},
+      {"view " + labels + " --display " + (dir / "typo.display.yaml").string() + shot,
+       "typo.display.yaml:2: streo: unknown key"},
       {"view " + labels + cave + " --screen 500x300" + shot, "--screen and --distance describe one monitor"},
       {"view " + labels + cave + " --tracker none" + shot, "quad-buffer"},  // Xvfb offers no quad-buffer visual
   };

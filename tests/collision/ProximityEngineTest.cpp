@@ -17,7 +17,6 @@ TriangleMesh cube(const std::string& name, float h) { return test::cubeMesh(name
 
 Mat3 rotation(const Vec3& axis, double angle) { return axisAngleRotation(axis, angle); }
 
-
 void expectNear(const Vec3& a, const Vec3& b, double tolerance) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], tolerance) << "component " << i;
 }
@@ -32,13 +31,14 @@ TEST(ProximityEngine, VertexToFaceDistanceAndNearestPointsInWorldCoordinates) {
   // B is turned so that its vertex (1, 1, 1) points at A's +x face: the closest
   // points are that vertex and its foot on the face, `gap` apart.
   const Vec3 diagonal{1, 1, 1}, minus_x{-1, 0, 0};
-  const Vec3 axis{diagonal[1] * minus_x[2] - diagonal[2] * minus_x[1], diagonal[2] * minus_x[0] - diagonal[0] * minus_x[2],
+  const Vec3 axis{diagonal[1] * minus_x[2] - diagonal[2] * minus_x[1],
+                  diagonal[2] * minus_x[0] - diagonal[0] * minus_x[2],
                   diagonal[0] * minus_x[1] - diagonal[1] * minus_x[0]};
   const Mat3 turn = rotation(axis, std::acos(-1 / std::sqrt(3.0)));
   const double gap = 0.75;
   auto engine = engineFor({cube("a", 1), cube("b", 1)});
-  for (const Pose& world : {Pose{}, Pose{rotation({0.3, -1, 2}, 1.1), {12.5, -40, 7}},
-                            Pose{rotation({1, 1, 0}, -2.4), {-3, 0.25, 100}}}) {
+  for (const Pose& world :
+       {Pose{}, Pose{rotation({0.3, -1, 2}, 1.1), {12.5, -40, 7}}, Pose{rotation({1, 1, 0}, -2.4), {-3, 0.25, 100}}}) {
     engine->setPose(0, world);
     engine->setPose(1, world * Pose{turn, {1 + gap + std::sqrt(3.0), 0, 0}});
     const ProximityReport r = engine->query();
@@ -146,7 +146,7 @@ TEST(ProximityEngine, OnlyPairsOfMovedBonesAreComputedAgain) {
   EXPECT_EQ(engine->query().pairs_computed, 0);
   engine->setPose(2, {kIdentity3, {0, 7, 0}});
   const ProximityReport r = engine->query();
-  EXPECT_EQ(r.pairs_computed, 2);  // (a, c) and (b, c)
+  EXPECT_EQ(r.pairs_computed, 2);                // (a, c) and (b, c)
   EXPECT_NEAR(r.pairs[0].distance_mm, 3, 1e-9);  // (a, b), reused
   EXPECT_NEAR(r.pairs[1].distance_mm, 5, 1e-9);  // (a, c), new
 }

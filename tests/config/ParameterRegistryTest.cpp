@@ -31,9 +31,10 @@ class ParameterRegistryTest : public ::testing::Test {
 };
 
 TEST_F(ParameterRegistryTest, YamlSectionsFlattenToDottedKeys) {
-  ASSERT_TRUE(r.loadYamlText("smooth:\n  iterations: 12\n  sigma: 0.25\nphantom:\n  size: [16, 32, 64]\n"
-                             "  spacing: [0.5, 0.5, 2]\n  fast: yes\ncontour:\n  method: tracking\n",
-                             "test.yaml"));
+  ASSERT_TRUE(
+      r.loadYamlText("smooth:\n  iterations: 12\n  sigma: 0.25\nphantom:\n  size: [16, 32, 64]\n"
+                     "  spacing: [0.5, 0.5, 2]\n  fast: yes\ncontour:\n  method: tracking\n",
+                     "test.yaml"));
   EXPECT_EQ(p.iterations, 12);
   EXPECT_DOUBLE_EQ(p.sigma, 0.25);
   EXPECT_EQ(p.size, (Index3{16, 32, 64}));

@@ -18,13 +18,15 @@ DicomSliceSpec sliceAt(double z, int k) {
   s.position = {-5, -3, z};
   s.stored.resize(static_cast<size_t>(s.rows * s.columns));
   for (int r = 0; r < s.rows; ++r)
-    for (int c = 0; c < s.columns; ++c) s.stored[static_cast<size_t>(r * s.columns + c)] = static_cast<int16_t>(100 * (k + 1) + c);
+    for (int c = 0; c < s.columns; ++c)
+      s.stored[static_cast<size_t>(r * s.columns + c)] = static_cast<int16_t>(100 * (k + 1) + c);
   return s;
 }
 
 // Writes `count` axial slices 2 mm apart, named so that file-name order is the
 // reverse of position order.
-void writeAxialSeries(const std::filesystem::path& dir, int count, const std::string& uid = DicomSliceSpec{}.series_uid) {
+void writeAxialSeries(const std::filesystem::path& dir, int count,
+                      const std::string& uid = DicomSliceSpec{}.series_uid) {
   for (int k = 0; k < count; ++k) {
     DicomSliceSpec s = sliceAt(10.0 + 2.0 * k, k);
     s.series_uid = uid;
@@ -308,7 +310,8 @@ TEST(DicomSeriesErrors, DuplicateSlicePositions) {
 
 TEST(DicomSeriesErrors, UnevenSliceGapsSuggestMissingSlices) {
   TempDir dir;
-  for (double z : {0.0, 2.0, 4.0, 8.0, 10.0}) test::writeDicomSlice(dir / ("z" + std::to_string(int(z)) + ".dcm"), sliceAt(z, 0));
+  for (double z : {0.0, 2.0, 4.0, 8.0, 10.0})
+    test::writeDicomSlice(dir / ("z" + std::to_string(int(z)) + ".dcm"), sliceAt(z, 0));
   expectBadInputMentioning(readCtVolume(dir.path()), "missing slices?");
 }
 

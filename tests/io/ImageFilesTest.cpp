@@ -121,13 +121,15 @@ TEST(ImageFilesErrors, NegativeSpacing) {
   TempDir dir;
   test::writeBytes(dir / "n.mha",
                    "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementSpacing = 1 -1 1\nElementType = MET_SHORT\n"
-                   "ElementDataFile = LOCAL\n" + shorts(8));
+                   "ElementDataFile = LOCAL\n" +
+                       shorts(8));
   expectBadInput(readCtVolume(dir / "n.mha"), "n.mha", "spacing");
 }
 
 TEST(ImageFilesErrors, TruncatedData) {
   TempDir dir;
-  test::writeBytes(dir / "t.nrrd", rawNrrd("type: short\ndimension: 3\nsizes: 10 10 10\nspacings: 1 1 1\n", shorts(100)));
+  test::writeBytes(dir / "t.nrrd",
+                   rawNrrd("type: short\ndimension: 3\nsizes: 10 10 10\nspacings: 1 1 1\n", shorts(100)));
   expectBadInput(readCtVolume(dir / "t.nrrd"), "t.nrrd", "voxel data");
 }
 
@@ -151,8 +153,9 @@ TEST(ImageFilesErrors, TruncatedCompressedMetaImage) { expectTruncatedFileRefuse
 
 TEST(ImageFilesErrors, TruncatedRawMetaImageAndMissingDataFile) {
   TempDir dir;
-  const std::string header = "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\nElementSpacing = 1 1 1\n"
-                             "ElementType = MET_SHORT\n";
+  const std::string header =
+      "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\nElementSpacing = 1 1 1\n"
+      "ElementType = MET_SHORT\n";
   test::writeBytes(dir / "raw.mha", header + "ElementDataFile = LOCAL\n" + shorts(50));
   expectBadInput(readCtVolume(dir / "raw.mha"), "raw.mha", "truncated");
   test::writeBytes(dir / "ext.mhd", header + "ElementDataFile = ext.raw\n");
@@ -206,8 +209,9 @@ TEST(ImageFilesErrors, EmptyFileAndUnsupportedFormat) {
 
 TEST(ImageFilesErrors, MultiComponentVolume) {
   TempDir dir;
-  test::writeBytes(dir / "rgb.nrrd",
-                   rawNrrd("type: short\ndimension: 4\nsizes: 3 2 2 2\nkinds: vector domain domain domain\n", shorts(24)));
+  test::writeBytes(
+      dir / "rgb.nrrd",
+      rawNrrd("type: short\ndimension: 4\nsizes: 3 2 2 2\nkinds: vector domain domain domain\n", shorts(24)));
   auto r = readCtVolume(dir / "rgb.nrrd");
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("rgb.nrrd"), std::string::npos);

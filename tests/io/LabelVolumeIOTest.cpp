@@ -100,8 +100,10 @@ TEST(SegNrrd, ValuesAbove255AreNotALabelVolume) {
   TempDir dir;
   std::string data(4, '\0');
   data[1] = '\x01';  // 256 as little-endian uint16
-  test::writeBytes(dir / "wide.nrrd", "NRRD0004\ntype: unsigned short\ndimension: 3\nsizes: 2 1 1\nspacings: 1 1 1\n"
-                                      "encoding: raw\nendian: little\n\n" + data);
+  test::writeBytes(dir / "wide.nrrd",
+                   "NRRD0004\ntype: unsigned short\ndimension: 3\nsizes: 2 1 1\nspacings: 1 1 1\n"
+                   "encoding: raw\nendian: little\n\n" +
+                       data);
   auto r = readLabelVolume(dir / "wide.nrrd");
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("0–255"), std::string::npos);

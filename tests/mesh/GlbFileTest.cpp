@@ -63,7 +63,8 @@ std::string otherWritersGlb(const std::string& json_text, const std::string& bin
 std::string tetrahedronBin() {
   const float positions[12] = {0, 0, 0, 0.01f, 0, 0, 0, 0.01f, 0, 0, 0, 0.01f};
   const uint16_t indices[12] = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
-  return std::string(reinterpret_cast<const char*>(positions), 48) + std::string(reinterpret_cast<const char*>(indices), 24);
+  return std::string(reinterpret_cast<const char*>(positions), 48) +
+         std::string(reinterpret_cast<const char*>(indices), 24);
 }
 
 const std::string kTetrahedronJson = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
@@ -91,8 +92,7 @@ TEST(GlbFile, WhatOsteonWritesIsAValidGlbWithWhatAViewerNeeds) {
   EXPECT_EQ(doc["buffers"][0]["byteLength"], bytes.size() - bin_at - 8);
   EXPECT_EQ(doc["asset"]["version"], "2.0");
   // The root turns LPS millimetres into glTF metres with +Y up (S) and +Z forward (A = −P).
-  EXPECT_EQ(doc["nodes"][0]["matrix"],
-            nlohmann::json({0.001, 0, 0, 0, 0, 0, -0.001, 0, 0, 0.001, 0, 0, 0, 0, 0, 1}));
+  EXPECT_EQ(doc["nodes"][0]["matrix"], nlohmann::json({0.001, 0, 0, 0, 0, 0, -0.001, 0, 0, 0.001, 0, 0, 0, 0, 0, 1}));
   ASSERT_EQ(doc["meshes"].size(), 2u);
   EXPECT_EQ(doc["nodes"][1]["name"], "femur");
   EXPECT_EQ(doc["materials"][1]["pbrMetallicRoughness"]["baseColorFactor"][2], 0.8);

@@ -10,7 +10,8 @@
 namespace osteon::mesh {
 namespace {
 
-LabelledVolume labelsFrom(const Index3& size, const Vec3& spacing, const std::function<uint8_t(int64_t, int64_t, int64_t)>& f) {
+LabelledVolume labelsFrom(const Index3& size, const Vec3& spacing,
+                          const std::function<uint8_t(int64_t, int64_t, int64_t)>& f) {
   VolumeGeometry g;
   g.size = size;
   g.spacing_mm = spacing;
@@ -67,9 +68,8 @@ TEST(MarchingCubes, RandomBlobsAreAlwaysWatertightAndOriented) {
   // ambiguous faces and cube diagonals.
   std::mt19937 rng(3);
   std::uniform_int_distribution<int> coin(0, 99);
-  const LabelledVolume l = labelsFrom({14, 13, 12}, {1, 1, 1}, [&](int64_t, int64_t, int64_t) {
-    return static_cast<uint8_t>(coin(rng) < 45 ? 1 : 0);
-  });
+  const LabelledVolume l = labelsFrom(
+      {14, 13, 12}, {1, 1, 1}, [&](int64_t, int64_t, int64_t) { return static_cast<uint8_t>(coin(rng) < 45 ? 1 : 0); });
   const MeshMetrics m = measure(meshLabel(l.image, l.table.labels[0]));
   EXPECT_EQ(m.boundary_edges, 0);
   EXPECT_EQ(m.non_manifold_edges, 0);

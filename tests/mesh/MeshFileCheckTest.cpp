@@ -71,8 +71,7 @@ TEST(MeshFileCheck, ATruncatedBinaryStlIsRefusedAtEveryLength) {
   const std::string stl = written({test::cubeMesh("a", 5)}, "a.stl");  // 84 + 12 × 50 bytes
   ASSERT_EQ(stl.size(), 684u);
   for (size_t n = 84; n < stl.size(); n += 7)
-    expectRefused(std::string_view(stl).substr(0, n), "stl",
-                  "truncated binary STL: its header says 12 triangles");
+    expectRefused(std::string_view(stl).substr(0, n), "stl", "truncated binary STL: its header says 12 triangles");
   expectRefused(std::string_view(stl).substr(0, 40), "stl", "too short for an STL file (40 bytes");
   std::string longer = stl + std::string(50, '\0');  // more triangles than the header says
   expectRefused(longer, "stl", "the file has 734 bytes");
@@ -98,8 +97,7 @@ TEST(MeshFileCheck, BrokenAsciiStlSaysWhatAndWhere) {
 }
 
 TEST(MeshFileCheck, BrokenObjSaysWhichLine) {
-  expectRefused("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 9\n", "obj",
-                "OBJ line 4: a face names vertex 9, the file has 3");
+  expectRefused("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 9\n", "obj", "OBJ line 4: a face names vertex 9, the file has 3");
   expectRefused("v 0 0 0\nv 1 0 0\nf 1 2\n", "obj", "OBJ line 3: a face of 2 corners");
   expectRefused("v 0 0 0\nv 1 0 nan\n", "obj", "OBJ line 2: a vertex is not three numbers");
   expectRefused("v 0 0 0\nf -3 1 1\n", "obj", "reaches before the first vertex");

@@ -66,9 +66,9 @@ TEST_P(BothMethods, SubPixelVerticesFollowTheLevelOfASmoothField) {
 TEST_P(BothMethods, DiagonalNeighboursAreOneRegionAndTheBorderClosesContours) {
   // Pixels touching only at a corner (8-connected, as regions grow), one of them
   // on the image border.
-  const std::vector<float> v{1000, 0, 0,  //
-                             0, 1000, 0,  //
-                             0, 0, 0};
+  const std::vector<float> v{1000, 0,    0,  //
+                             0,    1000, 0,  //
+                             0,    0,    0};
   const std::vector<Contour> contours = extractContours({v.data(), 3, 3, 500}, GetParam());
   ASSERT_EQ(contours.size(), 1u);
   expectClosed(contours[0]);
@@ -84,15 +84,13 @@ TEST_P(BothMethods, SeparateBlobsGiveSeparateExternalContours) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Contours, BothMethods,
-                         testing::Values(ContourMethod::MarchingSquares, ContourMethod::EdgeTracking),
-                         methodName);
+                         testing::Values(ContourMethod::MarchingSquares, ContourMethod::EdgeTracking), methodName);
 
 TEST(Contours, MarchingSquaresAndEdgeTrackingAgree) {
   // An irregular shape with holes and islands: both methods must find the same
   // loops through the same vertices.
-  const auto v = sample(64, 48, [](int64_t x, int64_t y) {
-    return 600 + 700 * std::sin(x * 0.37) * std::cos(y * 0.29 + 0.2 * x);
-  });
+  const auto v = sample(
+      64, 48, [](int64_t x, int64_t y) { return 600 + 700 * std::sin(x * 0.37) * std::cos(y * 0.29 + 0.2 * x); });
   std::vector<Contour> a = marchingSquares({v.data(), 64, 48, 500});
   std::vector<Contour> b = trackEdges({v.data(), 64, 48, 500});
   ASSERT_EQ(a.size(), b.size());

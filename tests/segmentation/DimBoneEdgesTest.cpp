@@ -134,7 +134,9 @@ TEST(TrimBrightBoneEdges, AVoxelThickerThanTheLayerIsTheBonesOwnOutline) {
 TEST(TrimBrightBoneEdges, AVoxelBetweenTwoBonesOrAtTheBorderIsNoSurface) {
   // Two 1000 HU blocks with a 300 HU column between them, claimed by bone 1 and 2
   // up to row 7; row 8 is soft tissue; 1 mm voxels, so one layer goes.
-  const CtVolume ct = makeCt({21, 9, 3}, [](int64_t i, int64_t j, int64_t) { return j == 8 ? 40 : i == 10 ? 300 : 1000; });
+  const CtVolume ct = makeCt({21, 9, 3}, [](int64_t i, int64_t j, int64_t) {
+    return j == 8 ? 40 : i == 10 ? 300 : 1000;
+  });
   RegionVolume claim(ct.geometry);
   for (int64_t k = 0; k < 3; ++k)
     for (int64_t j = 0; j < 8; ++j)

@@ -265,7 +265,8 @@ TEST_P(PhantomVariants, InteriorSeedsStillFindEveryBone) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Phantom, PhantomVariants, testing::Values("thin-cortex", "broken-cortex", "low-dose", "contrast-vessel"),
+INSTANTIATE_TEST_SUITE_P(Phantom, PhantomVariants,
+                         testing::Values("thin-cortex", "broken-cortex", "low-dose", "contrast-vessel"),
                          [](const testing::TestParamInfo<const char*>& param) {
                            std::string n = param.param;
                            n.erase(std::remove(n.begin(), n.end(), '-'), n.end());

@@ -22,10 +22,7 @@ Slice draw(const std::vector<std::string>& rows) {
 }
 
 TEST(RegionGrowing, JoinsDiagonalNeighboursAndStopsAtTheRange) {
-  const Slice s = draw({"##....",
-                        "..#...",
-                        "...+#.",
-                        "......"});
+  const Slice s = draw({"##....", "..#...", "...+#.", "......"});
   std::vector<RegionId> claim(s.hu.size(), 0);
   const std::vector<int32_t> region =
       growRegionInSlice({s.hu.data(), nullptr, s.width, s.height}, claim.data(), 0, {500, 2000}, 7);

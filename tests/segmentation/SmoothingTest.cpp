@@ -61,19 +61,19 @@ TEST_P(SmoothingModes, ReducesNoiseAndKeepsTheEdge) {
   EXPECT_GT((right - left) / 32, 850);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Smoothing, SmoothingModes,
-    testing::Values(Case{SmoothingMode::PerSlice, SmoothingFilter::CurvatureFlow, 0.2},
-                    Case{SmoothingMode::Volume, SmoothingFilter::CurvatureFlow, 0.1},
-                    Case{SmoothingMode::PerSlice, SmoothingFilter::MinMaxCurvatureFlow, 0.2},
-                    Case{SmoothingMode::PerSlice, SmoothingFilter::CurvatureFlow, 0.2, 0.35},
-                    Case{SmoothingMode::Volume, SmoothingFilter::CurvatureFlow, 0.1, 0.35},
-                    Case{SmoothingMode::PerSlice, SmoothingFilter::MinMaxCurvatureFlow, 0.2, 0.35}),
-    [](const testing::TestParamInfo<Case>& param) {
-      const long micrometres = std::lround(param.param.spacing_mm * 1000);
-      return std::string(toString(param.param.mode)) + "_" + toString(param.param.filter) + "_" +
-             std::to_string(micrometres) + "um";
-    });
+INSTANTIATE_TEST_SUITE_P(Smoothing, SmoothingModes,
+                         testing::Values(Case{SmoothingMode::PerSlice, SmoothingFilter::CurvatureFlow, 0.2},
+                                         Case{SmoothingMode::Volume, SmoothingFilter::CurvatureFlow, 0.1},
+                                         Case{SmoothingMode::PerSlice, SmoothingFilter::MinMaxCurvatureFlow, 0.2},
+                                         Case{SmoothingMode::PerSlice, SmoothingFilter::CurvatureFlow, 0.2, 0.35},
+                                         Case{SmoothingMode::Volume, SmoothingFilter::CurvatureFlow, 0.1, 0.35},
+                                         Case{SmoothingMode::PerSlice, SmoothingFilter::MinMaxCurvatureFlow, 0.2,
+                                              0.35}),
+                         [](const testing::TestParamInfo<Case>& param) {
+                           const long micrometres = std::lround(param.param.spacing_mm * 1000);
+                           return std::string(toString(param.param.mode)) + "_" + toString(param.param.filter) + "_" +
+                                  std::to_string(micrometres) + "um";
+                         });
 
 TEST(Smoothing, NoneReturnsTheSameVoxels) {
   const CtVolume ct = noisyEdge();

@@ -103,7 +103,8 @@ TEST(WorkingGrid, ACoarseScanIsInterpolatedOntoAGridOfAtMostTheWorkingSpacing) {
   g.spacing_mm = {0.8, 0.8, 1.0};
   EXPECT_EQ(workingGridFactor(g, 2.0), (Index3{1, 1, 1}));
   // With an odd factor the middle fine voxel lies on the coarse centre and keeps its value.
-  const CtVolume ct = test::makeCt({5, 5, 5}, [](int64_t i, int64_t j, int64_t k) { return int(i * 100 + j * 10 + k); });
+  const CtVolume ct =
+      test::makeCt({5, 5, 5}, [](int64_t i, int64_t j, int64_t k) { return int(i * 100 + j * 10 + k); });
   const CtVolume fine = upsampled(ct, {3, 3, 3});
   EXPECT_EQ(fine.geometry.size, (Index3{15, 15, 15}));
   for (int64_t k = 0; k < 5; ++k)

@@ -100,8 +100,10 @@ double minimumGapMm(const LabelImage& labels, uint8_t a, uint8_t b) {
         for (int64_t i = 0; i < g.size[0]; ++i) {
           if (labels.at(i, j, k) != label) continue;
           bool edge = false;
-          const int64_t n[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k}, {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
-          for (const auto& q : n) edge = edge || !g.contains({q[0], q[1], q[2]}) || labels.at(q[0], q[1], q[2]) != label;
+          const int64_t n[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k},
+                                   {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
+          for (const auto& q : n)
+            edge = edge || !g.contains({q[0], q[1], q[2]}) || labels.at(q[0], q[1], q[2]) != label;
           if (edge) points.push_back(g.indexToLps({double(i), double(j), double(k)}));
         }
     return points;

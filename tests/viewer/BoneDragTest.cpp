@@ -29,8 +29,8 @@ TEST(BoneDrag, TheGrabbedPointFollowsTheCursorAtItsDepth) {
   const Vec3 to = projectToNdc(anchor_after, camera);
   EXPECT_NEAR(to[0], 0.25, 1e-9);
   EXPECT_NEAR(to[1], -0.4, 1e-9);
-  EXPECT_NEAR(to[2], from[2], 1e-9);                 // same depth
-  EXPECT_NEAR(anchor_after[1], anchor[1], 1e-9);     // parallel to the screen: y stays
+  EXPECT_NEAR(to[2], from[2], 1e-9);              // same depth
+  EXPECT_NEAR(anchor_after[1], anchor[1], 1e-9);  // parallel to the screen: y stays
   EXPECT_EQ(moved.rotation, start.rotation);
 }
 
@@ -50,7 +50,7 @@ TEST(BoneDrag, RotationKeepsTheCentreAndTurnsByTheAngle) {
 
 TEST(BoneDrag, DraggingRightTurnsTheFrontOfTheBoneToTheRight) {
   const CameraFrame camera = test::frameOf(*test::anteriorCamera());
-  const Vec3 centre{0, 0, 0}, front{0, -10, 0};  // the side facing the eye
+  const Vec3 centre{0, 0, 0}, front{0, -10, 0};                        // the side facing the eye
   const Pose turned = rotatedByDrag({}, centre, 0.5, 0, 180, camera);  // half a window: 90°
   expectNear(turned.apply(front), {10, 0, 0}, 1e-9);
   const Pose tilted = rotatedByDrag({}, centre, 0, 0.5, 180, camera);

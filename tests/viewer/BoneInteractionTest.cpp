@@ -45,8 +45,7 @@ class BoneInteractionTest : public ::testing::Test {
     send(test::mouseEvent(GUIEventAdapter::RELEASE, p[0], p[1]));
   }
   // Drags with a modifier from one world point to another at the same depth.
-  void drag(const Vec3& from, const Vec3& to, int modifiers,
-            int button = GUIEventAdapter::LEFT_MOUSE_BUTTON) {
+  void drag(const Vec3& from, const Vec3& to, int modifiers, int button = GUIEventAdapter::LEFT_MOUSE_BUTTON) {
     const Vec3 a = ndc(from), b = ndc(to);
     EXPECT_TRUE(send(test::mouseEvent(GUIEventAdapter::PUSH, a[0], a[1], button, modifiers)));
     for (double s : {0.25, 0.5, 1.0})
@@ -77,7 +76,7 @@ TEST_F(BoneInteractionTest, CtrlDragMovesTheGrabbedBoneWithTheCursorAndUndoRedoR
   EXPECT_NEAR(t[0], 5, 1e-4);  // events carry float coordinates
   EXPECT_NEAR(t[1], 0, 1e-4);
   EXPECT_NEAR(t[2], 3, 1e-4);
-  EXPECT_NEAR(pair().distance_mm, 5, 1e-4);  // the gap closed from 10 to 5 mm
+  EXPECT_NEAR(pair().distance_mm, 5, 1e-4);     // the gap closed from 10 to 5 mm
   EXPECT_EQ(editor.history().undoCount(), 1u);  // the whole drag is one step
 
   EXPECT_TRUE(send(test::keyEvent('z', kCtrl)));
@@ -197,7 +196,7 @@ TEST_F(BoneInteractionTest, ShiftDragRotatesAboutTheBonesCentre) {
   const Pose& p = editor.poses()[0];
   const Vec3 after = p.apply({-15, 0, 0});
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(after[i], before[i], 1e-6);
-  EXPECT_LT(p.rotation[0][0], 0.999);  // it did turn
+  EXPECT_LT(p.rotation[0][0], 0.999);      // it did turn
   EXPECT_NEAR(p.rotation[2][2], 1, 1e-9);  // about the screen's vertical (z)
 }
 
@@ -315,7 +314,8 @@ class SecondScreenTest : public BoneInteractionTest {
     // As osgViewer lists them: the window, the camera under the mouse, then the
     // master camera with the mouse carried into its coordinates (here off its screen).
     e->addPointerData(new osgGA::PointerData(nullptr, 500, 0, 800, 200, 0, 400));
-    e->addPointerData(new osgGA::PointerData(side.get(), static_cast<float>(p[0]), -1, 1, static_cast<float>(p[1]), -1, 1));
+    e->addPointerData(
+        new osgGA::PointerData(side.get(), static_cast<float>(p[0]), -1, 1, static_cast<float>(p[1]), -1, 1));
     e->addPointerData(new osgGA::PointerData(camera.get(), -6, -1, 1, 0.2f, -1, 1));
     return e;
   }

@@ -38,7 +38,7 @@ TEST(ViewerInput, AFolderGivesOneBonePerMeshFileNamedByTheFile) {
   red.color = {1, 0, 0};
   ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 5)}, dir / "alpha.stl"));
   ASSERT_TRUE(mesh::writeMeshes({red}, dir / "beta.ply"));
-  ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 9)}, dir / "beta.stl"));  // beta again: the PLY wins
+  ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 9)}, dir / "beta.stl"));        // beta again: the PLY wins
   ASSERT_TRUE(mesh::writeMeshes({test::cubeMesh("x", 5), red}, dir / "bones.stl"));  // the all-in-one file: skipped
   TriangleMesh green = test::cubeMesh("ignored", 5, {-20, 0, 0});
   green.color = {0, 1, 0};
@@ -57,9 +57,9 @@ TEST(ViewerInput, AFolderGivesOneBonePerMeshFileNamedByTheFile) {
     EXPECT_TRUE(mesh::measure(b).watertight()) << b.name;
     EXPECT_NEAR(mesh::measure(b).volume_ml, 1.0, 1e-6) << b.name;
   }
-  EXPECT_EQ((*bones)[1].color, (Rgb{1, 0, 0}));           // PLY brings its colour
-  EXPECT_EQ((*bones)[2].color, (Rgb{0, 1, 0}));           // glTF too
-  EXPECT_EQ((*bones)[0].color, defaultLabelColor(0));     // STL has none: the palette's
+  EXPECT_EQ((*bones)[1].color, (Rgb{1, 0, 0}));        // PLY brings its colour
+  EXPECT_EQ((*bones)[2].color, (Rgb{0, 1, 0}));        // glTF too
+  EXPECT_EQ((*bones)[0].color, defaultLabelColor(0));  // STL has none: the palette's
 }
 
 TEST(ViewerInput, BadInputsAreRefusedNamingTheFile) {

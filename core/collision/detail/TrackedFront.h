@@ -51,7 +51,7 @@ class TrackedFront {
   uint32_t currentPose() const { return static_cast<uint32_t>(poses_.size() - 1); }
 
   std::vector<Entry> front_, spare_;  // spare_: the next front's storage
-  size_t fresh_size_ = 0;  // the front's size after the last fresh traversal
+  size_t fresh_size_ = 0;             // the front's size after the last fresh traversal
 
  private:
   struct Motion {

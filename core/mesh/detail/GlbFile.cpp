@@ -47,7 +47,8 @@ Matrix multiply(const Matrix& a, const Matrix& b) {
 std::vector<Point3f> vertexNormals(const TriangleMesh& m) {
   std::vector<std::array<double, 3>> sum(m.positions.size(), {0, 0, 0});
   for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-    const Point3f &a = m.positions[m.indices[t]], &b = m.positions[m.indices[t + 1]], &c = m.positions[m.indices[t + 2]];
+    const Point3f &a = m.positions[m.indices[t]], &b = m.positions[m.indices[t + 1]],
+                  &c = m.positions[m.indices[t + 2]];
     const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
     for (int e = 0; e < 3; ++e)
@@ -101,14 +102,18 @@ void writeGlb(std::ostream& out, const std::vector<TriangleMesh>& meshes) {
   for (const TriangleMesh& m : meshes) {
     const size_t i = gltf_meshes.size();
     const std::vector<Point3f> normals = vertexNormals(m);
-    accessors.push_back(vec3Accessor(bin.addView(m.positions.data(), 12 * m.positions.size(), kVertices, views),
-                                     m.positions, true));
-    accessors.push_back(vec3Accessor(bin.addView(normals.data(), 12 * normals.size(), kVertices, views), normals, false));
+    accessors.push_back(
+        vec3Accessor(bin.addView(m.positions.data(), 12 * m.positions.size(), kVertices, views), m.positions, true));
+    accessors.push_back(
+        vec3Accessor(bin.addView(normals.data(), 12 * normals.size(), kVertices, views), normals, false));
     accessors.push_back({{"bufferView", bin.addView(m.indices.data(), 4 * m.indices.size(), kIndices, views)},
-                         {"componentType", kUnsignedInt}, {"count", m.indices.size()}, {"type", "SCALAR"}});
+                         {"componentType", kUnsignedInt},
+                         {"count", m.indices.size()},
+                         {"type", "SCALAR"}});
     materials.push_back({{"name", m.name},
                          {"pbrMetallicRoughness",
-                          {{"baseColorFactor", {m.color[0], m.color[1], m.color[2], 1.0}}, {"metallicFactor", 0.0},
+                          {{"baseColorFactor", {m.color[0], m.color[1], m.color[2], 1.0}},
+                           {"metallicFactor", 0.0},
                            {"roughnessFactor", 0.7}}}});
     json primitive = {{"attributes", {{"POSITION", 3 * i}, {"NORMAL", 3 * i + 1}}},
                       {"indices", 3 * i + 2},
@@ -186,15 +191,17 @@ class GlbReader {
     const uint64_t room = offset <= view_length ? view_length - offset : 0;  // bytes the elements may span
     if (stride < element_size || count == 0 || element_size > room || count - 1 > (room - element_size) / stride)
       return glbError("accessor " + index.dump() + " holds " + std::to_string(count) +
-                 " elements, its buffer view is too short for them");
+                      " elements, its buffer view is too short for them");
     std::vector<double> out;
     out.reserve(count * components);  // bounded by the chunk's size, checked above
     const auto* base = reinterpret_cast<const unsigned char*>(bin_.data()) + view_offset + offset;
     for (uint64_t e = 0; e < count; ++e)
       for (int c = 0; c < components; ++c) {
         const unsigned char* p = base + e * stride + static_cast<uint64_t>(c) * size;
-        if (want_float) out.push_back(littleEndianFloat(p));
-        else out.push_back(size == 4 ? littleEndian32(p) : size == 2 ? p[0] | p[1] << 8 : p[0]);
+        if (want_float)
+          out.push_back(littleEndianFloat(p));
+        else
+          out.push_back(size == 4 ? littleEndian32(p) : size == 2 ? p[0] | p[1] << 8 : p[0]);
       }
     return out;
   }
@@ -207,8 +214,10 @@ class GlbReader {
     out.name = m->value("name", "");
     out.color = {0.8, 0.8, 0.8};
     for (const json& p : (*m)["primitives"]) {
-      if (!p.is_object() || !p.contains("attributes") || !p["attributes"].is_object()) return glbError("a primitive without attributes");
-      if (unsignedOf(p, "mode", kTriangles) != kTriangles) return glbError("a primitive of lines, points or strips (only triangles are read)");
+      if (!p.is_object() || !p.contains("attributes") || !p["attributes"].is_object())
+        return glbError("a primitive without attributes");
+      if (unsignedOf(p, "mode", kTriangles) != kTriangles)
+        return glbError("a primitive of lines, points or strips (only triangles are read)");
       auto positions = values(p["attributes"].value("POSITION", json()), "VEC3", 3, true);
       if (!positions) return positions.error();
       const size_t vertices = positions->size() / 3, base = out.positions.size();
@@ -220,14 +229,16 @@ class GlbReader {
       } else {
         for (size_t v = 0; v < vertices; ++v) indices.push_back(static_cast<double>(v));
       }
-      if (indices.size() % 3) return glbError("a primitive of " + std::to_string(indices.size()) + " indices, not triangles");
+      if (indices.size() % 3)
+        return glbError("a primitive of " + std::to_string(indices.size()) + " indices, not triangles");
       for (double i : indices)
         if (i >= static_cast<double>(vertices))
           return glbError("an index names vertex " + std::to_string(static_cast<uint64_t>(i)) + ", the primitive has " +
-                     std::to_string(vertices));
+                          std::to_string(vertices));
       for (size_t v = 0; v < vertices; ++v) {
         const double* x = positions->data() + 3 * v;
-        if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2])) return glbError("a position that is not a number");
+        if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+          return glbError("a position that is not a number");
         Point3f q;
         for (int r = 0; r < 3; ++r)
           q[r] = static_cast<float>(place[r] * x[0] + place[4 + r] * x[1] + place[8 + r] * x[2] + place[12 + r]);
@@ -238,7 +249,8 @@ class GlbReader {
         if (const json* material = elementOf(doc_, "materials", p.value("material", json())))
           if (auto pbr = material->find("pbrMetallicRoughness"); pbr != material->end() && pbr->is_object()) {
             const json colour = pbr->value("baseColorFactor", json());
-            if (colour.is_array() && colour.size() >= 3 && colour[0].is_number() && colour[1].is_number() && colour[2].is_number())
+            if (colour.is_array() && colour.size() >= 3 && colour[0].is_number() && colour[1].is_number() &&
+                colour[2].is_number())
               out.color = {colour[0].get<double>(), colour[1].get<double>(), colour[2].get<double>()};
           }
       facts.vertices += vertices;
@@ -313,10 +325,11 @@ class GlbReader {
 Expected<std::vector<TriangleMesh>> readGlbFile(std::string_view bytes, MeshFileFacts& facts) {
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   if (bytes.size() < 20 || littleEndian32(data) != kMagic) return glbError("not a binary glTF file (no 'glTF' header)");
-  if (littleEndian32(data + 4) != 2) return glbError("version " + std::to_string(littleEndian32(data + 4)) + " (2 is read)");
+  if (littleEndian32(data + 4) != 2)
+    return glbError("version " + std::to_string(littleEndian32(data + 4)) + " (2 is read)");
   if (littleEndian32(data + 8) != bytes.size())
     return glbError("truncated: its header says " + std::to_string(littleEndian32(data + 8)) + " bytes, the file has " +
-               std::to_string(bytes.size()));
+                    std::to_string(bytes.size()));
   const uint64_t json_length = littleEndian32(data + 12);
   if (littleEndian32(data + 16) != kJsonChunk || json_length > bytes.size() - 20)
     return glbError("the first chunk is not a whole JSON chunk");

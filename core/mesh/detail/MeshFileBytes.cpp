@@ -49,9 +49,7 @@ float littleEndianFloat(const unsigned char* p) {
 }
 
 Status writeFileAtomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
-  const auto failed = [&] {
-    return internalError(path.string() + ": could not write (" + std::strerror(errno) + ")");
-  };
+  const auto failed = [&] { return internalError(path.string() + ": could not write (" + std::strerror(errno) + ")"); };
   if (Status s = prepareOutputFolder(path); !s) return s;
   AtomicOutput output(path);
   {

@@ -53,8 +53,8 @@ class Words {
   size_t line_ = 1;
 };
 
-std::optional<double> number(std::string_view word);      // finite, the whole word
-std::optional<long long> integer(std::string_view word);  // base 10, the whole word, in range
+std::optional<double> number(std::string_view word);                 // finite, the whole word
+std::optional<long long> integer(std::string_view word);             // base 10, the whole word, in range
 bool startsWithWord(std::string_view bytes, std::string_view word);  // after leading whitespace
 uint32_t littleEndian32(const unsigned char* p);
 float littleEndianFloat(const unsigned char* p);

@@ -73,7 +73,7 @@ Expected<MeshFileFacts> checkObj(std::string_view text) {
 
 }  // namespace
 
-extern const MeshFileFormat kObjFile{"obj", "Wavefront OBJ, a named object each, colours in a .mtl beside it", writeObjFile,
-                                     checkObj, nullptr};
+extern const MeshFileFormat kObjFile{"obj", "Wavefront OBJ, a named object each, colours in a .mtl beside it",
+                                     writeObjFile, checkObj, nullptr};
 
 }  // namespace osteon::mesh::detail

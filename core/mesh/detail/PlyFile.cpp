@@ -213,7 +213,7 @@ Status writePlyFile(const std::vector<TriangleMesh>& meshes, const std::filesyst
 
 }  // namespace
 
-extern const MeshFileFormat kPlyFile{"ply", "binary PLY, one vertex list with each bone's colour", writePlyFile, checkPly,
-                                     nullptr};
+extern const MeshFileFormat kPlyFile{"ply", "binary PLY, one vertex list with each bone's colour", writePlyFile,
+                                     checkPly, nullptr};
 
 }  // namespace osteon::mesh::detail

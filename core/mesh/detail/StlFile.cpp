@@ -20,7 +20,8 @@ void writeStl(std::ostream& out, const std::vector<TriangleMesh>& meshes) {
   putBinary(out, triangles);
   for (const TriangleMesh& m : meshes)
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-      const Point3f &a = m.positions[m.indices[t]], &b = m.positions[m.indices[t + 1]], &c = m.positions[m.indices[t + 2]];
+      const Point3f &a = m.positions[m.indices[t]], &b = m.positions[m.indices[t + 1]],
+                    &c = m.positions[m.indices[t + 2]];
       float n[3] = {(b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
                     (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
                     (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])};
