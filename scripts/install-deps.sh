@@ -21,6 +21,7 @@ packages=(
   fonts-dejavu-core                           # the viewer's overlay text
   bsdutils                                    # `script`: a pseudo-terminal for the progress-bar test
   clang libclang-rt-14-dev                    # libFuzzer for fuzz/ (scripts/fuzz.sh)
+  clang-format                                # the code's layout (scripts/check-format.sh)
 )
 
 missing=()

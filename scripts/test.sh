@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# The tests: installs what is missing, builds, runs the whole ctest suite (render
-# tests under a virtual X server), then the sanitized suite (scripts/test-sanitized.sh:
+# The tests: installs what is missing, builds, checks the code's layout
+# (scripts/check-format.sh), runs the whole ctest suite (render tests under a
+# virtual X server), then the sanitized suite (scripts/test-sanitized.sh:
 # AddressSanitizer + UBSan) and every fuzz target for a few seconds (scripts/fuzz.sh).
 # Arguments go to the first ctest run (e.g. -R Segmentation).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
+./scripts/check-format.sh
 (
   cd build
   if command -v xvfb-run >/dev/null && [[ -z "${DISPLAY:-}" ]]; then
