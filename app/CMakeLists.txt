@@ -4,7 +4,7 @@ find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgGA osgText osgUtil 
 # The viewer's own: event handling (mouse, keys, stylus), drag geometry, undo
 # history, the device node, what it loads, and its run loop; the shared OSG
 # parts are in the kit (osgkit/).
-add_library(osteon_viewer STATIC viewer/BoneDrag.cpp viewer/BoneInteraction.cpp
+add_library(osteon_viewer STATIC viewer/BoneDrag.cpp viewer/BoneInteraction.cpp viewer/PlacementsSaving.cpp
                                  viewer/StylusInteraction.cpp viewer/TrackerNode.cpp
                                  viewer/ViewerInput.cpp viewer/ViewerRun.cpp)
 target_include_directories(osteon_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/viewer")

@@ -7,6 +7,7 @@
 #include <osgViewer/Viewer>
 
 #include "BoneInteraction.h"
+#include "PlacementsSaving.h"
 #include "osgkit/BoneGraphFollower.h"
 #include "osgkit/DisplayWindows.h"
 #include "osgkit/Hud.h"
@@ -165,7 +166,7 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
       script, std::move(bones.placements), editor, [&interaction] { return interaction->waitForProximity()->report; },
       options.headless);
   if (options.placements)
-    if (Status s = editor.loadPlacements(*options.placements); !s) return s.error();
+    if (Status s = viewer::loadPlacements(editor, *options.placements); !s) return s.error();
   auto opened = viewer::openViewerWindows(viewer, display, graph, hud, shown->life_size, options.headless, info);
   if (!opened) return opened.error();
   std::vector<osgkit::DisplayWindow>& windows = opened->windows;
@@ -192,7 +193,7 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
     }
     if (step.kind == formats::SceneStepKind::SavePlacements) {
       const std::filesystem::path path = options.output / step.text;
-      if (Status s = editor.savePlacements(path); !s) return s;
+      if (Status s = viewer::savePlacements(editor, path); !s) return s;
       info("saved the placements in " + path.string());
       return {};
     }

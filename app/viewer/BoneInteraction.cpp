@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "PlacementsSaving.h"
 #include "osgkit/BonePicking.h"
 #include "osgkit/MousePointer.h"
 
@@ -85,13 +86,13 @@ void BoneInteraction::selectionChanged(std::optional<size_t> bone) {
 void BoneInteraction::historyChanged() { refreshStatus(); }
 
 Status BoneInteraction::savePlacements() {
-  Status status = editor_.savePlacements(placements_file_);
+  Status status = viewer::savePlacements(editor_, placements_file_);
   say(status ? "saved " + placements_file_.string() : status.error().message);
   return status;
 }
 
 Status BoneInteraction::loadPlacements() {
-  Status status = editor_.loadPlacements(placements_file_);
+  Status status = viewer::loadPlacements(editor_, placements_file_);
   say(status ? "loaded " + placements_file_.string() : status.error().message);
   return status;
 }

@@ -8,6 +8,7 @@
 #include <osgViewer/ViewerEventHandlers>
 
 #include "BoneInteraction.h"
+#include "PlacementsSaving.h"
 #include "TrackerNode.h"
 #include "common/Text.h"
 #include "device/TrackerFactory.h"
@@ -194,7 +195,7 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   // Closed some other way (the window's close button) with moves not saved: keep them.
   if (editor.hasUnsavedMoves() && !interaction->quitWithoutSaving()) {
     const std::filesystem::path kept = autosavePlacementsFile(options.placements_file);
-    if (Status s = editor.savePlacements(kept); !s) return s;
+    if (Status s = viewer::savePlacements(editor, kept); !s) return s;
     info("unsaved moves kept in " + kept.string() + " (open them with --scene " + kept.string() + ")");
   }
   return {};

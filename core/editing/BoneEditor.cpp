@@ -140,16 +140,16 @@ bool BoneEditor::redo() {
   return command.has_value();
 }
 
-std::vector<formats::BonePlacement> BoneEditor::placements() const {
-  std::vector<formats::BonePlacement> placements;
+std::vector<BonePlacement> BoneEditor::placements() const {
+  std::vector<BonePlacement> placements;
   for (size_t b = 0; b < poses_.size(); ++b) placements.push_back({bones_[b].name, poses_[b]});
   return placements;
 }
 
-Status BoneEditor::applyPlacements(const std::vector<formats::BonePlacement>& placements, const std::string& source) {
+Status BoneEditor::applyPlacements(const std::vector<BonePlacement>& placements, const std::string& source) {
   std::vector<BoneMove> moves;
   for (size_t b = 0; b < poses_.size(); ++b) moves.push_back({b, poses_[b], Pose{}});
-  for (const formats::BonePlacement& p : placements) {
+  for (const BonePlacement& p : placements) {
     const auto bone = boneNamed(p.name);
     if (!bone) return badInput(source + ": bone '" + p.name + "' is not in this scene");
     moves[*bone].after = p.pose;
@@ -158,31 +158,31 @@ Status BoneEditor::applyPlacements(const std::vector<formats::BonePlacement>& pl
   return {};
 }
 
-Status BoneEditor::savePlacements(const std::filesystem::path& path) {
-  formats::SceneFileContents contents{placements(), {}};
+SceneFileContents BoneEditor::sceneContents() const {
+  SceneFileContents contents{placements(), {}};
   for (const Measurement& m : measurements_)
     contents.measurements.push_back({name(m.from_bone), name(m.to_bone), m.from_mm, m.to_mm, distance(m)});
-  Status s = formats::writeSceneFile(contents, path);
-  if (s) saved_poses_ = poses_, measurements_saved_ = true;
-  return s;
+  return contents;
 }
 
-Status BoneEditor::loadPlacements(const std::filesystem::path& path) {
-  auto contents = formats::readSceneFile(path);
-  if (!contents) return contents.error();
+void BoneEditor::markSaved() {
+  saved_poses_ = poses_;
+  measurements_saved_ = true;
+}
+
+Status BoneEditor::applySceneContents(const SceneFileContents& contents, const std::string& source) {
   std::vector<Measurement> measured;
-  for (const formats::PointMeasurement& m : contents->measurements) {
+  for (const PointMeasurement& m : contents.measurements) {
     const auto from = boneNamed(m.from_bone), to = boneNamed(m.to_bone);
     if (!from || !to)
-      return badInput(path.string() + ": a measurement's bone '" + (from ? m.to_bone : m.from_bone) +
+      return badInput(source + ": a measurement's bone '" + (from ? m.to_bone : m.from_bone) +
                       "' is not in this scene");
     measured.push_back({*from, *to, m.from_mm, m.to_mm});
   }
-  Status s = applyPlacements(contents->bones, path.string());
+  Status s = applyPlacements(contents.bones, source);
   if (!s) return s;
-  saved_poses_ = poses_;
   measurements_ = std::move(measured);
-  measurements_saved_ = true;
+  markSaved();
   for (EditorObserver* o : observers_) o->measurementsChanged();
   return s;
 }

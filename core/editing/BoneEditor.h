@@ -1,8 +1,9 @@
 #pragma once
 // The editing model: the bones' poses, the selection, undo and redo as pose
-// commands, and the bones' placements with their file. No OpenSceneGraph and no
-// events: the viewer's mouse and key handler, the stylus and scene scripts all
-// drive one editor, and its observers (the bone graph, the overlay) follow it.
+// commands, and the bones' placements. No file I/O (app/viewer/PlacementsSaving.h
+// saves and loads them), no OpenSceneGraph and no events: the viewer's mouse and
+// key handler, the stylus and scene scripts all drive one editor, and its
+// observers (the bone graph, the overlay) follow it.
 //
 // Poses are LPS mm: world = rotation · p + translation, p a bone's point as
 // segmented. Bone indices run from 0 to boneCount() − 1; an index out of range
@@ -10,15 +11,14 @@
 // drives an editor, and its observers are called on that thread.
 
 #include <cstdint>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "common/Expected.h"
 #include "common/Pose.h"
+#include "common/ScenePlacements.h"
 #include "editing/CommandHistory.h"
-#include "formats/PlacementsFile.h"
 
 namespace osteon::editing {
 
@@ -104,13 +104,20 @@ class BoneEditor {
   const CommandHistory& history() const { return history_; }
 
   // Every bone by name, as placed now.
-  std::vector<formats::BonePlacement> placements() const;
+  std::vector<BonePlacement> placements() const;
   // Places the listed bones and puts the others back as segmented, as one undo
   // step. A name that is not one of the bones refuses the whole list with an
   // error naming `source` and the bone, and nothing changes.
-  Status applyPlacements(const std::vector<formats::BonePlacement>& placements, const std::string& source);
-  Status savePlacements(const std::filesystem::path& path);  // through a temporary file
-  Status loadPlacements(const std::filesystem::path& path);  // a bad file changes nothing
+  Status applyPlacements(const std::vector<BonePlacement>& placements, const std::string& source);
+  // The placements and measurements (each with its distance as placed now), as a
+  // scene file holds them.
+  SceneFileContents sceneContents() const;
+  // Places the bones (one undo step) and takes the measurements, as loaded: they
+  // become the saved state. A bone that is not in the scene refuses the whole
+  // contents with an error naming `source`, and nothing changes.
+  Status applySceneContents(const SceneFileContents& contents, const std::string& source);
+  // The poses and measurements as they are now have been saved.
+  void markSaved();
   // Whether the poses (or the measurements) differ from those last saved or loaded
   // (at first: as segmented, none).
   // Undoing back to the saved poses makes them saved again.

@@ -1,4 +1,5 @@
 # The editing model: poses, selection, undo as pose commands, placements and
-# their file. No OpenSceneGraph: the viewer, the stylus and scene scripts drive it.
+# measurements; no file I/O (app/viewer/PlacementsSaving saves them). No
+# OpenSceneGraph: the viewer, the stylus and scene scripts drive it.
 osteon_module(editing BoneEditor.cpp CommandHistory.cpp PoseCommand.cpp)
-target_link_libraries(osteon_editing PUBLIC osteon_common osteon_formats)
+target_link_libraries(osteon_editing PUBLIC osteon_common)

@@ -19,25 +19,13 @@
 #include <vector>
 
 #include "common/Expected.h"
-#include "common/Pose.h"
+#include "common/ScenePlacements.h"
 
 namespace osteon::formats {
 
-struct BonePlacement {
-  std::string name;
-  Pose pose;
-};
-
-struct PointMeasurement {
-  std::string from_bone, to_bone;
-  Vec3 from_mm{0, 0, 0}, to_mm{0, 0, 0};  // on each bone as segmented
-  double distance_mm = 0;                 // as placed when saved
-};
-
-struct SceneFileContents {
-  std::vector<BonePlacement> bones;
-  std::vector<PointMeasurement> measurements;
-};
+using osteon::BonePlacement;
+using osteon::PointMeasurement;
+using osteon::SceneFileContents;
 Expected<SceneFileContents> readSceneFile(const std::filesystem::path& path);
 Expected<SceneFileContents> parseSceneFile(const std::string& json_text, const std::string& file);
 Status writeSceneFile(const SceneFileContents& contents, const std::filesystem::path& path);

@@ -11,6 +11,7 @@ osteon_include_probe(boundary_module_internals IncludesModuleInternals.cpp osteo
 osteon_include_probe(boundary_internals_relatively IncludesInternalsRelatively.cpp osteon_io osteon_formats)
 osteon_include_probe(boundary_kit_from_core IncludesKitFromCore.cpp osteon_editing)
 osteon_include_probe(boundary_volume_io_from_formats IncludesVolumeIoFromFormats.cpp osteon_formats)
+osteon_include_probe(boundary_formats_from_editing IncludesFormatsFromEditing.cpp osteon_editing)
 
 # Every public header of every core module, then the check that none reached FCL.
 set(core_modules common config io formats editing scene labelling studio phantom segmentation evaluation mesh

@@ -29,6 +29,7 @@ probe boundary_module_internals missing io/detail/DicomSeries.h
 probe boundary_internals_relatively missing detail/DicomSeries.h
 probe boundary_kit_from_core missing osgkit/InteractiveBoneGraph.h
 probe boundary_volume_io_from_formats missing io/LabelVolumeIO.h
+probe boundary_formats_from_editing missing formats/PlacementsFile.h
 probe boundary_public_headers_without_fcl pass ""
 probe boundary_fcl_directly error "a public header includes FCL"
 exit $status

@@ -1,11 +1,11 @@
 // The editing model without OpenSceneGraph: gestures, commands, undo and redo,
-// selection, placements and their file, and what observers are told.
+// selection, placements and measurements as a scene file holds them, and what
+// observers are told.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "editing/BoneEditor.h"
-#include "support/TempDir.h"
 
 namespace osteon::editing {
 namespace {
@@ -159,43 +159,34 @@ TEST_F(BoneEditorTest, AnUnknownBoneRefusesTheWholeListAndChangesNothing) {
   EXPECT_EQ(told.history, history_before);
 }
 
-TEST_F(BoneEditorTest, SaveAndLoadRoundTripEveryPoseExactly) {
-  test::TempDir dir;
+TEST_F(BoneEditorTest, SceneContentsCarryThePosesAndMeasurementsAndApplyingThemIsTheSavedState) {
   editor.perform({"place", {{0, Pose{}, turnedAboutZ(17, {1.25, -3, 0.5})}, {2, Pose{}, shiftedBy(0, 0, -2)}}});
-  const std::vector<Pose> saved = editor.poses();
-  ASSERT_TRUE(editor.savePlacements(dir / "knee.scene.json"));
+  editor.addMeasurement({0, 1, {1, 2, 3}, {4, 5, 6}});
+  const SceneFileContents contents = editor.sceneContents();
+  ASSERT_EQ(contents.bones.size(), 3u);
+  EXPECT_EQ(contents.bones[0].name, "femur");
+  EXPECT_TRUE(samePose(contents.bones[0].pose, editor.pose(0)));
+  ASSERT_EQ(contents.measurements.size(), 1u);
+  EXPECT_EQ(contents.measurements[0].to_bone, "tibia");
+  EXPECT_DOUBLE_EQ(contents.measurements[0].distance_mm, editor.distance(editor.measurements()[0]));
+  EXPECT_TRUE(editor.hasUnsavedMoves());
+  editor.markSaved();
+  EXPECT_FALSE(editor.hasUnsavedMoves());
 
   editor.resetAll();
-  ASSERT_TRUE(editor.loadPlacements(dir / "knee.scene.json"));
-  for (size_t b = 0; b < 3; ++b) {
-    EXPECT_EQ(editor.pose(b).rotation, saved[b].rotation) << b;
-    EXPECT_EQ(editor.pose(b).translation_mm, saved[b].translation_mm) << b;
-  }
+  editor.clearMeasurements();
+  ASSERT_TRUE(editor.applySceneContents(contents, "knee.scene.json"));
+  EXPECT_TRUE(samePose(editor.pose(0), contents.bones[0].pose));
+  EXPECT_EQ(editor.measurements().size(), 1u);
+  EXPECT_FALSE(editor.hasUnsavedMoves());  // what was applied is what is saved
 
+  SceneFileContents stranger = contents;
+  stranger.measurements[0].from_bone = "ulna";
   const uint64_t version = editor.posesVersion();
-  const Status missing = editor.loadPlacements(dir / "none.scene.json");
-  ASSERT_FALSE(missing);
-  EXPECT_NE(missing.error().message.find("none.scene.json"), std::string::npos);
-  EXPECT_EQ(editor.posesVersion(), version);  // a bad file changes nothing
-}
-
-TEST_F(BoneEditorTest, UnsavedMovesAreThoseSinceTheLastSaveOrLoad) {
-  test::TempDir dir;
-  EXPECT_FALSE(editor.hasUnsavedMoves());  // as segmented
-  editor.perform({"move", {{1, Pose{}, shiftedBy(4)}}});
-  EXPECT_TRUE(editor.hasUnsavedMoves());
-  editor.undo();
-  EXPECT_FALSE(editor.hasUnsavedMoves());  // back where it was saved
-  editor.redo();
-  ASSERT_TRUE(editor.savePlacements(dir / "knee.scene.json"));
-  EXPECT_FALSE(editor.hasUnsavedMoves());
-  editor.resetAll();
-  EXPECT_TRUE(editor.hasUnsavedMoves());
-  ASSERT_TRUE(editor.loadPlacements(dir / "knee.scene.json"));
-  EXPECT_FALSE(editor.hasUnsavedMoves());
-  EXPECT_FALSE(editor.savePlacements(dir / "knee.scene.json" / "x"));  // a failed save saves nothing
-  editor.resetAll();
-  EXPECT_TRUE(editor.hasUnsavedMoves());
+  const Status refused = editor.applySceneContents(stranger, "other.scene.json");
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().message, "other.scene.json: a measurement's bone 'ulna' is not in this scene");
+  EXPECT_EQ(editor.posesVersion(), version);  // nothing changes
 }
 
 }  // namespace
