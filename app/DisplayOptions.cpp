@@ -83,9 +83,7 @@ void addDisplayOptions(CLI::App& command, DisplayCliOptions& options) {
   command.add_option("--ipd", options.ipd_mm, "interpupillary distance, mm (default 64)");
   command.add_option("--overlay-screen", options.overlay_screen,
                      "the screen (by its name in the display config) that shows the text overlay (default: the first)");
-  command.add_option("--tracker", options.tracker,
-                     "tracker (default none): none, desktop (the mouse is the stylus), simulated:TIMELINE.json, "
-                     "dtrack:PORT, opentrack:PORT");
+  command.add_option("--tracker", options.tracker, "tracker (default none):" + device::trackerHelp());
 }
 
 }  // namespace osteon::app

@@ -44,8 +44,12 @@ function(osteon_fuzz_target name)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
-osteon_fuzz_target(dtrack_packet osteon_device)
-osteon_fuzz_target(opentrack_packet osteon_device)
+# Every tracker protocol's packet parser: fuzz_NAME_packet from targets/NAME_packet.cpp.
+file(GLOB packet_targets CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/targets/*_packet.cpp")
+foreach(source IN LISTS packet_targets)
+  get_filename_component(target "${source}" NAME_WE)
+  osteon_fuzz_target(${target} osteon_device)
+endforeach()
 # fuzz_mesh_NAME for each mesh format with seeds in seeds/mesh_NAME/ (mesh/MeshFormats.h's names).
 file(GLOB mesh_seed_folders LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh_*")
 foreach(folder IN LISTS mesh_seed_folders)

@@ -9,6 +9,7 @@ packages=(
   libopenscenegraph-dev openscenegraph        # OSG 3.6 + osgviewer/osgconv
   libinsighttoolkit5-dev libgdcm-dev          # ITK 5.2 with GDCM for DICOM
   libfcl-dev                                  # FCL 0.7 proximity queries
+  libspnav-dev                                # spacenavd's client: the SpaceMouse tracker
   libboost-dev zlib1g-dev
   libyaml-cpp-dev                             # config/ files
   nlohmann-json3-dev                          # .mrk.json, reports

@@ -97,7 +97,7 @@ osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDi
 target_compile_definitions(osgkit_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")
 osteon_test(viewer_tests SOURCES viewer/BoneDragTest.cpp viewer/BoneInteractionTest.cpp viewer/ViewerInputTest.cpp
             viewer/StylusInteractionTest.cpp viewer/PlacementsSavingTest.cpp LIBS osteon_viewer osteon_io)
-osteon_test(device_tests SOURCES device/DesktopTrackerTest.cpp device/HeadFollowerTest.cpp device/TrackerFactoryTest.cpp device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp LIBS osteon_device osteon_formats)
+osteon_test(device_tests SOURCES device/DesktopTrackerTest.cpp device/HeadFollowerTest.cpp device/TrackerFactoryTest.cpp device/OffAxisProjectionTest.cpp device/TrackerPacketsTest.cpp device/SimulatedTrackerTest.cpp device/NetworkTrackerTest.cpp device/SpaceMouseTrackerTest.cpp LIBS osteon_device osteon_formats)
 add_subdirectory(boundaries)
 # The fuzzers' seed files are valid files (fuzz/; scripts/fuzz.sh runs the fuzzers).
 osteon_test(fuzz_seed_tests SOURCES fuzz/FuzzSeedsTest.cpp

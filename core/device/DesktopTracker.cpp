@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "device/OffAxisProjection.h"
+#include "device/TrackerBackends.h"
 
 namespace osteon::device {
 
@@ -49,5 +50,13 @@ void DesktopTracker::changeDepth(double mm) {
   const double distance = distanceToScreen(screen_, head_mm_);
   depth_mm_ = std::clamp(depth_mm_ + mm, -distance, distance * 0.9);
 }
+
+namespace detail {
+extern const TrackerBackend kDesktopBackend{
+    "desktop", nullptr, TrackerArgument::None, "the mouse is the stylus (hold G to grab, N: next bone)",
+    [](const DisplayConfig& display, const TimelineReader&) -> Expected<std::unique_ptr<TrackerDevice>> {
+      return std::unique_ptr<TrackerDevice>(new DesktopTracker(display));
+    }};
+}  // namespace detail
 
 }  // namespace osteon::device

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/Text.h"
+#include "device/TrackerBackends.h"
 
 namespace osteon::device {
 namespace {
@@ -53,16 +54,6 @@ const char* stereoModeNames() {
   return "mono, quad-buffer, anaglyph, side-by-side, top-bottom, row-interleaved, column-interleaved, checkerboard";
 }
 
-std::optional<TrackerKind> parseTrackerKind(const std::string& name) {
-  const std::string n = toLower(name);
-  if (n == "none") return TrackerKind::None;
-  if (n == "desktop") return TrackerKind::Desktop;
-  if (n == "simulated") return TrackerKind::Simulated;
-  if (n == "dtrack" || n == "dtrack2") return TrackerKind::DTrack2;
-  if (n == "opentrack") return TrackerKind::Opentrack;
-  return std::nullopt;
-}
-
 double DisplayConfig::headToFirstScreen() const {
   return screens.empty() ? head_mm[2] : distanceToScreen(screens.front().corners, head_mm);
 }
@@ -102,8 +93,10 @@ Status validateDisplay(const DisplayConfig& c) {
     for (const ScreenConfig& s : c.screens) shown = shown || s.window == w;
     if (!shown) return badInput("windows[" + std::to_string(w) + "] (" + c.windows[w].name + "): shows no screen");
   }
-  if (c.tracker.kind == TrackerKind::Simulated && c.tracker.timeline.empty())
-    return badInput("tracker: a simulated tracker needs its timeline");
+  const TrackerBackend* tracker = trackerBackendNamed(c.tracker.type);
+  if (!tracker) return badInput("tracker: unknown tracker '" + c.tracker.type + "' (" + trackerSpecList() + ")");
+  if (tracker->argument == TrackerArgument::File && c.tracker.timeline.empty())
+    return badInput("tracker: a " + c.tracker.type + " tracker needs its timeline");
   return {};
 }
 

@@ -30,11 +30,8 @@ enum class StereoMode {
 std::optional<StereoMode> parseStereoMode(const std::string& name);
 const char* stereoModeNames();  // "mono, quad-buffer, …" for help and errors
 
-enum class TrackerKind { None, Desktop, Simulated, DTrack2, Opentrack };
-std::optional<TrackerKind> parseTrackerKind(const std::string& name);
-
 struct TrackerConfig {
-  TrackerKind kind = TrackerKind::None;
+  std::string type = "none";       // a back-end's name (device/TrackerBackends.h)
   std::filesystem::path timeline;  // simulated: the .timeline.json it plays
   uint16_t port = 5000;            // dtrack, opentrack: UDP port
   double lost_after_s = 0.5;       // network: silent this long = lost

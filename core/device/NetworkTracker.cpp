@@ -10,6 +10,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "device/TrackerBackends.h"
+#include "device/TrackerFactory.h"
+
 namespace osteon::device {
 namespace {
 
@@ -19,12 +22,11 @@ double steadySeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-const char* protocolName(NetworkProtocol p) { return p == NetworkProtocol::DTrack2 ? "DTrack2" : "opentrack"; }
-
 }  // namespace
 
 Status validate(const NetworkTrackerParams& p) {
-  const std::string what = std::string(protocolName(p.protocol)) + " tracker: ";
+  const std::string what = std::string(p.protocol) + " tracker: ";
+  if (!p.decode) return internalError(what + "no packet decoder");
   if (!(p.lost_after_s > 0) || !std::isfinite(p.lost_after_s))
     return badInput(what + "the time after which it is lost must be a positive number of seconds");
   if (p.head_body_id < 0 || p.stylus_flystick_id < 0)
@@ -36,8 +38,7 @@ Status validate(const NetworkTrackerParams& p) {
 
 Expected<std::unique_ptr<NetworkTracker>> NetworkTracker::open(const NetworkTrackerParams& params) {
   if (Status s = validate(params); !s) return s.error();
-  const std::string what =
-      std::string(protocolName(params.protocol)) + " tracker on UDP port " + std::to_string(params.port);
+  const std::string what = std::string(params.protocol) + " tracker on UDP port " + std::to_string(params.port);
   const int s = ::socket(AF_INET, SOCK_DGRAM, 0);
   if (s < 0) return badInput(what + ": cannot create a socket (" + std::strerror(errno) + ")");
   sockaddr_in address{};
@@ -74,28 +75,35 @@ void NetworkTracker::receive() {
   }
 }
 
+bool decodeOpentrackPacket(const uint8_t* data, size_t size, const NetworkTrackerParams& params, DeviceState& sample,
+                           uint64_t& /*bad_lines*/) {
+  auto head = parseOpentrackPacket(data, size);
+  if (!head) return false;
+  sample.head = params.tracker_to_display * *head;
+  return true;
+}
+
+bool decodeDTrackPacket(const uint8_t* data, size_t size, const NetworkTrackerParams& params, DeviceState& sample,
+                        uint64_t& bad_lines) {
+  auto frame = parseDTrackPacket(std::string_view(reinterpret_cast<const char*>(data), size));
+  if (!frame) return false;
+  bad_lines = frame->bad_lines.size();
+  sample.time_s = frame->timestamp_s.value_or(0);
+  for (const DTrackBody& body : frame->bodies)
+    if (body.id == params.head_body_id && body.pose) sample.head = params.tracker_to_display * *body.pose;
+  for (const DTrackFlystick& stick : frame->flysticks) {
+    if (stick.id != params.stylus_flystick_id) continue;
+    if (stick.pose) sample.stylus = params.tracker_to_display * *stick.pose;
+    sample.big_button = !stick.buttons.empty() && stick.buttons[0] ? 1.0 : 0.0;
+    sample.small_button = stick.buttons.size() > 1 && stick.buttons[1];
+  }
+  return true;
+}
+
 void NetworkTracker::accept(const uint8_t* data, size_t size) {
   DeviceState sample;
-  bool good = false;
   uint64_t bad_lines = 0;
-  if (params_.protocol == NetworkProtocol::Opentrack) {
-    if (auto head = parseOpentrackPacket(data, size)) {
-      sample.head = params_.tracker_to_display * *head;
-      good = true;
-    }
-  } else if (auto frame = parseDTrackPacket(std::string_view(reinterpret_cast<const char*>(data), size))) {
-    good = true;
-    bad_lines = frame->bad_lines.size();
-    sample.time_s = frame->timestamp_s.value_or(0);
-    for (const DTrackBody& body : frame->bodies)
-      if (body.id == params_.head_body_id && body.pose) sample.head = params_.tracker_to_display * *body.pose;
-    for (const DTrackFlystick& stick : frame->flysticks) {
-      if (stick.id != params_.stylus_flystick_id) continue;
-      if (stick.pose) sample.stylus = params_.tracker_to_display * *stick.pose;
-      sample.big_button = !stick.buttons.empty() && stick.buttons[0] ? 1.0 : 0.0;
-      sample.small_button = stick.buttons.size() > 1 && stick.buttons[1];
-    }
-  }
+  const bool good = params_.decode(data, size, params_, sample, bad_lines);
   std::lock_guard<std::mutex> lock(mutex_);
   if (!good) {
     ++state_.dropped;
@@ -116,7 +124,44 @@ DeviceState NetworkTracker::poll(double /*now_s*/) {
 }
 
 std::string NetworkTracker::describe() const {
-  return std::string(protocolName(params_.protocol)) + " on UDP port " + std::to_string(port_);
+  return std::string(params_.protocol) + " on UDP port " + std::to_string(port_);
 }
+
+namespace detail {
+namespace {
+
+Expected<std::unique_ptr<TrackerDevice>> openNetworkTracker(const DisplayConfig& display, const char* protocol,
+                                                            PacketDecoder decode, const Pose& tracker_to_display) {
+  const TrackerConfig& t = display.tracker;
+  NetworkTrackerParams p;
+  p.protocol = protocol;
+  p.decode = decode;
+  p.port = t.port;
+  p.lost_after_s = t.lost_after_s;
+  p.tracker_to_display = tracker_to_display;
+  p.head_body_id = t.head_body_id;
+  p.stylus_flystick_id = t.stylus_flystick_id;
+  auto tracker = NetworkTracker::open(p);
+  if (!tracker) return tracker.error();
+  return std::unique_ptr<TrackerDevice>(std::move(*tracker));
+}
+
+}  // namespace
+
+extern const TrackerBackend kDTrackBackend{
+    "dtrack", "dtrack2", TrackerArgument::Port, "ART DTrack2's UDP output: glasses and a Flystick (CAVEs)",
+    [](const DisplayConfig& display, const TimelineReader&) {
+      return openNetworkTracker(display, "DTrack2", decodeDTrackPacket, display.tracker.tracker_to_display);
+    }};
+
+extern const TrackerBackend kOpentrackBackend{
+    "opentrack", nullptr, TrackerArgument::Port, "opentrack's UDP output: a webcam or IR head tracker",
+    [](const DisplayConfig& display, const TimelineReader&) {
+      const TrackerConfig& t = display.tracker;
+      return openNetworkTracker(display, "opentrack", decodeOpentrackPacket,
+                                t.calibrated ? t.tracker_to_display : opentrackAtRest(display));
+    }};
+
+}  // namespace detail
 
 }  // namespace osteon::device

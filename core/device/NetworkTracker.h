@@ -16,10 +16,23 @@
 
 namespace osteon::device {
 
-enum class NetworkProtocol { DTrack2, Opentrack };
+struct NetworkTrackerParams;
+
+// Turns one datagram into a sample, its poses in display space (`params`'
+// calibration applied); false for a malformed one (counted and dropped).
+// `bad_lines`: parts of an accepted datagram skipped as malformed.
+using PacketDecoder = bool (*)(const uint8_t* data, size_t size, const NetworkTrackerParams& params,
+                               DeviceState& sample, uint64_t& bad_lines);
+
+// The two protocols' decoders (TrackerPackets.h's parsers).
+bool decodeDTrackPacket(const uint8_t* data, size_t size, const NetworkTrackerParams& params, DeviceState& sample,
+                        uint64_t& bad_lines);
+bool decodeOpentrackPacket(const uint8_t* data, size_t size, const NetworkTrackerParams& params, DeviceState& sample,
+                           uint64_t& bad_lines);
 
 struct NetworkTrackerParams {
-  NetworkProtocol protocol = NetworkProtocol::DTrack2;
+  const char* protocol = "DTrack2";  // for messages
+  PacketDecoder decode = decodeDTrackPacket;
   uint16_t port = 5000;        // UDP port to listen on; 0 = any free port (tests)
   bool loopback_only = false;  // listen on 127.0.0.1 only
   double lost_after_s = 0.5;   // no datagram for this long: reported lost
@@ -30,7 +43,7 @@ struct NetworkTrackerParams {
   int stylus_flystick_id = 0;
 };
 
-// A non-positive lost_after_s, a negative body or Flystick id, or a calibration
+// No decoder, a non-positive lost_after_s, a negative body or Flystick id, or a calibration
 // whose rotation is not a proper rotation is refused, by name.
 Status validate(const NetworkTrackerParams& params);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/Text.h"
+#include "device/TrackerBackends.h"
 
 namespace osteon::device {
 namespace {
@@ -65,5 +66,16 @@ std::string SimulatedTracker::describe() const {
   return "simulated tracker: " + std::to_string(keys_.size()) + " keys over " +
          formatNumber(keys_.empty() ? 0.0 : keys_.back().t_s) + " s";
 }
+
+namespace detail {
+extern const TrackerBackend kSimulatedBackend{
+    "simulated", nullptr, TrackerArgument::File, "plays a .timeline.json of stylus and head poses (tests, demos)",
+    [](const DisplayConfig& display, const TimelineReader& read_timeline) -> Expected<std::unique_ptr<TrackerDevice>> {
+      if (!read_timeline) return internalError("a simulated tracker needs a timeline reader");
+      auto keys = read_timeline(display.tracker.timeline);
+      if (!keys) return keys.error();
+      return std::unique_ptr<TrackerDevice>(new SimulatedTracker(std::move(*keys)));
+    }};
+}  // namespace detail
 
 }  // namespace osteon::device

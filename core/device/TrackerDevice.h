@@ -1,7 +1,7 @@
 #pragma once
 // The device layer's tracking half, modelled on the Leonar3Do API: a 6-DOF stylus
 // with a pressure-sensitive big button and a small button, and tracked glasses.
-// Each back-end (simulated, desktop, DTrack2, opentrack) fills the same state;
+// Each back-end (device/TrackerBackends.h) fills the same state;
 // the viewer polls it once per frame and never waits.
 
 #include <cstdint>

@@ -4,6 +4,7 @@
 
 #include "common/TextFile.h"
 #include "detail/YamlMapReader.h"
+#include "device/TrackerBackends.h"
 
 namespace osteon::formats {
 namespace {
@@ -13,10 +14,10 @@ using device::DisplayConfig;
 Status readTracker(MapReader map, const std::filesystem::path& folder, device::TrackerConfig& t) {
   std::string type = "none", timeline;
   map.text("type", type);
-  if (const auto kind = device::parseTrackerKind(type))
-    t.kind = *kind;
+  if (const device::TrackerBackend* backend = device::trackerBackendNamed(type))
+    t.type = backend->name;
   else
-    map.fail(map.where("type") + ": unknown tracker '" + type + "' (none, desktop, simulated, dtrack, opentrack)");
+    map.fail(map.where("type") + ": unknown tracker '" + type + "' (" + device::trackerSpecList() + ")");
   map.text("timeline", timeline);
   if (!timeline.empty())
     t.timeline = std::filesystem::path(timeline).is_absolute() ? std::filesystem::path(timeline) : folder / timeline;

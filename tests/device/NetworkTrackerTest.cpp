@@ -47,9 +47,10 @@ DeviceState pollUntil(NetworkTracker& tracker, const std::function<bool(const De
   return s;
 }
 
-std::unique_ptr<NetworkTracker> openTracker(NetworkProtocol protocol) {
+std::unique_ptr<NetworkTracker> openTracker(PacketDecoder decode) {
   NetworkTrackerParams p;
-  p.protocol = protocol;
+  p.protocol = decode == decodeDTrackPacket ? "DTrack2" : "opentrack";
+  p.decode = decode;
   p.port = 0;
   p.loopback_only = true;
   p.lost_after_s = 0.3;
@@ -62,7 +63,7 @@ std::unique_ptr<NetworkTracker> openTracker(NetworkProtocol protocol) {
 }
 
 TEST(NetworkTracker, DTrackGlassesAndFlystickArriveBadPacketsAreCountedAndDropped) {
-  auto tracker = openTracker(NetworkProtocol::DTrack2);
+  auto tracker = openTracker(decodeDTrackPacket);
   ASSERT_TRUE(tracker);
   EXPECT_FALSE(tracker->poll(0).connected);  // nothing sent yet
   LoopbackSender sender(tracker->port());
@@ -90,7 +91,7 @@ TEST(NetworkTracker, DTrackGlassesAndFlystickArriveBadPacketsAreCountedAndDroppe
 }
 
 TEST(NetworkTracker, OpentrackHeadPoseArrives) {
-  auto tracker = openTracker(NetworkProtocol::Opentrack);
+  auto tracker = openTracker(decodeOpentrackPacket);
   ASSERT_TRUE(tracker);
   LoopbackSender sender(tracker->port());
   const double values[6] = {1, 2, 160, 0, 0, 0};  // cm and degrees; this machine is little-endian like opentrack
@@ -116,7 +117,7 @@ std::string flystickDatagram(int frame, double head_x_mm, uint32_t buttons) {
 }
 
 TEST(NetworkTracker, RealFlystickDatagramsGiveButtonsControllersAndTheGlasses) {
-  auto tracker = openTracker(NetworkProtocol::DTrack2);
+  auto tracker = openTracker(decodeDTrackPacket);
   ASSERT_TRUE(tracker);
   LoopbackSender sender(tracker->port());
   sender.send(flystickDatagram(1, 10, 2));  // button 1: the small one
@@ -146,7 +147,7 @@ TEST(NetworkTracker, RealFlystickDatagramsGiveButtonsControllersAndTheGlasses) {
 }
 
 TEST(NetworkTracker, DatagramsWithoutTheGlassesSayNoHeadBodyAndTheHeadGoesBackToRest) {
-  auto tracker = openTracker(NetworkProtocol::DTrack2);
+  auto tracker = openTracker(decodeDTrackPacket);
   ASSERT_TRUE(tracker);
   LoopbackSender sender(tracker->port());
   HeadFollowerParams params;
@@ -178,7 +179,7 @@ TEST(NetworkTracker, DatagramsWithoutTheGlassesSayNoHeadBodyAndTheHeadGoesBackTo
 
 TEST(NetworkTracker, OpentrackWithoutCalibrationHasItsZeroAtTheRestHeadAndMovesTheHead) {
   DisplayConfig display = singleScreenDisplay(598, 336, 650, 64, 1280, 800);
-  display.tracker.kind = TrackerKind::Opentrack;
+  display.tracker.type = "opentrack";
   display.tracker.port = 0;
   auto opened = device::openTracker(display, nullptr);
   ASSERT_TRUE(opened) << opened.error().message;
@@ -204,7 +205,7 @@ TEST(NetworkTracker, OpentrackWithoutCalibrationHasItsZeroAtTheRestHeadAndMovesT
 TEST(NetworkTracker, OpentrackCalibratedOnTheScreenPlaneIsRefusedAsAHead) {
   // The old behaviour: opentrack's zero taken as the screen's centre.
   DisplayConfig display = singleScreenDisplay(598, 336, 650, 64, 1280, 800);
-  display.tracker.kind = TrackerKind::Opentrack;
+  display.tracker.type = "opentrack";
   display.tracker.port = 0;
   display.tracker.calibrated = true;  // tracker_to_display: the identity
   auto opened = device::openTracker(display, nullptr);
@@ -225,7 +226,7 @@ TEST(NetworkTracker, OpentrackCalibratedOnTheScreenPlaneIsRefusedAsAHead) {
 }
 
 TEST(NetworkTracker, ABusyPortIsRefusedNamingIt) {
-  auto first = openTracker(NetworkProtocol::DTrack2);
+  auto first = openTracker(decodeDTrackPacket);
   ASSERT_TRUE(first);
   NetworkTrackerParams p;
   p.port = first->port();

@@ -14,7 +14,7 @@ TEST(TrackerFactory, ASpecSetsTheKindAndKeepsTheCalibration) {
   base.head_body_id = 3;
   auto dtrack = parseTrackerSpec("dtrack:5001", base);
   ASSERT_TRUE(dtrack) << dtrack.error().message;
-  EXPECT_EQ(dtrack->kind, TrackerKind::DTrack2);
+  EXPECT_EQ(dtrack->type, "dtrack");
   EXPECT_EQ(dtrack->port, 5001);
   EXPECT_EQ(dtrack->head_body_id, 3);
   auto simulated = parseTrackerSpec("simulated:walk.timeline.json", base);
@@ -33,12 +33,12 @@ TEST(TrackerFactory, OpensTheBackEndTheConfigNames) {
   ASSERT_TRUE(none);
   EXPECT_EQ(none->get(), nullptr);
 
-  display.tracker.kind = TrackerKind::Desktop;
+  display.tracker.type = "desktop";
   auto desktop = openTracker(display, {});
   ASSERT_TRUE(desktop);
   EXPECT_NE(dynamic_cast<DesktopTracker*>(desktop->get()), nullptr);
 
-  display.tracker.kind = TrackerKind::Simulated;
+  display.tracker.type = "simulated";
   display.tracker.timeline = "walk.timeline.json";
   std::filesystem::path asked;
   auto simulated = openTracker(display, [&](const std::filesystem::path& p) -> Expected<std::vector<TimelineKey>> {

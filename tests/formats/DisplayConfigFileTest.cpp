@@ -26,7 +26,7 @@ TEST(DisplayConfigFile, TheDesktopExampleIsOneMonitorWithTheMouseStylus) {
   const DisplayConfig c = shipped("desktop.yaml");
   ASSERT_EQ(c.screens.size(), 1u);
   EXPECT_EQ(c.stereo, device::StereoMode::Mono);
-  EXPECT_EQ(c.tracker.kind, device::TrackerKind::Desktop);
+  EXPECT_EQ(c.tracker.type, "desktop");
   EXPECT_EQ(c.tracker.stylus_depth_mm, std::nullopt);
   EXPECT_DOUBLE_EQ(c.stylusDepth(), 150);  // 150 mm in front of the scene's centre, here on the screen
   EXPECT_EQ(c.windows.front().width, 1600);
@@ -37,7 +37,7 @@ TEST(DisplayConfigFile, TheDesktopExampleIsOneMonitorWithTheMouseStylus) {
 TEST(DisplayConfigFile, TheStereoMonitorExampleHasQuadBufferAndACalibratedDTrack) {
   const DisplayConfig c = shipped("stereo-monitor.yaml");
   EXPECT_EQ(c.stereo, device::StereoMode::QuadBuffer);
-  EXPECT_EQ(c.tracker.kind, device::TrackerKind::DTrack2);
+  EXPECT_EQ(c.tracker.type, "dtrack");
   EXPECT_EQ(c.tracker.port, 5000);
   EXPECT_EQ(c.tracker.tracker_to_display.translation_mm, (Vec3{0, -168, 0}));
   EXPECT_TRUE(c.windows.front().fullscreen);
