@@ -1,12 +1,10 @@
-// FCL is included here, in TrackedFront (the nearest-triangle search kept
-// between queries) and in CrossingSearch; its types stay in the collision module.
+// FCL is included here and in detail/ (TrackedFront, the nearest-triangle search kept
+// between queries, and CrossingSearch); its types stay in the collision module.
 #include "collision/ProximityEngine.h"
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <limits>
-#include <thread>
 
 #include "collision/Penetration.h"
 #include "common/Parallel.h"
@@ -199,6 +197,19 @@ struct ProximityEngine::Impl {
                                 scratch);
   }
 
+  // query()'s phases (below).
+  struct Query;
+  struct SideTask {  // one side of a pair's depth and volume
+    size_t pair;
+    int side;  // 0: a inside b, 1: b inside a
+  };
+  Query plan() const;
+  void runRounds(Query& q) const;
+  void runRound(Query& q, const std::vector<size_t>& searched, const std::vector<SideTask>& sides,
+                const std::vector<size_t>& distances) const;
+  WalkScratch& scratchFor(size_t pair, int side) const;
+  void finish(Query& q) const;
+
   // Distance, crossings and containment of one pair, on this thread (no depth).
   void narrowPhase(PairProximity& pair, bool boxes_touch) const {
     measureDistance(pair);
@@ -265,178 +276,162 @@ void ProximityEngine::setPose(size_t bone, const Pose& pose) {
   b.object->computeAABB();
 }
 
-ProximityReport ProximityEngine::query() const {
-  impl_->manager.update();
-  const size_t n = impl_->bones.size();
-  std::vector<bool> boxes_touch(n * n, false);
+// One query as it goes, in three rounds on all cores (pairs only read the shared
+// models and transforms). Round one: the crossing search of each pair that crossed
+// last time (most likely it still does, and then its distance is 0 and not needed),
+// cut into parts, and every other pair's distance. Round two, what round one
+// showed is needed: the depth and volume of the pairs found crossing, the distance
+// of a pair that no longer crosses, the crossing search of a pair newly in contact.
+// Round three: the depth and volume of the pairs round two found overlapping.
+// Each round waits for the pool's loop to end: nothing spins. (The depth walks
+// used to wait in round one for their pair's search, spinning: on 2 cores that
+// was 1-5 % faster at the median and 3-10 % at the 90th percentile.)
+struct ProximityEngine::Impl::Query {
+  ProximityReport report;
+  std::vector<bool> boxes_touch;      // a · n + b
+  std::vector<size_t> stale;          // report pairs whose bones moved since they were computed
+  std::vector<size_t> searched;       // round one: their crossings listed
+  std::vector<size_t> distances;      // round one: their distances measured
+  std::vector<SurfaceInside> inside;  // per pair and side: its depth walk's result
+
+  size_t n = 0;  // bones
+  bool touch(const PairProximity& pair) const { return boxes_touch[pair.a * n + pair.b]; }
+};
+
+ProximityEngine::Impl::Query ProximityEngine::Impl::plan() const {
+  Query q;
+  q.n = bones.size();
+  q.boxes_touch.assign(q.n * q.n, false);
+  manager.update();
   struct Candidates {
     std::vector<bool>* touch;
     size_t n;
     int64_t count = 0;
-  } candidates{&boxes_touch, n};
-  impl_->manager.collide(&candidates, [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
+  } candidates{&q.boxes_touch, q.n};
+  manager.collide(&candidates, [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
     auto* c = static_cast<Candidates*>(data);
     const size_t a = reinterpret_cast<size_t>(o1->getUserData()), b = reinterpret_cast<size_t>(o2->getUserData());
     (*c->touch)[std::min(a, b) * c->n + std::max(a, b)] = true;
     ++c->count;
     return false;  // keep going: every candidate pair
   });
-  ProximityReport report;
-  report.broad_phase_candidates = candidates.count;
-  for (size_t a = 0; a < n; ++a)
-    for (size_t b = a + 1; b < n; ++b) {
-      report.pairs.emplace_back();
-      report.pairs.back().a = a;
-      report.pairs.back().b = b;
+  q.report.broad_phase_candidates = candidates.count;
+  for (size_t a = 0; a < q.n; ++a)
+    for (size_t b = a + 1; b < q.n; ++b) {
+      q.report.pairs.emplace_back();
+      q.report.pairs.back().a = a;
+      q.report.pairs.back().b = b;
     }
-  std::vector<size_t> stale;
-  impl_->cached.resize(report.pairs.size());
-  impl_->cached_versions.resize(report.pairs.size(), {UINT64_MAX, UINT64_MAX});
-  for (size_t i = 0; i < report.pairs.size(); ++i) {
-    const PairProximity& p = report.pairs[i];
-    const std::pair<uint64_t, uint64_t> versions{impl_->bones[p.a].pose_version, impl_->bones[p.b].pose_version};
-    if (impl_->cached_versions[i] == versions) {
-      report.pairs[i] = impl_->cached[i];
+  cached.resize(q.report.pairs.size());
+  cached_versions.resize(q.report.pairs.size(), {UINT64_MAX, UINT64_MAX});
+  for (size_t i = 0; i < q.report.pairs.size(); ++i) {
+    const PairProximity& p = q.report.pairs[i];
+    const std::pair<uint64_t, uint64_t> versions{bones[p.a].pose_version, bones[p.b].pose_version};
+    if (cached_versions[i] == versions) {
+      q.report.pairs[i] = cached[i];
     } else {
-      stale.push_back(i);
-      impl_->cached_versions[i] = versions;
+      q.stale.push_back(i);
+      cached_versions[i] = versions;
     }
   }
-  // Pairs only read the shared models and transforms, so they run on all cores.
-  // Round one shares out at once: the crossing search of each pair that crossed
-  // last time (most likely it still does, and then its distance is 0 and not
-  // needed), cut into parts; that pair's depth and volume, a side per task, each
-  // waiting for the pair's last part; every other pair's distance. Round two, what
-  // round one showed is needed: the distance of a pair that no longer crosses, the
-  // crossing search of a pair newly in contact, and then their depth and volume.
-  const Impl& engine = *impl_;
-  const bool depth = engine.options.measure_penetration;
-  std::vector<Impl::SearchStart> searches;
-  std::vector<size_t> searched, distances;
-  for (size_t i : stale) {
-    const PairProximity& pair = report.pairs[i];
-    if (boxes_touch[pair.a * n + pair.b] && impl_->cached[i].intersecting) {
-      engine.addSearchStarts(i, pair, kCrossingSearchParts, searches);
-      searched.push_back(i);
-    } else {
-      distances.push_back(i);
-    }
-  }
-  std::vector<SurfaceInside> inside(2 * report.pairs.size());
-  impl_->walk_scratch.resize(2 * report.pairs.size());
-  auto scratchFor = [&](size_t i, int side) -> WalkScratch& {
-    std::unique_ptr<WalkScratch>& scratch = impl_->walk_scratch[2 * i + static_cast<size_t>(side)];
-    if (!scratch) scratch = std::make_unique<WalkScratch>();
-    return *scratch;
-  };
-  struct SideTask {
-    size_t pair;
-    int side;  // 0: a inside b, 1: b inside a
-    WalkScratch* scratch;
-  };
-  auto measureSide = [&](const SideTask& t) {
-    inside[2 * t.pair + static_cast<size_t>(t.side)] =
-        engine.measureSide(report.pairs[t.pair], t.side ? OverlapSide::kBInsideA : OverlapSide::kAInsideB, *t.scratch);
-  };
-  std::vector<SideTask> first_sides;
-  if (depth)
-    for (size_t i : searched)
-      for (int side : {0, 1}) first_sides.push_back({i, side, &scratchFor(i, side)});
-
-  // Per searched pair: its parts still running, and whether its crossings are settled.
-  std::vector<std::atomic<int>> parts_left(report.pairs.size());
-  std::vector<std::atomic<bool>> settled(report.pairs.size());
-  for (const Impl::SearchStart& start : searches) ++parts_left[start.pair];
-  for (size_t i : searched) settled[i] = parts_left[i] == 0;  // no part: the hierarchies' top boxes are apart
-  std::vector<CrossingList> found(searches.size());
-  std::vector<std::vector<size_t>> parts_of(report.pairs.size());
-  for (size_t k = 0; k < searches.size(); ++k) parts_of[searches[k].pair].push_back(k);
-  auto search = [&](size_t k) {
-    const Impl::SearchStart& start = searches[k];
-    try {
-      found[k] = engine.crossingsFrom(report.pairs[start.pair], start.node_a, start.node_b);
-    } catch (...) {
-      settled[start.pair] = true;  // no side waits for ever; parallelFor rethrows
-      throw;
-    }
-    if (parts_left[start.pair].fetch_sub(1) != 1) return;
-    // The pair's last part gathers them all.
-    PairProximity& pair = report.pairs[start.pair];
-    for (size_t part : parts_of[start.pair])
-      pair.overlapping_triangles.insert(pair.overlapping_triangles.end(), found[part].begin(), found[part].end());
-    std::sort(pair.overlapping_triangles.begin(), pair.overlapping_triangles.end());
-    if (!pair.overlapping_triangles.empty()) engine.settleContact(pair, true);
-    settled[start.pair] = true;
-  };
+  for (size_t i : q.stale)
+    (q.touch(q.report.pairs[i]) && cached[i].intersecting ? q.searched : q.distances).push_back(i);
   // The largest distances first (their fronts' sizes, the work they had last
-  // time), so that the round does not end on one core. Searches first, then
-  // one distance for each other core (so that no core waits while the last
-  // parts end), then the sides that wait on them (by then every part has
-  // started), then the other distances.
-  std::stable_sort(distances.begin(), distances.end(), [&](size_t x, size_t y) {
-    return engine.nearestFront(report.pairs[x]).size() > engine.nearestFront(report.pairs[y]).size();
+  // time), so that the round does not end on one core.
+  std::stable_sort(q.distances.begin(), q.distances.end(), [&](size_t x, size_t y) {
+    return nearestFront(q.report.pairs[x]).size() > nearestFront(q.report.pairs[y]).size();
   });
-  const size_t early = first_sides.empty() ? 0 : std::min(distances.size(), size_t{defaultThreadCount() - 1});
-  const size_t tasks = searches.size() + first_sides.size() + distances.size();
-  impl_->pool.parallelFor(0, static_cast<int64_t>(tasks), [&](int64_t t) {
+  q.inside.resize(2 * q.report.pairs.size());
+  walk_scratch.resize(2 * q.report.pairs.size());
+  return q;
+}
+
+WalkScratch& ProximityEngine::Impl::scratchFor(size_t pair, int side) const {
+  std::unique_ptr<WalkScratch>& scratch = walk_scratch[2 * pair + static_cast<size_t>(side)];
+  if (!scratch) scratch = std::make_unique<WalkScratch>();
+  return *scratch;
+}
+
+// One round, in one loop: the crossing searches of `searched` (cut into parts)
+// first, then the depth walks of `sides`, then the distances of `measured`; then
+// each searched pair's parts gathered (sorted) into its crossings.
+void ProximityEngine::Impl::runRound(Query& q, const std::vector<size_t>& searched, const std::vector<SideTask>& sides,
+                                     const std::vector<size_t>& distances) const {
+  std::vector<SearchStart> starts;
+  for (size_t i : searched) addSearchStarts(i, q.report.pairs[i], kCrossingSearchParts, starts);
+  std::vector<CrossingList> found(starts.size());
+  const size_t searches = starts.size(), measured = distances.size();
+  pool.parallelFor(0, static_cast<int64_t>(searches + sides.size() + measured), [&](int64_t t) {
     size_t k = static_cast<size_t>(t);
-    if (k < searches.size()) return search(k);
-    k -= searches.size();
-    if (k < early) return engine.measureDistance(report.pairs[distances[k]]);
-    k -= early;
-    if (k < first_sides.size()) {
-      const SideTask& side = first_sides[k];
-      while (!settled[side.pair]) std::this_thread::yield();
-      if (report.pairs[side.pair].intersecting) measureSide(side);
+    if (k < searches) {
+      found[k] = crossingsFrom(q.report.pairs[starts[k].pair], starts[k].node_a, starts[k].node_b);
       return;
     }
-    engine.measureDistance(report.pairs[distances[early + k - first_sides.size()]]);
-  });
-
-  std::vector<size_t> second_distances;
-  std::vector<Impl::SearchStart> second_searches;
-  for (size_t i : searched)
-    if (!report.pairs[i].intersecting) second_distances.push_back(i);
-  for (size_t i : distances)
-    if (Impl::inContact(report.pairs[i], boxes_touch[report.pairs[i].a * n + report.pairs[i].b]))
-      engine.addSearchStarts(i, report.pairs[i], kCrossingSearchParts, second_searches);
-  std::vector<CrossingList> second_found(second_searches.size());
-  impl_->pool.parallelFor(0, static_cast<int64_t>(second_searches.size() + second_distances.size()), [&](int64_t t) {
-    const size_t k = static_cast<size_t>(t);
-    if (k < second_searches.size()) {
-      const Impl::SearchStart& start = second_searches[k];
-      second_found[k] = engine.crossingsFrom(report.pairs[start.pair], start.node_a, start.node_b);
-    } else {
-      engine.measureDistance(report.pairs[second_distances[k - second_searches.size()]]);
+    k -= searches;
+    if (k < sides.size()) {
+      const SideTask& s = sides[k];
+      q.inside[2 * s.pair + static_cast<size_t>(s.side)] = measureSide(
+          q.report.pairs[s.pair], s.side ? OverlapSide::kBInsideA : OverlapSide::kAInsideB, scratchFor(s.pair, s.side));
+      return;
     }
+    measureDistance(q.report.pairs[distances[k - sides.size()]]);
   });
-  for (size_t k = 0; k < second_searches.size(); ++k) {
-    CrossingList& crossing = report.pairs[second_searches[k].pair].overlapping_triangles;
-    crossing.insert(crossing.end(), second_found[k].begin(), second_found[k].end());
+  for (size_t k = 0; k < starts.size(); ++k) {
+    CrossingList& crossing = q.report.pairs[starts[k].pair].overlapping_triangles;
+    crossing.insert(crossing.end(), found[k].begin(), found[k].end());
   }
-  std::vector<SideTask> second_sides;
-  for (size_t i : stale) {
-    PairProximity& pair = report.pairs[i];
+  for (size_t i : searched)
+    std::sort(q.report.pairs[i].overlapping_triangles.begin(), q.report.pairs[i].overlapping_triangles.end());
+}
+
+void ProximityEngine::Impl::runRounds(Query& q) const {
+  const bool depth = options.measure_penetration;
+  runRound(q, q.searched, {}, q.distances);
+  std::vector<SideTask> crossing_sides;
+  std::vector<size_t> no_longer_crossing, newly_in_contact;
+  for (size_t i : q.searched) {
+    PairProximity& pair = q.report.pairs[i];
+    if (pair.overlapping_triangles.empty()) {
+      no_longer_crossing.push_back(i);
+      continue;
+    }
+    settleContact(pair, true);
+    if (depth)
+      for (int side : {0, 1}) crossing_sides.push_back({i, side});
+  }
+  for (size_t i : q.distances)
+    if (inContact(q.report.pairs[i], q.touch(q.report.pairs[i]))) newly_in_contact.push_back(i);
+  runRound(q, newly_in_contact, crossing_sides, no_longer_crossing);
+  std::vector<SideTask> overlap_sides;
+  for (size_t i : q.stale) {
+    PairProximity& pair = q.report.pairs[i];
     if (pair.intersecting) continue;  // settled in round one
-    std::sort(pair.overlapping_triangles.begin(), pair.overlapping_triangles.end());
-    if (engine.settleContact(pair, boxes_touch[pair.a * n + pair.b]) && depth)
-      for (int side : {0, 1}) second_sides.push_back({i, side, &scratchFor(i, side)});
+    if (settleContact(pair, q.touch(pair)) && depth)
+      for (int side : {0, 1}) overlap_sides.push_back({i, side});
   }
-  impl_->pool.parallelFor(0, static_cast<int64_t>(second_sides.size()),
-                          [&](int64_t t) { measureSide(second_sides[static_cast<size_t>(t)]); });
-  if (depth)
-    for (size_t i : stale) {
-      PairProximity& pair = report.pairs[i];
+  runRound(q, {}, overlap_sides, {});
+}
+
+void ProximityEngine::Impl::finish(Query& q) const {
+  if (options.measure_penetration)
+    for (size_t i : q.stale) {
+      PairProximity& pair = q.report.pairs[i];
       if (!pair.overlapping()) continue;
-      const Penetration p = combineSides(inside[2 * i], inside[2 * i + 1]);
+      const Penetration p = combineSides(q.inside[2 * i], q.inside[2 * i + 1]);
       pair.penetration_mm = p.depth_mm;
       pair.deepest_point = p.deepest_lps_mm;
       pair.deepest_on_a = p.deepest_on_a;
       pair.overlap_ml = p.overlap_ml;
     }
-  for (size_t i : stale) impl_->cached[i] = report.pairs[i];
-  report.pairs_computed = static_cast<int64_t>(stale.size());
-  return report;
+  for (size_t i : q.stale) cached[i] = q.report.pairs[i];
+  q.report.pairs_computed = static_cast<int64_t>(q.stale.size());
+}
+
+ProximityReport ProximityEngine::query() const {
+  Impl::Query q = impl_->plan();
+  impl_->runRounds(q);
+  impl_->finish(q);
+  return std::move(q.report);
 }
 
 std::vector<std::pair<size_t, size_t>> ProximityEngine::pairsCloserThan(double tolerance_mm) const {
