@@ -162,6 +162,15 @@ Expected<segmentation::SegmentationParams> segmentationParams(const OsteonParame
   return out;
 }
 
+std::string configFileText(const config::ParameterRegistry& registry) {
+  return registry.yamlText(
+      "# Osteon's parameters, written by `osteon --print-config` from the one place each key,\n"
+      "# its range, default and meaning are written (app/Parameters.cpp); with no --config and\n"
+      "# no $OSTEON_CONFIG this file is read. Every key can be overridden on the command line with\n"
+      "# --set key=value (or a subcommand's own option); `osteon --list-keys` prints one per line.\n"
+      "# After changing a key in app/Parameters.cpp: build/app/osteon --print-config > config/osteon.yaml\n");
+}
+
 std::optional<std::filesystem::path> defaultConfigPath() {
   std::error_code ec;
   if (const char* env = std::getenv("OSTEON_CONFIG"); env && *env) return std::filesystem::path(env);

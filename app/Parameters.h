@@ -35,6 +35,10 @@ Expected<segmentation::SegmentationParams> segmentationParams(const OsteonParame
 // Binds every field of `params` to its key ("io.max_voxels", "phantom.seed", …).
 void registerParameters(config::ParameterRegistry& registry, OsteonParameters& params);
 
+// A config file of every key with its current value under its help
+// (`osteon --print-config`); config/osteon.yaml is this for the defaults.
+std::string configFileText(const config::ParameterRegistry& registry);
+
 // The config file used when no --config is given: $OSTEON_CONFIG, then the
 // config/ folder of the source tree the executable was built from.
 std::optional<std::filesystem::path> defaultConfigPath();

@@ -52,6 +52,13 @@ int run(int argc, char** argv) {
         throw CLI::Success();
       },
       "print every config key with its default and help, and exit");
+  cli.add_flag_callback(
+      "--print-config",
+      [&] {
+        std::cout << configFileText(context.registry);
+        throw CLI::Success();
+      },
+      "print a config file of every key with its default and help (config/osteon.yaml), and exit");
 
   CommandBody body;
   addPhantomCommand(cli, context, body);

@@ -1,72 +1,149 @@
-# Osteon's default parameters. Every key can be overridden on the command line
-# with --set key=value (or a subcommand's own option); `osteon --list-keys`
-# prints them all with their help. Units are in the key names or comments.
+# Osteon's parameters, written by `osteon --print-config` from the one place each key,
+# its range, default and meaning are written (app/Parameters.cpp); with no --config and
+# no $OSTEON_CONFIG this file is read. Every key can be overridden on the command line with
+# --set key=value (or a subcommand's own option); `osteon --list-keys` prints one per line.
+# After changing a key in app/Parameters.cpp: build/app/osteon --print-config > config/osteon.yaml
 
 io:
-  max_voxels: 400000000        # refuse volumes claiming more voxels than this (before allocating)
-  slice_gap_tolerance: 0.05    # DICOM: allowed deviation of a slice gap from the median, fraction
+  # refuse volumes whose header claims more voxels than this, before allocating
+  max_voxels: 400000000
+  # largest deviation of a DICOM slice gap from the median gap, as a fraction of it
+  slice_gap_tolerance: 0.05
 
 phantom:
-  size: [512, 512, 156]                # voxels x, y, z (the paper's knee CT)
-  field_of_view_mm: [180, 180, 105.3]  # extent when spacing_mm is 0
-  spacing_mm: [0, 0, 0]                # 0 = field_of_view_mm / size on that axis
-  seed: 1                              # same seed, same phantom
-  noise_sigma_hu: 30                   # Gaussian noise, HU
-  blur_sigma_mm: 0.5                   # partial-volume blur (scanner point-spread), mm
+  # voxels along x, y, z
+  size: [512, 512, 156]
+  # extent covered along x, y, z when spacing_mm is 0, mm
+  field_of_view_mm: [180, 180, 105.3]
+  # voxel spacing along x, y, z, mm; 0 = field of view / size
+  spacing_mm: [0, 0, 0]
+  # random seed; the same seed gives the same phantom
+  seed: 1
+  # sigma of the Gaussian image noise, HU
+  noise_sigma_hu: 30
+  # sigma of the partial-volume blur, mm
+  blur_sigma_mm: 0.5
+  # seeds written per bone
   seeds_per_bone: 3
-  speck_count: 8                       # bright noise specks in the muscle
-  legs: 1                              # 2: both knees side by side (x size and field of view per leg)
-  cortex_thickness_scale: 1.0          # variants (osteon phantom --variant): thin cortex
-  cortex_hu_scale: 1.0                 # dim cortex (low dose)
-  cortex_gap_fraction: 0.0             # broken cortex: 0.15 opens about 2 % of the shell in 1-2 mm gaps
-  contrast_vessel: false               # a contrast-filled artery against the femur
-  fracture: false                      # osteon phantom --fracture: a tibial plateau fracture, two fragments
-  fracture_gap_mm: 0.3                 # the bone a fracture line takes, mm (the displacement opens it 1.5 mm more)
-  femur_tibia_gap_mm: 3.0              # narrowest cartilage space, condyles to plateau
-  femur_patella_gap_mm: 3.5            # narrowest space behind the patella
-  tibia_fibula_gap_mm: 1.0             # proximal tibiofibular joint: a plain threshold bridges it
+  # bright noise specks placed in the muscle
+  speck_count: 8
+  # variant: the cortical shell's thickness times this (thin cortex)
+  cortex_thickness_scale: 1
+  # variant: the cortex's excess over muscle (50 HU) times this (dim cortex, low dose)
+  cortex_hu_scale: 1
+  # variant: where 2 mm value noise is below this, the cortical shell is trabecular bone (broken
+  # cortex; 0.15 opens about 2 % of it in 1-2 mm patches)
+  cortex_gap_fraction: 0
+  # variant: a 350 HU popliteal artery against the femur's back
+  contrast_vessel: false
+  # a tibial plateau fracture: the anterolateral and medial plateau split off and displaced (one
+  # knee only)
+  fracture: false
+  # the bone a fracture line takes, mm; the fragments' displacement opens each line 1.5 mm more
+  fracture_gap_mm: 0.3
+  # 1: a right knee; 2: both knees side by side on one table (size and field of view in x are per
+  # leg)
+  legs: 1
+  # narrowest joint space between femoral condyles and tibial plateau, mm
+  femur_tibia_gap_mm: 3
+  # narrowest joint space behind the patella, mm
+  femur_patella_gap_mm: 3.5
+  # narrowest gap of the proximal tibiofibular joint, mm
+  tibia_fibula_gap_mm: 1
 
 segmentation:
-  method: paper                  # paper (slice by slice, as published) or watershed (3D; README: the 3D method)
-  structure_merge_ratio: 0.6     # watershed: parts of bone meeting at a contact this fraction as deep are one bone
-  working_spacing_mm: 2.0        # watershed: coarse voxels split into parts at least this wide to find thin contacts
+  # seeds to bones: watershed (3D: the filled bone mask cut at its thin contacts, seeds competing
+  # where bones touch) or paper (slice by slice: growing, propagation, contour filling)
+  method: paper
+  # watershed method: two parts of the filled bone are one bone when the contact between them is at
+  # least this fraction as deep as the thinner part; 0 = every connected piece is one bone
+  structure_merge_ratio: 0.6
+  # watershed method: contacts are looked for on the CT interpolated onto voxels split into as many
+  # whole parts as stay at least this wide (a 4 mm voxel into two), mm; 0 = the CT's own grid
+  working_spacing_mm: 2
   smoothing:
-    mode: slice                  # slice (as in the paper), volume (3D) or none
-    filter: curvature_flow       # or min_max_curvature_flow
+    # curvature-flow smoothing per slice (as in the paper), in 3D, or none
+    mode: slice
+    # ITK's curvature flow or its min-max variant
+    filter: curvature_flow
+    # smoothing steps
     iterations: 3
-    time_step: 0.1               # mm2; capped at half the stable step of the grid (0.125 h2 per slice, 0.0625 h2 in 3D); at most 0.25 per slice, 0.125 in 3D
-    min_max_radius: 1            # min-max variant only, voxels
-  bone_lower_hu: 500             # bone: smoothed HU from here up; also the contour level
+    # time step per smoothing step, mm2 (ITK's physical units), capped at half the grid's stable
+    # step (0.125 h2 per slice, 0.0625 h2 in 3D, h the finest spacing); at most 0.25 per slice,
+    # 0.125 in 3D
+    time_step: 0.1
+    # stencil radius of the min-max variant, voxels
+    min_max_radius: 1
+  # bone: smoothed HU from here (inclusive) up; also the contour level
+  bone_lower_hu: 500
+  # bone: smoothed HU up to here, inclusive
   bone_upper_hu: 3071
-  cortical_lower_hu: 700         # automatic seeds start on cortical bone
+  # automatic seeds: cortical bone from this HU (inclusive) up
+  cortical_lower_hu: 700
+  # automatic seeds: cortical bone up to this HU, inclusive
   cortical_upper_hu: 3071
-  seed_min_area_mm2: 6.0         # seeds (automatic or placed): bone regions smaller than this in a slice are noise
-  propagation_window: 3          # n x n window searched in the next slice, pixels (odd)
-  contour_method: marching_squares   # or edge_tracking
-  fill_close_gaps_mm: 3.0        # broken cortex: gaps up to twice this closed before filling (not the canal)
-  dim_edge_reach_mm: 3.0         # dim cortex: voxels brighter than half the local maximum within this join their bone
-  scan_bone_reach_mm: 15.0       # at the scan's own thresholds, bone only this near the scan's bright bone (not cartilage)
-  auto_min_bone_volume_ml: 1.0   # automatic seeds: smaller groups are not bones
-  auto_split_step_hu: 100        # touching bones: raise the cortical threshold in these steps...
-  auto_split_max_hu: 1000        # ...up to here, until a group falls apart into bones
-  touching_core_depth_mm: 2.5    # ...or, failing that, at contacts thinner than twice this, mm; seeds: cores keep their bone
-  thresholds: auto               # fixed: the bounds above; scan: from the histogram; auto: fixed unless they find no bone
-  restrict_to_body: true         # never label the table or anything outside the patient
-  body_threshold_hu: -300        # the body: every sizeable area above this per slice, holes filled
-  body_min_area_mm2: 300         # smaller areas are not body (cables, tubes)
-  body_min_thickness_mm: 10      # areas that hold no disc this wide are not body (the table's shell)
-  seed_snap_mm: 2.0              # a seed off bone moves to the brightest bone voxel this near
-  seed_enclosure_mm: 40.0        # a seed inside a bone grows from the cortex rays meet within this
+  # automatic seeds: drop those whose region in its slice is smaller, mm2
+  seed_min_area_mm2: 6
+  # seed propagation looks at an n x n window in the next slice; odd, pixels
+  propagation_window: 3
+  # broken cortex: gaps up to twice this are closed before filling, and the holes so enclosed filled
+  # when their median HU is above halfway between soft tissue and bone, mm; 0 = off
+  fill_close_gaps_mm: 3
+  # dim cortex: a voxel below the bone threshold next to a bone joins it when brighter than halfway
+  # between soft tissue and the brightest voxel within this reach, mm; 0 = off
+  dim_edge_reach_mm: 3
+  # at the scan's own thresholds, bones grow only this near the scan's bright bone (cartilage and
+  # organs with contrast stay out), mm; 0 = anywhere
+  scan_bone_reach_mm: 15
+  # how closed contours are extracted
+  contour_method: marching_squares
+  # automatic seeds: drop groups (bones) whose regions are smaller, mL
+  auto_min_bone_volume_ml: 1
+  # automatic seeds, touching bones: steps in which the cortical threshold is raised, HU
+  auto_split_step_hu: 100
+  # automatic seeds, touching bones: highest threshold tried; at or below cortical_lower_hu = never
+  # split
+  auto_split_max_hu: 1000
+  # touching bones: the parts of a group deeper than this are cores; with --auto a group with two or
+  # more is split at its thin contacts, with seeds a core holding one bone's seeds is that bone's
+  # from the start, mm; 0 = never
+  touching_core_depth_mm: 2.5
+  # bone and cortical lower bounds: fixed (the values above), scan (estimated from the scan's
+  # histogram), or auto (fixed unless they find no bone at the seeds, or none with --auto)
+  thresholds: auto
+  # look for bone only inside the patient's body (excludes the table)
+  restrict_to_body: true
+  # the body: every sizeable area above this HU per slice, holes filled
+  body_threshold_hu: -300
+  # an area above the body threshold smaller than this in its slice is not body, mm2
+  body_min_area_mm2: 300
+  # an area above the body threshold that holds no disc this wide is not body (the table's shell),
+  # mm
+  body_min_thickness_mm: 10
+  # a seed off bone moves to the brightest bone voxel within this distance, mm
+  seed_snap_mm: 2
+  # a seed inside a bone grows from the cortex that rays from it meet within this distance, mm
+  seed_enclosure_mm: 40
 
 mesh:
-  smoothing: taubin         # taubin (keeps the volume), laplacian (the paper's; shrinks) or none
-  iterations: 20            # Taubin: lambda|mu pairs
+  # mesh smoothing: Taubin (keeps the volume), Laplacian (as in the paper, shrinks) or none
+  smoothing: taubin
+  # smoothing iterations (Taubin: lambda|mu pairs)
+  iterations: 20
+  # smoothing step towards the neighbours' mean
   lambda: 0.5
+  # Taubin's inflating step; negative, |mu| > lambda
   mu: -0.53
-  simplify_ratio: 0.2       # keep this fraction of the triangles; 1 = no simplification
-  simplify_error_mm: 0.0    # 0 = no limit
-  contact_gap_voxels: 0.25  # meshes of touching bones keep this far apart (finest voxel spacings); 0 = may cross
-  keep_voxel_volume: true   # each finished mesh moved out along its normals until it holds its voxels' volume
+  # keep this fraction of the triangles; 1 = no simplification
+  simplify_ratio: 0.2
+  # simplification stops before a deviation larger than this, mm; 0 = no limit
+  simplify_error_mm: 0
+  # meshes of touching bones keep this far apart (finest voxel spacings), so they never cross at
+  # rest; 0 = each bone smoothed on its own
+  contact_gap_voxels: 0.25
+  # move each finished mesh out along its normals until it holds its voxels' volume
+  keep_voxel_volume: true
 
 report:
-  direct_iso_hu: 500        # the raw CT isosurfaced directly at this HU, for Table 1
+  # HU at which the raw CT is isosurfaced directly, for the comparison in the report
+  direct_iso_hu: 500

@@ -275,4 +275,59 @@ std::string ParameterRegistry::describe() const {
   return out;
 }
 
+namespace {
+
+std::vector<std::string> dottedParts(const std::string& key) {
+  std::vector<std::string> parts;
+  for (size_t from = 0;;) {
+    const size_t dot = key.find('.', from);
+    parts.push_back(key.substr(from, dot - from));
+    if (dot == std::string::npos) return parts;
+    from = dot + 1;
+  }
+}
+
+// `text` as comment lines of at most `width` columns, indented.
+std::string commentLines(const std::string& text, const std::string& indent, size_t width) {
+  std::string out, line;
+  std::istringstream words(text);
+  for (std::string word; words >> word;) {
+    if (!line.empty() && indent.size() + 2 + line.size() + 1 + word.size() > width) {
+      out += indent + "# " + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  if (!line.empty()) out += indent + "# " + line + "\n";
+  return out;
+}
+
+}  // namespace
+
+std::string ParameterRegistry::yamlText(const std::string& header) const {
+  constexpr size_t kWidth = 100;
+  std::string out = header;
+  std::vector<std::string> open;  // the maps the last key was in
+  for (const Entry& e : entries_) {
+    std::vector<std::string> parts = dottedParts(e.key);
+    const std::string name = parts.back();
+    parts.pop_back();
+    size_t common = 0;
+    while (common < open.size() && common < parts.size() && open[common] == parts[common]) ++common;
+    if (common == 0 && !parts.empty() && (open.empty() || open[0] != parts[0])) out += "\n";
+    for (size_t level = common; level < parts.size(); ++level)
+      out += std::string(2 * level, ' ') + parts[level] + ":\n";
+    open = parts;
+    const std::string indent(2 * parts.size(), ' ');
+    std::string value = e.format();
+    if (value.find(',') != std::string::npos) {  // a vector: a YAML list
+      std::string list = "[";
+      for (char c : value) list += c == ',' ? std::string(", ") : std::string(1, c);
+      value = list + "]";
+    }
+    out += commentLines(e.help, indent, kWidth) + indent + name + ": " + value + "\n";
+  }
+  return out;
+}
+
 }  // namespace osteon::config

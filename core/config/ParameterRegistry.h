@@ -40,6 +40,10 @@ class ParameterRegistry {
   std::string valueText(const std::string& key) const;
   // Every key with its current value and help, one per line.
   std::string describe() const;
+  // Every key with its current value as a YAML config file (dotted keys nested,
+  // in the order they were added), each under its help as a comment; `header`
+  // (comment lines) first. loadYamlText() of it gives the same values.
+  std::string yamlText(const std::string& header) const;
 
  private:
   struct Entry {

@@ -44,5 +44,21 @@ TEST(DefaultConfig, ListsEveryKeyWithTheBuiltInDefault) {
   }
 }
 
+TEST(DefaultConfig, IsWhatTheRegistryWritesSoEachMeaningIsWrittenOnce) {
+  OsteonParameters defaults;
+  config::ParameterRegistry registry;
+  registerParameters(registry, defaults);
+  auto text = readTextFile(OSTEON_CONFIG_FILE);
+  ASSERT_TRUE(text);
+  EXPECT_EQ(*text, configFileText(registry))
+      << "config/osteon.yaml differs from the registry: build/app/osteon --print-config > config/osteon.yaml";
+  // And it reads back to the same values.
+  OsteonParameters reread;
+  config::ParameterRegistry loaded;
+  registerParameters(loaded, reread);
+  ASSERT_TRUE(loaded.loadYamlText(configFileText(registry), "generated"));
+  for (const std::string& key : registry.keys()) EXPECT_EQ(loaded.valueText(key), registry.valueText(key)) << key;
+}
+
 }  // namespace
 }  // namespace osteon::app
