@@ -60,131 +60,191 @@ Status buildAndHandle(RunContext& context, const studio::StudioSession& session,
   return viewer::runViewer(bones, handling, [&](const std::string& line) { c.info(line); });
 }
 
-Status runStudio(RunContext& context, const StudioOptions& options) {
-  Console& c = context.console;
+// The checks made before any long work: the script read (a bad one refused),
+// --replay only with --screenshot, a screenshot's folder there.
+Expected<std::vector<formats::StudioAction>> checkedScript(const StudioOptions& options) {
   std::vector<formats::StudioAction> script;
-  if (!options.script.empty()) {  // a bad script is refused before any long work
+  if (!options.script.empty()) {
     auto read = formats::readStudioScript(options.script);
     if (!read) return read.error();
     script = std::move(*read);
   }
   if (options.replay_s && options.screenshot.empty()) return badInput("--replay goes with --screenshot");
-  if (!options.screenshot.empty()) {  // refused before any long work, as a bad script is
+  if (!options.screenshot.empty()) {
     const std::filesystem::path folder = std::filesystem::path(options.screenshot).parent_path();
     std::error_code ec;
     if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
       return badInput("--screenshot " + options.screenshot + ": the folder " + folder.string() + " does not exist");
   }
-  const bool windowed = options.script.empty() && options.screenshot.empty();
-  std::string input = options.input;
-  std::string session_file = options.session;
-  if (windowed && session_file.empty() && !input.empty())  // the window always keeps its work
-    session_file = studio_app::studioFilesBeside(input).session.string();
-  auto saved = readSessionIfAny(session_file);
-  if (!saved) return saved.error();
-  if (input.empty() && *saved) input = (*saved)->ct.path.string();
-  if (input.empty()) return badInput("studio: give the CT (INPUT), or a --session file that names it");
-  auto params = segmentationParams(context.params);
-  if (!params) return params.error();
+  return script;
+}
+
+// How the studio's other views show: Build models' meshes, the handling and
+// stereo seed views (osteon view's display options), the studio's window size.
+struct StudioDisplays {
+  mesh::BoneMeshParams mesh;
+  viewer::ViewerOptions handling;
+  studio_app::StudioWindowOptions window;
+};
+
+Expected<StudioDisplays> displaysOf(RunContext& context, const StudioOptions& options) {
+  StudioDisplays d;
   auto mesh_params = meshParams(context.params);  // Build models: as osteon mesh makes them
   if (!mesh_params) return mesh_params.error();
-  viewer::ViewerOptions handling;
-  if (Status s = applyDisplayOptions(options.display, handling); !s) return s;
-  studio_app::StudioWindowOptions window;
+  d.mesh = *mesh_params;
+  if (Status s = applyDisplayOptions(options.display, d.handling); !s) return s.error();
   if (options.display.size && options.display.display.empty()) {  // --size: the studio's window too
-    window.width = handling.display.windows.front().width;
-    window.height = handling.display.windows.front().height;
+    d.window.width = d.handling.display.windows.front().width;
+    d.window.height = d.handling.display.windows.front().height;
   }
+  return d;
+}
 
-  Stopwatch total;
-  auto loaded = loadCt(context, input);
+// A studio run's session: its CT open, its saved session (if any) replayed and
+// its view restored, the --seeds file opened.
+struct OpenStudio {
+  std::string input, session_file;
+  std::unique_ptr<studio::StudioSession> session;
+  std::unique_ptr<studio_app::StudioView> view;
+  Status autosave() const {
+    return session_file.empty() ? Status{} : session->saveSession(session_file, view->state());
+  }
+};
+
+// Replays the saved session's log and restores its view; says where it left off.
+Status reopen(Console& c, OpenStudio& open, const formats::StudioSessionFile& saved) {
+  if (Status s = studio::runStudioScript(*open.session, saved.log, open.session_file, {}, c.progressBar()); !s)
+    return s;
+  c.endProgress();
+  std::string where;
+  if (saved.view) {
+    open.view->restore(*saved.view, open.session->ct().smoothed.geometry);
+    const Vec3& p = open.view->crosshair();
+    char text[160];
+    std::snprintf(text, sizeof text, "; the view at LPS (%.1f, %.1f, %.1f) mm, window %.0f, level %.0f HU", p[0], p[1],
+                  p[2], open.view->window().window, open.view->window().level);
+    where = text;
+  }
+  c.info(open.session_file + ": reopened after " + std::to_string(saved.log.size()) + " actions" + where);
+  return {};
+}
+
+Expected<OpenStudio> openStudio(RunContext& context, const StudioOptions& options, bool windowed) {
+  Console& c = context.console;
+  OpenStudio open{options.input, options.session, nullptr, nullptr};
+  if (windowed && open.session_file.empty() && !open.input.empty())  // the window always keeps its work
+    open.session_file = studio_app::studioFilesBeside(open.input).session.string();
+  auto saved = readSessionIfAny(open.session_file);
+  if (!saved) return saved.error();
+  if (open.input.empty() && *saved) open.input = (*saved)->ct.path.string();
+  if (open.input.empty()) return badInput("studio: give the CT (INPUT), or a --session file that names it");
+  auto params = segmentationParams(context.params);
+  if (!params) return params.error();
+  auto loaded = loadCt(context, open.input);
   if (!loaded) {
-    if (*saved) return badInput(session_file + ": its CT cannot be read: " + loaded.error().message);
+    if (*saved) return badInput(open.session_file + ": its CT cannot be read: " + loaded.error().message);
     return loaded.error();
   }
-  c.info(input + ": " + describeGeometry(loaded->volume.geometry));
-  const formats::CtFingerprint fingerprint = studio::fingerprintOf(loaded->volume, std::filesystem::absolute(input));
+  c.info(open.input + ": " + describeGeometry(loaded->volume.geometry));
+  const formats::CtFingerprint fingerprint =
+      studio::fingerprintOf(loaded->volume, std::filesystem::absolute(open.input));
   if (*saved)
-    if (Status s = studio::checkSameCt((*saved)->ct, fingerprint, session_file); !s) return s;
-  auto opened = studio::StudioSession::open(loaded->volume, *params, fingerprint, c.progressBar());
+    if (Status s = studio::checkSameCt((*saved)->ct, fingerprint, open.session_file); !s) return s.error();
+  auto session = studio::StudioSession::open(loaded->volume, *params, fingerprint, c.progressBar());
   c.endProgress();
-  if (!opened) return opened.error();
-  studio::StudioSession& session = **opened;
+  if (!session) return session.error();
+  open.session = std::move(*session);
   loaded->volume = CtVolume();
-  studio_app::StudioView view(session.ct().smoothed.geometry);
-  const auto info = [&c](const std::string& line) { c.info(line); };
-  const auto autosave = [&]() -> Status {
-    return session_file.empty() ? Status{} : session.saveSession(session_file, view.state());
-  };
-  if (*saved) {
-    if (Status s = studio::runStudioScript(session, (*saved)->log, session_file, {}, c.progressBar()); !s) return s;
-    c.endProgress();
-    std::string where;
-    if ((*saved)->view) {
-      view.restore(*(*saved)->view, session.ct().smoothed.geometry);
-      const Vec3& p = view.crosshair();
-      char text[160];
-      std::snprintf(text, sizeof text, "; the view at LPS (%.1f, %.1f, %.1f) mm, window %.0f, level %.0f HU", p[0],
-                    p[1], p[2], view.window().window, view.window().level);
-      where = text;
-    }
-    c.info(session_file + ": reopened after " + std::to_string((*saved)->log.size()) + " actions" + where);
-  }
+  open.view = std::make_unique<studio_app::StudioView>(open.session->ct().smoothed.geometry);
+  if (*saved)
+    if (Status s = reopen(c, open, **saved); !s) return s.error();
   if (!options.seeds.empty()) {
-    formats::StudioAction open = formats::makeAction(formats::StudioActionKind::OpenSeeds);
-    open.path = options.seeds;
-    auto said = session.perform(open);
+    formats::StudioAction seeds = formats::makeAction(formats::StudioActionKind::OpenSeeds);
+    seeds.path = options.seeds;
+    auto said = open.session->perform(seeds);
     if (!said) return said.error();
     c.info(*said);
-    if (Status s = autosave(); !s) return s;
+    if (Status s = open.autosave(); !s) return s.error();
   }
-  studio_app::StudioFiles files = studio_app::studioFilesBeside(input);
-  files.session = session_file;
-  studio_app::StudioController controller(session, view, files);
-  if (windowed) {
-    c.info("studio: the session is saved to " + session_file + " after every action; H shows the keys");
-    handling.placements_file = viewer::defaultPlacementsFile(input);
-    while (true) {
-      auto ended = studio_app::runStudioWindow(controller, window);
-      if (!ended) return ended.error();
-      if (*ended == studio_app::StudioWindowEnd::Closed) return {};
-      // The studio comes back whatever happened there: nothing of the session is lost.
-      const bool stereo = *ended == studio_app::StudioWindowEnd::StereoSeeds;
-      const Status done = stereo ? studio_app::runStereoSeedView(controller, {handling.display, {}, 0}, info)
-                                 : buildAndHandle(context, session, *mesh_params, handling);
-      controller.say(done ? (stereo ? "back from the stereo seed view" : "back from the handling view")
-                          : done.error().message);
-      c.info("studio: " + controller.status());
-    }
+  return open;
+}
+
+// The window, and the views it opens (Build models' handling view, the stereo
+// seed view), until the user closes it; the studio comes back whatever happened
+// in them: nothing of the session is lost.
+Status runWindowed(RunContext& context, studio_app::StudioController& controller, const OpenStudio& open,
+                   StudioDisplays& displays) {
+  Console& c = context.console;
+  c.info("studio: the session is saved to " + open.session_file + " after every action; H shows the keys");
+  displays.handling.placements_file = viewer::defaultPlacementsFile(open.input);
+  const auto info = [&c](const std::string& line) { c.info(line); };
+  while (true) {
+    auto ended = studio_app::runStudioWindow(controller, displays.window);
+    if (!ended) return ended.error();
+    if (*ended == studio_app::StudioWindowEnd::Closed) return {};
+    const bool stereo = *ended == studio_app::StudioWindowEnd::StereoSeeds;
+    const Status done = stereo ? studio_app::runStereoSeedView(controller, {displays.handling.display, {}, 0}, info)
+                               : buildAndHandle(context, *open.session, displays.mesh, displays.handling);
+    controller.say(done ? (stereo ? "back from the stereo seed view" : "back from the handling view")
+                        : done.error().message);
+    c.info("studio: " + controller.status());
   }
-  for (size_t n = 0; n < script.size(); ++n) {
-    const std::string step = studio::stepName(n, script[n]);
-    auto said = formats::isViewAction(script[n].kind) ? view.perform(script[n], session)
-                                                      : session.perform(script[n], c.progressBar());
+}
+
+// The script's steps (the view's to the view, the session saved after each), then
+// the stereo seed view's replay or the screenshot, then what was done.
+Status runScripted(RunContext& context, studio_app::StudioController& controller, const OpenStudio& open,
+                   const StudioOptions& options, const std::vector<formats::StudioAction>& script,
+                   const StudioDisplays& displays, const Stopwatch& total) {
+  Console& c = context.console;
+  studio::StudioScriptHooks hooks;
+  hooks.perform = [&](const formats::StudioAction& action) {
+    auto said = formats::isViewAction(action.kind) ? open.view->perform(action, *open.session)
+                                                   : open.session->perform(action, c.progressBar());
     c.endProgress();
-    if (!said) return Error{said.error().kind, options.script + ": " + step + ": " + said.error().message};
-    c.info(step + ": " + *said);
-    if (Status s = autosave(); !s) return s;  // after every action: a killed run loses at most one
-  }
+    return said;
+  };
+  hooks.after_step = [&] { return open.autosave(); };  // a killed run loses at most one action
+  if (Status s = studio::runStudioScript(
+          *open.session, script, options.script, [&c](const std::string& line) { c.info(line); }, {}, hooks);
+      !s)
+    return s;
   if (options.replay_s) {
-    if (Status s =
-            studio_app::runStereoSeedView(controller, {handling.display, options.screenshot, *options.replay_s}, info);
+    const auto info = [&c](const std::string& line) { c.info(line); };
+    if (Status s = studio_app::runStereoSeedView(
+            controller, {displays.handling.display, options.screenshot, *options.replay_s}, info);
         !s)
       return s;
     c.info("stereo seed view: " + controller.status());
   } else if (!options.screenshot.empty()) {
     formats::StudioAction shot = formats::makeAction(formats::StudioActionKind::Screenshot);
     shot.path = options.screenshot;
-    auto said = view.perform(shot, session);
+    auto said = open.view->perform(shot, *open.session);
     if (!said) return Error{said.error().kind, "--screenshot " + options.screenshot + ": " + said.error().message};
     c.info(*said);
   }
-  for (const std::string& name : session.historyNames()) c.detail("  history: " + name);
+  for (const std::string& name : open.session->historyNames()) c.detail("  history: " + name);
   const bool saved_now = !options.session.empty() && (!script.empty() || !options.seeds.empty());
   c.info(std::to_string(script.size()) + " steps in " + formatSeconds(total.seconds()) +
          (saved_now ? "; session saved to " + options.session : "") + "; " +
-         std::to_string(session.historyNames().size()) + " steps to undo");
+         std::to_string(open.session->historyNames().size()) + " steps to undo");
   return {};
+}
+
+Status runStudio(RunContext& context, const StudioOptions& options) {
+  auto script = checkedScript(options);
+  if (!script) return script.error();
+  auto displays = displaysOf(context, options);
+  if (!displays) return displays.error();
+  Stopwatch total;
+  const bool windowed = options.script.empty() && options.screenshot.empty();
+  auto open = openStudio(context, options, windowed);
+  if (!open) return open.error();
+  studio_app::StudioFiles files = studio_app::studioFilesBeside(open->input);
+  files.session = open->session_file;
+  studio_app::StudioController controller(*open->session, *open->view, files);
+  if (windowed) return runWindowed(context, controller, *open, *displays);
+  return runScripted(context, controller, *open, options, *script, *displays, total);
 }
 
 }  // namespace

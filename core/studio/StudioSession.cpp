@@ -145,16 +145,41 @@ Expected<std::string> StudioSession::perform(const StudioAction& action, const P
 
 Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn& progress) {
   using A = formats::StudioActionKind;
-  const size_t seeds_before = seeds_->undoCount(), labels_before = labels_.undoCount();
+  switch (a.kind) {
+    case A::FindSeeds:
+    case A::AcceptNear:
+    case A::DiscardNear:
+    case A::AcceptInBox:
+    case A::DiscardInBox:
+    case A::AssignInBox:
+    case A::AcceptGroup:
+    case A::MoveSeed:
+    case A::DeleteNear:
+    case A::AddSeed:
+    case A::OpenSeeds:
+      return runSeedAction(a, progress);
+    case A::Segment:
+    case A::AddBone:
+    case A::Paint:
+    case A::Erase:
+    case A::AssignPiece:
+    case A::Merge:
+    case A::Split:
+    case A::SetThreshold:
+      return runLabelAction(a, progress);
+    default:
+      return runOtherAction(a);
+  }
+}
+
+// The seeds' actions: each one undo step of the seed session.
+Expected<std::string> StudioSession::runSeedAction(const StudioAction& a, const ProgressFn& progress) {
+  using A = formats::StudioActionKind;
+  const size_t seeds_before = seeds_->undoCount();
   auto seedStep = [&](Status s) -> Expected<std::string> {
     if (!s) return s.error();
     noteStep(Kind::Seeds, seeds_before);
     return seeds_->nextUndo().value_or("nothing changed");
-  };
-  auto labelStep = [&](Expected<labelling::EditSummary> s) -> Expected<std::string> {
-    if (!s) return s.error();
-    noteStep(Kind::Labels, labels_before);
-    return s->name;
   };
   switch (a.kind) {
     case A::FindSeeds: {
@@ -212,44 +237,19 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
       if (!lists) return lists.error();
       return seedStep(seeds_->load(*lists));
     }
-    case A::Segment: {
-      if (const auto bone = a.full ? std::nullopt : onlyBoneChangedSinceSegment()) {
-        // Only what the change needs: that bone grown again at the thresholds the
-        // segmentation used, among the others as they are.
-        segmentation::SegmentationParams p = params_;
-        p.thresholds = segmentation::ThresholdMode::Fixed;
-        p.bone_hu = last_segmentation_->bone_hu;
-        p.cortical_hu = last_segmentation_->cortical_hu;
-        auto inside = growAlone(*bone, p, progress);
-        if (!inside) return inside.error();
-        const size_t others = labels_.labels().table.labels.size() - 1;
-        auto replaced = labels_.replaceBone(*bone, *inside,
-                                            "segment: " + *bone + " grown again, the other " + std::to_string(others) +
-                                                (others == 1 ? " bone" : " bones") + " as they were");
-        if (!replaced) return replaced.error();
-        const uint8_t value = labels_.labels().table.findByName(*bone)->value;
-        const auto& voxels = labels_.labels().image.voxels;
-        const VolumeGeometry& g = labels_.labels().image.geometry;
-        for (segmentation::BoneSummary& summary : last_segmentation_->bones)
-          if (summary.name == *bone) {
-            summary.voxels = std::count(voxels.begin(), voxels.end(), value);
-            summary.volume_ml = static_cast<double>(summary.voxels) * g.voxelVolumeMm3() / 1000;
-          }
-        auto said = labelStep(std::move(replaced));
-        if (said) noteSegmented();
-        return said;
-      }
-      auto result = segmentation::segmentFromSeeds(ct_, seeds_->acceptedBones(), params_, progress);
-      if (!result) return result.error();
-      const size_t bones = result->labels.table.labels.size();
-      auto replaced = labels_.replaceAll(std::move(result->labels),
-                                         "segment: " + std::to_string(bones) + (bones == 1 ? " bone" : " bones"));
-      result->labels = LabelledVolume{};  // the editor holds them
-      last_segmentation_ = std::move(*result);
-      auto said = labelStep(std::move(replaced));
-      if (said) noteSegmented();
-      return said;
-    }
+    default:
+      return internalError("not a seed action");
+  }
+}
+
+// The labels' actions: each one undo step of the label editor.
+Expected<std::string> StudioSession::runLabelAction(const StudioAction& a, const ProgressFn& progress) {
+  using A = formats::StudioActionKind;
+  const size_t labels_before = labels_.undoCount();
+  auto labelStep = [&](Expected<labelling::EditSummary> s) { return labelStepSaid(std::move(s), labels_before); };
+  switch (a.kind) {
+    case A::Segment:
+      return segment(a, progress);
     case A::AddBone:
       return labelStep(labels_.addBone(a.bone, a.colour));
     case A::Paint:
@@ -277,6 +277,64 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
       return labelStep(
           labels_.replaceBone(a.bone, *inside, "threshold " + a.bone + " at " + std::to_string(a.lower_hu) + " HU"));
     }
+    default:
+      return internalError("not a label action");
+  }
+}
+
+Expected<std::string> StudioSession::labelStepSaid(Expected<labelling::EditSummary> edit, size_t labels_before) {
+  if (!edit) return edit.error();
+  noteStep(Kind::Labels, labels_before);
+  return edit->name;
+}
+
+// Segment: the pipeline with the accepted seeds; when one bone's seeds changed
+// since the last segmentation, that bone alone (unless `full`).
+Expected<std::string> StudioSession::segment(const StudioAction& a, const ProgressFn& progress) {
+  const size_t labels_before = labels_.undoCount();
+  auto labelStep = [&](Expected<labelling::EditSummary> s) { return labelStepSaid(std::move(s), labels_before); };
+  if (const auto bone = a.full ? std::nullopt : onlyBoneChangedSinceSegment()) {
+    // Only what the change needs: that bone grown again at the thresholds the
+    // segmentation used, among the others as they are.
+    segmentation::SegmentationParams p = params_;
+    p.thresholds = segmentation::ThresholdMode::Fixed;
+    p.bone_hu = last_segmentation_->bone_hu;
+    p.cortical_hu = last_segmentation_->cortical_hu;
+    auto inside = growAlone(*bone, p, progress);
+    if (!inside) return inside.error();
+    const size_t others = labels_.labels().table.labels.size() - 1;
+    auto replaced = labels_.replaceBone(*bone, *inside,
+                                        "segment: " + *bone + " grown again, the other " + std::to_string(others) +
+                                            (others == 1 ? " bone" : " bones") + " as they were");
+    if (!replaced) return replaced.error();
+    const uint8_t value = labels_.labels().table.findByName(*bone)->value;
+    const auto& voxels = labels_.labels().image.voxels;
+    const VolumeGeometry& g = labels_.labels().image.geometry;
+    for (segmentation::BoneSummary& summary : last_segmentation_->bones)
+      if (summary.name == *bone) {
+        summary.voxels = std::count(voxels.begin(), voxels.end(), value);
+        summary.volume_ml = static_cast<double>(summary.voxels) * g.voxelVolumeMm3() / 1000;
+      }
+    auto said = labelStep(std::move(replaced));
+    if (said) noteSegmented();
+    return said;
+  }
+  auto result = segmentation::segmentFromSeeds(ct_, seeds_->acceptedBones(), params_, progress);
+  if (!result) return result.error();
+  const size_t bones = result->labels.table.labels.size();
+  auto replaced = labels_.replaceAll(std::move(result->labels),
+                                     "segment: " + std::to_string(bones) + (bones == 1 ? " bone" : " bones"));
+  result->labels = LabelledVolume{};  // the editor holds them
+  last_segmentation_ = std::move(*result);
+  auto said = labelStep(std::move(replaced));
+  if (said) noteSegmented();
+  return said;
+}
+
+// Undo, redo, the saves, and the view's actions (refused: not the session's).
+Expected<std::string> StudioSession::runOtherAction(const StudioAction& a) {
+  using A = formats::StudioActionKind;
+  switch (a.kind) {
     case A::Undo: {
       const auto names = historyNames();
       if (!undo()) return badInput("nothing to undo");
@@ -304,18 +362,22 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
     case A::SaveSlices:
     case A::Screenshot:
       return badInput(std::string(formats::actionName(a.kind)) + " is the view's, not the session's");
+    default:
+      break;
   }
   return internalError("unknown studio action");
 }
 
 Status runStudioScript(StudioSession& session, const std::vector<formats::StudioAction>& actions,
                        const std::string& script_name, const std::function<void(const std::string&)>& said,
-                       const ProgressFn& progress) {
+                       const ProgressFn& progress, const StudioScriptHooks& hooks) {
   for (size_t n = 0; n < actions.size(); ++n) {
     const std::string step = stepName(n, actions[n]);
-    auto summary = session.perform(actions[n], progress);
+    auto summary = hooks.perform ? hooks.perform(actions[n]) : session.perform(actions[n], progress);
     if (!summary) return Error{summary.error().kind, script_name + ": " + step + ": " + summary.error().message};
     if (said) said(step + ": " + *summary);
+    if (hooks.after_step)
+      if (Status s = hooks.after_step(); !s) return s;
   }
   return {};
 }

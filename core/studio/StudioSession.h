@@ -70,6 +70,12 @@ class StudioSession {
   // The newest step of `from` undone (or redone) in its model and moved onto `to`.
   bool moveStep(std::vector<Kind>& from, std::vector<Kind>& to, bool undoing);
   Expected<std::string> run(const formats::StudioAction& action, const ProgressFn& progress);
+  Expected<std::string> runSeedAction(const formats::StudioAction& action, const ProgressFn& progress);
+  Expected<std::string> runLabelAction(const formats::StudioAction& action, const ProgressFn& progress);
+  Expected<std::string> segment(const formats::StudioAction& action, const ProgressFn& progress);
+  Expected<std::string> runOtherAction(const formats::StudioAction& action);
+  // A label edit's name, its step noted when the labels' history grew past `labels_before`.
+  Expected<std::string> labelStepSaid(Expected<labelling::EditSummary> edit, size_t labels_before);
   // Notes a step of `kind` when its history grew past `before`.
   void noteStep(Kind kind, size_t before);
   // The one bone whose accepted seeds changed since the last segmentation, when
@@ -102,10 +108,18 @@ Status checkSameCt(const formats::CtFingerprint& saved, const formats::CtFingerp
 // "step 3 (accept_near)" for the action at index n of a script.
 std::string stepName(size_t n, const formats::StudioAction& action);
 
+// How each step of a script runs, and what follows it. Unset: the session
+// performs the step (with the progress given), and nothing follows.
+struct StudioScriptHooks {
+  std::function<Expected<std::string>(const formats::StudioAction&)> perform;  // e.g. the view's actions to the view
+  std::function<Status()> after_step;  // e.g. the session saved, so a killed run loses one action at most
+};
+
 // Runs the actions in order; `said` gets each one's summary as "step N (name):
-// summary". The first that fails stops the run with its error, naming the step.
+// summary". The first that fails stops the run with its error, naming the
+// script and the step; so does a failing after_step.
 Status runStudioScript(StudioSession& session, const std::vector<formats::StudioAction>& actions,
                        const std::string& script_name, const std::function<void(const std::string&)>& said,
-                       const ProgressFn& progress = {});
+                       const ProgressFn& progress = {}, const StudioScriptHooks& hooks = {});
 
 }  // namespace osteon::studio
