@@ -6,7 +6,7 @@
 #include "SceneWindow.h"
 #include "common/AtomicFile.h"
 #include "common/Text.h"
-#include "osgkit/Hud.h"
+#include "viewer/BoneInteraction.h"
 #include "viewer/ViewerInput.h"
 #include "viewer/ViewerRun.h"
 
@@ -83,7 +83,7 @@ Status runView(RunContext& context, const ViewCliOptions& cli) {
   scene_app::SceneRunOptions run;
   run.display = options;
   run.headless = true;
-  run.help_text = osgkit::viewerHelpText();
+  run.help_text = viewer::viewerHelpText();
   run.show_help = options.show_help;
   run.show_table = true;
   run.print_distances = true;

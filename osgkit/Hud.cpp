@@ -36,29 +36,6 @@ osg::ref_ptr<osg::Geometry> makePanel() {
 
 }  // namespace
 
-const std::string& viewerHelpText() {
-  static const std::string text =
-      "Mouse\n"
-      "  left click          select the bone under the cursor (background: none)\n"
-      "  left drag           turn the camera      middle: pan      right / wheel: zoom\n"
-      "  Ctrl + left drag    move the selected bone in the screen plane\n"
-      "  Shift + left drag   rotate the selected bone about its centre\n"
-      "  Ctrl + right drag   move the selected bone towards / away from you\n"
-      "Keys\n"
-      "  Tab                 select the next bone\n"
-      "  arrows, PgUp/PgDn   nudge the selected bone 1 mm (Shift: 0.1 mm)\n"
-      "  [ ]                 rotate it 1 degree about the view axis (Shift: 0.1)\n"
-      "  Ctrl+Z / Ctrl+Y     undo / redo\n"
-      "  r / R               reset the selected bone / all bones\n"
-      "  l / L               lock the selected bone (no picking, no moving) / unlock all\n"
-      "  m / M               measure: click two points on the bones / clear the measurements\n"
-      "  u                   a 100 mm ruler under the bones (true size)\n"
-      "  Ctrl+S / Ctrl+L     save / load the scene file (bone transforms)\n"
-      "  G (hold) / N        the stylus (--tracker desktop: the mouse): grab / next bone\n"
-      "  Space               home camera     h  this help     Esc  quit";
-  return text;
-}
-
 Hud::Hud(std::vector<std::string> bone_names, const std::string& help_text)
     : names_(std::move(bone_names)), camera_(new osg::Camera) {
   camera_->setReferenceFrame(osg::Transform::ABSOLUTE_RF);

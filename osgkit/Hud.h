@@ -14,13 +14,10 @@
 
 namespace osteon::osgkit {
 
-// The viewer's keys and mouse bindings, as the help overlay and --help list them.
-const std::string& viewerHelpText();
-
 class Hud {
  public:
-  // The help is the viewer's keys and mouse unless another text is given.
-  explicit Hud(std::vector<std::string> bone_names, const std::string& help_text = viewerHelpText());
+  // `help_text`: the help panel's (the viewer's: viewer::viewerHelpText()).
+  Hud(std::vector<std::string> bone_names, const std::string& help_text);
 
   osg::Camera* camera() const { return camera_.get(); }
   void resize(int width, int height);

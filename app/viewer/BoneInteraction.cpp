@@ -177,82 +177,197 @@ bool BoneInteraction::startDrag(Drag mode, const GUIEventAdapter& event) {
   return true;
 }
 
-bool BoneInteraction::handleKey(const GUIEventAdapter& event) {
-  const int key = event.getUnmodifiedKey() ? event.getUnmodifiedKey() : event.getKey();
-  message_.clear();  // what the last action said is stale once the user does something else
-  const bool asked = quit_asked_;
-  quit_asked_ = false;
-  if (event.getKey() == GUIEventAdapter::KEY_Escape) {
-    if (editor_.hasUnsavedMoves() && !asked) {
-      quit_asked_ = true;
-      say("unsaved moves: Ctrl+S saves them to " + placements_file_.string() + "; Esc again quits without saving");
-      return true;
+// The viewer's mouse and keys, one row per help line: the help panel is written
+// from these rows and the key handler dispatches through them, so a binding is
+// declared once. A row without chords is handled elsewhere: the mouse (handle()),
+// the desktop stylus's keys (osgkit/DesktopTrackerInput), Space (OSG's camera
+// manipulator).
+struct BoneInteraction::KeyRow {
+  const char* section;  // "Mouse" or "Keys"
+  const char* keys;     // the help's first column
+  const char* does;     // its second
+  std::vector<KeyChord> chords;
+};
+
+const std::vector<BoneInteraction::KeyRow>& BoneInteraction::keyRows() {
+  using B = BoneInteraction;
+  using K = GUIEventAdapter;
+  static const std::vector<KeyRow> rows = {
+      {"Mouse", "left click", "select the bone under the cursor (background: none)", {}},
+      {"Mouse", "left drag", "turn the camera      middle: pan      right / wheel: zoom", {}},
+      {"Mouse", "Ctrl + left drag", "move the selected bone in the screen plane", {}},
+      {"Mouse", "Shift + left drag", "rotate the selected bone about its centre", {}},
+      {"Mouse", "Ctrl + right drag", "move the selected bone towards / away from you", {}},
+      {"Keys", "Tab", "select the next bone", {{K::KEY_Tab, false, &B::selectNextKey}}},
+      {"Keys",
+       "arrows, PgUp/PgDn",
+       "nudge the selected bone 1 mm (Shift: 0.1 mm)",
+       {{K::KEY_Left, false, &B::nudgeKey},
+        {K::KEY_Right, false, &B::nudgeKey},
+        {K::KEY_Up, false, &B::nudgeKey},
+        {K::KEY_Down, false, &B::nudgeKey},
+        {K::KEY_Page_Up, false, &B::nudgeKey},
+        {K::KEY_Page_Down, false, &B::nudgeKey}}},
+      {"Keys",
+       "[ ]",
+       "rotate it 1 degree about the view axis (Shift: 0.1)",
+       {{'[', false, &B::nudgeKey},
+        {'{', false, &B::nudgeKey},
+        {']', false, &B::nudgeKey},
+        {'}', false, &B::nudgeKey}}},
+      {"Keys", "Ctrl+Z / Ctrl+Y", "undo / redo", {{'z', true, &B::undoKey}, {'y', true, &B::redoKey}}},
+      {"Keys",
+       "r / R",
+       "reset the selected bone / all bones",
+       {{'r', false, &B::resetSelectedKey}, {'R', false, &B::resetAllKey}}},
+      {"Keys",
+       "l / L",
+       "lock the selected bone (no picking, no moving) / unlock all",
+       {{'l', false, &B::lockKey}, {'L', false, &B::unlockAllKey}}},
+      {"Keys",
+       "m / M",
+       "measure: click two points on the bones / clear the measurements",
+       {{'m', false, &B::measureKey}, {'M', false, &B::clearMeasurementsKey}}},
+      {"Keys", "u", "a 100 mm ruler under the bones (true size)", {{'u', false, &B::rulerKey}}},
+      {"Keys",
+       "Ctrl+S / Ctrl+L",
+       "save / load the scene file (bone transforms)",
+       {{'s', true, &B::saveKey}, {'l', true, &B::loadKey}}},
+      {"Keys", "G (hold) / N", "the stylus (--tracker desktop: the mouse): grab / next bone", {}},
+      {"Keys",
+       "Space",
+       "home camera     h  this help     Esc  quit",
+       {{'h', false, &B::helpKey}, {K::KEY_Escape, false, &B::quitKey}}},
+  };
+  return rows;
+}
+
+const std::string& viewerHelpText() {
+  static const std::string text = [] {
+    std::string out, section;
+    for (const BoneInteraction::KeyRowText& row : BoneInteraction::keyRowTexts()) {
+      if (row.section != section) out += (section = row.section) + "\n";
+      std::string keys = row.keys;
+      keys.resize(std::max<size_t>(keys.size() + 1, 20), ' ');
+      out += "  " + keys + row.does + "\n";
     }
-    quit_without_saving_ = editor_.hasUnsavedMoves();
-    if (quit_) quit_();
+    out.pop_back();  // no newline after the last line
+    return out;
+  }();
+  return text;
+}
+
+std::vector<BoneInteraction::KeyRowText> BoneInteraction::keyRowTexts() {
+  std::vector<KeyRowText> texts;
+  for (const KeyRow& row : keyRows()) texts.push_back({row.section, row.keys, row.does});
+  return texts;
+}
+
+bool BoneInteraction::handleKey(const GUIEventAdapter& event) {
+  message_.clear();  // what the last action said is stale once the user does something else
+  quit_was_asked_ = quit_asked_;
+  quit_asked_ = false;
+  // With Ctrl, X gives the key as a control character: its unmodified key names it.
+  const bool ctrl = ctrlHeld(event) && event.getKey() != GUIEventAdapter::KEY_Escape;
+  const int key =
+      ctrl ? std::tolower(event.getUnmodifiedKey() ? event.getUnmodifiedKey() : event.getKey()) : event.getKey();
+  for (const KeyRow& row : keyRows())
+    for (const KeyChord& chord : row.chords)
+      if (chord.ctrl == ctrl && chord.key == key) return (this->*chord.run)(event);
+  return false;
+}
+
+bool BoneInteraction::quitKey(const GUIEventAdapter&) {
+  if (editor_.hasUnsavedMoves() && !quit_was_asked_) {
+    quit_asked_ = true;
+    say("unsaved moves: Ctrl+S saves them to " + placements_file_.string() + "; Esc again quits without saving");
     return true;
   }
-  if (ctrlHeld(event)) {
-    switch (std::tolower(key)) {
-      case 'z':
-        shiftHeld(event) ? redo() : undo();
-        return true;
-      case 'y':
-        redo();
-        return true;
-      case 's':
-        (void)savePlacements();
-        return true;
-      case 'l':
-        (void)loadPlacements();
-        return true;
-      default:
-        return false;
-    }
+  quit_without_saving_ = editor_.hasUnsavedMoves();
+  if (quit_) quit_();
+  return true;
+}
+
+bool BoneInteraction::undoKey(const GUIEventAdapter& event) {
+  shiftHeld(event) ? redo() : undo();
+  return true;
+}
+
+bool BoneInteraction::redoKey(const GUIEventAdapter&) {
+  redo();
+  return true;
+}
+
+bool BoneInteraction::saveKey(const GUIEventAdapter&) {
+  (void)savePlacements();
+  return true;
+}
+
+bool BoneInteraction::loadKey(const GUIEventAdapter&) {
+  (void)loadPlacements();
+  return true;
+}
+
+bool BoneInteraction::selectNextKey(const GUIEventAdapter&) {
+  editor_.selectNext();
+  return true;
+}
+
+bool BoneInteraction::helpKey(const GUIEventAdapter&) {
+  hud_.setHelpVisible(!hud_.helpVisible());
+  return true;
+}
+
+bool BoneInteraction::resetSelectedKey(const GUIEventAdapter&) {
+  if (editor_.selected())
+    editor_.resetSelected();
+  else
+    say("no bone selected: click one (R resets every bone)");
+  return true;
+}
+
+bool BoneInteraction::resetAllKey(const GUIEventAdapter&) {
+  editor_.resetAll();
+  return true;
+}
+
+bool BoneInteraction::lockKey(const GUIEventAdapter&) {
+  if (const auto selected = editor_.selected()) {
+    editor_.setLocked(*selected, true);
+    say(editor_.name(*selected) + " locked: it cannot be picked or moved (L unlocks every bone)");
+  } else {
+    say("no bone selected: click the one to lock");
   }
-  switch (event.getKey()) {
-    case GUIEventAdapter::KEY_Tab:
-      editor_.selectNext();
-      return true;
-    case 'h':
-      hud_.setHelpVisible(!hud_.helpVisible());
-      return true;
-    case 'r':
-      if (editor_.selected())
-        editor_.resetSelected();
-      else
-        say("no bone selected: click one (R resets every bone)");
-      return true;
-    case 'R':
-      editor_.resetAll();
-      return true;
-    case 'l':
-      if (const auto selected = editor_.selected()) {
-        editor_.setLocked(*selected, true);
-        say(editor_.name(*selected) + " locked: it cannot be picked or moved (L unlocks every bone)");
-      } else {
-        say("no bone selected: click the one to lock");
-      }
-      return true;
-    case 'L':
-      for (size_t b = 0; b < editor_.boneCount(); ++b) editor_.setLocked(b, false);
-      say("every bone unlocked");
-      return true;
-    case 'm':
-      measuring_ = !measuring_;
-      measure_from_.reset();
-      say(measuring_ ? "measuring: click two points on the bones, or press the stylus on them" : "measuring off");
-      return true;
-    case 'M':
-      editor_.clearMeasurements();
-      say("measurements cleared");
-      return true;
-    case 'u':
-      graph_.setRulerVisible(!graph_.rulerVisible());
-      return true;
-    default:
-      break;
-  }
+  return true;
+}
+
+bool BoneInteraction::unlockAllKey(const GUIEventAdapter&) {
+  for (size_t b = 0; b < editor_.boneCount(); ++b) editor_.setLocked(b, false);
+  say("every bone unlocked");
+  return true;
+}
+
+bool BoneInteraction::measureKey(const GUIEventAdapter&) {
+  measuring_ = !measuring_;
+  measure_from_.reset();
+  say(measuring_ ? "measuring: click two points on the bones, or press the stylus on them" : "measuring off");
+  return true;
+}
+
+bool BoneInteraction::clearMeasurementsKey(const GUIEventAdapter&) {
+  editor_.clearMeasurements();
+  say("measurements cleared");
+  return true;
+}
+
+bool BoneInteraction::rulerKey(const GUIEventAdapter&) {
+  graph_.setRulerVisible(!graph_.rulerVisible());
+  return true;
+}
+
+// Arrows and PgUp/PgDn move the selected bone along the view's axes, [ and ] turn
+// it about the view axis; nothing selected: the key is not the viewer's.
+bool BoneInteraction::nudgeKey(const GUIEventAdapter& event) {
   const auto selected = editor_.selected();
   if (!selected) return false;
   const CameraAxes axes = cameraAxes(cameraFrame());
@@ -281,12 +396,9 @@ bool BoneInteraction::handleKey(const GUIEventAdapter& event) {
     case '{':
       to = rotatedAbout(to, editor_.centre(*selected), axes.back, step);
       break;
-    case ']':
-    case '}':
+    default:  // ']', '}'
       to = rotatedAbout(to, editor_.centre(*selected), axes.back, -step);
       break;
-    default:
-      return false;
   }
   editor_.moveSelected(to);
   return true;

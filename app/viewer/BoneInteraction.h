@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <osg/Camera>
 #include <osgGA/GUIEventHandler>
@@ -22,6 +23,9 @@
 #include "osgkit/InteractiveBoneGraph.h"
 
 namespace osteon::viewer {
+
+// The viewer's help panel: every mouse gesture and key (BoneInteraction's rows).
+const std::string& viewerHelpText();
 
 class BoneInteraction : public osgGA::GUIEventHandler, public editing::EditorObserver {
  public:
@@ -56,6 +60,12 @@ class BoneInteraction : public osgGA::GUIEventHandler, public editing::EditorObs
   // true); otherwise false, the stylus grabs.
   bool takeStylusPress(const osgkit::Pick& pick);
 
+  // The help panel's lines, from the same rows as the key handler.
+  struct KeyRowText {
+    std::string section, keys, does;
+  };
+  static std::vector<KeyRowText> keyRowTexts();
+
   void posesChanged(const std::vector<size_t>& bones) override;
   void selectionChanged(std::optional<size_t> bone) override;
   void historyChanged() override;
@@ -66,7 +76,30 @@ class BoneInteraction : public osgGA::GUIEventHandler, public editing::EditorObs
 
   CameraFrame cameraFrame() const;  // of the camera the current or last drag started on
   bool startDrag(Drag mode, const osgGA::GUIEventAdapter& event);
+  // A key (with Ctrl or without) and what it runs; true: the key was the viewer's.
+  struct KeyChord {
+    int key;
+    bool ctrl;
+    bool (BoneInteraction::*run)(const osgGA::GUIEventAdapter& event);
+  };
+  struct KeyRow;
+  static const std::vector<KeyRow>& keyRows();
   bool handleKey(const osgGA::GUIEventAdapter& event);
+  bool quitKey(const osgGA::GUIEventAdapter& event);
+  bool undoKey(const osgGA::GUIEventAdapter& event);
+  bool redoKey(const osgGA::GUIEventAdapter& event);
+  bool saveKey(const osgGA::GUIEventAdapter& event);
+  bool loadKey(const osgGA::GUIEventAdapter& event);
+  bool selectNextKey(const osgGA::GUIEventAdapter& event);
+  bool helpKey(const osgGA::GUIEventAdapter& event);
+  bool resetSelectedKey(const osgGA::GUIEventAdapter& event);
+  bool resetAllKey(const osgGA::GUIEventAdapter& event);
+  bool lockKey(const osgGA::GUIEventAdapter& event);
+  bool unlockAllKey(const osgGA::GUIEventAdapter& event);
+  bool measureKey(const osgGA::GUIEventAdapter& event);
+  bool clearMeasurementsKey(const osgGA::GUIEventAdapter& event);
+  bool rulerKey(const osgGA::GUIEventAdapter& event);
+  bool nudgeKey(const osgGA::GUIEventAdapter& event);
   void undo();  // saying so when there is nothing to undo
   void redo();
   void refreshStatus();
@@ -82,7 +115,8 @@ class BoneInteraction : public osgGA::GUIEventHandler, public editing::EditorObs
   std::filesystem::path placements_file_;
   std::string message_;
   std::function<void()> quit_;
-  bool quit_asked_ = false;  // the last key was an Esc that asked about unsaved moves
+  bool quit_asked_ = false;      // the last key was an Esc that asked about unsaved moves
+  bool quit_was_asked_ = false;  // … as the key being handled came
   bool quit_without_saving_ = false;
 
   uint64_t submitted_version_ = 0, submitted_generation_ = 0;

@@ -167,7 +167,7 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   osgkit::InteractiveBoneGraph graph(bones);
   editing::BoneEditor editor(osgkit::editedBones(graph));
   osgkit::BoneGraphFollower follower(editor, graph);
-  osgkit::Hud hud(names);
+  osgkit::Hud hud(names, viewerHelpText());
   hud.setHelpVisible(options.show_help);
   osgViewer::Viewer viewer;
   viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);

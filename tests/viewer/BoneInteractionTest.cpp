@@ -30,7 +30,7 @@ class BoneInteractionTest : public ::testing::Test {
   osgkit::InteractiveBoneGraph scene{bones};
   editing::BoneEditor editor{osgkit::editedBones(scene)};
   osgkit::BoneGraphFollower follower{editor, scene};
-  osgkit::Hud hud{{"left", "right"}};
+  osgkit::Hud hud{{"left", "right"}, viewerHelpText()};
   collision::ProximityWorker worker{engineFor(bones)};
   osg::ref_ptr<osg::Camera> camera = test::anteriorCamera();
   osg::ref_ptr<BoneInteraction> interaction =
