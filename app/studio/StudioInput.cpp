@@ -60,111 +60,178 @@ std::string describePoint(const CtVolume& ct, const Vec3& lps_mm) {
 StudioInput::StudioInput(StudioController& controller, StudioScene& scene, const ImGuiLayer& panels)
     : controller_(controller), scene_(scene), panels_(panels) {}
 
+// The studio's mouse and keys, one row per line of the help panel (StudioPanels
+// shows them): onKey dispatches through the same rows, so a binding is declared
+// once. Rows without chords are the mouse's (handle()) or a section's title.
+const std::vector<StudioInput::HelpRow>& StudioInput::helpRows() {
+  using I = StudioInput;
+  using K = GUIEventAdapter;
+  static const std::vector<HelpRow> rows = {
+      {"Slice views", "", {}},
+      {"wheel, PgUp / PgDn",
+       "next / previous slice",
+       {{K::KEY_Page_Up, false, &I::sliceKey}, {K::KEY_Page_Down, false, &I::sliceKey}}},
+      {"click", "crosshair there; on a seed: validate it", {}},
+      {"", "candidate -> accepted -> discarded", {}},
+      {"double click a seed", "accept it and the candidates connected to it", {}},
+      {"drag from a seed", "move it", {}},
+      {"drag / Ctrl+drag", "a box: accept its candidates / discard its seeds", {}},
+      {"Alt+drag", "a box: its candidates and accepted seeds to the current bone", {}},
+      {"Ctrl+click", "a new seed, in the current bone", {}},
+      {"Shift+drag", "window (across), level (up and down)", {}},
+      {"right drag, Ctrl+wheel", "zoom", {}},
+      {"middle drag", "pan", {}},
+      {"drag (paint, erase)", "a brush stroke of the current bone", {}},
+      {"click (piece)", "the connected piece to the current bone", {}},
+      {"drag (cut)", "cut the bone under the line in two", {}},
+      {"3D view", "", {}},
+      {"drag", "turn", {}},
+      {"Keys", "", {}},
+      {"F / G",
+       "find seeds / segment (Shift+G: every bone)",
+       {{'f', false, &I::findSeedsKey}, {'g', false, &I::segmentKey}}},
+      {"M", "build the models and handle them (Esc: back)", {{'m', false, &I::buildModelsKey}}},
+      {"V", "seeds in stereo: the planes in 3D, the stylus (Esc: back)", {{'v', false, &I::stereoSeedsKey}}},
+      {"A / D",
+       "accept the slice's candidates / discard its seeds",
+       {{'a', false, &I::wholeSliceKey}, {'d', false, &I::wholeSliceKey}}},
+      {"Delete",
+       "delete the seed under the mouse",
+       {{K::KEY_Delete, false, &I::deleteSeedKey}, {K::KEY_BackSpace, false, &I::deleteSeedKey}}},
+      {"B / T", "bone / soft-tissue window", {{'b', false, &I::windowPresetKey}, {'t', false, &I::windowPresetKey}}},
+      {"L", "the view under the mouse alone, or all four", {{'l', false, &I::oneBigKey}}},
+      {"Ctrl+Z / Ctrl+Y", "undo / redo (seeds and labels)", {{'z', true, &I::undoKey}, {'y', true, &I::redoKey}}},
+      {"Ctrl+S", "save labels, seeds and session", {{'s', true, &I::saveKey}}},
+      {"S / P / E / I / C",
+       "seed / paint / erase / piece / cut tool",
+       {{'s', false, &I::toolKey},
+        {'p', false, &I::toolKey},
+        {'e', false, &I::toolKey},
+        {'i', false, &I::toolKey},
+        {'c', false, &I::toolKey}}},
+      {"[ / ]", "smaller / larger brush", {{'[', false, &I::brushKey}, {']', false, &I::brushKey}}},
+      {"H", "this help", {{'h', false, &I::helpKey}}},
+      {"Esc", "cancel the work under way, or quit", {{K::KEY_Escape, false, &I::escapeKey}}},
+  };
+  return rows;
+}
+
 bool StudioInput::onKey(int key, bool ctrl, bool shift) {
-  if (key == GUIEventAdapter::KEY_Escape) {
-    if (controller_.busy()) {
-      controller_.cancel();
-      controller_.say("cancelling…");
-    } else {
-      quit_ = true;
-    }
-    return true;
+  if (key == GUIEventAdapter::KEY_Escape) ctrl = false;  // Esc cancels or quits whatever is held
+  for (const HelpRow& row : helpRows())
+    for (const KeyChord& chord : row.chords)
+      if (chord.key == key && chord.ctrl == ctrl) return (this->*chord.run)(key, shift);
+  return false;
+}
+
+bool StudioInput::escapeKey(int, bool) {
+  if (controller_.busy()) {
+    controller_.cancel();
+    controller_.say("cancelling…");
+  } else {
+    quit_ = true;
   }
-  if (ctrl) {
-    switch (key) {
-      case 'z':
-        controller_.request(formats::makeAction(shift ? StudioActionKind::Redo : StudioActionKind::Undo));
-        return true;
-      case 'y':
-        controller_.request(formats::makeAction(StudioActionKind::Redo));
-        return true;
-      case 's':
-        if (controller_.busy()) {
-          controller_.say("busy: saving waits until the work under way is done");
-        } else {
-          controller_.saveAll();
-        }
-        return true;
-      default:
-        return false;
-    }
-  }
-  const VolumeGeometry& g = controller_.session().ct().smoothed.geometry;
-  switch (key) {
-    case 'f':
-      controller_.request(formats::makeAction(StudioActionKind::FindSeeds));
-      return true;
-    case 'g': {  // Shift: every bone again, even when one bone's seeds changed
-      StudioAction segment = formats::makeAction(StudioActionKind::Segment);
-      segment.full = shift;
-      controller_.request(segment);
-      return true;
-    }
-    case 'b':
-    case 't': {
-      StudioAction window = formats::makeAction(StudioActionKind::SetWindow);
-      window.preset = key == 'b' ? "bone" : "soft_tissue";
-      controller_.request(window);
-      return true;
-    }
-    case 'h':
-      toggleHelp();
-      return true;
-    case 's':
-    case 'p':
-    case 'e':
-    case 'i':
-    case 'c': {
-      static const std::map<int, std::pair<StudioTool, const char*>> tools = {
-          {'s', {StudioTool::Seeds, "seeds: a click validates, a drag from a seed moves it, elsewhere boxes seeds"}},
-          {'p', {StudioTool::Paint, "paint "}},
-          {'e', {StudioTool::Erase, "erase"}},
-          {'i', {StudioTool::Piece, "piece: a click gives the connected piece under it to "}},
-          {'c', {StudioTool::Cut, "cut: drag a line across a bone to cut it in two"}}};
-      const auto& [tool, said] = tools.at(key);
-      controller_.setTool(tool);
-      const bool names_bone = tool == StudioTool::Paint || tool == StudioTool::Piece;
-      controller_.say(std::string("tool: ") + said + (names_bone ? controller_.currentBone() : ""));
-      return true;
-    }
-    case 'a':
-    case 'd':
-      wholeSlice(key == 'a');
-      return true;
-    case 'm':
-      requestBuildModels();
-      return true;
-    case 'v':
-      requestStereoSeeds();
-      return true;
-    case 'l':
-      toggleOneBig();
-      return true;
-    case GUIEventAdapter::KEY_Delete:
-    case GUIEventAdapter::KEY_BackSpace:
-      if (const auto seed = seedUnder(press_hit_))
-        controller_.request(at(StudioActionKind::DeleteNear, seed->seed.lps_mm, kJustThisSeedMm));
-      return true;
-    case '[':
-    case ']': {
-      double& r = controller_.brush().radius_mm;
-      r = std::clamp(key == ']' ? r * 1.25 : r / 1.25, 0.5, 50.0);
-      char said[64];
-      std::snprintf(said, sizeof said, "brush radius %.1f mm", r);
-      controller_.say(said);
-      return true;
-    }
-    case GUIEventAdapter::KEY_Page_Up:
-    case GUIEventAdapter::KEY_Page_Down: {
-      const auto axis = sliceAxisOf(press_hit_.pane);  // the view the mouse was last over
-      if (!axis) return false;
-      controller_.view().stepSlice(*axis, key == GUIEventAdapter::KEY_Page_Up ? 1 : -1, g);
-      controller_.viewChanged();
-      return true;
-    }
-    default:
-      return false;
-  }
+  return true;
+}
+
+bool StudioInput::undoKey(int, bool shift) {
+  controller_.request(formats::makeAction(shift ? StudioActionKind::Redo : StudioActionKind::Undo));
+  return true;
+}
+
+bool StudioInput::redoKey(int, bool) {
+  controller_.request(formats::makeAction(StudioActionKind::Redo));
+  return true;
+}
+
+bool StudioInput::saveKey(int, bool) {
+  if (controller_.busy())
+    controller_.say("busy: saving waits until the work under way is done");
+  else
+    controller_.saveAll();
+  return true;
+}
+
+bool StudioInput::findSeedsKey(int, bool) {
+  controller_.request(formats::makeAction(StudioActionKind::FindSeeds));
+  return true;
+}
+
+bool StudioInput::segmentKey(int, bool shift) {  // Shift: every bone again, even when one bone's seeds changed
+  StudioAction segment = formats::makeAction(StudioActionKind::Segment);
+  segment.full = shift;
+  controller_.request(segment);
+  return true;
+}
+
+bool StudioInput::windowPresetKey(int key, bool) {
+  StudioAction window = formats::makeAction(StudioActionKind::SetWindow);
+  window.preset = key == 'b' ? "bone" : "soft_tissue";
+  controller_.request(window);
+  return true;
+}
+
+bool StudioInput::helpKey(int, bool) {
+  toggleHelp();
+  return true;
+}
+
+bool StudioInput::toolKey(int key, bool) {
+  static const std::map<int, std::pair<StudioTool, const char*>> tools = {
+      {'s', {StudioTool::Seeds, "seeds: a click validates, a drag from a seed moves it, elsewhere boxes seeds"}},
+      {'p', {StudioTool::Paint, "paint "}},
+      {'e', {StudioTool::Erase, "erase"}},
+      {'i', {StudioTool::Piece, "piece: a click gives the connected piece under it to "}},
+      {'c', {StudioTool::Cut, "cut: drag a line across a bone to cut it in two"}}};
+  const auto& [tool, said] = tools.at(key);
+  controller_.setTool(tool);
+  const bool names_bone = tool == StudioTool::Paint || tool == StudioTool::Piece;
+  controller_.say(std::string("tool: ") + said + (names_bone ? controller_.currentBone() : ""));
+  return true;
+}
+
+bool StudioInput::wholeSliceKey(int key, bool) {
+  wholeSlice(key == 'a');
+  return true;
+}
+
+bool StudioInput::buildModelsKey(int, bool) {
+  requestBuildModels();
+  return true;
+}
+
+bool StudioInput::stereoSeedsKey(int, bool) {
+  requestStereoSeeds();
+  return true;
+}
+
+bool StudioInput::oneBigKey(int, bool) {
+  toggleOneBig();
+  return true;
+}
+
+bool StudioInput::deleteSeedKey(int, bool) {
+  if (const auto seed = seedUnder(press_hit_))
+    controller_.request(at(StudioActionKind::DeleteNear, seed->seed.lps_mm, kJustThisSeedMm));
+  return true;
+}
+
+bool StudioInput::brushKey(int key, bool) {
+  double& r = controller_.brush().radius_mm;
+  r = std::clamp(key == ']' ? r * 1.25 : r / 1.25, 0.5, 50.0);
+  char said[64];
+  std::snprintf(said, sizeof said, "brush radius %.1f mm", r);
+  controller_.say(said);
+  return true;
+}
+
+bool StudioInput::sliceKey(int key, bool) {
+  const auto axis = sliceAxisOf(press_hit_.pane);  // the view the mouse was last over
+  if (!axis) return false;
+  controller_.view().stepSlice(*axis, key == GUIEventAdapter::KEY_Page_Up ? 1 : -1,
+                               controller_.session().ct().smoothed.geometry);
+  controller_.viewChanged();
+  return true;
 }
 
 std::optional<Vec3> StudioInput::lpsOf(const PaneHit& hit) const {

@@ -1,30 +1,11 @@
 #pragma once
-// The mouse and keys on the studio's views, whatever the panels do not take.
-//   Slice views: wheel or PgUp/PgDn the next or previous slice; a click moves the
-//   crosshair there (the other views follow) or, on a seed, validates it: a
-//   candidate is accepted into the current bone, an accepted seed discarded, a
-//   discarded one placed again in the current bone; a double click on a seed
-//   accepts it with every candidate connected to it slice after slice; Ctrl+click
-//   adds a seed; a drag from a seed moves it; a drag elsewhere draws a box whose
-//   candidates are accepted (Ctrl+drag: whose seeds are discarded; Alt+drag: whose
-//   candidates and accepted seeds all go to the current bone);
-//   Shift+drag sets window (across) and level (up and down); right drag zooms,
-//   middle drag pans. With the paint or erase tool, a click or a drag is a brush
-//   stroke (one undo step) of the current bone; with the piece tool a click gives
-//   the connected piece under it to the current bone; with the cut tool a drag
-//   cuts the bone under the line's middle in two.
-//   3D view: drag turns it.
-//   Keys: Ctrl+Z undo, Ctrl+Y (or Ctrl+Shift+Z) redo, Ctrl+S saves labels, seeds
-//   and session; F finds seeds, G segments (Shift+G every bone), M builds the models and hands them
-//   to the handling view (osteon view's), V opens the stereo seed view, L one big view (the one under the
-//   mouse) or the four, A accepts the candidates of the slice
-//   under the mouse, D discards its seeds, Delete deletes the seed under the
-//   mouse; B and T the bone and soft-tissue windows; S, P, E, I and C the seed,
-//   paint, erase, piece and cut tools, [ and ] the brush's size, H the help; Esc
-//   cancels the running work, or quits.
+// The mouse and keys on the studio's views, whatever the panels do not take:
+// every binding is a row of StudioInput::helpRows() (StudioInput.cpp), which the
+// help panel shows and the key handler dispatches through.
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <osgGA/GUIEventHandler>
 
@@ -62,8 +43,39 @@ class StudioInput : public osgGA::GUIEventHandler {
   // into the current bone) or discarded (A and D, the panel's buttons).
   void wholeSlice(bool accept);
 
+  // A key (with Ctrl or without) and the member it runs (true: the key was taken).
+  struct KeyChord {
+    int key;  // lower case, as the unmodified key
+    bool ctrl;
+    bool (StudioInput::*run)(int key, bool shift);
+  };
+  // One line of the help panel: what to press, what it does (empty: a section's
+  // title), and the keys the handler takes for it (none: the mouse's).
+  struct HelpRow {
+    const char* input;
+    const char* does;
+    std::vector<KeyChord> chords;
+  };
+  static const std::vector<HelpRow>& helpRows();
+
  private:
   bool onKey(int key, bool ctrl, bool shift);
+  bool escapeKey(int key, bool shift);
+  bool undoKey(int key, bool shift);
+  bool redoKey(int key, bool shift);
+  bool saveKey(int key, bool shift);
+  bool findSeedsKey(int key, bool shift);
+  bool segmentKey(int key, bool shift);
+  bool windowPresetKey(int key, bool shift);
+  bool helpKey(int key, bool shift);
+  bool toolKey(int key, bool shift);
+  bool wholeSliceKey(int key, bool shift);
+  bool buildModelsKey(int key, bool shift);
+  bool stereoSeedsKey(int key, bool shift);
+  bool oneBigKey(int key, bool shift);
+  bool deleteSeedKey(int key, bool shift);
+  bool brushKey(int key, bool shift);
+  bool sliceKey(int key, bool shift);
   void onClick(const PaneHit& hit, bool ctrl);
   void onDoubleClick(const PaneHit& hit);
   // A left drag without Shift on a slice view, by tool: the guide while it goes

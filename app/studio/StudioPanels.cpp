@@ -29,44 +29,6 @@ ImVec4 colourOf(const Rgb& c) {
   return {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]), 1};
 }
 
-struct HelpLine {
-  const char* input;
-  const char* does;
-};
-constexpr HelpLine kHelp[] = {
-    {"Slice views", ""},
-    {"wheel, PgUp / PgDn", "next / previous slice"},
-    {"click", "crosshair there; on a seed: validate it"},
-    {"", "candidate -> accepted -> discarded"},
-    {"double click a seed", "accept it and the candidates connected to it"},
-    {"drag from a seed", "move it"},
-    {"drag / Ctrl+drag", "a box: accept its candidates / discard its seeds"},
-    {"Alt+drag", "a box: its candidates and accepted seeds to the current bone"},
-    {"Ctrl+click", "a new seed, in the current bone"},
-    {"Shift+drag", "window (across), level (up and down)"},
-    {"right drag, Ctrl+wheel", "zoom"},
-    {"middle drag", "pan"},
-    {"drag (paint, erase)", "a brush stroke of the current bone"},
-    {"click (piece)", "the connected piece to the current bone"},
-    {"drag (cut)", "cut the bone under the line in two"},
-    {"3D view", ""},
-    {"drag", "turn"},
-    {"Keys", ""},
-    {"F / G", "find seeds / segment (Shift+G: every bone)"},
-    {"M", "build the models and handle them (Esc: back)"},
-    {"V", "seeds in stereo: the planes in 3D, the stylus (Esc: back)"},
-    {"A / D", "accept the slice's candidates / discard its seeds"},
-    {"Delete", "delete the seed under the mouse"},
-    {"B / T", "bone / soft-tissue window"},
-    {"L", "the view under the mouse alone, or all four"},
-    {"Ctrl+Z / Ctrl+Y", "undo / redo (seeds and labels)"},
-    {"Ctrl+S", "save labels, seeds and session"},
-    {"S / P / E / I / C", "seed / paint / erase / piece / cut tool"},
-    {"[ / ]", "smaller / larger brush"},
-    {"H", "this help"},
-    {"Esc", "cancel the work under way, or quit"},
-};
-
 }  // namespace
 
 void StudioPanels::build() {
@@ -339,7 +301,7 @@ void StudioPanels::help() {
   ImGui::SetNextWindowBgAlpha(0.85f);
   ImGui::Begin("Keys and mouse", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
   if (ImGui::BeginTable("help", 2)) {
-    for (const HelpLine& line : kHelp) {
+    for (const StudioInput::HelpRow& line : StudioInput::helpRows()) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       if (*line.does == 0) {
