@@ -4,6 +4,7 @@
 // segment, correct, save; --screenshot then draws the window once into a PNG.
 
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <optional>
 
@@ -27,6 +28,7 @@ struct StudioOptions {
   std::string script;
   std::string seeds;
   std::string session;
+  std::string series;  // a DICOM folder's series, as the other commands take it
   std::string screenshot;
   std::optional<double> replay_s;  // with --screenshot: the stereo seed view's, after the tracker's replay
   DisplayCliOptions display;       // the handling and stereo seed views', as osteon view takes them
@@ -39,6 +41,18 @@ Expected<std::optional<formats::StudioSessionFile>> readSessionIfAny(const std::
   auto saved = formats::readStudioSession(path);
   if (!saved) return saved.error();
   return std::optional<formats::StudioSessionFile>(std::move(*saved));
+}
+
+// `path` renamed to PATH.corrupt-YYYYMMDD-HHMMSS (UTC); the new name.
+Expected<std::string> moveAside(const std::string& path) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::gmtime(&now));
+  const std::string aside = path + ".corrupt-" + stamp;
+  std::error_code ec;
+  std::filesystem::rename(path, aside, ec);
+  if (ec) return badInput(aside + ": " + ec.message());
+  return aside;
 }
 
 // Build models: every bone meshed as osteon mesh makes it, then the handling view
@@ -135,11 +149,19 @@ Expected<OpenStudio> openStudio(RunContext& context, const StudioOptions& option
   if (windowed && open.session_file.empty() && !open.input.empty())  // the window always keeps its work
     open.session_file = studio_app::studioFilesBeside(open.input).session.string();
   auto saved = readSessionIfAny(open.session_file);
-  if (!saved) return saved.error();
+  if (!saved && open.input.empty())
+    return badInput(saved.error().message + " (give the CT as INPUT to start a new session instead)");
+  if (!saved) {  // the CT still opens: the unreadable session is kept aside, not lost
+    auto aside = moveAside(open.session_file);
+    if (!aside) return badInput(saved.error().message + "; and it cannot be moved aside: " + aside.error().message);
+    c.warning(saved.error().message + ": moved aside to " + *aside + "; the CT opens with a new session");
+    saved = std::optional<formats::StudioSessionFile>();
+  }
   if (open.input.empty() && *saved) open.input = (*saved)->ct.path.string();
   if (open.input.empty()) return badInput("studio: give the CT (INPUT), or a --session file that names it");
   auto params = segmentationParams(context.params);
   if (!params) return params.error();
+  context.params.read.series_uid = options.series;
   auto loaded = loadCt(context, open.input);
   if (!loaded) {
     if (*saved) return badInput(open.session_file + ": its CT cannot be read: " + loaded.error().message);
@@ -262,6 +284,7 @@ void addStudioCommand(CLI::App& cli, RunContext& /*context*/, CommandBody& body)
                       "session file (.session.json): reopened when it exists (its CT must be unchanged), saved after "
                       "every action (the window's default: INPUT's name with .session.json, beside it)");
   command->add_option("--seeds", options->seeds, "seeds (.mrk.json, with their states) to start from");
+  command->add_option("--series", options->series, "SeriesInstanceUID to read from a folder with several series");
   addDisplayOptions(*command, options->display);  // for the handling view (M) and the stereo seed view (V)
   command->add_option("--screenshot", options->screenshot,
                       "write the window (four-up: slices and the 3D view) as a PNG after the script, or after "

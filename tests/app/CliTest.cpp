@@ -209,6 +209,12 @@ TEST(Cli, DicomFolderWithTwoSeriesIsListedAndOneCanBeChosen) {
   r = osteon("info --series 1.2.3.10 " + dir.path().string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("size 8 x 6 x 1"), std::string::npos) << r.output;
+
+  // The studio takes --series as the other commands do (its warning tells the user to).
+  std::ofstream(dir / "none.studio.json") << R"({"osteon_studio_script": 1, "steps": []})";
+  r = osteon("studio --series 1.2.3.10 " + dir.path().string() + " --script " + (dir / "none.studio.json").string());
+  EXPECT_NE(r.output.find("size 8 x 6 x 1"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("--series"), std::string::npos) << "no series to choose any more:\n" << r.output;
 }
 
 TEST(Cli, BrokenDicomSeriesExitsTwoNamingTheFile) {

@@ -79,6 +79,38 @@ TEST(StudioCli, AScriptedSessionIsSavedAfterEveryStepAndReopensOnlyOnItsOwnCt) {
   EXPECT_NE(refused.output.find("has changed since the session was saved"), std::string::npos) << refused.output;
 }
 
+// A session file that cannot be read does not block its CT: it is moved aside, said,
+// and the CT opens with a new session (saved after the first action).
+TEST(StudioCli, AnUnreadableSessionIsMovedAsideAndTheCtOpensFresh) {
+  test::TempDir dir;
+  const std::string d = dir.path().string();
+  ASSERT_EQ(osteon("phantom -q --size 96,96,40 -o " + d).exit_code, 0);
+  std::ofstream(dir / "knee.session.json") << R"({"osteon_studio_session": 1, "ct": )";
+  std::ofstream(dir / "look.studio.json") << R"({"osteon_studio_script": 1, "steps": [
+      {"do": "set_crosshair", "at_lps_mm": [0, 0, 0]}]})";
+  const CommandResult r =
+      osteon("studio " + d + "/knee.nrrd --session " + d + "/knee.session.json --script " + d + "/look.studio.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("knee.session.json: not valid JSON"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(": moved aside to " + d + "/knee.session.json.corrupt-"), std::string::npos) << r.output;
+  size_t aside = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+    aside += entry.path().filename().string().rfind("knee.session.json.corrupt-", 0) == 0;
+  EXPECT_EQ(aside, 1u);
+  const CommandResult reopened =
+      osteon("studio --session " + d + "/knee.session.json --script " + d + "/look.studio.json");
+  EXPECT_EQ(reopened.exit_code, 0) << reopened.output;  // the new session names its CT
+  EXPECT_NE(reopened.output.find("reopened after 0 actions"), std::string::npos) << reopened.output;
+
+  // Without a CT to fall back on, the unreadable session is an error that says so, and stays.
+  std::ofstream(dir / "broken.session.json") << "{";
+  const CommandResult alone =
+      osteon("studio --session " + d + "/broken.session.json --script " + d + "/look.studio.json");
+  EXPECT_EQ(alone.exit_code, 2) << alone.output;
+  EXPECT_NE(alone.output.find("give the CT as INPUT"), std::string::npos) << alone.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "broken.session.json"));
+}
+
 // --screenshot: the window drawn once after opening (here: no script), then exit;
 // a folder that does not exist is refused before the CT is read.
 TEST(StudioCli, ScreenshotDrawsTheWindowOnceAndABadFolderIsRefusedFirst) {
