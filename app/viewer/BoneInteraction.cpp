@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "PlacementsSaving.h"
 #include "osgkit/BonePicking.h"
@@ -242,10 +243,12 @@ const std::vector<BoneInteraction::KeyRow>& BoneInteraction::keyRows() {
   return rows;
 }
 
-const std::string& viewerHelpText() {
+const std::string& viewerHelpText() { return BoneInteraction::helpText(); }
+
+const std::string& BoneInteraction::helpText() {
   static const std::string text = [] {
     std::string out, section;
-    for (const BoneInteraction::KeyRowText& row : BoneInteraction::keyRowTexts()) {
+    for (const KeyRow& row : keyRows()) {
       if (row.section != section) out += (section = row.section) + "\n";
       std::string keys = row.keys;
       keys.resize(std::max<size_t>(keys.size() + 1, 20), ' ');
@@ -255,12 +258,6 @@ const std::string& viewerHelpText() {
     return out;
   }();
   return text;
-}
-
-std::vector<BoneInteraction::KeyRowText> BoneInteraction::keyRowTexts() {
-  std::vector<KeyRowText> texts;
-  for (const KeyRow& row : keyRows()) texts.push_back({row.section, row.keys, row.does});
-  return texts;
 }
 
 bool BoneInteraction::handleKey(const GUIEventAdapter& event) {
@@ -373,33 +370,18 @@ bool BoneInteraction::nudgeKey(const GUIEventAdapter& event) {
   const CameraAxes axes = cameraAxes(cameraFrame());
   const double step = shiftHeld(event) ? 0.1 : 1.0;
   Pose to = editor_.pose(*selected);
-  switch (event.getKey()) {
-    case GUIEventAdapter::KEY_Left:
-      to.translation_mm = to.translation_mm - step * axes.right;
-      break;
-    case GUIEventAdapter::KEY_Right:
-      to.translation_mm = to.translation_mm + step * axes.right;
-      break;
-    case GUIEventAdapter::KEY_Up:
-      to.translation_mm = to.translation_mm + step * axes.up;
-      break;
-    case GUIEventAdapter::KEY_Down:
-      to.translation_mm = to.translation_mm - step * axes.up;
-      break;
-    case GUIEventAdapter::KEY_Page_Up:
-      to.translation_mm = to.translation_mm + step * axes.back;
-      break;
-    case GUIEventAdapter::KEY_Page_Down:
-      to.translation_mm = to.translation_mm - step * axes.back;
-      break;
-    case '[':
-    case '{':
-      to = rotatedAbout(to, editor_.centre(*selected), axes.back, step);
-      break;
-    default:  // ']', '}'
-      to = rotatedAbout(to, editor_.centre(*selected), axes.back, -step);
-      break;
-  }
+  static const std::map<int, std::pair<Vec3 CameraAxes::*, double>> kMoves = {
+      {GUIEventAdapter::KEY_Left, {&CameraAxes::right, -1}},
+      {GUIEventAdapter::KEY_Right, {&CameraAxes::right, 1}},
+      {GUIEventAdapter::KEY_Up, {&CameraAxes::up, 1}},
+      {GUIEventAdapter::KEY_Down, {&CameraAxes::up, -1}},
+      {GUIEventAdapter::KEY_Page_Up, {&CameraAxes::back, 1}},
+      {GUIEventAdapter::KEY_Page_Down, {&CameraAxes::back, -1}}};
+  const int key = event.getKey();
+  if (const auto move = kMoves.find(key); move != kMoves.end())
+    to.translation_mm = to.translation_mm + (move->second.second * step) * (axes.*move->second.first);
+  else  // '[' and '{' turn one way, ']' and '}' the other
+    to = rotatedAbout(to, editor_.centre(*selected), axes.back, key == '[' || key == '{' ? step : -step);
   editor_.moveSelected(to);
   return true;
 }

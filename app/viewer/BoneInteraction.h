@@ -60,11 +60,8 @@ class BoneInteraction : public osgGA::GUIEventHandler, public editing::EditorObs
   // true); otherwise false, the stylus grabs.
   bool takeStylusPress(const osgkit::Pick& pick);
 
-  // The help panel's lines, from the same rows as the key handler.
-  struct KeyRowText {
-    std::string section, keys, does;
-  };
-  static std::vector<KeyRowText> keyRowTexts();
+  // The help panel's text, written from the same rows as the key handler dispatches through.
+  static const std::string& helpText();
 
   void posesChanged(const std::vector<size_t>& bones) override;
   void selectionChanged(std::optional<size_t> bone) override;

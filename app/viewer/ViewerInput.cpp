@@ -73,15 +73,11 @@ Expected<std::vector<TriangleMesh>> bonesOfFolder(const std::filesystem::path& f
     return badInput(folder.string() + ": holds no mesh files (" + mesh::meshExtensionList() + ", .osgb, .osgt, .osg)");
   std::vector<TriangleMesh> bones;
   for (const auto& [name, file] : files) {
-    // Osteon's own formats are checked before osgDB reads them: its readers keep
-    // what they can of a broken file without a word. OSG's own formats it checks itself.
-    std::optional<mesh::MeshFileFacts> facts;
+    // A format Osteon reads itself is checked by reading it, once. The others'
+    // bytes are checked before osgDB reads them: its readers keep what they can
+    // of a broken file without a word. OSG's own formats it checks itself.
     const auto format = mesh::meshFormatOf(file);
-    if (format) {
-      auto checked = mesh::checkMeshFile(file);
-      if (!checked) return checked.error();
-      facts = *checked;
-    }
+    std::optional<mesh::MeshFileFacts> facts;
     bool has_colour = false;
     TriangleMesh mesh;
     if (format && (*format)->read) {
@@ -89,7 +85,13 @@ Expected<std::vector<TriangleMesh>> bonesOfFolder(const std::filesystem::path& f
       if (!bone) return bone.error();
       mesh = std::move(*bone);
       has_colour = true;
+      facts = mesh::MeshFileFacts{mesh.triangleCount(), mesh.positions.size()};
     } else {
+      if (format) {
+        auto checked = mesh::checkMeshFile(file);
+        if (!checked) return checked.error();
+        facts = *checked;
+      }
       auto node = readNode(file.string(), "");
       if (!node) return badInput(file.string() + ": " + node.error().message);
       mesh = osgkit::meshOfNode(**node, name, &has_colour);

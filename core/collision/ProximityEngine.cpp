@@ -7,7 +7,6 @@
 #include <limits>
 
 #include "collision/Penetration.h"
-#include "common/Parallel.h"
 #include "common/WorkerPool.h"
 #include "detail/CrossingSearch.h"
 #include "detail/TrackedFront.h"

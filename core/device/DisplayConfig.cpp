@@ -94,7 +94,7 @@ Status validateDisplay(const DisplayConfig& c) {
     if (!shown) return badInput("windows[" + std::to_string(w) + "] (" + c.windows[w].name + "): shows no screen");
   }
   const TrackerBackend* tracker = trackerBackendNamed(c.tracker.type);
-  if (!tracker) return badInput("tracker: unknown tracker '" + c.tracker.type + "' (" + trackerSpecList() + ")");
+  if (!tracker) return badInput("tracker: " + unknownTrackerText(c.tracker.type));
   if (tracker->argument == TrackerArgument::File && c.tracker.timeline.empty())
     return badInput("tracker: a " + c.tracker.type + " tracker needs its timeline");
   return {};

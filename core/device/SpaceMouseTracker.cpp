@@ -23,8 +23,10 @@
 #include <sys/socket.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
+#include <optional>
 
 #include "device/DesktopTracker.h"
 #include "device/TrackerBackends.h"
@@ -39,18 +41,9 @@ constexpr double kReachMm = 1000;  // the tip stays this near its start along ea
 
 std::atomic<bool> g_open{false};  // libspnav's one connection
 
-// The rotation by `angle` radians about the unit `axis`.
-Mat3 turnAbout(const Vec3& axis, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle), t = 1 - c;
-  const double x = axis[0], y = axis[1], z = axis[2];
-  return Mat3{Vec3{t * x * x + c, t * x * y - s * z, t * x * z + s * y},
-              Vec3{t * x * y + s * z, t * y * y + c, t * y * z - s * x},
-              Vec3{t * x * z - s * y, t * y * z + s * x, t * z * z + c}};
-}
-
 class SpaceMouseTracker : public TrackerDevice {
  public:
-  SpaceMouseTracker(const DisplayConfig& display) {
+  explicit SpaceMouseTracker(const DisplayConfig& display) {
     state_.connected = true;
     state_.head = Pose{kIdentity3, display.head_mm};
     state_.stylus = DesktopTracker(display).poll(0).stylus;
@@ -83,7 +76,7 @@ class SpaceMouseTracker : public TrackerDevice {
       stylus.translation_mm[i] =
           std::clamp(stylus.translation_mm[i] + velocity[i] * dt, start_mm_[i] - kReachMm, start_mm_[i] + kReachMm);
     if (const double rate = norm(turn); rate > 0)
-      stylus.rotation = turnAbout((1 / rate) * turn, rate * dt) * stylus.rotation;
+      stylus.rotation = axisAngleRotation(turn, rate * dt) * stylus.rotation;
   }
 
   void readEvents() {

@@ -52,6 +52,10 @@ std::string trackerSpecList() {
   return list;
 }
 
+std::string unknownTrackerText(const std::string& name) {
+  return "unknown tracker '" + name + "' (" + trackerSpecList() + ")";
+}
+
 std::string trackerHelp() {
   std::string help;
   for (const TrackerBackend& b : trackerBackends()) help += "\n  " + specOf(b) + ": " + b.help;

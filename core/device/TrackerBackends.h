@@ -48,6 +48,9 @@ const TrackerBackend* trackerBackendNamed(std::string_view name);
 // "none, desktop, simulated:FILE, dtrack:PORT, …", for messages.
 std::string trackerSpecList();
 
+// "unknown tracker 'NAME' (none, desktop, …)".
+std::string unknownTrackerText(const std::string& name);
+
 // One line per back-end, "NAME[:ARG]: help", for --tracker's help.
 std::string trackerHelp();
 

@@ -10,7 +10,7 @@ Expected<TrackerConfig> parseTrackerSpec(const std::string& spec, const TrackerC
   const size_t colon = spec.find(':');
   const std::string name = spec.substr(0, colon), arg = colon == std::string::npos ? "" : spec.substr(colon + 1);
   const TrackerBackend* backend = trackerBackendNamed(name);
-  if (!backend) return badInput("--tracker: unknown tracker '" + spec + "' (" + trackerSpecList() + ")");
+  if (!backend) return badInput("--tracker: " + unknownTrackerText(spec));
   TrackerConfig t = base;
   t.type = backend->name;
   if (backend->argument == TrackerArgument::File) {
@@ -33,7 +33,7 @@ Pose opentrackAtRest(const DisplayConfig& display) { return Pose{kIdentity3, dis
 Expected<std::unique_ptr<TrackerDevice>> openTracker(const DisplayConfig& display,
                                                      const TimelineReader& read_timeline) {
   const TrackerBackend* backend = trackerBackendNamed(display.tracker.type);
-  if (!backend) return badInput("tracker: unknown tracker '" + display.tracker.type + "' (" + trackerSpecList() + ")");
+  if (!backend) return badInput("tracker: " + unknownTrackerText(display.tracker.type));
   return backend->open(display, read_timeline);
 }
 

@@ -17,7 +17,7 @@ Status readTracker(MapReader map, const std::filesystem::path& folder, device::T
   if (const device::TrackerBackend* backend = device::trackerBackendNamed(type))
     t.type = backend->name;
   else
-    map.fail(map.where("type") + ": unknown tracker '" + type + "' (" + device::trackerSpecList() + ")");
+    map.fail(map.where("type") + ": " + device::unknownTrackerText(type));
   map.text("timeline", timeline);
   if (!timeline.empty())
     t.timeline = std::filesystem::path(timeline).is_absolute() ? std::filesystem::path(timeline) : folder / timeline;

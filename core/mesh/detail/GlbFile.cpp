@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ constexpr uint64_t kMostVertices = 50'000'000;
 // LPS millimetres → glTF metres, and back.
 constexpr Matrix kLpsToGltf = {0.001, 0, 0, 0, 0, 0, -0.001, 0, 0, 0.001, 0, 0, 0, 0, 0, 1};
 constexpr Matrix kGltfToLps = {1000, 0, 0, 0, 0, 0, 1000, 0, 0, -1000, 0, 0, 0, 0, 0, 1};
+constexpr Matrix kIdentity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
 
 Matrix multiply(const Matrix& a, const Matrix& b) {
   Matrix m{};
@@ -165,6 +167,24 @@ uint64_t unsignedOf(const json& object, const char* key, uint64_t fallback) {
   return it != object.end() && it->is_number_unsigned() ? it->get<uint64_t>() : fallback;
 }
 
+MeshFileFacts factsOf(const std::vector<TriangleMesh>& meshes) {
+  MeshFileFacts facts;
+  for (const TriangleMesh& m : meshes) facts.triangles += m.triangleCount(), facts.vertices += m.positions.size();
+  return facts;
+}
+
+// A material's base colour (its alpha left out); none when it has none.
+std::optional<Rgb> colourOf(const json* material) {
+  if (!material) return std::nullopt;
+  const auto pbr = material->find("pbrMetallicRoughness");
+  if (pbr == material->end() || !pbr->is_object()) return std::nullopt;
+  const json colour = pbr->value("baseColorFactor", json());
+  if (!colour.is_array() || colour.size() < 3) return std::nullopt;
+  for (size_t c = 0; c < 3; ++c)
+    if (!colour[c].is_number()) return std::nullopt;
+  return Rgb{colour[0].get<double>(), colour[1].get<double>(), colour[2].get<double>()};
+}
+
 class GlbReader {
  public:
   GlbReader(const json& doc, std::string_view bin) : doc_(doc), bin_(bin) {}
@@ -207,7 +227,7 @@ class GlbReader {
   }
 
   // The mesh's triangles, placed by `place`, with its first primitive's colour.
-  Expected<TriangleMesh> mesh(const json& index, const Matrix& place, MeshFileFacts& facts) const {
+  Expected<TriangleMesh> mesh(const json& index, const Matrix& place) const {
     const json* m = elementOf(doc_, "meshes", index);
     if (!m || !m->contains("primitives") || !(*m)["primitives"].is_array()) return glbError("a mesh that is not there");
     TriangleMesh out;
@@ -246,22 +266,15 @@ class GlbReader {
       }
       for (double i : indices) out.indices.push_back(static_cast<uint32_t>(base + static_cast<size_t>(i)));
       if (base == 0)
-        if (const json* material = elementOf(doc_, "materials", p.value("material", json())))
-          if (auto pbr = material->find("pbrMetallicRoughness"); pbr != material->end() && pbr->is_object()) {
-            const json colour = pbr->value("baseColorFactor", json());
-            if (colour.is_array() && colour.size() >= 3 && colour[0].is_number() && colour[1].is_number() &&
-                colour[2].is_number())
-              out.color = {colour[0].get<double>(), colour[1].get<double>(), colour[2].get<double>()};
-          }
-      facts.vertices += vertices;
-      facts.triangles += indices.size() / 3;
+        if (const auto colour = colourOf(elementOf(doc_, "materials", p.value("material", json()))))
+          out.color = *colour;
     }
     return out;
   }
 
   // Every mesh under node `index`, its transform composed with `parent`'s.
   Status node(const json& index, const Matrix& parent, std::vector<bool>& seen, std::vector<TriangleMesh>& out,
-              MeshFileFacts& facts, int depth = 0) const {
+              int depth = 0) const {
     const json* n = elementOf(doc_, "nodes", index);
     if (!n) return glbError("a node that is not there");
     if (depth > kDeepestNode) return glbError("nodes nested deeper than " + std::to_string(kDeepestNode));
@@ -271,21 +284,22 @@ class GlbReader {
     if (!local) return local.error();
     const Matrix placed = multiply(parent, *local);
     if (n->contains("mesh")) {
-      if (facts.vertices > kMostVertices) return glbError("more than " + std::to_string(kMostVertices) + " vertices");
-      auto m = mesh((*n)["mesh"], multiply(kGltfToLps, placed), facts);
+      if (factsOf(out).vertices > kMostVertices)
+        return glbError("more than " + std::to_string(kMostVertices) + " vertices");
+      auto m = mesh((*n)["mesh"], multiply(kGltfToLps, placed));
       if (!m) return m.error();
       if (n->contains("name") && (*n)["name"].is_string()) m->name = (*n)["name"].get<std::string>();
       out.push_back(std::move(*m));
     }
     if (auto children = n->find("children"); children != n->end() && children->is_array())
       for (const json& child : *children)
-        if (Status s = node(child, placed, seen, out, facts, depth + 1); !s) return s;
+        if (Status s = node(child, placed, seen, out, depth + 1); !s) return s;
     return {};
   }
 
  private:
   static Expected<Matrix> localMatrix(const json& n) {
-    Matrix m = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    Matrix m = kIdentity;
     if (const auto it = n.find("matrix"); it != n.end()) {
       if (!it->is_array() || it->size() != 16) return glbError("a node matrix that is not 16 numbers");
       for (size_t i = 0; i < 16; ++i) {
@@ -322,7 +336,7 @@ class GlbReader {
   std::string_view bin_;
 };
 
-Expected<std::vector<TriangleMesh>> readGlbFile(std::string_view bytes, MeshFileFacts& facts) {
+Expected<std::vector<TriangleMesh>> readGlb(std::string_view bytes) {
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   if (bytes.size() < 20 || littleEndian32(data) != kMagic) return glbError("not a binary glTF file (no 'glTF' header)");
   if (littleEndian32(data + 4) != 2)
@@ -347,32 +361,25 @@ Expected<std::vector<TriangleMesh>> readGlbFile(std::string_view bytes, MeshFile
   std::vector<TriangleMesh> meshes;
   const size_t node_count = doc.contains("nodes") && doc["nodes"].is_array() ? doc["nodes"].size() : 0;
   std::vector<bool> seen(node_count, false);
-  const Matrix identity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
   const json* scene = elementOf(doc, "scenes", doc.value("scene", json(0)));
   if (scene && scene->contains("nodes") && (*scene)["nodes"].is_array()) {
     for (const json& root : (*scene)["nodes"])
-      if (Status s = reader.node(root, identity, seen, meshes, facts); !s) return s.error();
+      if (Status s = reader.node(root, kIdentity, seen, meshes); !s) return s.error();
   } else if (doc.contains("meshes") && doc["meshes"].is_array()) {  // no scene: every mesh as it is
     for (size_t i = 0; i < doc["meshes"].size(); ++i) {
-      auto m = reader.mesh(json(i), kGltfToLps, facts);
+      auto m = reader.mesh(json(i), kGltfToLps);
       if (!m) return m.error();
       meshes.push_back(std::move(*m));
     }
   }
-  if (facts.triangles == 0) return glbError("holds no triangles");
+  if (factsOf(meshes).triangles == 0) return glbError("holds no triangles");
   return meshes;
 }
 
 Expected<MeshFileFacts> checkGlb(std::string_view bytes) {
-  MeshFileFacts facts;
-  auto meshes = readGlbFile(bytes, facts);
+  auto meshes = readGlb(bytes);
   if (!meshes) return meshes.error();
-  return facts;
-}
-
-Expected<std::vector<TriangleMesh>> readGlb(std::string_view bytes) {
-  MeshFileFacts facts;
-  return readGlbFile(bytes, facts);
+  return factsOf(*meshes);
 }
 
 }  // namespace
