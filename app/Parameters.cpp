@@ -79,6 +79,12 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
   r.add("segmentation.dim_edge_reach_mm", &sg.dim_edge_reach_mm, 0.0, 30.0,
         "dim cortex: a voxel below the bone threshold next to a bone joins it when brighter than halfway between "
         "soft tissue and the brightest voxel within this reach, mm; 0 = off");
+  r.add("segmentation.edge_trim_depth_mm", &sg.edge_trim_depth_mm, 0.0, 10.0,
+        "partial volume: a bone's outer voxels below their local half-maximum leave it up to this deep, mm; 0 = "
+        "never");
+  r.add("segmentation.small_bone_fraction", &sg.small_bone_fraction, 0.0, 1.0,
+        "method watershed: warn of a bone left with under this fraction of the bone its seeds lie in (shared "
+        "equally with the other bones seeded there); 0 = never");
   r.add("segmentation.scan_bone_reach_mm", &sg.scan_bone_reach_mm, 0.0, 200.0,
         "at the scan's own thresholds, bones grow only this near the scan's bright bone (cartilage and organs with "
         "contrast stay out), mm; 0 = anywhere");

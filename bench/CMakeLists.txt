@@ -24,3 +24,5 @@ target_link_libraries(studio_frame_bench PRIVATE osteon_studio_app osteon_phanto
 # Dice over the shared labelled cases, per case and per data set (README, Segmentation).
 add_executable(segmentation_population SegmentationPopulation.cpp)
 target_link_libraries(segmentation_population PRIVATE osteon_evaluation osteon_segmentation osteon_warnings)
+add_executable(segmentation_perturbations SegmentationPerturbations.cpp)
+target_link_libraries(segmentation_perturbations PRIVATE osteon_evaluation osteon_segmentation osteon_warnings)

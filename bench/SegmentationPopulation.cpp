@@ -3,7 +3,8 @@
 // Dice against the reference, and the data set's median, 10th percentile and mean.
 //
 //   build/bench/segmentation_population [--method paper|watershed] [--merge-ratio R]
-//       [--working-spacing MM] [--hu-scale F] [--hu-offset HU] [--noise SIGMA_HU] [--noise-seed N]
+//       [--thresholds fixed|scan|auto] [--edge-trim-depth MM] [--working-spacing MM] [--hu-scale F] [--hu-offset HU]
+//       [--noise SIGMA_HU] [--noise-seed N]
 //       [--json FILE] DATA_SET_OR_CASE...
 //
 // The perturbations (--hu-scale, --hu-offset, --noise: Gaussian, seeded) change the
@@ -50,7 +51,8 @@ void perturb(CtVolume& ct, const Options& o) {
 
 int usage(const char* why) {
   std::cerr << "segmentation_population: " << why
-            << "\nusage: segmentation_population [--method paper|watershed] [--merge-ratio R] [--working-spacing MM]\n"
+            << "\nusage: segmentation_population [--method paper|watershed] [--merge-ratio R] [--thresholds MODE]\n"
+               "       [--edge-trim-depth MM] [--working-spacing MM]\n"
                "       [--hu-scale F] [--hu-offset HU] [--noise SIGMA_HU] [--noise-seed N] [--json FILE] "
                "DATA_SET_OR_CASE...\n";
   return 2;
@@ -74,6 +76,12 @@ int main(int argc, char** argv) {
       o.params.method = *m;
     } else if (a == "--merge-ratio" && i + 1 < argc) {
       o.params.structure_merge_ratio = std::atof(argv[++i]);
+    } else if (a == "--thresholds" && i + 1 < argc) {
+      auto m = segmentation::parseThresholdMode(argv[++i]);
+      if (!m) return usage(m.error().message.c_str());
+      o.params.thresholds = *m;
+    } else if (a == "--edge-trim-depth" && i + 1 < argc) {
+      o.params.edge_trim_depth_mm = std::atof(argv[++i]);
     } else if (a == "--working-spacing" && i + 1 < argc) {
       o.params.working_spacing_mm = std::atof(argv[++i]);
     } else if (a == "--hu-scale" && i + 1 < argc) {

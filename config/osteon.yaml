@@ -92,6 +92,12 @@ segmentation:
   # dim cortex: a voxel below the bone threshold next to a bone joins it when brighter than halfway
   # between soft tissue and the brightest voxel within this reach, mm; 0 = off
   dim_edge_reach_mm: 3
+  # partial volume: a bone's outer voxels below their local half-maximum leave it up to this deep,
+  # mm; 0 = never
+  edge_trim_depth_mm: 1
+  # method watershed: warn of a bone left with under this fraction of the bone its seeds lie in
+  # (shared equally with the other bones seeded there); 0 = never
+  small_bone_fraction: 0.2
   # at the scan's own thresholds, bones grow only this near the scan's bright bone (cartilage and
   # organs with contrast stay out), mm; 0 = anywhere
   scan_bone_reach_mm: 15

@@ -16,10 +16,6 @@ namespace {
 // its rim a fixed threshold keeps).
 constexpr double kSearchMarginMm = 20.0;
 
-// How deep below the surface a trim may reach, mm: the partial-volume layer of a
-// CT's point spread, not a cortex broken open to the trabecular bone behind it.
-constexpr double kTrimDepthMm = 1.0;
-
 IndexBox claimedBox(const RegionVolume& claim) {
   IndexBox claimed;
   for (size_t v = 0; v < claim.voxels.size(); ++v)
@@ -96,7 +92,8 @@ int64_t trimWith(const CtVolume& hu, RegionVolume& claim, const DimEdgeOptions& 
   const IndexBox claimed = claimedBox(claim);
   if (claimed.empty()) return 0;
   auto belowHalfMaximum = [&](int64_t v) {
-    return 2.0 * hu.voxels[static_cast<size_t>(v)] < options.soft_tissue_hu + local_max.at(g.indexOf(v));
+    const double value = hu.voxels[static_cast<size_t>(v)];
+    return value >= options.keep_below_hu && 2.0 * value < options.soft_tissue_hu + local_max.at(g.indexOf(v));
   };
   // Breadth first from the surface inwards, through voxels below their
   // half-maximum only: bone behind a cortex above it is never reached. A voxel
@@ -110,11 +107,11 @@ int64_t trimWith(const CtVolume& hu, RegionVolume& claim, const DimEdgeOptions& 
       for (int64_t x = claimed.lo[0]; x <= claimed.hi[0]; ++x) {
         const int64_t v = g.offset(x, y, z);
         if (claim.voxels[static_cast<size_t>(v)] == 0 || !belowHalfMaximum(v)) continue;
-        double thinnest = kTrimDepthMm + 1;
+        double thinnest = options.trim_depth_mm + 1;
         forEachFaceNeighbour(g, v, [&](int64_t u, int axis) {  // beyond the scan's border the bone goes on
           if (claim.voxels[static_cast<size_t>(u)] == 0) thinnest = std::min(thinnest, g.spacing_mm[axis]);
         });
-        if (thinnest > kTrimDepthMm) continue;
+        if (thinnest > options.trim_depth_mm) continue;
         front.push_back(v);
         inner_side_mm.push_back(static_cast<float>(thinnest));
         queued[static_cast<size_t>(v)] = 1;
@@ -124,8 +121,8 @@ int64_t trimWith(const CtVolume& hu, RegionVolume& claim, const DimEdgeOptions& 
     const RegionId id = claim.voxels[static_cast<size_t>(v)];
     forEachFaceNeighbour(g, v, [&](int64_t u, int axis) {
       const float depth = inner_side_mm[n] + static_cast<float>(g.spacing_mm[axis]);
-      if (queued[static_cast<size_t>(u)] || claim.voxels[static_cast<size_t>(u)] != id || depth > kTrimDepthMm ||
-          !belowHalfMaximum(u))
+      if (queued[static_cast<size_t>(u)] || claim.voxels[static_cast<size_t>(u)] != id ||
+          depth > options.trim_depth_mm || !belowHalfMaximum(u))
         return;
       queued[static_cast<size_t>(u)] = 1;
       front.push_back(u);

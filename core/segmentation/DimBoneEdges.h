@@ -12,6 +12,7 @@
 // half-maximum, the outer voxels under it leave the bone.
 
 #include <cstdint>
+#include <limits>
 
 #include "segmentation/SeedPropagation.h"
 
@@ -22,6 +23,10 @@ struct DimEdgeOptions {
   double soft_tissue_hu = 40;  // the body's soft-tissue level
   double floor_hu = 270;       // never below this: fat, fluid and the canal stay out
   double reach_mm = 3;         // the neighbourhood's half-width along every axis (at least one voxel)
+  double trim_depth_mm = 1.0;  // the trim reaches this deep below the surface
+  // The trim leaves voxels below this HU: a filled bone's marrow is its interior,
+  // not the partial-volume layer of its outline, however dim.
+  double keep_below_hu = -std::numeric_limits<double>::infinity();
 };
 
 // Grows every region of `claim` into the unclaimed voxels of the domain (the body
@@ -35,7 +40,9 @@ int64_t growDimBoneEdges(const GrowthDomain& domain, RegionVolume& claim, const 
 // The other side of the same edge: where the threshold lies below the local
 // half-maximum (a low-dose scan's histogram threshold, a fixed one under a bright
 // cortex), a bone's outer voxels below it are soft tissue's side of the edge and
-// leave the bone, up to 1 mm deep. floor_hu is not used. Returns the voxels removed.
+// leave the bone, up to trim_depth_mm deep: the partial-volume layer of a CT's
+// point spread, not a cortex broken open to the trabecular bone behind it; voxels
+// below keep_below_hu stay. floor_hu is not used. Returns the voxels removed.
 int64_t trimBrightBoneEdges(const CtVolume& hu, RegionVolume& claim, const DimEdgeOptions& options);
 
 // Both, in that order, with one neighbourhood maximum for the two.

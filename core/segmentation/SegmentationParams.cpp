@@ -100,6 +100,7 @@ Status validate(const SegmentationParams& p) {
   if (p.structure_merge_ratio < 0 || p.structure_merge_ratio > 1)
     return badInput("segmentation.structure_merge_ratio: must lie in [0, 1], got " +
                     std::to_string(p.structure_merge_ratio));
+  if (p.edge_trim_depth_mm < 0) return badInput("segmentation.edge_trim_depth_mm: must not be negative");
   if (p.working_spacing_mm < 0) return badInput("segmentation.working_spacing_mm: must not be negative");
   if (p.auto_split_step_hu < 1) return badInput("segmentation.auto_split_step_hu: must be at least 1");
   if (p.cortical_hu.lower < p.bone_hu.lower)

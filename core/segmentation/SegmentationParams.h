@@ -61,6 +61,13 @@ struct SegmentationParams {
   // halfway between soft tissue and the brightest voxel within ±this, and at or
   // above the scan's own bone level (DimBoneEdges.h), mm; 0 = off.
   double dim_edge_reach_mm = 3.0;
+  // The partial-volume layer: where the threshold lies below a bone edge's local
+  // half-maximum, the outer voxels under it leave the bone up to this deep
+  // (DimBoneEdges.h), mm; 0 = never.
+  double edge_trim_depth_mm = 1.0;
+  // The 3D method warns of a bone left with under this fraction of the bone its
+  // seeds lie in (shared equally with the other bones seeded there); 0 = never.
+  double small_bone_fraction = 0.2;
   // At the scan's own thresholds bones grow only within this distance of a voxel
   // at the scan's bright-bone level (NearBrightBone.h), mm; 0 = anywhere.
   double scan_bone_reach_mm = 15.0;

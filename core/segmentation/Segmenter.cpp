@@ -272,7 +272,9 @@ SegmentationResult labelBones(const PreparedCt& ct, const GrowthDomain& domain, 
   // organs with contrast) does not join a bone through it. Then the other side of
   // the same half-maximum edge: the partial-volume layer a threshold below it keeps.
   if (params.dim_edge_reach_mm > 0) {
-    const EdgeFit fit = fitBoneEdges(domain, claim, {soft_tissue, bone_level, params.dim_edge_reach_mm});
+    DimEdgeOptions edge_options{soft_tissue, bone_level, params.dim_edge_reach_mm};
+    edge_options.trim_depth_mm = params.edge_trim_depth_mm;
+    const EdgeFit fit = fitBoneEdges(domain, claim, edge_options);
     result.dim_edge_voxels = fit.added;
     result.trimmed_edge_voxels = fit.trimmed;
     report(progress, "dim edges", 1.0);
@@ -417,6 +419,30 @@ std::string describeThresholds(const SegmentationParams& params) {
          std::to_string(params.cortical_hu.lower) + " HU";
 }
 
+// A bone left with under `fraction` of what its seeds' structures hold (shared
+// equally between the bones whose seeds lie in them) lost most of its bone to a
+// neighbour, or its seed lay on a sliver: said by name, so it is never silent.
+void warnOfSmallBones(const BoneStructures& structures, const std::vector<std::vector<size_t>>& owners,
+                      const RegionVolume& claim, const std::vector<BoneInput>& inputs, double fraction,
+                      SegmentationResult& result) {
+  if (fraction <= 0) return;
+  std::vector<int64_t> structure_voxels(owners.size(), 0);
+  for (uint32_t s : structures.ids.voxels) ++structure_voxels[s];
+  std::vector<double> expected(inputs.size(), 0.0);
+  for (size_t s = 1; s < owners.size(); ++s)
+    for (size_t b : owners[s]) expected[b] += static_cast<double>(structure_voxels[s]) / owners[s].size();
+  std::vector<int64_t> kept(inputs.size(), 0);
+  for (RegionId id : claim.voxels)
+    if (id != 0 && id <= inputs.size()) ++kept[id - 1];
+  for (size_t b = 0; b < inputs.size(); ++b)
+    if (!inputs[b].seeds.empty() && kept[b] < fraction * expected[b])
+      result.warnings.push_back("bone '" + inputs[b].name + "' is small: " + std::to_string(kept[b]) +
+                                " voxels, under " + formatNumber(100 * fraction) + " % of the " +
+                                std::to_string(std::lround(expected[b])) +
+                                " its seeds' bone suggests (most of it went to a neighbour, or the seed lies on a "
+                                "sliver); check it");
+}
+
 // The 3D method (SegmentationMethod::Watershed): the filled bone mask
 // (FilledBoneMask.h) cut at its thin contacts into structures (BoneStructures.h);
 // each bone is the structures its seeds lie in, and a structure holding the seeds
@@ -515,6 +541,12 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
                     ")");
   }
 
+  std::vector<bool> seeded(size_t{structures.count} + 1, false);
+  for (const std::vector<uint32_t>& list : structures_of)
+    for (uint32_t id : list) seeded[id] = true;
+  const std::vector<uint32_t> joined = joinTouchingSeeded(structures, seeded);
+  for (std::vector<uint32_t>& list : structures_of)
+    for (uint32_t& id : list) id = joined[id];
   // Which bones each structure holds.
   std::vector<std::vector<size_t>> owners(size_t{structures.count} + 1);
   for (size_t b = 0; b < bones.size(); ++b)
@@ -566,7 +598,10 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
     GrowthDomain edge_domain = domain;
     edge_domain.allowed = &edge_allowed;
     const double bone_level = ct.thresholds ? ct.thresholds->bone_lower_hu : params.bone_hu.lower;
-    const EdgeFit edges = fitBoneEdges(edge_domain, claim, {soft_tissue, bone_level, params.dim_edge_reach_mm});
+    DimEdgeOptions edge_options{soft_tissue, bone_level, params.dim_edge_reach_mm};
+    edge_options.trim_depth_mm = params.edge_trim_depth_mm;
+    edge_options.keep_below_hu = params.bone_hu.lower;
+    const EdgeFit edges = fitBoneEdges(edge_domain, claim, edge_options);
     result.dim_edge_voxels = edges.added;
     result.trimmed_edge_voxels = edges.trimmed;
     clock.finish("bone edges at half-maximum");
@@ -574,6 +609,7 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
   keepLargestPieceAndFillCavities(claim);
   report(progress, "clean-up", 1.0);
   clock.finish("one piece per bone");
+  warnOfSmallBones(structures, owners, claim, inputs, params.small_bone_fraction, result);
   return finishLabels(ct, claim, inputs, params, false, std::move(result));
 }
 }  // namespace

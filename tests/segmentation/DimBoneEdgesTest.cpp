@@ -124,6 +124,24 @@ TEST(TrimBrightBoneEdges, ThroughAGapInTheCortexItPeelsOneMillimetreAtMost) {
   EXPECT_EQ(claim.at(15, 15, 1), 1) << "the interior";
 }
 
+TEST(TrimBrightBoneEdges, DimMarrowOpenToTheSurfaceStaysWhenBelowTheKeptLevel) {
+  // Through the gap the trim reaches the 250-300 HU interior; with keep_below_hu
+  // 320 (a filled bone's interior is below its threshold) it stays, and a
+  // deeper reach takes more of it when it may.
+  const CtVolume ct = bluntBone(true);
+  RegionVolume kept = claimAbove(ct, 200, 1);
+  DimEdgeOptions options{40, 0, 3};
+  options.keep_below_hu = 320;
+  EXPECT_EQ(trimBrightBoneEdges(ct, kept, options), 0);
+  EXPECT_EQ(kept.at(24, 15, 1), 1);
+  RegionVolume deeper = claimAbove(ct, 200, 1);
+  options = DimEdgeOptions{40, 0, 3};
+  options.trim_depth_mm = 1.5;
+  trimBrightBoneEdges(ct, deeper, options);
+  EXPECT_EQ(deeper.at(22, 15, 1), 0) << "1.05 mm deep, within 1.5";
+  EXPECT_EQ(deeper.at(20, 15, 1), 1) << "1.75 mm deep";
+}
+
 TEST(TrimBrightBoneEdges, AVoxelThickerThanTheLayerIsTheBonesOwnOutline) {
   CtVolume ct = bluntBone(false);
   ct.geometry.spacing_mm = {3, 3, 3};  // the same voxels at 3 mm: each straddles the edge

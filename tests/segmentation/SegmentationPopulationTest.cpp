@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <map>
 #include <vector>
 
 #include "evaluation/ReferenceCase.h"
@@ -53,7 +54,23 @@ TEST(SegmentationPopulation, TheThreeSliceVertebraIsFilledAndWhole) {
   OSTEON_REQUIRE_SHARED_FOLDER(folder, test::labelledVertebraFolder, "labelled vertebra");
   const std::vector<double> dice = diceOver({folder}, "vertebra");
   ASSERT_EQ(dice.size(), 1u);
-  EXPECT_GE(dice.front(), 0.62);  // measured 0.655 (the paper's path: 0.324)
+  EXPECT_GE(dice.front(), 0.69);  // measured 0.713 (the paper's path: 0.324)
+}
+
+TEST(SegmentationPopulation, TheThreeMillimetreVertebraeKeepTheirOwnArches) {
+  // Their thin arches join the neighbour's structure across the facets; the
+  // bones whose structures touch share them out, so each keeps its own.
+  OSTEON_REQUIRE_SHARED_FOLDER(folder, test::referenceLabelsFolder, "reference-label CT");
+  auto reference = evaluation::readReferenceCase(folder);
+  ASSERT_TRUE(reference.ok()) << reference.error().message;
+  const SegmentationParams params = watershed();
+  auto prepared = prepareCt(reference->ct, params);
+  ASSERT_TRUE(prepared.ok());
+  auto result = segmentFromSeeds(*prepared, reference->interior_seeds, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  std::map<std::string, double> dice = evaluation::boneDice(*reference, result->labels);
+  EXPECT_GE(dice["vertebrae_L2"], 0.88);  // measured 0.908 (0.782 with each structure whole to one bone)
+  EXPECT_GE(dice["vertebrae_L1"], 0.86);  // measured 0.883 (0.811)
 }
 
 }  // namespace

@@ -94,6 +94,31 @@ TEST(BoneStructures, TwoThickPartsJoinedByAThinBridgeAreTwoAndABarNarrowingGentl
   EXPECT_EQ(boneStructures(joined, {0.0}).count, 1u) << "ratio 0: every connected piece is one bone";
 }
 
+TEST(BoneStructures, TouchingStructuresThatBothHoldSeedsBecomeOneAndAnUnseededOneStaysApart) {
+  // Two 12 mm cubes joined by a thin bridge: two structures.
+  Volume<uint8_t> joined(VolumeGeometry{{40, 16, 16}, {1, 1, 1}, {0, 0, 0}, kIdentity3}, 0);
+  for (int64_t k = 0; k < 16; ++k)
+    for (int64_t j = 0; j < 16; ++j)
+      for (int64_t i = 0; i < 40; ++i)
+        joined.at(i, j, k) = inBox(i, j, k, {2, 2, 2}, {13, 13, 13}) || inBox(i, j, k, {26, 2, 2}, {37, 13, 13}) ||
+                             inBox(i, j, k, {14, 7, 7}, {25, 8, 8});
+  const BoneStructures apart = boneStructures(joined, {0.6});
+  ASSERT_EQ(apart.count, 2u);
+  const uint32_t left = apart.ids.at(8, 8, 8), right = apart.ids.at(32, 8, 8);
+  ASSERT_NE(left, right);
+  std::vector<bool> seeded(apart.count + 1, false);
+  seeded[left] = true;
+  BoneStructures one_seeded = apart;
+  joinTouchingSeeded(one_seeded, seeded);
+  EXPECT_NE(one_seeded.ids.at(8, 8, 8), one_seeded.ids.at(32, 8, 8)) << "an unseeded neighbour is never joined";
+  seeded[right] = true;
+  BoneStructures both = apart;
+  const std::vector<uint32_t> renamed = joinTouchingSeeded(both, seeded);
+  EXPECT_EQ(both.ids.at(8, 8, 8), both.ids.at(32, 8, 8));
+  EXPECT_EQ(renamed[left], renamed[right]);
+  EXPECT_EQ(both.ids.at(0, 0, 0), 0u);
+}
+
 TEST(WorkingGrid, ACoarseScanIsInterpolatedOntoAGridOfAtMostTheWorkingSpacing) {
   VolumeGeometry g;
   g.size = {5, 5, 4};
@@ -160,6 +185,21 @@ TEST(WatershedSegmentation, OneSeedAloneTakesItsBoneAndNotTheBoneItTouches) {
   EXPECT_GE(count(out, 1), 20 * 20 * 20);
   EXPECT_LE(count(out, 1), 20 * 20 * 20 + 4 * 3 * 3);
   EXPECT_EQ(out.at(36, 12, 12), 0);
+}
+
+TEST(WatershedSegmentation, ABoneLeftWithASliverOfItsStructureIsNamedInAWarning) {
+  // Two bones seeded in one hollow box: "corner" on its cortex at a corner gets
+  // what is nearer it than the centre, about 7 % of the box, against the half its
+  // structure holds for it.
+  auto result = segmentTouching({seedAt("centre", {12, 12, 12}), seedAt("corner", {2, 2, 2})});
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  auto warned = [&](const std::string& bone) {
+    return std::any_of(result->warnings.begin(), result->warnings.end(),
+                       [&](const std::string& w) { return w.find("'" + bone + "' is small") != std::string::npos; });
+  };
+  EXPECT_TRUE(warned("corner"));
+  EXPECT_FALSE(warned("centre"));
+  EXPECT_GT(count(result->labels.image, 2), 0) << "it is written, with the warning";
 }
 
 TEST(WatershedSegmentation, ASeedOffBoneFailsItsBoneByNameAndTheOthersAreWritten) {
