@@ -85,6 +85,20 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
   r.add("segmentation.small_bone_fraction", &sg.small_bone_fraction, 0.0, 1.0,
         "method watershed: warn of a bone left with under this fraction of the bone its seeds lie in (shared "
         "equally with the other bones seeded there); 0 = never");
+  r.add("segmentation.split_thickness_weight", &sg.split_thickness_weight, 0.0, 4.0,
+        "method watershed, bones that touch: a front's step costs (the bones' median thickness / the thickness "
+        "there)^this more, so they meet where the bone between their seeds is thinnest; 0 = halfway between seeds");
+  r.add("segmentation.split_valley_radius_mm", &sg.split_valley_radius_mm, 0.1, 20.0,
+        "bones that touch: dark valleys (a joint space, a disc) up to twice this wide slow the competing fronts, mm");
+  r.add("segmentation.split_barrier_factor", &sg.split_barrier_factor, 0.0, 1000.0,
+        "bones that touch: a step into a valley as deep as the bones' median HU above the threshold costs this many "
+        "times its length more; 0 = valleys do not count");
+  r.add("segmentation.leak_area_ratio", &sg.leak_area_ratio, 1.0, 100.0,
+        "summary flag leak-suspected: a slice with this many times the bone's area in the slice before...");
+  r.add("segmentation.leak_min_step_mm2", &sg.leak_min_step_mm2, 0.0, 100000.0,
+        "...and at least this much more area, mm2");
+  r.add("segmentation.wide_contact_mm2", &sg.wide_contact_mm2, 0.0, 1000000.0,
+        "summary flag wide-contact: bones sharing more than this surface may be one bone cut in two, mm2");
   r.add("segmentation.scan_bone_reach_mm", &sg.scan_bone_reach_mm, 0.0, 200.0,
         "at the scan's own thresholds, bones grow only this near the scan's bright bone (cartilage and organs with "
         "contrast stay out), mm; 0 = anywhere");
@@ -115,6 +129,9 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "a seed off bone moves to the brightest bone voxel within this distance, mm");
   r.add("segmentation.seed_enclosure_mm", &sg.seed_enclosure_mm, 1.0, 500.0,
         "a seed inside a bone grows from the cortex that rays from it meet within this distance, mm");
+  r.add("segmentation.seed_rays", &sg.seed_rays, 4, 360, "a seed inside a bone: rays cast in its slice");
+  r.add("segmentation.seed_rays_may_miss", &sg.seed_rays_may_miss, 0, 359,
+        "a seed inside a bone: rays that may escape through gaps in a broken cortex; fewer than seed_rays");
 
   mesh::BoneMeshParams& m = p.mesh;
   r.add("mesh.smoothing", &p.mesh_smoothing, {"taubin", "laplacian", "none"},

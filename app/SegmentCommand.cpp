@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "Command.h"
@@ -10,6 +11,8 @@
 #include "common/Text.h"
 #include "formats/MarkupsJson.h"
 #include "io/LabelVolumeIO.h"
+#include "io/VolumeIO.h"
+#include "segmentation/BoundaryConfidence.h"
 #include "segmentation/Segmenter.h"
 
 namespace osteon::app {
@@ -22,6 +25,7 @@ struct SegmentOptions {
   std::vector<std::string> seeds;  // NAME:X,Y,Z
   bool automatic = false;
   std::string series;
+  std::string confidence;  // where the per-voxel confidence volume goes; empty = none
 };
 
 // "tibia:12.5,-3,40" → a seed of bone "tibia" at LPS (12.5, -3, 40) mm.
@@ -70,6 +74,8 @@ std::string describeBone(const segmentation::BoneSummary& b) {
 Status runSegment(RunContext& context, const SegmentOptions& options) {
   Console& c = context.console;
   if (Status s = io::checkLabelOutputPath(options.output); !s) return s;
+  if (!options.confidence.empty() && options.automatic)
+    return badInput("segment: --confidence needs seeds (--seeds or --seed), not --auto");
   auto params = segmentationParams(context.params);
   if (!params) return params.error();
   auto seeds = gatherSeeds(options);
@@ -110,10 +116,26 @@ Status runSegment(RunContext& context, const SegmentOptions& options) {
     c.info(std::to_string(result->trimmed_edge_voxels) +
            " outer voxels below their local half-maximum left their bone (the partial-volume layer)");
   if (Status s = io::writeLabelVolume(result->labels, options.output); !s) return s;
+  std::optional<segmentation::BoundaryConfidence> confidence;
+  if (!options.confidence.empty()) {
+    c.info(
+        "confidence: segmenting again with the bone threshold 10 % of its height above soft tissue lower and "
+        "higher …");
+    confidence = segmentation::boundaryConfidence(*prepared, *seeds, *params, *result);
+    c.info("confidence: the threshold moved by " + std::to_string(confidence->delta_hu) + " HU each way");
+    CtVolume percent(confidence->percent.geometry);
+    percent.voxels.assign(confidence->percent.voxels.begin(), confidence->percent.voxels.end());
+    if (Status s = io::writeCtVolume(percent, options.confidence); !s) return s;
+    c.info("wrote " + describeWrittenFile(options.confidence) +
+           ": each voxel's share of the 3 runs agreeing with its label, %");
+  }
   c.info("bones:");
   for (const segmentation::BoneSummary& b : result->bones) {
     c.info(describeBone(b));
     if (!b.flags.empty()) c.info("      flags: " + join(b.flags, ", "));
+    if (confidence)
+      for (const auto& bone : confidence->bones)
+        if (bone.name == b.name) c.info("      confidence " + formatNumber(std::round(bone.score * 1000) / 1000));
   }
   c.info("wrote " + describeWrittenFile(options.output) + "; " + formatSeconds(total.seconds()) + " in all");
   if (!result->failed_bones.empty())
@@ -133,6 +155,10 @@ void addSegmentCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_option("--seed", options->seeds, "a seed NAME:X,Y,Z in LPS mm; repeat for more seeds and bones");
   command->add_flag("--auto", options->automatic, "find seeds automatically and group them into bones");
   command->add_option("--series", options->series, "SeriesInstanceUID to read from a folder with several series");
+  command->add_option("--confidence", options->confidence,
+                      "also write each voxel's confidence (.nrrd/.nii.gz/.mha, 0-100 %): the share of three runs, at "
+                      "the bone threshold used and 10 % of its height above soft tissue below and above it, that agree "
+                      "with its label; each bone's score goes into the summary");
   command->add_option_function<std::string>(
       "--bone-hu",
       [&context](const std::string& value) {

@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
       auto m = segmentation::parseThresholdMode(argv[++i]);
       if (!m) return usage(m.error().message.c_str());
       o.params.thresholds = *m;
+    } else if (a == "--thickness-weight" && i + 1 < argc) {
+      o.params.split_thickness_weight = std::atof(argv[++i]);
     } else if (a == "--edge-trim-depth" && i + 1 < argc) {
       o.params.edge_trim_depth_mm = std::atof(argv[++i]);
     } else if (a == "--working-spacing" && i + 1 < argc) {

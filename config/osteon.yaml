@@ -98,6 +98,22 @@ segmentation:
   # method watershed: warn of a bone left with under this fraction of the bone its seeds lie in
   # (shared equally with the other bones seeded there); 0 = never
   small_bone_fraction: 0.2
+  # method watershed, bones that touch: a front's step costs (the bones' median thickness / the
+  # thickness there)^this more, so they meet where the bone between their seeds is thinnest; 0 =
+  # halfway between seeds
+  split_thickness_weight: 1
+  # bones that touch: dark valleys (a joint space, a disc) up to twice this wide slow the competing
+  # fronts, mm
+  split_valley_radius_mm: 1.5
+  # bones that touch: a step into a valley as deep as the bones' median HU above the threshold costs
+  # this many times its length more; 0 = valleys do not count
+  split_barrier_factor: 20
+  # summary flag leak-suspected: a slice with this many times the bone's area in the slice before...
+  leak_area_ratio: 2.5
+  # ...and at least this much more area, mm2
+  leak_min_step_mm2: 150
+  # summary flag wide-contact: bones sharing more than this surface may be one bone cut in two, mm2
+  wide_contact_mm2: 400
   # at the scan's own thresholds, bones grow only this near the scan's bright bone (cartilage and
   # organs with contrast stay out), mm; 0 = anywhere
   scan_bone_reach_mm: 15
@@ -130,6 +146,10 @@ segmentation:
   seed_snap_mm: 2
   # a seed inside a bone grows from the cortex that rays from it meet within this distance, mm
   seed_enclosure_mm: 40
+  # a seed inside a bone: rays cast in its slice
+  seed_rays: 16
+  # a seed inside a bone: rays that may escape through gaps in a broken cortex; fewer than seed_rays
+  seed_rays_may_miss: 3
 
 mesh:
   # mesh smoothing: Taubin (keeps the volume), Laplacian (as in the paper, shrinks) or none

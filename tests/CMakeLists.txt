@@ -64,7 +64,7 @@ osteon_test(segmentation_tests SOURCES segmentation/RegionGrowingTest.cpp segmen
             segmentation/SeedPropagationTest.cpp segmentation/ContoursTest.cpp segmentation/ContourFillingTest.cpp segmentation/DimBoneEdgesTest.cpp segmentation/EscapedRaysTest.cpp segmentation/NearBrightBoneTest.cpp
             segmentation/TouchingBonesTest.cpp segmentation/ThinContactsTest.cpp segmentation/ScanThresholdsTest.cpp segmentation/BoneChecksTest.cpp segmentation/LabelCleanupTest.cpp segmentation/BodyMaskTest.cpp
             segmentation/SegmenterTest.cpp segmentation/SmoothingTest.cpp segmentation/PhantomSegmentationTest.cpp
-            segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp segmentation/WatershedSegmentationTest.cpp segmentation/SegmentationPopulationTest.cpp segmentation/FracturedKneeSegmentationTest.cpp segmentation/PerturbationsTest.cpp LIBS osteon_segmentation osteon_evaluation osteon_phantom osteon_io osteon_formats
+            segmentation/ReferenceCtSegmentationTest.cpp segmentation/RealCtVertebralBodiesTest.cpp segmentation/WatershedSegmentationTest.cpp segmentation/SegmentationPopulationTest.cpp segmentation/FracturedKneeSegmentationTest.cpp segmentation/PerturbationsTest.cpp segmentation/BoundaryConfidenceTest.cpp LIBS osteon_segmentation osteon_evaluation osteon_phantom osteon_io osteon_formats
             osteon_mesh osteon_collision ONE_PROCESS PhantomSegmentation BothLegsSegmentation RealCtAutomaticBones COST 100)
 osteon_test(mesh_tests SOURCES mesh/GlbFileTest.cpp mesh/KeepVolumeTest.cpp mesh/MarchingCubesTest.cpp mesh/MeshFileCheckTest.cpp mesh/MeshProcessingTest.cpp
             mesh/ReconstructionReportTest.cpp mesh/SegmentedPhantomMeshesTest.cpp

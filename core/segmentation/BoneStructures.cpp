@@ -16,10 +16,11 @@ struct Contact {
   float depth = 0;  // the deepest point of the contact, mm
 };
 
-// Calls touch(v, w, a, b) once for every pair of 26-neighbours v, w whose ids
-// a != b are both non-zero.
-template <typename Touch>
-void forEachTouchingPair(const std::vector<uint32_t>& id, const VolumeGeometry& g, Touch&& touch) {
+// Every pair of touching basins (26-connected) and the depth of their contact:
+// the largest over their touching voxel pairs of the shallower voxel's depth.
+std::vector<Contact> contactsBetween(const std::vector<uint32_t>& basin, const std::vector<float>& depth,
+                                     const VolumeGeometry& g) {
+  std::unordered_map<uint64_t, float> deepest;
   // The 13 forward neighbours of the 26: each touching pair is seen once.
   std::vector<Index3> forward;
   for (int64_t dz = -1; dz <= 1; ++dz)
@@ -30,29 +31,20 @@ void forEachTouchingPair(const std::vector<uint32_t>& id, const VolumeGeometry& 
     for (int64_t y = 0; y < g.size[1]; ++y)
       for (int64_t x = 0; x < g.size[0]; ++x) {
         const int64_t v = g.offset(x, y, z);
-        const uint32_t a = id[static_cast<size_t>(v)];
+        const uint32_t a = basin[static_cast<size_t>(v)];
         if (a == 0) continue;
         for (const Index3& d : forward) {
           const Index3 n{x + d[0], y + d[1], z + d[2]};
           if (!g.contains(n)) continue;
           const int64_t w = g.offset(n[0], n[1], n[2]);
-          const uint32_t b = id[static_cast<size_t>(w)];
-          if (b != 0 && b != a) touch(v, w, a, b);
+          const uint32_t b = basin[static_cast<size_t>(w)];
+          if (b == 0 || b == a) continue;
+          const uint64_t key = (uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+          const float deep = std::min(depth[static_cast<size_t>(v)], depth[static_cast<size_t>(w)]);
+          auto [it, inserted] = deepest.emplace(key, deep);
+          if (!inserted) it->second = std::max(it->second, deep);
         }
       }
-}
-
-// Every pair of touching basins (26-connected) and the depth of their contact:
-// the largest over their touching voxel pairs of the shallower voxel's depth.
-std::vector<Contact> contactsBetween(const std::vector<uint32_t>& basin, const std::vector<float>& depth,
-                                     const VolumeGeometry& g) {
-  std::unordered_map<uint64_t, float> deepest;
-  forEachTouchingPair(basin, g, [&](int64_t v, int64_t w, uint32_t a, uint32_t b) {
-    const uint64_t key = (uint64_t{std::min(a, b)} << 32) | std::max(a, b);
-    const float deep = std::min(depth[static_cast<size_t>(v)], depth[static_cast<size_t>(w)]);
-    auto [it, inserted] = deepest.emplace(key, deep);
-    if (!inserted) it->second = std::max(it->second, deep);
-  });
   std::vector<Contact> contacts;
   contacts.reserve(deepest.size());
   for (const auto& [key, d] : deepest)
@@ -128,21 +120,6 @@ BoneStructures boneStructures(const Volume<uint8_t>& filled_mask, const Structur
       for (int64_t x = 0; x < cropped.size[0]; ++x)
         out.ids.at(x + box.lo[0], y + box.lo[1], z + box.lo[2]) = inner.ids.at(x, y, z);
   return out;
-}
-
-std::vector<uint32_t> joinTouchingSeeded(BoneStructures& structures, const std::vector<bool>& seeded) {
-  std::vector<uint32_t> root(size_t{structures.count} + 1);
-  std::iota(root.begin(), root.end(), 0u);
-  auto find = [&](uint32_t x) {
-    while (root[x] != x) x = root[x] = root[root[x]];
-    return x;
-  };
-  forEachTouchingPair(structures.ids.voxels, structures.ids.geometry, [&](int64_t, int64_t, uint32_t a, uint32_t b) {
-    if (seeded[a] && seeded[b]) root[find(a)] = find(b);
-  });
-  for (uint32_t s = 0; s <= structures.count; ++s) root[s] = find(s);
-  for (uint32_t& id : structures.ids.voxels) id = root[id];
-  return root;
 }
 
 }  // namespace osteon::segmentation

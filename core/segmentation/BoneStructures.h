@@ -27,12 +27,4 @@ struct BoneStructures {
 
 BoneStructures boneStructures(const Volume<uint8_t>& filled_mask, const StructureOptions& options);
 
-// Structures that hold seeds (seeded[id]) and touch each other (26-connected)
-// become one, so their bones compete over all of it (TouchingBones.h): the thin
-// part of one bone that joined its neighbour's structure (an arch across a facet,
-// a rib's head on its vertebra) goes to the nearer seed instead of with the whole
-// structure to one bone. Ids keep their numbers (count stays; the joined ones
-// go unused). Returns each old id's new one.
-std::vector<uint32_t> joinTouchingSeeded(BoneStructures& structures, const std::vector<bool>& seeded);
-
 }  // namespace osteon::segmentation

@@ -101,6 +101,14 @@ Status validate(const SegmentationParams& p) {
     return badInput("segmentation.structure_merge_ratio: must lie in [0, 1], got " +
                     std::to_string(p.structure_merge_ratio));
   if (p.edge_trim_depth_mm < 0) return badInput("segmentation.edge_trim_depth_mm: must not be negative");
+  if (p.seed_rays < 1 || p.seed_rays_may_miss < 0 || p.seed_rays_may_miss >= p.seed_rays)
+    return badInput("segmentation.seed_rays_may_miss: must lie in [0, seed_rays), got " +
+                    std::to_string(p.seed_rays_may_miss) + " of " + std::to_string(p.seed_rays));
+  if (p.split_valley_radius_mm <= 0) return badInput("segmentation.split_valley_radius_mm: must be positive");
+  if (p.split_barrier_factor < 0) return badInput("segmentation.split_barrier_factor: must not be negative");
+  if (p.split_thickness_weight < 0) return badInput("segmentation.split_thickness_weight: must not be negative");
+  if (p.small_bone_fraction < 0 || p.small_bone_fraction > 1)
+    return badInput("segmentation.small_bone_fraction: must lie in [0, 1]");
   if (p.working_spacing_mm < 0) return badInput("segmentation.working_spacing_mm: must not be negative");
   if (p.auto_split_step_hu < 1) return badInput("segmentation.auto_split_step_hu: must be at least 1");
   if (p.cortical_hu.lower < p.bone_hu.lower)

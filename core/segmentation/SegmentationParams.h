@@ -68,6 +68,21 @@ struct SegmentationParams {
   // The 3D method warns of a bone left with under this fraction of the bone its
   // seeds lie in (shared equally with the other bones seeded there); 0 = never.
   double small_bone_fraction = 0.2;
+  // The 3D method, bones that touch: a front's step costs (the bones' median
+  // thickness / the thickness there)^this more, so bones meet where the bone
+  // between their seeds is thinnest (TouchingBones.h); 0 = halfway between seeds.
+  double split_thickness_weight = 1.0;
+  // Bones that touch: dark valleys up to twice this wide slow the fronts, mm, by
+  // 1 + this factor × their depth over the bones' median HU above the threshold
+  // (TouchingBones.h).
+  double split_valley_radius_mm = 1.5;
+  double split_barrier_factor = 20.0;
+  // The summary's flags (BoneChecks.h): a slice with leak_area_ratio times the
+  // area of the one before and leak_min_step_mm2 more is a suspected leak; bones
+  // sharing more than wide_contact_mm2 of surface may be one bone cut in two.
+  double leak_area_ratio = 2.5;
+  double leak_min_step_mm2 = 150.0;
+  double wide_contact_mm2 = 400.0;
   // At the scan's own thresholds bones grow only within this distance of a voxel
   // at the scan's bright-bone level (NearBrightBone.h), mm; 0 = anywhere.
   double scan_bone_reach_mm = 15.0;
@@ -106,6 +121,10 @@ struct SegmentationParams {
   // A seed inside a bone is grown from the cortex that rays from it meet within
   // this distance, mm (SeedPlacement.h).
   double seed_enclosure_mm = 40.0;
+  // ...cast as this many rays in the seed's slice, of which this many may escape
+  // through gaps in a broken cortex.
+  int seed_rays = 16;
+  int seed_rays_may_miss = 3;
 };
 
 std::ostream& operator<<(std::ostream& out, const SegmentationParams& params);

@@ -65,6 +65,8 @@ SeedPlacementOptions seedPlacementOptions(const SegmentationParams& params) {
   o.snap_mm = params.seed_snap_mm;
   o.enclosure_mm = params.seed_enclosure_mm;
   o.min_area_mm2 = params.seed_min_area_mm2;
+  o.rays = params.seed_rays;
+  o.rays_may_miss = params.seed_rays_may_miss;
   return o;
 }
 
@@ -168,6 +170,14 @@ std::vector<BoneSummary> summarize(const LabelledVolume& labels) {
 // Labels, names, colours, summaries and flags of bones given as region ids (bone
 // n is id n + 1). With `rank_by_volume` the labels are renumbered by decreasing
 // volume and named bone-1, bone-2, …; then bones under the smallest bone volume are dropped.
+// The valleys' width and weight of "Bones that touch", as the parameters give them.
+SplitOptions splitOptions(const SegmentationParams& params) {
+  SplitOptions split;
+  split.valley_radius_mm = params.split_valley_radius_mm;
+  split.barrier_factor = params.split_barrier_factor;
+  return split;
+}
+
 SegmentationResult finishLabels(const PreparedCt& ct, const RegionVolume& filled, const std::vector<BoneInput>& bones,
                                 const SegmentationParams& params, bool rank_by_volume, SegmentationResult result) {
   StageClock clock(result.timings);
@@ -210,7 +220,11 @@ SegmentationResult finishLabels(const PreparedCt& ct, const RegionVolume& filled
   labels.image = LabelImage(g);
   for (size_t v = 0; v < filled.voxels.size(); ++v) labels.image.voxels[v] = value_of[filled.voxels[v]];
   result.bones = summarize(labels);
-  const std::vector<BoneChecks> checks = checkBones(labels.image, ct.smoothed);
+  CheckLimits limits;
+  limits.leak_area_ratio = params.leak_area_ratio;
+  limits.leak_min_step_mm2 = params.leak_min_step_mm2;
+  limits.wide_contact_mm2 = params.wide_contact_mm2;
+  const std::vector<BoneChecks> checks = checkBones(labels.image, ct.smoothed, limits);
   result.bone_hu = params.bone_hu;
   result.cortical_hu = params.cortical_hu;
   const std::string thresholds = std::to_string(params.bone_hu.lower) + ".." + std::to_string(params.bone_hu.upper) +
@@ -253,7 +267,7 @@ SegmentationResult labelBones(const PreparedCt& ct, const GrowthDomain& domain, 
   for (const std::vector<BoneMarkers>& group : touching) {
     if (group.size() < 2) continue;
     ++result.touching_groups;
-    SplitOptions split;
+    SplitOptions split = splitOptions(params);
     split.core_depth_mm = params.touching_core_depth_mm;
     split.min_core_voxels = params.auto_min_bone_volume_ml * 1000.0 / g.voxelVolumeMm3();
     result.voxels_reassigned += splitTouchingBones(domain, claim, group, split);
@@ -541,12 +555,6 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
                     ")");
   }
 
-  std::vector<bool> seeded(size_t{structures.count} + 1, false);
-  for (const std::vector<uint32_t>& list : structures_of)
-    for (uint32_t id : list) seeded[id] = true;
-  const std::vector<uint32_t> joined = joinTouchingSeeded(structures, seeded);
-  for (std::vector<uint32_t>& list : structures_of)
-    for (uint32_t& id : list) id = joined[id];
   // Which bones each structure holds.
   std::vector<std::vector<size_t>> owners(size_t{structures.count} + 1);
   for (size_t b = 0; b < bones.size(); ++b)
@@ -557,9 +565,10 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
     const uint32_t s = structures.ids.voxels[v];
     if (s != 0 && !owners[s].empty()) claim.voxels[v] = static_cast<RegionId>(owners[s].front() + 1);
   }
-  SplitOptions split;
+  SplitOptions split = splitOptions(params);
   split.core_depth_mm = params.touching_core_depth_mm;
   split.min_core_voxels = params.auto_min_bone_volume_ml * 1000.0 / g.voxelVolumeMm3();
+  split.thickness_weight = params.split_thickness_weight;
   // The voxels of each structure that several bones' seeds lie in, gathered in one pass.
   std::vector<std::vector<int64_t>> shared_voxels(size_t{structures.count} + 1);
   for (size_t v = 0; v < claim.voxels.size(); ++v) {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <queue>
 
+#include "common/DistanceTransform.h"
 #include "segmentation/GreyMorphology.h"
 #include "segmentation/ThinContacts.h"
 
@@ -48,6 +49,32 @@ std::vector<BoneMarkers> withCoresOfOneBone(const VolumeGeometry& g, const std::
       seeds.insert(seeds.end(), cores[c].begin(), cores[c].end());
     }
   return starts;
+}
+
+// Fronts run slower where the bone is thin: each step's cost is multiplied by
+// (the members' median depth / the depth here)^thickness_weight, the depth being
+// the distance to the members' outside (clamped to 0.5 .. 10), so bones meet where
+// the bone between their seeds is thinnest (a joint's partial-volume bridge, a
+// rib's head on its vertebra) rather than halfway between the seeds.
+template <typename BoxOffset>
+void slowWhereThin(const VolumeGeometry& g, const std::vector<int64_t>& members, BoxOffset boxOffset,
+                   const Index3& box_size, const SplitOptions& options, std::vector<float>& cost_per_mm) {
+  VolumeGeometry box = g;
+  box.size = box_size;
+  Volume<uint8_t> in_box(box, 0);
+  for (int64_t v : members) in_box.voxels[boxOffset(v)] = 1;
+  const std::vector<float> depth2 = squaredDistanceToOutside(in_box);
+  std::vector<float> depths;
+  depths.reserve(members.size());
+  for (int64_t v : members) depths.push_back(std::sqrt(depth2[boxOffset(v)]));
+  std::nth_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2), depths.end());
+  const double median = std::max<double>(depths[depths.size() / 2], 1e-3);
+  const double thinnest = 0.5 * std::min({g.spacing_mm[0], g.spacing_mm[1], g.spacing_mm[2]});
+  for (int64_t v : members) {
+    const double depth = std::max<double>(std::sqrt(depth2[boxOffset(v)]), thinnest);
+    cost_per_mm[boxOffset(v)] *=
+        static_cast<float>(std::clamp(std::pow(median / depth, options.thickness_weight), 0.5, 100.0));
+  }
 }
 
 }  // namespace
@@ -100,6 +127,7 @@ int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, cons
         cost_per_mm[b] = static_cast<float>(1.0 + options.barrier_factor * valley / depth_scale);
       }
   closing.values = std::vector<int>();
+  if (options.thickness_weight > 0) slowWhereThin(g, members, boxOffset, closing.size, options, cost_per_mm);
 
   const std::vector<BoneMarkers> starts =
       options.core_depth_mm > 0 ? withCoresOfOneBone(g, members, claim, bones, options) : bones;

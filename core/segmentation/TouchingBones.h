@@ -23,6 +23,9 @@ struct SplitOptions {
   // front from the whole core at once, mm; 0 = from the seeds alone.
   double core_depth_mm = 0;
   double min_core_voxels = 0;
+  // Fronts slow where the bone is thin: a step costs (median depth / depth
+  // here)^this more, so bones meet at the thinnest bone between their seeds; 0 = off.
+  double thickness_weight = 0;
 };
 
 // Re-distributes every voxel of `claim` whose id is one of the bones' ids among

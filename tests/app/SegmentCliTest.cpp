@@ -9,6 +9,7 @@
 #include "CliRunner.h"
 #include "formats/MarkupsJson.h"
 #include "io/LabelVolumeIO.h"
+#include "io/VolumeIO.h"
 #include "support/TempDir.h"
 
 namespace osteon {
@@ -79,6 +80,34 @@ TEST(SegmentCli, TheThreeDMethodWritesTheOtherBonesWhenOneSeedFailsAndExitsFour)
   for (uint8_t v : labels->image.voxels) femur += v == 1, air += v == 2;
   EXPECT_GT(femur, 50000) << "the femur is written";
   EXPECT_EQ(air, 0);
+}
+
+TEST(SegmentCli, ConfidenceWritesAPercentVolumeAndEachBonesScore) {
+  test::TempDir dir;
+  const std::string knee = writeSmallPhantom(dir);
+  const std::string out = dir.path().string() + "/bones.seg.nrrd", conf = dir.path().string() + "/conf.nrrd";
+  const CommandResult r = osteon("segment " + knee + ".nrrd --seeds " + knee + "-seeds-interior.mrk.json -o " + out +
+                                 " --confidence " + conf);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  size_t scores = 0;
+  for (size_t at = r.output.find("      confidence "); at != std::string::npos;
+       at = r.output.find("      confidence ", at + 1))
+    ++scores;
+  EXPECT_EQ(scores, 4u) << "one score per bone:\n" << r.output;
+  auto percent = io::readCtVolume(conf);
+  ASSERT_TRUE(percent.ok()) << percent.error().message;
+  int64_t certain = 0, doubtful = 0;
+  for (int16_t p : percent->volume.voxels) {
+    ASSERT_GE(p, 0);
+    ASSERT_LE(p, 100);
+    certain += p == 100;
+    doubtful += p < 100;
+  }
+  EXPECT_GT(certain, 10 * doubtful) << "the paper's outline sits at the local half-maximum, whatever the threshold";
+  // --auto has no seeds to repeat the run from.
+  const CommandResult bad = osteon("segment " + knee + ".nrrd --auto -o " + out + " --confidence " + conf);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("--confidence needs seeds"), std::string::npos) << bad.output;
 }
 
 TEST(SegmentCli, BadRequestsExitTwoWithOneLineAndNoOutput) {

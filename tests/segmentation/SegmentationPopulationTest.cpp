@@ -57,9 +57,9 @@ TEST(SegmentationPopulation, TheThreeSliceVertebraIsFilledAndWhole) {
   EXPECT_GE(dice.front(), 0.69);  // measured 0.713 (the paper's path: 0.324)
 }
 
-TEST(SegmentationPopulation, TheThreeMillimetreVertebraeKeepTheirOwnArches) {
-  // Their thin arches join the neighbour's structure across the facets; the
-  // bones whose structures touch share them out, so each keeps its own.
+TEST(SegmentationPopulation, TheThreeMillimetreRibHeadsAndT12MeetWhereTheBoneIsThinnest) {
+  // T12 and the heads of both 12th ribs are one structure; shared out by fronts
+  // that slow where the bone is thin, they meet at the costovertebral joints.
   OSTEON_REQUIRE_SHARED_FOLDER(folder, test::referenceLabelsFolder, "reference-label CT");
   auto reference = evaluation::readReferenceCase(folder);
   ASSERT_TRUE(reference.ok()) << reference.error().message;
@@ -69,8 +69,9 @@ TEST(SegmentationPopulation, TheThreeMillimetreVertebraeKeepTheirOwnArches) {
   auto result = segmentFromSeeds(*prepared, reference->interior_seeds, params);
   ASSERT_TRUE(result.ok()) << result.error().message;
   std::map<std::string, double> dice = evaluation::boneDice(*reference, result->labels);
-  EXPECT_GE(dice["vertebrae_L2"], 0.88);  // measured 0.908 (0.782 with each structure whole to one bone)
-  EXPECT_GE(dice["vertebrae_L1"], 0.86);  // measured 0.883 (0.811)
+  EXPECT_GE(dice["vertebrae_T12"], 0.80);  // measured 0.823 (0.748 meeting halfway between the seeds)
+  EXPECT_GE(dice["rib_left_12"], 0.57);    // measured 0.601 (0.450)
+  EXPECT_GE(dice["rib_right_12"], 0.53);   // measured 0.561 (0.432)
 }
 
 }  // namespace

@@ -53,6 +53,40 @@ TEST(TouchingBones, TwoTouchingDiscsAreSplitAlongTheNeck) {
   EXPECT_EQ(total, first.voxels);
 }
 
+TEST(TouchingBones, WithTheThicknessWeightBonesMeetAtTheThinNeckNotHalfwayBetweenTheirSeeds) {
+  // The discs and their neck all at 1200 HU (no dark line), the left seed on the
+  // left disc's rim by the neck, the right one at the right disc's far side:
+  // halfway between them lies inside the right disc; the neck, one voxel thick
+  // against the discs' five, is where the bones meet.
+  const CtVolume ct = makeCt({34, 24, 3}, [](int64_t i, int64_t j, int64_t) {
+    if (distance2d(i, j, 10, 12) <= 5 || distance2d(i, j, 24, 12) <= 5) return 1200;
+    return i >= 15 && i <= 19 && j == 12 ? 1200 : 0;
+  });
+  const GrowthDomain domain{&ct, nullptr, {500, 3071}, 3};
+  const int64_t left_seed = ct.geometry.offset(14, 12, 1), right_seed = ct.geometry.offset(29, 12, 1);
+  auto split = [&](double weight) {
+    RegionVolume claim(ct.geometry);
+    for (size_t v = 0; v < claim.voxels.size(); ++v) claim.voxels[v] = ct.voxels[v] >= 500 ? 1 : 0;
+    SplitOptions options;
+    options.thickness_weight = weight;
+    splitTouchingBones(domain, claim, {{1, {left_seed}}, {2, {right_seed}}}, options);
+    return claim;
+  };
+  const RegionVolume halfway = split(0), at_neck = split(1);
+  EXPECT_EQ(halfway.at(20, 12, 1), 1) << "without it the left bone takes the right disc's near side";
+  EXPECT_EQ(halfway.at(21, 12, 1), 1);
+  for (int64_t k = 0; k < 3; ++k)
+    for (int64_t j = 0; j < 24; ++j)
+      for (int64_t i = 0; i < 34; ++i) {
+        if (distance2d(i, j, 10, 12) <= 5) {
+          EXPECT_EQ(at_neck.at(i, j, k), 1) << i << "," << j << "," << k;
+        }
+        if (distance2d(i, j, 24, 12) <= 5) {
+          EXPECT_EQ(at_neck.at(i, j, k), 2) << i << "," << j << "," << k;
+        }
+      }
+}
+
 TEST(TouchingBones, TheSplitFollowsTheDarkestLineNotTheMiddle) {
   // A single bright bar 4..29 with one dark column at x = 9 (near the left
   // seed): the boundary must fall on that column, not halfway between the seeds.

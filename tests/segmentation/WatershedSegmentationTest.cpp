@@ -94,31 +94,6 @@ TEST(BoneStructures, TwoThickPartsJoinedByAThinBridgeAreTwoAndABarNarrowingGentl
   EXPECT_EQ(boneStructures(joined, {0.0}).count, 1u) << "ratio 0: every connected piece is one bone";
 }
 
-TEST(BoneStructures, TouchingStructuresThatBothHoldSeedsBecomeOneAndAnUnseededOneStaysApart) {
-  // Two 12 mm cubes joined by a thin bridge: two structures.
-  Volume<uint8_t> joined(VolumeGeometry{{40, 16, 16}, {1, 1, 1}, {0, 0, 0}, kIdentity3}, 0);
-  for (int64_t k = 0; k < 16; ++k)
-    for (int64_t j = 0; j < 16; ++j)
-      for (int64_t i = 0; i < 40; ++i)
-        joined.at(i, j, k) = inBox(i, j, k, {2, 2, 2}, {13, 13, 13}) || inBox(i, j, k, {26, 2, 2}, {37, 13, 13}) ||
-                             inBox(i, j, k, {14, 7, 7}, {25, 8, 8});
-  const BoneStructures apart = boneStructures(joined, {0.6});
-  ASSERT_EQ(apart.count, 2u);
-  const uint32_t left = apart.ids.at(8, 8, 8), right = apart.ids.at(32, 8, 8);
-  ASSERT_NE(left, right);
-  std::vector<bool> seeded(apart.count + 1, false);
-  seeded[left] = true;
-  BoneStructures one_seeded = apart;
-  joinTouchingSeeded(one_seeded, seeded);
-  EXPECT_NE(one_seeded.ids.at(8, 8, 8), one_seeded.ids.at(32, 8, 8)) << "an unseeded neighbour is never joined";
-  seeded[right] = true;
-  BoneStructures both = apart;
-  const std::vector<uint32_t> renamed = joinTouchingSeeded(both, seeded);
-  EXPECT_EQ(both.ids.at(8, 8, 8), both.ids.at(32, 8, 8));
-  EXPECT_EQ(renamed[left], renamed[right]);
-  EXPECT_EQ(both.ids.at(0, 0, 0), 0u);
-}
-
 TEST(WorkingGrid, ACoarseScanIsInterpolatedOntoAGridOfAtMostTheWorkingSpacing) {
   VolumeGeometry g;
   g.size = {5, 5, 4};
