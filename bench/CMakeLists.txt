@@ -21,7 +21,7 @@ target_link_libraries(studio_bench PRIVATE osteon_studio_app osteon_phantom benc
 add_executable(studio_frame_bench StudioFrameBench.cpp)
 target_link_libraries(studio_frame_bench PRIVATE osteon_studio_app osteon_phantom osteon_warnings)
 
-# Dice over the shared labelled cases, per case and per data set (README, Segmentation).
+# Dice over the shared labelled cases, per case and per data set (docs/segmentation.md).
 add_executable(segmentation_population SegmentationPopulation.cpp)
 target_link_libraries(segmentation_population PRIVATE osteon_evaluation osteon_segmentation osteon_warnings)
 add_executable(segmentation_perturbations SegmentationPerturbations.cpp)

@@ -18,7 +18,7 @@ enum class ThresholdMode { Fixed, Scan, Automatic };
 // Seeds to bones: Watershed, the 3D method (the filled bone mask cut at thin
 // contacts, BoneStructures.h), or the paper's slice-by-slice growing,
 // propagation and contour filling (the default until the 3D method holds the
-// phantom's figures; README, Segmentation: the 3D method).
+// phantom's figures; docs/segmentation.md: the 3D method).
 enum class SegmentationMethod { Watershed, Paper };
 
 // An inclusive HU interval: lower <= value <= upper.

@@ -1,7 +1,7 @@
 // The 3D method (segmentation.method: watershed) over the shared labelled
 // populations, one interior seed per bone, default parameters otherwise: the
 // figures of the README's comparison table, as floors a change must keep
-// (README, Segmentation: the 3D method; build/bench/segmentation_population prints them all).
+// (docs/segmentation.md: the 3D method; build/bench/segmentation_population prints them all).
 #include <gtest/gtest.h>
 
 #include <cstdio>
