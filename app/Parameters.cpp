@@ -93,11 +93,11 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
   r.add("segmentation.split_barrier_factor", &sg.split_barrier_factor, 0.0, 1000.0,
         "bones that touch: a step into a valley as deep as the bones' median HU above the threshold costs this many "
         "times its length more; 0 = valleys do not count");
-  r.add("segmentation.leak_area_ratio", &sg.leak_area_ratio, 1.0, 100.0,
+  r.add("segmentation.leak_area_ratio", &sg.check_limits.leak_area_ratio, 1.0, 100.0,
         "summary flag leak-suspected: a slice with this many times the bone's area in the slice before...");
-  r.add("segmentation.leak_min_step_mm2", &sg.leak_min_step_mm2, 0.0, 100000.0,
+  r.add("segmentation.leak_min_step_mm2", &sg.check_limits.leak_min_step_mm2, 0.0, 100000.0,
         "...and at least this much more area, mm2");
-  r.add("segmentation.wide_contact_mm2", &sg.wide_contact_mm2, 0.0, 1000000.0,
+  r.add("segmentation.wide_contact_mm2", &sg.check_limits.wide_contact_mm2, 0.0, 1000000.0,
         "summary flag wide-contact: bones sharing more than this surface may be one bone cut in two, mm2");
   r.add("segmentation.scan_bone_reach_mm", &sg.scan_bone_reach_mm, 0.0, 200.0,
         "at the scan's own thresholds, bones grow only this near the scan's bright bone (cartilage and organs with "

@@ -118,16 +118,14 @@ Status runSegment(RunContext& context, const SegmentOptions& options) {
   if (Status s = io::writeLabelVolume(result->labels, options.output); !s) return s;
   std::optional<segmentation::BoundaryConfidence> confidence;
   if (!options.confidence.empty()) {
-    c.info(
-        "confidence: segmenting again with the bone threshold 10 % of its height above soft tissue lower and "
-        "higher …");
+    c.info("confidence: segmenting again with the bone threshold lower and higher …");
     confidence = segmentation::boundaryConfidence(*prepared, *seeds, *params, *result);
     c.info("confidence: the threshold moved by " + std::to_string(confidence->delta_hu) + " HU each way");
     CtVolume percent(confidence->percent.geometry);
     percent.voxels.assign(confidence->percent.voxels.begin(), confidence->percent.voxels.end());
     if (Status s = io::writeCtVolume(percent, options.confidence); !s) return s;
-    c.info("wrote " + describeWrittenFile(options.confidence) +
-           ": each voxel's share of the 3 runs agreeing with its label, %");
+    c.info("wrote " + describeWrittenFile(options.confidence) + ": each voxel's share of the " +
+           std::to_string(confidence->runs) + " runs agreeing with its label, %");
   }
   c.info("bones:");
   for (const segmentation::BoneSummary& b : result->bones) {

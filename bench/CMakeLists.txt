@@ -25,4 +25,5 @@ target_link_libraries(studio_frame_bench PRIVATE osteon_studio_app osteon_phanto
 add_executable(segmentation_population SegmentationPopulation.cpp)
 target_link_libraries(segmentation_population PRIVATE osteon_evaluation osteon_segmentation osteon_warnings)
 add_executable(segmentation_perturbations SegmentationPerturbations.cpp)
-target_link_libraries(segmentation_perturbations PRIVATE osteon_evaluation osteon_segmentation osteon_warnings)
+target_link_libraries(segmentation_perturbations PRIVATE osteon_evaluation osteon_segmentation nlohmann_json::nlohmann_json
+                                                         osteon_warnings)

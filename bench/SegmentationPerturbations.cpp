@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "evaluation/Perturbations.h"
 #include "evaluation/ReferenceCase.h"
 #include "formats/MarkupsJson.h"
@@ -56,7 +58,7 @@ std::vector<Perturbation> suite() {
   for (unsigned draw : {1u, 2u})
     all.push_back({"noise at the scan's sigma #" + std::to_string(draw), [draw](const ReferenceCase& c) {
                      ReferenceCase out = c;
-                     evaluation::addNoise(out.ct, evaluation::noiseSigmaHu(c.ct), draw);
+                     evaluation::changeIntensities(out.ct, 1, 0, evaluation::noiseSigmaHu(c.ct), draw);
                      return out;
                    }});
   for (unsigned draw : {1u, 2u, 3u})
@@ -120,12 +122,6 @@ Status writeCase(const ReferenceCase& c, const std::filesystem::path& from, cons
   return {};
 }
 
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) out += ch == '"' || ch == '\\' ? std::string("\\") + ch : std::string(1, ch);
-  return out + "\"";
-}
-
 int usage(const std::string& why) {
   std::cerr << "segmentation_perturbations: " << why
             << "\nusage: segmentation_perturbations [--method paper|watershed] [--json FILE] [--only NAME_PREFIX] "
@@ -171,7 +167,7 @@ int main(int argc, char** argv) {
   }
   int bones = 0, holding = 0, silent = 0;
   std::map<std::string, std::vector<double>> under;  // every bone's Dice under each perturbation
-  std::string json = "{\"method\": " + jsonString(segmentation::toString(params.method)) + ", \"bones\": [";
+  nlohmann::json json = {{"method", segmentation::toString(params.method)}, {"bones", nlohmann::json::array()}};
   for (const std::string& set : sets)
     for (const std::filesystem::path& folder : evaluation::caseFolders(set)) {
       auto reference = evaluation::readReferenceCase(folder);
@@ -179,7 +175,6 @@ int main(int argc, char** argv) {
       const Run base = segment(*reference, params);
       std::map<std::string, std::pair<double, std::string>> lowest;  // by bone: Dice and the perturbation
       for (const auto& [bone, d] : base.dice) lowest[bone] = {d, "none"};
-      std::string runs_json;
       for (const Perturbation& p : perturbations) {
         const ReferenceCase changed = p.apply(*reference);
         if (!write_dir.empty()) {
@@ -211,9 +206,8 @@ int main(int argc, char** argv) {
         holding += holds;
         std::printf("%-12s %-18s dice %.3f  minimum %.3f (%s)%s\n", reference->name.c_str(), bone.c_str(), d, least,
                     where.c_str(), holds ? "" : "  below 0.9 x");
-        json += std::string(bones > 1 ? ", " : "") + "{\"case\": " + jsonString(reference->name) +
-                ", \"bone\": " + jsonString(bone) + ", \"dice\": " + std::to_string(d) +
-                ", \"minimum\": " + std::to_string(least) + ", \"at\": " + jsonString(where) + "}";
+        json["bones"].push_back(
+            {{"case", reference->name}, {"bone", bone}, {"dice", d}, {"minimum", least}, {"at", where}});
       }
     }
   for (const Perturbation& p : perturbations) {
@@ -226,7 +220,8 @@ int main(int argc, char** argv) {
   }
   std::printf("== %d bones: %d hold 0.9 x their unperturbed Dice under all %zu perturbations; %d silent failures\n",
               bones, holding, perturbations.size(), silent);
-  json += "], \"holding\": " + std::to_string(holding) + ", \"silent_failures\": " + std::to_string(silent) + "}\n";
-  if (!json_path.empty()) std::ofstream(json_path) << json;
+  json["holding"] = holding;
+  json["silent_failures"] = silent;
+  if (!json_path.empty()) std::ofstream(json_path) << json.dump(1) << "\n";
   return 0;
 }

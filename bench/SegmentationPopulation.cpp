@@ -19,10 +19,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "evaluation/Perturbations.h"
 #include "evaluation/ReferenceCase.h"
 #include "segmentation/Segmenter.h"
 
@@ -37,17 +37,6 @@ struct Options {
   std::string json_path;
   std::vector<std::string> sets;
 };
-
-void perturb(CtVolume& ct, const Options& o) {
-  if (o.hu_scale == 1.0 && o.hu_offset == 0.0 && o.noise_sigma == 0.0) return;
-  std::mt19937 random(o.noise_seed);
-  std::normal_distribution<double> noise(0.0, o.noise_sigma > 0 ? o.noise_sigma : 1.0);
-  for (int16_t& hu : ct.voxels) {
-    double v = hu * o.hu_scale + o.hu_offset;
-    if (o.noise_sigma > 0) v += noise(random);
-    hu = static_cast<int16_t>(std::clamp(std::lround(v), -1024L, 3071L));
-  }
-}
 
 int usage(const char* why) {
   std::cerr << "segmentation_population: " << why
@@ -120,7 +109,7 @@ int main(int argc, char** argv) {
         std::cerr << "segmentation_population: " << reference.error().message << "\n";
         return 2;
       }
-      perturb(reference->ct, o);
+      evaluation::changeIntensities(reference->ct, o.hu_scale, o.hu_offset, o.noise_sigma, o.noise_seed);
       const auto start = std::chrono::steady_clock::now();
       auto prepared = segmentation::prepareCt(reference->ct, o.params);
       auto result = prepared ? segmentation::segmentFromSeeds(*prepared, reference->interior_seeds, o.params)

@@ -49,15 +49,15 @@ double trilinear(const CtVolume& ct, const Vec3& index) {
 
 }  // namespace
 
-void changeIntensities(CtVolume& ct, double scale, double offset_hu) {
-  for (int16_t& hu : ct.voxels) hu = clampedHu(hu * scale + offset_hu);
-}
-
-void addNoise(CtVolume& ct, double sigma_hu, unsigned seed) {
-  if (sigma_hu <= 0) return;
-  std::mt19937 random(seed);
-  std::normal_distribution<double> noise(0.0, sigma_hu);
-  for (int16_t& hu : ct.voxels) hu = clampedHu(hu + noise(random));
+void changeIntensities(CtVolume& ct, double scale, double offset_hu, double noise_sigma_hu, unsigned noise_seed) {
+  if (scale == 1 && offset_hu == 0 && noise_sigma_hu <= 0) return;  // nothing clamped that was not changed
+  if (noise_sigma_hu <= 0) {
+    for (int16_t& hu : ct.voxels) hu = clampedHu(hu * scale + offset_hu);
+    return;
+  }
+  std::mt19937 random(noise_seed);
+  std::normal_distribution<double> noise(0.0, noise_sigma_hu);
+  for (int16_t& hu : ct.voxels) hu = clampedHu(hu * scale + offset_hu + noise(random));
 }
 
 double noiseSigmaHu(const CtVolume& ct) {

@@ -13,11 +13,11 @@
 
 namespace osteon::evaluation {
 
-// HU × scale + offset, clamped to the CT's range.
-void changeIntensities(CtVolume& ct, double scale, double offset_hu);
-
-// Adds Gaussian noise of sigma_hu (seeded, so a run is repeatable).
-void addNoise(CtVolume& ct, double sigma_hu, unsigned seed);
+// HU × scale + offset, plus Gaussian noise of noise_sigma_hu when it is above 0
+// (seeded, so a run is repeatable), rounded once and clamped to the CT's range;
+// with nothing to change the CT stays as it is.
+void changeIntensities(CtVolume& ct, double scale, double offset_hu, double noise_sigma_hu = 0,
+                       unsigned noise_seed = 1);
 
 // The scan's own noise, HU: from the differences of neighbouring voxels in soft
 // tissue (-100..100 HU), their median absolute deviation over 0.6745 × √2.

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/Expected.h"
+#include "segmentation/BoneChecks.h"
 
 namespace osteon::segmentation {
 
@@ -77,12 +78,8 @@ struct SegmentationParams {
   // (TouchingBones.h).
   double split_valley_radius_mm = 1.5;
   double split_barrier_factor = 20.0;
-  // The summary's flags (BoneChecks.h): a slice with leak_area_ratio times the
-  // area of the one before and leak_min_step_mm2 more is a suspected leak; bones
-  // sharing more than wide_contact_mm2 of surface may be one bone cut in two.
-  double leak_area_ratio = 2.5;
-  double leak_min_step_mm2 = 150.0;
-  double wide_contact_mm2 = 400.0;
+  // The summary's flags' limits (BoneChecks.h).
+  CheckLimits check_limits;
   // At the scan's own thresholds bones grow only within this distance of a voxel
   // at the scan's bright-bone level (NearBrightBone.h), mm; 0 = anywhere.
   double scan_bone_reach_mm = 15.0;

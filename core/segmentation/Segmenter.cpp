@@ -170,12 +170,21 @@ std::vector<BoneSummary> summarize(const LabelledVolume& labels) {
 // Labels, names, colours, summaries and flags of bones given as region ids (bone
 // n is id n + 1). With `rank_by_volume` the labels are renumbered by decreasing
 // volume and named bone-1, bone-2, …; then bones under the smallest bone volume are dropped.
-// The valleys' width and weight of "Bones that touch", as the parameters give them.
-SplitOptions splitOptions(const SegmentationParams& params) {
+// "Bones that touch" as the parameters set it, on grid `g`.
+SplitOptions splitOptions(const SegmentationParams& params, const VolumeGeometry& g) {
   SplitOptions split;
   split.valley_radius_mm = params.split_valley_radius_mm;
   split.barrier_factor = params.split_barrier_factor;
+  split.core_depth_mm = params.touching_core_depth_mm;
+  split.min_core_voxels = params.auto_min_bone_volume_ml * 1000.0 / g.voxelVolumeMm3();
   return split;
+}
+
+// The bone edges' fit (DimBoneEdges.h) as the parameters set it.
+DimEdgeOptions edgeOptions(const SegmentationParams& params, double soft_tissue_hu, double bone_level_hu) {
+  DimEdgeOptions edge{soft_tissue_hu, bone_level_hu, params.dim_edge_reach_mm};
+  edge.trim_depth_mm = params.edge_trim_depth_mm;
+  return edge;
 }
 
 SegmentationResult finishLabels(const PreparedCt& ct, const RegionVolume& filled, const std::vector<BoneInput>& bones,
@@ -220,11 +229,7 @@ SegmentationResult finishLabels(const PreparedCt& ct, const RegionVolume& filled
   labels.image = LabelImage(g);
   for (size_t v = 0; v < filled.voxels.size(); ++v) labels.image.voxels[v] = value_of[filled.voxels[v]];
   result.bones = summarize(labels);
-  CheckLimits limits;
-  limits.leak_area_ratio = params.leak_area_ratio;
-  limits.leak_min_step_mm2 = params.leak_min_step_mm2;
-  limits.wide_contact_mm2 = params.wide_contact_mm2;
-  const std::vector<BoneChecks> checks = checkBones(labels.image, ct.smoothed, limits);
+  const std::vector<BoneChecks> checks = checkBones(labels.image, ct.smoothed, params.check_limits);
   result.bone_hu = params.bone_hu;
   result.cortical_hu = params.cortical_hu;
   const std::string thresholds = std::to_string(params.bone_hu.lower) + ".." + std::to_string(params.bone_hu.upper) +
@@ -267,9 +272,7 @@ SegmentationResult labelBones(const PreparedCt& ct, const GrowthDomain& domain, 
   for (const std::vector<BoneMarkers>& group : touching) {
     if (group.size() < 2) continue;
     ++result.touching_groups;
-    SplitOptions split = splitOptions(params);
-    split.core_depth_mm = params.touching_core_depth_mm;
-    split.min_core_voxels = params.auto_min_bone_volume_ml * 1000.0 / g.voxelVolumeMm3();
+    const SplitOptions split = splitOptions(params, g);
     result.voxels_reassigned += splitTouchingBones(domain, claim, group, split);
   }
   report(progress, "splitting", 1.0);
@@ -286,9 +289,7 @@ SegmentationResult labelBones(const PreparedCt& ct, const GrowthDomain& domain, 
   // organs with contrast) does not join a bone through it. Then the other side of
   // the same half-maximum edge: the partial-volume layer a threshold below it keeps.
   if (params.dim_edge_reach_mm > 0) {
-    DimEdgeOptions edge_options{soft_tissue, bone_level, params.dim_edge_reach_mm};
-    edge_options.trim_depth_mm = params.edge_trim_depth_mm;
-    const EdgeFit fit = fitBoneEdges(domain, claim, edge_options);
+    const EdgeFit fit = fitBoneEdges(domain, claim, edgeOptions(params, soft_tissue, bone_level));
     result.dim_edge_voxels = fit.added;
     result.trimmed_edge_voxels = fit.trimmed;
     report(progress, "dim edges", 1.0);
@@ -565,9 +566,7 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
     const uint32_t s = structures.ids.voxels[v];
     if (s != 0 && !owners[s].empty()) claim.voxels[v] = static_cast<RegionId>(owners[s].front() + 1);
   }
-  SplitOptions split = splitOptions(params);
-  split.core_depth_mm = params.touching_core_depth_mm;
-  split.min_core_voxels = params.auto_min_bone_volume_ml * 1000.0 / g.voxelVolumeMm3();
+  SplitOptions split = splitOptions(params, g);
   split.thickness_weight = params.split_thickness_weight;
   // The voxels of each structure that several bones' seeds lie in, gathered in one pass.
   std::vector<std::vector<int64_t>> shared_voxels(size_t{structures.count} + 1);
@@ -607,8 +606,7 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
     GrowthDomain edge_domain = domain;
     edge_domain.allowed = &edge_allowed;
     const double bone_level = ct.thresholds ? ct.thresholds->bone_lower_hu : params.bone_hu.lower;
-    DimEdgeOptions edge_options{soft_tissue, bone_level, params.dim_edge_reach_mm};
-    edge_options.trim_depth_mm = params.edge_trim_depth_mm;
+    DimEdgeOptions edge_options = edgeOptions(params, soft_tissue, bone_level);
     edge_options.keep_below_hu = params.bone_hu.lower;
     const EdgeFit edges = fitBoneEdges(edge_domain, claim, edge_options);
     result.dim_edge_voxels = edges.added;

@@ -53,15 +53,15 @@ std::vector<BoneMarkers> withCoresOfOneBone(const VolumeGeometry& g, const std::
 
 // Fronts run slower where the bone is thin: each step's cost is multiplied by
 // (the members' median depth / the depth here)^thickness_weight, the depth being
-// the distance to the members' outside (clamped to 0.5 .. 10), so bones meet where
+// the distance to the members' outside (the factor clamped to 0.5 .. 100), so bones meet where
 // the bone between their seeds is thinnest (a joint's partial-volume bridge, a
 // rib's head on its vertebra) rather than halfway between the seeds.
-template <typename BoxOffset>
-void slowWhereThin(const VolumeGeometry& g, const std::vector<int64_t>& members, BoxOffset boxOffset,
-                   const Index3& box_size, const SplitOptions& options, std::vector<float>& cost_per_mm) {
-  VolumeGeometry box = g;
-  box.size = box_size;
-  Volume<uint8_t> in_box(box, 0);
+void slowWhereThin(const VolumeGeometry& g, const std::vector<int64_t>& members, const ValuesInBox& box,
+                   const SplitOptions& options, std::vector<float>& cost_per_mm) {
+  auto boxOffset = [&](int64_t v) { return box.offsetOf(g.indexOf(v)); };
+  VolumeGeometry box_grid = g;
+  box_grid.size = box.size;
+  Volume<uint8_t> in_box(box_grid, 0);
   for (int64_t v : members) in_box.voxels[boxOffset(v)] = 1;
   const std::vector<float> depth2 = squaredDistanceToOutside(in_box);
   std::vector<float> depths;
@@ -127,7 +127,7 @@ int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, cons
         cost_per_mm[b] = static_cast<float>(1.0 + options.barrier_factor * valley / depth_scale);
       }
   closing.values = std::vector<int>();
-  if (options.thickness_weight > 0) slowWhereThin(g, members, boxOffset, closing.size, options, cost_per_mm);
+  if (options.thickness_weight > 0) slowWhereThin(g, members, closing, options, cost_per_mm);
 
   const std::vector<BoneMarkers> starts =
       options.core_depth_mm > 0 ? withCoresOfOneBone(g, members, claim, bones, options) : bones;

@@ -37,7 +37,7 @@ double labelledMm3(const ReferenceCase& c) {
 
 TEST(Perturbations, TheScansOwnNoiseIsEstimatedFromItsSoftTissue) {
   CtVolume ct = test::makeCt({64, 64, 8}, [](int64_t, int64_t, int64_t) { return 40; });
-  addNoise(ct, 20.0, 7);
+  changeIntensities(ct, 1, 0, 20.0, 7);
   EXPECT_NEAR(noiseSigmaHu(ct), 20.0, 2.0);
 }
 
