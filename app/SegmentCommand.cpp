@@ -18,6 +18,9 @@
 namespace osteon::app {
 namespace {
 
+// A bone's confidence as the summary and the label file's tag give it: "0.973".
+std::string scoreText(double score) { return formatNumber(std::round(score * 1000) / 1000); }
+
 struct SegmentOptions {
   std::string input;
   std::string output;
@@ -115,7 +118,6 @@ Status runSegment(RunContext& context, const SegmentOptions& options) {
   if (result->trimmed_edge_voxels > 0)
     c.info(std::to_string(result->trimmed_edge_voxels) +
            " outer voxels below their local half-maximum left their bone (the partial-volume layer)");
-  if (Status s = io::writeLabelVolume(result->labels, options.output); !s) return s;
   std::optional<segmentation::BoundaryConfidence> confidence;
   if (!options.confidence.empty()) {
     c.info("confidence: segmenting again with the bone threshold lower and higher …");
@@ -126,14 +128,18 @@ Status runSegment(RunContext& context, const SegmentOptions& options) {
     if (Status s = io::writeCtVolume(percent, options.confidence); !s) return s;
     c.info("wrote " + describeWrittenFile(options.confidence) + ": each voxel's share of the " +
            std::to_string(confidence->runs) + " runs agreeing with its label, %");
+    for (const auto& bone : confidence->bones)  // 3D Slicer shows segment tags; osteon view and the studio read them
+      if (const LabelInfo* info = result->labels.table.findByName(bone.name))
+        result->labels.table.tags[info->value].emplace_back("Osteon.Confidence", scoreText(bone.score));
   }
+  if (Status s = io::writeLabelVolume(result->labels, options.output); !s) return s;
   c.info("bones:");
   for (const segmentation::BoneSummary& b : result->bones) {
     c.info(describeBone(b));
     if (!b.flags.empty()) c.info("      flags: " + join(b.flags, ", "));
     if (confidence)
       for (const auto& bone : confidence->bones)
-        if (bone.name == b.name) c.info("      confidence " + formatNumber(std::round(bone.score * 1000) / 1000));
+        if (bone.name == b.name) c.info("      confidence " + scoreText(bone.score));
   }
   c.info("wrote " + describeWrittenFile(options.output) + "; " + formatSeconds(total.seconds()) + " in all");
   if (!result->failed_bones.empty())

@@ -27,3 +27,6 @@ target_link_libraries(segmentation_population PRIVATE osteon_evaluation osteon_s
 add_executable(segmentation_perturbations SegmentationPerturbations.cpp)
 target_link_libraries(segmentation_perturbations PRIVATE osteon_evaluation osteon_segmentation nlohmann_json::nlohmann_json
                                                          osteon_warnings)
+# Corrections until each bone is right, by a simulated user in a studio session (docs/benchmarks.md).
+add_executable(click_budget ClickBudget.cpp)
+target_link_libraries(click_budget PRIVATE osteon_evaluation CLI11::CLI11 nlohmann_json::nlohmann_json osteon_warnings)

@@ -30,23 +30,32 @@ Status readLabelTable(const std::filesystem::path& path, ReferenceCase& r) {
 
 }  // namespace
 
-Expected<ReferenceCase> readReferenceCase(const std::filesystem::path& folder) {
+Expected<ReferenceCase> readReferenceCase(const std::filesystem::path& ct_path,
+                                          const std::filesystem::path& labels_path,
+                                          const std::filesystem::path& table_path) {
   ReferenceCase r;
-  r.name = folder.filename().string();
-  auto ct = io::readCtVolume(folder / "ct.nii.gz");
+  r.name = ct_path.filename().string();
+  auto ct = io::readCtVolume(ct_path);
   if (!ct) return ct.error();
   r.ct = std::move(ct->volume);
-  std::filesystem::path labels_path = folder / "labels.nii.gz";
-  if (!std::filesystem::exists(labels_path)) labels_path = folder / "reference-labels.nii.gz";
   auto labels = io::readCtVolume(labels_path);
   if (!labels) return labels.error();
   r.labels = std::move(labels->volume);
   if (r.labels.geometry.size != r.ct.geometry.size)
     return badInput(labels_path.string() + ": its grid differs from the CT's");
-  if (Status s = readLabelTable(folder / "labels.tsv", r); !s) return s.error();
+  if (Status s = readLabelTable(table_path, r); !s) return s.error();
+  return r;
+}
+
+Expected<ReferenceCase> readReferenceCase(const std::filesystem::path& folder) {
+  std::filesystem::path labels_path = folder / "labels.nii.gz";
+  if (!std::filesystem::exists(labels_path)) labels_path = folder / "reference-labels.nii.gz";
+  auto r = readReferenceCase(folder / "ct.nii.gz", labels_path, folder / "labels.tsv");
+  if (!r) return r.error();
+  r->name = folder.filename().string();
   auto seeds = formats::readSeeds(folder / "seeds-interior.mrk.json");
   if (!seeds) return seeds.error();
-  r.interior_seeds = *seeds;
+  r->interior_seeds = *seeds;
   return r;
 }
 

@@ -27,6 +27,11 @@ struct ReferenceCase {
 
 // Errors name the file and the problem.
 Expected<ReferenceCase> readReferenceCase(const std::filesystem::path& folder);
+// A case from its three files (the CT a DICOM folder or a volume file), without
+// seeds; named after the CT.
+Expected<ReferenceCase> readReferenceCase(const std::filesystem::path& ct_path,
+                                          const std::filesystem::path& labels_path,
+                                          const std::filesystem::path& table_path);
 
 // The case folders under `path`: itself when it holds a CT, else its subfolders
 // that do, sorted by name.

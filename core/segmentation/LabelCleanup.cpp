@@ -47,7 +47,7 @@ void forEachInBox(const VolumeGeometry& g, const Box3& b, Body&& body) {
       for (int64_t x = b.lo[0]; x <= b.hi[0]; ++x) body(g.offset(x, y, z), x, y, z);
 }
 
-int64_t keepLargestPiece(RegionVolume& regions, RegionId id, const Box3& box) {
+int64_t keepLargestPiece(RegionVolume& regions, RegionId id, const Box3& box, const std::vector<int64_t>& seeds) {
   const VolumeGeometry& g = regions.geometry;
   std::vector<int32_t> piece(static_cast<size_t>(box.voxelCount()), 0);
   std::vector<int64_t> sizes{0};
@@ -63,11 +63,14 @@ int64_t keepLargestPiece(RegionVolume& regions, RegionId id, const Box3& box) {
         [&](int64_t u) { piece[box.local(g, u)] = n; });
     sizes.push_back(static_cast<int64_t>(queue.size()));
   });
-  const int32_t keep = static_cast<int32_t>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  std::vector<uint8_t> keep(sizes.size(), 0);
+  keep[static_cast<size_t>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin())] = 1;
+  for (int64_t s : seeds)
+    if (regions.voxels[static_cast<size_t>(s)] == id) keep[static_cast<size_t>(piece[box.local(g, s)])] = 1;
   int64_t removed = 0;
   forEachInBox(g, box, [&](int64_t v, int64_t, int64_t, int64_t) {
     const int32_t p = piece[box.local(g, v)];
-    if (p != 0 && p != keep) {
+    if (p != 0 && !keep[static_cast<size_t>(p)]) {
       regions.voxels[static_cast<size_t>(v)] = 0;
       ++removed;
     }
@@ -104,7 +107,7 @@ int64_t fillCavities(RegionVolume& regions, RegionId id, const Box3& box) {
 
 }  // namespace
 
-CleanupReport keepLargestPieceAndFillCavities(RegionVolume& regions) {
+CleanupReport keepLargestPieceAndFillCavities(RegionVolume& regions, const std::vector<std::vector<int64_t>>& seeds) {
   const VolumeGeometry& g = regions.geometry;
   std::map<RegionId, Box3> boxes;
   for (int64_t z = 0; z < g.size[2]; ++z)
@@ -123,7 +126,9 @@ CleanupReport keepLargestPieceAndFillCavities(RegionVolume& regions) {
   // All fragments go first: removing one could otherwise open a cavity in a bone
   // already processed.
   CleanupReport report;
-  for (const auto& [id, box] : boxes) report.fragment_voxels_removed += keepLargestPiece(regions, id, box);
+  static const std::vector<int64_t> none;
+  for (const auto& [id, box] : boxes)
+    report.fragment_voxels_removed += keepLargestPiece(regions, id, box, id < seeds.size() ? seeds[id] : none);
   for (const auto& [id, box] : boxes) {
     Box3 grown = box;  // one voxel of margin, so the outside can flow around the bone
     for (int a = 0; a < 3; ++a) {

@@ -53,6 +53,13 @@ struct BoneInput {
   std::vector<int64_t> seeds;  // voxel offsets
 };
 
+// Each bone's seed voxels by its region id (bone n is id n + 1).
+std::vector<std::vector<int64_t>> seedsById(const std::vector<BoneInput>& bones) {
+  std::vector<std::vector<int64_t>> seeds(bones.size() + 1);
+  for (size_t b = 0; b < bones.size(); ++b) seeds[b + 1] = bones[b].seeds;
+  return seeds;
+}
+
 std::string formatMm(double mm) {
   std::ostringstream out;
   out.precision(1);
@@ -308,7 +315,8 @@ SegmentationResult labelBones(const PreparedCt& ct, const GrowthDomain& domain, 
   claim = RegionVolume();
   clock.finish("contours and filling");
 
-  keepLargestPieceAndFillCavities(filled);
+  // The user's seeds each keep their piece; the search's many seeds do not (--auto: one piece per bone).
+  keepLargestPieceAndFillCavities(filled, rank_by_volume ? std::vector<std::vector<int64_t>>{} : seedsById(bones));
   report(progress, "clean-up", 1.0);
   clock.finish("one piece per bone");
   return finishLabels(ct, filled, bones, params, rank_by_volume, std::move(result));
@@ -613,7 +621,7 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
     result.trimmed_edge_voxels = edges.trimmed;
     clock.finish("bone edges at half-maximum");
   }
-  keepLargestPieceAndFillCavities(claim);
+  keepLargestPieceAndFillCavities(claim, seedsById(inputs));
   report(progress, "clean-up", 1.0);
   clock.finish("one piece per bone");
   warnOfSmallBones(structures, owners, claim, inputs, params.small_bone_fraction, result);

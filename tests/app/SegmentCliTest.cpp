@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "CliRunner.h"
@@ -94,6 +95,18 @@ TEST(SegmentCli, ConfidenceWritesAPercentVolumeAndEachBonesScore) {
        at = r.output.find("      confidence ", at + 1))
     ++scores;
   EXPECT_EQ(scores, 4u) << "one score per bone:\n" << r.output;
+  auto labels = io::readLabelVolume(out);
+  ASSERT_TRUE(labels.ok()) << labels.error().message;
+  for (const LabelInfo& bone : labels->table.labels) {  // and in the label file, as a segment tag
+    const LabelTags& tags = labels->table.tags[bone.value];
+    const auto tag =
+        std::find_if(tags.begin(), tags.end(), [](const auto& t) { return t.first == "Osteon.Confidence"; });
+    ASSERT_NE(tag, tags.end()) << bone.name;
+    const double score = std::stod(tag->second);
+    EXPECT_GT(score, 0.5) << bone.name;
+    EXPECT_LE(score, 1.0) << bone.name;
+    EXPECT_NE(r.output.find("      confidence " + tag->second), std::string::npos) << bone.name << ": " << tag->second;
+  }
   auto percent = io::readCtVolume(conf);
   ASSERT_TRUE(percent.ok()) << percent.error().message;
   int64_t certain = 0, doubtful = 0;

@@ -47,5 +47,22 @@ TEST(LabelCleanup, FillsEnclosedCavitiesButNotOpenOnes) {
   EXPECT_EQ(open.at(4, 4, 4), 0);
 }
 
+TEST(LabelCleanup, APieceHoldingOneOfTheBonesSeedsIsKeptBesideTheLargest) {
+  RegionVolume v = emptyVolume();
+  for (int64_t k = 1; k <= 4; ++k)
+    for (int64_t j = 1; j <= 4; ++j)
+      for (int64_t i = 1; i <= 4; ++i) v.at(i, j, k) = 1;
+  v.at(8, 8, 8) = v.at(9, 8, 8) = 1;  // a second piece, where the user seeded bone 1 too
+  v.at(8, 2, 8) = 1;                  // a stray piece without a seed
+  std::vector<std::vector<int64_t>> seeds(2);
+  seeds[1] = {v.geometry.offset(2, 2, 2), v.geometry.offset(9, 8, 8)};
+  const CleanupReport r = keepLargestPieceAndFillCavities(v, seeds);
+  EXPECT_EQ(r.fragment_voxels_removed, 1);
+  EXPECT_EQ(v.at(8, 8, 8), 1);
+  EXPECT_EQ(v.at(9, 8, 8), 1);
+  EXPECT_EQ(v.at(8, 2, 8), 0);
+  EXPECT_EQ(v.at(2, 2, 2), 1);
+}
+
 }  // namespace
 }  // namespace osteon::segmentation
