@@ -129,6 +129,13 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "a seed off bone moves to the brightest bone voxel within this distance, mm");
   r.add("segmentation.seed_enclosure_mm", &sg.seed_enclosure_mm, 1.0, 500.0,
         "a seed inside a bone grows from the cortex that rays from it meet within this distance, mm");
+  r.add("segmentation.confidence_delta_fraction", &sg.confidence.delta_fraction, 0.01, 0.5,
+        "--confidence: the bone threshold moves down and up by this share of its height above soft tissue");
+  r.add("segmentation.confidence_seed_moves", &sg.confidence.seed_moves, 0, 10,
+        "--confidence: runs with every seed moved, the n-th by n x confidence_seed_move_mm; 0 = none");
+  r.add("segmentation.confidence_seed_move_mm", &sg.confidence.seed_move_mm, 0.5, 100.0,
+        "--confidence: how far the first seed move goes (to the nearest point of its bone that far and 2 mm "
+        "inside), mm");
   r.add("segmentation.seed_rays", &sg.seed_rays, 4, 360, "a seed inside a bone: rays cast in its slice");
   r.add("segmentation.seed_rays_may_miss", &sg.seed_rays_may_miss, 0, 359,
         "a seed inside a bone: rays that may escape through gaps in a broken cortex; fewer than seed_rays");

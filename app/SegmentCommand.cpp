@@ -120,7 +120,7 @@ Status runSegment(RunContext& context, const SegmentOptions& options) {
            " outer voxels below their local half-maximum left their bone (the partial-volume layer)");
   std::optional<segmentation::BoundaryConfidence> confidence;
   if (!options.confidence.empty()) {
-    c.info("confidence: segmenting again with the bone threshold lower and higher …");
+    c.info("confidence: segmenting again with the bone threshold lower and higher, and the seeds moved …");
     confidence = segmentation::boundaryConfidence(*prepared, *seeds, *params, *result);
     c.info("confidence: the threshold moved by " + std::to_string(confidence->delta_hu) + " HU each way");
     CtVolume percent(confidence->percent.geometry);
@@ -160,9 +160,10 @@ void addSegmentCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_flag("--auto", options->automatic, "find seeds automatically and group them into bones");
   command->add_option("--series", options->series, "SeriesInstanceUID to read from a folder with several series");
   command->add_option("--confidence", options->confidence,
-                      "also write each voxel's confidence (.nrrd/.nii.gz/.mha, 0-100 %): the share of three runs, at "
-                      "the bone threshold used and 10 % of its height above soft tissue below and above it, that agree "
-                      "with its label; each bone's score goes into the summary");
+                      "also write each voxel's confidence (.nrrd/.nii.gz/.mha, 0-100 %): the share of the runs that "
+                      "agree with its label - the bone threshold used, 10 % of its height above soft tissue below and "
+                      "above it, each seed moved 5 and 10 mm within its bone (segmentation.confidence_*); each "
+                      "bone's score goes into the summary and the label file (tag Osteon.Confidence)");
   command->add_option_function<std::string>(
       "--bone-hu",
       [&context](const std::string& value) {

@@ -146,6 +146,13 @@ segmentation:
   seed_snap_mm: 2
   # a seed inside a bone grows from the cortex that rays from it meet within this distance, mm
   seed_enclosure_mm: 40
+  # --confidence: the bone threshold moves down and up by this share of its height above soft tissue
+  confidence_delta_fraction: 0.1
+  # --confidence: runs with every seed moved, the n-th by n x confidence_seed_move_mm; 0 = none
+  confidence_seed_moves: 2
+  # --confidence: how far the first seed move goes (to the nearest point of its bone that far and 2
+  # mm inside), mm
+  confidence_seed_move_mm: 5
   # a seed inside a bone: rays cast in its slice
   seed_rays: 16
   # a seed inside a bone: rays that may escape through gaps in a broken cortex; fewer than seed_rays

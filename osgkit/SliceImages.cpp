@@ -68,6 +68,7 @@ osg::ref_ptr<osg::Image> sliceImage(const CtVolume& ct, const SliceView& view, c
   const VolumeGeometry& g = ct.geometry;
   assert(window.window > 0);
   assert(!overlay.labels || overlay.labels->image.voxels.size() == ct.voxels.size());
+  assert(!overlay.confidence || overlay.confidence->voxels.size() == ct.voxels.size());
   const auto [width, height] = sliceSize(g, view.axis);
   osg::ref_ptr<osg::Image> image = new osg::Image;
   image->allocateImage(static_cast<int>(width), static_cast<int>(height), 1, GL_RGB, GL_UNSIGNED_BYTE);
@@ -84,10 +85,12 @@ osg::ref_ptr<osg::Image> sliceImage(const CtVolume& ct, const SliceView& view, c
       const uint8_t value = grey(ct.voxels[offset], window);
       uint8_t* p = pixel(column, row);
       p[0] = p[1] = p[2] = value;
-      if (!overlay.labels) continue;
-      const LabelInfo* bone = by_value[overlay.labels->image.voxels[offset]];
-      if (!bone) continue;
-      for (int c = 0; c < 3; ++c) p[c] = mix(value, bone->color[static_cast<size_t>(c)], overlay.opacity);
+      if (overlay.labels)
+        if (const LabelInfo* bone = by_value[overlay.labels->image.voxels[offset]])
+          for (int c = 0; c < 3; ++c) p[c] = mix(value, bone->color[static_cast<size_t>(c)], overlay.opacity);
+      if (overlay.confidence && overlay.confidence->voxels[offset] < 100 && (row + column) % 2 == 0)
+        for (int c = 0; c < 3; ++c)
+          p[c] = static_cast<uint8_t>(std::lround(255 * kDoubtColour[static_cast<size_t>(c)]));
     }
   const int slice_axis = acrossAxis(view.axis);
   for (const SeedMarker& seed : seeds) {

@@ -47,7 +47,11 @@ SliceView sliceThrough(const VolumeGeometry& geometry, SliceAxis axis, const Vec
 struct LabelOverlay {
   const LabelledVolume* labels = nullptr;  // on the CT's grid
   double opacity = 0.4;                    // of the bone colour over the grey, [0, 1]
+  // Each voxel's confidence, 0..100 % (BoundaryConfidence.h), on the CT's grid:
+  // voxels under 100 are hatched in kDoubtColour on every other pixel, over the labels.
+  const Volume<uint8_t>* confidence = nullptr;
 };
+inline constexpr Rgb kDoubtColour{1, 0, 1};
 
 struct SeedMarker {
   Vec3 lps_mm{0, 0, 0};

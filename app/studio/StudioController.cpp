@@ -10,7 +10,7 @@ using formats::StudioActionKind;
 
 bool runsLong(StudioActionKind kind) {
   return kind == StudioActionKind::FindSeeds || kind == StudioActionKind::Segment ||
-         kind == StudioActionKind::SetThreshold;
+         kind == StudioActionKind::SetThreshold || kind == StudioActionKind::Confidence;
 }
 
 bool changesLabels(StudioActionKind kind) {

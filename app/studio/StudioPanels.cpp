@@ -157,6 +157,27 @@ void StudioPanels::progressOrSegment() {
   const auto& result = controller_.session().lastSegmentation();
   if (result)
     for (const std::string& warning : result->warnings) ImGui::TextColored({1, 0.6f, 0.2f, 1}, "%s", warning.c_str());
+  confidence();
+}
+
+// The confidence button, then the bones from the least sure, while the labels
+// are as it saw them; the slices hatch the doubtful voxels meanwhile.
+void StudioPanels::confidence() {
+  if (!controller_.session().lastSegmentation()) return;
+  if (button("Confidence",
+             "segment again with the threshold lower and higher and the seeds moved: the voxels whose label "
+             "changes are hatched on the slices, the bones listed from the least sure"))
+    controller_.request(formats::makeAction(StudioActionKind::Confidence));
+  const segmentation::BoundaryConfidence* c = controller_.session().confidence();
+  if (!c) return;
+  std::vector<segmentation::BoundaryConfidence::Bone> bones = c->bones;
+  std::stable_sort(bones.begin(), bones.end(), [](const auto& a, const auto& b) { return a.score < b.score; });
+  const LabelTable& table = controller_.session().labels().table;
+  ImGui::TextUnformatted("bones by confidence (doubtful voxels hatched):");
+  for (const auto& bone : bones) {
+    const LabelInfo* label = table.findByName(bone.name);
+    ImGui::TextColored(colourOf(label ? label->color : Rgb{1, 1, 1}), "%-16s %.2f", bone.name.c_str(), bone.score);
+  }
 }
 
 void StudioPanels::correct() {

@@ -24,6 +24,7 @@ class StudioPanels {
   void workflow();
   void seedsAndBones();
   void progressOrSegment();
+  void confidence();
   void correct();
   void mergeBones();
   void buildAndHandle();

@@ -104,7 +104,9 @@ osg::ref_ptr<osg::Image> StudioView::draw(osgkit::SliceAxis axis, const studio::
   const std::vector<osgkit::SeedMarker> markers =
       with_seeds_and_labels ? seedMarkers(session) : std::vector<osgkit::SeedMarker>();
   const bool labelled = with_seeds_and_labels && !session.labels().table.labels.empty();
-  const osgkit::LabelOverlay overlay{labelled ? &session.labels() : nullptr, overlay_opacity_};
+  const segmentation::BoundaryConfidence* confidence = with_seeds_and_labels ? session.confidence() : nullptr;
+  const osgkit::LabelOverlay overlay{labelled ? &session.labels() : nullptr, overlay_opacity_,
+                                     confidence ? &confidence->percent : nullptr};
   const auto image =
       osgkit::sliceImage(ct, osgkit::sliceThrough(g, axis, crosshair_lps_mm_), window_, overlay, markers);
   const double across = axis == osgkit::SliceAxis::Sagittal ? g.spacing_mm[1] : g.spacing_mm[0];

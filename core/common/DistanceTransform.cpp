@@ -97,4 +97,25 @@ std::vector<float> squaredDistanceInSlice(const uint8_t* inside, int64_t width, 
   return d;
 }
 
+std::vector<float> squaredDepthInRegion(const VolumeGeometry& g, const std::vector<int64_t>& region) {
+  if (region.empty()) return {};
+  Index3 lo{g.size[0], g.size[1], g.size[2]}, hi{-1, -1, -1};
+  for (int64_t v : region) {
+    const Index3 at = g.indexOf(v);
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], at[a]), hi[a] = std::max(hi[a], at[a]);
+  }
+  VolumeGeometry box = g;
+  for (int a = 0; a < 3; ++a) box.size[a] = hi[a] - lo[a] + 3;
+  auto boxOffset = [&](int64_t v) {
+    const Index3 at = g.indexOf(v);
+    return box.offset(at[0] - lo[0] + 1, at[1] - lo[1] + 1, at[2] - lo[2] + 1);
+  };
+  Volume<uint8_t> inside(box, 0);
+  for (int64_t v : region) inside.voxels[static_cast<size_t>(boxOffset(v))] = 1;
+  const std::vector<float> depth2 = squaredDistanceToOutside(inside);
+  std::vector<float> out(region.size());
+  for (size_t n = 0; n < region.size(); ++n) out[n] = depth2[static_cast<size_t>(boxOffset(region[n]))];
+  return out;
+}
+
 }  // namespace osteon

@@ -65,27 +65,11 @@ struct Deepest {
   double depth_mm = 0;  // to the nearest voxel centre outside the region
 };
 
-// The voxel of `region` farthest inside it, on a box around it with a border of
-// empty voxels (so the scan's edge does not count as inside).
+// The voxel of `region` farthest inside it.
 Deepest deepestOf(const VolumeGeometry& g, const std::vector<int64_t>& region) {
-  Index3 lo{g.size[0], g.size[1], g.size[2]}, hi{-1, -1, -1};
-  for (int64_t v : region) {
-    const Index3 at = g.indexOf(v);
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], at[a]), hi[a] = std::max(hi[a], at[a]);
-  }
-  VolumeGeometry box = g;
-  for (int a = 0; a < 3; ++a) box.size[a] = hi[a] - lo[a] + 3;
-  Volume<uint8_t> inside(box, 0);
-  auto boxOffset = [&](int64_t v) {
-    const Index3 at = g.indexOf(v);
-    return box.offset(at[0] - lo[0] + 1, at[1] - lo[1] + 1, at[2] - lo[2] + 1);
-  };
-  for (int64_t v : region) inside.voxels[boxOffset(v)] = 1;
-  const std::vector<float> depth2 = squaredDistanceToOutside(inside);
-  Deepest best{region.front(), 0};
-  for (int64_t v : region)
-    if (const double d = std::sqrt(depth2[boxOffset(v)]); d > best.depth_mm) best = {v, d};
-  return best;
+  const std::vector<float> depth2 = squaredDepthInRegion(g, region);
+  const size_t best = static_cast<size_t>(std::max_element(depth2.begin(), depth2.end()) - depth2.begin());
+  return {region[best], std::sqrt(static_cast<double>(depth2[best]))};
 }
 
 // The first click of a bone: its first interior seed, or its label's deepest voxel.

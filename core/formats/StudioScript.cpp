@@ -38,6 +38,7 @@ const std::vector<ActionKeys>& actionKeys() {
       {Kind::AddSeed, "add_seed", {"at_lps_mm", "bone"}, {}},
       {Kind::OpenSeeds, "open_seeds", {"path"}, {}},
       {Kind::Segment, "segment", {}, {"full"}},
+      {Kind::Confidence, "confidence", {}, {}},
       {Kind::AddBone, "add_bone", {"bone"}, {"colour"}},
       {Kind::Paint, "paint", {"at_lps_mm", "radius_mm", "bone"}, {"shape", "axis", "path_lps_mm"}},
       {Kind::Erase, "erase", {"at_lps_mm", "radius_mm"}, {"bone", "shape", "axis", "path_lps_mm"}},

@@ -42,6 +42,7 @@ enum class StudioActionKind {
   OpenSeeds,     // the seeds of a .mrk.json file, with their states
   Segment,       // the pipeline with the accepted seeds; when one bone's seeds changed since, that bone
                  // alone (unless `full`)
+  Confidence,    // each voxel's and bone's confidence in the labels as the last segment left them
   AddBone,       // a new bone named `bone` (colour optional)
   Paint,         // a brush stroke of `bone`: at_lps_mm, radius_mm, shape, axis
   Erase,         // a brush stroke of background; of `bone` only when given

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+
+#include "common/DistanceTransform.h"
 
 namespace osteon::segmentation {
 namespace {
@@ -19,11 +22,47 @@ std::vector<uint16_t> boneIndexOf(const LabelledVolume& labels, const std::map<s
   return out;
 }
 
+// The seeds of `bones`, each moved to the nearest voxel of its bone's label in
+// `labels` that lies at least `distance_mm` from it and 2 mm inside the label (or
+// as deep as the label allows); a seed whose bone has no such voxel stays.
+std::vector<BoneSeeds> seedsMoved(const std::vector<BoneSeeds>& bones, const LabelledVolume& labels,
+                                  double distance_mm) {
+  const VolumeGeometry& g = labels.image.geometry;
+  auto lpsOf = [&](int64_t v) {
+    const Index3 i = g.indexOf(v);
+    return g.indexToLps({static_cast<double>(i[0]), static_cast<double>(i[1]), static_cast<double>(i[2])});
+  };
+  std::vector<BoneSeeds> moved = bones;
+  for (BoneSeeds& bone : moved) {
+    const LabelInfo* info = labels.table.findByName(bone.name);
+    if (!info) continue;
+    std::vector<int64_t> voxels;
+    for (size_t v = 0; v < labels.image.voxels.size(); ++v)
+      if (labels.image.voxels[v] == info->value) voxels.push_back(static_cast<int64_t>(v));
+    if (voxels.empty()) continue;
+    const std::vector<float> depth2 = squaredDepthInRegion(g, voxels);
+    const float inside2 = std::min(4.0f, *std::max_element(depth2.begin(), depth2.end()));
+    for (Vec3& seed : bone.points_lps_mm) {
+      double nearest = std::numeric_limits<double>::infinity();
+      Vec3 to = seed;
+      for (size_t n = 0; n < voxels.size(); ++n) {
+        if (depth2[n] < inside2) continue;
+        const Vec3 at = lpsOf(voxels[n]);
+        const double d = norm(at - seed);
+        if (d >= distance_mm && d < nearest) nearest = d, to = at;
+      }
+      seed = to;
+    }
+  }
+  return moved;
+}
+
 }  // namespace
 
 BoundaryConfidence boundaryConfidence(const PreparedCt& ct, const std::vector<BoneSeeds>& bones,
                                       const SegmentationParams& params, const SegmentationResult& base,
-                                      const ConfidenceOptions& options) {
+                                      const ProgressFn& progress) {
+  const ConfidenceOptions& options = params.confidence;
   std::map<std::string, uint16_t> index_of;
   BoundaryConfidence out;
   for (const LabelInfo& info : base.labels.table.labels) {
@@ -36,12 +75,30 @@ BoundaryConfidence boundaryConfidence(const PreparedCt& ct, const std::vector<Bo
   const double soft_tissue = ct.thresholds ? ct.thresholds->soft_tissue_hu : 40.0;
   out.delta_hu =
       std::max(1, static_cast<int>(std::lround(options.delta_fraction * (base.bone_hu.lower - soft_tissue))));
+  // The runs: the threshold down and up (the seeds as given), then the seeds
+  // moved (the thresholds as the run used them).
+  struct Run {
+    SegmentationParams params;
+    std::vector<BoneSeeds> seeds;
+  };
+  std::vector<Run> runs;
   for (const int delta : {-out.delta_hu, out.delta_hu}) {
     SegmentationParams moved = params;
     moved.thresholds = ThresholdMode::Fixed;
     moved.bone_hu.lower = base.bone_hu.lower + delta;
     moved.cortical_hu.lower = std::max(base.cortical_hu.lower + delta, moved.bone_hu.lower);
-    const Expected<SegmentationResult> run = segmentFromSeeds(ct, bones, moved);
+    runs.push_back({moved, bones});
+  }
+  for (int n = 1; n <= options.seed_moves; ++n) {
+    SegmentationParams same = params;
+    same.thresholds = ThresholdMode::Fixed;
+    same.bone_hu = base.bone_hu;
+    same.cortical_hu = base.cortical_hu;
+    runs.push_back({same, seedsMoved(bones, base.labels, n * options.seed_move_mm)});
+  }
+  for (const Run& r : runs) {
+    report(progress, "segmenting again", static_cast<double>(&r - runs.data()) / static_cast<double>(runs.size()));
+    const Expected<SegmentationResult> run = segmentFromSeeds(ct, r.seeds, r.params);
     if (run) {
       labels.push_back(boneIndexOf(run->labels, index_of));
     } else {

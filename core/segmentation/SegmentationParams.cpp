@@ -110,6 +110,10 @@ Status validate(const SegmentationParams& p) {
   if (p.small_bone_fraction < 0 || p.small_bone_fraction > 1)
     return badInput("segmentation.small_bone_fraction: must lie in [0, 1]");
   if (p.working_spacing_mm < 0) return badInput("segmentation.working_spacing_mm: must not be negative");
+  if (p.confidence.delta_fraction <= 0 || p.confidence.seed_moves < 0 || p.confidence.seed_move_mm <= 0)
+    return badInput(
+        "segmentation.confidence_*: the threshold's share and the seed move must be positive, the "
+        "seed moves 0 or more");
   if (p.auto_split_step_hu < 1) return badInput("segmentation.auto_split_step_hu: must be at least 1");
   if (p.cortical_hu.lower < p.bone_hu.lower)
     return badInput(

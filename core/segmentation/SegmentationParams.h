@@ -37,6 +37,17 @@ struct SmoothingParams {
   int min_max_radius = 1;  // stencil radius of the min-max variant, voxels
 };
 
+// How far `osteon segment --confidence` moves the thresholds and the seeds
+// (BoundaryConfidence.h).
+struct ConfidenceOptions {
+  // The bone threshold moves down and up by this share of its height above the
+  // scan's soft tissue (at least 1 HU).
+  double delta_fraction = 0.1;
+  // Runs with every seed moved, the n-th by n × seed_move_mm (mm); 0 runs: none.
+  int seed_moves = 2;
+  double seed_move_mm = 5.0;
+};
+
 struct SegmentationParams {
   SegmentationMethod method = SegmentationMethod::Paper;
   SmoothingParams smoothing;
@@ -80,6 +91,7 @@ struct SegmentationParams {
   double split_barrier_factor = 20.0;
   // The summary's flags' limits (BoneChecks.h).
   CheckLimits check_limits;
+  ConfidenceOptions confidence;
   // At the scan's own thresholds bones grow only within this distance of a voxel
   // at the scan's bright-bone level (NearBrightBone.h), mm; 0 = anywhere.
   double scan_bone_reach_mm = 15.0;

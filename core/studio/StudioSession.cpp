@@ -167,6 +167,8 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
     case A::Split:
     case A::SetThreshold:
       return runLabelAction(a, progress);
+    case A::Confidence:
+      return computeConfidence(progress);
     default:
       return runOtherAction(a);
   }
@@ -329,6 +331,25 @@ Expected<std::string> StudioSession::segment(const StudioAction& a, const Progre
   auto said = labelStep(std::move(replaced));
   if (said) noteSegmented();
   return said;
+}
+
+// The segmentation repeated with the thresholds and the seeds moved
+// (BoundaryConfidence.h), against the labels as they are: no undo step, as it
+// changes nothing.
+Expected<std::string> StudioSession::computeConfidence(const ProgressFn& progress) {
+  if (!last_segmentation_ || labels_.version() != segmented_version_)
+    return badInput("confidence needs the labels as a segment left them: segment first");
+  segmentation::SegmentationResult base = *last_segmentation_;
+  base.labels = labels_.labels();
+  confidence_ = segmentation::boundaryConfidence(ct_, seeds_->acceptedBones(), params_, base, progress);
+  confidence_version_ = labels_.version();
+  const auto lowest = std::min_element(confidence_->bones.begin(), confidence_->bones.end(),
+                                       [](const auto& a, const auto& b) { return a.score < b.score; });
+  if (lowest == confidence_->bones.end()) return std::string("confidence: no bones");
+  char score[16];
+  std::snprintf(score, sizeof score, "%.2f", lowest->score);
+  return "confidence of " + std::to_string(confidence_->bones.size()) + " bones from " +
+         std::to_string(confidence_->runs) + " runs: the lowest " + lowest->name + " " + score;
 }
 
 // Undo, redo, the saves, and the view's actions (refused: not the session's).

@@ -20,6 +20,7 @@
 #include "common/Progress.h"
 #include "formats/StudioScript.h"
 #include "labelling/LabelEditor.h"
+#include "segmentation/BoundaryConfidence.h"
 #include "segmentation/SeedSession.h"
 #include "segmentation/Segmenter.h"
 
@@ -61,6 +62,11 @@ class StudioSession {
   const LabelledVolume& labels() const { return labels_.labels(); }
   // The last segmentation's per-bone table and warnings; none before the first.
   const std::optional<segmentation::SegmentationResult>& lastSegmentation() const { return last_segmentation_; }
+  // The confidence action's result while the labels are as it saw them; null
+  // before it and after any change of the labels.
+  const segmentation::BoundaryConfidence* confidence() const {
+    return confidence_ && confidence_version_ == labels_.version() ? &*confidence_ : nullptr;
+  }
 
  private:
   enum class Kind { Seeds, Labels };
@@ -85,6 +91,7 @@ class StudioSession {
   Expected<std::vector<uint8_t>> growAlone(const std::string& bone, const segmentation::SegmentationParams& params,
                                            const ProgressFn& progress) const;
   void noteSegmented();  // the seeds and labels a later segment compares against
+  Expected<std::string> computeConfidence(const ProgressFn& progress);
 
   segmentation::PreparedCt ct_;
   segmentation::SegmentationParams params_;
@@ -92,6 +99,8 @@ class StudioSession {
   std::unique_ptr<segmentation::SeedSession> seeds_;
   labelling::LabelEditor labels_;
   std::optional<segmentation::SegmentationResult> last_segmentation_;
+  std::optional<segmentation::BoundaryConfidence> confidence_;
+  uint64_t confidence_version_ = 0;        // the labels' version it was computed on
   std::vector<BoneSeeds> segmented_from_;  // the accepted seeds the labels were grown from
   uint64_t segmented_version_ = 0;         // the labels' version then
   std::vector<Kind> done_, undone_;

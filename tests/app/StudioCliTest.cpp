@@ -182,5 +182,53 @@ TEST(StudioCli, TheWindowShowsTheSliceViewsAndTheBonesIn3d) {
   EXPECT_GT(coloured, 5000);
 }
 
+// Pure doubt-colour pixels (osgkit::kDoubtColour) in an image, in columns [x0, x1) and rows [y0, y1).
+int doubtPixels(const osg::Image& image, int x0, int x1, int y0, int y1) {
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const unsigned char* p = image.data(static_cast<unsigned>(x), static_cast<unsigned>(y));
+      n += p[0] == 255 && p[1] == 0 && p[2] == 255;
+    }
+  return n;
+}
+
+// Confidence in the window: the slices hatch the doubtful voxels in the doubt
+// colour, as the saved slice images do, from the step that computed it.
+TEST(StudioCli, ConfidenceHatchesTheDoubtfulVoxelsOnTheSlicesInTheWindow) {
+  OSTEON_REQUIRE_DISPLAY();
+  test::TempDir dir;
+  const std::string d = dir.path().string();
+  writePhantomAndScript(dir, R"(
+      {"do": "set_crosshair", "at_lps_mm": [0, 5, -20]},
+      {"do": "save_slices", "path": ")" +
+                                 d + R"(/before"},
+      {"do": "confidence"},
+      {"do": "save_slices", "path": ")" +
+                                 d + R"(/after"},
+      {"do": "screenshot", "path": ")" +
+                                 d + R"(/window.png"})");
+  // At the paper's fixed thresholds (the scan's own put the outline at its edges' half-maximum, where
+  // moving them changes little) the outline moves with the threshold.
+  const CommandResult run =
+      osteon("studio " + d + "/knee.nrrd --set segmentation.thresholds=fixed --script " + d + "/ui.studio.json");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("step 7 (confidence): confidence of 2 bones from 5 runs: the lowest "), std::string::npos)
+      << run.output;
+  int before = 0, after = 0;
+  for (const char* view : {"axial", "coronal", "sagittal"}) {
+    osg::ref_ptr<osg::Image> b = osgDB::readImageFile(d + "/before-" + view + ".png");
+    osg::ref_ptr<osg::Image> a = osgDB::readImageFile(d + "/after-" + view + ".png");
+    ASSERT_TRUE(b && a) << view;
+    before += doubtPixels(*b, 0, b->s(), 0, b->t());
+    after += doubtPixels(*a, 0, a->s(), 0, a->t());
+  }
+  EXPECT_GT(after - before, 50) << "the tibia's and femur's doubtful outline, hatched";
+  // The window's three slice views show them too, each slice pixel a few window pixels wide.
+  osg::ref_ptr<osg::Image> window = osgDB::readImageFile(d + "/window.png");
+  ASSERT_TRUE(window);
+  EXPECT_GT(doubtPixels(*window, 0, window->s(), 0, window->t()), after);
+}
+
 }  // namespace
 }  // namespace osteon::app

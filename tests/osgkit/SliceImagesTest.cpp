@@ -2,6 +2,8 @@
 // slices, the label overlay's colours and seed markers, checked pixel by pixel.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "osgkit/SliceImages.h"
 
 namespace osteon::osgkit {
@@ -76,6 +78,33 @@ TEST(SliceImages, LabelsAreBlendedInTheirBonesColoursAndSeedsDrawnInTheirs) {
   EXPECT_EQ(at(*image, 4, 4)[1], 255);  // the marker's disc, radius 1
   EXPECT_EQ(at(*image, 4, 3)[1], 0);    // its corner is not in the disc
   EXPECT_EQ(at(*image, 0, 0)[2], 0);    // the seed in the next slice is not drawn here
+}
+
+TEST(SliceImages, DoubtfulVoxelsAreHatchedOverTheLabels) {
+  CtVolume ct = smallCt();
+  LabelledVolume labels{LabelImage(ct.geometry, 0), {}};
+  labels.table.labels = {{1, "femur", {1, 0.5, 0}}};
+  labels.image.at(2, 2, 1) = labels.image.at(3, 2, 1) = 1;
+  Volume<uint8_t> confidence(ct.geometry, 100);
+  confidence.at(2, 2, 1) = confidence.at(3, 2, 1) = confidence.at(4, 4, 1) = 60;
+  const auto plain = sliceImage(ct, {SliceAxis::Axial, 1}, kBoneWindow, {&labels, 0.4});
+  const auto hatched = sliceImage(ct, {SliceAxis::Axial, 1}, kBoneWindow, {&labels, 0.4, &confidence});
+  auto same = [&](int column, int row) {
+    return std::equal(at(*plain, column, row), at(*plain, column, row) + 3, at(*hatched, column, row));
+  };
+  auto magenta = [&](int column, int row) {
+    const unsigned char* p = at(*hatched, column, row);
+    return p[0] == 255 && p[1] == 0 && p[2] == 255;
+  };
+  // Every other doubtful pixel (column + row even) in the doubt colour, the rest as they were.
+  EXPECT_EQ(magenta(2, 2) + magenta(3, 2), 1);
+  EXPECT_EQ(same(2, 2) + same(3, 2), 1);
+  EXPECT_TRUE(magenta(4, 4));
+  for (int row = 0; row < 5; ++row)
+    for (int column = 0; column < 6; ++column)
+      if (!(row == 2 && (column == 2 || column == 3)) && !(row == 4 && column == 4)) {
+        EXPECT_TRUE(same(column, row)) << column << "," << row;
+      }
 }
 
 }  // namespace

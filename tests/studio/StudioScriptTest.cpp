@@ -87,7 +87,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScript{R"({"do": "frobnicate"})",
                   "ui.json: step 2: unknown action 'frobnicate' (find_seeds, accept_near, discard_near, accept_in_box, "
                   "discard_in_box, assign_in_box, accept_group, move_seed, delete_near, add_seed, "
-                  "open_seeds, segment, add_bone, paint, erase, assign_piece, merge, split, set_threshold, undo, redo, "
+                  "open_seeds, segment, confidence, add_bone, paint, erase, assign_piece, merge, split, set_threshold, "
+                  "undo, redo, "
                   "save_labels, "
                   "save_seeds, save_log, set_crosshair, set_window, save_slices, screenshot)"},
         BadScript{R"({"do": "accept_near", "at_lps_mm": [0, 0, 0], "radius_mm": 5})",

@@ -327,5 +327,60 @@ TEST(StudioSession, SegmentAfterOneBonesSeedsChangedGrowsOnlyThatBone) {
   EXPECT_EQ(session->labels().image.voxels, start.voxels);
 }
 
+// Confidence on a small knee: refused before a segment, then every bone scored
+// and the doubtful voxels at its outline, until the labels change.
+TEST(StudioSessionConfidence, ScoresEveryBoneAndMarksDoubtUntilTheLabelsChange) {
+  phantom::PhantomParams p;
+  p.size = {160, 160, 80};
+  const auto small = phantom::makeKneePhantom(p);
+  ASSERT_TRUE(small) << small.error().message;
+  auto opened = StudioSession::open(small->ct, segmentation::SegmentationParams{});
+  ASSERT_TRUE(opened) << opened.error().message;
+  StudioSession& session = **opened;
+  const auto refused = session.perform(act(Kind::Confidence));
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("segment first"), std::string::npos) << refused.error().message;
+  for (const BoneSeeds& bone : small->interior_seeds)
+    ASSERT_TRUE(session.perform(act(Kind::AddSeed, bone.points_lps_mm.front(), 0, bone.name)));
+  ASSERT_TRUE(session.perform(act(Kind::Segment)));
+  EXPECT_EQ(session.confidence(), nullptr);
+  const auto said = session.perform(act(Kind::Confidence));
+  ASSERT_TRUE(said) << said.error().message;
+  EXPECT_EQ(said->rfind("confidence of 4 bones from 5 runs: the lowest ", 0), 0u) << *said;
+  const segmentation::BoundaryConfidence* c = session.confidence();
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->bones.size(), 4u);
+  for (const auto& bone : c->bones) {
+    EXPECT_GT(bone.score, 0.5) << bone.name;
+    EXPECT_LE(bone.score, 1.0) << bone.name;
+  }
+  // The doubt lies at the bones' outlines: every doubtful voxel is a bone's or touches one.
+  const LabelImage& labels = session.labels().image;
+  const VolumeGeometry& g = labels.geometry;
+  int64_t doubtful = 0, away_from_bone = 0;
+  for (int64_t v = 0; v < g.voxelCount(); ++v) {
+    if (c->percent.voxels[static_cast<size_t>(v)] == 100) continue;
+    ++doubtful;
+    bool near = labels.voxels[static_cast<size_t>(v)] != 0;
+    const Index3 i = g.indexOf(v);
+    for (int64_t dz = -2; dz <= 2 && !near; ++dz)
+      for (int64_t dy = -2; dy <= 2 && !near; ++dy)
+        for (int64_t dx = -2; dx <= 2 && !near; ++dx) {
+          const Index3 q{i[0] + dx, i[1] + dy, i[2] + dz};
+          near = q[0] >= 0 && q[1] >= 0 && q[2] >= 0 && q[0] < g.size[0] && q[1] < g.size[1] && q[2] < g.size[2] &&
+                 labels.voxels[static_cast<size_t>(g.offset(q[0], q[1], q[2]))] != 0;
+        }
+    away_from_bone += !near;
+  }
+  EXPECT_GT(doubtful, 0);
+  EXPECT_EQ(away_from_bone, 0);
+  // The first bone's deepest point painted as the second bone: a change of the labels.
+  ASSERT_TRUE(session.perform(
+      act(Kind::Paint, small->interior_seeds.front().points_lps_mm.front(), 3, small->interior_seeds[1].name)));
+  EXPECT_EQ(session.confidence(), nullptr) << "stale once the labels change";
+  EXPECT_EQ(session.log().back().kind, Kind::Paint);
+  EXPECT_EQ(session.log()[session.log().size() - 2].kind, Kind::Confidence) << "logged, so a replay shows it too";
+}
+
 }  // namespace
 }  // namespace osteon::studio
