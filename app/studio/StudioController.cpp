@@ -22,6 +22,7 @@ bool changesLabels(StudioActionKind kind) {
     case StudioActionKind::Merge:
     case StudioActionKind::Split:
     case StudioActionKind::SetThreshold:
+    case StudioActionKind::Margin:
     case StudioActionKind::AddBone:
     case StudioActionKind::Undo:
     case StudioActionKind::Redo:

@@ -199,6 +199,7 @@ void StudioPanels::correct() {
   if (changed) controller_.setTool(static_cast<StudioTool>(tool));
   mergeBones();
   boneThreshold();
+  boneMargin();
   BrushSettings& brush = controller_.brush();
   float radius = static_cast<float>(brush.radius_mm);
   if (ImGui::SliderFloat("brush", &radius, 0.5f, 50, "%.1f mm", ImGuiSliderFlags_Logarithmic)) brush.radius_mm = radius;
@@ -246,6 +247,23 @@ void StudioPanels::boneThreshold() {
     regrow.bone = bone;
     regrow.lower_hu = *threshold_hu_;
     controller_.request(regrow);
+  }
+}
+
+void StudioPanels::boneMargin() {
+  const std::string& bone = controller_.currentBone();
+  if (controller_.busy() || !controller_.session().labels().table.findByName(bone)) return;
+  ImGui::SetNextItemWidth(140);
+  ImGui::SliderFloat("##margin", &margin_mm_, -10, 10, "%+.1f mm");
+  tooltip("grow (+) or shrink (-) the current bone's outline by this much");
+  ImGui::SameLine();
+  const std::string label = "Margin " + bone;
+  if (button(label.c_str(), "grow the current bone into the background around it by the margin, or shrink it") &&
+      margin_mm_ != 0) {
+    formats::StudioAction margin = formats::makeAction(StudioActionKind::Margin);
+    margin.bone = bone;
+    margin.margin_mm = margin_mm_;
+    controller_.request(margin);
   }
 }
 

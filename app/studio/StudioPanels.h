@@ -29,6 +29,7 @@ class StudioPanels {
   void mergeBones();
   void buildAndHandle();
   void boneThreshold();
+  void boneMargin();
   void viewSettings();
   void history();
   void saving();
@@ -40,6 +41,7 @@ class StudioPanels {
   char new_bone_[64] = "";
   std::string merge_into_;
   std::optional<int> threshold_hu_;  // the regrow slider's, from the session's bone threshold
+  float margin_mm_ = -1;             // the margin slider's, mm
 };
 
 }  // namespace osteon::studio_app

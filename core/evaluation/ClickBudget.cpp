@@ -164,8 +164,8 @@ class SimulatedUser {
     const double dab_mm = std::max(0.99 * deepest.depth_mm, 0.5 * min_spacing);  // within the region
     if (c.missed && seedMayHelp(bone, deepest.voxel)) {
       seed(c, bone, at);
-    } else if (thin(deepest.depth_mm, g) && !threshold_failed_.count(bone)) {
-      threshold(c, bone, c.missed);
+    } else if (thin(deepest.depth_mm, g) && !outline_failed_.count(bone)) {
+      outline(c, bone, c.missed);
     } else if (c.missed) {
       paint(c, bone, at, dab_mm);
     } else {
@@ -175,7 +175,7 @@ class SimulatedUser {
   }
 
   // A layer about one voxel deep, e.g. the bone's outline a voxel too far out or
-  // in: no dab fixes that, its threshold does.
+  // in: no dab fixes that, its threshold or margin does.
   static bool thin(double depth_mm, const VolumeGeometry& g) {
     return depth_mm < 1.5 * std::max({g.spacing_mm[0], g.spacing_mm[1], g.spacing_mm[2]});
   }
@@ -200,31 +200,41 @@ class SimulatedUser {
     seeding_failed_.insert(bone);
   }
 
-  // The bone's threshold moved as a user drags its slider, watching the outline:
-  // lowered for a miss, raised for too much, by 10 % of it at a time up to 30 %;
-  // the best kept, or none when none is better.
-  void threshold(SimulatedCorrection& c, const std::string& bone, bool lower) {
+  // The whole outline a voxel off: the bone's threshold moved as a user drags its
+  // slider, watching the outline — lowered for a miss, raised for too much, by 10 %
+  // of it at a time up to 30 % — and its margin, grown for a miss and shrunk for
+  // too much by the grid's smallest and largest spacing. Each is previewed and
+  // undone; the best kept, none when none is better.
+  void outline(SimulatedCorrection& c, const std::string& bone, bool missed) {
     const auto& last = session_.lastSegmentation();
     const int now = thresholds_.count(bone) ? thresholds_.at(bone) : last ? last->bone_hu.lower : 0;
     const int step = std::max(1, std::abs(now) / 10);
-    double best_dice = diceOf(bone);
-    std::optional<int> best;
-    const size_t steps = session_.historyNames().size();
+    std::vector<StudioAction> tries;
     for (int k = 1; k <= 3; ++k) {
       StudioAction set = formats::makeAction(Kind::SetThreshold, {0, 0, 0}, 0, bone);
-      set.lower_hu = now + (lower ? -k : k) * step;
-      if (!perform(c, set)) break;
-      if (const double d = diceOf(bone); d > best_dice) best_dice = d, best = set.lower_hu;
+      set.lower_hu = now + (missed ? -k : k) * step;
+      tries.push_back(set);
+    }
+    const Vec3& spacing = session_.labels().image.geometry.spacing_mm;
+    for (double mm : {std::min({spacing[0], spacing[1], spacing[2]}), std::max({spacing[0], spacing[1], spacing[2]})}) {
+      StudioAction margin = formats::makeAction(Kind::Margin, {0, 0, 0}, 0, bone);
+      margin.margin_mm = missed ? mm : -mm;
+      tries.push_back(margin);
+    }
+    double best_dice = diceOf(bone);
+    std::optional<StudioAction> best;
+    const size_t steps = session_.historyNames().size();
+    for (const StudioAction& a : tries) {
+      if (!perform(c, a)) continue;
+      if (const double d = diceOf(bone); d > best_dice) best_dice = d, best = a;
       while (session_.historyNames().size() > steps) perform(c, formats::makeAction(Kind::Undo));
     }
     if (!best) {
-      threshold_failed_.insert(bone);
+      outline_failed_.insert(bone);
       return;
     }
-    StudioAction set = formats::makeAction(Kind::SetThreshold, {0, 0, 0}, 0, bone);
-    set.lower_hu = *best;
-    perform(c, set);
-    thresholds_[bone] = *best;
+    perform(c, *best);
+    if (best->kind == Kind::SetThreshold) thresholds_[bone] = best->lower_hu;
     edited_by_hand_ = true;  // a segment would grow every bone again at the scan's thresholds
   }
 
@@ -312,7 +322,7 @@ class SimulatedUser {
   studio::StudioSession& session_;
   std::vector<std::string> bones_;
   bool edited_by_hand_ = false;  // since the last segment, which a segment would discard
-  std::set<std::string> seeding_failed_, threshold_failed_;
+  std::set<std::string> seeding_failed_, outline_failed_;
   std::map<std::string, int> thresholds_;  // those the user set, by bone
 };
 

@@ -6,8 +6,11 @@
 // region of the worst bone:
 //   - a region the bone misses: a seed there and a segment while the labels are
 //     as the last segment left them and the CT there is at least the bone
-//     threshold; otherwise (dim bone, or hand edits a segment would discard) a
-//     paint dab of the bone as wide as the region is deep there;
+//     threshold;
+//   - a layer about a voxel deep (the outline off all round): the bone's
+//     threshold or margin, the best of a few previewed;
+//   - another region the bone misses: a paint dab of the bone as wide as the
+//     region is deep there;
 //   - a region the bone has and should not: when it is a piece of its own that
 //     the reference gives to another bone, assign_piece to that bone; else a
 //     dab as deep as the region, erasing, or painting the bone the reference

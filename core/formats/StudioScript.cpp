@@ -46,6 +46,7 @@ const std::vector<ActionKeys>& actionKeys() {
       {Kind::Merge, "merge", {"bone", "into"}, {}},
       {Kind::Split, "split", {"bone", "at_lps_mm", "to_lps_mm", "new_bone"}, {"axis"}},
       {Kind::SetThreshold, "set_threshold", {"bone", "lower_hu"}, {}},
+      {Kind::Margin, "margin", {"bone", "margin_mm"}, {}},
       {Kind::Undo, "undo", {}, {}},
       {Kind::Redo, "redo", {}, {}},
       {Kind::SaveLabels, "save_labels", {"path"}, {}},
@@ -133,6 +134,10 @@ Expected<StudioAction> readAction(const json& step, const std::string& where_ste
       if (!value.is_number_integer() || value.get<int64_t>() < -1024 || value.get<int64_t>() > 3071)
         return badInput(at + " is not a whole number of HU in -1024 … 3071");
       action.lower_hu = value.get<int>();
+    } else if (key == "margin_mm") {
+      if (!value.is_number() || value.get<double>() == 0 || std::abs(value.get<double>()) > 100)
+        return badInput(at + " is not a number of mm in -100 … 100 other than 0");
+      action.margin_mm = value.get<double>();
     } else if (key == "window" || key == "level") {
       if (!value.is_number() || (key == "window" && !(value.get<double>() > 0)))
         return badInput(at + (key == "window" ? " is not a positive number" : " is not a number"));
@@ -221,6 +226,7 @@ json stepsJson(const std::vector<StudioAction>& actions) {
     }
     if (has("axis")) step["axis"] = a.axis;
     if (has("lower_hu")) step["lower_hu"] = a.lower_hu;
+    if (has("margin_mm")) step["margin_mm"] = a.margin_mm;
     if (has("full") && a.full) step["full"] = true;
     if (has("preset") && !a.preset.empty()) step["preset"] = a.preset;
     if (has("window") && a.preset.empty()) step["window"] = a.window, step["level"] = a.level;

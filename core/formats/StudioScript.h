@@ -50,6 +50,7 @@ enum class StudioActionKind {
   Merge,         // `bone` into `into`
   Split,         // `bone` cut from at_lps_mm to to_lps_mm across `axis`; the rest → new_bone
   SetThreshold,  // `bone` grown again from its accepted seeds with lower_hu as its bone threshold
+  Margin,        // `bone` grown into the background by margin_mm (> 0) or shrunk by it (< 0)
   Undo,
   Redo,
   SaveLabels,  // .seg.nrrd or .nii.gz at `path`
@@ -80,6 +81,7 @@ struct StudioAction {
   std::vector<Vec3> path_lps_mm{};  // paint/erase: where the stroke went on to from at_lps_mm (a drag)
   int axis = 2;                     // the slice's axis, for a disc and a split
   int lower_hu = 0;                 // set_threshold: the bone\'s lower threshold, HU
+  double margin_mm = 0;             // margin: grow (> 0) or shrink (< 0) by this, mm
   std::optional<Rgb> colour;
 };
 

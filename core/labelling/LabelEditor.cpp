@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
+#include "common/DistanceTransform.h"
 #include "common/FaceNeighbours.h"
 
 namespace osteon::labelling {
@@ -214,6 +216,50 @@ Expected<EditSummary> LabelEditor::replaceBone(const std::string& bone_name, con
   step.name = what + ": " + withThousands(static_cast<long long>(gained.size())) + " voxels gained, " +
               withThousands(static_cast<long long>(lost.size())) + " lost";
   for (const VoxelChange& c : step.changes) c.apply(labels_.image);
+  return record(std::move(step));
+}
+
+Expected<EditSummary> LabelEditor::margin(const std::string& bone_name, double margin_mm) {
+  auto target = bone(bone_name);
+  if (!target) return target.error();
+  if (margin_mm == 0) return badInput("margin " + bone_name + ": give a margin other than 0 mm");
+  const LabelImage& image = labels_.image;
+  const VolumeGeometry& g = image.geometry;
+  const uint8_t value = (*target)->value;
+  IndexBox bone_box;
+  for (size_t v = 0; v < image.voxels.size(); ++v)
+    if (image.voxels[v] == value) bone_box.include(g.indexOf(static_cast<int64_t>(v)));
+  if (bone_box.empty()) return badInput("margin " + bone_name + ": it has no voxels");
+  // The bone's box with room for the margin and one voxel more, where the distances are taken.
+  Index3 room;
+  for (int a = 0; a < 3; ++a) room[a] = static_cast<int64_t>(std::ceil(std::abs(margin_mm) / g.spacing_mm[a])) + 1;
+  const IndexBox box = bone_box.grownBy(room).clippedTo(g);
+  VolumeGeometry local;
+  local.spacing_mm = g.spacing_mm;
+  local.size = box.extent();
+  const bool grow = margin_mm > 0;
+  Volume<uint8_t> inside(local, 0);  // growing: what is not the bone (the distance is to the bone)
+  for (int64_t k = 0; k < local.size[2]; ++k)
+    for (int64_t j = 0; j < local.size[1]; ++j)
+      for (int64_t i = 0; i < local.size[0]; ++i)
+        inside.at(i, j, k) = (image.at(box.lo[0] + i, box.lo[1] + j, box.lo[2] + k) == value) != grow;
+  const std::vector<float> distance2 = squaredDistanceToOutside(inside);
+  const double reach2 = margin_mm * margin_mm;
+  std::vector<int64_t> changed;
+  for (int64_t k = 0; k < local.size[2]; ++k)
+    for (int64_t j = 0; j < local.size[1]; ++j)
+      for (int64_t i = 0; i < local.size[0]; ++i) {
+        const int64_t v = g.offset(box.lo[0] + i, box.lo[1] + j, box.lo[2] + k);
+        const float d2 = distance2[static_cast<size_t>(local.offset(i, j, k))];
+        if (d2 == 0 || d2 > reach2) continue;
+        if (!grow || image.voxels[static_cast<size_t>(v)] == 0) changed.push_back(v);  // growing: background only
+      }
+  Step step{"", {changeOf(image, changed, grow ? value : 0)}, {}, {}};
+  char amount[32];
+  std::snprintf(amount, sizeof amount, "%+g mm", margin_mm);
+  step.name = "margin " + bone_name + " " + amount + ": " + withThousands(static_cast<long long>(changed.size())) +
+              " voxels " + (grow ? "gained" : "lost");
+  step.changes.front().apply(labels_.image);
   return record(std::move(step));
 }
 

@@ -56,6 +56,11 @@ class LabelEditor {
   // the bone, or the segment is shorter than a voxel.
   Expected<EditSummary> split(const std::string& bone, const Vec3& cut_from, const Vec3& cut_to, int slice_axis,
                               const std::string& new_bone);
+  // `bone` grown by margin_mm (> 0) into the background around it, or shrunk by
+  // −margin_mm (< 0): its voxels within that distance of a voxel not its own go
+  // to the background. Distances between voxel centres in mm, as 3D Slicer's
+  // Margin effect.
+  Expected<EditSummary> margin(const std::string& bone, double margin_mm);
   // `bone` becomes the voxels set in `inside` (one per voxel of the volume, as a
   // regrowing of it gives them), where no other bone is: its voxels outside go to
   // the background, the background inside comes to it, other bones keep theirs.

@@ -166,6 +166,7 @@ Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn
     case A::Merge:
     case A::Split:
     case A::SetThreshold:
+    case A::Margin:
       return runLabelAction(a, progress);
     case A::Confidence:
       return computeConfidence(progress);
@@ -265,6 +266,8 @@ Expected<std::string> StudioSession::runLabelAction(const StudioAction& a, const
       return labelStep(labels_.assignPiece(a.at_lps_mm, a.bone));
     case A::Merge:
       return labelStep(labels_.merge(a.bone, a.into));
+    case A::Margin:
+      return labelStep(labels_.margin(a.bone, a.margin_mm));
     case A::Split:
       return labelStep(labels_.split(a.bone, a.at_lps_mm, a.to_lps_mm, a.axis, a.new_bone));
     case A::SetThreshold: {

@@ -224,5 +224,47 @@ TEST(LabelEditor, ThousandsAreSeparated) {
   EXPECT_EQ(withThousands(12345678), "12,345,678");
 }
 
+// The distance in mm from voxel (i, j, k) to the box of voxel centres lo..hi (inclusive), 1 mm voxels.
+double distanceToBox(int64_t i, int64_t j, int64_t k, const Index3& lo, const Index3& hi) {
+  double sum = 0;
+  const int64_t at[3] = {i, j, k};
+  for (int a = 0; a < 3; ++a) {
+    const double d = static_cast<double>(std::max<int64_t>({0, lo[a] - at[a], at[a] - hi[a]}));
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
+TEST(LabelEditor, AMarginShrinksOrGrowsTheBoneByItsDistanceAndUndoPutsItBack) {
+  LabelEditor editor(blocks());
+  const LabelImage before = editor.labels().image;
+  // Shrunk by 1 mm: the face layer goes (an edge's diagonal neighbour is √2 away), 20³ → 18³.
+  auto shrunk = editor.margin("left", -1);
+  ASSERT_TRUE(shrunk) << shrunk.error().message;
+  EXPECT_EQ(countOf(editor.labels().image, 1), 18 * 18 * 18);
+  EXPECT_EQ(shrunk->voxels, 20 * 20 * 20 - 18 * 18 * 18);
+  EXPECT_EQ(shrunk->name, "margin left -1 mm: 2,168 voxels lost");
+  ASSERT_TRUE(editor.undo());
+  EXPECT_EQ(editor.labels().image.voxels, before.voxels);
+  // Grown by 2.5 mm: exactly the background within 2.5 mm of the block.
+  int64_t expected = 0;
+  for (int64_t k = 0; k < 30; ++k)
+    for (int64_t j = 0; j < 30; ++j)
+      for (int64_t i = 0; i < 60; ++i) {
+        const double d = distanceToBox(i, j, k, {5, 5, 5}, {24, 24, 24});
+        expected += d > 0 && d <= 2.5 && before.at(i, j, k) == 0;
+      }
+  auto grown = editor.margin("left", 2.5);
+  ASSERT_TRUE(grown) << grown.error().message;
+  EXPECT_EQ(grown->voxels, expected);
+  EXPECT_EQ(countOf(editor.labels().image, 1), 20 * 20 * 20 + expected);
+  // Grown far: into the gap, never into the other bone.
+  ASSERT_TRUE(editor.margin("left", 8));
+  EXPECT_EQ(countOf(editor.labels().image, 2), countOf(before, 2));
+  EXPECT_EQ(editor.labels().image.at(30, 15, 15), 1);
+  EXPECT_FALSE(editor.margin("left", 0));
+  EXPECT_FALSE(editor.margin("nobody", 1));
+}
+
 }  // namespace
 }  // namespace osteon::labelling

@@ -100,9 +100,10 @@ TEST(ClickBudget, APieceOfBoneTheFirstClickMissedGetsASeedAndASegmentThatGrowIt)
   EXPECT_GE(dice[1], 0.95);
 }
 
-// The paper's outline sits at the edge's half-maximum whatever the threshold, so a
-// raised one narrows it only a little; what is kept must still help.
-TEST(ClickBudget, AnOutlineAVoxelTooWideGetsTheBonesThresholdRaisedWhereThatHelps) {
+// The whole outline a voxel off: the previews of thresholds and margins find the
+// margin that takes the layer off (a raised threshold narrows the paper's outline,
+// which sits at the edge's half-maximum, only a little).
+TEST(ClickBudget, AnOutlineAVoxelTooWideIsShrunkByTheBonesMargin) {
   ReferenceCase c = kneeCase();
   // The reference's femur one voxel narrower all round: its outer layer is background.
   const VolumeGeometry& g = c.labels.geometry;
@@ -131,11 +132,11 @@ TEST(ClickBudget, AnOutlineAVoxelTooWideGetsTheBonesThresholdRaisedWhereThatHelp
   ASSERT_NE(correction, r->corrections.end());
   EXPECT_FALSE(correction->missed);
   ASSERT_FALSE(correction->actions.empty());
-  EXPECT_EQ(correction->actions.back().kind, Kind::SetThreshold) << ::testing::PrintToString(correction->said);
-  EXPECT_GT(correction->actions.back().lower_hu, 0);
+  EXPECT_EQ(correction->actions.back().kind, Kind::Margin) << ::testing::PrintToString(correction->said);
+  EXPECT_LT(correction->actions.back().margin_mm, 0);
   const std::vector<double>& dice = r->dice.at("femur");
   ASSERT_EQ(dice.size(), 2u);
-  EXPECT_GT(dice[1], dice[0]);
+  EXPECT_GT(dice[1], dice[0] + 0.03);
 }
 
 }  // namespace

@@ -58,6 +58,7 @@ TEST(StudioScript, EveryActionReadsBackAsWritten) {
     EXPECT_EQ((*again)[n].at_lps_mm, (*actions)[n].at_lps_mm) << n;
     EXPECT_EQ((*again)[n].to_lps_mm, (*actions)[n].to_lps_mm) << n;
     EXPECT_EQ((*again)[n].lower_hu, (*actions)[n].lower_hu) << n;
+    EXPECT_EQ((*again)[n].margin_mm, (*actions)[n].margin_mm) << n;
     EXPECT_EQ((*again)[n].full, (*actions)[n].full) << n;
     EXPECT_EQ((*again)[n].radius_mm, (*actions)[n].radius_mm) << n;
     EXPECT_EQ((*again)[n].bone, (*actions)[n].bone) << n;
@@ -88,7 +89,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "ui.json: step 2: unknown action 'frobnicate' (find_seeds, accept_near, discard_near, accept_in_box, "
                   "discard_in_box, assign_in_box, accept_group, move_seed, delete_near, add_seed, "
                   "open_seeds, segment, confidence, add_bone, paint, erase, assign_piece, merge, split, set_threshold, "
-                  "undo, redo, "
+                  "margin, undo, redo, "
                   "save_labels, "
                   "save_seeds, save_log, set_crosshair, set_window, save_slices, screenshot)"},
         BadScript{R"({"do": "accept_near", "at_lps_mm": [0, 0, 0], "radius_mm": 5})",
