@@ -90,6 +90,7 @@ const std::vector<StudioInput::HelpRow>& StudioInput::helpRows() {
       {"F / G",
        "find seeds / segment (Shift+G: every bone)",
        {{'f', false, &I::findSeedsKey}, {'g', false, &I::segmentKey}}},
+      {"K", "confidence: the doubtful voxels hatched, the bones listed", {{'k', false, &I::confidenceKey}}},
       {"M", "build the models and handle them (Esc: back)", {{'m', false, &I::buildModelsKey}}},
       {"V", "seeds in stereo: the planes in 3D, the stylus (Esc: back)", {{'v', false, &I::stereoSeedsKey}}},
       {"A / D",
@@ -161,6 +162,11 @@ bool StudioInput::segmentKey(int, bool shift) {  // Shift: every bone again, eve
   StudioAction segment = formats::makeAction(StudioActionKind::Segment);
   segment.full = shift;
   controller_.request(segment);
+  return true;
+}
+
+bool StudioInput::confidenceKey(int, bool) {
+  controller_.request(formats::makeAction(StudioActionKind::Confidence));
   return true;
 }
 

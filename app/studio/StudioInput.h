@@ -66,6 +66,7 @@ class StudioInput : public osgGA::GUIEventHandler {
   bool saveKey(int key, bool shift);
   bool findSeedsKey(int key, bool shift);
   bool segmentKey(int key, bool shift);
+  bool confidenceKey(int key, bool shift);
   bool windowPresetKey(int key, bool shift);
   bool helpKey(int key, bool shift);
   bool toolKey(int key, bool shift);

@@ -164,7 +164,7 @@ void StudioPanels::progressOrSegment() {
 // are as it saw them; the slices hatch the doubtful voxels meanwhile.
 void StudioPanels::confidence() {
   if (!controller_.session().lastSegmentation()) return;
-  if (button("Confidence",
+  if (button("Confidence (K)",
              "segment again with the threshold lower and higher and the seeds moved: the voxels whose label "
              "changes are hatched on the slices, the bones listed from the least sure"))
     controller_.request(formats::makeAction(StudioActionKind::Confidence));

@@ -126,6 +126,15 @@ TEST(StudioWindowXEvents,
   ASSERT_TRUE(xdotool("key ctrl+y"));
   ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == 6; }))
       << "Ctrl+Y: nothing logged" << studioSaid();
+  // G segments the accepted seed's bone, K then measures its confidence (both on the worker).
+  ASSERT_TRUE(xdotool("key g"));
+  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == 7; }))
+      << "G: nothing logged" << studioSaid();
+  EXPECT_EQ(loggedKinds(session_file)[6], StudioActionKind::Segment);
+  ASSERT_TRUE(xdotool("key k"));
+  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == 8; }))
+      << "K: nothing logged" << studioSaid();
+  EXPECT_EQ(loggedKinds(session_file)[7], StudioActionKind::Confidence);
   ASSERT_TRUE(xdotool("key m"));
   ASSERT_FALSE(takeKeyboard("Osteon: monitor", dir / "knee.scene.json").empty());
   ASSERT_TRUE(xdotool("key Escape"));
