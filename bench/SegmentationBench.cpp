@@ -72,6 +72,19 @@ void wholeSegmentationFromSeeds(benchmark::State& state) {
   reportPeakMemory(state);
 }
 
+// The same with the 3D method (segmentation.method: watershed), from one interior
+// seed per bone as a user clicks them; alone, for its peak memory:
+//   build/bench/segmentation_bench --benchmark_filter=3D
+void wholeSegmentationWatershed(benchmark::State& state) {
+  SegmentationParams params;
+  params.method = SegmentationMethod::Watershed;
+  for (auto _ : state) {
+    auto prepared = prepareCt(defaultPhantom().ct, params);
+    benchmark::DoNotOptimize(segmentFromSeeds(*prepared, defaultPhantom().interior_seeds, params));
+  }
+  reportPeakMemory(state);
+}
+
 void wholeSegmentationAutomatic(benchmark::State& state) {
   for (auto _ : state) {
     auto prepared = prepareCt(defaultPhantom().ct, SegmentationParams{});
@@ -87,6 +100,11 @@ BENCHMARK(seededLabelling)->Name("labelling from seeds")->Unit(benchmark::kSecon
 BENCHMARK(automaticLabelling)->Name("labelling, automatic")->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 BENCHMARK(wholeSegmentationFromSeeds)
     ->Name("whole, from seeds")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(2)
+    ->UseRealTime();
+BENCHMARK(wholeSegmentationWatershed)
+    ->Name("whole, from interior seeds, 3D method")
     ->Unit(benchmark::kSecond)
     ->Iterations(2)
     ->UseRealTime();

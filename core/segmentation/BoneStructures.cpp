@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "common/DistanceTransform.h"
+#include "common/Parallel.h"
 #include "detail/ItkDistanceWatershed.h"
 
 namespace osteon::segmentation {
@@ -57,11 +58,10 @@ std::vector<Contact> contactsBetween(const std::vector<uint32_t>& basin, const s
   return contacts;
 }
 
-// The structures of a mask that fills its own box.
-BoneStructures structuresInBox(const Volume<uint8_t>& filled_mask, const StructureOptions& options) {
+// The structures of a mask that fills its own box, with each voxel's depth (mm).
+BoneStructures structuresInBox(const Volume<uint8_t>& filled_mask, const std::vector<float>& depth,
+                               const StructureOptions& options) {
   const VolumeGeometry& g = filled_mask.geometry;
-  std::vector<float> depth = squaredDistanceToOutside(filled_mask);
-  for (float& d : depth) d = std::sqrt(d);
   const std::vector<uint32_t> basin = detail::runItkDistanceWatershed(depth, filled_mask.voxels, g.size.data());
   uint32_t basins = 0;
   for (uint32_t b : basin) basins = std::max(basins, b);
@@ -91,34 +91,82 @@ BoneStructures structuresInBox(const Volume<uint8_t>& filled_mask, const Structu
   return out;
 }
 
+// The mask's 26-connected pieces: each voxel's piece (1..), and each piece's box.
+std::vector<IndexBox> piecesOf(const Volume<uint8_t>& mask, std::vector<uint32_t>& piece) {
+  const VolumeGeometry& g = mask.geometry;
+  piece.assign(mask.voxels.size(), 0);
+  std::vector<IndexBox> boxes{IndexBox{}};
+  std::vector<int64_t> queue;
+  for (int64_t start = 0; start < g.voxelCount(); ++start) {
+    if (!mask.voxels[static_cast<size_t>(start)] || piece[static_cast<size_t>(start)]) continue;
+    const uint32_t id = static_cast<uint32_t>(boxes.size());
+    IndexBox box;
+    queue.assign(1, start);
+    piece[static_cast<size_t>(start)] = id;
+    for (size_t next = 0; next < queue.size(); ++next) {
+      const Index3 at = g.indexOf(queue[next]);
+      box.include(at);
+      for (int64_t dz = -1; dz <= 1; ++dz)
+        for (int64_t dy = -1; dy <= 1; ++dy)
+          for (int64_t dx = -1; dx <= 1; ++dx) {
+            const Index3 n{at[0] + dx, at[1] + dy, at[2] + dz};
+            if (!g.contains(n)) continue;
+            const size_t w = static_cast<size_t>(g.offset(n[0], n[1], n[2]));
+            if (mask.voxels[w] && !piece[w]) piece[w] = id, queue.push_back(static_cast<int64_t>(w));
+          }
+    }
+    boxes.push_back(box);
+  }
+  return boxes;
+}
+
 }  // namespace
 
+// Each 26-connected piece of the mask (a bone or bones touching) on its own box,
+// two at a time: no basin, contact or structure spans two pieces, and each
+// voxel's depth is the whole mask's, so the result is the same as on one box
+// around them all, in less work (ITK's watershed is single-threaded, and the
+// pieces' boxes hold far less background).
 BoneStructures boneStructures(const Volume<uint8_t>& filled_mask, const StructureOptions& options) {
   const VolumeGeometry& g = filled_mask.geometry;
-  IndexBox box;
-  for (int64_t z = 0; z < g.size[2]; ++z)
-    for (int64_t y = 0; y < g.size[1]; ++y)
-      for (int64_t x = 0; x < g.size[0]; ++x)
-        if (filled_mask.at(x, y, z)) box.include({x, y, z});
   BoneStructures out;
   out.ids = Volume<uint32_t>(g, 0);
-  if (box.empty()) return out;
-  // One voxel of background around the bone where the volume allows: the work
-  // scales with the bone, not the scan, and the distances stay as in the whole.
-  box = box.grownBy({1, 1, 1}).clippedTo(g);
-  VolumeGeometry cropped = g;
-  cropped.size = box.extent();
-  Volume<uint8_t> part(cropped, 0);
-  for (int64_t z = 0; z < cropped.size[2]; ++z)
-    for (int64_t y = 0; y < cropped.size[1]; ++y)
-      for (int64_t x = 0; x < cropped.size[0]; ++x)
-        part.at(x, y, z) = filled_mask.at(x + box.lo[0], y + box.lo[1], z + box.lo[2]);
-  BoneStructures inner = structuresInBox(part, options);
-  out.count = inner.count;
-  for (int64_t z = 0; z < cropped.size[2]; ++z)
-    for (int64_t y = 0; y < cropped.size[1]; ++y)
-      for (int64_t x = 0; x < cropped.size[0]; ++x)
-        out.ids.at(x + box.lo[0], y + box.lo[1], z + box.lo[2]) = inner.ids.at(x, y, z);
+  std::vector<float> depth = squaredDistanceToOutside(filled_mask);
+  for (float& d : depth) d = std::sqrt(d);
+  std::vector<uint32_t> piece;
+  const std::vector<IndexBox> boxes = piecesOf(filled_mask, piece);
+  std::vector<BoneStructures> inner(boxes.size());
+  std::vector<IndexBox> grown(boxes.size());
+  parallelFor(
+      1, static_cast<int64_t>(boxes.size()),
+      [&](int64_t p) {
+        // One voxel of background around the piece where the volume allows.
+        const IndexBox box = grown[p] = boxes[p].grownBy({1, 1, 1}).clippedTo(g);
+        VolumeGeometry cropped = g;
+        cropped.size = box.extent();
+        Volume<uint8_t> part(cropped, 0);
+        std::vector<float> part_depth(static_cast<size_t>(cropped.voxelCount()), 0.0f);
+        for (int64_t z = 0; z < cropped.size[2]; ++z)
+          for (int64_t y = 0; y < cropped.size[1]; ++y)
+            for (int64_t x = 0; x < cropped.size[0]; ++x) {
+              const size_t v = static_cast<size_t>(g.offset(x + box.lo[0], y + box.lo[1], z + box.lo[2]));
+              if (piece[v] != static_cast<uint32_t>(p)) continue;
+              part.at(x, y, z) = 1;
+              part_depth[static_cast<size_t>(cropped.offset(x, y, z))] = depth[v];
+            }
+        inner[static_cast<size_t>(p)] = structuresInBox(part, part_depth, options);
+      },
+      2);
+  for (size_t p = 1; p < boxes.size(); ++p) {
+    const IndexBox& box = grown[p];
+    const VolumeGeometry& cropped = inner[p].ids.geometry;
+    for (int64_t z = 0; z < cropped.size[2]; ++z)
+      for (int64_t y = 0; y < cropped.size[1]; ++y)
+        for (int64_t x = 0; x < cropped.size[0]; ++x)
+          if (const uint32_t id = inner[p].ids.at(x, y, z))
+            out.ids.at(x + box.lo[0], y + box.lo[1], z + box.lo[2]) = out.count + id;
+    out.count += inner[p].count;
+  }
   return out;
 }
 
