@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/Parallel.h"
 #include "common/Volume.h"
 
 namespace osteon::segmentation {
@@ -32,13 +33,13 @@ void markOutside(int64_t width, int64_t height, Blocked&& blocked, std::vector<u
 }
 
 // Every hole of every slice of `mask` across `axis` (what the slice's border
-// cannot reach, 4-connected), set to 1 in `filled`.
+// cannot reach, 4-connected), set to 1 in `filled`; the slices on every core.
 inline void fillHolesAcross(const Volume<uint8_t>& mask, int axis, Volume<uint8_t>& filled) {
   const VolumeGeometry& g = mask.geometry;
   const int u_axis = axis == 0 ? 1 : 0, v_axis = axis == 2 ? 1 : 2;
   const int64_t w = g.size[u_axis], h = g.size[v_axis];
-  std::vector<uint8_t> outside;
-  for (int64_t s = 0; s < g.size[axis]; ++s) {
+  parallelFor(0, g.size[axis], [&](int64_t s) {
+    std::vector<uint8_t> outside;
     auto voxel = [&](int64_t p) {
       Index3 i;
       i[axis] = s, i[u_axis] = p % w, i[v_axis] = p / w;
@@ -48,7 +49,7 @@ inline void fillHolesAcross(const Volume<uint8_t>& mask, int axis, Volume<uint8_
         w, h, [&](int64_t p) { return mask.voxels[voxel(p)] != 0; }, outside);
     for (int64_t p = 0; p < w * h; ++p)
       if (!outside[static_cast<size_t>(p)]) filled.voxels[voxel(p)] = 1;
-  }
+  });
 }
 
 }  // namespace osteon::segmentation
