@@ -31,10 +31,11 @@ windowed='Render|StylusReplay|StudioCli|StudioWindow|StereoSeedView|SceneWindow'
 # no ITK, GDCM or OSG holds only for the plain build.
 unloadable='OsgPlugin.OsgconvConvertsBonesAndReportsErrors|Boundaries.FormatsAndEditingLinkNoItkNorOsg'
 # Three full-resolution segmentation suites (and the 30 mandibles of the 3D method, whose
-# code WatershedSegmentation.* takes) whose code the sanitized run already takes
+# code WatershedSegmentation.* takes, and of the paper's path, whose seed invariant the
+# 3 mm CT's suites take too) whose code the sanitized run already takes
 # through SegmentedPhantomMeshes, PhantomVariants, the fractured knee at 0.7 mm and the
 # real CT's suites: under ASan the first two cost 7 minutes of the CI's 30, and none finds anything new.
-repeated='PhantomSegmentation.InOneProcess|BothLegsSegmentation.InOneProcess|FracturedKneeSegmentation.AtFullResolution|SegmentationPopulation.ThirtyMandibles'
+repeated='PhantomSegmentation.InOneProcess|BothLegsSegmentation.InOneProcess|FracturedKneeSegmentation.AtFullResolution|SegmentationPopulation.ThirtyMandibles|SegmentationPopulation.ThePapersPath'
 # One test more than cores: the command-line and window tests wait on processes
 # and the X server, and a core would idle at the tail.
 ctest_args=(--output-on-failure --parallel "$(( $(nproc) + 1 ))")
