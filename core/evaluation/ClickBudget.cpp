@@ -42,22 +42,37 @@ std::map<std::string, double> diceByBone(const ReferenceCase& reference, const L
   return dice;
 }
 
-// The face-connected pieces of the voxels where `in` holds, each as its voxels.
+// The face-connected piece of the voxels where `in` holds that `start` lies in,
+// each marked in `seen` (one per voxel of `g`).
 template <class In>
-std::vector<std::vector<int64_t>> pieces(const VolumeGeometry& g, In&& in) {
+std::vector<int64_t> pieceFrom(const VolumeGeometry& g, int64_t start, In&& in, std::vector<uint8_t>& seen) {
+  std::vector<int64_t> piece{start};
+  seen[start] = 1;
+  for (size_t next = 0; next < piece.size(); ++next)
+    forEachFaceNeighbour(g, piece[next], [&](int64_t q, int) {
+      if (!seen[q] && in(q)) seen[q] = 1, piece.push_back(q);
+    });
+  return piece;
+}
+
+// The largest face-connected piece of the voxels where `in` holds (the first
+// found of equal ones); empty when there are none.
+template <class In>
+std::vector<int64_t> largestPiece(const VolumeGeometry& g, In&& in) {
   std::vector<uint8_t> seen(static_cast<size_t>(g.voxelCount()), 0);
-  std::vector<std::vector<int64_t>> out;
+  std::vector<int64_t> largest;
   for (int64_t start = 0; start < g.voxelCount(); ++start) {
     if (seen[start] || !in(start)) continue;
-    std::vector<int64_t> piece{start};
-    seen[start] = 1;
-    for (size_t next = 0; next < piece.size(); ++next)
-      forEachFaceNeighbour(g, piece[next], [&](int64_t q, int) {
-        if (!seen[q] && in(q)) seen[q] = 1, piece.push_back(q);
-      });
-    out.push_back(std::move(piece));
+    std::vector<int64_t> piece = pieceFrom(g, start, in, seen);
+    if (piece.size() > largest.size()) largest = std::move(piece);
   }
-  return out;
+  return largest;
+}
+
+// The centre of the voxel at linear offset `v`, LPS mm.
+Vec3 centreOf(const VolumeGeometry& g, int64_t v) {
+  const Index3 i = g.indexOf(v);
+  return g.indexToLps({static_cast<double>(i[0]), static_cast<double>(i[1]), static_cast<double>(i[2])});
 }
 
 struct Deepest {
@@ -81,8 +96,7 @@ std::optional<Vec3> firstClick(const ReferenceCase& reference, const std::string
     if (reference.labels.voxels[v] == value) voxels.push_back(static_cast<int64_t>(v));
   if (voxels.empty()) return std::nullopt;
   const VolumeGeometry& g = reference.labels.geometry;
-  const Index3 at = g.indexOf(deepestOf(g, voxels).voxel);
-  return g.indexToLps({static_cast<double>(at[0]), static_cast<double>(at[1]), static_cast<double>(at[2])});
+  return centreOf(g, deepestOf(g, voxels).voxel);
 }
 
 // One simulated user at work on one session.
@@ -151,15 +165,13 @@ class SimulatedUser {
       auto in = [&](int64_t v) {
         return missed ? ref[v] == truth && labels[v] != ours : labels[v] == ours && ref[v] != truth;
       };
-      for (std::vector<int64_t>& piece : pieces(g, in))
-        if (piece.size() > region.size()) region = std::move(piece), c.missed = missed;
+      if (std::vector<int64_t> piece = largestPiece(g, in); piece.size() > region.size())
+        region = std::move(piece), c.missed = missed;
     }
     c.region_voxels = static_cast<int64_t>(region.size());
     if (region.empty()) return c;
     const Deepest deepest = deepestOf(g, region);
-    const Index3 at_index = g.indexOf(deepest.voxel);
-    const Vec3 at = g.indexToLps(
-        {static_cast<double>(at_index[0]), static_cast<double>(at_index[1]), static_cast<double>(at_index[2])});
+    const Vec3 at = centreOf(g, deepest.voxel);
     const double min_spacing = std::min({g.spacing_mm[0], g.spacing_mm[1], g.spacing_mm[2]});
     const double dab_mm = std::max(0.99 * deepest.depth_mm, 0.5 * min_spacing);  // within the region
     if (c.missed && seedMayHelp(bone, deepest.voxel)) {
@@ -263,10 +275,7 @@ class SimulatedUser {
   double brushOver(const std::vector<int64_t>& piece, const Vec3& at, double dab_mm) const {
     const VolumeGeometry& g = session_.labels().image.geometry;
     const auto& labels = session_.labels().image.voxels;
-    auto distance = [&](int64_t v) {
-      const Index3 i = g.indexOf(v);
-      return norm(g.indexToLps({static_cast<double>(i[0]), static_cast<double>(i[1]), static_cast<double>(i[2])}) - at);
-    };
+    auto distance = [&](int64_t v) { return norm(centreOf(g, v) - at); };
     double radius = 0;
     for (int64_t v : piece) radius = std::max(radius, distance(v));
     radius += 0.5 * std::min({g.spacing_mm[0], g.spacing_mm[1], g.spacing_mm[2]});
@@ -286,16 +295,10 @@ class SimulatedUser {
 
   // The face-connected piece of the label under `voxel`.
   std::vector<int64_t> pieceOf(int64_t voxel) const {
-    const VolumeGeometry& g = session_.labels().image.geometry;
     const auto& labels = session_.labels().image.voxels;
     std::vector<uint8_t> seen(labels.size(), 0);
-    std::vector<int64_t> piece{voxel};
-    seen[voxel] = 1;
-    for (size_t next = 0; next < piece.size(); ++next)
-      forEachFaceNeighbour(g, piece[next], [&](int64_t q, int) {
-        if (!seen[q] && labels[q] == labels[voxel]) seen[q] = 1, piece.push_back(q);
-      });
-    return piece;
+    return pieceFrom(
+        session_.labels().image.geometry, voxel, [&](int64_t q) { return labels[q] == labels[voxel]; }, seen);
   }
 
   std::string boneNamedAt(int64_t voxel) const {
