@@ -1,4 +1,4 @@
-# Benchmarks: built with the project, never run as tests. Figures are in the README.
+# Benchmarks: built with the project, never run as tests. Figures and protocols: docs/benchmarks.md.
 find_package(benchmark REQUIRED)
 
 add_executable(segmentation_bench SegmentationBench.cpp)

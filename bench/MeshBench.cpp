@@ -5,7 +5,7 @@
 // beside VTK) and "label boxes of the label file/threads" (finding them).
 // On the default knee phantom's truth labels (512×512×156) and, when
 // ../shared/data holds it, on the 10 largest bones --auto finds in the real CT
-// (512×512×134), the set the README compares with VTK.
+// (512×512×134), the set docs/benchmarks.md compares with VTK.
 
 #include <benchmark/benchmark.h>
 
@@ -90,7 +90,7 @@ void labelFileBoxes(benchmark::State& state) { boxes(state, labelFile()); }
 void realCtMeshing(benchmark::State& state) { meshAll(state, realCtLabels()); }
 
 // About 0.9 M triangles: the phantom's four bones, twice over (the size of the
-// VTK measurement in the README).
+// VTK measurement in docs/benchmarks.md).
 TriangleMesh phantomBonesTwice() {
   TriangleMesh all;
   for (int copy = 0; copy < 2; ++copy)

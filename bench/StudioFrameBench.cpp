@@ -43,7 +43,7 @@ int run() {
   studio::StudioSession& session = **opened;
   StudioView view(session.ct().smoothed.geometry);
 
-  // find seeds → accept one point per bone (the README's studio example) and segment → 3 s more.
+  // find seeds → accept one point per bone (the demo's studio script) and segment → 3 s more.
   const char* const kPhases[] = {"find seeds", "segment", "3 s after (3D view meshing)"};
   std::map<std::string, Phase> phases;
   int phase = -1;

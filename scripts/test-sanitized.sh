@@ -35,7 +35,8 @@ unloadable='OsgPlugin.OsgconvConvertsBonesAndReportsErrors|Boundaries.FormatsAnd
 # 3 mm CT's suites take too) whose code the sanitized run already takes
 # through SegmentedPhantomMeshes, PhantomVariants, the fractured knee at 0.7 mm and the
 # real CT's suites: under ASan the first two cost 7 minutes of the CI's 30, and none finds anything new.
-repeated='PhantomSegmentation.InOneProcess|BothLegsSegmentation.InOneProcess|FracturedKneeSegmentation.AtFullResolution|SegmentationPopulation.ThirtyMandibles|SegmentationPopulation.ThePapersPath'
+# The README's commands too: each is a subcommand the CLI and window tests take sanitized.
+repeated='ReadmeCommands.RunInOrderOnASmallPhantom|PhantomSegmentation.InOneProcess|BothLegsSegmentation.InOneProcess|FracturedKneeSegmentation.AtFullResolution|SegmentationPopulation.ThirtyMandibles|SegmentationPopulation.ThePapersPath'
 # One test more than cores: the command-line and window tests wait on processes
 # and the X server, and a core would idle at the tail.
 ctest_args=(--output-on-failure --parallel "$(( $(nproc) + 1 ))")

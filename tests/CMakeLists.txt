@@ -104,3 +104,10 @@ osteon_test(fuzz_seed_tests SOURCES fuzz/FuzzSeedsTest.cpp
             LIBS osteon_io_internals osteon_formats osteon_mesh osteon_device)
 target_compile_definitions(fuzz_seed_tests PRIVATE OSTEON_FUZZ_SEEDS="${CMAKE_SOURCE_DIR}/fuzz/seeds")
 target_include_directories(fuzz_seed_tests PRIVATE "${CMAKE_SOURCE_DIR}/fuzz")
+# The README's commands, run in order as a user runs them on a small phantom, each window
+# shown and closed on its own X server; the README's length and every docs link checked.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME ReadmeCommands.RunInOrderOnASmallPhantom
+         COMMAND "${XVFB_RUN}" -a -s "-screen 0 1600x1000x24" python3 "${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands.py"
+                 "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
+set_tests_properties(ReadmeCommands.RunInOrderOnASmallPhantom PROPERTIES COST 100)

@@ -3,7 +3,7 @@
 // the bones come from, the display, how big the scene is shown, named views, named
 // placements of the bones, and the steps: poses set or animated, bones shown,
 // hidden, highlighted, named or locked, distances shown, captions, waits, checks of
-// what the bones' poses are, and screenshots. README: "Scenes and lessons" has the
+// what the bones' poses are, and screenshots. docs/scenes.md has the
 // whole format with an example.
 //
 //   osteon_scene_script: 1

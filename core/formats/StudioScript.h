@@ -14,7 +14,7 @@
 //              {"do": "save_labels", "path": "knee.seg.nrrd"}]}
 //
 // Positions are LPS mm. Every step names its action with "do"; the keys each
-// action takes are listed in kStudioActions (README: the studio's script format).
+// action takes are listed in kStudioActions (docs/studio.md: the script format).
 
 #include <cstdint>
 #include <filesystem>

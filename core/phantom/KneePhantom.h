@@ -30,7 +30,7 @@ struct PhantomParams {
   // 1: one right knee. 2: both knees side by side (the right one and its mirror
   // image), one table under both; size[0] and field_of_view_mm[0] are then per leg.
   int legs = 1;
-  // Variants that reproduce what real scans do to bone (README: phantom variants).
+  // Variants that reproduce what real scans do to bone (docs/phantom.md: variants).
   double cortex_thickness_scale = 1.0;  // thin cortex: osteoporosis, epiphyses, 3 mm partial volume
   double cortex_hu_scale = 1.0;         // dim cortex (low dose, thick slices): its excess over muscle scaled
   double cortex_gap_fraction = 0.0;     // broken cortex: where 2 mm value noise is below this, the shell is trabecular

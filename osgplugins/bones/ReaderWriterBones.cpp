@@ -1,6 +1,6 @@
 // The .bones pseudo-loader: `osgviewer knee.seg.nrrd.bones` shows the bones of a
 // label volume, `osgconv knee.seg.nrrd.bones knee.osgb` converts them. The real
-// file is the name without ".bones"; options come through -O (see the README).
+// file is the name without ".bones"; options come through -O (docs/reconstruction.md).
 
 #include <osgDB/FileNameUtils>
 #include <osgDB/FileUtils>

@@ -204,7 +204,7 @@ TEST(BothLegsSegmentation, AutomaticSeedsFindAllEightBones) {
 
 // Phantom variants: what real scans do to bone, each with one seed per bone at
 // its deepest point and default parameters, every bone at Dice 0.95 or more
-// (README: phantom variants); the contrast vessel's ceiling is what this version
+// (docs/phantom.md: variants); the contrast vessel's ceiling is what this version
 // reaches.
 struct Variant {
   const char* name;

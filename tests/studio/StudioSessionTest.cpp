@@ -31,7 +31,7 @@ StudioAction act(Kind kind, Vec3 at = {0, 0, 0}, double radius_mm = 0, std::stri
 }
 
 // Find seeds, then accept the candidates near one point on each bone's shaft, as
-// a user clicks them (the points and radii are the README's studio example).
+// a user clicks them (the points and radii are the main job's studio script, scripts/demo.sh).
 std::vector<StudioAction> acceptOnePointPerBone() {
   return {act(Kind::FindSeeds),
           act(Kind::AcceptNear, {-7.4, -11.6, 20.8}, 20, "femur"),
