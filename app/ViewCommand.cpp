@@ -39,12 +39,12 @@ formats::SceneScript screenshotScript(const ViewCliOptions& cli) {
     step.number = script.steps.size();
     return step;
   };
-  add(formats::SceneStepKind::View).text = "home";
+  add(formats::SceneStepKind::View).view = "home";
   if (!cli.select.empty()) add(formats::SceneStepKind::Select).bones = {cli.select};
   if (cli.replay_s) add(formats::SceneStepKind::Replay).seconds = *cli.replay_s;
-  add(formats::SceneStepKind::Screenshot).text = std::filesystem::absolute(cli.screenshot).string();
+  add(formats::SceneStepKind::Screenshot).file = std::filesystem::absolute(cli.screenshot);
   if (!cli.write_placements.empty())
-    add(formats::SceneStepKind::SavePlacements).text = std::filesystem::absolute(cli.write_placements).string();
+    add(formats::SceneStepKind::SavePlacements).file = std::filesystem::absolute(cli.write_placements);
   return script;
 }
 

@@ -192,7 +192,7 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
       return {};
     }
     if (step.kind == formats::SceneStepKind::SavePlacements) {
-      const std::filesystem::path path = options.output / step.text;
+      const std::filesystem::path path = options.output / step.file;
       if (Status s = viewer::savePlacements(editor, path); !s) return s;
       info("saved the placements in " + path.string());
       return {};
@@ -202,7 +202,7 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
     for (int f = 0; f < kWarmUpFrames; ++f) viewer.frame();
     for (osgkit::DisplayWindow& w : windows) w.capture->arm();
     viewer.frame();
-    auto wrote = osgkit::writeWindowScreenshots(windows, options.output / step.text);
+    auto wrote = osgkit::writeWindowScreenshots(windows, options.output / step.file);
     if (!wrote) return wrote.error();
     result.screenshots.push_back(*wrote);
     info((options.print_distances ? osgkit::Hud::distanceTable(report->report, bones.names()) : "") + "wrote " +

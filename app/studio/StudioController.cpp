@@ -8,38 +8,14 @@ namespace {
 
 using formats::StudioActionKind;
 
-bool runsLong(StudioActionKind kind) {
-  return kind == StudioActionKind::FindSeeds || kind == StudioActionKind::Segment ||
-         kind == StudioActionKind::SetThreshold || kind == StudioActionKind::Confidence;
-}
+bool runsLong(StudioActionKind kind) { return formats::studioActionRow(kind).has(formats::kRunsLong); }
 
-bool changesLabels(StudioActionKind kind) {
-  switch (kind) {
-    case StudioActionKind::Segment:
-    case StudioActionKind::Paint:
-    case StudioActionKind::Erase:
-    case StudioActionKind::AssignPiece:
-    case StudioActionKind::Merge:
-    case StudioActionKind::Split:
-    case StudioActionKind::SetThreshold:
-    case StudioActionKind::Margin:
-    case StudioActionKind::AddBone:
-    case StudioActionKind::Undo:
-    case StudioActionKind::Redo:
-      return true;
-    default:
-      return false;
-  }
-}
+bool changesLabels(StudioActionKind kind) { return formats::studioActionRow(kind).has(formats::kChangesLabels); }
 
 // The bone the user last gave seeds or voxels to, so that a reopened session goes on with it.
 std::optional<std::string> lastBoneWorkedOn(const std::vector<formats::StudioAction>& log) {
-  constexpr StudioActionKind kGivesABone[] = {StudioActionKind::AcceptNear,  StudioActionKind::AcceptInBox,
-                                              StudioActionKind::AssignInBox, StudioActionKind::AcceptGroup,
-                                              StudioActionKind::AddSeed,     StudioActionKind::AddBone,
-                                              StudioActionKind::Paint,       StudioActionKind::AssignPiece};
   for (auto a = log.rbegin(); a != log.rend(); ++a)
-    if (std::find(std::begin(kGivesABone), std::end(kGivesABone), a->kind) != std::end(kGivesABone)) return a->bone;
+    if (formats::studioActionRow(a->kind).has(formats::kGivesABone)) return a->bone;
   return std::nullopt;
 }
 

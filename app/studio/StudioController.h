@@ -5,6 +5,7 @@
 // view's actions, the bone that new seeds go to, the status line, and the
 // session file saved after every action.
 
+#include <array>
 #include <atomic>
 #include <filesystem>
 #include <mutex>
@@ -34,6 +35,9 @@ enum class StudioTool { Seeds, Paint, Erase, Piece, Cut };
 struct BrushSettings {
   double radius_mm = 3;
   bool sphere = false;  // false: a disc in the slice under the mouse
+  // The threshold brush: paint changes only voxels whose HU lie in the range, while on.
+  bool threshold = false;
+  std::array<int, 2> hu_range{200, 3071};
 };
 
 struct WorkProgress {

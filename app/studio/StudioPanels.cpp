@@ -206,6 +206,12 @@ void StudioPanels::correct() {
   tooltip("the brush's radius ([ and ] change it)");
   ImGui::Checkbox("sphere (3D)", &brush.sphere);
   tooltip("off: a disc in the slice under the mouse; on: a ball through the neighbouring slices too");
+  ImGui::Checkbox("threshold brush", &brush.threshold);
+  tooltip("paint changes only the voxels whose HU lie in the range (3D Slicer's masked painting)");
+  if (brush.threshold) {
+    ImGui::SameLine();
+    ImGui::DragIntRange2("HU", &brush.hu_range[0], &brush.hu_range[1], 5, -1024, 3071);
+  }
 }
 
 void StudioPanels::mergeBones() {

@@ -179,7 +179,7 @@ Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step
       if (value.IsNull()) return {};
       auto text = scalar("a line of text");
       if (!text) return text.error();
-      step.text = *text;
+      step.caption = *text;
       return {};
     }
     case StepKind::Select: {
@@ -199,7 +199,7 @@ Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step
       auto text = scalar("a .scene.json file name");
       if (!text) return text.error();
       if (!endsWith(*text, ".json")) return badInput(where + ": '" + *text + "' is not a .scene.json file name");
-      step.text = *text;
+      step.file = *text;
       return {};
     }
     case StepKind::View:
@@ -209,7 +209,10 @@ Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step
       if (text->empty()) return badInput(where + ": is empty");
       if (step.kind == StepKind::Screenshot && std::filesystem::path(*text).extension() != ".png")
         return badInput(where + ": '" + *text + "' is not a .png file name");
-      step.text = *text;
+      if (step.kind == StepKind::View)
+        step.view = *text;
+      else
+        step.file = *text;
       return {};
     }
     case StepKind::Show:
@@ -251,8 +254,8 @@ Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step
     case StepKind::Pose: {
       MapReader map(value, file, step.where());
       readMovedBones(map, step, false);
-      map.text("to", step.text);
-      if (map.ok() && step.text.empty()) map.fail(map.where("to") + ": which placement?");
+      map.text("to", step.placement);
+      if (map.ok() && step.placement.empty()) map.fail(map.where("to") + ": which placement?");
       readSeconds(map, step);
       return map.finish();
     }
@@ -441,9 +444,9 @@ Status checkSceneScript(const SceneScript& script, const std::vector<std::string
     const std::vector<std::string>& named = step.kind == SceneStepKind::Check ? step.check.bones : step.bones;
     for (const std::string& b : named)
       if (!is_bone(b)) return badInput(where + "no bone named '" + b + "' in this scene (" + join(bones, ", ") + ")");
-    if (step.kind == SceneStepKind::View && !script.views.count(step.text))
-      return badInput(where + "no view named '" + step.text + "' in the script's views");
-    const std::string& placement = step.kind == SceneStepKind::Pose    ? step.text
+    if (step.kind == SceneStepKind::View && !script.views.count(step.view))
+      return badInput(where + "no view named '" + step.view + "' in the script's views");
+    const std::string& placement = step.kind == SceneStepKind::Pose    ? step.placement
                                    : step.kind == SceneStepKind::Check ? step.check.target
                                                                        : std::string();
     if (!placement.empty() && !is_placement(placement))

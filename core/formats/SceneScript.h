@@ -104,8 +104,11 @@ enum class WaitFor { Time, Key, Button };  // Key: any key that advances; Button
 
 struct SceneStep {
   SceneStepKind kind = SceneStepKind::Caption;
-  size_t number = 0;  // 1-based, as messages say it
-  std::string text;   // caption, view name, screenshot path, placement name
+  size_t number = 0;           // 1-based, as messages say it
+  std::string caption;         // caption: the line shown (empty clears it)
+  std::string view;            // view: the script's view to go to
+  std::string placement;       // pose: the placement the bones go to
+  std::filesystem::path file;  // screenshot, save_placements: the file, in the output folder
   std::vector<std::string> bones;
   bool on = true;  // names
   Vec3 vector{0, 0, 0};

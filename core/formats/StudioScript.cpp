@@ -17,51 +17,45 @@ using Kind = StudioActionKind;
 
 constexpr int kScriptVersion = 1;
 
-// Each action's keys besides "do": those it needs, and those it may have.
-struct ActionKeys {
-  Kind kind;
-  const char* name;
-  std::vector<std::string> required, optional;
-};
-
-const std::vector<ActionKeys>& actionKeys() {
-  static const std::vector<ActionKeys> keys = {
-      {Kind::FindSeeds, "find_seeds", {}, {}},
-      {Kind::AcceptNear, "accept_near", {"at_lps_mm", "radius_mm", "bone"}, {}},
+const std::vector<StudioActionRow>& rows() {
+  constexpr unsigned seeds = kGivesABone, labels = kChangesLabels;
+  static const std::vector<StudioActionRow> rows = {
+      {Kind::FindSeeds, "find_seeds", {}, {}, kRunsLong},
+      {Kind::AcceptNear, "accept_near", {"at_lps_mm", "radius_mm", "bone"}, {}, seeds},
       {Kind::DiscardNear, "discard_near", {"at_lps_mm", "radius_mm"}, {}},
-      {Kind::AcceptInBox, "accept_in_box", {"at_lps_mm", "to_lps_mm", "bone"}, {}},
+      {Kind::AcceptInBox, "accept_in_box", {"at_lps_mm", "to_lps_mm", "bone"}, {}, seeds},
       {Kind::DiscardInBox, "discard_in_box", {"at_lps_mm", "to_lps_mm"}, {}},
-      {Kind::AssignInBox, "assign_in_box", {"at_lps_mm", "to_lps_mm", "bone"}, {}},
-      {Kind::AcceptGroup, "accept_group", {"at_lps_mm", "radius_mm", "bone"}, {}},
+      {Kind::AssignInBox, "assign_in_box", {"at_lps_mm", "to_lps_mm", "bone"}, {}, seeds},
+      {Kind::AcceptGroup, "accept_group", {"at_lps_mm", "radius_mm", "bone"}, {}, seeds},
       {Kind::MoveSeed, "move_seed", {"at_lps_mm", "radius_mm", "to_lps_mm"}, {}},
       {Kind::DeleteNear, "delete_near", {"at_lps_mm", "radius_mm"}, {}},
-      {Kind::AddSeed, "add_seed", {"at_lps_mm", "bone"}, {}},
+      {Kind::AddSeed, "add_seed", {"at_lps_mm", "bone"}, {}, seeds},
       {Kind::OpenSeeds, "open_seeds", {"path"}, {}},
-      {Kind::Segment, "segment", {}, {"full"}},
-      {Kind::Confidence, "confidence", {}, {}},
-      {Kind::AddBone, "add_bone", {"bone"}, {"colour"}},
-      {Kind::Paint, "paint", {"at_lps_mm", "radius_mm", "bone"}, {"shape", "axis", "path_lps_mm"}},
-      {Kind::Erase, "erase", {"at_lps_mm", "radius_mm"}, {"bone", "shape", "axis", "path_lps_mm"}},
-      {Kind::AssignPiece, "assign_piece", {"at_lps_mm", "bone"}, {}},
-      {Kind::Merge, "merge", {"bone", "into"}, {}},
-      {Kind::Split, "split", {"bone", "at_lps_mm", "to_lps_mm", "new_bone"}, {"axis"}},
-      {Kind::SetThreshold, "set_threshold", {"bone", "lower_hu"}, {}},
-      {Kind::Margin, "margin", {"bone", "margin_mm"}, {}},
-      {Kind::Undo, "undo", {}, {}},
-      {Kind::Redo, "redo", {}, {}},
-      {Kind::SaveLabels, "save_labels", {"path"}, {}},
-      {Kind::SaveSeeds, "save_seeds", {"path"}, {}},
-      {Kind::SaveLog, "save_log", {"path"}, {}},
-      {Kind::SetCrosshair, "set_crosshair", {"at_lps_mm"}, {}},
-      {Kind::SetWindow, "set_window", {}, {"window", "level", "preset"}},
-      {Kind::SaveSlices, "save_slices", {"path"}, {}},
-      {Kind::Screenshot, "screenshot", {"path"}, {}},
+      {Kind::Segment, "segment", {}, {"full"}, kRunsLong | labels},
+      {Kind::Confidence, "confidence", {}, {}, kRunsLong},
+      {Kind::AddBone, "add_bone", {"bone"}, {"colour"}, labels | kGivesABone},
+      {Kind::Paint,
+       "paint",
+       {"at_lps_mm", "radius_mm", "bone"},
+       {"shape", "axis", "path_lps_mm", "hu_range"},
+       labels | kGivesABone},
+      {Kind::Erase, "erase", {"at_lps_mm", "radius_mm"}, {"bone", "shape", "axis", "path_lps_mm"}, labels},
+      {Kind::AssignPiece, "assign_piece", {"at_lps_mm", "bone"}, {}, labels | kGivesABone},
+      {Kind::Merge, "merge", {"bone", "into"}, {}, labels},
+      {Kind::Split, "split", {"bone", "at_lps_mm", "to_lps_mm", "new_bone"}, {"axis"}, labels},
+      {Kind::SetThreshold, "set_threshold", {"bone", "lower_hu"}, {}, kRunsLong | labels},
+      {Kind::Margin, "margin", {"bone", "margin_mm"}, {}, labels},
+      {Kind::Undo, "undo", {}, {}, labels},
+      {Kind::Redo, "redo", {}, {}, labels},
+      {Kind::SaveLabels, "save_labels", {"path"}, {}, kSaveAction},
+      {Kind::SaveSeeds, "save_seeds", {"path"}, {}, kSaveAction},
+      {Kind::SaveLog, "save_log", {"path"}, {}, kSaveAction},
+      {Kind::SetCrosshair, "set_crosshair", {"at_lps_mm"}, {}, kViewAction},
+      {Kind::SetWindow, "set_window", {}, {"window", "level", "preset"}, kViewAction},
+      {Kind::SaveSlices, "save_slices", {"path"}, {}, kViewAction},
+      {Kind::Screenshot, "screenshot", {"path"}, {}, kViewAction},
   };
-  return keys;
-}
-
-const ActionKeys& keysOf(Kind kind) {
-  return *std::find_if(actionKeys().begin(), actionKeys().end(), [&](const ActionKeys& k) { return k.kind == kind; });
+  return rows;
 }
 
 Expected<std::string> readName(const json& value, const std::string& where) {
@@ -69,15 +63,24 @@ Expected<std::string> readName(const json& value, const std::string& where) {
   return value.get<std::string>();
 }
 
+Expected<std::array<int, 2>> readHuRange(const json& value, const std::string& at) {
+  auto isHu = [](const json& v) {
+    return v.is_number_integer() && v.get<int64_t>() >= -1024 && v.get<int64_t>() <= 3071;
+  };
+  if (!value.is_array() || value.size() != 2 || !isHu(value[0]) || !isHu(value[1]) || value[0] > value[1])
+    return badInput(at + " is not [lower, upper]: whole numbers of HU in -1024 … 3071, lower first");
+  return std::array<int, 2>{value[0].get<int>(), value[1].get<int>()};
+}
+
 Expected<StudioAction> readAction(const json& step, const std::string& where_step) {
   if (!step.is_object() || !step.contains("do") || !step["do"].is_string())
     return badInput(where_step + ": no \"do\" naming its action");
   const std::string name = step["do"].get<std::string>();
   const auto found =
-      std::find_if(actionKeys().begin(), actionKeys().end(), [&](const ActionKeys& k) { return name == k.name; });
-  if (found == actionKeys().end()) {
+      std::find_if(rows().begin(), rows().end(), [&](const StudioActionRow& k) { return name == k.name; });
+  if (found == rows().end()) {
     std::string names;
-    for (const ActionKeys& k : actionKeys()) names += (names.empty() ? "" : ", ") + std::string(k.name);
+    for (const StudioActionRow& k : rows()) names += (names.empty() ? "" : ", ") + std::string(k.name);
     return badInput(where_step + ": unknown action '" + name + "' (" + names + ")");
   }
   const std::string where = where_step + " (" + name + ")";
@@ -134,6 +137,10 @@ Expected<StudioAction> readAction(const json& step, const std::string& where_ste
       if (!value.is_number_integer() || value.get<int64_t>() < -1024 || value.get<int64_t>() > 3071)
         return badInput(at + " is not a whole number of HU in -1024 … 3071");
       action.lower_hu = value.get<int>();
+    } else if (key == "hu_range") {
+      auto range = readHuRange(value, at);
+      if (!range) return range.error();
+      action.hu_range = *range;
     } else if (key == "margin_mm") {
       if (!value.is_number() || value.get<double>() == 0 || std::abs(value.get<double>()) > 100)
         return badInput(at + " is not a number of mm in -100 … 100 other than 0");
@@ -169,15 +176,13 @@ Expected<std::vector<StudioAction>> readSteps(const json& steps, const std::stri
 
 }  // namespace
 
-const char* actionName(StudioActionKind kind) { return keysOf(kind).name; }
+const std::vector<StudioActionRow>& studioActionRows() { return rows(); }
 
-bool isViewAction(StudioActionKind kind) {
-  return kind == Kind::SetCrosshair || kind == Kind::SetWindow || kind == Kind::SaveSlices || kind == Kind::Screenshot;
+const StudioActionRow& studioActionRow(StudioActionKind kind) {
+  return *std::find_if(rows().begin(), rows().end(), [&](const StudioActionRow& r) { return r.kind == kind; });
 }
 
-bool isSaveAction(StudioActionKind kind) {
-  return kind == Kind::SaveLabels || kind == Kind::SaveSeeds || kind == Kind::SaveLog;
-}
+const char* actionName(StudioActionKind kind) { return studioActionRow(kind).name; }
 
 Expected<std::vector<StudioAction>> parseStudioScript(const std::string& json_text, const std::string& file) {
   return guardedRead(file, [&]() -> Expected<std::vector<StudioAction>> {
@@ -205,7 +210,7 @@ namespace {
 json stepsJson(const std::vector<StudioAction>& actions) {
   json steps = json::array();
   for (const StudioAction& a : actions) {
-    const ActionKeys& keys = keysOf(a.kind);
+    const StudioActionRow& keys = studioActionRow(a.kind);
     json step = {{"do", keys.name}};
     auto has = [&](const char* key) {
       return std::count(keys.required.begin(), keys.required.end(), key) ||
@@ -227,6 +232,7 @@ json stepsJson(const std::vector<StudioAction>& actions) {
     if (has("axis")) step["axis"] = a.axis;
     if (has("lower_hu")) step["lower_hu"] = a.lower_hu;
     if (has("margin_mm")) step["margin_mm"] = a.margin_mm;
+    if (has("hu_range") && a.hu_range) step["hu_range"] = {(*a.hu_range)[0], (*a.hu_range)[1]};
     if (has("full") && a.full) step["full"] = true;
     if (has("preset") && !a.preset.empty()) step["preset"] = a.preset;
     if (has("window") && a.preset.empty()) step["window"] = a.window, step["level"] = a.level;

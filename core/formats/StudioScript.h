@@ -14,8 +14,9 @@
 //              {"do": "save_labels", "path": "knee.seg.nrrd"}]}
 //
 // Positions are LPS mm. Every step names its action with "do"; the keys each
-// action takes are listed in kStudioActions (docs/studio.md: the script format).
+// action takes are its row's (studioActionRows; docs/studio.md: the script format).
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -44,7 +45,7 @@ enum class StudioActionKind {
                  // alone (unless `full`)
   Confidence,    // each voxel's and bone's confidence in the labels as the last segment left them
   AddBone,       // a new bone named `bone` (colour optional)
-  Paint,         // a brush stroke of `bone`: at_lps_mm, radius_mm, shape, axis
+  Paint,         // a brush stroke of `bone`: at_lps_mm, radius_mm, shape, axis; hu_range: a threshold brush
   Erase,         // a brush stroke of background; of `bone` only when given
   AssignPiece,   // the connected piece under at_lps_mm to `bone`
   Merge,         // `bone` into `into`
@@ -63,10 +64,29 @@ enum class StudioActionKind {
   Screenshot,    // the window (four-up: slices and the 3D view) as a PNG at `path`
 };
 
-// Whether the action is the view's (it changes no seed or label and is not logged).
-bool isViewAction(StudioActionKind kind);
-// Whether the action only writes a file (save_labels, save_seeds, save_log: not logged).
-bool isSaveAction(StudioActionKind kind);
+// What kind of action a row is; an action may be several.
+enum StudioActionFlag : unsigned {
+  kViewAction = 1u << 0,     // the view's: changes no seed or label and is not logged
+  kSaveAction = 1u << 1,     // only writes a file: not logged
+  kRunsLong = 1u << 2,       // the window runs it on its worker, with progress and Cancel
+  kChangesLabels = 1u << 3,  // the labels may change (the 3D view's meshes are made again)
+  kGivesABone = 1u << 4,     // it gives seeds or voxels to `bone` (a reopened session goes on with it)
+};
+
+// One row per action: how scripts spell it, the keys it needs and may have besides
+// "do", and its flags. The session's handler of each is in core/studio.
+struct StudioActionRow {
+  StudioActionKind kind;
+  const char* name;
+  std::vector<std::string> required, optional;
+  unsigned flags = 0;
+  bool has(StudioActionFlag flag) const { return (flags & flag) != 0; }
+};
+const std::vector<StudioActionRow>& studioActionRows();
+const StudioActionRow& studioActionRow(StudioActionKind kind);
+
+inline bool isViewAction(StudioActionKind kind) { return studioActionRow(kind).has(kViewAction); }
+inline bool isSaveAction(StudioActionKind kind) { return studioActionRow(kind).has(kSaveAction); }
 
 struct StudioAction {
   StudioActionKind kind = StudioActionKind::FindSeeds;
@@ -74,14 +94,15 @@ struct StudioAction {
   double radius_mm = 0;
   std::string bone, into, new_bone;
   std::filesystem::path path;
-  double window = 0, level = 0;     // set_window, HU
-  std::string preset;               // set_window: "bone" or "soft_tissue" instead
-  bool disc = false;                // paint/erase: a disc in one slice instead of a sphere
-  bool full = false;                // segment: every bone, even when one bone's seeds changed
-  std::vector<Vec3> path_lps_mm{};  // paint/erase: where the stroke went on to from at_lps_mm (a drag)
-  int axis = 2;                     // the slice's axis, for a disc and a split
-  int lower_hu = 0;                 // set_threshold: the bone\'s lower threshold, HU
-  double margin_mm = 0;             // margin: grow (> 0) or shrink (< 0) by this, mm
+  double window = 0, level = 0;                // set_window, HU
+  std::string preset;                          // set_window: "bone" or "soft_tissue" instead
+  bool disc = false;                           // paint/erase: a disc in one slice instead of a sphere
+  bool full = false;                           // segment: every bone, even when one bone's seeds changed
+  std::vector<Vec3> path_lps_mm{};             // paint/erase: where the stroke went on to from at_lps_mm (a drag)
+  int axis = 2;                                // the slice's axis, for a disc and a split
+  int lower_hu = 0;                            // set_threshold: the bone\'s lower threshold, HU
+  double margin_mm = 0;                        // margin: grow (> 0) or shrink (< 0) by this, mm
+  std::optional<std::array<int, 2>> hu_range;  // paint: only voxels whose HU lie in [lower, upper] (a threshold brush)
   std::optional<Rgb> colour;
 };
 

@@ -6,6 +6,8 @@
 // path's points is a centre too, so a fast drag leaves no gaps.
 
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "common/Volume.h"
@@ -20,6 +22,13 @@ struct BrushStroke {
   BrushShape shape = BrushShape::Sphere;
   int slice_axis = 2;               // Disc: the slice lies across this index axis (2: axial for an axial CT)
   std::vector<Vec3> path_lps_mm{};  // where the stroke went on to, in order; empty: one dab
+};
+
+// Which voxels a stroke may change, as 3D Slicer's masked painting limits it (a
+// threshold brush: those whose CT value lies in a range); unset: all under it.
+struct VoxelMask {
+  std::function<bool(int64_t offset)> holds;
+  std::string name;  // said in the step's name: "within 200 … 1900 HU"
 };
 
 // Offsets of the voxels under the stroke, in increasing order; empty when the

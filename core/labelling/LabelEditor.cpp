@@ -120,12 +120,16 @@ Expected<EditSummary> LabelEditor::addBone(const std::string& name, std::optiona
   return record(std::move(step));
 }
 
-Expected<EditSummary> LabelEditor::paint(const BrushStroke& stroke, const std::string& bone_name) {
+Expected<EditSummary> LabelEditor::paint(const BrushStroke& stroke, const std::string& bone_name,
+                                         const VoxelMask& mask) {
   auto target = bone(bone_name);
   if (!target) return target.error();
   if (!(stroke.radius_mm > 0)) return badInput("paint: the brush radius must be positive");
-  Step step{"", {changeOf(labels_.image, voxelsUnder(labels_.image.geometry, stroke), (*target)->value)}, {}, {}};
-  step.name = describe("paint " + bone_name, step.voxels());
+  std::vector<int64_t> voxels = voxelsUnder(labels_.image.geometry, stroke);
+  if (mask.holds)
+    voxels.erase(std::remove_if(voxels.begin(), voxels.end(), [&](int64_t v) { return !mask.holds(v); }), voxels.end());
+  Step step{"", {changeOf(labels_.image, voxels, (*target)->value)}, {}, {}};
+  step.name = describe("paint " + bone_name + (mask.holds ? " " + mask.name : std::string()), step.voxels());
   step.changes.front().apply(labels_.image);
   return record(std::move(step));
 }

@@ -41,7 +41,8 @@ class LabelEditor {
   // or taken, or all 255 values are used. Without a colour it gets the palette's.
   Expected<EditSummary> addBone(const std::string& name, std::optional<Rgb> colour = std::nullopt);
   // Every voxel under the brush becomes `bone`, whatever it was.
-  Expected<EditSummary> paint(const BrushStroke& stroke, const std::string& bone);
+  // Only voxels the mask holds, when it has a test.
+  Expected<EditSummary> paint(const BrushStroke& stroke, const std::string& bone, const VoxelMask& mask = {});
   // Every voxel under the brush that is `only_bone` (any bone when empty) becomes background.
   Expected<EditSummary> erase(const BrushStroke& stroke, const std::string& only_bone = "");
   // The face-connected piece of one label under `at_lps_mm` goes to `bone`;

@@ -122,19 +122,19 @@ std::string stepSummary(const SceneStep& step) {
   switch (step.kind) {
     case Kind::Caption: {
       // Long captions cut at a word (never inside a UTF-8 character).
-      const size_t cut = step.text.size() > 40 ? step.text.rfind(' ', 37) : std::string::npos;
-      return "caption \"" + (cut == std::string::npos ? step.text : step.text.substr(0, cut) + " …") + "\"";
+      const size_t cut = step.caption.size() > 40 ? step.caption.rfind(' ', 37) : std::string::npos;
+      return "caption \"" + (cut == std::string::npos ? step.caption : step.caption.substr(0, cut) + " …") + "\"";
     }
     case Kind::View:
-      return "view " + step.text;
+      return "view " + step.view;
     case Kind::Screenshot:
-      return "screenshot " + step.text;
+      return "screenshot " + step.file.string();
     case Kind::Select:
       return "select " + bones(step.bones, "none");
     case Kind::Replay:
       return "replay the tracker " + formatNumber(step.seconds) + " s";
     case Kind::SavePlacements:
-      return "save placements " + step.text;
+      return "save placements " + step.file.string();
     case Kind::Show:
     case Kind::Hide:
     case Kind::Lock:
@@ -149,7 +149,7 @@ std::string stepSummary(const SceneStep& step) {
     case Kind::Distance:
       return "distance " + bones(step.bones, "none");
     case Kind::Pose:
-      return "pose " + bones(step.bones, "all") + " → " + step.text + over();
+      return "pose " + bones(step.bones, "all") + " → " + step.placement + over();
     case Kind::Move:
       return "move " + bones(step.bones, "all") + over();
     case Kind::Rotate:
@@ -199,7 +199,7 @@ SceneRun::SceneRun(formats::SceneScript script, PlacementSets placements, editin
 std::vector<size_t> SceneRun::bonesOf(const SceneStep& step) const {
   std::vector<size_t> bones;
   if (step.kind == Kind::Pose && step.bones.empty()) {
-    for (const formats::BonePlacement& p : placements_.at(step.text)) bones.push_back(*editor_.boneNamed(p.name));
+    for (const formats::BonePlacement& p : placements_.at(step.placement)) bones.push_back(*editor_.boneNamed(p.name));
     return bones;
   }
   for (const std::string& name : step.bones) bones.push_back(*editor_.boneNamed(name));
@@ -219,10 +219,10 @@ void SceneRun::start() {
   if (step.headless_only && !headless_) return;  // the user's part
   switch (step.kind) {
     case Kind::Caption:
-      look_.caption = step.text;
+      look_.caption = step.caption;
       break;
     case Kind::View:
-      look_.view = step.text;
+      look_.view = step.view;
       break;
     case Kind::Show:
     case Kind::Hide:
@@ -250,7 +250,8 @@ void SceneRun::start() {
       }
       break;
     case Kind::Pose:
-      for (size_t b : bones) moves.push_back({b, editor_.pose(b), targetPose(placements_, step.text, editor_.name(b))});
+      for (size_t b : bones)
+        moves.push_back({b, editor_.pose(b), targetPose(placements_, step.placement, editor_.name(b))});
       break;
     case Kind::Move:
       for (size_t b : bones) {

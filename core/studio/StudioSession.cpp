@@ -2,8 +2,7 @@
 
 #include <algorithm>
 
-#include "formats/MarkupsJson.h"
-#include "io/LabelVolumeIO.h"
+#include "detail/SessionActions.h"
 
 namespace osteon::studio {
 namespace {
@@ -17,12 +16,6 @@ segmentation::SegmentationParams searchParams(const segmentation::PreparedCt& ct
   return params.thresholds == segmentation::ThresholdMode::Scan && ct.thresholds
              ? segmentation::withScanThresholds(ct, params)
              : params;
-}
-
-std::string point(const Vec3& p) {
-  char text[96];
-  std::snprintf(text, sizeof text, "(%.1f, %.1f, %.1f)", p[0], p[1], p[2]);
-  return text;
 }
 
 }  // namespace
@@ -138,153 +131,24 @@ void StudioSession::noteSegmented() {
 }
 
 Expected<std::string> StudioSession::perform(const StudioAction& action, const ProgressFn& progress) {
-  auto said = run(action, progress);
+  auto said = SessionActions::run(*this, action, progress);
   if (said && !formats::isSaveAction(action.kind)) log_.push_back(action);
   return said;
 }
 
-Expected<std::string> StudioSession::run(const StudioAction& a, const ProgressFn& progress) {
-  using A = formats::StudioActionKind;
-  switch (a.kind) {
-    case A::FindSeeds:
-    case A::AcceptNear:
-    case A::DiscardNear:
-    case A::AcceptInBox:
-    case A::DiscardInBox:
-    case A::AssignInBox:
-    case A::AcceptGroup:
-    case A::MoveSeed:
-    case A::DeleteNear:
-    case A::AddSeed:
-    case A::OpenSeeds:
-      return runSeedAction(a, progress);
-    case A::Segment:
-    case A::AddBone:
-    case A::Paint:
-    case A::Erase:
-    case A::AssignPiece:
-    case A::Merge:
-    case A::Split:
-    case A::SetThreshold:
-    case A::Margin:
-      return runLabelAction(a, progress);
-    case A::Confidence:
-      return computeConfidence(progress);
-    default:
-      return runOtherAction(a);
-  }
-}
-
-// The seeds' actions: each one undo step of the seed session.
-Expected<std::string> StudioSession::runSeedAction(const StudioAction& a, const ProgressFn& progress) {
-  using A = formats::StudioActionKind;
-  const size_t seeds_before = seeds_->undoCount();
-  auto seedStep = [&](Status s) -> Expected<std::string> {
-    if (!s) return s.error();
-    noteStep(Kind::Seeds, seeds_before);
-    return seeds_->nextUndo().value_or("nothing changed");
-  };
-  switch (a.kind) {
-    case A::FindSeeds: {
-      const size_t found = seeds_->addCandidates(segmentation::findAllSeeds(ct_, search_params_, nullptr, progress));
-      noteStep(Kind::Seeds, seeds_before);
-      return "find seeds: " + std::to_string(found) + " candidates";
-    }
-    case A::AcceptNear:
-    case A::DiscardNear: {
-      const auto ids = a.kind == A::AcceptNear ? seeds_->near(a.at_lps_mm, a.radius_mm, SeedState::Candidate)
-                                               : seeds_->near(a.at_lps_mm, a.radius_mm);
-      if (ids.empty())
-        return badInput(std::string("no ") + (a.kind == A::AcceptNear ? "candidate " : "") + "seed within " +
-                        std::to_string(a.radius_mm) + " mm of " + point(a.at_lps_mm));
-      return seedStep(a.kind == A::AcceptNear ? seeds_->accept(ids, a.bone) : seeds_->discard(ids));
-    }
-    case A::AcceptInBox:
-    case A::DiscardInBox: {
-      const bool accepting = a.kind == A::AcceptInBox;
-      const auto ids = accepting ? seeds_->inBox(a.at_lps_mm, a.to_lps_mm, SeedState::Candidate)
-                                 : seeds_->inBox(a.at_lps_mm, a.to_lps_mm);
-      if (ids.empty())
-        return badInput(std::string("no ") + (accepting ? "candidate " : "") + "seed in the box from " +
-                        point(a.at_lps_mm) + " to " + point(a.to_lps_mm));
-      return seedStep(accepting ? seeds_->accept(ids, a.bone) : seeds_->discard(ids));
-    }
-    case A::AssignInBox: {
-      std::vector<size_t> ids;
-      for (size_t id : seeds_->inBox(a.at_lps_mm, a.to_lps_mm))
-        if (seeds_->seed(id)->state != SeedState::Discarded) ids.push_back(id);
-      if (ids.empty())
-        return badInput("no candidate or accepted seed in the box from " + point(a.at_lps_mm) + " to " +
-                        point(a.to_lps_mm));
-      return seedStep(seeds_->accept(ids, a.bone));
-    }
-    case A::AcceptGroup:
-    case A::MoveSeed: {
-      const auto nearest = seeds_->nearest(a.at_lps_mm, a.radius_mm);
-      if (!nearest) return badInput("no seed within " + std::to_string(a.radius_mm) + " mm of " + point(a.at_lps_mm));
-      if (a.kind == A::MoveSeed) return seedStep(seeds_->move(*nearest, a.to_lps_mm));
-      return seedStep(seeds_->accept(seeds_->connectedGroup(*nearest), a.bone));
-    }
-    case A::DeleteNear: {
-      const auto ids = seeds_->near(a.at_lps_mm, a.radius_mm);
-      if (ids.empty())
-        return badInput("no seed within " + std::to_string(a.radius_mm) + " mm of " + point(a.at_lps_mm));
-      return seedStep(seeds_->remove(ids));
-    }
-    case A::AddSeed: {
-      auto id = seeds_->addSeed(a.at_lps_mm, a.bone);
-      return seedStep(id ? Status{} : Status(id.error()));
-    }
-    case A::OpenSeeds: {
-      auto lists = formats::readSeeds(a.path);
-      if (!lists) return lists.error();
-      return seedStep(seeds_->load(*lists));
-    }
-    default:
-      return internalError("not a seed action");
-  }
-}
-
-// The labels' actions: each one undo step of the label editor.
-Expected<std::string> StudioSession::runLabelAction(const StudioAction& a, const ProgressFn& progress) {
-  using A = formats::StudioActionKind;
+Expected<std::string> StudioSession::regrowAtThreshold(const StudioAction& a, const ProgressFn& progress) {
+  if (!labels_.labels().table.findByName(a.bone))
+    return badInput("no bone named '" + a.bone + "' in the labels: segment first");
+  segmentation::SegmentationParams p = params_;
+  p.thresholds = segmentation::ThresholdMode::Fixed;  // this bone's own, as the user set it
+  p.bone_hu.lower = a.lower_hu;
+  p.cortical_hu.lower = std::max(p.cortical_hu.lower, a.lower_hu);
   const size_t labels_before = labels_.undoCount();
-  auto labelStep = [&](Expected<labelling::EditSummary> s) { return labelStepSaid(std::move(s), labels_before); };
-  switch (a.kind) {
-    case A::Segment:
-      return segment(a, progress);
-    case A::AddBone:
-      return labelStep(labels_.addBone(a.bone, a.colour));
-    case A::Paint:
-    case A::Erase: {
-      const labelling::BrushStroke stroke{a.at_lps_mm, a.radius_mm,
-                                          a.disc ? labelling::BrushShape::Disc : labelling::BrushShape::Sphere, a.axis,
-                                          a.path_lps_mm};
-      return labelStep(a.kind == A::Paint ? labels_.paint(stroke, a.bone) : labels_.erase(stroke, a.bone));
-    }
-    case A::AssignPiece:
-      return labelStep(labels_.assignPiece(a.at_lps_mm, a.bone));
-    case A::Merge:
-      return labelStep(labels_.merge(a.bone, a.into));
-    case A::Margin:
-      return labelStep(labels_.margin(a.bone, a.margin_mm));
-    case A::Split:
-      return labelStep(labels_.split(a.bone, a.at_lps_mm, a.to_lps_mm, a.axis, a.new_bone));
-    case A::SetThreshold: {
-      if (!labels_.labels().table.findByName(a.bone))
-        return badInput("no bone named '" + a.bone + "' in the labels: segment first");
-      segmentation::SegmentationParams p = params_;
-      p.thresholds = segmentation::ThresholdMode::Fixed;  // this bone's own, as the user set it
-      p.bone_hu.lower = a.lower_hu;
-      p.cortical_hu.lower = std::max(p.cortical_hu.lower, a.lower_hu);
-      auto inside = growAlone(a.bone, p, progress);
-      if (!inside) return inside.error();
-      return labelStep(
-          labels_.replaceBone(a.bone, *inside, "threshold " + a.bone + " at " + std::to_string(a.lower_hu) + " HU"));
-    }
-    default:
-      return internalError("not a label action");
-  }
+  auto inside = growAlone(a.bone, p, progress);
+  if (!inside) return inside.error();
+  return labelStepSaid(
+      labels_.replaceBone(a.bone, *inside, "threshold " + a.bone + " at " + std::to_string(a.lower_hu) + " HU"),
+      labels_before);
 }
 
 Expected<std::string> StudioSession::labelStepSaid(Expected<labelling::EditSummary> edit, size_t labels_before) {
@@ -353,43 +217,6 @@ Expected<std::string> StudioSession::computeConfidence(const ProgressFn& progres
   std::snprintf(score, sizeof score, "%.2f", lowest->score);
   return "confidence of " + std::to_string(confidence_->bones.size()) + " bones from " +
          std::to_string(confidence_->runs) + " runs: the lowest " + lowest->name + " " + score;
-}
-
-// Undo, redo, the saves, and the view's actions (refused: not the session's).
-Expected<std::string> StudioSession::runOtherAction(const StudioAction& a) {
-  using A = formats::StudioActionKind;
-  switch (a.kind) {
-    case A::Undo: {
-      const auto names = historyNames();
-      if (!undo()) return badInput("nothing to undo");
-      return "undo: " + names.back();
-    }
-    case A::Redo: {
-      if (!redo()) return badInput("nothing to redo");
-      return "redo: " + historyNames().back();
-    }
-    case A::SaveLabels: {
-      if (labels().table.labels.empty()) return badInput(a.path.string() + ": no bones to save yet: segment first");
-      if (Status s = io::writeLabelVolume(labels(), a.path); !s) return s.error();
-      return "saved " + std::to_string(labels().table.labels.size()) + " bones to " + a.path.string();
-    }
-    case A::SaveSeeds: {
-      if (Status s = formats::writeSeeds(seeds_->allAsLists(), a.path); !s) return s.error();
-      return "saved " + std::to_string(seeds_->ids().size()) + " seeds to " + a.path.string();
-    }
-    case A::SaveLog: {
-      if (Status s = formats::writeStudioScript(log_, a.path); !s) return s.error();
-      return "saved the log of " + std::to_string(log_.size()) + " actions to " + a.path.string();
-    }
-    case A::SetCrosshair:
-    case A::SetWindow:
-    case A::SaveSlices:
-    case A::Screenshot:
-      return badInput(std::string(formats::actionName(a.kind)) + " is the view's, not the session's");
-    default:
-      break;
-  }
-  return internalError("unknown studio action");
 }
 
 Status runStudioScript(StudioSession& session, const std::vector<formats::StudioAction>& actions,

@@ -75,11 +75,10 @@ class StudioSession {
   bool redo();
   // The newest step of `from` undone (or redone) in its model and moved onto `to`.
   bool moveStep(std::vector<Kind>& from, std::vector<Kind>& to, bool undoing);
-  Expected<std::string> run(const formats::StudioAction& action, const ProgressFn& progress);
-  Expected<std::string> runSeedAction(const formats::StudioAction& action, const ProgressFn& progress);
-  Expected<std::string> runLabelAction(const formats::StudioAction& action, const ProgressFn& progress);
+  friend struct SessionActions;  // each action's handler (detail/SessionActions.cpp)
   Expected<std::string> segment(const formats::StudioAction& action, const ProgressFn& progress);
-  Expected<std::string> runOtherAction(const formats::StudioAction& action);
+  // set_threshold: the bone grown again from its accepted seeds at its own lower threshold.
+  Expected<std::string> regrowAtThreshold(const formats::StudioAction& action, const ProgressFn& progress);
   // A label edit's name, its step noted when the labels' history grew past `labels_before`.
   Expected<std::string> labelStepSaid(Expected<labelling::EditSummary> edit, size_t labels_before);
   // Notes a step of `kind` when its history grew past `before`.

@@ -94,7 +94,7 @@ TEST(SceneScript, ReadsTheDriversStepsAsOsteonViewsScreenshotsUseThem) {
   EXPECT_EQ(script->steps[0].bones, std::vector<std::string>{"femur"});
   EXPECT_TRUE(script->steps[1].bones.empty());
   EXPECT_EQ(script->steps[2].seconds, 2.2);
-  EXPECT_EQ(script->steps[3].text, "after.scene.json");
+  EXPECT_EQ(script->steps[3].file, "after.scene.json");
   EXPECT_NE(refusal("steps:\n  - replay: soon\n").find("step 1 (replay): must be seconds"), std::string::npos);
   EXPECT_NE(refusal("steps:\n  - save_placements: a.txt\n").find("not a .scene.json"), std::string::npos);
   EXPECT_NE(misfit("steps:\n  - select: radius\n").find("step 1 (select): no bone named 'radius'"), std::string::npos);

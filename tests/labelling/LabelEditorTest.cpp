@@ -51,6 +51,31 @@ TEST(LabelEditor, APaintedSphereChangesExactlyTheVoxelsInItAndUndoPutsEachBack) 
   EXPECT_FALSE(editor.redo());
 }
 
+TEST(LabelEditor, AMaskedStrokePaintsOnlyTheVoxelsTheMaskHolds) {
+  LabelEditor editor(blocks());
+  const LabelImage before = editor.labels().image;
+  const Vec3 centre{27.3, 15, 15};
+  const VolumeGeometry& g = before.geometry;
+  // The mask holds the voxels with an even i: half the brush, whatever their label.
+  const VoxelMask even_i{[&](int64_t v) { return (v % g.size[0]) % 2 == 0; }, "on even columns"};
+  auto painted = editor.paint({centre, 4.5, BrushShape::Sphere}, "left", even_i);
+  ASSERT_TRUE(painted) << painted.error().message;
+  int64_t expected = 0;
+  for (int64_t k = 0; k < g.size[2]; ++k)
+    for (int64_t j = 0; j < g.size[1]; ++j)
+      for (int64_t i = 0; i < g.size[0]; i += 2)
+        expected += std::hypot(i - centre[0], j - centre[1], k - centre[2]) <= 4.5 && before.at(i, j, k) != 1;
+  EXPECT_EQ(painted->voxels, expected);
+  EXPECT_EQ(painted->name, "paint left on even columns, " + withThousands(expected) + " voxels");
+  for (size_t v = 0; v < before.voxels.size(); ++v) {
+    if ((static_cast<int64_t>(v) % g.size[0]) % 2 == 1) {
+      ASSERT_EQ(editor.labels().image.voxels[v], before.voxels[v]) << v;
+    }
+  }
+  ASSERT_TRUE(editor.undo());
+  EXPECT_EQ(editor.labels().image.voxels, before.voxels);
+}
+
 TEST(LabelEditor, ADraggedStrokeCoversTheSweptDiscAsOneStep) {
   LabelEditor editor(blocks());
   const LabelImage before = editor.labels().image;

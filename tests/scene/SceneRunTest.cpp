@@ -193,7 +193,7 @@ TEST_F(SceneRunTest, HeadlessScreenshotsHoldTheRunUntilTaken) {
   auto run = start("  - screenshot: a.png\n  - caption: after\n", true);
   run->update(0);
   ASSERT_TRUE(run->pendingDriverStep());
-  EXPECT_EQ(run->pendingDriverStep()->text, "a.png");
+  EXPECT_EQ(run->pendingDriverStep()->file, "a.png");
   EXPECT_EQ(run->look().caption, "");
   run->update(0);
   EXPECT_FALSE(run->finished());

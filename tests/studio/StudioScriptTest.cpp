@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <set>
 
 #include "formats/StudioScript.h"
 #include "support/TempDir.h"
@@ -105,6 +106,54 @@ INSTANTIATE_TEST_SUITE_P(
         BadScript{R"({"do": "erase", "at_lps_mm": [0, 0, 0], "radius_mm": 1, "path_lps_mm": [[1, 0]]})",
                   "ui.json: step 2 (erase): path_lps_mm[0] is not a list of three numbers"},
         BadScript{R"({"bone": "femur"})", "ui.json: step 2: no \"do\" naming its action"}));
+
+TEST(StudioScript, AThresholdBrushKeepsItsHuRangeAndABadRangeIsRefused) {
+  auto actions = parseStudioScript(R"({"osteon_studio_script": 1, "steps": [
+      {"do": "paint", "at_lps_mm": [0, 0, 1], "radius_mm": 4, "bone": "femur", "hu_range": [200, 1900]},
+      {"do": "paint", "at_lps_mm": [0, 0, 1], "radius_mm": 4, "bone": "femur"}]})",
+                                   "ui.json");
+  ASSERT_TRUE(actions) << actions.error().message;
+  ASSERT_TRUE((*actions)[0].hu_range);
+  EXPECT_EQ(*(*actions)[0].hu_range, (std::array<int, 2>{200, 1900}));
+  EXPECT_FALSE((*actions)[1].hu_range);
+  auto again = parseStudioScript(formatStudioScript(*actions), "log.json");
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_EQ((*again)[0].hu_range, (*actions)[0].hu_range);
+  EXPECT_FALSE((*again)[1].hu_range);
+  for (const char* range : {"[1900, 200]", "[200]", "[-2000, 0]", "[0, 4000]", "[0.5, 100]", "\"bone\""}) {
+    auto bad = parseStudioScript(
+        std::string(
+            R"({"osteon_studio_script": 1, "steps": [{"do": "paint", "at_lps_mm": [0, 0, 1], "radius_mm": 4, "bone": "femur", "hu_range": )") +
+            range + "}]}",
+        "ui.json");
+    ASSERT_FALSE(bad) << range;
+    EXPECT_EQ(
+        bad.error().message,
+        "ui.json: step 1 (paint): hu_range is not [lower, upper]: whole numbers of HU in -1024 … 3071, lower first")
+        << range;
+  }
+  auto on_erase = parseStudioScript(R"({"osteon_studio_script": 1, "steps": [
+      {"do": "erase", "at_lps_mm": [0, 0, 1], "radius_mm": 4, "hu_range": [200, 1900]}]})",
+                                    "ui.json");
+  ASSERT_FALSE(on_erase);
+  EXPECT_EQ(on_erase.error().message, "ui.json: step 1 (erase): unknown key 'hu_range'");
+}
+
+TEST(StudioScript, EveryRowNamesItsOwnActionOnceAndTheFlagsAgreeWithTheSaveAndViewActions) {
+  std::set<std::string> names;
+  for (const StudioActionRow& row : studioActionRows()) {
+    EXPECT_TRUE(names.insert(row.name).second) << row.name;
+    EXPECT_EQ(&studioActionRow(row.kind), &row) << row.name;
+    EXPECT_STREQ(actionName(row.kind), row.name);
+    EXPECT_FALSE(row.has(kViewAction) && (row.has(kChangesLabels) || row.has(kSaveAction))) << row.name;
+  }
+  EXPECT_EQ(names.size(), static_cast<size_t>(StudioActionKind::Screenshot) + 1);  // every kind has its row
+  EXPECT_TRUE(isSaveAction(StudioActionKind::SaveLog));
+  EXPECT_TRUE(isViewAction(StudioActionKind::SetWindow));
+  EXPECT_FALSE(isViewAction(StudioActionKind::Paint));
+  EXPECT_TRUE(studioActionRow(StudioActionKind::Segment).has(kRunsLong));
+  EXPECT_TRUE(studioActionRow(StudioActionKind::Paint).has(kGivesABone));
+}
 
 TEST(StudioScript, TheViewsActionsAreTheViewsAndAWindowNeedsBothOrAPreset) {
   auto view = parseStudioScript(R"({"osteon_studio_script": 1, "steps": [

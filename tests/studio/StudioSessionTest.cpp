@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -285,6 +286,70 @@ TEST(StudioSession, OneBonesOwnThresholdRegrowsOnlyItAndUndoRestoresEveryVoxel) 
   ASSERT_TRUE(session->perform(act(Kind::Undo)));
   ASSERT_TRUE(session->perform(act(Kind::Undo)));
   EXPECT_EQ(session->labels().image.voxels, before.voxels);
+}
+
+// The threshold brush: a sphere across the femur's cortex and marrow painted as the
+// patella only where the CT reads 700 … 3071 HU, so the cortex under the brush
+// changes and the marrow beside it does not; undo puts every voxel back.
+TEST(StudioSession, AThresholdBrushPaintsOnlyTheVoxelsInItsHuRange) {
+  StudioSession* session = scripted().session.get();
+  const LabelImage before = session->labels().image;
+  const CtVolume& ct = session->ct().smoothed;
+  const uint8_t patella = session->labels().table.findByName("patella")->value;
+  StudioAction dab = act(Kind::Paint, {-7.4, -11.6, 20.8}, 12, "patella");
+  dab.hu_range = std::array<int, 2>{700, 3071};
+  auto painted = session->perform(dab);
+  ASSERT_TRUE(painted) << painted.error().message;
+  EXPECT_NE(painted->find("paint patella within 700 … 3071 HU, "), std::string::npos) << *painted;
+  int64_t changed = 0, changed_outside_range = 0, in_range_left = 0;
+  for (size_t v = 0; v < before.voxels.size(); ++v) {
+    const bool now_patella = session->labels().image.voxels[v] == patella;
+    if (now_patella && before.voxels[v] != patella) {
+      ++changed;
+      changed_outside_range += ct.voxels[v] < 700;
+    }
+  }
+  const StudioAction plain = [&] {
+    StudioAction a = dab;
+    a.hu_range.reset();
+    return a;
+  }();
+  ASSERT_TRUE(session->perform(act(Kind::Undo)));
+  EXPECT_EQ(session->labels().image.voxels, before.voxels);
+  auto unmasked = session->perform(plain);
+  ASSERT_TRUE(unmasked) << unmasked.error().message;
+  for (size_t v = 0; v < before.voxels.size(); ++v)
+    in_range_left += session->labels().image.voxels[v] == patella && before.voxels[v] != patella && ct.voxels[v] < 700;
+  ASSERT_TRUE(session->perform(act(Kind::Undo)));
+  EXPECT_EQ(session->labels().image.voxels, before.voxels);
+  std::printf("threshold brush: %lld voxels painted at 700 HU and above; the plain brush also took %lld below\n",
+              static_cast<long long>(changed), static_cast<long long>(in_range_left));
+  EXPECT_GT(changed, 100);
+  EXPECT_EQ(changed_outside_range, 0);
+  EXPECT_GT(in_range_left, 100) << "the brush did not reach below 700 HU: the mask was not tested";
+}
+
+// Every action of the script format reaches a handler of the session, or is refused
+// as the view's: none is an unknown action.
+TEST(StudioSession, EveryActionOfTheScriptFormatHasAHandler) {
+  test::TempDir dir;
+  phantom::PhantomParams small;
+  small.size = {96, 96, 48};
+  const auto tiny = phantom::makeKneePhantom(small);
+  ASSERT_TRUE(tiny) << tiny.error().message;
+  auto session = StudioSession::open(tiny->ct, segmentation::SegmentationParams{});
+  ASSERT_TRUE(session) << session.error().message;
+  for (const formats::StudioActionRow& row : formats::studioActionRows()) {
+    if (row.kind == Kind::FindSeeds || row.has(formats::kRunsLong)) continue;  // their handlers are run above
+    StudioAction action = act(row.kind);
+    action.path = dir.path() / (std::string(row.name) + ".out");  // open_seeds: no such file
+    auto said = (*session)->perform(action);
+    if (said) continue;
+    EXPECT_NE(said.error().kind, ErrorKind::Internal) << row.name << ": " << said.error().message;
+    if (row.has(formats::kViewAction)) {
+      EXPECT_NE(said.error().message.find("is the view's"), std::string::npos) << row.name;
+    }
+  }
 }
 
 // After the threshold test (it leaves the session as it found it): a seed added

@@ -235,6 +235,31 @@ TEST_F(StudioInputTest, APaintDragIsOneStrokeOfTheCurrentBoneThatCtrlZTakesBackW
   EXPECT_EQ(session->historyNames().size(), 1u);
 }
 
+// The threshold brush on (the panel's checkbox and range): the same drag paints only
+// the voxels whose HU lie in the range, and the step says so.
+TEST_F(StudioInputTest, WithTheThresholdBrushOnADragPaintsOnlyTheVoxelsInItsHuRange) {
+  controller->setCurrentBone("femur");
+  ASSERT_TRUE(send(key('p')));
+  controller->brush().threshold = true;
+  controller->brush().hu_range = {700, 3071};
+  const Vec3 c = view->crosshair();
+  const auto from = axialPixelOf(c + Vec3{-40, 0, 0}), to = axialPixelOf(c + Vec3{40, 0, 0});
+  send(mouse(GUIEventAdapter::PUSH, from.first, from.second));
+  for (double s : {0.25, 0.5, 0.75, 1.0})
+    send(mouse(GUIEventAdapter::DRAG, from.first + s * (to.first - from.first), from.second));
+  send(mouse(GUIEventAdapter::RELEASE, to.first, to.second));
+  const LabelInfo* femur = session->labels().table.findByName("femur");
+  ASSERT_NE(femur, nullptr) << controller->status();
+  const auto& voxels = session->labels().image.voxels;
+  const auto& hu = session->ct().smoothed.voxels;
+  int64_t painted = 0, below = 0;
+  for (size_t v = 0; v < voxels.size(); ++v)
+    if (voxels[v] == femur->value) ++painted, below += hu[v] < 700;
+  EXPECT_GT(painted, 0) << "the stroke crossed no cortex: move it";
+  EXPECT_EQ(below, 0);
+  EXPECT_EQ(session->historyNames().back(), "paint femur within 700 … 3071 HU, " + withThousands(painted) + " voxels");
+}
+
 TEST_F(StudioInputTest, ZoomKeepsThePointUnderTheCursorAndTheInverseMappingAgrees) {
   const auto [x, y] = scene->windowPixelOf(StudioPane::Axial, 0.3, 0.6);
   const auto before = scene->hit(x, y);
