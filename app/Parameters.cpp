@@ -5,7 +5,10 @@
 
 namespace osteon::app {
 
-void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
+namespace {
+
+// The reading limits and the phantom's keys.
+void registerInputs(config::ParameterRegistry& r, OsteonParameters& p) {
   r.add("io.max_voxels", &p.read.max_voxels, 1, int64_t{1} << 40,
         "refuse volumes whose header claims more voxels than this, before allocating");
   r.add("io.slice_gap_tolerance", &p.read.slice_gap_tolerance, 0.0, 1.0,
@@ -41,7 +44,10 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "narrowest joint space behind the patella, mm");
   r.add("phantom.tibia_fibula_gap_mm", &ph.anatomy.tibia_fibula_gap_mm, 0.2, 20.0,
         "narrowest gap of the proximal tibiofibular joint, mm");
+}
 
+// The segmentation's method, smoothing and thresholds.
+void registerSegmentationMethod(config::ParameterRegistry& r, OsteonParameters& p) {
   segmentation::SegmentationParams& sg = p.segmentation;
   r.add("segmentation.method", &p.method, {"watershed", "paper"},
         "seeds to bones: watershed (3D: the filled bone mask cut at its thin contacts, seeds competing where bones "
@@ -69,6 +75,11 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "automatic seeds: cortical bone from this HU (inclusive) up");
   r.add("segmentation.cortical_upper_hu", &sg.cortical_hu.upper, -1024, 32767,
         "automatic seeds: cortical bone up to this HU, inclusive");
+}
+
+// The segmentation's stages: seeds, propagation, filling, edges, touching bones, the flags, --auto.
+void registerSegmentationStages(config::ParameterRegistry& r, OsteonParameters& p) {
+  segmentation::SegmentationParams& sg = p.segmentation;
   r.add("segmentation.seed_min_area_mm2", &sg.seed_min_area_mm2, 0.0, 10000.0,
         "automatic seeds: drop those whose region in its slice is smaller, mm2");
   r.add("segmentation.propagation_window", &sg.propagation_window, 1, 15,
@@ -114,6 +125,11 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "touching bones: the parts of a group deeper than this are cores; with --auto a group with two or more is "
         "split at its thin contacts, with seeds a core holding one bone's seeds is that bone's from the start, mm; "
         "0 = never");
+}
+
+// Where the segmentation looks: the thresholds' mode, the body, seed placement, confidence.
+void registerSegmentationSearch(config::ParameterRegistry& r, OsteonParameters& p) {
+  segmentation::SegmentationParams& sg = p.segmentation;
   r.add("segmentation.thresholds", &p.threshold_mode, {"fixed", "scan", "auto"},
         "bone and cortical lower bounds: fixed (the values above), scan (estimated from the scan's histogram), "
         "or auto (fixed unless they find no bone at the seeds, or none with --auto)");
@@ -139,7 +155,10 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
   r.add("segmentation.seed_rays", &sg.seed_rays, 4, 360, "a seed inside a bone: rays cast in its slice");
   r.add("segmentation.seed_rays_may_miss", &sg.seed_rays_may_miss, 0, 359,
         "a seed inside a bone: rays that may escape through gaps in a broken cortex; fewer than seed_rays");
+}
 
+// The meshes' and the report's keys.
+void registerOutputs(config::ParameterRegistry& r, OsteonParameters& p) {
   mesh::BoneMeshParams& m = p.mesh;
   r.add("mesh.smoothing", &p.mesh_smoothing, {"taubin", "laplacian", "none"},
         "mesh smoothing: Taubin (keeps the volume), Laplacian (as in the paper, shrinks) or none");
@@ -157,6 +176,16 @@ void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
         "move each finished mesh out along its normals until it holds its voxels' volume");
   r.add("report.direct_iso_hu", &p.report_iso_hu, -1024.0, 4000.0,
         "HU at which the raw CT is isosurfaced directly, for the comparison in the report");
+}
+
+}  // namespace
+
+void registerParameters(config::ParameterRegistry& r, OsteonParameters& p) {
+  registerInputs(r, p);
+  registerSegmentationMethod(r, p);
+  registerSegmentationStages(r, p);
+  registerSegmentationSearch(r, p);
+  registerOutputs(r, p);
 }
 
 Expected<mesh::BoneMeshParams> meshParams(const OsteonParameters& params) {

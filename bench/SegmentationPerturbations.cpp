@@ -130,88 +130,116 @@ int usage(const std::string& why) {
   return 2;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Options {
   segmentation::SegmentationParams params;
   std::string json_path, only, write_dir;
   bool verbose = false;
   std::vector<std::string> sets;
+};
+
+// The options into `o`; a non-zero return is a usage error's exit code.
+int readOptions(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--method" && i + 1 < argc) {
       auto m = segmentation::parseSegmentationMethod(argv[++i]);
       if (!m) return usage(m.error().message);
-      params.method = *m;
+      o.params.method = *m;
     } else if (a == "--json" && i + 1 < argc) {
-      json_path = argv[++i];
+      o.json_path = argv[++i];
     } else if (a == "--only" && i + 1 < argc) {
-      only = argv[++i];
+      o.only = argv[++i];
     } else if (a == "--write-cases" && i + 1 < argc) {
-      write_dir = argv[++i];
+      o.write_dir = argv[++i];
     } else if (a == "--verbose") {
-      verbose = true;
+      o.verbose = true;
     } else if (!a.empty() && a[0] == '-') {
       return usage("unknown option " + a);
     } else {
-      sets.push_back(a);
+      o.sets.push_back(a);
     }
   }
-  if (sets.empty()) return usage("name at least one data set or case");
-  std::vector<Perturbation> perturbations = suite();
-  if (!only.empty()) {
-    perturbations.erase(std::remove_if(perturbations.begin(), perturbations.end(),
-                                       [&](const Perturbation& p) { return p.name.rfind(only, 0) != 0; }),
-                        perturbations.end());
-    if (perturbations.empty()) return usage("--only " + only + ": no perturbation's name starts so");
-  }
+  if (o.sets.empty()) return usage("name at least one data set or case");
+  return 0;
+}
+
+// What the suite found so far: bones, those that held, silent failures, every
+// bone's Dice under each perturbation.
+struct Tally {
   int bones = 0, holding = 0, silent = 0;
-  std::map<std::string, std::vector<double>> under;  // every bone's Dice under each perturbation
-  nlohmann::json json = {{"method", segmentation::toString(params.method)}, {"bones", nlohmann::json::array()}};
-  for (const std::string& set : sets)
-    for (const std::filesystem::path& folder : evaluation::caseFolders(set)) {
-      auto reference = evaluation::readReferenceCase(folder);
-      if (!reference) return usage(reference.error().message);
-      const Run base = segment(*reference, params);
-      std::map<std::string, std::pair<double, std::string>> lowest;  // by bone: Dice and the perturbation
-      for (const auto& [bone, d] : base.dice) lowest[bone] = {d, "none"};
-      for (const Perturbation& p : perturbations) {
-        const ReferenceCase changed = p.apply(*reference);
-        if (!write_dir.empty()) {
-          if (Status s = writeCase(changed, folder, write_dir, p.name); !s) return usage(s.error().message);
-        }
-        const Run run = segment(changed, params);
-        if (verbose) {
-          std::printf("%-12s under '%s':%s\n", reference->name.c_str(), p.name.c_str(),
-                      run.refused.empty() ? "" : (" refused: " + run.refused).c_str());
-          for (const auto& [bone, d] : run.dice) std::printf("    %-18s %.3f\n", bone.c_str(), d);
-          for (const std::string& w : run.warnings) std::printf("    warning: %s\n", w.c_str());
-        }
-        for (const auto& [bone, d] : run.dice) {
-          under[p.name].push_back(d);
-          auto at = lowest.find(bone);
-          if (at != lowest.end() && d < at->second.first) at->second = {d, p.name};
-          if (d < 0.5 && !warnedAbout(run, bone)) {
-            ++silent;
-            std::printf("%-12s %-18s SILENT %.3f under '%s'\n", reference->name.c_str(), bone.c_str(), d,
-                        p.name.c_str());
-          }
-        }
-        std::fflush(stdout);
-      }
-      for (const auto& [bone, d] : base.dice) {
-        const auto& [least, where] = lowest[bone];
-        const bool holds = least >= 0.9 * d;
-        ++bones;
-        holding += holds;
-        std::printf("%-12s %-18s dice %.3f  minimum %.3f (%s)%s\n", reference->name.c_str(), bone.c_str(), d, least,
-                    where.c_str(), holds ? "" : "  below 0.9 x");
-        json["bones"].push_back(
-            {{"case", reference->name}, {"bone", bone}, {"dice", d}, {"minimum", least}, {"at", where}});
-      }
+  std::map<std::string, std::vector<double>> under;
+};
+
+// One perturbed run's Dice into the tally and each bone's lowest so far; a bone
+// below 0.5 with no warning about it is a silent failure.
+void count(const ReferenceCase& reference, const Perturbation& p, const Run& run, bool verbose,
+           std::map<std::string, std::pair<double, std::string>>& lowest, Tally& tally) {
+  if (verbose) {
+    std::printf("%-12s under '%s':%s\n", reference.name.c_str(), p.name.c_str(),
+                run.refused.empty() ? "" : (" refused: " + run.refused).c_str());
+    for (const auto& [bone, d] : run.dice) std::printf("    %-18s %.3f\n", bone.c_str(), d);
+    for (const std::string& w : run.warnings) std::printf("    warning: %s\n", w.c_str());
+  }
+  for (const auto& [bone, d] : run.dice) {
+    tally.under[p.name].push_back(d);
+    auto at = lowest.find(bone);
+    if (at != lowest.end() && d < at->second.first) at->second = {d, p.name};
+    if (d < 0.5 && !warnedAbout(run, bone)) {
+      ++tally.silent;
+      std::printf("%-12s %-18s SILENT %.3f under '%s'\n", reference.name.c_str(), bone.c_str(), d, p.name.c_str());
     }
+  }
+  std::fflush(stdout);
+}
+
+// One case under every perturbation: each bone's lowest Dice against its own, into
+// the tally and the JSON. A non-zero return is the exit code of a failure.
+int runCase(const std::filesystem::path& folder, const std::vector<Perturbation>& perturbations, const Options& o,
+            Tally& tally, nlohmann::json& json) {
+  auto reference = evaluation::readReferenceCase(folder);
+  if (!reference) return usage(reference.error().message);
+  const Run base = segment(*reference, o.params);
+  std::map<std::string, std::pair<double, std::string>> lowest;  // by bone: Dice and the perturbation
+  for (const auto& [bone, d] : base.dice) lowest[bone] = {d, "none"};
   for (const Perturbation& p : perturbations) {
-    const std::vector<double>& d = under[p.name];
+    const ReferenceCase changed = p.apply(*reference);
+    if (!o.write_dir.empty()) {
+      if (Status s = writeCase(changed, folder, o.write_dir, p.name); !s) return usage(s.error().message);
+    }
+    count(*reference, p, segment(changed, o.params), o.verbose, lowest, tally);
+  }
+  for (const auto& [bone, d] : base.dice) {
+    const auto& [least, where] = lowest[bone];
+    const bool holds = least >= 0.9 * d;
+    ++tally.bones;
+    tally.holding += holds;
+    std::printf("%-12s %-18s dice %.3f  minimum %.3f (%s)%s\n", reference->name.c_str(), bone.c_str(), d, least,
+                where.c_str(), holds ? "" : "  below 0.9 x");
+    json["bones"].push_back(
+        {{"case", reference->name}, {"bone", bone}, {"dice", d}, {"minimum", least}, {"at", where}});
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (int code = readOptions(argc, argv, o)) return code;
+  std::vector<Perturbation> perturbations = suite();
+  if (!o.only.empty()) {
+    perturbations.erase(std::remove_if(perturbations.begin(), perturbations.end(),
+                                       [&](const Perturbation& p) { return p.name.rfind(o.only, 0) != 0; }),
+                        perturbations.end());
+    if (perturbations.empty()) return usage("--only " + o.only + ": no perturbation's name starts so");
+  }
+  Tally tally;
+  nlohmann::json json = {{"method", segmentation::toString(o.params.method)}, {"bones", nlohmann::json::array()}};
+  for (const std::string& set : o.sets)
+    for (const std::filesystem::path& folder : evaluation::caseFolders(set))
+      if (int code = runCase(folder, perturbations, o, tally, json)) return code;
+  for (const Perturbation& p : perturbations) {
+    const std::vector<double>& d = tally.under[p.name];
     if (d.empty()) continue;
     double mean = 0;
     for (double x : d) mean += x / static_cast<double>(d.size());
@@ -219,9 +247,9 @@ int main(int argc, char** argv) {
                 evaluation::percentile(d, 50), evaluation::percentile(d, 10), mean, d.size());
   }
   std::printf("== %d bones: %d hold 0.9 x their unperturbed Dice under all %zu perturbations; %d silent failures\n",
-              bones, holding, perturbations.size(), silent);
-  json["holding"] = holding;
-  json["silent_failures"] = silent;
-  if (!json_path.empty()) std::ofstream(json_path) << json.dump(1) << "\n";
+              tally.bones, tally.holding, perturbations.size(), tally.silent);
+  json["holding"] = tally.holding;
+  json["silent_failures"] = tally.silent;
+  if (!o.json_path.empty()) std::ofstream(o.json_path) << json.dump(1) << "\n";
   return 0;
 }

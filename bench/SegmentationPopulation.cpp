@@ -53,10 +53,8 @@ std::string jsonString(const std::string& s) {
   return out + "\"";
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  Options o;
+// The options into `o`; a non-zero return is a usage error's exit code.
+int readOptions(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--method" && i + 1 < argc) {
@@ -93,7 +91,53 @@ int main(int argc, char** argv) {
   }
   if (o.sets.empty()) return usage("name at least one data set or case");
   if (Status s = segmentation::validate(o.params); !s) return usage(s.error().message.c_str());
+  return 0;
+}
 
+// One case segmented from its interior seeds: each bone's Dice printed and added to
+// `all` (a refused case counts 0 for each of its bones); the case's JSON.
+Expected<std::string> runCase(const std::filesystem::path& folder, const Options& o, std::vector<double>& all) {
+  auto reference = evaluation::readReferenceCase(folder);
+  if (!reference) return reference.error();
+  evaluation::changeIntensities(reference->ct, o.hu_scale, o.hu_offset, o.noise_sigma, o.noise_seed);
+  const auto start = std::chrono::steady_clock::now();
+  auto prepared = segmentation::prepareCt(reference->ct, o.params);
+  auto result = prepared ? segmentation::segmentFromSeeds(*prepared, reference->interior_seeds, o.params)
+                         : Expected<segmentation::SegmentationResult>(prepared.error());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::string json = jsonString(reference->name) + ": {";
+  if (!result) {
+    std::printf("%-12s %-18s refused: %s\n", reference->name.c_str(), "-", result.error().message.c_str());
+    all.insert(all.end(), reference->interior_seeds.size(), 0.0);
+    return json + "\"refused\": " + jsonString(result.error().message) + "}";
+  }
+  const std::map<std::string, double> dice = evaluation::boneDice(*reference, result->labels);
+  bool first = true;
+  for (const auto& bone : result->bones) {
+    const auto d = dice.find(bone.name);
+    if (d == dice.end()) continue;
+    all.push_back(d->second);
+    int64_t ref_voxels = 0;
+    const int value = reference->value.at(bone.name);
+    for (int16_t l : reference->labels.voxels) ref_voxels += l == value;
+    std::printf("%-12s %-18s dice %.3f  voxels %8lld  reference %8lld  %5.1f s\n", reference->name.c_str(),
+                bone.name.c_str(), d->second, static_cast<long long>(bone.voxels), static_cast<long long>(ref_voxels),
+                seconds);
+    json += std::string(first ? "" : ", ") + jsonString(bone.name) + ": " + std::to_string(d->second);
+    first = false;
+  }
+  const double non_bone = evaluation::nonBoneShare(*reference, result->labels.image);
+  std::printf("%-12s %-18s non-bone share %.2f %%\n", reference->name.c_str(), "", 100 * non_bone);
+  json += std::string(first ? "" : ", ") + "\"non_bone_share\": " + std::to_string(non_bone) + "}";
+  std::fflush(stdout);
+  return json;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (int code = readOptions(argc, argv, o)) return code;
   std::string json = "{\"method\": " + jsonString(segmentation::toString(o.params.method)) + ", \"sets\": [";
   for (size_t si = 0; si < o.sets.size(); ++si) {
     const std::vector<std::filesystem::path> cases = evaluation::caseFolders(o.sets[si]);
@@ -104,43 +148,12 @@ int main(int argc, char** argv) {
     std::vector<double> all;
     json += std::string(si ? ", " : "") + "{\"set\": " + jsonString(o.sets[si]) + ", \"cases\": {";
     for (size_t ci = 0; ci < cases.size(); ++ci) {
-      auto reference = evaluation::readReferenceCase(cases[ci]);
-      if (!reference) {
-        std::cerr << "segmentation_population: " << reference.error().message << "\n";
+      auto case_json = runCase(cases[ci], o, all);
+      if (!case_json) {
+        std::cerr << "segmentation_population: " << case_json.error().message << "\n";
         return 2;
       }
-      evaluation::changeIntensities(reference->ct, o.hu_scale, o.hu_offset, o.noise_sigma, o.noise_seed);
-      const auto start = std::chrono::steady_clock::now();
-      auto prepared = segmentation::prepareCt(reference->ct, o.params);
-      auto result = prepared ? segmentation::segmentFromSeeds(*prepared, reference->interior_seeds, o.params)
-                             : Expected<segmentation::SegmentationResult>(prepared.error());
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      json += std::string(ci ? ", " : "") + jsonString(reference->name) + ": {";
-      if (!result) {
-        std::printf("%-12s %-18s refused: %s\n", reference->name.c_str(), "-", result.error().message.c_str());
-        all.insert(all.end(), reference->interior_seeds.size(), 0.0);
-        json += "\"refused\": " + jsonString(result.error().message) + "}";
-        continue;
-      }
-      const std::map<std::string, double> dice = evaluation::boneDice(*reference, result->labels);
-      bool first = true;
-      for (const auto& bone : result->bones) {
-        const auto d = dice.find(bone.name);
-        if (d == dice.end()) continue;
-        all.push_back(d->second);
-        int64_t ref_voxels = 0;
-        const int value = reference->value.at(bone.name);
-        for (int16_t l : reference->labels.voxels) ref_voxels += l == value;
-        std::printf("%-12s %-18s dice %.3f  voxels %8lld  reference %8lld  %5.1f s\n", reference->name.c_str(),
-                    bone.name.c_str(), d->second, static_cast<long long>(bone.voxels),
-                    static_cast<long long>(ref_voxels), seconds);
-        json += std::string(first ? "" : ", ") + jsonString(bone.name) + ": " + std::to_string(d->second);
-        first = false;
-      }
-      const double non_bone = evaluation::nonBoneShare(*reference, result->labels.image);
-      std::printf("%-12s %-18s non-bone share %.2f %%\n", reference->name.c_str(), "", 100 * non_bone);
-      json += std::string(first ? "" : ", ") + "\"non_bone_share\": " + std::to_string(non_bone) + "}";
-      std::fflush(stdout);
+      json += std::string(ci ? ", " : "") + *case_json;
     }
     const double median = evaluation::percentile(all, 50), p10 = evaluation::percentile(all, 10);
     double mean = 0;

@@ -138,6 +138,57 @@ std::string stepList(const scene::SceneRun& run) {
   return text;
 }
 
+namespace {
+
+using DriverStep = std::function<Status(const formats::SceneStep&)>;
+
+// The display's tracker (a simulated timeline) played from 0 to `seconds` at 60 Hz, a frame each.
+Status replayTracker(osgkit::HeadTrackedDisplay& display, osgViewer::Viewer& viewer, double seconds) {
+  constexpr double kStep = 1.0 / 60;
+  for (double t = 0; t <= seconds + kStep / 2; t += kStep) {
+    display.pollAt(t);
+    viewer.frame();
+  }
+  return {};
+}
+
+// As fast as it goes: no waits, each screenshot, replay and save as its step comes.
+Status runHeadless(scene::SceneRun& run, const DriverStep& driverStep) {
+  while (!run.finished()) {
+    run.update(0);
+    if (const formats::SceneStep* step = run.pendingDriverStep()) {
+      if (Status s = driverStep(*step); !s) return s;
+      run.driverStepDone();
+    }
+  }
+  return {};
+}
+
+// Frame after frame until the window closes: the run's clock, its driver's steps, the
+// stylus's small button ending a wait.
+Status runInWindow(scene::SceneRun& run, osgViewer::Viewer& viewer, osgkit::HeadTrackedDisplay& display,
+                   const std::function<void()>& present, const DriverStep& driverStep) {
+  auto last = std::chrono::steady_clock::now();
+  bool small_button = false;
+  while (!viewer.done()) {
+    const auto now = std::chrono::steady_clock::now();
+    run.update(std::chrono::duration<double>(now - last).count());
+    last = now;
+    if (const formats::SceneStep* step = run.pendingDriverStep()) {
+      if (Status s = driverStep(*step); !s) return s;
+      run.driverStepDone();
+    }
+    const bool pressed = display.deviceState().small_button;
+    if (pressed && !small_button) run.press(formats::WaitFor::Button);
+    small_button = pressed;
+    present();
+    viewer.frame();
+  }
+  return {};
+}
+
+}  // namespace
+
 Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& script, const SceneRunOptions& options,
                                const std::function<void(const std::string&)>& info) {
   auto shown = viewer::openRunDisplay(options.display);
@@ -182,15 +233,8 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
   ScenePresenter presenter(run, editor, graph, hud, *manipulator, home_bounds, distance, !options.help_text);
   SceneResult result;
   // The steps only this loop can do: a screenshot, a tracker replay, saving placements.
-  auto driverStep = [&](const formats::SceneStep& step) -> Status {
-    if (step.kind == formats::SceneStepKind::Replay) {
-      constexpr double kStep = 1.0 / 60;
-      for (double t = 0; t <= step.seconds + kStep / 2; t += kStep) {
-        display.pollAt(t);
-        viewer.frame();
-      }
-      return {};
-    }
+  const DriverStep driverStep = [&](const formats::SceneStep& step) -> Status {
+    if (step.kind == formats::SceneStepKind::Replay) return replayTracker(display, viewer, step.seconds);
     if (step.kind == formats::SceneStepKind::SavePlacements) {
       const std::filesystem::path path = options.output / step.file;
       if (Status s = viewer::savePlacements(editor, path); !s) return s;
@@ -211,33 +255,15 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
   };
 
   if (options.headless) {
-    while (!run.finished()) {
-      run.update(0);
-      if (const formats::SceneStep* step = run.pendingDriverStep()) {
-        if (Status s = driverStep(*step); !s) return s.error();
-        run.driverStepDone();
-      }
-    }
+    if (Status s = runHeadless(run, driverStep); !s) return s.error();
   } else {
     viewer.setKeyEventSetsDone(0);
     interaction->onQuit([&viewer] { viewer.setDone(true); });
     info("scene open: Enter steps on, Backspace back, h hides the step list, Esc quits");
-    auto last = std::chrono::steady_clock::now();
-    bool small_button = false;
-    while (!viewer.done()) {
-      const auto now = std::chrono::steady_clock::now();
-      run.update(std::chrono::duration<double>(now - last).count());
-      last = now;
-      if (const formats::SceneStep* step = run.pendingDriverStep()) {
-        if (Status s = driverStep(*step); !s) return s.error();
-        run.driverStepDone();
-      }
-      const bool pressed = display.deviceState().small_button;
-      if (pressed && !small_button) run.press(formats::WaitFor::Button);
-      small_button = pressed;
-      presenter.show(*interaction);
-      viewer.frame();
-    }
+    if (Status s = runInWindow(
+            run, viewer, display, [&] { presenter.show(*interaction); }, driverStep);
+        !s)
+      return s.error();
   }
   for (const auto& [number, outcome] : run.outcomes()) result.outcomes.push_back(outcome);
   return result;

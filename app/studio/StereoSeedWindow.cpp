@@ -110,6 +110,54 @@ const std::string& stereoSeedHelpText() {
   return text;
 }
 
+namespace {
+
+// The display's tracker; a desktop stylus's tip on the screen-facing plane through the
+// volume's centre, where the three slice planes cross (the viewer's default holds it
+// in front, to grab).
+Expected<std::unique_ptr<device::TrackerDevice>> openStylusTracker(const device::DisplayConfig& d) {
+  auto tracker = device::openTracker(d, formats::readTimeline);
+  if (!tracker) return tracker.error();
+  auto* desktop = dynamic_cast<device::DesktopTracker*>(tracker->get());
+  if (desktop && !d.tracker.stylus_depth_mm)
+    desktop->changeDepth(d.headToFirstScreen() - d.sceneDistance() - d.stylusDepth());
+  return tracker;
+}
+
+// Life size, the volume's centre on the screen, seen as the studio's 3D view first
+// shows it (from the front, the patient's left and above): all three planes face the eyes.
+osg::ref_ptr<osgkit::HeadTrackedManipulator> homedManipulator(osgkit::HeadTrackedDisplay& display,
+                                                              const VolumeGeometry& geometry) {
+  osg::ref_ptr<osgkit::HeadTrackedManipulator> manipulator = new osgkit::HeadTrackedManipulator(display);
+  const osg::Vec3d centre = osgkit::volumeBounds(geometry).center();
+  osg::Vec3d towards_eye(0.55, -1, 0.45);
+  towards_eye.normalize();
+  manipulator->setHomePosition(centre + towards_eye * display.config().sceneDistance(), centre, {0, 0, 1});
+  return manipulator;
+}
+
+// Headless: the tracker played to the replay's end, the frames drawn until nothing is
+// pending (the picture shows the bones, as the window would soon), then every window written.
+Expected<std::string> replayAndCapture(osgkit::HeadTrackedDisplay& display, std::vector<osgkit::DisplayWindow>& windows,
+                                       const StereoSeedOptions& options, const std::function<void(double)>& frame,
+                                       const std::function<bool()>& pending) {
+  for (double t = 0; t <= options.replay_s + kReplayStepS / 2; t += kReplayStepS) {
+    display.pollAt(t);
+    frame(t);
+  }
+  const double end_s = options.replay_s;
+  while (pending()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    frame(end_s);
+  }
+  for (int f = 0; f < kWarmUpFrames; ++f) frame(end_s);
+  for (osgkit::DisplayWindow& w : windows) w.capture->arm();
+  frame(end_s);
+  return osgkit::writeWindowScreenshots(windows, options.screenshot);
+}
+
+}  // namespace
+
 Status runStereoSeedView(StudioController& controller, const StereoSeedOptions& options,
                          const std::function<void(const std::string&)>& info) {
   if (controller.busy()) return badInput("the stereo seed view: the session is busy");
@@ -117,15 +165,9 @@ Status runStereoSeedView(StudioController& controller, const StereoSeedOptions& 
   const studio::StudioSession& session = controller.session();
   const VolumeGeometry& geometry = session.ct().smoothed.geometry;
 
-  auto tracker = device::openTracker(options.display, formats::readTimeline);
+  auto tracker = openStylusTracker(options.display);
   if (!tracker) return tracker.error();
   auto* desktop = dynamic_cast<device::DesktopTracker*>(tracker->get());  // owned by the display below
-  if (desktop && !options.display.tracker.stylus_depth_mm) {
-    // The mouse's tip on the screen-facing plane through the volume's centre, where
-    // the three slice planes cross (the viewer's default holds it in front, to grab).
-    const device::DisplayConfig& d = options.display;
-    desktop->changeDepth(d.headToFirstScreen() - d.sceneDistance() - d.stylusDepth());
-  }
   osg::ref_ptr<osgkit::HeadTrackedDisplay> display =
       new osgkit::HeadTrackedDisplay(options.display, std::move(*tracker));
 
@@ -148,14 +190,7 @@ Status runStereoSeedView(StudioController& controller, const StereoSeedOptions& 
   if (const std::string notes = osgkit::placeOverlay(viewer, display->config(), *windows, hud, *root); !notes.empty())
     info(notes);
   viewer.setSceneData(root);
-  // Life size, the volume's centre on the screen, seen as the studio's 3D view first
-  // shows it (from the front, the patient's left and above): all three planes face the eyes.
-  osg::ref_ptr<osgkit::HeadTrackedManipulator> manipulator = new osgkit::HeadTrackedManipulator(*display);
-  const osg::Vec3d centre = osgkit::volumeBounds(geometry).center();
-  osg::Vec3d towards_eye(0.55, -1, 0.45);
-  towards_eye.normalize();
-  manipulator->setHomePosition(centre + towards_eye * options.display.sceneDistance(), centre, {0, 0, 1});
-  viewer.setCameraManipulator(manipulator);
+  viewer.setCameraManipulator(homedManipulator(*display, geometry));
   osg::ref_ptr<StereoSeedKeys> keys = new StereoSeedKeys(controller, hud);
   viewer.addEventHandler(keys);
   if (desktop) viewer.addEventHandler(new osgkit::DesktopTrackerInput(*desktop, camera));
@@ -197,19 +232,7 @@ Status runStereoSeedView(StudioController& controller, const StereoSeedOptions& 
     return {};
   }
 
-  for (double t = 0; t <= options.replay_s + kReplayStepS / 2; t += kReplayStepS) {
-    display->pollAt(t);
-    frame(t);
-  }
-  const double end_s = options.replay_s;
-  while (mesher.busy() || controller.busy()) {  // the picture shows the bones, as the window would soon
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    frame(end_s);
-  }
-  for (int f = 0; f < kWarmUpFrames; ++f) frame(end_s);
-  for (osgkit::DisplayWindow& w : *windows) w.capture->arm();
-  frame(end_s);
-  auto wrote = osgkit::writeWindowScreenshots(*windows, options.screenshot);
+  auto wrote = replayAndCapture(*display, *windows, options, frame, [&] { return mesher.busy() || controller.busy(); });
   if (!wrote) return wrote.error();
   info("stereo seed view: " + std::to_string(scene.seedsShown()) + " seeds shown; wrote " + *wrote);
   return {};

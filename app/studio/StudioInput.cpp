@@ -435,6 +435,79 @@ void StudioInput::hover(double x, double y) {
   cursor_text_ = describePoint(ct, controller_.view().lpsAt(*axis, hit->u, hit->v, ct.geometry));
 }
 
+// The wheel: the slice under the mouse steps (Ctrl: the view zooms about the cursor).
+bool StudioInput::onScroll(const GUIEventAdapter& event, bool ctrl) {
+  if (panels_.wantsMouse()) return false;
+  const auto [x, y] = windowPixelOf(event);
+  const auto hit = scene_.hit(x, y);
+  if (!hit) return false;
+  const auto axis = sliceAxisOf(hit->pane);
+  if (!axis) return false;
+  const int step = event.getScrollingMotion() == GUIEventAdapter::SCROLL_UP ? 1 : -1;
+  if (ctrl) {
+    scene_.zoom(hit->pane, step > 0 ? 1.25 : 0.8, hit->u, hit->v);
+  } else {
+    controller_.view().stepSlice(*axis, step, controller_.session().ct().smoothed.geometry);
+    controller_.viewChanged();
+  }
+  hover(x, y);
+  return true;
+}
+
+// A button pressed on a view: where, and what a drag from there would do.
+bool StudioInput::onPress(const GUIEventAdapter& event, bool shift) {
+  if (panels_.wantsMouse()) return false;
+  const auto [x, y] = windowPixelOf(event);
+  const auto hit = scene_.hit(x, y);
+  if (!hit) return false;
+  pressed_ = true;
+  dragged_ = false;
+  button_ = event.getButton();
+  press_x_ = last_x_ = x;
+  press_y_ = last_y_ = y;
+  press_hit_ = *hit;
+  press_seed_.reset();
+  if (toolDrags(shift) && controller_.tool() == StudioTool::Seeds)
+    if (const auto seed = seedUnder(*hit)) press_seed_ = seed->seed.lps_mm;
+  stroke_.clear();
+  if (brushing()) strokeTo(*hit);
+  return true;
+}
+
+// The mouse moved with a button held: a brush stroke, a tool's guide, or the view turned or panned.
+bool StudioInput::onDragEvent(const GUIEventAdapter& event, bool shift) {
+  if (!pressed_) return false;
+  const auto [x, y] = windowPixelOf(event);
+  if (std::hypot(x - press_x_, y - press_y_) > kClickSlopPx) dragged_ = true;
+  if (brushing() && !shift) {
+    if (const auto hit = scene_.hit(x, y); hit && hit->pane == press_hit_.pane) strokeTo(*hit);
+  } else if (dragged_ && toolDrags(shift)) {
+    if (const auto hit = scene_.hit(x, y)) dragGuide(*hit);
+  } else if (dragged_) {
+    onDrag(press_hit_, x - last_x_, y - last_y_, button_, shift);
+  }
+  last_x_ = x;
+  last_y_ = y;
+  return true;
+}
+
+// The button let go: the stroke or the tool's drag done, or a click.
+bool StudioInput::onRelease(const GUIEventAdapter& event, bool ctrl, bool shift, bool alt) {
+  if (!pressed_) return false;
+  pressed_ = false;
+  const auto [x, y] = windowPixelOf(event);
+  if (brushing() && !shift) {
+    endStroke();
+  } else if (dragged_ && toolDrags(shift)) {
+    if (const auto hit = scene_.hit(x, y)) endToolDrag(*hit, ctrl, alt);
+    scene_.hideGuide();
+  } else if (!dragged_ && button_ == GUIEventAdapter::LEFT_MOUSE_BUTTON) {
+    onClick(press_hit_, ctrl);
+  }
+  hover(x, y);
+  return true;
+}
+
 bool StudioInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& /*actions*/) {
   const bool ctrl = (event.getModKeyMask() & GUIEventAdapter::MODKEY_CTRL) != 0;
   const bool shift = (event.getModKeyMask() & GUIEventAdapter::MODKEY_SHIFT) != 0;
@@ -452,77 +525,20 @@ bool StudioInput::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& 
       hover(x, y);
       return false;
     }
-    case GUIEventAdapter::SCROLL: {
-      if (panels_.wantsMouse()) return false;
-      const auto [x, y] = windowPixelOf(event);
-      const auto hit = scene_.hit(x, y);
-      if (!hit) return false;
-      const auto axis = sliceAxisOf(hit->pane);
-      if (!axis) return false;
-      const int step = event.getScrollingMotion() == GUIEventAdapter::SCROLL_UP ? 1 : -1;
-      if (ctrl) {
-        scene_.zoom(hit->pane, step > 0 ? 1.25 : 0.8, hit->u, hit->v);
-      } else {
-        controller_.view().stepSlice(*axis, step, controller_.session().ct().smoothed.geometry);
-        controller_.viewChanged();
-      }
-      hover(x, y);
-      return true;
-    }
-    case GUIEventAdapter::PUSH: {
-      if (panels_.wantsMouse()) return false;
-      const auto [x, y] = windowPixelOf(event);
-      const auto hit = scene_.hit(x, y);
-      if (!hit) return false;
-      pressed_ = true;
-      dragged_ = false;
-      button_ = event.getButton();
-      press_x_ = last_x_ = x;
-      press_y_ = last_y_ = y;
-      press_hit_ = *hit;
-      press_seed_.reset();
-      if (toolDrags(shift) && controller_.tool() == StudioTool::Seeds)
-        if (const auto seed = seedUnder(*hit)) press_seed_ = seed->seed.lps_mm;
-      stroke_.clear();
-      if (brushing()) strokeTo(*hit);
-      return true;
-    }
+    case GUIEventAdapter::SCROLL:
+      return onScroll(event, ctrl);
+    case GUIEventAdapter::PUSH:
+      return onPress(event, shift);
     case GUIEventAdapter::DOUBLECLICK: {
       if (panels_.wantsMouse() || event.getButton() != GUIEventAdapter::LEFT_MOUSE_BUTTON) return false;
       const auto [x, y] = windowPixelOf(event);
       if (const auto hit = scene_.hit(x, y)) onDoubleClick(*hit);
       return true;
     }
-    case GUIEventAdapter::DRAG: {
-      if (!pressed_) return false;
-      const auto [x, y] = windowPixelOf(event);
-      if (std::hypot(x - press_x_, y - press_y_) > kClickSlopPx) dragged_ = true;
-      if (brushing() && !shift) {
-        if (const auto hit = scene_.hit(x, y); hit && hit->pane == press_hit_.pane) strokeTo(*hit);
-      } else if (dragged_ && toolDrags(shift)) {
-        if (const auto hit = scene_.hit(x, y)) dragGuide(*hit);
-      } else if (dragged_) {
-        onDrag(press_hit_, x - last_x_, y - last_y_, button_, shift);
-      }
-      last_x_ = x;
-      last_y_ = y;
-      return true;
-    }
-    case GUIEventAdapter::RELEASE: {
-      if (!pressed_) return false;
-      pressed_ = false;
-      const auto [x, y] = windowPixelOf(event);
-      if (brushing() && !shift) {
-        endStroke();
-      } else if (dragged_ && toolDrags(shift)) {
-        if (const auto hit = scene_.hit(x, y)) endToolDrag(*hit, ctrl, alt);
-        scene_.hideGuide();
-      } else if (!dragged_ && button_ == GUIEventAdapter::LEFT_MOUSE_BUTTON) {
-        onClick(press_hit_, ctrl);
-      }
-      hover(x, y);
-      return true;
-    }
+    case GUIEventAdapter::DRAG:
+      return onDragEvent(event, shift);
+    case GUIEventAdapter::RELEASE:
+      return onRelease(event, ctrl, shift, alt);
     default:
       return false;
   }

@@ -91,6 +91,10 @@ class StudioInput : public osgGA::GUIEventHandler {
   void onDrag(const PaneHit& at_press, double dx, double dy, int button, bool shift);
   void hover(double x, double y);
   bool brushing() const;
+  bool onScroll(const osgGA::GUIEventAdapter& event, bool ctrl);
+  bool onPress(const osgGA::GUIEventAdapter& event, bool shift);
+  bool onDragEvent(const osgGA::GUIEventAdapter& event, bool shift);
+  bool onRelease(const osgGA::GUIEventAdapter& event, bool ctrl, bool shift, bool alt);
   // Whether the left drag under way is the seeds or cut tool's (not Shift's window/level).
   bool toolDrags(bool shift) const;
   void strokeTo(const PaneHit& hit);

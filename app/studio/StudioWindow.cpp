@@ -15,6 +15,29 @@
 
 namespace osteon::studio_app {
 
+namespace {
+
+// The worker's news drawn: the slices (the CT alone while a worker owns the labels)
+// and the 3D view's meshes as the mesher finishes them.
+void showWhatChanged(StudioController& controller, StudioScene& scene, BackgroundMesher& mesher) {
+  const studio::StudioSession& session = controller.session();
+  controller.poll();
+  if (!controller.busy()) {
+    if (controller.takeLabelsChanged()) mesher.request(session.labels());
+    if (controller.takeSlicesChanged()) scene.showSlices(controller.view(), session);
+  } else if (controller.takeSlicesChanged()) {
+    scene.showCtSlices(controller.view(), session);
+  }
+  if (auto made = mesher.take()) {
+    if (*made)
+      scene.showMeshes(**made);
+    else
+      controller.say("the 3D view's bones: " + made->error().message);
+  }
+}
+
+}  // namespace
+
 Expected<StudioWindowEnd> runStudioWindow(StudioController& controller, const StudioWindowOptions& options) {
   device::WindowConfig window;
   window.name = options.title;
@@ -24,7 +47,6 @@ Expected<StudioWindowEnd> runStudioWindow(StudioController& controller, const St
   if (!context) return context.error();
 
   const studio::StudioSession& session = controller.session();
-  StudioView& view = controller.view();
   controller.showAllAgain();
   BackgroundMesher mesher(
       session.ct().smoothed.geometry);  // the 3D view's meshes; waits for the meshing under way when the window closes
@@ -71,19 +93,7 @@ Expected<StudioWindowEnd> runStudioWindow(StudioController& controller, const St
           {0, kStatusHeightPx, std::max(1, laid_out_w - kPanelWidthPx), std::max(1, laid_out_h - kStatusHeightPx)});
     }
     const auto frame_start = std::chrono::steady_clock::now();
-    controller.poll();
-    if (!controller.busy()) {
-      if (controller.takeLabelsChanged()) mesher.request(session.labels());
-      if (controller.takeSlicesChanged()) scene.showSlices(view, session);
-    } else if (controller.takeSlicesChanged()) {
-      scene.showCtSlices(view, session);
-    }
-    if (auto made = mesher.take()) {
-      if (*made)
-        scene.showMeshes(**made);
-      else
-        controller.say("the 3D view's bones: " + made->error().message);
-    }
+    showWhatChanged(controller, scene, mesher);
     viewer.frame();
     if (options.after_frame) {
       const double frame_ms =

@@ -1,6 +1,7 @@
 #include "formats/SceneScript.h"
 
 #include <algorithm>
+#include <functional>
 #include <set>
 
 #include <yaml-cpp/yaml.h>
@@ -153,104 +154,9 @@ Status readCheck(MapReader map, const std::string& where, SceneCheck& check) {
   return map.finish();
 }
 
-Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step) {
-  const std::string at = lineOf(file, node) + "step " + std::to_string(step.number);
-  if (!node.IsMap() || node.size() != 1)
-    return badInput(at + ": must be one action and its value (" + stepNames() + ")");
-  const std::string action = node.begin()->first.as<std::string>();
-  const YAML::Node value = node.begin()->second;
-  const auto* found =
-      std::find_if(std::begin(kStepNames), std::end(kStepNames), [&](const StepName& s) { return action == s.name; });
-  if (found == std::end(kStepNames)) return badInput(at + ": unknown action '" + action + "' (" + stepNames() + ")");
-  step.kind = found->kind;
-  const std::string where = lineOf(file, value) + step.where();
-  auto scalar = [&](const std::string& what) -> Expected<std::string> {
-    if (!value.IsScalar()) return badInput(where + ": must be " + what);
-    return value.as<std::string>();
-  };
-  auto bones_into = [&](const std::string& all_word) -> Status {
-    auto bones = readBones(value, where, all_word);
-    if (!bones) return bones.error();
-    step.bones = *bones;
-    return {};
-  };
+// pose, move, rotate: which bones, where to and how long.
+Status readMotion(const YAML::Node& value, const std::string& file, SceneStep& step) {
   switch (step.kind) {
-    case StepKind::Caption: {
-      if (value.IsNull()) return {};
-      auto text = scalar("a line of text");
-      if (!text) return text.error();
-      step.caption = *text;
-      return {};
-    }
-    case StepKind::Select: {
-      if (value.IsScalar() && value.as<std::string>() == "none") return {};
-      auto text = scalar("a bone or none");
-      if (!text) return text.error();
-      step.bones = {*text};
-      return {};
-    }
-    case StepKind::Replay: {
-      auto seconds = secondsValue(value, where, "must be seconds");
-      if (!seconds) return seconds.error();
-      step.seconds = *seconds;
-      return {};
-    }
-    case StepKind::SavePlacements: {
-      auto text = scalar("a .scene.json file name");
-      if (!text) return text.error();
-      if (!endsWith(*text, ".json")) return badInput(where + ": '" + *text + "' is not a .scene.json file name");
-      step.file = *text;
-      return {};
-    }
-    case StepKind::View:
-    case StepKind::Screenshot: {
-      auto text = scalar(step.kind == StepKind::View ? "a view's name" : "a .png file name");
-      if (!text) return text.error();
-      if (text->empty()) return badInput(where + ": is empty");
-      if (step.kind == StepKind::Screenshot && std::filesystem::path(*text).extension() != ".png")
-        return badInput(where + ": '" + *text + "' is not a .png file name");
-      if (step.kind == StepKind::View)
-        step.view = *text;
-      else
-        step.file = *text;
-      return {};
-    }
-    case StepKind::Show:
-    case StepKind::Hide:
-    case StepKind::Lock:
-    case StepKind::Unlock:
-      return bones_into("all");
-    case StepKind::Highlight:
-      return bones_into("none");
-    case StepKind::Distance:
-      if (value.IsScalar() && value.as<std::string>() == "none") return {};
-      if (auto pair = readPair(value, where); !pair)
-        return pair.error();
-      else
-        step.bones = *pair;
-      return {};
-    case StepKind::Names:
-    case StepKind::Ruler:
-      try {
-        step.on = value.as<bool>();
-        return {};
-      } catch (const YAML::Exception&) {
-        return badInput(where + ": must be on or off");
-      }
-    case StepKind::Wait: {
-      auto text = scalar("seconds, key or button");
-      if (!text) return text.error();
-      if (*text == "key") {
-        step.wait_for = WaitFor::Key;
-      } else if (*text == "button") {
-        step.wait_for = WaitFor::Button;
-      } else {
-        auto seconds = secondsValue(value, where, "'" + *text + "' is not seconds, key or button");
-        if (!seconds) return seconds.error();
-        step.seconds = *seconds;
-      }
-      return {};
-    }
     case StepKind::Pose: {
       MapReader map(value, file, step.where());
       readMovedBones(map, step, false);
@@ -281,36 +187,143 @@ Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step
       readSeconds(map, step);
       return map.finish();
     }
+    default:
+      return internalError("not a motion step");
+  }
+}
+
+// wait: seconds, key or button.
+Status readWait(const YAML::Node& value, const std::string& where, SceneStep& step) {
+  if (!value.IsScalar()) return badInput(where + ": must be seconds, key or button");
+  const std::string text = value.as<std::string>();
+  if (text == "key") {
+    step.wait_for = WaitFor::Key;
+  } else if (text == "button") {
+    step.wait_for = WaitFor::Button;
+  } else {
+    auto seconds = secondsValue(value, where, "'" + text + "' is not seconds, key or button");
+    if (!seconds) return seconds.error();
+    step.seconds = *seconds;
+  }
+  return {};
+}
+
+// caption, select, save_placements, view, screenshot: a line of text or a name.
+Status readNamedStep(const YAML::Node& value, const std::string& where, SceneStep& step) {
+  auto scalar = [&](const std::string& what) -> Expected<std::string> {
+    if (!value.IsScalar()) return badInput(where + ": must be " + what);
+    return value.as<std::string>();
+  };
+  switch (step.kind) {
+    case StepKind::Caption: {
+      if (value.IsNull()) return {};
+      auto text = scalar("a line of text");
+      if (!text) return text.error();
+      step.caption = *text;
+      return {};
+    }
+    case StepKind::Select: {
+      if (value.IsScalar() && value.as<std::string>() == "none") return {};
+      auto text = scalar("a bone or none");
+      if (!text) return text.error();
+      step.bones = {*text};
+      return {};
+    }
+    case StepKind::SavePlacements: {
+      auto text = scalar("a .scene.json file name");
+      if (!text) return text.error();
+      if (!endsWith(*text, ".json")) return badInput(where + ": '" + *text + "' is not a .scene.json file name");
+      step.file = *text;
+      return {};
+    }
+    case StepKind::View:
+    case StepKind::Screenshot: {
+      auto text = scalar(step.kind == StepKind::View ? "a view's name" : "a .png file name");
+      if (!text) return text.error();
+      if (text->empty()) return badInput(where + ": is empty");
+      if (step.kind == StepKind::Screenshot && std::filesystem::path(*text).extension() != ".png")
+        return badInput(where + ": '" + *text + "' is not a .png file name");
+      if (step.kind == StepKind::View)
+        step.view = *text;
+      else
+        step.file = *text;
+      return {};
+    }
+    default:
+      return internalError("not a named step");
+  }
+}
+
+Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step) {
+  const std::string at = lineOf(file, node) + "step " + std::to_string(step.number);
+  if (!node.IsMap() || node.size() != 1)
+    return badInput(at + ": must be one action and its value (" + stepNames() + ")");
+  const std::string action = node.begin()->first.as<std::string>();
+  const YAML::Node value = node.begin()->second;
+  const auto* found =
+      std::find_if(std::begin(kStepNames), std::end(kStepNames), [&](const StepName& s) { return action == s.name; });
+  if (found == std::end(kStepNames)) return badInput(at + ": unknown action '" + action + "' (" + stepNames() + ")");
+  step.kind = found->kind;
+  const std::string where = lineOf(file, value) + step.where();
+  auto bones_into = [&](const std::string& all_word) -> Status {
+    auto bones = readBones(value, where, all_word);
+    if (!bones) return bones.error();
+    step.bones = *bones;
+    return {};
+  };
+  switch (step.kind) {
+    case StepKind::Replay: {
+      auto seconds = secondsValue(value, where, "must be seconds");
+      if (!seconds) return seconds.error();
+      step.seconds = *seconds;
+      return {};
+    }
+    case StepKind::Caption:
+    case StepKind::Select:
+    case StepKind::SavePlacements:
+    case StepKind::View:
+    case StepKind::Screenshot:
+      return readNamedStep(value, where, step);
+    case StepKind::Show:
+    case StepKind::Hide:
+    case StepKind::Lock:
+    case StepKind::Unlock:
+      return bones_into("all");
+    case StepKind::Highlight:
+      return bones_into("none");
+    case StepKind::Distance:
+      if (value.IsScalar() && value.as<std::string>() == "none") return {};
+      if (auto pair = readPair(value, where); !pair)
+        return pair.error();
+      else
+        step.bones = *pair;
+      return {};
+    case StepKind::Names:
+    case StepKind::Ruler:
+      try {
+        step.on = value.as<bool>();
+        return {};
+      } catch (const YAML::Exception&) {
+        return badInput(where + ": must be on or off");
+      }
+    case StepKind::Wait:
+      return readWait(value, where, step);
+    case StepKind::Pose:
+    case StepKind::Move:
+    case StepKind::Rotate:
+      return readMotion(value, file, step);
     case StepKind::Check:
       return readCheck(MapReader(value, file, step.where()), where, step.check);
   }
   return {};
 }
 
-Expected<SceneScript> readScriptNodes(const std::string& yaml_text, const std::filesystem::path& path) {
-  const std::string file = path.string();
-  YAML::Node root_node;
-  try {
-    root_node = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    return badInput(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML (" + e.msg + ")");
-  }
-  if (!root_node.IsMap() || !root_node["osteon_scene_script"])
-    return badInput(file + ": not an Osteon scene script (needs 'osteon_scene_script: 1', bones and steps)");
-  MapReader root(root_node, file, "");
-  SceneScript script;
-  script.file = path;
-  const std::filesystem::path folder = path.parent_path();
-  auto beside = [&](const std::string& p) {
-    return std::filesystem::path(p).is_absolute() ? std::filesystem::path(p) : folder / p;
-  };
-  double version = 0;
-  root.number("osteon_scene_script", version);
-  if (root.ok() && version != kSceneScriptVersion)
-    return badInput(root.where("osteon_scene_script") + ": version " + formatNumber(version) +
-                    " is not one this osteon reads (1)");
-  root.text("title", script.title);
+// A path the script names, beside the script unless absolute.
+using Beside = std::function<std::filesystem::path(const std::string&)>;
 
+// bones: one of labels, meshes or phantom.
+Status readBonesSource(MapReader& root, const YAML::Node& root_node, const Beside& beside, SceneScript& script) {
+  const std::string& file = root.file();
   if (!root.has("bones") && root.ok()) return badInput(file + ": bones: where do the bones come from?");
   MapReader bones = root.child("bones");
   std::string labels, meshes;
@@ -328,7 +341,11 @@ Expected<SceneScript> readScriptNodes(const std::string& yaml_text, const std::f
     if (Status s = phantom.finish(); !s) return s.error();
   }
   if (Status s = bones.finish(); !s) return s.error();
+  return {};
+}
 
+// display: a display config and osteon view's options.
+Status readDisplay(MapReader& root, const Beside& beside, SceneScript& script) {
   if (root.has("display")) {
     MapReader display = root.child("display");
     std::string config, text;
@@ -345,7 +362,11 @@ Expected<SceneScript> readScriptNodes(const std::string& yaml_text, const std::f
     display.range("distance_mm", script.display.distance_mm, 100, 20000);
     if (Status s = display.finish(); !s) return s.error();
   }
+  return {};
+}
 
+// scale: life, or the bones' bounds filling a share of the first screen.
+Status readScale(MapReader& root, const YAML::Node& root_node, SceneScript& script) {
   if (root.has("scale")) {
     const YAML::Node scale = root_node["scale"];
     if (scale.IsScalar() && scale.as<std::string>() == "life") {
@@ -364,9 +385,12 @@ Expected<SceneScript> readScriptNodes(const std::string& yaml_text, const std::f
       script.fill = f;
     }
   }
-  root.text("start", script.start);
-  root.flag("step_list", script.step_list);
+  return {};
+}
 
+// views: named cameras; placements: named .scene.json files.
+Status readViewsAndPlacements(MapReader& root, const Beside& beside, SceneScript& script) {
+  const std::string& file = root.file();
   if (root.has("views")) {
     const YAML::Node views = root.take("views");
     if (!views.IsMap()) return badInput(root.where("views") + ": must be a map of named views");
@@ -393,6 +417,40 @@ Expected<SceneScript> readScriptNodes(const std::string& yaml_text, const std::f
       script.placements[item.first.as<std::string>()] = beside(item.second.as<std::string>());
     }
   }
+  return {};
+}
+
+Expected<SceneScript> readScriptNodes(const std::string& yaml_text, const std::filesystem::path& path) {
+  const std::string file = path.string();
+  YAML::Node root_node;
+  try {
+    root_node = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    return badInput(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML (" + e.msg + ")");
+  }
+  if (!root_node.IsMap() || !root_node["osteon_scene_script"])
+    return badInput(file + ": not an Osteon scene script (needs 'osteon_scene_script: 1', bones and steps)");
+  MapReader root(root_node, file, "");
+  SceneScript script;
+  script.file = path;
+  const std::filesystem::path folder = path.parent_path();
+  const Beside beside = [folder](const std::string& p) {
+    return std::filesystem::path(p).is_absolute() ? std::filesystem::path(p) : folder / p;
+  };
+  double version = 0;
+  root.number("osteon_scene_script", version);
+  if (root.ok() && version != kSceneScriptVersion)
+    return badInput(root.where("osteon_scene_script") + ": version " + formatNumber(version) +
+                    " is not one this osteon reads (1)");
+  root.text("title", script.title);
+
+  if (Status s = readBonesSource(root, root_node, beside, script); !s) return s.error();
+  if (Status s = readDisplay(root, beside, script); !s) return s.error();
+  if (Status s = readScale(root, root_node, script); !s) return s.error();
+  root.text("start", script.start);
+  root.flag("step_list", script.step_list);
+
+  if (Status s = readViewsAndPlacements(root, beside, script); !s) return s.error();
 
   const YAML::Node steps = root.take("steps");
   if (root.ok() && (!steps || !steps.IsSequence() || steps.size() == 0))

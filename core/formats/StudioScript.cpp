@@ -72,7 +72,8 @@ Expected<std::array<int, 2>> readHuRange(const json& value, const std::string& a
   return std::array<int, 2>{value[0].get<int>(), value[1].get<int>()};
 }
 
-Expected<StudioAction> readAction(const json& step, const std::string& where_step) {
+// The row of the action the step names in "do".
+Expected<const StudioActionRow*> rowOfStep(const json& step, const std::string& where_step) {
   if (!step.is_object() || !step.contains("do") || !step["do"].is_string())
     return badInput(where_step + ": no \"do\" naming its action");
   const std::string name = step["do"].get<std::string>();
@@ -83,7 +84,11 @@ Expected<StudioAction> readAction(const json& step, const std::string& where_ste
     for (const StudioActionRow& k : rows()) names += (names.empty() ? "" : ", ") + std::string(k.name);
     return badInput(where_step + ": unknown action '" + name + "' (" + names + ")");
   }
-  const std::string where = where_step + " (" + name + ")";
+  return &*found;
+}
+
+// Every key the row needs is there, and no other than it may have.
+Status checkKeys(const json& step, const StudioActionRow* found, const std::string& where) {
   for (const std::string& key : found->required)
     if (!step.contains(key)) return badInput(where + ": no '" + key + "'");
   for (const auto& [key, value] : step.items()) {
@@ -97,69 +102,81 @@ Expected<StudioAction> readAction(const json& step, const std::string& where_ste
   if (found->kind == Kind::SetWindow && !step.contains("preset") &&
       !(step.contains("window") && step.contains("level")))
     return badInput(where + ": give both a window and a level");
-  StudioAction action;
-  action.kind = found->kind;
-  for (const auto& [key, value] : step.items()) {
-    const std::string at = where + ": " + key;
-    if (key == "at_lps_mm" || key == "to_lps_mm") {
-      auto p = readVec3(value, at);
+  return {};
+}
+
+// One key's value into the action.
+Status readKey(const std::string& key, const json& value, const std::string& at, StudioAction& action) {
+  if (key == "at_lps_mm" || key == "to_lps_mm") {
+    auto p = readVec3(value, at);
+    if (!p) return p.error();
+    (key == "at_lps_mm" ? action.at_lps_mm : action.to_lps_mm) = *p;
+  } else if (key == "path_lps_mm") {
+    if (!value.is_array()) return badInput(at + " is not a list of points");
+    for (size_t n = 0; n < value.size(); ++n) {
+      auto p = readVec3(value[n], at + "[" + std::to_string(n) + "]");
       if (!p) return p.error();
-      (key == "at_lps_mm" ? action.at_lps_mm : action.to_lps_mm) = *p;
-    } else if (key == "path_lps_mm") {
-      if (!value.is_array()) return badInput(at + " is not a list of points");
-      for (size_t n = 0; n < value.size(); ++n) {
-        auto p = readVec3(value[n], at + "[" + std::to_string(n) + "]");
-        if (!p) return p.error();
-        action.path_lps_mm.push_back(*p);
-      }
-    } else if (key == "radius_mm") {
-      if (!value.is_number() || !(value.get<double>() > 0)) return badInput(at + " is not a positive number");
-      action.radius_mm = value.get<double>();
-    } else if (key == "bone" || key == "into" || key == "new_bone") {
-      auto n = readName(value, at);
-      if (!n) return n.error();
-      (key == "bone" ? action.bone : key == "into" ? action.into : action.new_bone) = *n;
-    } else if (key == "path") {
-      auto n = readName(value, at);
-      if (!n) return n.error();
-      action.path = *n;
-    } else if (key == "shape") {
-      if (value != "sphere" && value != "disc") return badInput(at + " is not 'sphere' or 'disc'");
-      action.disc = value == "disc";
-    } else if (key == "axis") {
-      if (!value.is_number_integer() || value.get<int64_t>() < 0 || value.get<int64_t>() > 2)
-        return badInput(at + " is not 0, 1 or 2");
-      action.axis = value.get<int>();
-    } else if (key == "full") {
-      if (!value.is_boolean()) return badInput(at + " is not true or false");
-      action.full = value.get<bool>();
-    } else if (key == "lower_hu") {
-      if (!value.is_number_integer() || value.get<int64_t>() < -1024 || value.get<int64_t>() > 3071)
-        return badInput(at + " is not a whole number of HU in -1024 … 3071");
-      action.lower_hu = value.get<int>();
-    } else if (key == "hu_range") {
-      auto range = readHuRange(value, at);
-      if (!range) return range.error();
-      action.hu_range = *range;
-    } else if (key == "margin_mm") {
-      if (!value.is_number() || value.get<double>() == 0 || std::abs(value.get<double>()) > 100)
-        return badInput(at + " is not a number of mm in -100 … 100 other than 0");
-      action.margin_mm = value.get<double>();
-    } else if (key == "window" || key == "level") {
-      if (!value.is_number() || (key == "window" && !(value.get<double>() > 0)))
-        return badInput(at + (key == "window" ? " is not a positive number" : " is not a number"));
-      (key == "window" ? action.window : action.level) = value.get<double>();
-    } else if (key == "preset") {
-      if (value != "bone" && value != "soft_tissue") return badInput(at + " is not 'bone' or 'soft_tissue'");
-      action.preset = value.get<std::string>();
-    } else if (key == "colour") {
-      auto c = readVec3(value, at);
-      if (!c) return c.error();
-      for (double v : *c)
-        if (v < 0 || v > 1) return badInput(at + " has a channel outside [0, 1]");
-      action.colour = Rgb{(*c)[0], (*c)[1], (*c)[2]};
+      action.path_lps_mm.push_back(*p);
     }
+  } else if (key == "radius_mm") {
+    if (!value.is_number() || !(value.get<double>() > 0)) return badInput(at + " is not a positive number");
+    action.radius_mm = value.get<double>();
+  } else if (key == "bone" || key == "into" || key == "new_bone") {
+    auto n = readName(value, at);
+    if (!n) return n.error();
+    (key == "bone" ? action.bone : key == "into" ? action.into : action.new_bone) = *n;
+  } else if (key == "path") {
+    auto n = readName(value, at);
+    if (!n) return n.error();
+    action.path = *n;
+  } else if (key == "shape") {
+    if (value != "sphere" && value != "disc") return badInput(at + " is not 'sphere' or 'disc'");
+    action.disc = value == "disc";
+  } else if (key == "axis") {
+    if (!value.is_number_integer() || value.get<int64_t>() < 0 || value.get<int64_t>() > 2)
+      return badInput(at + " is not 0, 1 or 2");
+    action.axis = value.get<int>();
+  } else if (key == "full") {
+    if (!value.is_boolean()) return badInput(at + " is not true or false");
+    action.full = value.get<bool>();
+  } else if (key == "lower_hu") {
+    if (!value.is_number_integer() || value.get<int64_t>() < -1024 || value.get<int64_t>() > 3071)
+      return badInput(at + " is not a whole number of HU in -1024 … 3071");
+    action.lower_hu = value.get<int>();
+  } else if (key == "hu_range") {
+    auto range = readHuRange(value, at);
+    if (!range) return range.error();
+    action.hu_range = *range;
+  } else if (key == "margin_mm") {
+    if (!value.is_number() || value.get<double>() == 0 || std::abs(value.get<double>()) > 100)
+      return badInput(at + " is not a number of mm in -100 … 100 other than 0");
+    action.margin_mm = value.get<double>();
+  } else if (key == "window" || key == "level") {
+    if (!value.is_number() || (key == "window" && !(value.get<double>() > 0)))
+      return badInput(at + (key == "window" ? " is not a positive number" : " is not a number"));
+    (key == "window" ? action.window : action.level) = value.get<double>();
+  } else if (key == "preset") {
+    if (value != "bone" && value != "soft_tissue") return badInput(at + " is not 'bone' or 'soft_tissue'");
+    action.preset = value.get<std::string>();
+  } else if (key == "colour") {
+    auto c = readVec3(value, at);
+    if (!c) return c.error();
+    for (double v : *c)
+      if (v < 0 || v > 1) return badInput(at + " has a channel outside [0, 1]");
+    action.colour = Rgb{(*c)[0], (*c)[1], (*c)[2]};
   }
+  return {};
+}
+
+Expected<StudioAction> readAction(const json& step, const std::string& where_step) {
+  auto row = rowOfStep(step, where_step);
+  if (!row) return row.error();
+  const std::string where = where_step + " (" + (*row)->name + ")";
+  if (Status s = checkKeys(step, *row, where); !s) return s.error();
+  StudioAction action;
+  action.kind = (*row)->kind;
+  for (const auto& [key, value] : step.items())
+    if (Status s = readKey(key, value, where + ": " + key, action); !s) return s.error();
   return action;
 }
 

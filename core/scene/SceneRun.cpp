@@ -208,6 +208,23 @@ std::vector<size_t> SceneRun::bonesOf(const SceneStep& step) const {
   return bones;
 }
 
+std::vector<editing::BoneMove> SceneRun::movesOf(const SceneStep& step, const std::vector<size_t>& bones) const {
+  std::vector<editing::BoneMove> moves;
+  for (size_t b : bones) {
+    const Pose& from = editor_.pose(b);
+    if (step.kind == Kind::Pose) {
+      moves.push_back({b, from, targetPose(placements_, step.placement, editor_.name(b))});
+    } else if (step.kind == Kind::Move) {
+      moves.push_back({b, from, {from.rotation, from.translation_mm + step.vector}});
+    } else {
+      const Vec3 centre = step.pivot ? *step.pivot : editor_.centre(b);
+      const Mat3 turn = axisAngleRotation(normalized(step.vector), step.degrees * M_PI / 180);
+      moves.push_back({b, from, {turn * from.rotation, centre + turn * (from.translation_mm - centre)}});
+    }
+  }
+  return moves;
+}
+
 void SceneRun::start() {
   ++revision_;
   const SceneStep& step = script_.steps[current_];
@@ -250,23 +267,9 @@ void SceneRun::start() {
       }
       break;
     case Kind::Pose:
-      for (size_t b : bones)
-        moves.push_back({b, editor_.pose(b), targetPose(placements_, step.placement, editor_.name(b))});
-      break;
     case Kind::Move:
-      for (size_t b : bones) {
-        Pose to = editor_.pose(b);
-        to.translation_mm = to.translation_mm + step.vector;
-        moves.push_back({b, editor_.pose(b), to});
-      }
-      break;
     case Kind::Rotate:
-      for (size_t b : bones) {
-        const Pose& from = editor_.pose(b);
-        const Vec3 centre = step.pivot ? *step.pivot : editor_.centre(b);
-        const Mat3 turn = axisAngleRotation(normalized(step.vector), step.degrees * M_PI / 180);
-        moves.push_back({b, from, {turn * from.rotation, centre + turn * (from.translation_mm - centre)}});
-      }
+      moves = movesOf(step, bones);
       break;
     case Kind::Wait:
       holding_ = !headless_ && step.wait_for != formats::WaitFor::Time;

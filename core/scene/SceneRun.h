@@ -110,7 +110,9 @@ class SceneRun {
     double seconds = 0, elapsed = 0;
   };
   std::vector<size_t> bonesOf(const formats::SceneStep& step) const;  // every bone when it names none
-  void start();                                                       // the current step
+  // A pose, move or rotate step's moves of its bones, from their poses now.
+  std::vector<editing::BoneMove> movesOf(const formats::SceneStep& step, const std::vector<size_t>& bones) const;
+  void start();  // the current step
   void finishStep();
   void restore(const Snapshot& snapshot);
   void judgeCurrent();

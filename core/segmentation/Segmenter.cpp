@@ -466,51 +466,44 @@ void warnOfSmallBones(const BoneStructures& structures, const std::vector<std::v
                                 "sliver); check it");
 }
 
-// The 3D method (SegmentationMethod::Watershed): the filled bone mask
-// (FilledBoneMask.h) cut at its thin contacts into structures (BoneStructures.h);
-// each bone is the structures its seeds lie in, and a structure holding the seeds
-// of several bones is shared out between them by competitive growth
-// (TouchingBones.h). A bone none of whose seeds lies in or on bone is reported
-// by name and left empty; the others are written.
-Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std::vector<BoneSeeds>& bones,
-                                                 const SegmentationParams& given, bool inside_body,
-                                                 SegmentationResult result, const ProgressFn& progress) {
-  StageClock clock(result.timings);
-  const VolumeGeometry& g = ct.smoothed.geometry;
-  SegmentationParams params = given;
-  result.thresholds_from_scan = given.thresholds != ThresholdMode::Fixed && ct.thresholds.has_value();
-  if (result.thresholds_from_scan) params = withScanThresholds(ct, given);
-  const double soft_tissue = ct.thresholds ? ct.thresholds->soft_tissue_hu : 40.0;
-  FilledMaskOptions fill;
-  fill.threshold_hu = params.bone_hu.lower;
-  fill.close_gaps_mm = params.fill_close_gaps_mm;
-  fill.min_hole_hu = static_cast<int>(std::lround(0.5 * (soft_tissue + params.bone_hu.lower)));
-  const Volume<uint8_t>* body = ct.body && inside_body ? &*ct.body : nullptr;
-  const Index3 factor = workingGridFactor(g, params.working_spacing_mm);
-  // The seeds, the split and the labels work on the scan's own grid; on a coarse
-  // scan only the structures come from the finer one.
-  const FilledMask mask = filledBoneMask(ct.smoothed, body, fill);
-  clock.finish("filled bone mask");
+// The scan's filled bone and its structures; on a coarse scan the structures come
+// from a finer working grid, while the seeds, the split and the labels stay on the
+// scan's own.
+struct MaskAndStructures {
+  FilledMask mask;
   BoneStructures structures;
+};
+MaskAndStructures maskAndStructures(const CtVolume& smoothed, const Volume<uint8_t>* body,
+                                    const FilledMaskOptions& fill, const SegmentationParams& params,
+                                    StageClock& clock) {
+  const Index3 factor = workingGridFactor(smoothed.geometry, params.working_spacing_mm);
+  MaskAndStructures out{filledBoneMask(smoothed, body, fill), {}};
+  clock.finish("filled bone mask");
   if (factor == Index3{1, 1, 1}) {
-    structures = boneStructures(mask.inside, {params.structure_merge_ratio});
+    out.structures = boneStructures(out.mask.inside, {params.structure_merge_ratio});
   } else {
     const Volume<uint8_t> fine_body = body ? upsampledNearest(*body, factor) : Volume<uint8_t>();
-    const FilledMask fine_mask = filledBoneMask(upsampled(ct.smoothed, factor), body ? &fine_body : nullptr, fill);
-    structures = boneStructures(fine_mask.inside, {params.structure_merge_ratio});
-    structures.ids = coarseIdsOf(structures.ids, factor, mask.inside);
+    const FilledMask fine_mask = filledBoneMask(upsampled(smoothed, factor), body ? &fine_body : nullptr, fill);
+    out.structures = boneStructures(fine_mask.inside, {params.structure_merge_ratio});
+    out.structures.ids = coarseIdsOf(out.structures.ids, factor, out.mask.inside);
   }
-  report(progress, "structures", 1.0);
-  clock.finish("structures (distance watershed)");
+  return out;
+}
 
-  GrowthDomain domain;
-  domain.hu = &ct.smoothed;
-  domain.allowed = &mask.inside;
-  domain.range = params.bone_hu;
-  domain.window = params.propagation_window;
+// Each bone's starting voxels, each click in the one structure most of its starting
+// voxels lie in (a ray through a thin cortex onto the next bone is outvoted), and the
+// structures each bone's clicks fell in. A bone none of whose seeds lies in or on bone
+// is reported failed; none at all is an error.
+Expected<std::vector<BoneInput>> seedInputs(const PreparedCt& ct, const std::vector<BoneSeeds>& bones,
+                                            const MaskAndStructures& found, const GrowthDomain& domain,
+                                            const SegmentationParams& params,
+                                            std::vector<std::vector<uint32_t>>& structures_of,
+                                            SegmentationResult& result) {
+  const VolumeGeometry& g = ct.smoothed.geometry;
   const SeedPlacementOptions placement = seedPlacementOptions(params);
+  const Volume<uint32_t>& ids = found.structures.ids;
   std::vector<BoneInput> inputs;
-  std::vector<std::vector<uint32_t>> structures_of(bones.size());
+  structures_of.assign(bones.size(), {});
   std::string refusal_text;  // why the last refused seed was refused
   for (size_t b = 0; b < bones.size(); ++b) {
     BoneInput input{bones[b].name, bones[b].color, {}};
@@ -519,7 +512,7 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
       const Index3 voxel = nearestVoxel(g, p);
       const int64_t v = g.offset(voxel[0], voxel[1], voxel[2]);
       std::vector<int64_t> starts;
-      if (mask.inside.voxels[static_cast<size_t>(v)]) {
+      if (found.mask.inside.voxels[static_cast<size_t>(v)]) {
         starts.push_back(v);
       } else {
         SeedRefusal refusal;
@@ -536,10 +529,8 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
                                std::to_string(starts.size()) + " bone voxel(s), the nearest " +
                                formatMm(placed->moved_mm) + " away");
       }
-      // A click belongs to one structure: the one most of its starting voxels lie in
-      // (a ray through a thin cortex onto the next bone is outvoted).
       std::unordered_map<uint32_t, int> votes;
-      for (int64_t s : starts) ++votes[structures.ids.voxels[static_cast<size_t>(s)]];
+      for (int64_t s : starts) ++votes[ids.voxels[static_cast<size_t>(s)]];
       uint32_t best = 0;
       int most = 0;
       for (const auto& [id, n] : votes)
@@ -547,7 +538,7 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
       if (best == 0) continue;
       structures_of[b].push_back(best);
       for (int64_t s : starts)
-        if (structures.ids.voxels[static_cast<size_t>(s)] == best) input.seeds.push_back(s);
+        if (ids.voxels[static_cast<size_t>(s)] == best) input.seeds.push_back(s);
     }
     if (input.seeds.empty()) {
       result.failed_bones.push_back(bones[b].name);
@@ -563,26 +554,28 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
     return badInput("no bone could be grown: none of the seeds lies in or on bone (" + describeThresholds(params) +
                     ")");
   }
+  return inputs;
+}
 
-  // Which bones each structure holds.
-  std::vector<std::vector<size_t>> owners(size_t{structures.count} + 1);
-  for (size_t b = 0; b < bones.size(); ++b)
-    for (uint32_t s : structures_of[b])
-      if (std::find(owners[s].begin(), owners[s].end(), b) == owners[s].end()) owners[s].push_back(b);
+// Each structure to the bone whose seeds lie in it (owners: each structure's bones);
+// a structure several bones' seeds lie in is shared out between them by competitive
+// growth, one structure at a time, the others keeping their bone.
+RegionVolume claimStructures(const BoneStructures& structures, const std::vector<std::vector<size_t>>& owners,
+                             const std::vector<BoneInput>& inputs, const GrowthDomain& domain,
+                             const SplitOptions& split, SegmentationResult& result) {
+  const VolumeGeometry& g = structures.ids.geometry;
   RegionVolume claim(g, 0);
   for (size_t v = 0; v < claim.voxels.size(); ++v) {
     const uint32_t s = structures.ids.voxels[v];
     if (s != 0 && !owners[s].empty()) claim.voxels[v] = static_cast<RegionId>(owners[s].front() + 1);
   }
-  SplitOptions split = splitOptions(params, g);
-  split.thickness_weight = params.split_thickness_weight;
   // The voxels of each structure that several bones' seeds lie in, gathered in one pass.
   std::vector<std::vector<int64_t>> shared_voxels(size_t{structures.count} + 1);
   for (size_t v = 0; v < claim.voxels.size(); ++v) {
     const uint32_t s = structures.ids.voxels[v];
     if (s != 0 && owners[s].size() >= 2) shared_voxels[s].push_back(static_cast<int64_t>(v));
   }
-  RegionVolume shared(g, 0);  // one structure at a time: the others keep their bone
+  RegionVolume shared(g, 0);
   for (uint32_t s = 1; s <= structures.count; ++s) {
     if (owners[s].size() < 2) continue;
     ++result.touching_groups;
@@ -600,32 +593,84 @@ Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std
       shared.voxels[static_cast<size_t>(v)] = 0;
     }
   }
+  return claim;
+}
+
+// The outline at the local half-maximum of its edge (DimBoneEdges.h): a scan's own
+// threshold lies below a bright cortex's half-maximum, and the partial-volume layer
+// it keeps leaves. Nothing joins from another structure.
+void fitEdgesOfClaimedStructures(const PreparedCt& ct, const Volume<uint8_t>* body, const BoneStructures& structures,
+                                 const std::vector<std::vector<size_t>>& owners, const GrowthDomain& domain,
+                                 const SegmentationParams& params, double soft_tissue, RegionVolume& claim,
+                                 SegmentationResult& result) {
+  const VolumeGeometry& g = ct.smoothed.geometry;
+  Volume<uint8_t> edge_allowed(g, 0);
+  for (size_t v = 0; v < edge_allowed.voxels.size(); ++v) {
+    const uint32_t s = structures.ids.voxels[v];
+    edge_allowed.voxels[v] = (!body || body->voxels[v]) && (s == 0 || !owners[s].empty());
+  }
+  GrowthDomain edge_domain = domain;
+  edge_domain.allowed = &edge_allowed;
+  const double bone_level = ct.thresholds ? ct.thresholds->bone_lower_hu : params.bone_hu.lower;
+  DimEdgeOptions edge_options = edgeOptions(params, soft_tissue, bone_level);
+  edge_options.keep_below_hu = params.bone_hu.lower;
+  const EdgeFit edges = fitBoneEdges(edge_domain, claim, edge_options);
+  result.dim_edge_voxels = edges.added;
+  result.trimmed_edge_voxels = edges.trimmed;
+}
+
+// The 3D method (SegmentationMethod::Watershed): the filled bone mask
+// (FilledBoneMask.h) cut at its thin contacts into structures (BoneStructures.h);
+// each bone is the structures its seeds lie in, and a structure holding the seeds
+// of several bones is shared out between them by competitive growth
+// (TouchingBones.h). A bone none of whose seeds lies in or on bone is reported
+// by name and left empty; the others are written.
+Expected<SegmentationResult> segmentByStructures(const PreparedCt& ct, const std::vector<BoneSeeds>& bones,
+                                                 const SegmentationParams& given, bool inside_body,
+                                                 SegmentationResult result, const ProgressFn& progress) {
+  StageClock clock(result.timings);
+  SegmentationParams params = given;
+  result.thresholds_from_scan = given.thresholds != ThresholdMode::Fixed && ct.thresholds.has_value();
+  if (result.thresholds_from_scan) params = withScanThresholds(ct, given);
+  const double soft_tissue = ct.thresholds ? ct.thresholds->soft_tissue_hu : 40.0;
+  FilledMaskOptions fill;
+  fill.threshold_hu = params.bone_hu.lower;
+  fill.close_gaps_mm = params.fill_close_gaps_mm;
+  fill.min_hole_hu = static_cast<int>(std::lround(0.5 * (soft_tissue + params.bone_hu.lower)));
+  const Volume<uint8_t>* body = ct.body && inside_body ? &*ct.body : nullptr;
+  const MaskAndStructures found = maskAndStructures(ct.smoothed, body, fill, params, clock);
+  const BoneStructures& structures = found.structures;
+  report(progress, "structures", 1.0);
+  clock.finish("structures (distance watershed)");
+
+  GrowthDomain domain;
+  domain.hu = &ct.smoothed;
+  domain.allowed = &found.mask.inside;
+  domain.range = params.bone_hu;
+  domain.window = params.propagation_window;
+  std::vector<std::vector<uint32_t>> structures_of;
+  auto inputs = seedInputs(ct, bones, found, domain, params, structures_of, result);
+  if (!inputs) return inputs.error();
+
+  // Which bones each structure holds.
+  std::vector<std::vector<size_t>> owners(size_t{structures.count} + 1);
+  for (size_t b = 0; b < bones.size(); ++b)
+    for (uint32_t s : structures_of[b])
+      if (std::find(owners[s].begin(), owners[s].end(), b) == owners[s].end()) owners[s].push_back(b);
+  SplitOptions split = splitOptions(params, ct.smoothed.geometry);
+  split.thickness_weight = params.split_thickness_weight;
+  RegionVolume claim = claimStructures(structures, owners, *inputs, domain, split, result);
   report(progress, "splitting", 1.0);
   clock.finish("splitting touching bones");
   if (params.dim_edge_reach_mm > 0) {
-    // The outline at the local half-maximum of its edge (DimBoneEdges.h): a scan's
-    // own threshold lies below a bright cortex's half-maximum, and the
-    // partial-volume layer it keeps leaves. Nothing joins from another structure.
-    Volume<uint8_t> edge_allowed(g, 0);
-    for (size_t v = 0; v < edge_allowed.voxels.size(); ++v) {
-      const uint32_t s = structures.ids.voxels[v];
-      edge_allowed.voxels[v] = (!body || body->voxels[v]) && (s == 0 || !owners[s].empty());
-    }
-    GrowthDomain edge_domain = domain;
-    edge_domain.allowed = &edge_allowed;
-    const double bone_level = ct.thresholds ? ct.thresholds->bone_lower_hu : params.bone_hu.lower;
-    DimEdgeOptions edge_options = edgeOptions(params, soft_tissue, bone_level);
-    edge_options.keep_below_hu = params.bone_hu.lower;
-    const EdgeFit edges = fitBoneEdges(edge_domain, claim, edge_options);
-    result.dim_edge_voxels = edges.added;
-    result.trimmed_edge_voxels = edges.trimmed;
+    fitEdgesOfClaimedStructures(ct, body, structures, owners, domain, params, soft_tissue, claim, result);
     clock.finish("bone edges at half-maximum");
   }
-  keepLargestPieceAndFillCavities(claim, seedsById(inputs));
+  keepLargestPieceAndFillCavities(claim, seedsById(*inputs));
   report(progress, "clean-up", 1.0);
   clock.finish("one piece per bone");
-  warnOfSmallBones(structures, owners, claim, inputs, params.small_bone_fraction, result);
-  return finishLabels(ct, claim, inputs, params, false, std::move(result));
+  warnOfSmallBones(structures, owners, claim, *inputs, params.small_bone_fraction, result);
+  return finishLabels(ct, claim, *inputs, params, false, std::move(result));
 }
 }  // namespace
 

@@ -77,26 +77,17 @@ void slowWhereThin(const VolumeGeometry& g, const std::vector<int64_t>& members,
   }
 }
 
-}  // namespace
-
-int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, const std::vector<BoneMarkers>& bones,
-                           const SplitOptions& options) {
-  assert(options.valley_radius_mm > 0 && options.barrier_factor >= 0);
+// The cost per mm of stepping into each voxel of the members' box (grown by the
+// valley radius): dark valleys (joint spaces, discs, the partial-volume bridge
+// across a gap) cost more, thin bone too when asked. `values`: the members' HU.
+struct CostField {
+  ValuesInBox box;  // its values are gone: only the box's geometry stays
+  std::vector<float> cost_per_mm;
+};
+CostField valleyCosts(const GrowthDomain& domain, const std::vector<int64_t>& members, std::vector<int> values,
+                      const SplitOptions& options) {
   const CtVolume& hu = *domain.hu;
   const VolumeGeometry& g = hu.geometry;
-  std::vector<bool> in_group(size_t{kUnassigned} + 1, false);
-  for (const BoneMarkers& b : bones) in_group[b.id] = true;
-  std::vector<RegionId> before;
-  std::vector<int64_t> members;
-  std::vector<int> values;
-  for (size_t v = 0; v < claim.voxels.size(); ++v)
-    if (claim.voxels[v] != 0 && in_group[claim.voxels[v]]) {
-      members.push_back(static_cast<int64_t>(v));
-      before.push_back(claim.voxels[v]);
-      values.push_back(hu.voxels[v]);
-      claim.voxels[v] = kUnassigned;
-    }
-  if (members.empty()) return 0;
   // The group's median HU scales the valleys: a valley as deep as the median is
   // above the bone threshold costs barrier_factor times its length extra.
   std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
@@ -128,6 +119,33 @@ int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, cons
       }
   closing.values = std::vector<int>();
   if (options.thickness_weight > 0) slowWhereThin(g, members, closing, options, cost_per_mm);
+  return {std::move(closing), std::move(cost_per_mm)};
+}
+
+}  // namespace
+
+int64_t splitTouchingBones(const GrowthDomain& domain, RegionVolume& claim, const std::vector<BoneMarkers>& bones,
+                           const SplitOptions& options) {
+  assert(options.valley_radius_mm > 0 && options.barrier_factor >= 0);
+  const CtVolume& hu = *domain.hu;
+  const VolumeGeometry& g = hu.geometry;
+  std::vector<bool> in_group(size_t{kUnassigned} + 1, false);
+  for (const BoneMarkers& b : bones) in_group[b.id] = true;
+  std::vector<RegionId> before;
+  std::vector<int64_t> members;
+  std::vector<int> values;
+  for (size_t v = 0; v < claim.voxels.size(); ++v)
+    if (claim.voxels[v] != 0 && in_group[claim.voxels[v]]) {
+      members.push_back(static_cast<int64_t>(v));
+      before.push_back(claim.voxels[v]);
+      values.push_back(hu.voxels[v]);
+      claim.voxels[v] = kUnassigned;
+    }
+  if (members.empty()) return 0;
+  const CostField field = valleyCosts(domain, members, std::move(values), options);
+  const ValuesInBox& closing = field.box;
+  const std::vector<float>& cost_per_mm = field.cost_per_mm;
+  auto boxOffset = [&](int64_t v) { return closing.offsetOf(g.indexOf(v)); };
 
   const std::vector<BoneMarkers> starts =
       options.core_depth_mm > 0 ? withCoresOfOneBone(g, members, claim, bones, options) : bones;

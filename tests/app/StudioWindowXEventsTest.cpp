@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <memory>
 #include <thread>
 
 #include "CliRunner.h"
@@ -38,6 +40,98 @@ std::vector<StudioActionKind> loggedKinds(const std::filesystem::path& session) 
   return kinds;
 }
 
+// The candidates the window will find, found here too (the search is
+// deterministic): the first one of the first axial slice the window shows, and
+// where the window draws a point of that slice (xdotool's "x y", rows from the top).
+struct FirstCandidate {
+  bool found = false;
+  Vec3 seed{0, 0, 0};
+  std::optional<studio_app::StudioView> view;  // as the window's starts
+  std::function<std::string(const Vec3&)> pixelOf;
+};
+FirstCandidate firstAxialCandidate(const std::filesystem::path& dir) {
+  auto ct = io::readCtVolume(dir / "knee.nrrd");
+  EXPECT_TRUE(ct) << ct.error().message;
+  if (!ct) return {};
+  auto opened = studio::StudioSession::open(ct->volume, segmentation::SegmentationParams{});
+  EXPECT_TRUE(opened);
+  if (!opened) return {};
+  studio::StudioSession& session = **opened;
+  EXPECT_TRUE(session.perform(formats::makeAction(StudioActionKind::FindSeeds)));
+  const VolumeGeometry g = session.ct().smoothed.geometry;
+  FirstCandidate out;
+  out.view.emplace(g);
+  const int64_t k = osgkit::sliceThrough(g, osgkit::SliceAxis::Axial, out.view->crosshair()).index;
+  const auto candidates = session.seeds().inSlice(k, SeedState::Candidate);
+  if (candidates.empty()) return out;
+  out.found = true;
+  out.seed = session.seeds().seed(candidates.front())->seed.lps_mm;
+  auto scene = std::make_shared<studio_app::StudioScene>(g);
+  scene->layout(
+      {0, studio_app::kStatusHeightPx, kWidth - studio_app::kPanelWidthPx, kHeight - studio_app::kStatusHeightPx});
+  scene->showSlices(*out.view, session);
+  out.pixelOf = [scene, g](const Vec3& lps) {
+    const auto [w, h] = osgkit::sliceSize(g, osgkit::SliceAxis::Axial);
+    const auto [column, row] = osgkit::pixelOfVoxel(g, osgkit::SliceAxis::Axial, nearestVoxel(g, lps));
+    const auto [x, y] = scene->windowPixelOf(StudioPane::Axial, (column + 0.5) / static_cast<double>(w),
+                                             (row + 0.5) / static_cast<double>(h));
+    return std::to_string(static_cast<int>(x)) + " " + std::to_string(static_cast<int>(kHeight - 1 - y));
+  };
+  return out;
+}
+
+// What the window saved at the end: the view as it was left (the crosshair where it
+// started, the bone window), and the seed clicked as the one accepted, in its first bone.
+void checkWhatWasSaved(const std::filesystem::path& session_file, const std::filesystem::path& seeds_file,
+                       const Vec3& seed, const Vec3& crosshair) {
+  auto left = formats::readStudioSession(session_file);
+  ASSERT_TRUE(left) << left.error().message;
+  ASSERT_TRUE(left->view) << "the session file keeps no view";
+  EXPECT_LT(norm(left->view->crosshair_lps_mm - crosshair), 1e-6);
+  EXPECT_EQ(left->view->window, osgkit::kBoneWindow.window);
+  auto seeds = formats::readSeeds(seeds_file);
+  ASSERT_TRUE(seeds) << seeds.error().message;
+  int accepted = 0;
+  for (const auto& list : *seeds)
+    for (size_t n = 0; n < list.points_lps_mm.size(); ++n)
+      if (list.name == "bone-1") {
+        ++accepted;
+        EXPECT_LT(norm(list.points_lps_mm[n] - seed), 1e-3);
+      }
+  EXPECT_EQ(accepted, 1);
+}
+
+// V opens the stereo seed view; with --tracker desktop the mouse is the stylus,
+// its tip on the screen-facing plane through the volume's centre, where the three
+// slice planes cross. Holding G (the big button) places a seed at the tip, Ctrl+Z
+// takes it back, Esc comes back to the studio.
+void placeAStylusSeed(const std::function<bool(const std::string&)>& xdotool,
+                      const std::function<std::string(const std::string&, const std::filesystem::path&)>& takeKeyboard,
+                      const std::function<std::string()>& studioSaid, const std::filesystem::path& session_file,
+                      const Vec3& crosshair) {
+  const std::filesystem::path seeds_file = session_file.parent_path() / "knee.mrk.json";
+  const size_t before_stylus = loggedKinds(session_file).size();
+  ASSERT_TRUE(xdotool("key v"));
+  const std::string stereo = takeKeyboard("Osteon: monitor", seeds_file);
+  ASSERT_FALSE(stereo.empty()) << "no stereo seed view";
+  ASSERT_TRUE(xdotool("mousemove --window " + stereo + " 640 400"));  // the screen's centre: the volume's
+  ASSERT_TRUE(xdotool("keydown g"));
+  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == before_stylus + 1; }))
+      << "the stylus placed no seed" << studioSaid();
+  ASSERT_TRUE(xdotool("keyup g"));
+  EXPECT_EQ(loggedKinds(session_file)[before_stylus], StudioActionKind::AddSeed);
+  if (auto placed = formats::readStudioSession(session_file); placed && placed->log.size() > before_stylus) {
+    EXPECT_LT(norm(placed->log[before_stylus].at_lps_mm - crosshair), 2.0) << "not where the planes cross";
+  }
+  ASSERT_TRUE(xdotool("key ctrl+z"));
+  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == before_stylus + 2; }))
+      << "Ctrl+Z in the stereo seed view: nothing logged" << studioSaid();
+  EXPECT_EQ(loggedKinds(session_file)[before_stylus + 1], StudioActionKind::Undo);
+  ASSERT_TRUE(xdotool("key Escape"));
+  ASSERT_FALSE(takeKeyboard("Osteon studio", seeds_file).empty()) << "the studio did not come back";
+  EXPECT_NE(studioSaid().find("studio: back from the stereo seed view"), std::string::npos) << studioSaid();
+}
+
 TEST(StudioWindowXEvents,
      AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSavesMHandlesTheModelsVPlacesAStylusSeedEscQuits) {
   for (const char* tool : {"xdotool", "Xvfb"})
@@ -54,31 +148,11 @@ TEST(StudioWindowXEvents,
   };
   ASSERT_EQ(test::osteon("phantom -q --size 180,180,106 -o " + d).exit_code, 0);
 
-  // The candidates the window will find, found here too (the search is
-  // deterministic), and where the window draws the first one of its first axial slice.
-  auto ct = io::readCtVolume(dir / "knee.nrrd");
-  ASSERT_TRUE(ct) << ct.error().message;
-  auto opened = studio::StudioSession::open(ct->volume, segmentation::SegmentationParams{});
-  ASSERT_TRUE(opened);
-  studio::StudioSession& session = **opened;
-  ASSERT_TRUE(session.perform(formats::makeAction(StudioActionKind::FindSeeds)));
-  const VolumeGeometry& g = session.ct().smoothed.geometry;
-  studio_app::StudioView view(g);
-  const int64_t k = osgkit::sliceThrough(g, osgkit::SliceAxis::Axial, view.crosshair()).index;
-  const auto candidates = session.seeds().inSlice(k, SeedState::Candidate);
-  ASSERT_FALSE(candidates.empty()) << "no candidate in the first axial slice shown";
-  const Vec3 seed = session.seeds().seed(candidates.front())->seed.lps_mm;
-  studio_app::StudioScene scene(g);
-  scene.layout(
-      {0, studio_app::kStatusHeightPx, kWidth - studio_app::kPanelWidthPx, kHeight - studio_app::kStatusHeightPx});
-  scene.showSlices(view, session);
-  auto pixelOf = [&](const Vec3& lps) {  // xdotool counts rows from the top
-    const auto [w, h] = osgkit::sliceSize(g, osgkit::SliceAxis::Axial);
-    const auto [column, row] = osgkit::pixelOfVoxel(g, osgkit::SliceAxis::Axial, nearestVoxel(g, lps));
-    const auto [x, y] = scene.windowPixelOf(StudioPane::Axial, (column + 0.5) / static_cast<double>(w),
-                                            (row + 0.5) / static_cast<double>(h));
-    return std::to_string(static_cast<int>(x)) + " " + std::to_string(static_cast<int>(kHeight - 1 - y));
-  };
+  const FirstCandidate first = firstAxialCandidate(dir.path());
+  ASSERT_TRUE(first.found) << "no candidate in the first axial slice shown";
+  const Vec3& seed = first.seed;
+  const auto& pixelOf = first.pixelOf;
+  const studio_app::StudioView& view = *first.view;
 
   const std::filesystem::path session_file = dir / "knee.session.json";
   const test::WindowProcess studio(
@@ -142,30 +216,7 @@ TEST(StudioWindowXEvents,
   EXPECT_NE(studioSaid().find("build models: 1 bones, "), std::string::npos) << studioSaid();
   EXPECT_NE(studioSaid().find("studio: back from the handling view"), std::string::npos);
 
-  // V opens the stereo seed view; with --tracker desktop the mouse is the stylus,
-  // its tip on the screen-facing plane through the volume's centre, where the
-  // three slice planes cross. Holding G (the big button) places a seed at the tip,
-  // Ctrl+Z takes it back, Esc comes back to the studio.
-  const size_t before_stylus = loggedKinds(session_file).size();
-  ASSERT_TRUE(xdotool("key v"));
-  const std::string stereo = takeKeyboard("Osteon: monitor", seeds_file);
-  ASSERT_FALSE(stereo.empty()) << "no stereo seed view";
-  ASSERT_TRUE(xdotool("mousemove --window " + stereo + " 640 400"));  // the screen's centre: the volume's
-  ASSERT_TRUE(xdotool("keydown g"));
-  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == before_stylus + 1; }))
-      << "the stylus placed no seed" << studioSaid();
-  ASSERT_TRUE(xdotool("keyup g"));
-  EXPECT_EQ(loggedKinds(session_file)[before_stylus], StudioActionKind::AddSeed);
-  if (auto placed = formats::readStudioSession(session_file); placed && placed->log.size() > before_stylus) {
-    EXPECT_LT(norm(placed->log[before_stylus].at_lps_mm - view.crosshair()), 2.0) << "not where the planes cross";
-  }
-  ASSERT_TRUE(xdotool("key ctrl+z"));
-  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == before_stylus + 2; }))
-      << "Ctrl+Z in the stereo seed view: nothing logged" << studioSaid();
-  EXPECT_EQ(loggedKinds(session_file)[before_stylus + 1], StudioActionKind::Undo);
-  ASSERT_TRUE(xdotool("key Escape"));
-  ASSERT_FALSE(takeKeyboard("Osteon studio", seeds_file).empty()) << "the studio did not come back";
-  EXPECT_NE(studioSaid().find("studio: back from the stereo seed view"), std::string::npos) << studioSaid();
+  ASSERT_NO_FATAL_FAILURE(placeAStylusSeed(xdotool, takeKeyboard, studioSaid, session_file, view.crosshair()));
   ASSERT_TRUE(xdotool("key ctrl+s"));  // the seeds once more, for the checks below
   ASSERT_TRUE(test::waitFor([&] { return std::filesystem::exists(seeds_file); }))
       << "Ctrl+S saved no seeds" << studioSaid();
@@ -175,26 +226,7 @@ TEST(StudioWindowXEvents,
   std::string exit_code;
   std::ifstream(dir / "exit.txt") >> exit_code;
   EXPECT_EQ(exit_code, "0");
-  // The view as the window was left, in the session file: the crosshair where it started.
-  auto left = formats::readStudioSession(session_file);
-  ASSERT_TRUE(left) << left.error().message;
-  ASSERT_TRUE(left->view) << "the session file keeps no view";
-  EXPECT_LT(norm(left->view->crosshair_lps_mm - view.crosshair()), 1e-6);
-  EXPECT_EQ(left->view->window, osgkit::kBoneWindow.window);
-
-  // The seed clicked is the one accepted, in the window's first bone.
-  auto seeds = formats::readSeeds(seeds_file);
-  ASSERT_TRUE(seeds) << seeds.error().message;
-  int accepted = 0;
-  for (const auto& list : *seeds)
-    for (size_t n = 0; n < list.points_lps_mm.size(); ++n)
-      if (list.name == "bone-1") {
-        ++accepted;
-        EXPECT_LT(std::hypot(list.points_lps_mm[n][0] - seed[0], list.points_lps_mm[n][1] - seed[1],
-                             list.points_lps_mm[n][2] - seed[2]),
-                  1e-3);
-      }
-  EXPECT_EQ(accepted, 1);
+  checkWhatWasSaved(session_file, seeds_file, seed, view.crosshair());
 }
 
 }  // namespace

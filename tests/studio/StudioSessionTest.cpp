@@ -152,6 +152,20 @@ TEST(StudioSession, OneUndoHistoryAcrossSeedsAndLabelsAndALogThatReplaysVoxelFor
   EXPECT_NE(refused.error().message.find("has changed"), std::string::npos) << refused.error().message;
 }
 
+// The truth's bone at a seed's voxel or, at a bone's blurred edge, beside it in its
+// slice; empty when none is within 2 pixels.
+std::string truthBoneAt(const Index3& v) {
+  const LabelImage& truth = knee().truth.image;
+  for (int r = 0; r <= 2; ++r)
+    for (int64_t dj = -r; dj <= r; ++dj)
+      for (int64_t di = -r; di <= r; ++di) {
+        const Index3 q{v[0] + di, v[1] + dj, v[2]};
+        if (!truth.geometry.contains(q) || truth.at(q[0], q[1], q[2]) == 0) continue;
+        return knee().truth.table.findByValue(truth.at(q[0], q[1], q[2]))->name;
+      }
+  return std::string();
+}
+
 // Runs last in the suite's process: it adds seed steps to the scripted session
 // and takes every one back.
 TEST(StudioSession, SeedsGoInABoxOrAsAConnectedGroupAndAreMovedAndDeletedEachAsOneUndoStep) {
@@ -159,20 +173,7 @@ TEST(StudioSession, SeedsGoInABoxOrAsAConnectedGroupAndAreMovedAndDeletedEachAsO
   const segmentation::SeedSession& seeds = session->seeds();
   const auto all_before = seeds.allAsLists();
   const size_t steps_before = session->historyNames().size();
-  const LabelImage& truth = knee().truth.image;
-  // The truth's bone at the seed's voxel or, at a bone's blurred edge, beside it
-  // in its slice; empty when none is within 2 pixels.
-  auto truthName = [&](size_t id) {
-    const Index3 v = seeds.seed(id)->seed.voxel;
-    for (int r = 0; r <= 2; ++r)
-      for (int64_t dj = -r; dj <= r; ++dj)
-        for (int64_t di = -r; di <= r; ++di) {
-          const Index3 q{v[0] + di, v[1] + dj, v[2]};
-          if (!truth.geometry.contains(q) || truth.at(q[0], q[1], q[2]) == 0) continue;
-          return knee().truth.table.findByValue(truth.at(q[0], q[1], q[2]))->name;
-        }
-    return std::string();
-  };
+  auto truthName = [&](size_t id) { return truthBoneAt(seeds.seed(id)->seed.voxel); };
   auto stateOf = [&](size_t id) { return seeds.seed(id)->state; };
 
   // A connected group from a femur candidate halfway up the femur's candidates.

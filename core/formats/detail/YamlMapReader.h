@@ -37,6 +37,7 @@ class MapReader {
     const YAML::Node& node = node_;  // the const operator[] never adds the key
     return ok() ? node[key] : YAML::Node();
   }
+  const std::string& file() const { return file_; }
   MapReader child(const std::string& key) {
     return MapReader(take(key), file_, path_.empty() ? key : path_ + "." + key);
   }

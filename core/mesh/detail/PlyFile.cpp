@@ -109,13 +109,13 @@ class PlyBody {
   Words words_;
 };
 
-Expected<MeshFileFacts> checkPly(std::string_view bytes) {
-  const size_t header_end = bytes.find("end_header");
-  if (bytes.substr(0, 3) != "ply" || header_end == std::string_view::npos)
-    return badInput("PLY: no 'ply … end_header' header");
-  size_t body = bytes.find('\n', header_end);
-  body = body == std::string_view::npos ? bytes.size() : body + 1;
-  Words header(bytes.substr(0, header_end));
+// The PLY header's encoding and elements with their properties.
+struct PlyHeader {
+  PlyEncoding encoding = PlyEncoding::Ascii;
+  std::vector<PlyElement> elements;
+};
+Expected<PlyHeader> readPlyHeader(std::string_view header_bytes) {
+  Words header(header_bytes);
   std::optional<PlyEncoding> encoding;
   std::vector<PlyElement> elements;
   header.nextLine();  // "ply"
@@ -158,13 +158,25 @@ Expected<MeshFileFacts> checkPly(std::string_view bytes) {
     }
   } while (header.nextLine());
   if (!encoding) return badInput("PLY: the header has no 'format' line");
+  return PlyHeader{*encoding, std::move(elements)};
+}
+
+Expected<MeshFileFacts> checkPly(std::string_view bytes) {
+  const size_t header_end = bytes.find("end_header");
+  if (bytes.substr(0, 3) != "ply" || header_end == std::string_view::npos)
+    return badInput("PLY: no 'ply … end_header' header");
+  size_t body = bytes.find('\n', header_end);
+  body = body == std::string_view::npos ? bytes.size() : body + 1;
+  auto header = readPlyHeader(bytes.substr(0, header_end));
+  if (!header) return header.error();
+  const std::vector<PlyElement>& elements = header->elements;
 
   MeshFileFacts facts;
   uint64_t vertex_count = 0;
   bool has_faces = false;
   for (const PlyElement& e : elements)
     if (e.name == "vertex") vertex_count = e.count;
-  PlyBody data(bytes, body, *encoding);
+  PlyBody data(bytes, body, header->encoding);
   for (const PlyElement& e : elements) {
     // Each instance needs one byte (binary) or one word (ASCII) per property at
     // least: a count beyond that is a truncated file, refused before any loop.

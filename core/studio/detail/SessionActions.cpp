@@ -60,13 +60,13 @@ bool SessionActions::handles(formats::StudioActionKind kind) {
 const std::vector<SessionActions::Row>& SessionActions::rows() {
   static const std::vector<Row> rows = [] {
     std::vector<Row> all = seedActions();
-    for (auto part : {labelActions(), historyAndSaves()}) all.insert(all.end(), part.begin(), part.end());
+    for (auto part : {seedEdits(), labelActions(), historyAndSaves()}) all.insert(all.end(), part.begin(), part.end());
     return all;
   }();
   return rows;
 }
 
-// The seeds' actions: each one undo step of the seed session.
+// The seeds found, accepted and discarded: each one undo step of the seed session.
 std::vector<SessionActions::Row> SessionActions::seedActions() {
   // The seeds' change noted as a step, named as the seed session names it.
   [[maybe_unused]] static constexpr auto step = [](StudioSession& session,
@@ -123,6 +123,20 @@ std::vector<SessionActions::Row> SessionActions::seedActions() {
          if (!nearest) return badInput("no seed within " + within(a));
          return step(s, [&] { return s.seeds_->accept(s.seeds_->connectedGroup(*nearest), a.bone); });
        }},
+  };
+}
+
+// The seeds moved, deleted, added and opened: each one undo step of the seed session.
+std::vector<SessionActions::Row> SessionActions::seedEdits() {
+  // The seeds' change noted as a step, named as the seed session names it.
+  [[maybe_unused]] static constexpr auto step = [](StudioSession& session,
+                                                   const auto& change) -> Expected<std::string> {
+    const size_t before = session.seeds_->undoCount();
+    if (Status s = change(); !s) return s.error();
+    session.noteStep(StudioSession::Kind::Seeds, before);
+    return session.seeds_->nextUndo().value_or("nothing changed");
+  };
+  return {
       {A::MoveSeed,
        [](auto& s, const auto& a, const auto&) -> Expected<std::string> {
          const auto nearest = s.seeds_->nearest(a.at_lps_mm, a.radius_mm);

@@ -29,6 +29,7 @@ struct SessionActions {
   };
   static const std::vector<Row>& rows();
   static std::vector<Row> seedActions();
+  static std::vector<Row> seedEdits();
   static std::vector<Row> labelActions();
   static std::vector<Row> historyAndSaves();
 };
