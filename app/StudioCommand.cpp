@@ -3,7 +3,11 @@
 // it runs a studio script without one: find seeds, accept them into bones,
 // segment, correct, save; --screenshot then draws the window once into a PNG.
 
+#include <signal.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <optional>
@@ -15,6 +19,7 @@
 #include "StudioView.h"
 #include "StudioWindow.h"
 #include "VolumeLoading.h"
+#include "common/Text.h"
 #include "formats/StudioScript.h"
 #include "mesh/BoneMeshing.h"
 #include "segmentation/Segmenter.h"
@@ -120,6 +125,7 @@ struct OpenStudio {
   std::string input, session_file;
   std::unique_ptr<studio::StudioSession> session;
   std::unique_ptr<studio_app::StudioView> view;
+  std::vector<std::string> notices;  // what the window's status line says first (the terminal has them too)
   Status autosave() const {
     return session_file.empty() ? Status{} : session->saveSession(session_file, view->state());
   }
@@ -139,13 +145,38 @@ Status reopen(Console& c, OpenStudio& open, const formats::StudioSessionFile& sa
                   p[2], open.view->window().window, open.view->window().level);
     where = text;
   }
-  c.info(open.session_file + ": reopened after " + std::to_string(saved.log.size()) + " actions" + where);
+  const std::string reopened = "reopened after " + std::to_string(saved.log.size()) + " actions" + where;
+  c.info(open.session_file + ": " + reopened);
+  open.notices.push_back("session " + reopened);
   return {};
+}
+
+// Files a save left half-written when its process was killed (AtomicFile's
+// ".NAME.partial-PID-N.EXT" beside the target), for the studio's files beside the
+// CT and the session; only those whose process is gone. Says which it removed.
+std::vector<std::string> removeLeftPartials(const std::vector<std::filesystem::path>& targets) {
+  std::vector<std::string> removed;
+  for (const std::filesystem::path& target : targets) {
+    const std::string ext = compoundExtension(target), name = target.filename().string();
+    const std::string prefix = "." + name.substr(0, name.size() - ext.size()) + ".partial-";
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(
+             target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path(), ec)) {
+      const std::string file = entry.path().filename().string();
+      if (file.rfind(prefix, 0) != 0 || file.size() < prefix.size() + ext.size() ||
+          file.compare(file.size() - ext.size(), ext.size(), ext) != 0)
+        continue;
+      const long pid = std::strtol(file.c_str() + prefix.size(), nullptr, 10);
+      if (pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)) continue;  // still writing
+      if (std::filesystem::remove(entry.path(), ec)) removed.push_back(entry.path().string());
+    }
+  }
+  return removed;
 }
 
 Expected<OpenStudio> openStudio(RunContext& context, const StudioOptions& options, bool windowed) {
   Console& c = context.console;
-  OpenStudio open{options.input, options.session, nullptr, nullptr};
+  OpenStudio open{options.input, options.session, nullptr, nullptr, {}};
   if (windowed && open.session_file.empty() && !open.input.empty())  // the window always keeps its work
     open.session_file = studio_app::studioFilesBeside(open.input).session.string();
   auto saved = readSessionIfAny(open.session_file);
@@ -155,10 +186,18 @@ Expected<OpenStudio> openStudio(RunContext& context, const StudioOptions& option
     auto aside = moveAside(open.session_file);
     if (!aside) return badInput(saved.error().message + "; and it cannot be moved aside: " + aside.error().message);
     c.warning(saved.error().message + ": moved aside to " + *aside + "; the CT opens with a new session");
+    open.notices.push_back("the session file could not be read: moved aside to " + *aside + "; a new session");
     saved = std::optional<formats::StudioSessionFile>();
   }
   if (open.input.empty() && *saved) open.input = (*saved)->ct.path.string();
   if (open.input.empty()) return badInput("studio: give the CT (INPUT), or a --session file that names it");
+  const studio_app::StudioFiles beside = studio_app::studioFilesBeside(open.input);
+  std::vector<std::filesystem::path> ours = {beside.labels, beside.seeds, beside.session};
+  if (!open.session_file.empty()) ours.push_back(open.session_file);
+  for (const std::string& left : removeLeftPartials(ours)) {
+    c.warning(left + ": half written when its save was cut off; removed");
+    open.notices.push_back("removed " + left + ", half written when its save was cut off");
+  }
   auto params = segmentationParams(context.params);
   if (!params) return params.error();
   context.params.read.series_uid = options.series;
@@ -199,6 +238,7 @@ Status runWindowed(RunContext& context, studio_app::StudioController& controller
   Console& c = context.console;
   c.info("studio: the session is saved to " + open.session_file + " after every action; H shows the keys");
   displays.handling.placements_file = viewer::defaultPlacementsFile(open.input);
+  displays.handling.esc_does = "back to the studio";
   const auto info = [&c](const std::string& line) { c.info(line); };
   while (true) {
     auto ended = studio_app::runStudioWindow(controller, displays.window);
@@ -265,6 +305,7 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
   studio_app::StudioFiles files = studio_app::studioFilesBeside(open->input);
   files.session = open->session_file;
   studio_app::StudioController controller(*open->session, *open->view, files);
+  if (!open->notices.empty()) controller.say(join(open->notices, "; "));  // the window's status line says them first
   if (windowed) return runWindowed(context, controller, *open, *displays);
   return runScripted(context, controller, *open, options, *script, *displays, total);
 }

@@ -140,6 +140,14 @@ Expected<ViewDirection> parseViewDirection(const std::string& name) {
   return badInput("--view: unknown direction '" + name + "' (anterior, posterior, left, right, superior, inferior)");
 }
 
+std::string helpTextFor(const ViewerOptions& options) {
+  std::string text = viewerHelpText();
+  const std::string quit = "Esc  quit";
+  if (const size_t at = text.find(quit); at != std::string::npos)
+    text.replace(at, quit.size(), "Esc  " + options.esc_does);
+  return text;
+}
+
 Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& options,
                  const std::function<void(const std::string&)>& info) {
   std::vector<std::string> names;
@@ -167,7 +175,7 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   osgkit::InteractiveBoneGraph graph(bones);
   editing::BoneEditor editor(osgkit::editedBones(graph));
   osgkit::BoneGraphFollower follower(editor, graph);
-  osgkit::Hud hud(names, viewerHelpText());
+  osgkit::Hud hud(names, helpTextFor(options));
   hud.setHelpVisible(options.show_help);
   osgViewer::Viewer viewer;
   viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
@@ -190,7 +198,7 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
 
   viewer.setKeyEventSetsDone(0);  // Esc goes to the interaction: it asks first about unsaved moves
   interaction->onQuit([&viewer] { viewer.setDone(true); });
-  info("viewer open: press h for keys and mouse, Esc to quit");
+  info("viewer open: press h for keys and mouse, Esc: " + options.esc_does);
   viewer.run();
   // Closed some other way (the window's close button) with moves not saved: keep them.
   if (editor.hasUnsavedMoves() && !interaction->quitWithoutSaving()) {

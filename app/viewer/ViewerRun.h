@@ -54,7 +54,11 @@ struct ViewerOptions {
   device::DisplayConfig display = device::singleScreenDisplay(520, 325, 600, 64, 1280, 800);
   bool life_size = false;
   std::optional<double> tracker_time_s;  // poll the tracker at this time (screenshots of a timeline)
+  std::string esc_does = "quit";         // what the help says Esc does: the studio's handling view goes back
 };
+
+// The viewer's help (the key rows') with what Esc does in this run.
+std::string helpTextFor(const ViewerOptions& options);
 
 // The display's windows over the bones' graph and the overlay, for the viewer and
 // scene runs: the plain camera's perspective when not life size, the overlay on its

@@ -1,6 +1,7 @@
 // osteon studio as a user meets it today: a script run on a small phantom into a
 // session file, the session (and its view) reopened where it was left, and refused on another CT.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -109,6 +110,27 @@ TEST(StudioCli, AnUnreadableSessionIsMovedAsideAndTheCtOpensFresh) {
   EXPECT_EQ(alone.exit_code, 2) << alone.output;
   EXPECT_NE(alone.output.find("give the CT as INPUT"), std::string::npos) << alone.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "broken.session.json"));
+}
+
+// A save cut off by a kill leaves a half-written ".NAME.partial-PID-N.EXT" beside its
+// target: the next start removes those of the studio's files whose process is gone,
+// and says so; another program's, a living process's and other names stay.
+TEST(StudioCli, HalfWrittenFilesOfAKilledSaveAreRemovedOnTheNextStart) {
+  test::TempDir dir;
+  const std::string d = dir.path().string();
+  ASSERT_EQ(osteon("phantom -q --size 96,96,40 -o " + d).exit_code, 0);
+  std::ofstream(dir / "look.studio.json") << R"({"osteon_studio_script": 1, "steps": [
+      {"do": "set_crosshair", "at_lps_mm": [0, 0, 0]}]})";
+  const std::string dead = ".knee.partial-999999999-0.seg.nrrd";  // no such process
+  const std::string living = ".knee.partial-" + std::to_string(::getpid()) + "-3.session.json";
+  for (const std::string& name : {dead, living, std::string(".other.partial-999999999-0.seg.nrrd")})
+    std::ofstream(dir / name) << "";
+  const CommandResult r = osteon("studio " + d + "/knee.nrrd --script " + d + "/look.studio.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / dead));
+  EXPECT_NE(r.output.find(dead + ": half written when its save was cut off; removed"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / living));
+  EXPECT_TRUE(std::filesystem::exists(dir / ".other.partial-999999999-0.seg.nrrd"));
 }
 
 // --screenshot: the window drawn once after opening (here: no script), then exit;

@@ -4,6 +4,7 @@
 #include "BoneInteraction.h"
 #include "StylusInteraction.h"
 #include "ViewerFixtures.h"
+#include "ViewerRun.h"
 #include "formats/PlacementsFile.h"
 #include "osgkit/BoneGraphFollower.h"
 #include "support/AnalyticMeshes.h"
@@ -55,6 +56,15 @@ class BoneInteractionTest : public ::testing::Test {
   }
   const collision::PairProximity& pair() { return interaction->waitForProximity()->report.pairs.at(0); }
 };
+
+// The studio's handling view says what its Esc does (back to the studio), osteon view its own.
+TEST(ViewerHelp, SaysWhatEscDoesInThisRun) {
+  ViewerOptions plain, handling;
+  handling.esc_does = "back to the studio";
+  EXPECT_NE(helpTextFor(plain).find("Esc  quit"), std::string::npos);
+  EXPECT_NE(helpTextFor(handling).find("Esc  back to the studio"), std::string::npos);
+  EXPECT_EQ(helpTextFor(handling).find("Esc  quit"), std::string::npos);
+}
 
 TEST_F(BoneInteractionTest, ClickingSelectsTheBoneUnderTheCursorAndTheBackgroundNone) {
   click({15, -10, 0});
