@@ -32,7 +32,7 @@ formats::SceneScript screenshotScript(const ViewCliOptions& cli) {
   formats::SceneScript script;
   script.file = cli.input;
   script.bones = {formats::SceneBonesSource::Kind::Labels, cli.input};
-  script.views["home"] = {toLower(cli.view), 0};
+  script.views["home"].from = toLower(cli.view);
   auto add = [&](formats::SceneStepKind kind) -> formats::SceneStep& {
     formats::SceneStep& step = script.steps.emplace_back();
     step.kind = kind;

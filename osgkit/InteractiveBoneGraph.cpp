@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include <osg/ComputeBoundsVisitor>
 #include <osg/Geode>
 #include <osg/LineWidth>
 
@@ -242,6 +243,23 @@ osg::BoundingSphere InteractiveBoneGraph::bounds() const {
   return sphere;
 }
 
+osg::BoundingBox InteractiveBoneGraph::boxOf(const std::vector<size_t>& bones) const {
+  osg::BoundingBox box;
+  for (size_t b : bones) {
+    osg::ComputeBoundsVisitor visitor;
+    bones_.at(b).transform->accept(visitor);
+    box.expandBy(visitor.getBoundingBox());
+  }
+  return box;
+}
+
+osg::BoundingSphere InteractiveBoneGraph::bounds(const std::vector<size_t>& bones) const {
+  if (bones.empty()) return bounds();
+  osg::BoundingSphere sphere;
+  for (size_t b : bones) sphere.expandBy(bones_.at(b).transform->getBound());
+  return sphere;
+}
+
 void InteractiveBoneGraph::setPose(size_t bone, const Pose& pose) {
   Bone& b = bones_.at(bone);
   b.transform->setMatrix(toMatrix(pose));
@@ -280,14 +298,18 @@ void InteractiveBoneGraph::setHighlighted(size_t bone, bool highlighted) {
 
 void InteractiveBoneGraph::setVisible(size_t bone, bool visible) {
   bones_.at(bone).transform->setNodeMask(visible ? kPickableMask : 0u);
-  bones_.at(bone).name_tag->setNodeMask(visible && names_visible_ ? kOverlayMask : 0u);
+  bones_.at(bone).name_tag->setNodeMask(visible && bone < named_.size() && named_[bone] ? kOverlayMask : 0u);
 }
 
 bool InteractiveBoneGraph::visible(size_t bone) const { return bones_.at(bone).transform->getNodeMask() != 0; }
 
-void InteractiveBoneGraph::setNamesVisible(bool visible) {
-  names_visible_ = visible;
-  for (Bone& b : bones_) b.name_tag->setNodeMask(visible && b.transform->getNodeMask() ? kOverlayMask : 0u);
+void InteractiveBoneGraph::setNamesVisible(bool visible) { setNamesVisible(std::vector<bool>(bones_.size(), visible)); }
+
+void InteractiveBoneGraph::setNamesVisible(const std::vector<bool>& named) {
+  named_ = named;
+  named_.resize(bones_.size(), false);
+  for (size_t b = 0; b < bones_.size(); ++b)
+    bones_[b].name_tag->setNodeMask(named_[b] && bones_[b].transform->getNodeMask() ? kOverlayMask : 0u);
 }
 
 void InteractiveBoneGraph::showGlow() {

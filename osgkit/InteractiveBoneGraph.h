@@ -62,6 +62,11 @@ class InteractiveBoneGraph {
   bool visible(size_t bone) const;
   // Each bone's name in 3D at its centre, over whatever is in front.
   void setNamesVisible(bool visible);
+  void setNamesVisible(const std::vector<bool>& named);  // bone by bone
+  // The bounding sphere of these bones as placed now (every bone's when none is given).
+  osg::BoundingSphere bounds(const std::vector<size_t>& bones) const;
+  // The box around these bones' triangles as placed now.
+  osg::BoundingBox boxOf(const std::vector<size_t>& bones) const;
   // Measured segments (world ends): a line each, its length in mm beside it.
   void showMeasurements(const std::vector<std::pair<Vec3, Vec3>>& segments);
   size_t measurementsShown() const { return measurement_labels_.size(); }
@@ -97,7 +102,7 @@ class InteractiveBoneGraph {
   std::vector<Bone> bones_;
   std::optional<size_t> selected_, hovered_;
   std::optional<std::pair<size_t, size_t>> shown_pair_;
-  bool names_visible_ = false;
+  std::vector<bool> named_;  // whose name shows (while the bone does)
   osg::ref_ptr<osg::Geometry> nearest_line_;
   osg::ref_ptr<osgText::Text> nearest_label_;
   osg::ref_ptr<osg::Geode> nearest_node_;

@@ -24,7 +24,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd build-sanitize
 x=()
 command -v xvfb-run >/dev/null && [[ -z "${DISPLAY:-}" ]] && x=(xvfb-run -a -s "-screen 0 1280x1024x24")
-windowed='Render|StylusReplay|StudioCli|StudioWindow|StereoSeedView|SceneWindow'
+windowed='Render|StylusReplay|StudioCli|StudioWindow|StereoSeedView|SceneWindow|LessonFraming'
 # Not for a sanitized build: the stock osgconv is not built with ASan, and an
 # ASan-built plugin cannot be loaded into it; and the sanitizer runtime keeps
 # every library the link names loaded, so the test that formats and editing load

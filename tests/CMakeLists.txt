@@ -54,7 +54,7 @@ osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBl
             ONE_PROCESS KneePhantom PlateauFracture)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp
             app/ViewRenderTest.cpp app/StereoRenderTest.cpp app/CaveRenderTest.cpp app/StudioCliTest.cpp app/StudioWindowXEventsTest.cpp
-            app/StereoSeedViewTest.cpp app/SceneRenderTest.cpp app/SceneWindowXEventsTest.cpp LIBS osteon_cli
+            app/StereoSeedViewTest.cpp app/SceneRenderTest.cpp app/SceneWindowXEventsTest.cpp app/LessonFramingTest.cpp LIBS osteon_cli
             ONE_PROCESS SceneRender)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
                                              OSTEON_CONFIG_FILE="${OSTEON_CONFIG_DIR}/osteon.yaml"

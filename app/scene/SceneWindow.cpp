@@ -66,7 +66,7 @@ class ScenePresenter {
   // `step_list`: the overlay's help shows the run's steps (else it keeps its text).
   ScenePresenter(const scene::SceneRun& run, const editing::BoneEditor& editor, osgkit::InteractiveBoneGraph& graph,
                  osgkit::Hud& hud, osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere& home_bounds,
-                 std::optional<double> distance_mm, bool step_list)
+                 std::optional<double> distance_mm, bool step_list, double aspect)
       : run_(run),
         editor_(editor),
         graph_(graph),
@@ -74,7 +74,8 @@ class ScenePresenter {
         manipulator_(manipulator),
         bounds_(home_bounds),
         distance_mm_(distance_mm),
-        step_list_(step_list) {}
+        step_list_(step_list),
+        aspect_(aspect) {}
 
   // Only when the run changed since the last call (its look, step or a verdict):
   // the viewer's interaction already shows each new report and selection.
@@ -86,7 +87,7 @@ class ScenePresenter {
       graph_.setVisible(b, look.visible[b]);
       graph_.setHighlighted(b, look.highlighted[b]);
     }
-    graph_.setNamesVisible(look.names);
+    graph_.setNamesVisible(look.named);
     graph_.setRulerVisible(look.ruler);
     graph_.setShownPair(look.distance);  // drawn from the report shown now, and every one after
     if (const auto report = interaction.shownReport()) graph_.showProximity(report->report, editor_.selected());
@@ -96,7 +97,18 @@ class ScenePresenter {
       shown_view_ = look.view;
       formats::SceneView view;
       if (auto it = run_.script().views.find(look.view); it != run_.script().views.end()) view = it->second;
-      viewer::setHome(manipulator_, bounds_, *viewer::parseViewDirection(view.from), distance_mm_, view.turn_deg);
+      // A view that frames bones frames them as placed now; the others, every bone as segmented.
+      const viewer::ViewDirection from = *viewer::parseViewDirection(view.from);
+      osg::BoundingSphere bounds = bounds_;
+      if (!view.frame.empty()) {
+        std::vector<size_t> framed;
+        for (const std::string& name : view.frame) framed.push_back(*editor_.boneNamed(name));
+        bounds = viewer::framingSphere(graph_.boxOf(framed), from, view.turn_deg, aspect_);
+      }
+      bounds.radius() /= view.zoom;
+      const std::optional<double> distance =
+          distance_mm_ ? std::optional<double>(*distance_mm_ / view.zoom) : std::nullopt;
+      viewer::setHome(manipulator_, bounds, from, distance, view.turn_deg);
       manipulator_.home(0);
     }
   }
@@ -110,6 +122,7 @@ class ScenePresenter {
   osg::BoundingSphere bounds_;
   std::optional<double> distance_mm_;
   bool step_list_;
+  double aspect_;  // the first window's width over its height: framing fills it
   std::optional<std::string> shown_view_;
   std::optional<uint64_t> shown_revision_;
 };
@@ -204,7 +217,7 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
   editing::BoneEditor editor(osgkit::editedBones(graph));
   osgkit::BoneGraphFollower follower(editor, graph);
   osgkit::Hud hud(bones.names(), options.help_text.value_or(""));
-  hud.setTableVisible(options.show_table.value_or(!options.headless));
+  hud.setTableVisible(options.show_table.value_or(script.table && !options.headless));
   hud.setHelpVisible(options.show_help.value_or(script.step_list));
 
   osgViewer::Viewer viewer;
@@ -230,7 +243,9 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
   if (Status s = viewer::realizeViewer(viewer, *shown, graph, editor, hud, *interaction, *opened->root); !s)
     return s.error();
 
-  ScenePresenter presenter(run, editor, graph, hud, *manipulator, home_bounds, distance, !options.help_text);
+  const device::WindowConfig& first = display.config().windows.front();
+  ScenePresenter presenter(run, editor, graph, hud, *manipulator, home_bounds, distance, !options.help_text,
+                           static_cast<double>(first.width) / std::max(1, first.height));
   SceneResult result;
   // The steps only this loop can do: a screenshot, a tracker replay, saving placements.
   const DriverStep driverStep = [&](const formats::SceneStep& step) -> Status {

@@ -30,8 +30,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere& bounds, ViewDirection view,
-             std::optional<double> distance_mm, double turn_deg) {
+std::pair<osg::Vec3d, osg::Vec3d> viewAxes(ViewDirection view, double turn_deg) {
   osg::Vec3d towards_scene(0, 1, 0), up(0, 0, 1);  // LPS: anterior view looks along +y (posterior), head up
   switch (view) {
     case ViewDirection::Anterior:
@@ -56,6 +55,24 @@ void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere
   }
   towards_scene = osg::Quat(osg::DegreesToRadians(turn_deg), osg::Vec3d(0, 0, 1)) * towards_scene;
   up = osg::Quat(osg::DegreesToRadians(turn_deg), osg::Vec3d(0, 0, 1)) * up;
+  return {towards_scene, up};
+}
+
+osg::BoundingSphere framingSphere(const osg::BoundingBox& box, ViewDirection view, double turn_deg, double aspect) {
+  const auto [towards, up] = viewAxes(view, turn_deg);
+  const osg::Vec3d right = towards ^ up;
+  double half_up = 0, half_right = 0;
+  for (unsigned c = 0; c < 8; ++c) {
+    const osg::Vec3d corner = osg::Vec3d(box.corner(c)) - osg::Vec3d(box.center());
+    half_up = std::max(half_up, std::abs(corner * up));
+    half_right = std::max(half_right, std::abs(corner * right));
+  }
+  return {box.center(), static_cast<float>(std::max(half_up, half_right / std::max(aspect, 1e-3)))};
+}
+
+void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere& bounds, ViewDirection view,
+             std::optional<double> distance_mm, double turn_deg) {
+  const auto [towards_scene, up] = viewAxes(view, turn_deg);
   const double distance =
       distance_mm ? *distance_mm : bounds.radius() / std::sin(osg::DegreesToRadians(kFieldOfViewDegrees / 2)) * 1.05;
   manipulator.setHomePosition(bounds.center() - towards_scene * distance, bounds.center(), up);

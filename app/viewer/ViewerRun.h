@@ -6,8 +6,10 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include <osg/BoundingBox>
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/Viewer>
 
@@ -26,6 +28,12 @@ class BoneInteraction;
 
 enum class ViewDirection { Anterior, Posterior, Left, Right, Superior, Inferior };
 Expected<ViewDirection> parseViewDirection(const std::string& name);
+// The direction the camera looks in, and its up, for a view turned `turn_deg` about the head–foot axis.
+std::pair<osg::Vec3d, osg::Vec3d> viewAxes(ViewDirection view, double turn_deg = 0);
+// The sphere setHome frames so that `box`, seen from `view`, just fills a window of
+// `aspect` (width / height): its centre, and the larger of the box's half-height and
+// half-width over the aspect, across the view.
+osg::BoundingSphere framingSphere(const osg::BoundingBox& box, ViewDirection view, double turn_deg, double aspect);
 
 // The home camera: from `view` (then turned `turn_deg` about the head–foot axis),
 // the whole scene in sight, or its centre at `distance_mm` (a life-size display

@@ -254,6 +254,8 @@ Status readNamedStep(const YAML::Node& value, const std::string& where, SceneSte
   }
 }
 
+Expected<SceneView> readSceneView(MapReader view);
+
 Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step) {
   const std::string at = lineOf(file, node) + "step " + std::to_string(step.number);
   if (!node.IsMap() || node.size() != 1)
@@ -278,10 +280,17 @@ Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step
       step.seconds = *seconds;
       return {};
     }
+    case StepKind::View:
+      if (value.IsMap()) {
+        auto view = readSceneView(MapReader(value, file, step.where()));
+        if (!view) return view.error();
+        step.framing = *view;
+        return {};
+      }
+      [[fallthrough]];
     case StepKind::Caption:
     case StepKind::Select:
     case StepKind::SavePlacements:
-    case StepKind::View:
     case StepKind::Screenshot:
       return readNamedStep(value, where, step);
     case StepKind::Show:
@@ -299,6 +308,8 @@ Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step
         step.bones = *pair;
       return {};
     case StepKind::Names:
+      if (value.IsSequence()) return bones_into("");
+      [[fallthrough]];
     case StepKind::Ruler:
       try {
         step.on = value.as<bool>();
@@ -316,6 +327,25 @@ Status readStep(const YAML::Node& node, const std::string& file, SceneStep& step
       return readCheck(MapReader(value, file, step.where()), where, step.check);
   }
   return {};
+}
+
+// A view: where from, turned how far, which bones it frames and how close.
+Expected<SceneView> readSceneView(MapReader view) {
+  SceneView v;
+  view.text("from", v.from);
+  const char* directions[] = {"anterior", "posterior", "left", "right", "superior", "inferior"};
+  if (view.ok() && std::find(std::begin(directions), std::end(directions), v.from) == std::end(directions))
+    view.fail(view.where("from") + ": unknown direction '" + v.from +
+              "' (anterior, posterior, left, right, superior, inferior)");
+  view.range("turn_deg", v.turn_deg, -360, 360);
+  view.range("zoom", v.zoom, 0.1, 20);
+  if (view.ok() && view.has("frame")) {
+    auto bones = readBones(view.take("frame"), view.where("frame"), "all");
+    if (!bones) return bones.error();
+    v.frame = *bones;
+  }
+  if (Status s = view.finish(); !s) return s.error();
+  return v;
 }
 
 // A path the script names, beside the script unless absolute.
@@ -396,16 +426,9 @@ Status readViewsAndPlacements(MapReader& root, const Beside& beside, SceneScript
     if (!views.IsMap()) return badInput(root.where("views") + ": must be a map of named views");
     for (const auto& item : views) {
       const std::string name = item.first.as<std::string>();
-      MapReader view(item.second, file, "views." + name);
-      SceneView v;
-      view.text("from", v.from);
-      const char* directions[] = {"anterior", "posterior", "left", "right", "superior", "inferior"};
-      if (view.ok() && std::find(std::begin(directions), std::end(directions), v.from) == std::end(directions))
-        view.fail(view.where("from") + ": unknown direction '" + v.from +
-                  "' (anterior, posterior, left, right, superior, inferior)");
-      view.range("turn_deg", v.turn_deg, -360, 360);
-      if (Status s = view.finish(); !s) return s.error();
-      script.views[name] = v;
+      auto v = readSceneView(MapReader(item.second, file, "views." + name));
+      if (!v) return v.error();
+      script.views[name] = *v;
     }
   }
   if (root.has("placements")) {
@@ -449,6 +472,7 @@ Expected<SceneScript> readScriptNodes(const std::string& yaml_text, const std::f
   if (Status s = readScale(root, root_node, script); !s) return s.error();
   root.text("start", script.start);
   root.flag("step_list", script.step_list);
+  root.flag("table", script.table);
 
   if (Status s = readViewsAndPlacements(root, beside, script); !s) return s.error();
 
@@ -459,6 +483,10 @@ Expected<SceneScript> readScriptNodes(const std::string& yaml_text, const std::f
     SceneStep step;
     step.number = i + 1;
     if (Status s = readStep(steps[i], file, step); !s) return s.error();
+    if (step.framing) {  // a view given in place is the script's, under the step's name
+      step.view = "step " + std::to_string(step.number);
+      script.views[step.view] = *step.framing;
+    }
     script.steps.push_back(step);
   }
   if (Status s = root.finish(); !s) return s.error();
@@ -496,6 +524,11 @@ Status checkSceneScript(const SceneScript& script, const std::vector<std::string
   auto is_placement = [&](const std::string& p) { return std::count(placements.begin(), placements.end(), p) > 0; };
   if (!script.start.empty() && !is_placement(script.start))
     return badInput(file + "start: no placement named '" + script.start + "' (" + join(placements, ", ") + ")");
+  for (const auto& [name, view] : script.views)  // a view given in place is named after its step
+    for (const std::string& b : view.frame)
+      if (!is_bone(b))
+        return badInput(file + (name.rfind("step ", 0) == 0 ? name + " (view)" : "views." + name) +
+                        ": frame: no bone named '" + b + "' in this scene (" + join(bones, ", ") + ")");
   std::set<std::string> locked;
   for (const SceneStep& step : script.steps) {
     const std::string where = file + step.where() + ": ";

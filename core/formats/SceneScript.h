@@ -56,8 +56,10 @@ struct SceneDisplay {
 };
 
 struct SceneView {
-  std::string from = "anterior";  // anterior, posterior, left, right, superior, inferior
-  double turn_deg = 0;            // then turned this far about the head–foot axis
+  std::string from = "anterior";   // anterior, posterior, left, right, superior, inferior
+  double turn_deg = 0;             // then turned this far about the head–foot axis
+  std::vector<std::string> frame;  // the bones it frames (as placed then); empty: every bone as segmented
+  double zoom = 1;                 // > 1 comes closer
 };
 
 enum class SceneStepKind {
@@ -109,6 +111,8 @@ struct SceneStep {
   std::string view;            // view: the script's view to go to
   std::string placement;       // pose: the placement the bones go to
   std::filesystem::path file;  // screenshot, save_placements: the file, in the output folder
+  // names: the bones named (`bones`), or every bone when `on` and none is listed.
+  std::optional<SceneView> framing;  // view: given in place ({frame: [...], zoom: F}), not by name
   std::vector<std::string> bones;
   bool on = true;  // names
   Vec3 vector{0, 0, 0};
@@ -132,6 +136,7 @@ struct SceneScript {
   std::optional<Vec3> fill_centre_mm;  // and their centre here in display space (default: just before the screen)
   std::string start;                   // a placement the bones start in; empty: as segmented
   bool step_list = true;               // the step list on screen (h toggles it); a demo may start without
+  bool table = false;                  // every pair's distance on screen in a window (headless runs: never)
   std::map<std::string, SceneView> views;
   std::map<std::string, std::filesystem::path> placements;  // name → .scene.json file
   std::vector<SceneStep> steps;

@@ -126,7 +126,7 @@ std::string stepSummary(const SceneStep& step) {
       return "caption \"" + (cut == std::string::npos ? step.caption : step.caption.substr(0, cut) + " …") + "\"";
     }
     case Kind::View:
-      return "view " + step.view;
+      return step.framing ? "view framing " + bones(step.framing->frame, "all") : "view " + step.view;
     case Kind::Screenshot:
       return "screenshot " + step.file.string();
     case Kind::Select:
@@ -143,7 +143,7 @@ std::string stepSummary(const SceneStep& step) {
     case Kind::Highlight:
       return "highlight " + bones(step.bones, "none");
     case Kind::Names:
-      return std::string("names ") + (step.on ? "on" : "off");
+      return step.bones.empty() ? std::string("names ") + (step.on ? "on" : "off") : "names " + bones(step.bones, "");
     case Kind::Ruler:
       return std::string("ruler ") + (step.on ? "on" : "off");
     case Kind::Distance:
@@ -187,6 +187,7 @@ SceneRun::SceneRun(formats::SceneScript script, PlacementSets placements, editin
   const size_t n = editor_.boneCount();
   look_.visible.assign(n, true);
   look_.highlighted.assign(n, false);
+  look_.named.assign(n, false);
   look_.locked.assign(n, false);
   if (!script_.start.empty()) {
     std::vector<editing::BoneMove> moves;
@@ -250,7 +251,9 @@ void SceneRun::start() {
       for (size_t b : bones) look_.highlighted[b] = true;
       break;
     case Kind::Names:
-      look_.names = step.on;
+      look_.named.assign(editor_.boneCount(), false);
+      if (step.on)
+        for (size_t b : bones) look_.named[b] = true;
       break;
     case Kind::Ruler:
       look_.ruler = step.on;

@@ -33,7 +33,8 @@ using PlacementSets = std::map<std::string, std::vector<formats::BonePlacement>>
 // What the scene shows besides the bones' poses.
 struct SceneLook {
   std::vector<bool> visible, highlighted, locked;
-  bool names = false, ruler = false;
+  std::vector<bool> named;  // each bone's name shown in 3D
+  bool ruler = false;
   std::optional<std::pair<size_t, size_t>> distance;  // the pair whose distance is shown
   std::string caption;
   std::string view;  // the script's view in use; empty: the run's first

@@ -100,6 +100,34 @@ TEST(SceneScript, ReadsTheDriversStepsAsOsteonViewsScreenshotsUseThem) {
   EXPECT_NE(misfit("steps:\n  - select: radius\n").find("step 1 (select): no bone named 'radius'"), std::string::npos);
 }
 
+// A lesson framed: a view in place that frames some bones and comes closer, names of
+// some bones only, the pair table asked for; a framed bone that is not there is named.
+TEST(SceneScript, AViewFramesSomeBonesNamesAreShownForSomeAndTheTableIsAsked) {
+  auto script = parse(
+      "table: on\nviews:\n  close: {from: left, frame: [femur, tibia], zoom: 2}\nsteps:\n"
+      "  - view: {frame: [patella], zoom: 1.5}\n  - names: [patella, femur]\n  - view: close\n  - names: on\n");
+  ASSERT_TRUE(script) << script.error().message;
+  EXPECT_TRUE(script->table);
+  EXPECT_EQ(script->views.at("close").frame, (std::vector<std::string>{"femur", "tibia"}));
+  EXPECT_EQ(script->views.at("close").zoom, 2);
+  const SceneStep& framed = script->steps[0];
+  ASSERT_TRUE(framed.framing);
+  EXPECT_EQ(framed.view, "step 1");
+  EXPECT_EQ(script->views.at("step 1").frame, (std::vector<std::string>{"patella"}));
+  EXPECT_EQ(script->views.at("step 1").zoom, 1.5);
+  EXPECT_EQ(script->steps[1].bones, (std::vector<std::string>{"patella", "femur"}));
+  EXPECT_TRUE(script->steps[1].on);
+  EXPECT_TRUE(script->steps[3].bones.empty());
+  EXPECT_TRUE(checkSceneScript(*script, kBones, kPlacements));
+  EXPECT_FALSE(parse("steps:\n  - caption: a\n")->table);  // a lesson's default: no table
+
+  EXPECT_EQ(misfit("steps:\n  - view: {frame: [tibbia]}\n"),
+            "lesson.scene.yaml: step 1 (view): frame: no bone named 'tibbia' in this scene (femur, tibia, fibula, "
+            "patella)");
+  EXPECT_NE(refusal("steps:\n  - view: {frame: [femur], zoom: 0}\n").find("zoom"), std::string::npos);
+  EXPECT_NE(refusal("steps:\n  - view: {frame: [femur], size: 2}\n").find("unknown key"), std::string::npos);
+}
+
 TEST(SceneScript, AnUnknownKeyIsNamedWithItsStep) {
   const std::string m = refusal("steps:\n  - caption: a\n  - move: {bone: femur, by: [1, 2, 3]}\n");
   EXPECT_NE(m.find("lesson.scene.yaml:5"), std::string::npos) << m;
