@@ -21,6 +21,7 @@
 #include "VolumeLoading.h"
 #include "common/Text.h"
 #include "formats/StudioScript.h"
+#include "io/LabelVolumeIO.h"
 #include "mesh/BoneMeshing.h"
 #include "segmentation/Segmenter.h"
 #include "studio/StudioSession.h"
@@ -293,6 +294,20 @@ Status runScripted(RunContext& context, studio_app::StudioController& controller
   return {};
 }
 
+// Whether the labels file beside the CT holds these labels (a reopened session's Esc
+// then quits at once: nothing would be lost).
+bool labelsOnDiskAre(const std::filesystem::path& file, const LabelledVolume& labels) {
+  if (labels.table.labels.empty()) return true;
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return false;
+  auto disk = io::readLabelVolume(file);
+  if (!disk || disk->image.voxels != labels.image.voxels || disk->table.labels.size() != labels.table.labels.size())
+    return false;
+  for (size_t l = 0; l < labels.table.labels.size(); ++l)
+    if (disk->table.labels[l].name != labels.table.labels[l].name) return false;
+  return true;
+}
+
 Status runStudio(RunContext& context, const StudioOptions& options) {
   auto script = checkedScript(options);
   if (!script) return script.error();
@@ -306,6 +321,7 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
   files.session = open->session_file;
   studio_app::StudioController controller(*open->session, *open->view, files);
   if (!open->notices.empty()) controller.say(join(open->notices, "; "));  // the window's status line says them first
+  if (labelsOnDiskAre(files.labels, open->session->labels())) controller.markLabelsSaved();
   if (windowed) return runWindowed(context, controller, *open, *displays);
   return runScripted(context, controller, *open, options, *script, *displays, total);
 }

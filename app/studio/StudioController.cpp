@@ -43,6 +43,10 @@ StudioController::StudioController(studio::StudioSession& session, StudioView& v
   if (auto bone = lastBoneWorkedOn(session.log())) current_bone_ = *bone;
 }
 
+bool StudioController::labelsUnsaved() const {
+  return !session_.labels().table.labels.empty() && session_.labelsVersion() != saved_labels_version_;
+}
+
 StudioController::~StudioController() {
   cancel_requested_ = true;
   if (worker_.joinable()) worker_.join();
@@ -156,6 +160,8 @@ void StudioController::saveAll() {
   for (const formats::StudioAction& save : {labels, seeds}) {
     if (save.kind == StudioActionKind::SaveLabels && session_.labels().table.labels.empty()) continue;
     request(save);
+    if (save.kind == StudioActionKind::SaveLabels && status_.rfind("saved ", 0) == 0)
+      saved_labels_version_ = session_.labelsVersion();
     said += (said.empty() ? "" : "; ") + status_;
   }
   if (!files.session.empty()) {

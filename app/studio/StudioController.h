@@ -66,6 +66,9 @@ class StudioController {
   // Everything the user has, saved to files(): the labels (when there are any),
   // the seeds and the session; the status line says where (Ctrl+S in either view).
   void saveAll();
+  // Whether the labels changed since they were last saved (Ctrl+S, or markLabelsSaved).
+  bool labelsUnsaved() const;
+  void markLabelsSaved() { saved_labels_version_ = session_.labelsVersion(); }  // as the file beside the CT holds them
   bool busy() const { return busy_; }
   WorkProgress progress() const;
   void cancel() { cancel_requested_ = true; }
@@ -104,6 +107,7 @@ class StudioController {
   studio::StudioSession& session_;
   StudioView& view_;
   StudioFiles files_;
+  uint64_t saved_labels_version_ = 0;  // the labels' version last saved; 0: not since this session's edits
   std::string status_ = "ready";
   std::string current_bone_ = "bone-1";
   StudioTool tool_ = StudioTool::Seeds;

@@ -118,7 +118,10 @@ const std::vector<StudioInput::HelpRow>& StudioInput::helpRows() {
 }
 
 bool StudioInput::onKey(int key, bool ctrl, bool shift) {
-  if (key == GUIEventAdapter::KEY_Escape) ctrl = false;  // Esc cancels or quits whatever is held
+  if (key == GUIEventAdapter::KEY_Escape)
+    ctrl = false;  // Esc cancels or quits whatever is held
+  else
+    quit_asked_ = false;  // asked again at the next Esc
   for (const HelpRow& row : helpRows())
     for (const KeyChord& chord : row.chords)
       if (chord.key == key && chord.ctrl == ctrl) return (this->*chord.run)(key, shift);
@@ -129,6 +132,9 @@ bool StudioInput::escapeKey(int, bool) {
   if (controller_.busy()) {
     controller_.cancel();
     controller_.say("cancelling…");
+  } else if (controller_.labelsUnsaved() && !quit_asked_) {
+    quit_asked_ = true;
+    controller_.say("the labels have changes not saved: Ctrl+S saves them; Esc again quits without them");
   } else {
     quit_ = true;
   }

@@ -105,6 +105,7 @@ class StudioInput : public osgGA::GUIEventHandler {
   const ImGuiLayer& panels_;
   std::string cursor_text_;
   bool quit_ = false, help_ = false, build_models_ = false, stereo_seeds_ = false;
+  bool quit_asked_ = false;  // Esc said the labels are not saved; the next Esc quits
   // The press a drag or a click started from; a release within a few pixels is a click.
   bool pressed_ = false, dragged_ = false;
   int button_ = 0;

@@ -60,6 +60,7 @@ class StudioSession {
   const segmentation::SegmentationParams& params() const { return params_; }
   const segmentation::SeedSession& seeds() const { return *seeds_; }
   const LabelledVolume& labels() const { return labels_.labels(); }
+  uint64_t labelsVersion() const { return labels_.version(); }  // changes with every edit, undo and redo
   // The last segmentation's per-bone table and warnings; none before the first.
   const std::optional<segmentation::SegmentationResult>& lastSegmentation() const { return last_segmentation_; }
   // The confidence action's result while the labels are as it saw them; null

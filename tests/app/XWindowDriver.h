@@ -140,6 +140,11 @@ inline std::string takeKeyboard(const PrivateXServer& xserver, const std::string
       std::system(
           xserver.on("xdotool mousemove --window " + id + " " + std::to_string(x) + " " + std::to_string(y)).c_str()),
       0);
+  // A save the window before asked for may still land: let it, and forget it, so
+  // that only this window's Ctrl+S counts (a stale file once let a window that was
+  // not yet taking keys pass).
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  std::filesystem::remove(ctrl_s_writes);
   bool handled = false;
   for (int attempt = 0; attempt < 10 && !handled; ++attempt) {
     EXPECT_EQ(std::system(xserver.on("xdotool key ctrl+s").c_str()), 0);

@@ -301,6 +301,28 @@ TEST_F(StudioInputTest, TheWorkerSegmentsWhileTheWindowIsFreeCancelLeavesTheLabe
   EXPECT_FALSE(session->labels().table.labels.empty()) << controller->status();
   EXPECT_EQ(session->log().back().kind, Kind::Segment);
   EXPECT_TRUE(controller->takeLabelsChanged());
+  // The labels are not saved: Esc asks first, another key forgets the question, a
+  // second Esc in a row quits; after Ctrl+S one Esc quits.
+  EXPECT_TRUE(send(key(GUIEventAdapter::KEY_Escape)));
+  EXPECT_FALSE(input->quitRequested());
+  EXPECT_EQ(controller->status(), "the labels have changes not saved: Ctrl+S saves them; Esc again quits without them");
+  EXPECT_TRUE(send(key('b')));  // the bone window: not a quit
+  EXPECT_TRUE(send(key(GUIEventAdapter::KEY_Escape)));
+  EXPECT_FALSE(input->quitRequested());
+  EXPECT_TRUE(send(key(GUIEventAdapter::KEY_Escape)));
+  EXPECT_TRUE(input->quitRequested());
+}
+
+TEST_F(StudioInputTest, AfterCtrlSOneEscQuits) {
+  findSeedsAndShowACandidate();
+  controller->request(formats::makeAction(Kind::AcceptNear, view->crosshair(), 200, "bone-1"));
+  controller->request(formats::makeAction(Kind::Segment));
+  waitForWorker();
+  ASSERT_FALSE(session->labels().table.labels.empty()) << controller->status();
+  EXPECT_TRUE(controller->labelsUnsaved());
+  EXPECT_TRUE(send(key('s', kCtrl)));
+  EXPECT_TRUE(std::filesystem::exists(dir / "knee.seg.nrrd")) << controller->status();
+  EXPECT_FALSE(controller->labelsUnsaved());
   EXPECT_TRUE(send(key(GUIEventAdapter::KEY_Escape)));
   EXPECT_TRUE(input->quitRequested());
 }
