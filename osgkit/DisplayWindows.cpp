@@ -151,6 +151,14 @@ Expected<osg::ref_ptr<osg::GraphicsContext>> openWindow(const device::WindowConf
     traits->width = static_cast<int>(width);
     traits->height = static_cast<int>(height);
     traits->windowDecoration = false;
+  } else if (!headless) {
+    // A window larger than its screen would lose its bottom (the studio's status
+    // line) off the screen: it is fitted, leaving room for the title bar.
+    osg::GraphicsContext::WindowingSystemInterface* wsi = osg::GraphicsContext::getWindowingSystemInterface();
+    unsigned width = 0, height = 0;
+    if (wsi) wsi->getScreenResolution(*traits, width, height);
+    if (width > 0 && traits->width > static_cast<int>(width)) traits->width = static_cast<int>(width) - 16;
+    if (height > 0 && traits->height > static_cast<int>(height)) traits->height = static_cast<int>(height) - 64;
   }
   traits->doubleBuffer = true;
   traits->windowName = "Osteon: " + window.name;

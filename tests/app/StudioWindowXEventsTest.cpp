@@ -12,6 +12,7 @@
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <regex>
 #include <thread>
 
 #include "CliRunner.h"
@@ -227,6 +228,32 @@ TEST(StudioWindowXEvents,
   std::ifstream(dir / "exit.txt") >> exit_code;
   EXPECT_EQ(exit_code, "0");
   checkWhatWasSaved(session_file, seeds_file, seed, view.crosshair());
+}
+
+// On a screen smaller than the studio's 1600 x 1000 window, the window opens fitted to
+// it (its status line stays on the screen), and still takes keys.
+TEST(StudioWindowXEvents, OnASmallScreenTheWindowFitsIt) {
+  for (const char* tool : {"xdotool", "Xvfb"})
+    if (!test::installed(tool)) {
+      if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set";
+      GTEST_SKIP() << tool << " is not installed";
+    }
+  test::TempDir dir;
+  const std::string d = dir.path().string();
+  const test::PrivateXServer xserver(dir.path(), 1280, 800);
+  ASSERT_FALSE(xserver.display().empty()) << "Xvfb did not start";
+  ASSERT_EQ(test::osteon("phantom -q --size 64,64,40 -o " + d).exit_code, 0);
+  const test::WindowProcess studio(xserver, std::string(OSTEON_EXECUTABLE) + " studio " + d + "/knee.nrrd", dir.path());
+  const std::string window = test::takeKeyboard(xserver, "Osteon studio", dir / "knee.mrk.json", studio);
+  ASSERT_FALSE(window.empty());
+  const test::CommandResult geometry = test::run(xserver.on("xdotool getwindowgeometry " + window));
+  std::smatch size;
+  ASSERT_TRUE(std::regex_search(geometry.output, size, std::regex("Geometry: (\\d+)x(\\d+)"))) << geometry.output;
+  EXPECT_LE(std::stoi(size[1]), 1280) << geometry.output;
+  EXPECT_LE(std::stoi(size[2]), 800) << geometry.output;
+  EXPECT_GT(std::stoi(size[2]), 600) << geometry.output;  // fitted, not shrunk to nothing
+  EXPECT_EQ(std::system(xserver.on("xdotool key Escape").c_str()), 0);
+  EXPECT_TRUE(test::waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); })) << studio.printed();
 }
 
 }  // namespace
