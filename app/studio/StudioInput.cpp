@@ -466,6 +466,15 @@ bool StudioInput::onPress(const GUIEventAdapter& event, bool shift) {
   const auto [x, y] = windowPixelOf(event);
   const auto hit = scene_.hit(x, y);
   if (!hit) return false;
+  // OSG's X11 window sends two presses for a double click, not a DOUBLECLICK: a second
+  // left press soon after a click, where it was, is one.
+  if (event.getButton() == GUIEventAdapter::LEFT_MOUSE_BUTTON && last_click_ &&
+      event.getTime() - last_click_->time_s <= kDoubleClickSeconds &&
+      std::hypot(x - last_click_->x, y - last_click_->y) <= kClickSlopPx) {
+    last_click_.reset();
+    onDoubleClick(*hit);
+    return true;  // its release is no click
+  }
   pressed_ = true;
   dragged_ = false;
   button_ = event.getButton();
@@ -509,6 +518,7 @@ bool StudioInput::onRelease(const GUIEventAdapter& event, bool ctrl, bool shift,
     scene_.hideGuide();
   } else if (!dragged_ && button_ == GUIEventAdapter::LEFT_MOUSE_BUTTON) {
     onClick(press_hit_, ctrl);
+    last_click_ = PastClick{event.getTime(), press_x_, press_y_};
   }
   hover(x, y);
   return true;

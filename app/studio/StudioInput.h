@@ -106,6 +106,11 @@ class StudioInput : public osgGA::GUIEventHandler {
   std::string cursor_text_;
   bool quit_ = false, help_ = false, build_models_ = false, stereo_seeds_ = false;
   bool quit_asked_ = false;  // Esc said the labels are not saved; the next Esc quits
+  struct PastClick {
+    double time_s, x, y;
+  };
+  std::optional<PastClick> last_click_;               // the last plain left click, for a double click
+  static constexpr double kDoubleClickSeconds = 0.4;  // the desktops' usual interval
   // The press a drag or a click started from; a release within a few pixels is a click.
   bool pressed_ = false, dragged_ = false;
   int button_ = 0;

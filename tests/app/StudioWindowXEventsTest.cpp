@@ -6,6 +6,7 @@
 // the session file the window saves after every action.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -228,6 +229,47 @@ TEST(StudioWindowXEvents,
   std::ifstream(dir / "exit.txt") >> exit_code;
   EXPECT_EQ(exit_code, "0");
   checkWhatWasSaved(session_file, seeds_file, seed, view.crosshair());
+}
+
+// A double click as X delivers it (xdotool: two clicks 60 ms apart) on a candidate
+// accepts it with the candidates connected to it: the paper's chain-accept.
+TEST(StudioWindowXEvents, ARealDoubleClickAcceptsTheChain) {
+  for (const char* tool : {"xdotool", "Xvfb"})
+    if (!test::installed(tool)) {
+      if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set";
+      GTEST_SKIP() << tool << " is not installed";
+    }
+  test::TempDir dir;
+  const std::string d = dir.path().string();
+  const test::PrivateXServer xserver(dir.path(), kWidth, kHeight);
+  ASSERT_FALSE(xserver.display().empty()) << "Xvfb did not start";
+  ASSERT_EQ(test::osteon("phantom -q --size 180,180,106 -o " + d).exit_code, 0);
+  const FirstCandidate first = firstAxialCandidate(dir.path());
+  ASSERT_TRUE(first.found) << "no candidate in the first axial slice shown";
+  const std::filesystem::path session_file = dir / "knee.session.json";
+  const test::WindowProcess studio(xserver, std::string(OSTEON_EXECUTABLE) + " studio " + d + "/knee.nrrd", dir.path());
+  const std::string window = test::takeKeyboard(xserver, "Osteon studio", dir / "knee.mrk.json", studio);
+  ASSERT_FALSE(window.empty());
+  ASSERT_EQ(std::system(xserver.on("xdotool key f").c_str()), 0);
+  ASSERT_TRUE(test::waitFor([&] { return loggedKinds(session_file).size() == 1; })) << studio.printed();
+  ASSERT_EQ(std::system(xserver
+                            .on("xdotool mousemove --window " + window + " " + first.pixelOf(first.seed) +
+                                " click --repeat 2 --delay 60 1")
+                            .c_str()),
+            0);
+  ASSERT_TRUE(test::waitFor([&] {
+    const auto kinds = loggedKinds(session_file);
+    return std::find(kinds.begin(), kinds.end(), StudioActionKind::AcceptGroup) != kinds.end();
+  })) << "the double click accepted no chain"
+      << studio.printed();
+  const auto kinds = loggedKinds(session_file);
+  ASSERT_EQ(kinds.size(), 3u);
+  EXPECT_EQ(kinds[1], StudioActionKind::AcceptNear);  // the first click, then the double click
+  auto seeds = formats::readStudioSession(session_file);
+  ASSERT_TRUE(seeds) << seeds.error().message;
+  EXPECT_LT(norm(seeds->log[2].at_lps_mm - first.seed), 1e-3);
+  EXPECT_EQ(std::system(xserver.on("xdotool key Escape").c_str()), 0);
+  EXPECT_TRUE(test::waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); })) << studio.printed();
 }
 
 // On a screen smaller than the studio's 1600 x 1000 window, the window opens fitted to

@@ -42,10 +42,15 @@ struct NoAction : osgGA::GUIActionAdapter {
   void requestWarpPointer(float, float) override {}
 };
 
-// An event at window pixel (x from the left, y from the bottom).
+// The events' clock: a second between events unless a test says otherwise, so two
+// clicks are never taken for a double click by accident.
+double event_time_s = 0;
+
+// An event at window pixel (x from the left, y from the bottom), a second after the last.
 osg::ref_ptr<GUIEventAdapter> mouse(GUIEventAdapter::EventType type, double x, double y,
                                     int button = GUIEventAdapter::LEFT_MOUSE_BUTTON, int modifiers = 0) {
   osg::ref_ptr<GUIEventAdapter> e = new GUIEventAdapter;
+  e->setTime(event_time_s += 1.0);
   e->setEventType(type);
   e->setWindowRectangle(0, 0, kWidth, kHeight);
   e->setInputRange(0, 0, kWidth, kHeight);
@@ -397,6 +402,36 @@ TEST_F(StudioInputTest, ABoxDragAcceptsItsCandidatesAltDragRegroupsThemCtrlDragD
   EXPECT_EQ(session->seeds().ids().size(), seeds_before);
   EXPECT_TRUE(send(key('z', kCtrl)));
   EXPECT_EQ(session->seeds().near(c, 1e-3).size(), 1u);
+}
+
+// As OSG's X11 window sends a double click: two presses 0.1 s apart where the first
+// click was, no DOUBLECLICK event. Two clicks a second apart stay two clicks.
+TEST_F(StudioInputTest, TwoPressesInQuickSuccessionAreADoubleClickTwoSlowOnesTwoClicks) {
+  const auto seed = findSeedsAndShowACandidate();
+  controller->setCurrentBone("femur");
+  const size_t id = session->seeds().near(seed.seed.lps_mm, 1e-3).at(0);
+  const auto group = session->seeds().connectedGroup(id);
+  ASSERT_GT(group.size(), 3u) << "the candidate connects to few others";
+  const auto [x, y] = axialPixelOf(seed.seed.lps_mm);
+  click({x, y});
+  click({x, y});  // a second later: the seed discarded again
+  EXPECT_EQ(stateAt(seed.seed.lps_mm), SeedState::Discarded);
+  EXPECT_TRUE(send(key('z', kCtrl)));
+  EXPECT_TRUE(send(key('z', kCtrl)));
+  EXPECT_EQ(stateAt(seed.seed.lps_mm), SeedState::Candidate);
+  for (const auto& [type, dt] : {std::pair{GUIEventAdapter::PUSH, 1.0},
+                                 {GUIEventAdapter::RELEASE, 0.05},
+                                 {GUIEventAdapter::PUSH, 0.05},
+                                 {GUIEventAdapter::RELEASE, 0.05}}) {
+    auto e = mouse(type, x, y);
+    e->setTime(event_time_s += dt - 1.0);  // the helper's second, taken back
+    send(e);
+  }
+  redraw();
+  std::vector<size_t> accepted;
+  for (size_t n : session->seeds().ids())
+    if (session->seeds().seed(n)->state == SeedState::Accepted) accepted.push_back(n);
+  EXPECT_EQ(accepted, group) << controller->status();
 }
 
 TEST_F(StudioInputTest, ADoubleClickAcceptsTheConnectedGroupDeleteDeletesTheSeedAAcceptsTheSlice) {
