@@ -85,9 +85,25 @@ int mouseButton(int osg_button) {
 // Builds and renders the panels where OSG draws it: after the views, with the
 // OpenGL state OSG left put back to what the OpenGL 2 back-end expects (no
 // program, no buffer objects), and OSG told afterwards that its state is unknown.
+// The panels' characters: Latin-1 and the few the program's texts use beyond it
+// (the ellipsis of "segment…", dashes, ×, °, arrows, ≥ and ≤). The ranges stay alive
+// for the font atlas.
+const ImWchar* panelGlyphs() {
+  static ImVector<ImWchar> ranges = [] {
+    ImFontGlyphRangesBuilder builder;
+    builder.AddRanges(ImGui::GetIO().Fonts->GetGlyphRangesDefault());
+    builder.AddText("…–—×°→←↑↓≥≤±·");
+    ImVector<ImWchar> built;
+    builder.BuildRanges(&built);
+    return built;
+  }();
+  return ranges.Data;
+}
+
 class ImGuiDrawable : public osg::Drawable {
  public:
-  ImGuiDrawable(ImGuiContext* context, std::function<void()> build) : context_(context), build_(std::move(build)) {
+  ImGuiDrawable(ImGuiContext* context, std::shared_ptr<ImGuiInputQueue> buttons, std::function<void()> build)
+      : context_(context), buttons_(std::move(buttons)), build_(std::move(build)) {
     setUseDisplayList(false);
     setUseVertexBufferObjects(false);
     setDataVariance(osg::Object::DYNAMIC);
@@ -124,6 +140,7 @@ class ImGuiDrawable : public osg::Drawable {
     state->setActiveTextureUnit(0);
     state->setClientActiveTextureUnit(0);
 
+    buttons_->nextFrame(io.MouseDown);
     ImGui_ImplOpenGL2_NewFrame();
     ImGui::NewFrame();
     build_();
@@ -137,6 +154,7 @@ class ImGuiDrawable : public osg::Drawable {
 
  private:
   ImGuiContext* context_;
+  std::shared_ptr<ImGuiInputQueue> buttons_;
   std::function<void()> build_;
   mutable bool initialised_ = false;
   mutable double last_time_ = 0;
@@ -151,7 +169,8 @@ ImGuiLayer::ImGuiLayer(std::function<void()> build) {
   io.IniFilename = nullptr;  // the layout is the program's, not a file's in the working folder
   mapKeys(io);
   const char* dejavu = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-  if (std::filesystem::exists(dejavu)) io.Fonts->AddFontFromFileTTF(dejavu, 15.0f);
+  if (std::filesystem::exists(dejavu)) io.Fonts->AddFontFromFileTTF(dejavu, 15.0f, nullptr, panelGlyphs());
+  io.Fonts->Build();
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 0;
   ImGui::SetCurrentContext(previous ? previous : context_);
@@ -164,12 +183,18 @@ ImGuiLayer::ImGuiLayer(std::function<void()> build) {
   camera_->setProjectionMatrixAsOrtho2D(-1, 1, -1, 1);
   camera_->setViewMatrix(osg::Matrix::identity());
   camera_->setCullingActive(false);
-  camera_->addChild(new ImGuiDrawable(context_, std::move(build)));
+  camera_->addChild(new ImGuiDrawable(context_, buttons_, std::move(build)));
 }
 
 ImGuiLayer::~ImGuiLayer() {
   camera_->removeChildren(0, camera_->getNumChildren());  // the back-end shuts down first
   ImGui::DestroyContext(context_);
+}
+
+bool ImGuiLayer::fontHas(unsigned codepoint) const {
+  ImGui::SetCurrentContext(context_);
+  const ImFont* font = ImGui::GetIO().Fonts->Fonts.empty() ? nullptr : ImGui::GetIO().Fonts->Fonts[0];
+  return font && font->FindGlyphNoFallback(static_cast<ImWchar>(codepoint)) != nullptr;
 }
 
 bool ImGuiLayer::wantsMouse() const {
@@ -202,7 +227,7 @@ bool ImGuiLayer::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& /
     case GUIEventAdapter::RELEASE: {
       mouseAt();
       const int button = mouseButton(event.getButton());
-      if (button >= 0) io.MouseDown[button] = event.getEventType() == GUIEventAdapter::PUSH;
+      buttons_->push(button, event.getEventType() == GUIEventAdapter::PUSH);
       return io.WantCaptureMouse;
     }
     case GUIEventAdapter::SCROLL:

@@ -7,9 +7,12 @@
 // wantsKeyboard): a click on a button never reaches the slice under it.
 
 #include <functional>
+#include <memory>
 
 #include <osg/Camera>
 #include <osgGA/GUIEventHandler>
+
+#include "ImGuiInputQueue.h"
 
 struct ImGuiContext;
 
@@ -25,10 +28,13 @@ class ImGuiLayer : public osgGA::GUIEventHandler {
   bool handle(const osgGA::GUIEventAdapter& event, osgGA::GUIActionAdapter& actions) override;
   bool wantsMouse() const;
   bool wantsKeyboard() const;
+  // Whether the panels' font draws this character (the ellipsis, dashes, ×, °, →).
+  bool fontHas(unsigned codepoint) const;
 
  private:
   ImGuiContext* context_ = nullptr;
   osg::ref_ptr<osg::Camera> camera_;
+  std::shared_ptr<ImGuiInputQueue> buttons_ = std::make_shared<ImGuiInputQueue>();  // the drawable takes them
 };
 
 }  // namespace osteon::studio_app
