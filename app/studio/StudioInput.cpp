@@ -101,6 +101,7 @@ const std::vector<StudioInput::HelpRow>& StudioInput::helpRows() {
        {{K::KEY_Delete, false, &I::deleteSeedKey}, {K::KEY_BackSpace, false, &I::deleteSeedKey}}},
       {"B / T", "bone / soft-tissue window", {{'b', false, &I::windowPresetKey}, {'t', false, &I::windowPresetKey}}},
       {"L", "the view under the mouse alone, or all four", {{'l', false, &I::oneBigKey}}},
+      {"O", "the slice planes in the 3D view: hide, or show again", {{'o', false, &I::planesKey}}},
       {"Ctrl+Z / Ctrl+Y", "undo / redo (seeds and labels)", {{'z', true, &I::undoKey}, {'y', true, &I::redoKey}}},
       {"Ctrl+S", "save labels, seeds and session", {{'s', true, &I::saveKey}}},
       {"S / P / E / I / C",
@@ -219,6 +220,13 @@ bool StudioInput::stereoSeedsKey(int, bool) {
 
 bool StudioInput::oneBigKey(int, bool) {
   toggleOneBig();
+  return true;
+}
+
+bool StudioInput::planesKey(int, bool) {
+  scene_.setPlanesVisible(!scene_.planesVisible());
+  controller_.say(scene_.planesVisible() ? "the slice planes shown in the 3D view"
+                                         : "the slice planes hidden in the 3D view (O shows them)");
   return true;
 }
 

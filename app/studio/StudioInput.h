@@ -74,6 +74,7 @@ class StudioInput : public osgGA::GUIEventHandler {
   bool buildModelsKey(int key, bool shift);
   bool stereoSeedsKey(int key, bool shift);
   bool oneBigKey(int key, bool shift);
+  bool planesKey(int key, bool shift);
   bool deleteSeedKey(int key, bool shift);
   bool brushKey(int key, bool shift);
   bool sliceKey(int key, bool shift);

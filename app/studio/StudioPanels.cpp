@@ -156,7 +156,12 @@ void StudioPanels::progressOrSegment() {
   }
   const auto& result = controller_.session().lastSegmentation();
   if (result)
-    for (const std::string& warning : result->warnings) ImGui::TextColored({1, 0.6f, 0.2f, 1}, "%s", warning.c_str());
+    for (const std::string& warning : result->warnings) {  // whole, wrapped to the panel, and as a tooltip
+      ImGui::PushTextWrapPos(0);
+      ImGui::TextColored({1, 0.6f, 0.2f, 1}, "%s", warning.c_str());
+      ImGui::PopTextWrapPos();
+      tooltip(warning.c_str());
+    }
   confidence();
 }
 

@@ -62,6 +62,9 @@ class StudioScene {
   Status showBones(const studio::StudioSession& session);
   // The bones' meshes made elsewhere (BackgroundMesher), in place of those shown.
   void showMeshes(const std::vector<TriangleMesh>& meshes);
+  // The three slice planes in the 3D view, which hide the bones behind them.
+  void setPlanesVisible(bool visible) { planes_->setNodeMask(visible ? ~0u : 0u); }
+  bool planesVisible() const { return planes_->getNodeMask() != 0; }
 
   // Window pixel (x from the left, y from the bottom) → pane, image fractions.
   std::optional<PaneHit> hit(double x, double y) const;

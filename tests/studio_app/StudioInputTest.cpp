@@ -566,6 +566,15 @@ TEST_F(StudioInputTest, LShowsTheViewUnderTheMouseAloneAndAgainAllFour) {
   EXPECT_EQ(scene->paneRect(StudioPane::Coronal).width, kWidth / 2);
 }
 
+TEST_F(StudioInputTest, OHidesTheSlicePlanesInThe3dViewAndShowsThemAgain) {
+  ASSERT_TRUE(scene->planesVisible());
+  EXPECT_TRUE(send(key('o')));
+  EXPECT_FALSE(scene->planesVisible());
+  EXPECT_EQ(controller->status(), "the slice planes hidden in the 3D view (O shows them)");
+  EXPECT_TRUE(send(key('o')));
+  EXPECT_TRUE(scene->planesVisible());
+}
+
 TEST_F(StudioInputTest, MWithoutBonesSaysToSegmentFirstAndStays) {
   EXPECT_TRUE(send(key('m')));
   EXPECT_FALSE(input->buildModelsRequested());
