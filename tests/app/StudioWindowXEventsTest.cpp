@@ -42,6 +42,21 @@ std::vector<StudioActionKind> loggedKinds(const std::filesystem::path& session) 
   return kinds;
 }
 
+// Each test runs its own X server (xdotool's events reach only its windows) in a
+// folder of its own; without xdotool or Xvfb it skips, or fails under CI.
+class StudioWindowXEvents : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    for (const char* tool : {"xdotool", "Xvfb"})
+      if (!test::installed(tool)) {
+        if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set";
+        GTEST_SKIP() << tool << " is not installed";
+      }
+  }
+  test::TempDir dir;
+  const std::string d = dir.path().string();
+};
+
 // The candidates the window will find, found here too (the search is
 // deterministic): the first one of the first axial slice the window shows, and
 // where the window draws a point of that slice (xdotool's "x y", rows from the top).
@@ -134,15 +149,8 @@ void placeAStylusSeed(const std::function<bool(const std::string&)>& xdotool,
   EXPECT_NE(studioSaid().find("studio: back from the stereo seed view"), std::string::npos) << studioSaid();
 }
 
-TEST(StudioWindowXEvents,
-     AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSavesMHandlesTheModelsVPlacesAStylusSeedEscQuits) {
-  for (const char* tool : {"xdotool", "Xvfb"})
-    if (!test::installed(tool)) {
-      if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set";
-      GTEST_SKIP() << tool << " is not installed";
-    }
-  test::TempDir dir;
-  const std::string d = dir.path().string();
+TEST_F(StudioWindowXEvents,
+       AClickValidatesASeedADragPaintsCtrlZUndoesItCtrlSSavesMHandlesTheModelsVPlacesAStylusSeedEscQuits) {
   const test::PrivateXServer xserver(dir.path(), kWidth, kHeight);
   ASSERT_FALSE(xserver.display().empty()) << "Xvfb did not start";
   auto xdotool = [&xserver](const std::string& arguments) {
@@ -233,14 +241,7 @@ TEST(StudioWindowXEvents,
 
 // A double click as X delivers it (xdotool: two clicks 60 ms apart) on a candidate
 // accepts it with the candidates connected to it: the paper's chain-accept.
-TEST(StudioWindowXEvents, ARealDoubleClickAcceptsTheChain) {
-  for (const char* tool : {"xdotool", "Xvfb"})
-    if (!test::installed(tool)) {
-      if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set";
-      GTEST_SKIP() << tool << " is not installed";
-    }
-  test::TempDir dir;
-  const std::string d = dir.path().string();
+TEST_F(StudioWindowXEvents, ARealDoubleClickAcceptsTheChain) {
   const test::PrivateXServer xserver(dir.path(), kWidth, kHeight);
   ASSERT_FALSE(xserver.display().empty()) << "Xvfb did not start";
   ASSERT_EQ(test::osteon("phantom -q --size 180,180,106 -o " + d).exit_code, 0);
@@ -274,14 +275,7 @@ TEST(StudioWindowXEvents, ARealDoubleClickAcceptsTheChain) {
 
 // On a screen smaller than the studio's 1600 x 1000 window, the window opens fitted to
 // it (its status line stays on the screen), and still takes keys.
-TEST(StudioWindowXEvents, OnASmallScreenTheWindowFitsIt) {
-  for (const char* tool : {"xdotool", "Xvfb"})
-    if (!test::installed(tool)) {
-      if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set";
-      GTEST_SKIP() << tool << " is not installed";
-    }
-  test::TempDir dir;
-  const std::string d = dir.path().string();
+TEST_F(StudioWindowXEvents, OnASmallScreenTheWindowFitsIt) {
   const test::PrivateXServer xserver(dir.path(), 1280, 800);
   ASSERT_FALSE(xserver.display().empty()) << "Xvfb did not start";
   ASSERT_EQ(test::osteon("phantom -q --size 64,64,40 -o " + d).exit_code, 0);

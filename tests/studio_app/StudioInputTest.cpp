@@ -129,6 +129,26 @@ class StudioInputTest : public ::testing::Test {
     ADD_FAILURE() << "the search found no candidate";
     return {};
   }
+  // A left drag on the axial view from one point to another (on one row), in four moves.
+  void dragAlongX(const Vec3& from_lps, const Vec3& to_lps) {
+    const auto from = axialPixelOf(from_lps), to = axialPixelOf(to_lps);
+    send(mouse(GUIEventAdapter::PUSH, from.first, from.second));
+    for (double s : {0.25, 0.5, 0.75, 1.0})
+      send(mouse(GUIEventAdapter::DRAG, from.first + s * (to.first - from.first), from.second));
+    send(mouse(GUIEventAdapter::RELEASE, to.first, to.second));
+  }
+  // The candidates connected to the seed (its chain), which a double click accepts.
+  std::vector<size_t> connectedGroupOf(size_t id) {
+    const auto group = session->seeds().connectedGroup(id);
+    EXPECT_GT(group.size(), 3u) << "the candidate connects to few others";
+    return group;
+  }
+  std::vector<size_t> acceptedSeeds() const {
+    std::vector<size_t> accepted;
+    for (size_t n : session->seeds().ids())
+      if (session->seeds().seed(n)->state == SeedState::Accepted) accepted.push_back(n);
+    return accepted;
+  }
   SeedState stateAt(const Vec3& lps) {
     const auto ids = session->seeds().near(lps, 1e-3);
     EXPECT_EQ(ids.size(), 1u);
@@ -219,11 +239,7 @@ TEST_F(StudioInputTest, APaintDragIsOneStrokeOfTheCurrentBoneThatCtrlZTakesBackW
   ASSERT_TRUE(send(key('p')));
   EXPECT_EQ(controller->tool(), StudioTool::Paint);
   const Vec3 c = view->crosshair();
-  const auto from = axialPixelOf(c + Vec3{-10, 0, 0}), to = axialPixelOf(c + Vec3{10, 0, 0});
-  send(mouse(GUIEventAdapter::PUSH, from.first, from.second));
-  for (double s : {0.25, 0.5, 0.75, 1.0})
-    send(mouse(GUIEventAdapter::DRAG, from.first + s * (to.first - from.first), from.second));
-  send(mouse(GUIEventAdapter::RELEASE, to.first, to.second));
+  dragAlongX(c + Vec3{-10, 0, 0}, c + Vec3{10, 0, 0});
   redraw();
   const LabelInfo* femur = session->labels().table.findByName("femur");
   ASSERT_NE(femur, nullptr) << controller->status();
@@ -248,11 +264,7 @@ TEST_F(StudioInputTest, WithTheThresholdBrushOnADragPaintsOnlyTheVoxelsInItsHuRa
   controller->brush().threshold = true;
   controller->brush().hu_range = {700, 3071};
   const Vec3 c = view->crosshair();
-  const auto from = axialPixelOf(c + Vec3{-40, 0, 0}), to = axialPixelOf(c + Vec3{40, 0, 0});
-  send(mouse(GUIEventAdapter::PUSH, from.first, from.second));
-  for (double s : {0.25, 0.5, 0.75, 1.0})
-    send(mouse(GUIEventAdapter::DRAG, from.first + s * (to.first - from.first), from.second));
-  send(mouse(GUIEventAdapter::RELEASE, to.first, to.second));
+  dragAlongX(c + Vec3{-40, 0, 0}, c + Vec3{40, 0, 0});
   const LabelInfo* femur = session->labels().table.findByName("femur");
   ASSERT_NE(femur, nullptr) << controller->status();
   const auto& voxels = session->labels().image.voxels;
@@ -410,8 +422,7 @@ TEST_F(StudioInputTest, TwoPressesInQuickSuccessionAreADoubleClickTwoSlowOnesTwo
   const auto seed = findSeedsAndShowACandidate();
   controller->setCurrentBone("femur");
   const size_t id = session->seeds().near(seed.seed.lps_mm, 1e-3).at(0);
-  const auto group = session->seeds().connectedGroup(id);
-  ASSERT_GT(group.size(), 3u) << "the candidate connects to few others";
+  const auto group = connectedGroupOf(id);
   const auto [x, y] = axialPixelOf(seed.seed.lps_mm);
   click({x, y});
   click({x, y});  // a second later: the seed discarded again
@@ -428,18 +439,14 @@ TEST_F(StudioInputTest, TwoPressesInQuickSuccessionAreADoubleClickTwoSlowOnesTwo
     send(e);
   }
   redraw();
-  std::vector<size_t> accepted;
-  for (size_t n : session->seeds().ids())
-    if (session->seeds().seed(n)->state == SeedState::Accepted) accepted.push_back(n);
-  EXPECT_EQ(accepted, group) << controller->status();
+  EXPECT_EQ(acceptedSeeds(), group) << controller->status();
 }
 
 TEST_F(StudioInputTest, ADoubleClickAcceptsTheConnectedGroupDeleteDeletesTheSeedAAcceptsTheSlice) {
   const auto seed = findSeedsAndShowACandidate();
   controller->setCurrentBone("femur");
   const size_t id = session->seeds().near(seed.seed.lps_mm, 1e-3).at(0);
-  const auto group = session->seeds().connectedGroup(id);
-  ASSERT_GT(group.size(), 3u) << "the candidate connects to few others";
+  const auto group = connectedGroupOf(id);
   const auto [x, y] = axialPixelOf(seed.seed.lps_mm);
   // As OSG sends one: press, release, the second press as a double click, release.
   send(mouse(GUIEventAdapter::PUSH, x, y));
@@ -447,10 +454,7 @@ TEST_F(StudioInputTest, ADoubleClickAcceptsTheConnectedGroupDeleteDeletesTheSeed
   send(mouse(GUIEventAdapter::DOUBLECLICK, x, y));
   send(mouse(GUIEventAdapter::RELEASE, x, y));
   redraw();
-  std::vector<size_t> accepted;
-  for (size_t n : session->seeds().ids())
-    if (session->seeds().seed(n)->state == SeedState::Accepted) accepted.push_back(n);
-  EXPECT_EQ(accepted, group) << controller->status();
+  EXPECT_EQ(acceptedSeeds(), group) << controller->status();
   std::set<int64_t> slices;
   for (size_t n : group) slices.insert(session->seeds().seed(n)->seed.slice);
   EXPECT_GT(slices.size(), 3u) << "the group does not go on through the slices";
