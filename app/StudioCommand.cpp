@@ -321,7 +321,8 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
   files.session = open->session_file;
   studio_app::StudioController controller(*open->session, *open->view, files);
   if (!open->notices.empty()) controller.say(join(open->notices, "; "));  // the window's status line says them first
-  if (labelsOnDiskAre(files.labels, open->session->labels())) controller.markLabelsSaved();
+  // Only the window asks before quitting; a script or a screenshot reads no labels file for it.
+  if (windowed && labelsOnDiskAre(files.labels, open->session->labels())) controller.markLabelsSaved();
   if (windowed) return runWindowed(context, controller, *open, *displays);
   return runScripted(context, controller, *open, options, *script, *displays, total);
 }
