@@ -76,6 +76,11 @@ std::vector<SessionActions::Row> SessionActions::seedActions() {
     session.noteStep(StudioSession::Kind::Seeds, before);
     return session.seeds_->nextUndo().value_or("nothing changed");
   };
+  // The change made to the seeds found, or an error naming what was not found.
+  [[maybe_unused]] static constexpr auto onFound = [](StudioSession& session, const std::vector<size_t>& ids,
+                                                      const std::string& none, const auto& change) {
+    return ids.empty() ? Expected<std::string>(badInput(none)) : step(session, [&] { return change(ids); });
+  };
   return {
       {A::FindSeeds,
        [](auto& s, const auto&, const auto& progress) -> Expected<std::string> {
@@ -87,35 +92,33 @@ std::vector<SessionActions::Row> SessionActions::seedActions() {
        }},
       {A::AcceptNear,
        [](auto& s, const auto& a, const auto&) -> Expected<std::string> {
-         const auto ids = s.seeds_->near(a.at_lps_mm, a.radius_mm, SeedState::Candidate);
-         if (ids.empty()) return badInput("no candidate seed within " + within(a));
-         return step(s, [&] { return s.seeds_->accept(ids, a.bone); });
+         return onFound(s, s.seeds_->near(a.at_lps_mm, a.radius_mm, SeedState::Candidate),
+                        "no candidate seed within " + within(a),
+                        [&](const auto& ids) { return s.seeds_->accept(ids, a.bone); });
        }},
       {A::DiscardNear,
        [](auto& s, const auto& a, const auto&) -> Expected<std::string> {
-         const auto ids = s.seeds_->near(a.at_lps_mm, a.radius_mm);
-         if (ids.empty()) return badInput("no seed within " + within(a));
-         return step(s, [&] { return s.seeds_->discard(ids); });
+         return onFound(s, s.seeds_->near(a.at_lps_mm, a.radius_mm), "no seed within " + within(a),
+                        [&](const auto& ids) { return s.seeds_->discard(ids); });
        }},
       {A::AcceptInBox,
        [](auto& s, const auto& a, const auto&) -> Expected<std::string> {
-         const auto ids = s.seeds_->inBox(a.at_lps_mm, a.to_lps_mm, SeedState::Candidate);
-         if (ids.empty()) return badInput("no candidate seed " + inTheBox(a));
-         return step(s, [&] { return s.seeds_->accept(ids, a.bone); });
+         return onFound(s, s.seeds_->inBox(a.at_lps_mm, a.to_lps_mm, SeedState::Candidate),
+                        "no candidate seed " + inTheBox(a),
+                        [&](const auto& ids) { return s.seeds_->accept(ids, a.bone); });
        }},
       {A::DiscardInBox,
        [](auto& s, const auto& a, const auto&) -> Expected<std::string> {
-         const auto ids = s.seeds_->inBox(a.at_lps_mm, a.to_lps_mm);
-         if (ids.empty()) return badInput("no seed " + inTheBox(a));
-         return step(s, [&] { return s.seeds_->discard(ids); });
+         return onFound(s, s.seeds_->inBox(a.at_lps_mm, a.to_lps_mm), "no seed " + inTheBox(a),
+                        [&](const auto& ids) { return s.seeds_->discard(ids); });
        }},
       {A::AssignInBox,
        [](auto& s, const auto& a, const auto&) -> Expected<std::string> {
          std::vector<size_t> ids;
          for (size_t id : s.seeds_->inBox(a.at_lps_mm, a.to_lps_mm))
            if (s.seeds_->seed(id)->state != SeedState::Discarded) ids.push_back(id);
-         if (ids.empty()) return badInput("no candidate or accepted seed " + inTheBox(a));
-         return step(s, [&] { return s.seeds_->accept(ids, a.bone); });
+         return onFound(s, ids, "no candidate or accepted seed " + inTheBox(a),
+                        [&](const auto& found) { return s.seeds_->accept(found, a.bone); });
        }},
       {A::AcceptGroup,
        [](auto& s, const auto& a, const auto&) -> Expected<std::string> {
