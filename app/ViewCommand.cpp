@@ -6,6 +6,7 @@
 #include "SceneWindow.h"
 #include "common/AtomicFile.h"
 #include "common/Text.h"
+#include "osgkit/Hud.h"
 #include "viewer/BoneInteraction.h"
 #include "viewer/ViewerInput.h"
 #include "viewer/ViewerRun.h"
@@ -20,6 +21,7 @@ struct ViewCliOptions {
   std::string select;
   std::string view = "anterior";
   bool no_help = false;
+  std::optional<size_t> table_rows;
   DisplayCliOptions display;
   std::optional<double> at_s;
   std::optional<double> replay_s;
@@ -59,6 +61,7 @@ Status runView(RunContext& context, const ViewCliOptions& cli) {
   options.view = *view;
   if (!cli.select.empty()) options.select = cli.select;
   options.show_help = !cli.no_help;
+  options.table_rows = cli.table_rows;
   options.load_placements = !cli.placements.empty();
   options.placements_file =
       cli.placements.empty() ? viewer::defaultPlacementsFile(cli.input) : std::filesystem::path(cli.placements);
@@ -112,6 +115,9 @@ void addViewCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_option("--view", options->view, "camera from: anterior, posterior, left, right, superior, inferior")
       ->capture_default_str();
   command->add_flag("--no-help", options->no_help, "start with the help overlay hidden");
+  command->add_option("--table-rows", options->table_rows,
+                      "most bone pairs in the distance table: overlapping, then nearest first (0: all; default " +
+                          std::to_string(osgkit::Hud::kDefaultTableRows) + ")");
   addDisplayOptions(*command, options->display);
   command->add_option("--at", options->at_s, "poll the tracker at this time in seconds (screenshots of a timeline)");
   command->add_option("--replay", options->replay_s,

@@ -30,3 +30,7 @@ target_link_libraries(segmentation_perturbations PRIVATE osteon_evaluation osteo
 # Corrections until each bone is right, by a simulated user in a studio session (docs/benchmarks.md).
 add_executable(click_budget ClickBudget.cpp)
 target_link_libraries(click_budget PRIVATE osteon_evaluation CLI11::CLI11 nlohmann_json::nlohmann_json osteon_warnings)
+
+# osteon view's frames while dragging against osgviewer's on the same bones (needs X; see the file's header).
+add_executable(viewer_frame_bench ViewerFrameBench.cpp)
+target_link_libraries(viewer_frame_bench PRIVATE osteon_viewer osteon_warnings)

@@ -5,7 +5,7 @@
 # "osgkit/…"; nothing here handles events of its own.
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgGA osgText osgUtil osgViewer)
 
-add_library(osteon_osgkit STATIC BonePicking.cpp BoneGraph.cpp BoneGraphFollower.cpp DesktopTrackerInput.cpp DisplayWindows.cpp HeadTrackedDisplay.cpp Hud.cpp
+add_library(osteon_osgkit STATIC BonePicking.cpp BoneGraph.cpp BoneGraphFollower.cpp DesktopTrackerInput.cpp CachedOverlay.cpp DisplayWindows.cpp HeadTrackedDisplay.cpp Hud.cpp
                                  InteractiveBoneGraph.cpp NodeMeshes.cpp ScreenCapture.cpp SliceImages.cpp SliceQuads.cpp StylusModel.cpp ViewerFont.cpp)
 osteon_public_headers(osteon_osgkit osgkit "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(osteon_osgkit SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})

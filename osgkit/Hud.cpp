@@ -34,6 +34,23 @@ osg::ref_ptr<osg::Geometry> makePanel() {
   return panel;
 }
 
+// The panel around the text's extent (nothing where the text is empty or hidden).
+// Returns the panel's corners: x0, y0, x1, y1.
+osg::Vec4 fitPanel(osg::Geometry& panel, const osgText::Text& text) {
+  const osg::BoundingBox box = text.getBoundingBox();
+  const bool shown = text.getNodeMask() != 0 && !text.getText().empty() && box.valid();
+  const float x0 = shown ? box.xMin() - kPanelMargin : 0, x1 = shown ? box.xMax() + kPanelMargin : 0;
+  const float y0 = shown ? box.yMin() - kPanelMargin : 0, y1 = shown ? box.yMax() + kPanelMargin : 0;
+  auto& corners = static_cast<osg::Vec3Array&>(*panel.getVertexArray());
+  corners[0].set(x0, y0, 0);
+  corners[1].set(x1, y0, 0);
+  corners[2].set(x1, y1, 0);
+  corners[3].set(x0, y1, 0);
+  corners.dirty();
+  panel.dirtyBound();
+  return {x0, y0, x1, y1};
+}
+
 }  // namespace
 
 Hud::Hud(std::vector<std::string> bone_names, const std::string& help_text)
@@ -52,22 +69,26 @@ Hud::Hud(std::vector<std::string> bone_names, const std::string& help_text)
   help_->setAlignment(osgText::Text::LEFT_TOP);
   table_ = makeText(kHelpSize, osg::Vec4(1, 1, 1, 1), FontStyle::Monospace);
   table_->setAlignment(osgText::Text::RIGHT_TOP);
-  table_->setBackdropType(osgText::Text::OUTLINE);
-  help_->setBackdropType(osgText::Text::OUTLINE);
+  help_->setBackdropType(osgText::Text::OUTLINE);  // drawn once into the cache: its cost does not matter
   help_panel_ = makePanel();
   status_ = makeText(kStatusSize, osg::Vec4(0.8f, 0.9f, 1, 1));
   status_->setAlignment(osgText::Text::LEFT_BOTTOM);
-  status_->setBackdropType(osgText::Text::OUTLINE);
   tracker_ = makeText(kStatusSize, osg::Vec4(0.8f, 0.9f, 1, 1));
   tracker_->setAlignment(osgText::Text::RIGHT_BOTTOM);
-  tracker_->setBackdropType(osgText::Text::OUTLINE);
   caption_ = makeText(kCaptionSize, osg::Vec4(1, 0.95f, 0.7f, 1));
   caption_->setAlignment(osgText::Text::CENTER_BOTTOM);
-  caption_->setBackdropType(osgText::Text::OUTLINE);
+  help_cache_.addDrawable(help_panel_);
+  help_cache_.addDrawable(help_);
+  camera_->addChild(help_cache_.node());
+  // The text that changes as bones move sits on panels too, not outlined: the
+  // outline's shader samples each glyph ten times, and under llvmpipe that took
+  // 10 of a 28 ms frame for a 7-row table and the status line.
   osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-  geode->addDrawable(help_panel_);
-  for (osgText::Text* t : {help_.get(), table_.get(), status_.get(), tracker_.get(), caption_.get()})
+  for (osgText::Text* t : {table_.get(), status_.get(), tracker_.get(), caption_.get()}) {
+    panels_.emplace_back(t, makePanel());
+    geode->addDrawable(panels_.back().second);
     geode->addDrawable(t);
+  }
   camera_->addChild(geode);
   resize(1280, 800);
 }
@@ -87,22 +108,19 @@ void Hud::resize(int width, int height) {
   tracker_->setCharacterSize(kStatusSize * scale_);
   caption_->setCharacterSize(kCaptionSize * scale_);
   help_->setPosition({kMargin, height - kMargin, 0});
-  const osg::BoundingBox box = help_->getBoundingBox();
-  auto& corners = static_cast<osg::Vec3Array&>(*help_panel_->getVertexArray());
-  const float x0 = box.xMin() - kPanelMargin, x1 = box.xMax() + kPanelMargin;
-  const float y0 = box.yMin() - kPanelMargin, y1 = box.yMax() + kPanelMargin;
-  corners[0].set(x0, y0, 0);
-  corners[1].set(x1, y0, 0);
-  corners[2].set(x1, y1, 0);
-  corners[3].set(x0, y1, 0);
-  corners.dirty();
-  help_panel_->dirtyBound();
-  help_right_ = x1;
-  help_bottom_ = y0;
-  placeTable();
+  const osg::Vec4 panel = fitPanel(*help_panel_, *help_);
+  help_cache_.resize(width, height);
+  help_cache_.setShownArea(panel[0], panel[1], panel[2], panel[3]);
+  help_right_ = panel[2];
+  help_bottom_ = panel[1];
   status_->setPosition({kMargin, kMargin, 0});
   tracker_->setPosition({width - kMargin, kMargin, 0});
   caption_->setPosition({width / 2.0f, kMargin + 2 * kLine * scale_, 0});
+  placeTable();  // and the panels
+}
+
+void Hud::fitPanels() {
+  for (auto& [text, panel] : panels_) fitPanel(*panel, *text);
 }
 
 void Hud::placeTable() {
@@ -110,6 +128,7 @@ void Hud::placeTable() {
   const float table_width = table_->getBoundingBox().xMax() - table_->getBoundingBox().xMin();
   const bool beside = !help_visible_ || help_right_ + kMargin + table_width <= width_ - kMargin;
   table_->setPosition({width_ - kMargin, beside ? height_ - kMargin : help_bottom_ - kMargin, 0});
+  fitPanels();
 }
 
 void Hud::setHelpText(const std::string& text) {
@@ -117,38 +136,67 @@ void Hud::setHelpText(const std::string& text) {
   resize(width_, height_);  // the backdrop follows the text's extent
 }
 
-void Hud::setTableVisible(bool visible) { table_->setNodeMask(visible ? ~0u : 0u); }
+void Hud::setTableVisible(bool visible) {
+  table_->setNodeMask(visible ? ~0u : 0u);
+  fitPanels();
+}
 
 void Hud::showCaption(const std::string& caption) {
   caption_text_ = caption;
   caption_->setText(caption, osgText::String::ENCODING_UTF8);
+  fitPanels();
 }
 
 void Hud::setHelpVisible(bool visible) {
   help_visible_ = visible;
-  help_->setNodeMask(visible ? ~0u : 0u);
-  help_panel_->setNodeMask(visible ? ~0u : 0u);
+  help_cache_.setVisible(visible);
   resize(width_, height_);  // the table moves up when the help goes
 }
 
-std::string Hud::distanceTable(const collision::ProximityReport& report, const std::vector<std::string>& names) {
+namespace {
+
+// The pairs in the table's order: as the report has them, or, with more than
+// `max_rows`, the overlapping ones (deepest first) and then the nearest, sorted as
+// far as the first one left out.
+std::vector<const collision::PairProximity*> tableOrder(const collision::ProximityReport& report, size_t max_rows) {
+  std::vector<const collision::PairProximity*> order;
+  for (const collision::PairProximity& p : report.pairs) order.push_back(&p);
+  if (max_rows == 0 || order.size() <= max_rows) return order;
+  auto nearer = [](const collision::PairProximity* x, const collision::PairProximity* y) {
+    if (x->overlapping() != y->overlapping()) return x->overlapping();
+    if (x->overlapping()) return x->penetration_mm > y->penetration_mm;
+    return x->distance_mm < y->distance_mm;
+  };
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(max_rows + 1), order.end(), nearer);
+  return order;
+}
+
+std::string pairValue(const collision::PairProximity& p) {
+  char number[64];
+  if (!p.overlapping()) {
+    std::snprintf(number, sizeof number, "%.2f mm", p.distance_mm);
+    return number;
+  }
+  std::snprintf(number, sizeof number, "%s %.2f mm deep, %.3f mL", p.intersecting ? "overlap" : "inside",
+                p.penetration_mm, p.overlap_ml);
+  std::string value = number;
+  if (p.intersecting) value += ", " + std::to_string(p.overlapping_triangles.size()) + " triangle pairs";
+  return value;
+}
+
+}  // namespace
+
+std::string Hud::distanceTable(const collision::ProximityReport& report, const std::vector<std::string>& names,
+                               size_t max_rows) {
   // Every row as wide as the widest, in a monospace font: the overlay right-aligns
   // each line, so equal widths keep the pair and value columns straight.
+  const std::vector<const collision::PairProximity*> ordered = tableOrder(report, max_rows);
+  const size_t shown = max_rows == 0 ? ordered.size() : std::min(max_rows, ordered.size());
   std::vector<std::pair<std::string, std::string>> rows;
   size_t pair_width = 0, value_width = 0;
-  for (const collision::PairProximity& p : report.pairs) {
-    std::string value;
-    char number[64];
-    if (p.overlapping()) {
-      std::snprintf(number, sizeof number, "%s %.2f mm deep, %.3f mL", p.intersecting ? "overlap" : "inside",
-                    p.penetration_mm, p.overlap_ml);
-      value = number;
-      if (p.intersecting) value += ", " + std::to_string(p.overlapping_triangles.size()) + " triangle pairs";
-    } else {
-      std::snprintf(number, sizeof number, "%.2f mm", p.distance_mm);
-      value = number;
-    }
-    rows.emplace_back(names[p.a] + " - " + names[p.b], value);
+  for (size_t r = 0; r < shown; ++r) {
+    const collision::PairProximity* p = ordered[r];
+    rows.emplace_back(names[p->a] + " - " + names[p->b], pairValue(*p));
     pair_width = std::max(pair_width, rows.back().first.size());
     value_width = std::max(value_width, rows.back().second.size());
   }
@@ -156,6 +204,16 @@ std::string Hud::distanceTable(const collision::ProximityReport& report, const s
   for (const auto& [pair, value] : rows)
     table += pair + std::string(pair_width - pair.size() + 2, ' ') + std::string(value_width - value.size(), ' ') +
              value + "\n";
+  if (shown < ordered.size()) {
+    char more[96];
+    const collision::PairProximity& nearest_left_out = *ordered[shown];
+    if (nearest_left_out.overlapping())
+      std::snprintf(more, sizeof more, "and %zu more pairs, some overlapping\n", ordered.size() - shown);
+    else
+      std::snprintf(more, sizeof more, "and %zu more pairs, %.2f mm or more apart\n", ordered.size() - shown,
+                    nearest_left_out.distance_mm);
+    table += more;
+  }
   return table;
 }
 
@@ -163,13 +221,14 @@ void Hud::showDistances(const collision::TimedReport& timed) {
   char footer[120];
   std::snprintf(footer, sizeof footer, "proximity %.2f ms, %lld of %zu pairs recomputed", timed.seconds * 1e3,
                 static_cast<long long>(timed.report.pairs_computed), timed.report.pairs.size());
-  table_->setText(distanceTable(timed.report, names_) + footer);
+  table_->setText(distanceTable(timed.report, names_, table_rows_) + footer);
   placeTable();
 }
 
 void Hud::showStatus(const std::string& status) {
   status_text_ = status;
   status_->setText(status);
+  fitPanels();
 }
 
 void Hud::showTracker(const std::string& line) {
@@ -178,6 +237,7 @@ void Hud::showTracker(const std::string& line) {
   const bool trouble = line.find("LOST") != std::string::npos || line.find("no head body") != std::string::npos ||
                        line.find("refused") != std::string::npos;
   tracker_->setColor(trouble ? osg::Vec4(1, 0.6f, 0.2f, 1) : osg::Vec4(0.8f, 0.9f, 1, 1));
+  fitPanels();
 }
 
 }  // namespace osteon::osgkit

@@ -11,11 +11,14 @@
 #include <osgText/Text>
 
 #include "collision/ProximityWorker.h"
+#include "osgkit/CachedOverlay.h"
 
 namespace osteon::osgkit {
 
 class Hud {
  public:
+  static constexpr size_t kDefaultTableRows = 12;
+
   // `help_text`: the help panel's (the viewer's: viewer::viewerHelpText()).
   Hud(std::vector<std::string> bone_names, const std::string& help_text);
 
@@ -38,18 +41,29 @@ class Hud {
   // The tracker's line (bottom right): what it is, connected or LOST, packets.
   void showTracker(const std::string& line);
 
+  // At most this many pairs in the overlay's table (0: every pair); beyond it the
+  // nearest are shown (overlapping ones first) and a line counts the rest.
+  void setTableRows(size_t rows) { table_rows_ = rows; }
+
   // The table as text, one line per pair (also printed by `osteon view --screenshot`).
-  static std::string distanceTable(const collision::ProximityReport& report, const std::vector<std::string>& names);
+  // With more pairs than `max_rows` (> 0): the overlapping pairs, deepest first,
+  // then the nearest, `max_rows` in all, and a last line for the pairs left out.
+  static std::string distanceTable(const collision::ProximityReport& report, const std::vector<std::string>& names,
+                                   size_t max_rows = 0);
 
  private:
   void placeTable();
+  void fitPanels();  // each changing text's panel to its extent
 
   std::vector<std::string> names_;
   osg::ref_ptr<osg::Camera> camera_;
   osg::ref_ptr<osgText::Text> help_, table_, status_, tracker_, caption_;
   osg::ref_ptr<osg::Geometry> help_panel_;  // the dark backdrop behind the help
+  CachedOverlay help_cache_;                // the help and its panel, drawn only when they change
+  std::vector<std::pair<osgText::Text*, osg::ref_ptr<osg::Geometry>>> panels_;  // table, status, tracker, caption
   std::string status_text_, caption_text_;
   bool help_visible_ = true;
+  size_t table_rows_ = kDefaultTableRows;
   float scale_ = 1;  // of the text, to fit a narrow screen
   float help_right_ = 0, help_bottom_ = 0;
   int width_ = 1, height_ = 1;

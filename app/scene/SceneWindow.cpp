@@ -219,6 +219,7 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
   osgkit::Hud hud(bones.names(), options.help_text.value_or(""));
   hud.setTableVisible(options.show_table.value_or(script.table && !options.headless));
   hud.setHelpVisible(options.show_help.value_or(script.step_list));
+  if (options.display.table_rows) hud.setTableRows(*options.display.table_rows);
 
   osgViewer::Viewer viewer;
   viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);

@@ -194,6 +194,7 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   osgkit::BoneGraphFollower follower(editor, graph);
   osgkit::Hud hud(names, helpTextFor(options));
   hud.setHelpVisible(options.show_help);
+  if (options.table_rows) hud.setTableRows(*options.table_rows);
   osgViewer::Viewer viewer;
   viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
   osg::ref_ptr<BoneInteraction> interaction =
@@ -216,7 +217,14 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   viewer.setKeyEventSetsDone(0);  // Esc goes to the interaction: it asks first about unsaved moves
   interaction->onQuit([&viewer] { viewer.setDone(true); });
   info("viewer open: press h for keys and mouse, Esc: " + options.esc_does);
-  viewer.run();
+  if (!options.after_frame) {
+    viewer.run();
+  } else {
+    while (!viewer.done()) {
+      viewer.frame();
+      if (!options.after_frame(editor)) break;
+    }
+  }
   // Closed some other way (the window's close button) with moves not saved: keep them.
   if (editor.hasUnsavedMoves() && !interaction->quitWithoutSaving()) {
     const std::filesystem::path kept = autosavePlacementsFile(options.placements_file);

@@ -56,6 +56,7 @@ struct ViewerOptions {
   std::optional<std::string> select;             // bone selected at start
   ViewDirection view = ViewDirection::Anterior;  // where the camera looks from
   bool show_help = true;
+  std::optional<size_t> table_rows;  // most pairs in the overlay's table (0: all; unset: the overlay's default)
   // Screens, windows, stereo, eyes and tracker. Life size: each screen shows the
   // scene at its true size for the head's eyes; otherwise (mono, no tracker, no
   // display config) one window and a plain 30° perspective camera.
@@ -63,6 +64,8 @@ struct ViewerOptions {
   bool life_size = false;
   std::optional<double> tracker_time_s;  // poll the tracker at this time (screenshots of a timeline)
   std::string esc_does = "quit";         // what the help says Esc does: the studio's handling view goes back
+  // Called after each frame (benches drive the bones through it); false ends the run.
+  std::function<bool(editing::BoneEditor&)> after_frame;
 };
 
 // The viewer's help (the key rows') with what Esc does in this run.

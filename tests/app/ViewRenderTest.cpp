@@ -120,19 +120,23 @@ TEST_F(ViewRender, OverlapTurnsRedExactlyWhileTheBoxesOverlap) {
   }
 }
 
-// The share of pixels in the help's area (top left) darker than the background:
-// the help's backdrop panel.
-double darkShareUnderTheHelp(const std::filesystem::path& png) {
+// The shares of pixels in the help's area (top left) darker than the background
+// (the help's backdrop panel) and as bright as its text.
+struct HelpArea {
+  double dark = -1, bright = -1;
+};
+HelpArea helpArea(const std::filesystem::path& png) {
   osg::ref_ptr<osg::Image> image = osgDB::readRefImageFile(png.string());
   EXPECT_TRUE(image) << png;
-  if (!image) return -1;
-  int dark = 0, all = 0;
+  if (!image) return {};
+  int dark = 0, bright = 0, all = 0;
   for (int row = 40; row < 180; ++row)  // from the top; OSG images start at the bottom
     for (int x = 20; x < 300; ++x, ++all) {
       const unsigned char* p = image->data(x, image->t() - 1 - row);
       dark += std::max({p[0], p[1], p[2]}) < 27;  // the background is (31, 33, 41)
+      bright += std::min({p[0], p[1], p[2]}) > 180;
     }
-  return static_cast<double>(dark) / all;
+  return {static_cast<double>(dark) / all, static_cast<double>(bright) / all};
 }
 
 TEST_F(ViewRender, TheHelpHasADarkBackdropAndHidingItHidesTheBackdropToo) {
@@ -142,8 +146,11 @@ TEST_F(ViewRender, TheHelpHasADarkBackdropAndHidingItHidesTheBackdropToo) {
   ASSERT_EQ(with.exit_code, 0) << with.output;
   CommandResult without = osteon(view + (dir / "no-help.png").string() + " --no-help");
   ASSERT_EQ(without.exit_code, 0) << without.output;
-  EXPECT_GT(darkShareUnderTheHelp(dir / "help.png"), 0.6);
-  EXPECT_LT(darkShareUnderTheHelp(dir / "no-help.png"), 0.05);
+  // The help is drawn once into a texture and shown from it: the text must be there.
+  EXPECT_GT(helpArea(dir / "help.png").dark, 0.6);
+  EXPECT_GT(helpArea(dir / "help.png").bright, 0.004);
+  EXPECT_LT(helpArea(dir / "no-help.png").dark, 0.05);
+  EXPECT_LT(helpArea(dir / "no-help.png").bright, 0.001);
 }
 
 TEST_F(ViewRender, BadRequestsExitWithOneLineAndWriteNothing) {
