@@ -1,5 +1,7 @@
 #include "osgkit/CachedOverlay.h"
 
+#include <algorithm>
+
 #include <osg/BlendFunc>
 
 namespace osteon::osgkit {
@@ -77,13 +79,13 @@ void CachedOverlay::addDrawable(osg::Drawable* drawable) {
 }
 
 void CachedOverlay::resize(int width, int height) {
+  redraw();
+  if (std::max(width, 1) == width_ && std::max(height, 1) == height_ && texture_->getTextureWidth() > 0) return;
   width_ = std::max(width, 1);
   height_ = std::max(height, 1);
-  texture_->setTextureSize(width_, height_);
-  camera_->resizeAttachments(width_, height_);
+  camera_->resizeAttachments(width_, height_);  // the texture too, and its framebuffer made anew
   camera_->setViewport(0, 0, width_, height_);
   camera_->setProjectionMatrixAsOrtho2D(0, width_, 0, height_);
-  redraw();
 }
 
 void CachedOverlay::setShownArea(float x0, float y0, float x1, float y1) {
