@@ -8,8 +8,12 @@ add_executable(mesh_bench MeshBench.cpp)
 target_link_libraries(mesh_bench PRIVATE osteon_mesh osteon_segmentation osteon_phantom osteon_io benchmark::benchmark osteon_warnings)
 target_compile_definitions(mesh_bench PRIVATE OSTEON_SHARED_DATA_DIR="${OSTEON_SHARED_DATA_DIR}")
 
-add_executable(collision_bench CollisionBench.cpp)
-target_link_libraries(collision_bench PRIVATE osteon_collision osteon_mesh osteon_phantom benchmark::benchmark osteon_warnings)
+# FclProximityPeer: FCL used directly, the peer the motions are measured against.
+find_package(fcl 0.7 REQUIRED)
+add_executable(collision_bench CollisionBench.cpp FclProximityPeer.cpp)
+target_link_libraries(collision_bench PRIVATE osteon_collision osteon_mesh osteon_phantom osteon_segmentation osteon_io fcl
+                                              benchmark::benchmark osteon_warnings)
+target_compile_definitions(collision_bench PRIVATE OSTEON_SHARED_DATA_DIR="${OSTEON_SHARED_DATA_DIR}")
 
 add_executable(labelling_bench LabellingBench.cpp)
 target_link_libraries(labelling_bench PRIVATE osteon_labelling osteon_phantom benchmark::benchmark osteon_warnings)

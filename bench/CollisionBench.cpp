@@ -5,20 +5,33 @@
 // moves bones by a small random step (a random walk of ≤ 0.2 mm and ≤ 0.2° about
 // each bone's centre, pulled back towards its start), as a drag does frame by
 // frame; the counters give the median, 90th percentile and maximum per update.
-// Run: build/bench/collision_bench
+// Then motions users make, named MOTION/CASE, each update timed against the FCL
+// peer (FclProximityPeer.h) on the same poses, with counters p50_ms, p90_ms,
+// p99_ms, peer_p50_ms, peer_p99_ms, ratio_p99 (the peer's p99 over ours) and
+// max_distance_error_mm (ours against fcl::distance over distances_compared pairs
+// apart, every update): `drag` (a bone
+// dragged 1 mm an update into contact with its nearest neighbour, 1 mm in, and
+// back out) on `knee` (the phantom) and `realct31` (the 31 bones --auto finds in
+// ../shared/data's 134-slice CT), at full resolution and, `/viewer`, at the
+// viewer's default simplification (20 %).
+// Run: build/bench/collision_bench [--benchmark_filter=drag] [--benchmark_format=json]
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <random>
 
+#include "FclProximityPeer.h"
 #include "collision/Penetration.h"
 #include "collision/ProximityEngine.h"
+#include "io/VolumeIO.h"
 #include "mesh/BoneMeshing.h"
 #include "phantom/KneePhantom.h"
+#include "segmentation/Segmenter.h"
 
 namespace osteon::collision {
 namespace {
@@ -31,6 +44,27 @@ const std::vector<TriangleMesh>& phantomBones(double ratio) {
     mesh::BoneMeshParams params;
     params.simplification.target_ratio = ratio;
     bones = std::move(mesh::meshBones(truth, params)->meshes);
+  }
+  return bones;
+}
+
+// The bones --auto finds in the real 134-slice CT, meshed as `osteon mesh` does;
+// empty without the data.
+const std::vector<TriangleMesh>& realCtBones(double ratio) {
+  static const LabelledVolume labels = [] {
+    auto ct = io::readCtVolume(std::filesystem::path(OSTEON_SHARED_DATA_DIR) / "ct-abdomen-pancreas-512x512x134");
+    if (!ct) return LabelledVolume{};
+    const segmentation::SegmentationParams params;
+    auto prepared = segmentation::prepareCt(ct->volume, params);
+    auto result = segmentation::segmentAutomatically(*prepared, params);
+    return result ? std::move(result->labels) : LabelledVolume{};
+  }();
+  static std::map<double, std::vector<TriangleMesh>> cache;
+  auto& bones = cache[ratio];
+  if (bones.empty() && !labels.table.labels.empty()) {
+    mesh::BoneMeshParams params;
+    params.simplification.target_ratio = ratio;
+    bones = std::move(mesh::meshBones(labels, params)->meshes);
   }
   return bones;
 }
@@ -138,6 +172,102 @@ void update(benchmark::State& state) {
   state.counters["median_depth_mm"] = depths[depths.size() / 2];
 }
 
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
+}
+
+// Where bone 0 is dragged: towards its nearest neighbour, along the line between
+// their nearest points (between their centres where they already touch), and how
+// far apart they are at rest.
+struct DragLine {
+  Vec3 direction{1, 0, 0};
+  double gap_mm = 0;
+};
+
+DragLine dragLine(const std::vector<TriangleMesh>& bones, const ProximityReport& rest) {
+  const PairProximity* nearest = nullptr;
+  for (const PairProximity& p : rest.pairs)
+    if (p.a == 0 && (!nearest || p.distance_mm < nearest->distance_mm)) nearest = &p;
+  DragLine line;
+  if (!nearest) return line;
+  line.gap_mm = nearest->distance_mm;
+  const Vec3 towards =
+      line.gap_mm > 0.5 ? nearest->nearest_b - nearest->nearest_a : centroid(bones[nearest->b]) - centroid(bones[0]);
+  line.direction = (1.0 / norm(towards)) * towards;
+  return line;
+}
+
+// (a) Bone 0 (the largest --auto bone, the knee's femur) dragged 1 mm an update
+// along its drag line from 59 mm short of 1 mm into its neighbour and back out,
+// three times; each update timed in Osteon's engine and in the FCL peer.
+void drag(benchmark::State& state, const std::vector<TriangleMesh>& (*bones_at)(double), double ratio) {
+  const std::vector<TriangleMesh>& bones = bones_at(ratio);
+  if (bones.size() < 2) return state.SkipWithError("data not found");
+  std::unique_ptr<ProximityEngine> engine = std::move(ProximityEngine::create(bones).value());
+  FclProximityPeer peer(bones);
+  const DragLine line = dragLine(bones, engine->query());
+  peer.query();
+  std::vector<double> ours_ms, peer_ms;
+  double max_error = 0, compared = 0;
+  auto place = [&](double along_mm) {
+    Pose pose;
+    pose.translation_mm = along_mm * line.direction;
+    engine->setPose(0, pose);
+    peer.setPose(0, pose);
+  };
+  const double start = line.gap_mm + 1 - 60;
+  place(start);
+  engine->query(), peer.query();
+  for (auto _ : state)
+    for (int cycle = 0; cycle < 3; ++cycle)
+      for (int k = 1; k <= 120; ++k) {
+        place(start + (k <= 60 ? k : 120 - k));
+        auto t0 = std::chrono::steady_clock::now();
+        const ProximityReport r = engine->query();
+        auto t1 = std::chrono::steady_clock::now();
+        const FclProximityPeer::Result& fcl = peer.query();
+        auto t2 = std::chrono::steady_clock::now();
+        ours_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        peer_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+        for (size_t i = 0; i < r.pairs.size(); ++i)
+          if (!r.pairs[i].overlapping() && !fcl.colliding[i]) {
+            max_error = std::max(max_error, std::abs(r.pairs[i].distance_mm - fcl.distance_mm[i]));
+            ++compared;
+          }
+      }
+  state.counters["p50_ms"] = quantile(ours_ms, 0.5);
+  state.counters["p90_ms"] = quantile(ours_ms, 0.9);
+  state.counters["p99_ms"] = quantile(ours_ms, 0.99);
+  state.counters["peer_p50_ms"] = quantile(peer_ms, 0.5);
+  state.counters["peer_p99_ms"] = quantile(peer_ms, 0.99);
+  state.counters["ratio_p99"] = quantile(peer_ms, 0.99) / quantile(ours_ms, 0.99);
+  state.counters["max_distance_error_mm"] = max_error;
+  state.counters["distances_compared"] = compared;
+  state.counters["bones"] = static_cast<double>(bones.size());
+  state.counters["triangles"] = triangles(bones);
+  state.counters["updates"] = static_cast<double>(ours_ms.size());
+  if (max_error > 1e-6)  // the figures are only worth something if they are right
+    state.SkipWithError(("distances differ from fcl::distance by up to " + std::to_string(max_error) + " mm").c_str());
+}
+
+void registerMotions() {
+  struct Case {
+    const char* name;
+    const std::vector<TriangleMesh>& (*bones)(double);
+    double ratio;
+  };
+  const Case cases[] = {{"drag/knee", phantomBones, 1.0},
+                        {"drag/knee/viewer", phantomBones, 0.2},
+                        {"drag/realct31", realCtBones, 1.0},
+                        {"drag/realct31/viewer", realCtBones, 0.2}};
+  for (const Case& c : cases)
+    benchmark::RegisterBenchmark(c.name, drag, c.bones, c.ratio)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+}
+
 constexpr int kUpdates = 2000;
 BENCHMARK(build)->Name("BVH build/percent")->Arg(100)->Arg(20)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(distanceFields)
@@ -176,4 +306,11 @@ BENCHMARK(update)
 }  // namespace
 }  // namespace osteon::collision
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  osteon::collision::registerMotions();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
