@@ -91,7 +91,7 @@ osteon_test(scene_tests SOURCES scene/SceneRunTest.cpp LIBS osteon_scene)
 osteon_test(labelling_tests SOURCES labelling/LabelEditorTest.cpp LIBS osteon_labelling)
 osteon_test(studio_tests SOURCES studio/StudioScriptTest.cpp studio/StudioSessionTest.cpp LIBS osteon_studio osteon_phantom
             ONE_PROCESS StudioSession COST 100)
-osteon_test(studio_app_tests SOURCES studio_app/BackgroundMesherTest.cpp studio_app/ImGuiInputTest.cpp studio_app/StudioInputTest.cpp studio_app/StylusSeedsTest.cpp LIBS osteon_studio_app osteon_phantom)
+osteon_test(studio_app_tests SOURCES studio_app/BackgroundMesherTest.cpp studio_app/ImGuiInputTest.cpp studio_app/StudioColoursTest.cpp studio_app/StudioInputTest.cpp studio_app/StylusSeedsTest.cpp LIBS osteon_studio_app osteon_phantom)
 osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/HudTest.cpp osgkit/DesktopTrackerInputTest.cpp osgkit/NodeMeshesTest.cpp osgkit/SliceImagesTest.cpp
             LIBS osteon_osgkit osteon_formats)
 target_compile_definitions(osgkit_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")

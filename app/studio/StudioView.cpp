@@ -35,9 +35,9 @@ osg::ref_ptr<osg::Image> squarePixels(const osg::Image& image, double width_mm, 
 Rgb seedColour(const segmentation::SessionSeed& seed, const LabelTable& table, size_t bone_index) {
   switch (seed.state) {
     case SeedState::Candidate:
-      return {1, 1, 0};
+      return kCandidateSeedColour;
     case SeedState::Discarded:
-      return {0.5, 0.5, 0.5};
+      return kDiscardedSeedColour;
     case SeedState::Accepted:
       break;
   }

@@ -16,7 +16,10 @@
 namespace osteon::studio_app {
 
 // Seed marker colours by state: a candidate yellow, a discarded one grey, an
-// accepted one in its bone's colour (the palette's until the bone has labels).
+// accepted one in its bone's colour (the palette's until the bone has labels;
+// no palette colour looks like a state's: StudioColoursTest).
+inline constexpr Rgb kCandidateSeedColour{1, 1, 0};
+inline constexpr Rgb kDiscardedSeedColour{0.5, 0.5, 0.5};
 Rgb seedColour(const segmentation::SessionSeed& seed, const LabelTable& table, size_t bone_index);
 // Every seed of the session where it is, in its state's colour.
 std::vector<osgkit::SeedMarker> seedMarkers(const studio::StudioSession& session);
