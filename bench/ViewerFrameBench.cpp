@@ -73,7 +73,9 @@ Expected<ViewerFrames> osteonFrames(const std::vector<TriangleMesh>& bones, cons
     editor.cancelMove();
     return false;
   };
-  if (Status s = runViewer(bones, options, [](const std::string&) {}); !s) return s.error();
+  // The run's own lines (the proximity hierarchies' build time) on stderr, timed from the start.
+  auto info = [&](const std::string& line) { std::fprintf(stderr, "  %6.0f ms  %s\n", msSince(start), line.c_str()); };
+  if (Status s = runViewer(bones, options, info); !s) return s.error();
   return frames;
 }
 

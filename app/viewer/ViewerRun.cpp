@@ -1,6 +1,5 @@
 #include "ViewerRun.h"
 
-#include <chrono>
 #include <cmath>
 
 #include <osgGA/TrackballManipulator>
@@ -23,10 +22,6 @@ namespace osteon::viewer {
 namespace {
 
 constexpr double kFieldOfViewDegrees = 30;
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 }  // namespace
 
@@ -165,6 +160,27 @@ std::string helpTextFor(const ViewerOptions& options) {
   return text;
 }
 
+namespace {
+
+// Once the worker has built the hierarchies (or failed to): one line saying so; true then.
+bool sayWhenBuilt(const collision::ProximityWorker& worker, const std::vector<TriangleMesh>& bones,
+                  const std::function<void(const std::string&)>& info) {
+  if (const auto failed = worker.failure()) {
+    info("proximity off: " + failed->message);
+    return true;
+  }
+  const std::optional<double> seconds = worker.builtSeconds();
+  if (!seconds) return false;
+  size_t triangles = 0;
+  for (const TriangleMesh& b : bones) triangles += b.triangleCount();
+  info("proximity: bounding-volume hierarchies of " + std::to_string(bones.size()) + " bones (" +
+       std::to_string(triangles) + " triangles) built in " + formatNumber(std::round(*seconds * 1e3)) +
+       " ms, the window open meanwhile");
+  return true;
+}
+
+}  // namespace
+
 Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& options,
                  const std::function<void(const std::string&)>& info) {
   std::vector<std::string> names;
@@ -179,15 +195,10 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   auto shown = openRunDisplay(options);
   if (!shown) return shown.error();
 
-  auto start = std::chrono::steady_clock::now();
-  auto engine = collision::ProximityEngine::create(bones);
-  if (!engine) return engine.error();
-  size_t triangles = 0;
-  for (const TriangleMesh& b : bones) triangles += b.triangleCount();
-  info("proximity: bounding-volume hierarchies of " + std::to_string(bones.size()) + " bones (" +
-       std::to_string(triangles) + " triangles) built in " + formatNumber(std::round(secondsSince(start) * 1e3)) +
-       " ms");
-  collision::ProximityWorker worker(std::move(*engine));
+  // The hierarchies are built on the worker while the window opens (about a
+  // second for 31 bones); bad meshes are refused before.
+  if (Status s = collision::ProximityEngine::checkMeshes(bones); !s) return s;
+  collision::ProximityWorker worker([&bones] { return collision::ProximityEngine::create(bones); });
 
   osgkit::InteractiveBoneGraph graph(bones);
   editing::BoneEditor editor(osgkit::editedBones(graph));
@@ -217,13 +228,11 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
   viewer.setKeyEventSetsDone(0);  // Esc goes to the interaction: it asks first about unsaved moves
   interaction->onQuit([&viewer] { viewer.setDone(true); });
   info("viewer open: press h for keys and mouse, Esc: " + options.esc_does);
-  if (!options.after_frame) {
-    viewer.run();
-  } else {
-    while (!viewer.done()) {
-      viewer.frame();
-      if (!options.after_frame(editor)) break;
-    }
+  bool said_built = false;
+  while (!viewer.done()) {
+    viewer.frame();
+    if (!said_built) said_built = sayWhenBuilt(worker, bones, info);
+    if (options.after_frame && !options.after_frame(editor)) break;
   }
   // Closed some other way (the window's close button) with moves not saved: keep them.
   if (editor.hasUnsavedMoves() && !interaction->quitWithoutSaving()) {

@@ -223,13 +223,24 @@ struct ProximityEngine::Impl {
 ProximityEngine::ProximityEngine(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 ProximityEngine::~ProximityEngine() = default;
 
+Status ProximityEngine::checkMeshes(const std::vector<TriangleMesh>& meshes) {
+  for (const TriangleMesh& m : meshes) {
+    if (m.indices.empty()) return badInput("bone '" + m.name + "': its mesh has no triangles");
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3)
+      if (std::max({m.indices[t], m.indices[t + 1], m.indices[t + 2]}) >= m.positions.size())
+        return badInput("bone '" + m.name + "': triangle " + std::to_string(t / 3) +
+                        " names a vertex that is not there");
+  }
+  return {};
+}
+
 Expected<std::unique_ptr<ProximityEngine>> ProximityEngine::create(const std::vector<TriangleMesh>& meshes,
                                                                    const ProximityOptions& options) {
+  if (Status s = checkMeshes(meshes); !s) return s.error();
   auto impl = std::make_unique<Impl>();
   impl->options = options;
   for (size_t n = 0; n < meshes.size(); ++n) {
     const TriangleMesh& m = meshes[n];
-    if (m.indices.empty()) return badInput("bone '" + m.name + "': its mesh has no triangles");
     Impl::Bone bone;
     std::vector<fcl::Vector3d> vertices;
     std::vector<Vec3> local;
@@ -242,9 +253,6 @@ Expected<std::unique_ptr<ProximityEngine>> ProximityEngine::create(const std::ve
     std::vector<fcl::Triangle> triangles;
     std::vector<Triangle> faces;
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-      if (std::max({m.indices[t], m.indices[t + 1], m.indices[t + 2]}) >= m.positions.size())
-        return badInput("bone '" + m.name + "': triangle " + std::to_string(t / 3) +
-                        " names a vertex that is not there");
       triangles.emplace_back(m.indices[t], m.indices[t + 1], m.indices[t + 2]);
       faces.push_back({m.indices[t], m.indices[t + 1], m.indices[t + 2]});
     }

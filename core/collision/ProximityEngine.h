@@ -56,6 +56,9 @@ class ProximityEngine {
   // bone whose mesh FCL refuses (empty, bad indices).
   static Expected<std::unique_ptr<ProximityEngine>> create(const std::vector<TriangleMesh>& bones,
                                                            const ProximityOptions& options = {});
+  // What create refuses, found without building anything (to refuse bad meshes
+  // before a window opens while the hierarchies are built on a worker).
+  static Status checkMeshes(const std::vector<TriangleMesh>& bones);
   ~ProximityEngine();
 
   size_t boneCount() const;

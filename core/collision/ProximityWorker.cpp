@@ -5,7 +5,20 @@
 namespace osteon::collision {
 
 ProximityWorker::ProximityWorker(std::unique_ptr<ProximityEngine> engine)
-    : engine_(std::move(engine)), thread_([this] { run(); }) {}
+    : engine_(std::move(engine)), built_seconds_(0.0), thread_([this] { run(); }) {}
+
+ProximityWorker::ProximityWorker(EngineFactory make_engine)
+    : make_engine_(std::move(make_engine)), thread_([this] { run(); }) {}
+
+std::optional<double> ProximityWorker::builtSeconds() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return built_seconds_;
+}
+
+std::optional<Error> ProximityWorker::failure() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return failure_;
+}
 
 ProximityWorker::~ProximityWorker() {
   {
@@ -33,11 +46,24 @@ std::shared_ptr<const TimedReport> ProximityWorker::latest() const {
 
 std::shared_ptr<const TimedReport> ProximityWorker::waitFor(uint64_t generation) const {
   std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [&] { return stop_ || (latest_ && latest_->generation >= generation); });
+  changed_.wait(lock, [&] { return stop_ || failure_ || (latest_ && latest_->generation >= generation); });
   return latest_;
 }
 
 void ProximityWorker::run() {
+  if (make_engine_) {
+    const auto start = std::chrono::steady_clock::now();
+    auto made = make_engine_();
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (made) {
+      engine_ = std::move(*made);
+      built_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    } else {
+      failure_ = made.error();
+    }
+  }
+  changed_.notify_all();
+  if (!engine_) return;
   for (;;) {
     std::vector<Pose> poses;
     uint64_t generation = 0;

@@ -5,8 +5,10 @@
 // from any thread.
 
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -22,7 +24,14 @@ struct TimedReport {
 
 class ProximityWorker {
  public:
+  using EngineFactory = std::function<Expected<std::unique_ptr<ProximityEngine>>()>;
+
   explicit ProximityWorker(std::unique_ptr<ProximityEngine> engine);
+  // Builds the engine on the worker's own thread first (31 bones' hierarchies
+  // take about a second: a window need not wait for them). Poses submitted
+  // meanwhile are queried once it is built; if building fails, failure() says why
+  // and no report comes.
+  explicit ProximityWorker(EngineFactory make_engine);
   ~ProximityWorker();  // stops and joins the thread
   ProximityWorker(const ProximityWorker&) = delete;
   ProximityWorker& operator=(const ProximityWorker&) = delete;
@@ -36,11 +45,17 @@ class ProximityWorker {
   // Blocks until a report for `generation` or later is done (for tests and
   // headless runs).
   std::shared_ptr<const TimedReport> waitFor(uint64_t generation) const;
+  // Once the engine is there: how long building it took (0 when it was given).
+  std::optional<double> builtSeconds() const;
+  std::optional<Error> failure() const;
 
  private:
   void run();
 
+  EngineFactory make_engine_;
   std::unique_ptr<ProximityEngine> engine_;
+  std::optional<double> built_seconds_;
+  std::optional<Error> failure_;
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   std::vector<Pose> pending_;

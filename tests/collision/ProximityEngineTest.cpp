@@ -171,5 +171,28 @@ TEST(ProximityWorker, ReportsTheNewestPosesOffTheCallingThread) {
   EXPECT_EQ(worker.latest()->generation, g);
 }
 
+TEST(ProximityWorker, BuildsItsEngineOnItsOwnThreadAndQueriesWhatWasSubmittedMeanwhile) {
+  const std::vector<TriangleMesh> bones = {cube("a", 1), cube("b", 1)};
+  ProximityWorker worker([&bones] { return ProximityEngine::create(bones); });
+  const uint64_t g = worker.submit({Pose{}, Pose{kIdentity3, {4, 0, 0}}});  // perhaps before it is built
+  const auto report = worker.waitFor(g);
+  ASSERT_NE(report, nullptr);
+  EXPECT_NEAR(report->report.pairs[0].distance_mm, 2, 1e-9);
+  ASSERT_TRUE(worker.builtSeconds());
+  EXPECT_GE(*worker.builtSeconds(), 0);
+  EXPECT_FALSE(worker.failure());
+}
+
+TEST(ProximityWorker, AnEngineThatCannotBeBuiltSaysWhyAndWaitingEnds) {
+  TriangleMesh empty;
+  empty.name = "nothing";
+  EXPECT_FALSE(ProximityEngine::checkMeshes({cube("a", 1), empty}));  // what the viewer refuses up front
+  ProximityWorker worker([&empty] { return ProximityEngine::create({cube("a", 1), empty}); });
+  EXPECT_EQ(worker.waitFor(worker.submit({Pose{}, Pose{}})), nullptr);  // returns: no report will come
+  ASSERT_TRUE(worker.failure());
+  EXPECT_NE(worker.failure()->message.find("bone 'nothing'"), std::string::npos);
+  EXPECT_FALSE(worker.builtSeconds());
+}
+
 }  // namespace
 }  // namespace osteon::collision
