@@ -116,11 +116,17 @@ void Hud::resize(int width, int height) {
   status_->setPosition({kMargin, kMargin, 0});
   tracker_->setPosition({width - kMargin, kMargin, 0});
   caption_->setPosition({width / 2.0f, kMargin + 2 * kLine * scale_, 0});
-  placeTable();  // and the panels
+  placeTable();
+  fitPanels();  // the texts moved
 }
 
 void Hud::fitPanels() {
   for (auto& [text, panel] : panels_) fitPanel(*panel, *text);
+}
+
+void Hud::fitPanelOf(const osgText::Text& text) {
+  for (auto& [t, panel] : panels_)
+    if (t == &text) fitPanel(*panel, text);
 }
 
 void Hud::placeTable() {
@@ -128,7 +134,7 @@ void Hud::placeTable() {
   const float table_width = table_->getBoundingBox().xMax() - table_->getBoundingBox().xMin();
   const bool beside = !help_visible_ || help_right_ + kMargin + table_width <= width_ - kMargin;
   table_->setPosition({width_ - kMargin, beside ? height_ - kMargin : help_bottom_ - kMargin, 0});
-  fitPanels();
+  fitPanelOf(*table_);
 }
 
 void Hud::setHelpText(const std::string& text) {
@@ -138,13 +144,13 @@ void Hud::setHelpText(const std::string& text) {
 
 void Hud::setTableVisible(bool visible) {
   table_->setNodeMask(visible ? ~0u : 0u);
-  fitPanels();
+  fitPanelOf(*table_);
 }
 
 void Hud::showCaption(const std::string& caption) {
   caption_text_ = caption;
   caption_->setText(caption, osgText::String::ENCODING_UTF8);
-  fitPanels();
+  fitPanelOf(*caption_);
 }
 
 void Hud::setHelpVisible(bool visible) {
@@ -228,7 +234,7 @@ void Hud::showDistances(const collision::TimedReport& timed) {
 void Hud::showStatus(const std::string& status) {
   status_text_ = status;
   status_->setText(status);
-  fitPanels();
+  fitPanelOf(*status_);
 }
 
 void Hud::showTracker(const std::string& line) {
@@ -237,7 +243,7 @@ void Hud::showTracker(const std::string& line) {
   const bool trouble = line.find("LOST") != std::string::npos || line.find("no head body") != std::string::npos ||
                        line.find("refused") != std::string::npos;
   tracker_->setColor(trouble ? osg::Vec4(1, 0.6f, 0.2f, 1) : osg::Vec4(0.8f, 0.9f, 1, 1));
-  fitPanels();
+  fitPanelOf(*tracker_);
 }
 
 }  // namespace osteon::osgkit

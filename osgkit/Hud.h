@@ -53,7 +53,8 @@ class Hud {
 
  private:
   void placeTable();
-  void fitPanels();  // each changing text's panel to its extent
+  void fitPanels();                            // each changing text's panel to its extent
+  void fitPanelOf(const osgText::Text& text);  // that text's only (it changed)
 
   std::vector<std::string> names_;
   osg::ref_ptr<osg::Camera> camera_;
