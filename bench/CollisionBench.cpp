@@ -28,6 +28,7 @@
 #include "FclProximityPeer.h"
 #include "collision/Penetration.h"
 #include "collision/ProximityEngine.h"
+#include "common/Statistics.h"
 #include "io/VolumeIO.h"
 #include "mesh/BoneMeshing.h"
 #include "phantom/KneePhantom.h"
@@ -172,11 +173,6 @@ void update(benchmark::State& state) {
   state.counters["median_depth_mm"] = depths[depths.size() / 2];
 }
 
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
-}
-
 // Where bone 0 is dragged: towards its nearest neighbour, along the line between
 // their nearest points (between their centres where they already touch), and how
 // far apart they are at rest.
@@ -236,12 +232,12 @@ void drag(benchmark::State& state, const std::vector<TriangleMesh>& (*bones_at)(
             ++compared;
           }
       }
-  state.counters["p50_ms"] = quantile(ours_ms, 0.5);
-  state.counters["p90_ms"] = quantile(ours_ms, 0.9);
-  state.counters["p99_ms"] = quantile(ours_ms, 0.99);
-  state.counters["peer_p50_ms"] = quantile(peer_ms, 0.5);
-  state.counters["peer_p99_ms"] = quantile(peer_ms, 0.99);
-  state.counters["ratio_p99"] = quantile(peer_ms, 0.99) / quantile(ours_ms, 0.99);
+  state.counters["p50_ms"] = percentile(ours_ms, 50);
+  state.counters["p90_ms"] = percentile(ours_ms, 90);
+  state.counters["p99_ms"] = percentile(ours_ms, 99);
+  state.counters["peer_p50_ms"] = percentile(peer_ms, 50);
+  state.counters["peer_p99_ms"] = percentile(peer_ms, 99);
+  state.counters["ratio_p99"] = percentile(peer_ms, 99) / percentile(ours_ms, 99);
   state.counters["max_distance_error_mm"] = max_error;
   state.counters["distances_compared"] = compared;
   state.counters["bones"] = static_cast<double>(bones.size());

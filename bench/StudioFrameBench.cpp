@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "StudioWindow.h"
+#include "common/Statistics.h"
 #include "phantom/KneePhantom.h"
 #include "studio/StudioSession.h"
 
@@ -27,12 +28,6 @@ struct Phase {
   std::vector<double> work_ms, interval_ms;
   double seconds = 0;
 };
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
-}
 
 int run() {
   std::printf("making the default knee phantom and preparing it (curvature flow)…\n");
@@ -81,8 +76,8 @@ int run() {
   for (const char* name : kPhases) {
     const Phase& p = phases[name];
     std::printf("%-28s %8.2f %7zu %10.1f %6.1f %6.1f %14.1f %8.1f\n", name, p.seconds, p.work_ms.size(),
-                quantile(p.work_ms, 0.5), quantile(p.work_ms, 0.95), quantile(p.work_ms, 1.0),
-                quantile(p.interval_ms, 0.5), quantile(p.interval_ms, 1.0));
+                percentile(p.work_ms, 50), percentile(p.work_ms, 95), percentile(p.work_ms, 100),
+                percentile(p.interval_ms, 50), percentile(p.interval_ms, 100));
   }
   std::printf("labels: %zu bones\n", session.labels().table.labels.size());
   return session.labels().table.labels.size() == 4 ? 0 : 1;

@@ -23,6 +23,7 @@
 
 #include "ViewerInput.h"
 #include "ViewerRun.h"
+#include "common/Statistics.h"
 
 namespace osteon::viewer {
 namespace {
@@ -35,11 +36,7 @@ struct Quantiles {
   double p50 = 0, p90 = 0, p99 = 0;
 };
 
-Quantiles quantiles(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))]; };
-  return {at(0.5), at(0.9), at(0.99)};
-}
+Quantiles quantiles(const std::vector<double>& v) { return {percentile(v, 50), percentile(v, 90), percentile(v, 99)}; }
 
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 

@@ -1,4 +1,4 @@
 # Value types shared by every module. Standard library only.
-osteon_module(common AtomicFile.cpp DistanceTransform.cpp LabelTable.cpp PoseBlend.cpp Text.cpp TextFile.cpp Volume.cpp
+osteon_module(common AtomicFile.cpp DistanceTransform.cpp LabelTable.cpp PoseBlend.cpp Statistics.cpp Text.cpp TextFile.cpp Volume.cpp
               WorkerPool.cpp)
 target_link_libraries(osteon_common PUBLIC Threads::Threads)

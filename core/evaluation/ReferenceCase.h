@@ -12,6 +12,7 @@
 #include "common/BoneSeeds.h"
 #include "common/Expected.h"
 #include "common/LabelTable.h"
+#include "common/Statistics.h"
 #include "common/Volume.h"
 
 namespace osteon::evaluation {
@@ -47,7 +48,6 @@ double nonBoneShare(const ReferenceCase& reference, const LabelImage& out);
 // bone the reference does not name is left out.
 std::map<std::string, double> boneDice(const ReferenceCase& reference, const LabelledVolume& out);
 
-// The median and the p-th percentile (linear between ranks) of `values`.
-double percentile(std::vector<double> values, double p);
+using osteon::percentile;  // common/Statistics.h: the population's median and 10th percentile
 
 }  // namespace osteon::evaluation
