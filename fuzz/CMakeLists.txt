@@ -28,6 +28,7 @@ add_link_options(-fsanitize=address,undefined)
 
 add_subdirectory(${osteon_root}/core/common common)
 add_subdirectory(${osteon_root}/core/device device)
+add_subdirectory(${osteon_root}/core/labelling labelling)
 add_subdirectory(${osteon_root}/core/formats formats)
 add_subdirectory(${osteon_root}/core/mesh mesh)
 # The volume I/O's own checks, without the ITK and GDCM readers they guard.

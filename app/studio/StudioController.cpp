@@ -21,6 +21,19 @@ std::optional<std::string> lastBoneWorkedOn(const std::vector<formats::StudioAct
 
 }  // namespace
 
+std::map<std::string, BrushSettings::Mask> BrushSettings::initialMasks() {
+  std::map<std::string, Mask> masks;
+  for (const labelling::BrushMaskRow& row : labelling::brushMaskRows()) masks[row.key] = {false, row.initial};
+  return masks;
+}
+
+labelling::BrushMaskUses BrushSettings::masksOn() const {
+  labelling::BrushMaskUses on;
+  for (const auto& [key, mask] : masks)
+    if (mask.on) on[key] = mask.range;
+  return on;
+}
+
 StudioFiles studioFilesBeside(const std::filesystem::path& input) {
   std::filesystem::path base = input;
   if (base.has_filename() && base.filename() != "." && !std::filesystem::is_directory(base)) {

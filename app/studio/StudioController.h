@@ -8,6 +8,7 @@
 #include <array>
 #include <atomic>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -35,9 +36,15 @@ enum class StudioTool { Seeds, Paint, Erase, Piece, Cut };
 struct BrushSettings {
   double radius_mm = 3;
   bool sphere = false;  // false: a disc in the slice under the mouse
-  // The threshold brush: paint changes only voxels whose HU lie in the range, while on.
-  bool threshold = false;
-  std::array<int, 2> hu_range{200, 3071};
+  // Paint's masks (labelling/BrushMasks.h), by key: on or off, and a range's values.
+  struct Mask {
+    bool on = false;
+    std::array<int, 2> range{0, 0};
+  };
+  std::map<std::string, Mask> masks = initialMasks();
+  static std::map<std::string, Mask> initialMasks();
+  // The masks on, as a paint step names them.
+  labelling::BrushMaskUses masksOn() const;
 };
 
 struct WorkProgress {

@@ -413,7 +413,7 @@ void StudioInput::endStroke() {
          controller_.brush().radius_mm, controller_.tool() == StudioTool::Paint ? controller_.currentBone() : "");
   a.path_lps_mm.assign(stroke_.begin() + 1, stroke_.end());
   a.disc = !controller_.brush().sphere;
-  if (a.kind == StudioActionKind::Paint && controller_.brush().threshold) a.hu_range = controller_.brush().hu_range;
+  if (a.kind == StudioActionKind::Paint) a.brush_masks = controller_.brush().masksOn();
   a.axis = osgkit::acrossAxis(*axis);
   stroke_.clear();
   controller_.request(a);

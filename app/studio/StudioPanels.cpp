@@ -211,11 +211,17 @@ void StudioPanels::correct() {
   tooltip("the brush's radius ([ and ] change it)");
   ImGui::Checkbox("sphere (3D)", &brush.sphere);
   tooltip("off: a disc in the slice under the mouse; on: a ball through the neighbouring slices too");
-  ImGui::Checkbox("threshold brush", &brush.threshold);
-  tooltip("paint changes only the voxels whose HU lie in the range (3D Slicer's masked painting)");
-  if (brush.threshold) {
-    ImGui::SameLine();
-    ImGui::DragIntRange2("HU", &brush.hu_range[0], &brush.hu_range[1], 5, -1024, 3071);
+  for (const labelling::BrushMaskRow& row : labelling::brushMaskRows()) {
+    BrushSettings::Mask& mask = brush.masks[row.key];
+    ImGui::Checkbox(row.label, &mask.on);
+    tooltip(row.help);
+    if (mask.on && row.value == labelling::MaskValue::IntRange) {
+      ImGui::SameLine();
+      ImGui::PushID(row.key);
+      ImGui::DragIntRange2(row.unit, &mask.range[0], &mask.range[1], static_cast<float>(row.panel_step), row.limits[0],
+                           row.limits[1]);
+      ImGui::PopID();
+    }
   }
 }
 

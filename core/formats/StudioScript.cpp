@@ -17,6 +17,13 @@ using Kind = StudioActionKind;
 
 constexpr int kScriptVersion = 1;
 
+// Paint's optional keys: the stroke's, and each brush mask's.
+std::vector<std::string> paintKeys() {
+  std::vector<std::string> keys = {"shape", "axis", "path_lps_mm"};
+  for (const labelling::BrushMaskRow& mask : labelling::brushMaskRows()) keys.push_back(mask.key);
+  return keys;
+}
+
 const std::vector<StudioActionRow>& rows() {
   constexpr unsigned seeds = kGivesABone, labels = kChangesLabels;
   static const std::vector<StudioActionRow> rows = {
@@ -34,11 +41,7 @@ const std::vector<StudioActionRow>& rows() {
       {Kind::Segment, "segment", {}, {"full"}, kRunsLong | labels},
       {Kind::Confidence, "confidence", {}, {}, kRunsLong},
       {Kind::AddBone, "add_bone", {"bone"}, {"colour"}, labels | kGivesABone},
-      {Kind::Paint,
-       "paint",
-       {"at_lps_mm", "radius_mm", "bone"},
-       {"shape", "axis", "path_lps_mm", "hu_range"},
-       labels | kGivesABone},
+      {Kind::Paint, "paint", {"at_lps_mm", "radius_mm", "bone"}, paintKeys(), labels | kGivesABone},
       {Kind::Erase, "erase", {"at_lps_mm", "radius_mm"}, {"bone", "shape", "axis", "path_lps_mm"}, labels},
       {Kind::AssignPiece, "assign_piece", {"at_lps_mm", "bone"}, {}, labels | kGivesABone},
       {Kind::Merge, "merge", {"bone", "into"}, {}, labels},
@@ -63,12 +66,20 @@ Expected<std::string> readName(const json& value, const std::string& where) {
   return value.get<std::string>();
 }
 
-Expected<std::array<int, 2>> readHuRange(const json& value, const std::string& at) {
-  auto isHu = [](const json& v) {
-    return v.is_number_integer() && v.get<int64_t>() >= -1024 && v.get<int64_t>() <= 3071;
+// A brush mask's value: `true` for a flag, [lower, upper] within its limits for a range.
+Expected<std::array<int, 2>> readMaskValue(const labelling::BrushMaskRow& mask, const json& value,
+                                           const std::string& at) {
+  if (mask.value == labelling::MaskValue::Flag) {
+    if (value != true) return badInput(at + " is not true (leave it out for off)");
+    return std::array<int, 2>{0, 0};
+  }
+  const auto [lowest, highest] = mask.limits;
+  auto inLimits = [&](const json& v) {
+    return v.is_number_integer() && v.get<int64_t>() >= lowest && v.get<int64_t>() <= highest;
   };
-  if (!value.is_array() || value.size() != 2 || !isHu(value[0]) || !isHu(value[1]) || value[0] > value[1])
-    return badInput(at + " is not [lower, upper]: whole numbers of HU in -1024 … 3071, lower first");
+  if (!value.is_array() || value.size() != 2 || !inLimits(value[0]) || !inLimits(value[1]) || value[0] > value[1])
+    return badInput(at + " is not [lower, upper]: whole numbers of " + mask.unit + " in " + std::to_string(lowest) +
+                    " … " + std::to_string(highest) + ", lower first");
   return std::array<int, 2>{value[0].get<int>(), value[1].get<int>()};
 }
 
@@ -143,10 +154,10 @@ Status readKey(const std::string& key, const json& value, const std::string& at,
     if (!value.is_number_integer() || value.get<int64_t>() < -1024 || value.get<int64_t>() > 3071)
       return badInput(at + " is not a whole number of HU in -1024 … 3071");
     action.lower_hu = value.get<int>();
-  } else if (key == "hu_range") {
-    auto range = readHuRange(value, at);
+  } else if (const labelling::BrushMaskRow* mask = labelling::brushMaskRow(key)) {
+    auto range = readMaskValue(*mask, value, at);
     if (!range) return range.error();
-    action.hu_range = *range;
+    action.brush_masks[key] = *range;
   } else if (key == "margin_mm") {
     if (!value.is_number() || value.get<double>() == 0 || std::abs(value.get<double>()) > 100)
       return badInput(at + " is not a number of mm in -100 … 100 other than 0");
@@ -249,7 +260,9 @@ json stepsJson(const std::vector<StudioAction>& actions) {
     if (has("axis")) step["axis"] = a.axis;
     if (has("lower_hu")) step["lower_hu"] = a.lower_hu;
     if (has("margin_mm")) step["margin_mm"] = a.margin_mm;
-    if (has("hu_range") && a.hu_range) step["hu_range"] = {(*a.hu_range)[0], (*a.hu_range)[1]};
+    for (const auto& [key, range] : a.brush_masks)
+      if (const labelling::BrushMaskRow* mask = labelling::brushMaskRow(key); mask && has(mask->key))
+        step[key] = mask->value == labelling::MaskValue::Flag ? json(true) : json{range[0], range[1]};
     if (has("full") && a.full) step["full"] = true;
     if (has("preset") && !a.preset.empty()) step["preset"] = a.preset;
     if (has("window") && a.preset.empty()) step["window"] = a.window, step["level"] = a.level;

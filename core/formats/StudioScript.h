@@ -26,6 +26,7 @@
 #include "common/Expected.h"
 #include "common/LabelTable.h"
 #include "common/Vec3.h"
+#include "labelling/BrushMasks.h"
 
 namespace osteon::formats {
 
@@ -45,7 +46,7 @@ enum class StudioActionKind {
                  // alone (unless `full`)
   Confidence,    // each voxel's and bone's confidence in the labels as the last segment left them
   AddBone,       // a new bone named `bone` (colour optional)
-  Paint,         // a brush stroke of `bone`: at_lps_mm, radius_mm, shape, axis; hu_range: a threshold brush
+  Paint,         // a brush stroke of `bone`: at_lps_mm, radius_mm, shape, axis; and the brush masks it uses
   Erase,         // a brush stroke of background; of `bone` only when given
   AssignPiece,   // the connected piece under at_lps_mm to `bone`
   Merge,         // `bone` into `into`
@@ -94,15 +95,15 @@ struct StudioAction {
   double radius_mm = 0;
   std::string bone, into, new_bone;
   std::filesystem::path path;
-  double window = 0, level = 0;                // set_window, HU
-  std::string preset;                          // set_window: "bone" or "soft_tissue" instead
-  bool disc = false;                           // paint/erase: a disc in one slice instead of a sphere
-  bool full = false;                           // segment: every bone, even when one bone's seeds changed
-  std::vector<Vec3> path_lps_mm{};             // paint/erase: where the stroke went on to from at_lps_mm (a drag)
-  int axis = 2;                                // the slice's axis, for a disc and a split
-  int lower_hu = 0;                            // set_threshold: the bone\'s lower threshold, HU
-  double margin_mm = 0;                        // margin: grow (> 0) or shrink (< 0) by this, mm
-  std::optional<std::array<int, 2>> hu_range;  // paint: only voxels whose HU lie in [lower, upper] (a threshold brush)
+  double window = 0, level = 0;          // set_window, HU
+  std::string preset;                    // set_window: "bone" or "soft_tissue" instead
+  bool disc = false;                     // paint/erase: a disc in one slice instead of a sphere
+  bool full = false;                     // segment: every bone, even when one bone's seeds changed
+  std::vector<Vec3> path_lps_mm{};       // paint/erase: where the stroke went on to from at_lps_mm (a drag)
+  int axis = 2;                          // the slice's axis, for a disc and a split
+  int lower_hu = 0;                      // set_threshold: the bone\'s lower threshold, HU
+  double margin_mm = 0;                  // margin: grow (> 0) or shrink (< 0) by this, mm
+  labelling::BrushMaskUses brush_masks;  // paint: the masks on, by key (labelling/BrushMasks.h: "hu_range")
   std::optional<Rgb> colour;
 };
 

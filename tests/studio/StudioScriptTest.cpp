@@ -2,6 +2,7 @@
 // with one line naming the step.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -113,13 +114,13 @@ TEST(StudioScript, AThresholdBrushKeepsItsHuRangeAndABadRangeIsRefused) {
       {"do": "paint", "at_lps_mm": [0, 0, 1], "radius_mm": 4, "bone": "femur"}]})",
                                    "ui.json");
   ASSERT_TRUE(actions) << actions.error().message;
-  ASSERT_TRUE((*actions)[0].hu_range);
-  EXPECT_EQ(*(*actions)[0].hu_range, (std::array<int, 2>{200, 1900}));
-  EXPECT_FALSE((*actions)[1].hu_range);
+  const labelling::BrushMaskUses in_range{{"hu_range", {200, 1900}}};
+  EXPECT_EQ((*actions)[0].brush_masks, in_range);
+  EXPECT_TRUE((*actions)[1].brush_masks.empty());
   auto again = parseStudioScript(formatStudioScript(*actions), "log.json");
   ASSERT_TRUE(again) << again.error().message;
-  EXPECT_EQ((*again)[0].hu_range, (*actions)[0].hu_range);
-  EXPECT_FALSE((*again)[1].hu_range);
+  EXPECT_EQ((*again)[0].brush_masks, in_range);
+  EXPECT_TRUE((*again)[1].brush_masks.empty());
   for (const char* range : {"[1900, 200]", "[200]", "[-2000, 0]", "[0, 4000]", "[0.5, 100]", "\"bone\""}) {
     auto bad = parseStudioScript(
         std::string(
@@ -137,6 +138,30 @@ TEST(StudioScript, AThresholdBrushKeepsItsHuRangeAndABadRangeIsRefused) {
                                     "ui.json");
   ASSERT_FALSE(on_erase);
   EXPECT_EQ(on_erase.error().message, "ui.json: step 1 (erase): unknown key 'hu_range'");
+}
+
+// Every brush mask of labelling's table is a key paint takes, written back as read;
+// a flag's only value is true.
+TEST(StudioScript, EveryBrushMaskIsAPaintKeyAndAFlagMaskTakesOnlyTrue) {
+  const StudioActionRow& paint = studioActionRow(StudioActionKind::Paint);
+  for (const labelling::BrushMaskRow& mask : labelling::brushMaskRows())
+    EXPECT_EQ(std::count(paint.optional.begin(), paint.optional.end(), mask.key), 1) << mask.key;
+  auto both = parseStudioScript(R"({"osteon_studio_script": 1, "steps": [
+      {"do": "paint", "at_lps_mm": [0, 0, 1], "radius_mm": 4, "bone": "femur", "hu_range": [200, 1900],
+       "spare_other_bones": true}]})",
+                                "ui.json");
+  ASSERT_TRUE(both) << both.error().message;
+  const labelling::BrushMaskUses expected{{"hu_range", {200, 1900}}, {"spare_other_bones", {0, 0}}};
+  EXPECT_EQ((*both)[0].brush_masks, expected);
+  EXPECT_NE(formatStudioScript(*both).find("\"spare_other_bones\": true"), std::string::npos);
+  auto again = parseStudioScript(formatStudioScript(*both), "log.json");
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_EQ((*again)[0].brush_masks, expected);
+  auto off = parseStudioScript(R"({"osteon_studio_script": 1, "steps": [
+      {"do": "paint", "at_lps_mm": [0, 0, 1], "radius_mm": 4, "bone": "femur", "spare_other_bones": false}]})",
+                               "ui.json");
+  ASSERT_FALSE(off);
+  EXPECT_EQ(off.error().message, "ui.json: step 1 (paint): spare_other_bones is not true (leave it out for off)");
 }
 
 TEST(StudioScript, EveryRowNamesItsOwnActionOnceAndTheFlagsAgreeWithTheSaveAndViewActions) {

@@ -298,7 +298,7 @@ TEST(StudioSession, AThresholdBrushPaintsOnlyTheVoxelsInItsHuRange) {
   const CtVolume& ct = session->ct().smoothed;
   const uint8_t patella = session->labels().table.findByName("patella")->value;
   StudioAction dab = act(Kind::Paint, {-7.4, -11.6, 20.8}, 12, "patella");
-  dab.hu_range = std::array<int, 2>{700, 3071};
+  dab.brush_masks["hu_range"] = {700, 3071};
   auto painted = session->perform(dab);
   ASSERT_TRUE(painted) << painted.error().message;
   EXPECT_NE(painted->find("paint patella within 700 … 3071 HU, "), std::string::npos) << *painted;
@@ -312,7 +312,7 @@ TEST(StudioSession, AThresholdBrushPaintsOnlyTheVoxelsInItsHuRange) {
   }
   const StudioAction plain = [&] {
     StudioAction a = dab;
-    a.hu_range.reset();
+    a.brush_masks.clear();
     return a;
   }();
   ASSERT_TRUE(session->perform(act(Kind::Undo)));
@@ -328,6 +328,60 @@ TEST(StudioSession, AThresholdBrushPaintsOnlyTheVoxelsInItsHuRange) {
   EXPECT_GT(changed, 100);
   EXPECT_EQ(changed_outside_range, 0);
   EXPECT_GT(in_range_left, 100) << "the brush did not reach below 700 HU: the mask was not tested";
+}
+
+// Sparing other bones: a sphere over the femur's edge painted as the patella changes
+// the background under it and not one femur voxel; with the threshold brush too,
+// both limit it and the step names both.
+TEST(StudioSession, PaintSparingOtherBonesLeavesTheirVoxelsAndCombinesWithTheThresholdBrush) {
+  StudioSession* session = scripted().session.get();
+  const LabelImage before = session->labels().image;
+  const CtVolume& ct = session->ct().smoothed;
+  const uint8_t patella = session->labels().table.findByName("patella")->value;
+  const uint8_t femur = session->labels().table.findByName("femur")->value;
+  StudioAction dab = act(Kind::Paint, {-7.4, -11.6, 20.8}, 12, "patella");
+  auto changes = [&] {
+    int64_t background = 0, other_bones = 0, below_700 = 0;
+    for (size_t v = 0; v < before.voxels.size(); ++v) {
+      if (session->labels().image.voxels[v] != patella || before.voxels[v] == patella) continue;
+      (before.voxels[v] == 0 ? background : other_bones) += 1;
+      below_700 += ct.voxels[v] < 700;
+    }
+    return std::array<int64_t, 3>{background, other_bones, below_700};
+  };
+  ASSERT_TRUE(session->perform(dab));
+  const auto plain = changes();
+  ASSERT_TRUE(session->perform(act(Kind::Undo)));
+  dab.brush_masks["spare_other_bones"] = {0, 0};
+  auto spared = session->perform(dab);
+  ASSERT_TRUE(spared) << spared.error().message;
+  EXPECT_NE(spared->find("paint patella sparing other bones, "), std::string::npos) << *spared;
+  const auto sparing = changes();
+  for (size_t v = 0; v < before.voxels.size(); ++v) {
+    if (before.voxels[v] == femur) {
+      ASSERT_EQ(session->labels().image.voxels[v], femur) << "voxel " << v;
+    }
+  }
+  ASSERT_TRUE(session->perform(act(Kind::Undo)));
+  dab.brush_masks["hu_range"] = {700, 3071};
+  auto both = session->perform(dab);
+  ASSERT_TRUE(both) << both.error().message;
+  EXPECT_NE(both->find("paint patella within 700 … 3071 HU, sparing other bones, "), std::string::npos) << *both;
+  const auto both_changes = changes();
+  ASSERT_TRUE(session->perform(act(Kind::Undo)));
+  EXPECT_EQ(session->labels().image.voxels, before.voxels);
+  std::printf(
+      "plain brush: %lld background + %lld of other bones; sparing: %lld + %lld; with >= 700 HU too: %lld + %lld\n",
+      static_cast<long long>(plain[0]), static_cast<long long>(plain[1]), static_cast<long long>(sparing[0]),
+      static_cast<long long>(sparing[1]), static_cast<long long>(both_changes[0]),
+      static_cast<long long>(both_changes[1]));
+  EXPECT_GT(plain[1], 100) << "the brush took no other bone's voxels: the mask was not tested";
+  EXPECT_EQ(sparing[1], 0);
+  EXPECT_EQ(sparing[0], plain[0]);
+  EXPECT_EQ(both_changes[1], 0);
+  EXPECT_EQ(both_changes[2], 0);
+  EXPECT_GT(both_changes[0], 0);
+  EXPECT_LT(both_changes[0], sparing[0]);
 }
 
 // Every action of the script format reaches a handler of the session, or is refused

@@ -261,8 +261,7 @@ TEST_F(StudioInputTest, APaintDragIsOneStrokeOfTheCurrentBoneThatCtrlZTakesBackW
 TEST_F(StudioInputTest, WithTheThresholdBrushOnADragPaintsOnlyTheVoxelsInItsHuRange) {
   controller->setCurrentBone("femur");
   ASSERT_TRUE(send(key('p')));
-  controller->brush().threshold = true;
-  controller->brush().hu_range = {700, 3071};
+  controller->brush().masks["hu_range"] = {true, {700, 3071}};
   const Vec3 c = view->crosshair();
   dragAlongX(c + Vec3{-40, 0, 0}, c + Vec3{40, 0, 0});
   const LabelInfo* femur = session->labels().table.findByName("femur");

@@ -30,18 +30,6 @@ labelling::BrushStroke strokeOf(const StudioAction& a) {
           a.path_lps_mm};
 }
 
-// A threshold brush's voxels: those whose CT value, as the studio shows it, lies in
-// the range; no range: every voxel.
-labelling::VoxelMask huMask(const CtVolume& ct, const std::optional<std::array<int, 2>>& range) {
-  if (!range) return {};
-  const int lower = (*range)[0], upper = (*range)[1];
-  return {[&hu = ct.voxels, lower, upper](int64_t v) {
-            const int16_t at = hu[static_cast<size_t>(v)];
-            return at >= lower && at <= upper;
-          },
-          "within " + std::to_string(lower) + " … " + std::to_string(upper) + " HU"};
-}
-
 }  // namespace
 
 Expected<std::string> SessionActions::run(StudioSession& session, const StudioAction& action,
@@ -183,7 +171,8 @@ std::vector<SessionActions::Row> SessionActions::labelActions() {
                       const auto&) { return step(s, [&] { return s.labels_.addBone(a.bone, a.colour); }); }},
       {A::Paint,
        [](auto& s, const auto& a, const auto&) {
-         return step(s, [&] { return s.labels_.paint(strokeOf(a), a.bone, huMask(s.ct_.smoothed, a.hu_range)); });
+         const auto mask = labelling::combinedMask(a.brush_masks, {s.ct_.smoothed, s.labels_.labels(), a.bone});
+         return step(s, [&] { return s.labels_.paint(strokeOf(a), a.bone, mask); });
        }},
       {A::Erase, [](auto& s, const auto& a,
                     const auto&) { return step(s, [&] { return s.labels_.erase(strokeOf(a), a.bone); }); }},
