@@ -73,7 +73,7 @@ Expected<std::array<int, 2>> readMaskValue(const labelling::BrushMaskRow& mask, 
     if (value != true) return badInput(at + " is not true (leave it out for off)");
     return std::array<int, 2>{0, 0};
   }
-  const auto [lowest, highest] = mask.limits;
+  const int lowest = mask.limits[0], highest = mask.limits[1];
   auto inLimits = [&](const json& v) {
     return v.is_number_integer() && v.get<int64_t>() >= lowest && v.get<int64_t>() <= highest;
   };
