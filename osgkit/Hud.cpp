@@ -15,6 +15,7 @@ constexpr float kMargin = 12;
 constexpr float kLine = 18;
 const osg::Vec4 kPanelColour(0.05f, 0.06f, 0.08f, 0.72f);
 constexpr float kPanelMargin = 8;
+constexpr int kFirstTextBin = 10;  // the changing texts' bins, after the cached help (bin 0)
 constexpr float kHelpSize = 15, kStatusSize = 16, kCaptionSize = 22;  // pixels, on a screen wide enough
 
 // A dark, translucent rectangle, drawn before the text: readable over the bones,
@@ -30,7 +31,7 @@ osg::ref_ptr<osg::Geometry> makePanel() {
   panel->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, 4));
   osg::StateSet* state = panel->getOrCreateStateSet();
   state->setMode(GL_BLEND, osg::StateAttribute::ON);
-  state->setRenderBinDetails(-1, "RenderBin");  // before the text, whatever bin that is in
+  state->setRenderBinDetails(-1, "RenderBin");  // before the text it backs (the overlay's own bins set it later)
   return panel;
 }
 
@@ -83,13 +84,23 @@ Hud::Hud(std::vector<std::string> bone_names, const std::string& help_text)
   // The text that changes as bones move sits on panels too, not outlined: the
   // outline's shader samples each glyph ten times, and under llvmpipe that took
   // 10 of a 28 ms frame for a 7-row table and the status line.
-  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-  for (osgText::Text* t : {table_.get(), status_.get(), tracker_.get(), caption_.get()}) {
+  // Each text is drawn right after its own panel, the status line (which carries
+  // the prompts: "unsaved moves: …") last, so where a long table reaches down to
+  // it, its panel covers the table and it reads on top. Each drawable has a geode
+  // whose bin overrides its own (osgText gives its text a bin of its own choosing).
+  int bin = kFirstTextBin;
+  auto inItsOwnBin = [&](osg::Drawable* drawable) {
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->setCullingActive(false);  // a screen-sized text's bound is not known before it is drawn
+    geode->addDrawable(drawable);
+    geode->getOrCreateStateSet()->setRenderBinDetails(bin++, "RenderBin", osg::StateSet::OVERRIDE_RENDERBIN_DETAILS);
+    camera_->addChild(geode);
+  };
+  for (osgText::Text* t : {table_.get(), tracker_.get(), caption_.get(), status_.get()}) {
     panels_.emplace_back(t, makePanel());
-    geode->addDrawable(panels_.back().second);
-    geode->addDrawable(t);
+    inItsOwnBin(panels_.back().second);
+    inItsOwnBin(t);
   }
-  camera_->addChild(geode);
   resize(1280, 800);
 }
 

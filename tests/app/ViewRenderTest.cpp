@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <regex>
 
@@ -151,6 +152,66 @@ TEST_F(ViewRender, TheHelpHasADarkBackdropAndHidingItHidesTheBackdropToo) {
   EXPECT_GT(helpArea(dir / "help.png").bright, 0.004);
   EXPECT_LT(helpArea(dir / "no-help.png").dark, 0.05);
   EXPECT_LT(helpArea(dir / "no-help.png").bright, 0.001);
+}
+
+// Eight boxes of 8 mm, 4 mm apart in a row of four over a row of four: 28 pairs,
+// so a full table runs down a short window to its status line.
+LabelledVolume eightBlocks() {
+  VolumeGeometry g;
+  g.size = {52, 28, 12};
+  LabelledVolume l;
+  l.image = LabelImage(g, 0);
+  for (uint8_t b = 0; b < 8; ++b) {
+    const int64_t i0 = 4 + 12 * (b % 4), j0 = 4 + 12 * (b / 4);
+    for (int64_t k = 2; k < 10; ++k)
+      for (int64_t j = j0; j < j0 + 8; ++j)
+        for (int64_t i = i0; i < i0 + 8; ++i) l.image.at(i, j, k) = b + 1;
+    l.table.labels.push_back({static_cast<uint8_t>(b + 1), "box" + std::to_string(b + 1), defaultLabelColor(b)});
+  }
+  return l;
+}
+
+// Pixels as bright as text (every channel above 100) in the bottom rows of the
+// picture, where the status line is, left of column `columns`; and the column
+// right of the rightmost.
+struct BrightPixels {
+  int count = -1, right_of = 0;
+};
+BrightPixels brightPixelsInTheStatusLine(const std::filesystem::path& png, int rows, int columns = 1 << 30) {
+  osg::ref_ptr<osg::Image> image = osgDB::readRefImageFile(png.string());
+  EXPECT_TRUE(image) << png;
+  if (!image) return {};
+  BrightPixels bright{0, 0};
+  for (int y = 0; y < rows; ++y)  // OSG images start at the bottom
+    for (int x = 0; x < std::min(columns, image->s()); ++x) {
+      const unsigned char* p = image->data(x, y);
+      if (std::min({p[0], p[1], p[2]}) <= 100) continue;
+      ++bright.count;
+      bright.right_of = std::max(bright.right_of, x + 1);
+    }
+  return bright;
+}
+
+// The status line (which carries the prompts: "unsaved moves: …") is drawn over the
+// table: where a long table reaches down to it, the status's panel dims the
+// table's text under it, so its bright pixels are the status text's alone — as
+// many as with a table of one row that stays far above it.
+TEST_F(ViewRender, TheStatusLineIsDrawnOverATableThatReachesDownToIt) {
+  OSTEON_REQUIRE_DISPLAY();
+  ASSERT_TRUE(io::writeLabelVolume(eightBlocks(), dir / "eight.seg.nrrd"));
+  const std::string view = "view " + (dir / "eight.seg.nrrd").string() + " --no-help --size 520x150 --select box1";
+  CommandResult full = osteon(view + " --screenshot " + (dir / "full.png").string());
+  ASSERT_EQ(full.exit_code, 0) << full.output;
+  CommandResult short_table = osteon(view + " --table-rows 1 --screenshot " + (dir / "short.png").string());
+  ASSERT_EQ(short_table.exit_code, 0) << short_table.output;
+  constexpr int kStatusRows = 26;  // the status line's text and panel, from the bottom
+  const BrightPixels status = brightPixelsInTheStatusLine(dir / "short.png", kStatusRows);
+  ASSERT_GT(status.count, 100) << "no status text in the picture";
+  const int status_columns = status.right_of;  // the status text's extent; its panel reaches a little beyond
+  const int with_full_table = brightPixelsInTheStatusLine(dir / "full.png", kStatusRows, status_columns).count;
+  // The full table does reach down into the status line, right of its text.
+  EXPECT_GT(brightPixelsInTheStatusLine(dir / "full.png", kStatusRows).count - with_full_table, 200);
+  EXPECT_NEAR(with_full_table, status.count, 0.02 * status.count);
 }
 
 TEST_F(ViewRender, BadRequestsExitWithOneLineAndWriteNothing) {
