@@ -66,7 +66,7 @@ class ScenePresenter {
   // `step_list`: the overlay's help shows the run's steps (else it keeps its text).
   ScenePresenter(const scene::SceneRun& run, const editing::BoneEditor& editor, osgkit::InteractiveBoneGraph& graph,
                  osgkit::Hud& hud, osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere& home_bounds,
-                 std::optional<double> distance_mm, bool step_list, double aspect)
+                 std::optional<double> distance_mm, bool step_list, double aspect, std::optional<double> desktop_fill)
       : run_(run),
         editor_(editor),
         graph_(graph),
@@ -75,7 +75,8 @@ class ScenePresenter {
         bounds_(home_bounds),
         distance_mm_(distance_mm),
         step_list_(step_list),
-        aspect_(aspect) {}
+        aspect_(aspect),
+        desktop_fill_(desktop_fill) {}
 
   // Only when the run changed since the last call (its look, step or a verdict):
   // the viewer's interaction already shows each new report and selection.
@@ -104,6 +105,10 @@ class ScenePresenter {
         std::vector<size_t> framed;
         for (const std::string& name : view.frame) framed.push_back(*editor_.boneNamed(name));
         bounds = viewer::framingSphere(graph_.boxOf(framed), from, view.turn_deg, aspect_);
+      } else if (desktop_fill_) {  // `scale: fill` on a desktop: every bone as placed fills that share of the window
+        std::vector<size_t> every(graph_.boneCount());
+        for (size_t b = 0; b < every.size(); ++b) every[b] = b;
+        bounds = viewer::fillingSphere(graph_.boxOf(every), from, view.turn_deg, aspect_, *desktop_fill_);
       }
       bounds.radius() /= view.zoom;
       const std::optional<double> distance =
@@ -122,7 +127,8 @@ class ScenePresenter {
   osg::BoundingSphere bounds_;
   std::optional<double> distance_mm_;
   bool step_list_;
-  double aspect_;  // the first window's width over its height: framing fills it
+  double aspect_;                       // the first window's width over its height: framing fills it
+  std::optional<double> desktop_fill_;  // `scale: fill` where the display is no life-size one
   std::optional<std::string> shown_view_;
   std::optional<uint64_t> shown_revision_;
 };
@@ -246,7 +252,8 @@ Expected<SceneResult> runScene(SceneBones bones, const formats::SceneScript& scr
 
   const device::WindowConfig& first = display.config().windows.front();
   ScenePresenter presenter(run, editor, graph, hud, *manipulator, home_bounds, distance, !options.help_text,
-                           static_cast<double>(first.width) / std::max(1, first.height));
+                           static_cast<double>(first.width) / std::max(1, first.height),
+                           shown->life_size ? std::nullopt : script.fill);
   SceneResult result;
   // The steps only this loop can do: a screenshot, a tracker replay, saving placements.
   const DriverStep driverStep = [&](const formats::SceneStep& step) -> Status {

@@ -22,6 +22,7 @@ namespace osteon::viewer {
 namespace {
 
 constexpr double kFieldOfViewDegrees = 30;
+constexpr double kHomeMargin = 1.05;  // the home camera stands this much farther than a sphere's fit
 
 }  // namespace
 
@@ -65,11 +66,31 @@ osg::BoundingSphere framingSphere(const osg::BoundingBox& box, ViewDirection vie
   return {box.center(), static_cast<float>(std::max(half_up, half_right / std::max(aspect, 1e-3)))};
 }
 
+osg::BoundingSphere fillingSphere(const osg::BoundingBox& box, ViewDirection view, double turn_deg, double aspect,
+                                  double fill) {
+  const auto [towards, up] = viewAxes(view, turn_deg);
+  const osg::Vec3d right = towards ^ up;
+  const double tan_up = std::tan(osg::DegreesToRadians(kFieldOfViewDegrees / 2)), tan_right = tan_up * aspect;
+  // The camera's distance from the box's centre at which no corner lies outside
+  // `fill` of the window: a near corner looks larger than a far one.
+  double distance = 0;
+  for (unsigned c = 0; c < 8; ++c) {
+    const osg::Vec3d corner = osg::Vec3d(box.corner(c)) - osg::Vec3d(box.center());
+    const double nearer = corner * towards;  // < 0: towards the camera
+    distance = std::max({distance, std::abs(corner * up) / (fill * tan_up) - nearer,
+                         std::abs(corner * right) / (fill * tan_right) - nearer});
+  }
+  // The sphere setHome puts at that distance.
+  return {box.center(),
+          static_cast<float>(distance * std::sin(osg::DegreesToRadians(kFieldOfViewDegrees / 2)) / kHomeMargin)};
+}
+
 void setHome(osgGA::TrackballManipulator& manipulator, const osg::BoundingSphere& bounds, ViewDirection view,
              std::optional<double> distance_mm, double turn_deg) {
   const auto [towards_scene, up] = viewAxes(view, turn_deg);
   const double distance =
-      distance_mm ? *distance_mm : bounds.radius() / std::sin(osg::DegreesToRadians(kFieldOfViewDegrees / 2)) * 1.05;
+      distance_mm ? *distance_mm
+                  : bounds.radius() / std::sin(osg::DegreesToRadians(kFieldOfViewDegrees / 2)) * kHomeMargin;
   manipulator.setHomePosition(bounds.center() - towards_scene * distance, bounds.center(), up);
 }
 

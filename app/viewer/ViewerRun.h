@@ -34,6 +34,10 @@ std::pair<osg::Vec3d, osg::Vec3d> viewAxes(ViewDirection view, double turn_deg =
 // `aspect` (width / height): its centre, and the larger of the box's half-height and
 // half-width over the aspect, across the view.
 osg::BoundingSphere framingSphere(const osg::BoundingBox& box, ViewDirection view, double turn_deg, double aspect);
+// The sphere that, framed by setHome's default distance, makes the box span `fill`
+// (0–1) of the window's height or width, whichever it reaches first.
+osg::BoundingSphere fillingSphere(const osg::BoundingBox& box, ViewDirection view, double turn_deg, double aspect,
+                                  double fill);
 
 // The home camera: from `view` (then turned `turn_deg` about the head–foot axis),
 // the whole scene in sight, or its centre at `distance_mm` (a life-size display

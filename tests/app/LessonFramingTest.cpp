@@ -11,6 +11,8 @@
 
 #include "CliRunner.h"
 #include "RenderTestSupport.h"
+#include "io/LabelVolumeIO.h"
+#include "support/LabelBlocks.h"
 #include "support/SharedData.h"
 #include "support/TempDir.h"
 
@@ -97,6 +99,42 @@ steps:
   EXPECT_LT(named.height(), 40);
   EXPECT_GT(all_named.pixels, 4 * named.pixels)
       << "the other bones' names were not drawn either: the test proves little";
+}
+
+// `scale: {fill: F}` on a desktop window: the bones, framed from the front, span F of
+// the window (two boxes side by side, wider than the window is: its width); `life`
+// keeps the viewer's framing of their bounding sphere, which is smaller.
+TEST(LessonFraming, ScaleFillOnADesktopMakesTheBonesSpanThatShareOfTheWindow) {
+  if (!std::getenv("DISPLAY")) {
+    if (std::getenv("CI")) FAIL() << "no X display, and CI is set";
+    GTEST_SKIP() << "no X display (run under xvfb-run)";
+  }
+  test::TempDir dir;
+  ASSERT_TRUE(io::writeLabelVolume(test::twoLabelBlocks(), dir / "blocks.seg.nrrd"));
+  const int width = 800, height = 600, status_rows = 45;  // the status line and its panel
+  // The columns the boxes span, as a share of the window's width.
+  auto spanned = [&](const std::string& scale) {
+    const std::string name = scale == "life" ? "life" : "fill";
+    std::ofstream(dir / (name + ".scene.yaml"))
+        << "osteon_scene_script: 1\ntitle: \"filled\"\nbones: {labels: blocks.seg.nrrd}\n"
+        << "display: {size: " << width << "x" << height << "}\nscale: " << scale << "\nstep_list: false\n"
+        << "steps:\n  - screenshot: " << name << ".png\n";
+    const test::CommandResult run =
+        osteon("run --headless " + (dir / (name + ".scene.yaml")).string() + " -o " + (dir / "out").string());
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    const auto image = osgDB::readRefImageFile((dir / "out" / (name + ".png")).string());
+    if (!image) return -1.0;
+    int x0 = image->s(), x1 = -1;
+    for (int y = status_rows; y < image->t(); ++y)
+      for (int x = 0; x < image->s(); ++x)
+        if (!background(image->data(x, y))) x0 = std::min(x0, x), x1 = std::max(x1, x);
+    return x1 < x0 ? 0.0 : static_cast<double>(x1 - x0 + 1) / image->s();
+  };
+  const double half = spanned("{fill: 0.5}"), most = spanned("{fill: 0.9}"), life = spanned("life");
+  std::printf("the boxes span %.3f of the window at fill 0.5, %.3f at 0.9, %.3f at life size\n", half, most, life);
+  EXPECT_NEAR(half, 0.5, 0.03);
+  EXPECT_NEAR(most, 0.9, 0.04);
+  EXPECT_LT(life, 0.8 * most) << "fill looks like life";
 }
 
 }  // namespace
