@@ -19,6 +19,7 @@
 #include "StudioView.h"
 #include "StudioWindow.h"
 #include "VolumeLoading.h"
+#include "WorkPlace.h"
 #include "common/Text.h"
 #include "formats/StudioScript.h"
 #include "io/LabelVolumeIO.h"
@@ -35,6 +36,7 @@ struct StudioOptions {
   std::string seeds;
   std::string session;
   std::string series;  // a DICOM folder's series, as the other commands take it
+  std::string out;     // where the window keeps its work instead of beside the CT
   std::string screenshot;
   std::optional<double> replay_s;  // with --screenshot: the stereo seed view's, after the tracker's replay
   DisplayCliOptions display;       // the handling and stereo seed views', as osteon view takes them
@@ -127,6 +129,7 @@ struct OpenStudio {
   std::unique_ptr<studio::StudioSession> session;
   std::unique_ptr<studio_app::StudioView> view;
   std::vector<std::string> notices;  // what the window's status line says first (the terminal has them too)
+  studio_app::StudioFiles files;     // where the work is kept (WorkPlace.h); the session, session_file
   Status autosave() const {
     return session_file.empty() ? Status{} : session->saveSession(session_file, view->state());
   }
@@ -177,9 +180,24 @@ std::vector<std::string> removeLeftPartials(const std::vector<std::filesystem::p
 
 Expected<OpenStudio> openStudio(RunContext& context, const StudioOptions& options, bool windowed) {
   Console& c = context.console;
-  OpenStudio open{options.input, options.session, nullptr, nullptr, {}};
+  OpenStudio open{options.input, options.session, nullptr, nullptr, {}, {}};
+  bool placed = false;
+  auto place = [&]() -> Status {  // where the work is kept, once the CT is known
+    if (placed || open.input.empty()) return {};
+    if (!windowed && options.out.empty()) {  // a script saves where its steps say: nothing to choose
+      open.files = studio_app::studioFilesBeside(open.input);
+      return placed = true, Status{};
+    }
+    auto chosen = studio_app::chooseWorkPlace(open.input, options.out);
+    if (!chosen) return chosen.error();
+    open.files = chosen->files;
+    if (!chosen->notice.empty()) c.warning(chosen->notice), open.notices.push_back(chosen->notice);
+    placed = true;
+    return {};
+  };
+  if (Status s = place(); !s) return s.error();
   if (windowed && open.session_file.empty() && !open.input.empty())  // the window always keeps its work
-    open.session_file = studio_app::studioFilesBeside(open.input).session.string();
+    open.session_file = open.files.session.string();
   auto saved = readSessionIfAny(open.session_file);
   if (!saved && open.input.empty())
     return badInput(saved.error().message + " (give the CT as INPUT to start a new session instead)");
@@ -192,8 +210,8 @@ Expected<OpenStudio> openStudio(RunContext& context, const StudioOptions& option
   }
   if (open.input.empty() && *saved) open.input = (*saved)->ct.path.string();
   if (open.input.empty()) return badInput("studio: give the CT (INPUT), or a --session file that names it");
-  const studio_app::StudioFiles beside = studio_app::studioFilesBeside(open.input);
-  std::vector<std::filesystem::path> ours = {beside.labels, beside.seeds, beside.session};
+  if (Status s = place(); !s) return s.error();
+  std::vector<std::filesystem::path> ours = {open.files.labels, open.files.seeds, open.files.session};
   if (!open.session_file.empty()) ours.push_back(open.session_file);
   for (const std::string& left : removeLeftPartials(ours)) {
     c.warning(left + ": half written when its save was cut off; removed");
@@ -317,7 +335,7 @@ Status runStudio(RunContext& context, const StudioOptions& options) {
   const bool windowed = options.script.empty() && options.screenshot.empty();
   auto open = openStudio(context, options, windowed);
   if (!open) return open.error();
-  studio_app::StudioFiles files = studio_app::studioFilesBeside(open->input);
+  studio_app::StudioFiles files = open->files;
   files.session = open->session_file;
   studio_app::StudioController controller(*open->session, *open->view, files);
   if (!open->notices.empty()) controller.say(join(open->notices, "; "));  // the window's status line says them first
@@ -343,6 +361,9 @@ void addStudioCommand(CLI::App& cli, RunContext& /*context*/, CommandBody& body)
                       "every action (the window's default: INPUT's name with .session.json, beside it)");
   command->add_option("--seeds", options->seeds, "seeds (.mrk.json, with their states) to start from");
   command->add_option("--series", options->series, "SeriesInstanceUID to read from a folder with several series");
+  command->add_option("--out", options->out,
+                      "folder for the window's work (labels, seeds, session; default: beside the CT, or the user's "
+                      "data folder when the CT's folder is read-only)");
   addDisplayOptions(*command, options->display);  // for the handling view (M) and the stereo seed view (V)
   command->add_option("--screenshot", options->screenshot,
                       "write the window (four-up: slices and the 3D view) as a PNG after the script, or after "

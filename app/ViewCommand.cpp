@@ -6,6 +6,7 @@
 #include "SceneWindow.h"
 #include "common/AtomicFile.h"
 #include "common/Text.h"
+#include "common/WorkFolder.h"
 #include "osgkit/Hud.h"
 #include "viewer/BoneInteraction.h"
 #include "viewer/ViewerInput.h"
@@ -17,6 +18,7 @@ namespace {
 struct ViewCliOptions {
   std::string input;
   std::string placements;
+  std::string out;  // the folder Ctrl+S saves the placements in (default: beside INPUT)
   std::string screenshot;
   std::string select;
   std::string view = "anterior";
@@ -65,6 +67,14 @@ Status runView(RunContext& context, const ViewCliOptions& cli) {
   options.load_placements = !cli.placements.empty();
   options.placements_file =
       cli.placements.empty() ? viewer::defaultPlacementsFile(cli.input) : std::filesystem::path(cli.placements);
+  if (cli.placements.empty() && cli.screenshot.empty()) {  // the window's Ctrl+S: --out, beside, or the data folder
+    const std::filesystem::path file = options.placements_file;
+    auto kept = chooseWorkFolder(file.parent_path(), file.stem().stem().string(), cli.out, "the placements are");
+    if (!kept) return kept.error();
+    options.placements_file = kept->folder / file.filename();
+    if (!kept->notice.empty()) context.console.warning(kept->notice);
+    options.notice = kept->notice;
+  }
   if (!cli.screenshot.empty())
     if (Status s = prepareOutputFolder(cli.screenshot); !s) return s;  // before the long work
 
@@ -109,6 +119,9 @@ void addViewCommand(CLI::App& cli, RunContext& context, CommandBody& body) {
   command->add_option(
       "--scene", options->placements,
       "scene file of bone transforms: loaded at start, Ctrl+S saves to it (default: INPUT's name + .scene.json)");
+  command->add_option("--out", options->out,
+                      "folder Ctrl+S saves the placements in, without --scene (default: beside INPUT, or the user's "
+                      "data folder when that is read-only)");
   command->add_option("--screenshot", options->screenshot,
                       "render once, write this PNG and exit (headless: use xvfb-run)");
   command->add_option("--select", options->select, "select this bone at start");

@@ -54,7 +54,7 @@ osteon_test(phantom_tests SOURCES phantom/KneePhantomTest.cpp phantom/GaussianBl
             ONE_PROCESS KneePhantom PlateauFracture)
 osteon_test(app_tests SOURCES app/CliTest.cpp app/ParametersTest.cpp app/SegmentCliTest.cpp app/MeshCliTest.cpp
             app/ViewRenderTest.cpp app/StereoRenderTest.cpp app/CaveRenderTest.cpp app/StudioCliTest.cpp app/StudioWindowXEventsTest.cpp
-            app/StereoSeedViewTest.cpp app/SceneRenderTest.cpp app/SceneWindowXEventsTest.cpp app/LessonFramingTest.cpp LIBS osteon_cli
+            app/StereoSeedViewTest.cpp app/SceneRenderTest.cpp app/SceneWindowXEventsTest.cpp app/LessonFramingTest.cpp app/ViewerWorkFolderXEventsTest.cpp LIBS osteon_cli
             ONE_PROCESS SceneRender)
 target_compile_definitions(app_tests PRIVATE OSTEON_EXECUTABLE="$<TARGET_FILE:osteon>"
                                              OSTEON_CONFIG_FILE="${OSTEON_CONFIG_DIR}/osteon.yaml"
@@ -91,7 +91,7 @@ osteon_test(scene_tests SOURCES scene/SceneRunTest.cpp LIBS osteon_scene)
 osteon_test(labelling_tests SOURCES labelling/LabelEditorTest.cpp LIBS osteon_labelling)
 osteon_test(studio_tests SOURCES studio/StudioScriptTest.cpp studio/StudioSessionTest.cpp LIBS osteon_studio osteon_phantom
             ONE_PROCESS StudioSession COST 100)
-osteon_test(studio_app_tests SOURCES studio_app/BackgroundMesherTest.cpp studio_app/ImGuiInputTest.cpp studio_app/StudioColoursTest.cpp studio_app/StudioInputTest.cpp studio_app/StylusSeedsTest.cpp LIBS osteon_studio_app osteon_phantom)
+osteon_test(studio_app_tests SOURCES studio_app/BackgroundMesherTest.cpp studio_app/ImGuiInputTest.cpp studio_app/StudioColoursTest.cpp studio_app/StudioInputTest.cpp studio_app/StylusSeedsTest.cpp studio_app/WorkPlaceTest.cpp LIBS osteon_studio_app osteon_phantom)
 osteon_test(osgkit_tests SOURCES osgkit/BonePickingTest.cpp osgkit/HeadTrackedDisplayTest.cpp osgkit/HudTest.cpp osgkit/DesktopTrackerInputTest.cpp osgkit/NodeMeshesTest.cpp osgkit/SliceImagesTest.cpp
             LIBS osteon_osgkit osteon_formats)
 target_compile_definitions(osgkit_tests PRIVATE OSTEON_CONFIG_DIR="${OSTEON_CONFIG_DIR}")

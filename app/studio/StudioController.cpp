@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "common/WorkFolder.h"
+
 namespace osteon::studio_app {
 namespace {
 
@@ -182,6 +184,18 @@ void StudioController::saveAll() {
     said += "; " + (s ? "session saved to " + files.session.string() : s.error().message);
   }
   status_ = said;
+}
+
+void StudioController::saveAllIn(const std::filesystem::path& folder) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec || !folderWritable(folder)) {
+    status_ = "Save as: " + folder.string() + " cannot be written" + (ec ? ": " + ec.message() : std::string());
+    return;
+  }
+  files_ = {folder / files_.labels.filename(), folder / files_.seeds.filename(),
+            files_.session.empty() ? std::filesystem::path() : folder / files_.session.filename()};
+  saveAll();
 }
 
 Status StudioController::saveSession() const {

@@ -73,6 +73,10 @@ class StudioController {
   // Everything the user has, saved to files(): the labels (when there are any),
   // the seeds and the session; the status line says where (Ctrl+S in either view).
   void saveAll();
+  // Save as…: everything saved into `folder` (made when missing), which keeps the
+  // work from now on (the session after every action, Ctrl+S); a folder that cannot
+  // be written is said on the status line and nothing moves.
+  void saveAllIn(const std::filesystem::path& folder);
   // Whether the labels changed since they were last saved (Ctrl+S, or markLabelsSaved).
   bool labelsUnsaved() const;
   void markLabelsSaved() { saved_labels_version_ = session_.labelsVersion(); }  // as the file beside the CT holds them

@@ -336,6 +336,15 @@ void StudioPanels::saving() {
                  .c_str(),
              !busy))
     controller_.saveAll();
+  if (save_as_.empty()) save_as_ = controller_.files().labels.parent_path().string();
+  char folder[512];
+  std::snprintf(folder, sizeof folder, "%s", save_as_.c_str());
+  ImGui::SetNextItemWidth(-90);
+  if (ImGui::InputText("##save-as", folder, sizeof folder)) save_as_ = folder;
+  tooltip("the folder Save as… saves into");
+  ImGui::SameLine();
+  if (button("Save as…", "everything saved into the folder beside; it keeps the work from now on", !busy))
+    controller_.saveAllIn(save_as_);
 }
 
 void StudioPanels::statusLine() {

@@ -40,6 +40,7 @@ class StudioPanels {
   StudioInput& input_;
   char new_bone_[64] = "";
   std::string merge_into_;
+  std::string save_as_;              // Save as…'s folder: the work's folder until the user types another
   std::optional<int> threshold_hu_;  // the regrow slider's, from the session's bone threshold
   float margin_mm_ = -1;             // the margin slider's, mm
 };

@@ -50,6 +50,9 @@ class BoneInteraction : public osgGA::GUIEventHandler, public editing::EditorObs
   // The user chose to quit with unsaved moves (Esc twice): nothing to keep for them.
   bool quitWithoutSaving() const { return quit_without_saving_; }
 
+  // A message on the status line, after the selection and the history, until the next.
+  void say(const std::string& message);
+
   // Once per frame: submits changed poses, shows the newest finished report.
   void update();
   // Blocks until the report for the current poses is shown.
@@ -100,7 +103,6 @@ class BoneInteraction : public osgGA::GUIEventHandler, public editing::EditorObs
   void undo();  // saying so when there is nothing to undo
   void redo();
   void refreshStatus();
-  void say(const std::string& message);
   void measureAt(const osgkit::Pick& pick);  // the first or the second point of a measurement
 
   editing::BoneEditor& editor_;

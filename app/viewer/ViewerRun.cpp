@@ -238,6 +238,7 @@ Status runViewer(const std::vector<TriangleMesh>& bones, const ViewerOptions& op
     if (Status s = interaction->loadPlacements(); !s) return s;
   }
   editor.select(selected);
+  if (!options.notice.empty()) interaction->say(options.notice);
 
   auto windows = openViewerWindows(viewer, *shown->display, graph, hud, shown->life_size, false, info);
   if (!windows) return windows.error();

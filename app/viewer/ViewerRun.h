@@ -68,6 +68,7 @@ struct ViewerOptions {
   bool life_size = false;
   std::optional<double> tracker_time_s;  // poll the tracker at this time (screenshots of a timeline)
   std::string esc_does = "quit";         // what the help says Esc does: the studio's handling view goes back
+  std::string notice;                    // said on the status line at start ("… is read-only: …")
   // Called after each frame (benches drive the bones through it); false ends the run.
   std::function<bool(editing::BoneEditor&)> after_frame;
 };

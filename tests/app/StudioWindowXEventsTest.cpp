@@ -5,6 +5,7 @@
 // there; Esc comes back), Esc quits. What each did is read back from
 // the session file the window saves after every action.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -290,6 +291,50 @@ TEST_F(StudioWindowXEvents, OnASmallScreenTheWindowFitsIt) {
   EXPECT_GT(std::stoi(size[2]), 600) << geometry.output;  // fitted, not shrunk to nothing
   EXPECT_EQ(std::system(xserver.on("xdotool key Escape").c_str()), 0);
   EXPECT_TRUE(test::waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); })) << studio.printed();
+}
+
+// A CT in a folder the user cannot write (run as `nobody` when the test is root, who
+// could write anywhere): the window says so on opening and keeps the work in the
+// user's data folder — Ctrl+S writes the seeds and the session there — and writes
+// nothing beside the CT.
+TEST_F(StudioWindowXEvents, ACtInAReadOnlyFolderKeepsItsWorkInTheUsersDataFolder) {
+  const test::PrivateXServer xserver(dir.path(), 1280, 800);
+  ASSERT_FALSE(xserver.display().empty()) << "Xvfb did not start";
+  const std::filesystem::path ct = dir / "scans", data = dir / "data";
+  ASSERT_EQ(test::osteon("phantom -q --size 64,64,40 -o " + ct.string()).exit_code, 0);
+  std::filesystem::create_directories(data);
+  std::filesystem::permissions(data, std::filesystem::perms::all);
+  const bool root = ::geteuid() == 0;
+  if (!root)
+    std::filesystem::permissions(ct, std::filesystem::perms::owner_write, std::filesystem::perm_options::remove);
+  const auto files_before = std::distance(std::filesystem::directory_iterator(ct), {});
+  const std::string as_user = root ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
+  const test::WindowProcess studio(xserver,
+                                   as_user + "env HOME=" + data.string() + " XDG_DATA_HOME=" + data.string() + " " +
+                                       OSTEON_EXECUTABLE + " studio " + (ct / "knee.nrrd").string(),
+                                   dir.path());
+  std::filesystem::path mine;  // made as the window opens
+  ASSERT_TRUE(test::waitFor([&] {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(data / "osteon", ec)) mine = entry.path();
+    return !mine.empty();
+  })) << "no folder in the user's data folder"
+      << studio.printed();
+  const std::string window = test::takeKeyboard(xserver, "Osteon studio", mine / "knee.mrk.json", studio);
+  ASSERT_FALSE(window.empty());
+  EXPECT_TRUE(std::filesystem::exists(mine / "knee.session.json")) << studio.printed();
+  EXPECT_NE(
+      studio.printed().find(ct.string() + " is read-only: the session, labels and seeds are saved in " + mine.string()),
+      std::string::npos)
+      << studio.printed();
+  EXPECT_NE(studio.printed().find("the session is saved to " + (mine / "knee.session.json").string()),
+            std::string::npos)
+      << studio.printed();
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(ct), {}), files_before)
+      << "something was written beside the CT";
+  EXPECT_EQ(std::system(xserver.on("xdotool key Escape").c_str()), 0);
+  EXPECT_TRUE(test::waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); })) << studio.printed();
+  std::filesystem::permissions(ct, std::filesystem::perms::owner_all, std::filesystem::perm_options::add);
 }
 
 }  // namespace
