@@ -100,10 +100,19 @@ const ImWchar* panelGlyphs() {
   return ranges.Data;
 }
 
+// ImGui's time step: the seconds since the last frame (at least 0.1 ms), the clock
+// set to now.
+float secondsSince(double& last_frame_s) {
+  const double now = osg::Timer::instance()->time_s();
+  const float step = last_frame_s > 0 ? static_cast<float>(std::max(1e-4, now - last_frame_s)) : 1.0f / 60;
+  last_frame_s = now;
+  return step;
+}
+
 class ImGuiDrawable : public osg::Drawable {
  public:
-  ImGuiDrawable(ImGuiContext* context, std::shared_ptr<ImGuiInputQueue> buttons, std::function<void()> build)
-      : context_(context), buttons_(std::move(buttons)), build_(std::move(build)) {
+  ImGuiDrawable(ImGuiContext* context, std::shared_ptr<double> last_frame_s, std::function<void()> build)
+      : context_(context), last_frame_s_(std::move(last_frame_s)), build_(std::move(build)) {
     setUseDisplayList(false);
     setUseVertexBufferObjects(false);
     setDataVariance(osg::Object::DYNAMIC);
@@ -127,9 +136,7 @@ class ImGuiDrawable : public osg::Drawable {
     const osg::Viewport* viewport = info.getCurrentCamera()->getViewport();
     if (!viewport) return;
     io.DisplaySize = ImVec2(static_cast<float>(viewport->width()), static_cast<float>(viewport->height()));
-    const double now = osg::Timer::instance()->time_s();
-    io.DeltaTime = last_time_ > 0 ? static_cast<float>(std::max(1e-4, now - last_time_)) : 1.0f / 60;
-    last_time_ = now;
+    io.DeltaTime = secondsSince(*last_frame_s_);
 
     osg::State* state = info.getState();
     state->disableAllVertexArrays();
@@ -140,7 +147,6 @@ class ImGuiDrawable : public osg::Drawable {
     state->setActiveTextureUnit(0);
     state->setClientActiveTextureUnit(0);
 
-    buttons_->nextFrame(io.MouseDown);
     ImGui_ImplOpenGL2_NewFrame();
     ImGui::NewFrame();
     build_();
@@ -154,15 +160,14 @@ class ImGuiDrawable : public osg::Drawable {
 
  private:
   ImGuiContext* context_;
-  std::shared_ptr<ImGuiInputQueue> buttons_;
+  std::shared_ptr<double> last_frame_s_;
   std::function<void()> build_;
   mutable bool initialised_ = false;
-  mutable double last_time_ = 0;
 };
 
 }  // namespace
 
-ImGuiLayer::ImGuiLayer(std::function<void()> build) {
+ImGuiLayer::ImGuiLayer(std::function<void()> build) : build_(build) {
   ImGuiContext* previous = ImGui::GetCurrentContext();
   context_ = ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -183,12 +188,28 @@ ImGuiLayer::ImGuiLayer(std::function<void()> build) {
   camera_->setProjectionMatrixAsOrtho2D(-1, 1, -1, 1);
   camera_->setViewMatrix(osg::Matrix::identity());
   camera_->setCullingActive(false);
-  camera_->addChild(new ImGuiDrawable(context_, buttons_, std::move(build)));
+  camera_->addChild(new ImGuiDrawable(context_, last_frame_s_, std::move(build)));
 }
 
 ImGuiLayer::~ImGuiLayer() {
   camera_->removeChildren(0, camera_->getNumChildren());  // the back-end shuts down first
   ImGui::DestroyContext(context_);
+}
+
+void ImGuiLayer::frameWithoutDrawing() {
+  ImGuiIO& io = ImGui::GetIO();
+  io.DeltaTime = secondsSince(*last_frame_s_);
+  ImGui::NewFrame();
+  build_();
+  ImGui::EndFrame();
+}
+
+void ImGuiLayer::layOut(float width, float height) {
+  ImGuiContext* previous = ImGui::GetCurrentContext();
+  ImGui::SetCurrentContext(context_);
+  ImGui::GetIO().DisplaySize = ImVec2(width, height);
+  frameWithoutDrawing();
+  ImGui::SetCurrentContext(previous ? previous : context_);
 }
 
 bool ImGuiLayer::fontHas(unsigned codepoint) const {
@@ -227,7 +248,9 @@ bool ImGuiLayer::handle(const GUIEventAdapter& event, osgGA::GUIActionAdapter& /
     case GUIEventAdapter::RELEASE: {
       mouseAt();
       const int button = mouseButton(event.getButton());
-      buttons_->push(button, event.getEventType() == GUIEventAdapter::PUSH);
+      if (button < 0) return io.WantCaptureMouse;
+      io.MouseDown[button] = event.getEventType() == GUIEventAdapter::PUSH;
+      if (io.DisplaySize.x > 0) frameWithoutDrawing();  // once the window has been drawn: its size is known
       return io.WantCaptureMouse;
     }
     case GUIEventAdapter::SCROLL:

@@ -17,7 +17,7 @@ void tooltip(const char* text) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
 }
 
-bool button(const char* label, const char* tip, bool enabled = true) {
+bool plainButton(const char* label, const char* tip, bool enabled) {
   if (!enabled) ImGui::BeginDisabled();
   const bool pressed = ImGui::Button(label);
   if (!enabled) ImGui::EndDisabled();
@@ -30,6 +30,23 @@ ImVec4 colourOf(const Rgb& c) {
 }
 
 }  // namespace
+
+bool StudioPanels::button(const char* label, const char* tip, bool enabled) {
+  const bool pressed = plainButton(label, tip, enabled);
+  remember(label);
+  return pressed;
+}
+
+void StudioPanels::remember(const std::string& id) {
+  const ImVec2 from = ImGui::GetItemRectMin(), to = ImGui::GetItemRectMax();
+  drawn_at_[id] = {from.x, from.y, to.x, to.y};
+}
+
+std::optional<WidgetRect> StudioPanels::drawnAt(const std::string& id) const {
+  const auto found = drawn_at_.find(id);
+  if (found == drawn_at_.end()) return std::nullopt;
+  return found->second;
+}
 
 void StudioPanels::build() {
   workflow();
@@ -124,6 +141,7 @@ void StudioPanels::seedsAndBones() {
   ImGui::SetNextItemWidth(160);
   const bool entered = ImGui::InputTextWithHint("##newbone", "femur, tibia…", new_bone_, sizeof new_bone_,
                                                 ImGuiInputTextFlags_EnterReturnsTrue);
+  remember("##newbone");
   ImGui::SameLine();
   if ((button("New bone", "a bone of this name becomes the current one") || entered) && new_bone_[0]) {
     controller_.setCurrentBone(trim(new_bone_));
@@ -336,7 +354,7 @@ void StudioPanels::saving() {
                  .c_str(),
              !busy))
     controller_.saveAll();
-  if (save_as_.empty()) save_as_ = controller_.files().labels.parent_path().string();
+  if (save_as_.empty()) save_as_ = std::filesystem::absolute(controller_.files().labels).parent_path().string();
   char folder[512];
   std::snprintf(folder, sizeof folder, "%s", save_as_.c_str());
   ImGui::SetNextItemWidth(-90);

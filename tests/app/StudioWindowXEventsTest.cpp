@@ -18,7 +18,9 @@
 #include <thread>
 
 #include "CliRunner.h"
+#include "ImGuiLayer.h"
 #include "RenderTestSupport.h"
+#include "StudioInput.h"
 #include "StudioPanels.h"
 #include "StudioScene.h"
 #include "XWindowDriver.h"
@@ -289,6 +291,84 @@ TEST_F(StudioWindowXEvents, OnASmallScreenTheWindowFitsIt) {
   EXPECT_LE(std::stoi(size[1]), 1280) << geometry.output;
   EXPECT_LE(std::stoi(size[2]), 800) << geometry.output;
   EXPECT_GT(std::stoi(size[2]), 600) << geometry.output;  // fitted, not shrunk to nothing
+  EXPECT_EQ(std::system(xserver.on("xdotool key Escape").c_str()), 0);
+  EXPECT_TRUE(test::waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); })) << studio.printed();
+}
+
+// Where the window's panel puts a widget (StudioPanels::drawnAt): the panels built
+// in this process as the window builds them on a new session of the same CT, in a
+// window of the same size, and laid out (not drawn); its centre as "X Y".
+std::string panelWidgetCentre(const std::filesystem::path& dir, const std::string& id) {
+  auto ct = io::readCtVolume(dir / "knee.nrrd");
+  EXPECT_TRUE(ct) << ct.error().message;
+  if (!ct) return "";
+  auto opened = studio::StudioSession::open(ct->volume, segmentation::SegmentationParams{});
+  if (!opened) return "";
+  const VolumeGeometry g = (*opened)->ct().smoothed.geometry;
+  studio_app::StudioView view(g);
+  studio_app::StudioController controller(**opened, view, studio_app::studioFilesBeside(dir / "knee.nrrd"));
+  controller.showAllAgain();
+  studio_app::StudioScene scene(g);
+  studio_app::StudioPanels* panels = nullptr;
+  osg::ref_ptr<studio_app::ImGuiLayer> imgui = new studio_app::ImGuiLayer([&panels] {
+    if (panels) panels->build();
+  });
+  osg::ref_ptr<studio_app::StudioInput> input = new studio_app::StudioInput(controller, scene, *imgui);
+  studio_app::StudioPanels built(controller, *input);
+  panels = &built;
+  for (int frame = 0; frame < 3; ++frame) imgui->layOut(kWidth, kHeight);  // windows settle their size
+  const auto rect = built.drawnAt(id);
+  EXPECT_TRUE(rect) << id << " was not drawn";
+  if (!rect) return "";
+  return std::to_string(static_cast<int>((rect->x0 + rect->x1) / 2)) + " " +
+         std::to_string(static_cast<int>((rect->y0 + rect->y1) / 2));
+}
+
+// Clicks of 20 ms on the panel, a press and its release within one frame (ImGui 1.86
+// saw neither; ImGuiLayer gives each its own frame): one on the new bone's name
+// field, the name typed, one on New bone; a Ctrl+click on the slice then adds a seed
+// to that bone, as the session's log shows.
+TEST_F(StudioWindowXEvents, TwentyMillisecondClicksOnTheNameFieldAndNewBoneMakeTheBone) {
+  const test::PrivateXServer xserver(dir.path(), kWidth, kHeight);
+  ASSERT_FALSE(xserver.display().empty()) << "Xvfb did not start";
+  ASSERT_EQ(test::osteon("phantom -q --size 180,180,106 -o " + d).exit_code, 0);
+  const FirstCandidate first = firstAxialCandidate(dir.path());
+  ASSERT_TRUE(first.found) << "no candidate in the first axial slice shown";
+  const std::string field = panelWidgetCentre(dir.path(), "##newbone"),
+                    new_bone = panelWidgetCentre(dir.path(), "New bone");
+  ASSERT_FALSE(field.empty() || new_bone.empty());
+
+  const std::filesystem::path session_file = dir / "knee.session.json";
+  const test::WindowProcess studio(xserver, std::string(OSTEON_EXECUTABLE) + " studio " + d + "/knee.nrrd", dir.path());
+  const std::string window = test::takeKeyboard(xserver, "Osteon studio", dir / "knee.mrk.json", studio);
+  ASSERT_FALSE(window.empty());
+  auto xdotool = [&xserver](const std::string& arguments) {
+    return std::system(xserver.on("xdotool " + arguments).c_str()) == 0;
+  };
+  auto shortClick = [&](const std::string& at) {
+    return xdotool("mousemove --window " + window + " " + at + " mousedown 1 sleep 0.02 mouseup 1");
+  };
+  ASSERT_TRUE(shortClick(field));
+  ASSERT_TRUE(xdotool("type --delay 30 ulna"));
+  ASSERT_TRUE(shortClick(new_bone));
+  ASSERT_TRUE(
+      xdotool("mousemove --window " + window + " " + first.pixelOf(first.seed) + " keydown ctrl click 1 keyup ctrl"));
+  ASSERT_TRUE(test::waitFor([&] {
+    auto saved = formats::readStudioSession(session_file);
+    if (!saved) return false;
+    return std::any_of(saved->log.begin(), saved->log.end(), [](const formats::StudioAction& a) {
+      return a.kind == StudioActionKind::AddSeed && a.bone == "ulna";
+    });
+  })) << "no seed added to 'ulna': the short clicks were lost (the field at "
+      << field << ", New bone at " << new_bone << "; logged:" <<
+      [&] {
+        std::string logged;
+        if (auto saved = formats::readStudioSession(session_file))
+          for (const formats::StudioAction& a : saved->log)
+            logged += std::string(" ") + formats::actionName(a.kind) + " '" + a.bone + "'";
+        return logged;
+      }()
+      << ")" << studio.printed();
   EXPECT_EQ(std::system(xserver.on("xdotool key Escape").c_str()), 0);
   EXPECT_TRUE(test::waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); })) << studio.printed();
 }

@@ -1,36 +1,99 @@
-// The studio's Dear ImGui layer: a click shorter than a frame still lasts a frame
-// (ImGui 1.86 reads the buttons once a frame), and the panels' font has the
+// The studio's Dear ImGui layer: clicks between two frames land on the widget under
+// them (ImGui 1.86 reads the buttons once a frame), and the panels' font has the
 // characters the program's texts use beyond Latin-1.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 
-#include "ImGuiInputQueue.h"
 #include "ImGuiLayer.h"
+#include "StudioInput.h"
+#include "StudioPanels.h"
+#include "StudioScene.h"
+#include "osgkit/SliceImages.h"
+#include "support/OsgEvents.h"
+#include "support/SmallKnee.h"
+#include "support/TempDir.h"
 
 namespace osteon::studio_app {
 namespace {
 
-TEST(ImGuiInput, APressAndItsReleaseInOneFrameAreSeenOneFrameEach) {
-  ImGuiInputQueue queue;
-  bool down[ImGuiInputQueue::kButtons] = {};
-  queue.push(0, true);  // a 20 ms click: both before the next frame
-  queue.push(0, false);
-  queue.push(1, true);  // another button, pressed and held
-  queue.nextFrame(down);
-  EXPECT_TRUE(down[0]);
-  EXPECT_TRUE(down[1]);
-  EXPECT_TRUE(queue.pending());
-  queue.nextFrame(down);
-  EXPECT_FALSE(down[0]);
-  EXPECT_TRUE(down[1]);
-  EXPECT_FALSE(queue.pending());
-  queue.nextFrame(down);  // nothing new: as they were
-  EXPECT_FALSE(down[0]);
-  EXPECT_TRUE(down[1]);
-  queue.push(7, true);  // not one of ImGui's buttons
-  EXPECT_FALSE(queue.pending());
+constexpr int kWindowWidth = 1600, kWindowHeight = 1000;  // the studio window's default size
+
+struct IgnoredActions : osgGA::GUIActionAdapter {
+  void requestRedraw() override {}
+  void requestContinuousUpdate(bool) override {}
+  void requestWarpPointer(float, float) override {}
+};
+
+// An event in window pixels from the top left, as OSG's X11 window delivers it.
+osg::ref_ptr<osgGA::GUIEventAdapter> at(osgGA::GUIEventAdapter::EventType type, const WidgetRect& r) {
+  osg::ref_ptr<osgGA::GUIEventAdapter> e = test::mouseEvent(type, 0, 0);
+  e->setWindowRectangle(0, 0, kWindowWidth, kWindowHeight, false);  // the input range stays [-1, 1]
+  e->setX(static_cast<float>((r.x0 + r.x1) / 2 / kWindowWidth * 2 - 1));
+  e->setY(static_cast<float>(1 - (r.y0 + r.y1) / 2 / kWindowHeight * 2));
+  return e;
+}
+
+// The studio's panels, and events given as the viewer gives them: to the ImGui
+// layer first, then to the studio's input. No frame is drawn between the events: a
+// click on the name field, the name typed, a click on New bone (each press and its
+// release between two frames, as a 20 ms click arrives), then at once a Ctrl+click
+// on the axial slice. The bone is made and the Ctrl+click reaches the slice.
+TEST(ImGuiInput, ClicksBetweenTwoFramesLandOnThePanelsAndTheNextPressElsewhereReachesTheSlice) {
+  if (!std::filesystem::exists("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")) {
+    if (std::getenv("CI"))
+      FAIL() << "fonts-dejavu-core is missing (scripts/install-deps.sh installs it), and CI is set";
+    GTEST_SKIP() << "DejaVu Sans is not installed";
+  }
+  const phantom::KneePhantom& knee = test::smallKnee({96, 96, 32});
+  auto opened = studio::StudioSession::open(knee.ct, segmentation::SegmentationParams{});
+  ASSERT_TRUE(opened) << opened.error().message;
+  test::TempDir dir;
+  StudioView view(knee.ct.geometry);
+  StudioController controller(**opened, view, studioFilesBeside(dir / "knee.nrrd"));
+  StudioScene scene(knee.ct.geometry);
+  scene.layout({0, kStatusHeightPx, kWindowWidth - kPanelWidthPx, kWindowHeight - kStatusHeightPx});
+  scene.showSlices(view, **opened);
+  StudioPanels* panels = nullptr;
+  osg::ref_ptr<ImGuiLayer> imgui = new ImGuiLayer([&panels] {
+    if (panels) panels->build();
+  });
+  osg::ref_ptr<StudioInput> input = new StudioInput(controller, scene, *imgui);
+  StudioPanels built(controller, *input);
+  panels = &built;
+  for (int frame = 0; frame < 3; ++frame) imgui->layOut(kWindowWidth, kWindowHeight);
+  const auto field = built.drawnAt("##newbone"), new_bone = built.drawnAt("New bone");
+  ASSERT_TRUE(field && new_bone);
+  IgnoredActions action;
+  auto send = [&](const osg::ref_ptr<osgGA::GUIEventAdapter>& e) {
+    imgui->handle(*e, action);
+    input->handle(*e, action);
+  };
+  auto click = [&](const WidgetRect& r, int modifiers = 0) {
+    for (auto type : {osgGA::GUIEventAdapter::PUSH, osgGA::GUIEventAdapter::RELEASE}) {
+      auto e = at(type, r);
+      e->setModKeyMask(static_cast<unsigned>(modifiers));
+      send(e);
+    }
+  };
+  click(*field);
+  for (char c : std::string("ulna")) send(test::keyEvent(c));
+  click(*new_bone);
+  EXPECT_EQ(controller.currentBone(), "ulna") << controller.status();
+  const Vec3 seed = knee.interior_seeds.front().points_lps_mm.front();
+  view.setCrosshair(seed);
+  scene.showSlices(view, **opened);
+  const VolumeGeometry& g = knee.ct.geometry;
+  const auto [w, h] = osgkit::sliceSize(g, osgkit::SliceAxis::Axial);
+  const auto [column, row] = osgkit::pixelOfVoxel(g, osgkit::SliceAxis::Axial, nearestVoxel(g, seed));
+  const auto [x, y_up] = scene.windowPixelOf(StudioPane::Axial, (column + 0.5) / static_cast<double>(w),
+                                             (row + 0.5) / static_cast<double>(h));
+  const float px = static_cast<float>(x), py = static_cast<float>(kWindowHeight - y_up);
+  click({px, py, px, py}, osgGA::GUIEventAdapter::MODKEY_CTRL);
+  ASSERT_FALSE((*opened)->log().empty()) << "the Ctrl+click did not reach the slice: " << controller.status();
+  EXPECT_EQ((*opened)->log().back().kind, formats::StudioActionKind::AddSeed);
+  EXPECT_EQ((*opened)->log().back().bone, "ulna");
 }
 
 TEST(ImGuiInput, ThePanelsFontHasTheEllipsisAndTheSignsTheTextsUse) {
