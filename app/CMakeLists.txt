@@ -20,7 +20,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(OpenGL REQUIRED)
 find_package(Threads REQUIRED)
 add_library(osteon_studio_app STATIC studio/BackgroundMesher.cpp studio/ImGuiLayer.cpp studio/SeedPointing.cpp
-                                     studio/StereoSeedScene.cpp studio/StereoSeedWindow.cpp studio/StudioController.cpp studio/WorkPlace.cpp
+                                     studio/StereoSeedScene.cpp studio/StereoSeedWindow.cpp studio/SegmentationNotices.cpp studio/StudioController.cpp studio/WorkPlace.cpp
                                      studio/StudioInput.cpp studio/StudioPanels.cpp studio/StudioScene.cpp
                                      studio/StudioScreen.cpp studio/StudioView.cpp studio/StudioWindow.cpp
                                      studio/StylusSeedTool.cpp)

@@ -172,15 +172,39 @@ void StudioPanels::progressOrSegment() {
     segment.full = true;
     controller_.request(segment);
   }
-  const auto& result = controller_.session().lastSegmentation();
-  if (result)
-    for (const std::string& warning : result->warnings) {  // whole, wrapped to the panel, and as a tooltip
-      ImGui::PushTextWrapPos(0);
-      ImGui::TextColored({1, 0.6f, 0.2f, 1}, "%s", warning.c_str());
-      ImGui::PopTextWrapPos();
-      tooltip(warning.c_str());
-    }
+  warnings();
   confidence();
+}
+
+// Every warning and flag of the last segmentation, whole and wrapped to the panel; a
+// click on one that names a bone makes it the current bone and centres the slices on it.
+void StudioPanels::warnings() {
+  const auto& result = controller_.session().lastSegmentation();
+  if (!result) return;
+  const std::vector<SegmentationNotice> notices = segmentationNotices(*result);
+  if (notices.empty()) return;
+  ImGui::Text("%zu warning%s: a click goes to the bone", notices.size(), notices.size() == 1 ? "" : "s");
+  for (size_t n = 0; n < notices.size(); ++n) {
+    const SegmentationNotice& notice = notices[n];
+    ImGui::PushID(static_cast<int>(n));
+    const ImVec2 start = ImGui::GetCursorScreenPos();
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored({1, 0.6f, 0.2f, 1}, "%s", notice.text.c_str());
+    ImGui::PopTextWrapPos();
+    const ImVec2 end = ImGui::GetItemRectMax();
+    // The whole wrapped text is the click's target.
+    ImGui::SetCursorScreenPos(start);
+    if (ImGui::InvisibleButton("go", ImVec2(std::max(1.0f, end.x - start.x), std::max(1.0f, end.y - start.y))) &&
+        notice.centre_lps_mm) {
+      controller_.setCurrentBone(notice.bone);
+      controller_.view().setCrosshair(*notice.centre_lps_mm);
+      controller_.viewChanged();
+      controller_.say("at " + notice.bone + ": " + notice.text);
+    }
+    remember("warning " + std::to_string(n));
+    tooltip(notice.text.c_str());
+    ImGui::PopID();
+  }
 }
 
 // The confidence button, then the bones from the least sure, while the labels

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "SegmentationNotices.h"
 #include "StudioController.h"
 #include "StudioInput.h"
 
@@ -33,6 +34,7 @@ class StudioPanels {
   void workflow();
   void seedsAndBones();
   void progressOrSegment();
+  void warnings();
   void confidence();
   void correct();
   void mergeBones();

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "ImGuiLayer.h"
+#include "SegmentationNotices.h"
 #include "StudioInput.h"
 #include "StudioPanels.h"
 #include "StudioScene.h"
@@ -94,6 +95,75 @@ TEST(ImGuiInput, ClicksBetweenTwoFramesLandOnThePanelsAndTheNextPressElsewhereRe
   ASSERT_FALSE((*opened)->log().empty()) << "the Ctrl+click did not reach the slice: " << controller.status();
   EXPECT_EQ((*opened)->log().back().kind, formats::StudioActionKind::AddSeed);
   EXPECT_EQ((*opened)->log().back().bone, "ulna");
+}
+
+TEST(SegmentationNotices, EachWarningAndFlagNamesItsBoneAndWhereItLies) {
+  segmentation::SegmentationResult result;
+  segmentation::BoneSummary l1, l2;
+  l1.name = "L1", l1.voxels = 10, l1.min_lps_mm = {0, 0, 0}, l1.max_lps_mm = {10, 20, 30};
+  l2.name = "L2", l2.voxels = 0, l2.flags = {"wide-contact: 612 mm2 with L1"};
+  result.bones = {l1, l2};
+  result.warnings = {"bone 'L1' is small: 10 voxels", "thresholds switched to the scan's own"};
+  const auto notices = segmentationNotices(result);
+  ASSERT_EQ(notices.size(), 3u);
+  EXPECT_EQ(notices[0].text, "bone 'L1' is small: 10 voxels");
+  EXPECT_EQ(notices[0].bone, "L1");
+  ASSERT_TRUE(notices[0].centre_lps_mm);
+  EXPECT_EQ(*notices[0].centre_lps_mm, (Vec3{5, 10, 15}));
+  EXPECT_EQ(notices[1].bone, "");
+  EXPECT_FALSE(notices[1].centre_lps_mm);
+  EXPECT_EQ(notices[2].text, "L2: wide-contact: 612 mm2 with L1");
+  EXPECT_EQ(notices[2].bone, "L2");
+  EXPECT_FALSE(notices[2].centre_lps_mm) << "a bone with no voxels has nowhere to go";
+}
+
+// The 3D method with a second seed of the femur in the air: the segmentation warns
+// that it was ignored, the panel lists the warning, and a real click on it (events
+// as the viewer gives them) makes the femur current and centres the slices on it.
+TEST(ImGuiInput, AClickOnAWarningGoesToItsBone) {
+  const phantom::KneePhantom& knee = test::smallKnee({96, 96, 32});
+  segmentation::SegmentationParams params;
+  params.method = segmentation::SegmentationMethod::Watershed;
+  auto opened = studio::StudioSession::open(knee.ct, params);
+  ASSERT_TRUE(opened) << opened.error().message;
+  studio::StudioSession& session = **opened;
+  const Vec3 femur_seed = knee.interior_seeds.front().points_lps_mm.front();
+  ASSERT_TRUE(session.perform(formats::makeAction(formats::StudioActionKind::AddSeed, femur_seed, 0, "femur")));
+  ASSERT_TRUE(session.perform(
+      formats::makeAction(formats::StudioActionKind::AddSeed, knee.ct.geometry.origin_lps_mm, 0, "femur")));
+  auto segmented = session.perform(formats::makeAction(formats::StudioActionKind::Segment));
+  ASSERT_TRUE(segmented) << segmented.error().message;
+  ASSERT_TRUE(session.lastSegmentation());
+  const auto notices = segmentationNotices(*session.lastSegmentation());
+  ASSERT_FALSE(notices.empty()) << "no warning of the seed in the air";
+  EXPECT_EQ(notices[0].bone, "femur") << notices[0].text;
+  ASSERT_TRUE(notices[0].centre_lps_mm) << notices[0].text;
+
+  test::TempDir dir;
+  StudioView view(knee.ct.geometry);
+  view.setCrosshair(knee.ct.geometry.origin_lps_mm);
+  StudioController controller(session, view, studioFilesBeside(dir / "knee.nrrd"));
+  controller.setCurrentBone("tibia");
+  StudioScene scene(knee.ct.geometry);
+  StudioPanels* panels = nullptr;
+  osg::ref_ptr<ImGuiLayer> imgui = new ImGuiLayer([&panels] {
+    if (panels) panels->build();
+  });
+  osg::ref_ptr<StudioInput> input = new StudioInput(controller, scene, *imgui);
+  StudioPanels built(controller, *input);
+  panels = &built;
+  for (int frame = 0; frame < 3; ++frame) imgui->layOut(kWindowWidth, kWindowHeight);
+  const auto warning = built.drawnAt("warning 0");
+  ASSERT_TRUE(warning) << "the warning is not in the panel";
+  IgnoredActions action;
+  for (auto type : {osgGA::GUIEventAdapter::PUSH, osgGA::GUIEventAdapter::RELEASE}) {
+    auto e = at(type, *warning);
+    imgui->handle(*e, action);
+    input->handle(*e, action);
+  }
+  EXPECT_EQ(controller.currentBone(), "femur");
+  EXPECT_LT(norm(view.crosshair() - *notices[0].centre_lps_mm), 1e-9);
+  EXPECT_NE(controller.status().find(notices[0].text), std::string::npos) << controller.status();
 }
 
 TEST(ImGuiInput, ThePanelsFontHasTheEllipsisAndTheSignsTheTextsUse) {
