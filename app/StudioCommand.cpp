@@ -65,20 +65,16 @@ Expected<std::string> moveAside(const std::string& path) {
 
 // Build models: every bone meshed as osteon mesh makes it, then the handling view
 // (osteon view's: pick, move, undo, distances, overlaps) until its Esc.
-Status buildAndHandle(RunContext& context, const studio::StudioSession& session, const mesh::BoneMeshParams& params,
-                      const viewer::ViewerOptions& handling) {
+// Build models' handling view, on the meshes the studio's window made while it drew.
+Status handleModels(RunContext& context, std::vector<TriangleMesh> meshes, const viewer::ViewerOptions& handling) {
   Console& c = context.console;
-  Stopwatch clock;
-  c.info("build models: meshing " + std::to_string(session.labels().table.labels.size()) + " bones …");
-  auto meshes = mesh::meshBones(session.labels(), params);
-  if (!meshes) return meshes.error();
   std::vector<TriangleMesh> bones;  // a bone whose voxels were all erased has no surface
   size_t triangles = 0;
-  for (TriangleMesh& m : meshes->meshes)
+  for (TriangleMesh& m : meshes)
     if (m.triangleCount() > 0) triangles += m.triangleCount(), bones.push_back(std::move(m));
   if (bones.empty()) return badInput("build models: no bone has any voxels");
-  c.info("build models: " + std::to_string(bones.size()) + " bones, " + withThousands(triangles) + " triangles in " +
-         formatSeconds(clock.seconds()) + "; Esc in the handling view comes back");
+  c.info("build models: " + std::to_string(bones.size()) + " bones, " + withThousands(triangles) +
+         " triangles; Esc in the handling view comes back");
   return viewer::runViewer(bones, handling, [&](const std::string& line) { c.info(line); });
 }
 
@@ -259,13 +255,16 @@ Status runWindowed(RunContext& context, studio_app::StudioController& controller
   displays.handling.placements_file = viewer::defaultPlacementsFile(open.input);
   displays.handling.esc_does = "back to the studio";
   const auto info = [&c](const std::string& line) { c.info(line); };
+  std::vector<TriangleMesh> built;
+  displays.window.built_models = &built;
+  displays.window.mesh = displays.mesh;
   while (true) {
     auto ended = studio_app::runStudioWindow(controller, displays.window);
     if (!ended) return ended.error();
     if (*ended == studio_app::StudioWindowEnd::Closed) return {};
     const bool stereo = *ended == studio_app::StudioWindowEnd::StereoSeeds;
     const Status done = stereo ? studio_app::runStereoSeedView(controller, {displays.handling.display, {}, 0}, info)
-                               : buildAndHandle(context, *open.session, displays.mesh, displays.handling);
+                               : handleModels(context, std::move(built), displays.handling);
     controller.say(done ? (stereo ? "back from the stereo seed view" : "back from the handling view")
                         : done.error().message);
     c.info("studio: " + controller.status());

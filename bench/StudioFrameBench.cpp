@@ -1,8 +1,9 @@
 // The studio's window while its worker finds seeds and segments the default knee
 // phantom (512×512×156): how long each frame's work takes (events, slice views,
 // panels, drawing) and how far apart the frames come, median and worst, so that
-// the window is seen to stay responsive. Then the seconds after the segmentation,
-// while the 3D view's meshes are made on their own thread.
+// the window is seen to stay responsive. Then Build models, asked for as the
+// segmentation ends: the window keeps drawing (and says so) while the bones are
+// meshed on their own thread, and closes for the handling view with their meshes.
 // Needs an X display. Run:
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/bench/studio_frame_bench
 
@@ -38,8 +39,8 @@ int run() {
   studio::StudioSession& session = **opened;
   StudioView view(session.ct().smoothed.geometry);
 
-  // find seeds → accept one point per bone (the demo's studio script) and segment → 3 s more.
-  const char* const kPhases[] = {"find seeds", "segment", "3 s after (3D view meshing)"};
+  // find seeds → accept one point per bone (the demo's studio script) and segment → Build models.
+  const char* const kPhases[] = {"find seeds", "segment", "build models (meshing)"};
   std::map<std::string, Phase> phases;
   int phase = -1;
   Clock::time_point phase_start, last_frame = Clock::now();
@@ -54,10 +55,9 @@ int run() {
       p.interval_ms.push_back(interval);
       p.seconds = std::chrono::duration<double>(now - phase_start).count();
     }
-    if (controller.busy()) return true;
-    if (phase == 2 && std::chrono::duration<double>(now - phase_start).count() < 3) return true;
-    if (++phase == 3) return false;
+    if (controller.busy() || phase == 2) return true;  // Build models closes the window once its meshes are made
     phase_start = now;
+    if (++phase == 2) controller.requestBuildModels();
     if (phase == 0) controller.request(formats::makeAction(Kind::FindSeeds));
     if (phase == 1) {
       controller.request(formats::makeAction(Kind::AcceptNear, {-7.4, -11.6, 20.8}, 20, "femur"));
@@ -68,9 +68,11 @@ int run() {
     }
     return true;
   };
+  std::vector<TriangleMesh> models;
+  options.built_models = &models;
   StudioController controller(session, view, {});
-  if (auto ended = runStudioWindow(controller, options); !ended)
-    return std::fprintf(stderr, "window: %s\n", ended.error().message.c_str()), 1;
+  auto ended = runStudioWindow(controller, options);
+  if (!ended) return std::fprintf(stderr, "window: %s\n", ended.error().message.c_str()), 1;
   std::printf("%-28s %8s %7s %22s %26s\n", "while", "seconds", "frames", "frame work ms (median, p95, max)",
               "frame interval ms (median, max)");
   for (const char* name : kPhases) {
@@ -79,8 +81,10 @@ int run() {
                 percentile(p.work_ms, 50), percentile(p.work_ms, 95), percentile(p.work_ms, 100),
                 percentile(p.interval_ms, 50), percentile(p.interval_ms, 100));
   }
-  std::printf("labels: %zu bones\n", session.labels().table.labels.size());
-  return session.labels().table.labels.size() == 4 ? 0 : 1;
+  std::printf("labels: %zu bones; Build models closed the window with %zu meshes\n",
+              session.labels().table.labels.size(), models.size());
+  const bool built = *ended == StudioWindowEnd::BuildModels && models.size() == 4;
+  return session.labels().table.labels.size() == 4 && built ? 0 : 1;
 }
 
 }  // namespace

@@ -1,11 +1,9 @@
 #include "BackgroundMesher.h"
 
-#include "mesh/BoneMeshing.h"
-
 namespace osteon::studio_app {
 
-BackgroundMesher::BackgroundMesher(const VolumeGeometry& geometry)
-    : pending_{LabelImage(geometry, 0), {}}, meshed_{LabelImage(geometry, 0), {}} {}
+BackgroundMesher::BackgroundMesher(const VolumeGeometry& geometry, mesh::BoneMeshParams params)
+    : pending_{LabelImage(geometry, 0), {}}, meshed_{LabelImage(geometry, 0), {}}, params_(std::move(params)) {}
 
 BackgroundMesher::~BackgroundMesher() {
   {
@@ -52,7 +50,7 @@ void BackgroundMesher::run() {
     const LabelledVolume& labels = meshed_;
     if (!labels.table.labels.empty()) {
       try {
-        auto meshes = mesh::meshBones(labels, mesh::BoneMeshParams{});
+        auto meshes = mesh::meshBones(labels, params_);
         made = meshes ? Expected<std::vector<TriangleMesh>>(std::move(meshes->meshes))
                       : Expected<std::vector<TriangleMesh>>(meshes.error());
       } catch (const std::exception& e) {  // out of memory: the window goes on without new meshes

@@ -1,7 +1,7 @@
 #pragma once
 // The 3D view's bone meshes, made off the window's thread: each request copies
 // the labels and meshes every bone on a worker (as `osteon mesh` does, with the
-// default parameters), so a paint stroke or a segmentation never stalls a frame.
+// parameters given), so a paint stroke or a segmentation never stalls a frame.
 // Requests that come while one is being meshed fold into the newest; take()
 // hands over the newest meshes made.
 
@@ -14,6 +14,7 @@
 #include "common/Expected.h"
 #include "common/LabelTable.h"
 #include "common/TriangleMesh.h"
+#include "mesh/BoneMeshing.h"
 
 namespace osteon::studio_app {
 
@@ -21,7 +22,7 @@ class BackgroundMesher {
  public:
   // The labels' grid: room for two copies of them is made (and touched) at once,
   // so that no request pays for fresh memory while the window draws.
-  explicit BackgroundMesher(const VolumeGeometry& geometry);
+  explicit BackgroundMesher(const VolumeGeometry& geometry, mesh::BoneMeshParams params = {});
   BackgroundMesher(const BackgroundMesher&) = delete;
   BackgroundMesher& operator=(const BackgroundMesher&) = delete;
   ~BackgroundMesher();  // waits for the meshing under way, drops what is pending
@@ -42,6 +43,7 @@ class BackgroundMesher {
   // copy reuses their memory (a copy into fresh memory is mostly page faults:
   // about 0.1 s for the default phantom's labels).
   LabelledVolume pending_, meshed_;
+  mesh::BoneMeshParams params_;
   bool has_pending_ = false;
   std::optional<Expected<std::vector<TriangleMesh>>> made_;
   bool meshing_ = false, stop_ = false;

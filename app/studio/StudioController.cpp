@@ -198,6 +198,16 @@ void StudioController::saveAllIn(const std::filesystem::path& folder) {
   saveAll();
 }
 
+void StudioController::requestBuildModels() {
+  if (busy()) {
+    say("busy: building the models waits until the work under way is done");
+  } else if (session_.labels().table.labels.empty()) {
+    say("build models: no bones yet: segment first (G)");
+  } else {
+    build_models_ = true;
+  }
+}
+
 Status StudioController::saveSession() const {
   if (files_.session.empty()) return {};
   return session_.saveSession(files_.session, view_.state());

@@ -77,6 +77,12 @@ class StudioController {
   // work from now on (the session after every action, Ctrl+S); a folder that cannot
   // be written is said on the status line and nothing moves.
   void saveAllIn(const std::filesystem::path& folder);
+  // Build models (M): refused, with a word, while a worker runs or there are no
+  // bones; once asked for, the window closes for the handling view when the meshes
+  // of the labels as they are are made (StudioWindow.h). A new window starts without.
+  void requestBuildModels();
+  bool buildModelsRequested() const { return build_models_; }
+  void forgetBuildModels() { build_models_ = false; }
   // Whether the labels changed since they were last saved (Ctrl+S, or markLabelsSaved).
   bool labelsUnsaved() const;
   void markLabelsSaved() { saved_labels_version_ = session_.labelsVersion(); }  // as the file beside the CT holds them
@@ -118,7 +124,8 @@ class StudioController {
   studio::StudioSession& session_;
   StudioView& view_;
   StudioFiles files_;
-  uint64_t saved_labels_version_ = 0;  // the labels' version last saved; 0: not since this session's edits
+  uint64_t saved_labels_version_ = 0;
+  bool build_models_ = false;  // the labels' version last saved; 0: not since this session's edits
   std::string status_ = "ready";
   std::string current_bone_ = "bone-1";
   StudioTool tool_ = StudioTool::Seeds;

@@ -354,16 +354,6 @@ void StudioInput::toggleOneBig() {
   controller_.say(scene_.bigPane() ? "one view: L again shows all four" : "four views");
 }
 
-void StudioInput::requestBuildModels() {
-  if (controller_.busy()) {
-    controller_.say("busy: building the models waits until the work under way is done");
-  } else if (controller_.session().labels().table.labels.empty()) {
-    controller_.say("build models: no bones yet: segment first (G)");
-  } else {
-    build_models_ = true;
-  }
-}
-
 void StudioInput::requestStereoSeeds() {
   if (controller_.busy())
     controller_.say("busy: the stereo view waits until the work under way is done");

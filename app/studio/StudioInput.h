@@ -25,11 +25,11 @@ class StudioInput : public osgGA::GUIEventHandler {
 
   // What is under the cursor, for the status line; empty off the slices.
   const std::string& cursorText() const { return cursor_text_; }
-  bool quitRequested() const { return quit_ || build_models_ || stereo_seeds_; }
+  bool quitRequested() const { return quit_ || controller_.buildModelsRequested() || stereo_seeds_; }
   // Whether the user asked to build the bones' models and handle them (M, the
   // panel's button): the window then closes for the handling view.
-  bool buildModelsRequested() const { return build_models_; }
-  void requestBuildModels();
+  bool buildModelsRequested() const { return controller_.buildModelsRequested(); }
+  void requestBuildModels() { controller_.requestBuildModels(); }
   // Whether the user asked for the stereo seed view (V, the panel's button): the
   // window then closes for it.
   bool stereoSeedsRequested() const { return stereo_seeds_; }
@@ -105,7 +105,7 @@ class StudioInput : public osgGA::GUIEventHandler {
   StudioScene& scene_;
   const ImGuiLayer& panels_;
   std::string cursor_text_;
-  bool quit_ = false, help_ = false, build_models_ = false, stereo_seeds_ = false;
+  bool quit_ = false, help_ = false, stereo_seeds_ = false;
   bool quit_asked_ = false;  // Esc said the labels are not saved; the next Esc quits
   struct PastClick {
     double time_s, x, y;

@@ -378,7 +378,12 @@ void StudioPanels::saving() {
                  .c_str(),
              !busy))
     controller_.saveAll();
-  if (save_as_.empty()) save_as_ = std::filesystem::absolute(controller_.files().labels).parent_path().string();
+  if (save_as_.empty()) {  // the work's folder, whole
+    std::error_code ec;
+    const std::filesystem::path labels = controller_.files().labels;
+    const std::filesystem::path folder = labels.parent_path().empty() ? "." : labels.parent_path();
+    save_as_ = std::filesystem::absolute(folder, ec).lexically_normal().string();
+  }
   char folder[512];
   std::snprintf(folder, sizeof folder, "%s", save_as_.c_str());
   ImGui::SetNextItemWidth(-90);

@@ -19,7 +19,8 @@ namespace {
 
 // The worker's news drawn: the slices (the CT alone while a worker owns the labels)
 // and the 3D view's meshes as the mesher finishes them.
-void showWhatChanged(StudioController& controller, StudioScene& scene, BackgroundMesher& mesher) {
+void showWhatChanged(StudioController& controller, StudioScene& scene, BackgroundMesher& mesher,
+                     std::vector<TriangleMesh>& shown) {
   const studio::StudioSession& session = controller.session();
   controller.poll();
   if (!controller.busy()) {
@@ -29,11 +30,22 @@ void showWhatChanged(StudioController& controller, StudioScene& scene, Backgroun
     scene.showCtSlices(controller.view(), session);
   }
   if (auto made = mesher.take()) {
-    if (*made)
+    if (*made) {
       scene.showMeshes(**made);
-    else
+      shown = std::move(**made);
+    } else {
       controller.say("the 3D view's bones: " + made->error().message);
+    }
   }
+}
+
+// Build models waits for the meshes of the labels as they are: nothing running or
+// waiting on the worker or the mesher, and the mesher's last result taken.
+bool modelsReady(StudioController& controller, StudioScene& scene, BackgroundMesher& mesher,
+                 std::vector<TriangleMesh>& shown) {
+  if (controller.busy() || mesher.busy()) return false;
+  showWhatChanged(controller, scene, mesher, shown);  // what the mesher finished since
+  return !mesher.busy();
 }
 
 }  // namespace
@@ -48,8 +60,9 @@ Expected<StudioWindowEnd> runStudioWindow(StudioController& controller, const St
 
   const studio::StudioSession& session = controller.session();
   controller.showAllAgain();
-  BackgroundMesher mesher(
-      session.ct().smoothed.geometry);  // the 3D view's meshes; waits for the meshing under way when the window closes
+  // The 3D view's meshes; waits for the meshing under way when the window closes.
+  BackgroundMesher mesher(session.ct().smoothed.geometry, options.mesh);
+  std::vector<TriangleMesh> shown;  // the meshes the 3D view shows now
   StudioScene scene(session.ct().smoothed.geometry);
   osg::ref_ptr<osg::Group> root = new osg::Group;
   root->addChild(scene.root());
@@ -81,8 +94,21 @@ Expected<StudioWindowEnd> runStudioWindow(StudioController& controller, const St
   viewer.realize();
   if (!viewer.isRealized()) return badInput("cannot start OpenGL rendering in the studio's window");
 
+  controller.forgetBuildModels();  // asked for in the window before this one
   int laid_out_w = 0, laid_out_h = 0;
-  while (!viewer.done() && !input->quitRequested()) {
+  bool building = false, models_ready = false;  // Build models asked for; its meshes made
+  // Esc, Seeds in stereo, or Build models once its meshes are those of the labels as they are.
+  auto windowEnds = [&] {
+    if (!input->quitRequested()) return false;
+    if (!input->buildModelsRequested()) return true;
+    if (!building) {
+      building = true;
+      controller.say("build models: meshing " + std::to_string(session.labels().table.labels.size()) +
+                     " bones … (the handling view opens when they are done)");
+    }
+    return models_ready || (models_ready = modelsReady(controller, scene, mesher, shown));
+  };
+  while (!viewer.done() && !windowEnds()) {
     const osg::GraphicsContext::Traits* traits = (*context)->getTraits();
     if (traits->width != laid_out_w || traits->height != laid_out_h) {
       laid_out_w = traits->width;
@@ -93,7 +119,7 @@ Expected<StudioWindowEnd> runStudioWindow(StudioController& controller, const St
           {0, kStatusHeightPx, std::max(1, laid_out_w - kPanelWidthPx), std::max(1, laid_out_h - kStatusHeightPx)});
     }
     const auto frame_start = std::chrono::steady_clock::now();
-    showWhatChanged(controller, scene, mesher);
+    showWhatChanged(controller, scene, mesher, shown);
     viewer.frame();
     if (options.after_frame) {
       const double frame_ms =
@@ -108,7 +134,10 @@ Expected<StudioWindowEnd> runStudioWindow(StudioController& controller, const St
   controller.cancel();
   if (!controller.busy())  // the view as it was left
     if (Status s = controller.saveSession(); !s) return s.error();
-  if (input->buildModelsRequested()) return StudioWindowEnd::BuildModels;
+  if (input->buildModelsRequested()) {
+    if (options.built_models) *options.built_models = std::move(shown);
+    return StudioWindowEnd::BuildModels;
+  }
   return input->stereoSeedsRequested() ? StudioWindowEnd::StereoSeeds : StudioWindowEnd::Closed;
 }
 

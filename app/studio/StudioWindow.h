@@ -9,6 +9,8 @@
 
 #include "StudioController.h"
 #include "common/Expected.h"
+#include "common/TriangleMesh.h"
+#include "mesh/BoneMeshing.h"
 
 namespace osteon::studio_app {
 
@@ -19,6 +21,11 @@ struct StudioWindowOptions {
   // work took (events, updates, drawing; not the wait before the next); false
   // closes the window. For benchmarks and demos that drive the window themselves.
   std::function<bool(StudioController&, double frame_ms)> after_frame;
+  // How the bones are meshed: the 3D view's, and Build models', which waits in the
+  // window (drawing, saying so) until the meshes of the labels as they are are made.
+  mesh::BoneMeshParams mesh;
+  // Where the window leaves those meshes when it closes for Build models.
+  std::vector<TriangleMesh>* built_models = nullptr;
 };
 
 // Why the window closed: the user quit (Esc, the close button), or asked for
