@@ -11,6 +11,7 @@
 #include "StudioPanels.h"
 #include "StudioScene.h"
 #include "StudioScreen.h"
+#include "StudioUi.h"
 #include "osgkit/DisplayWindows.h"
 
 namespace osteon::studio_app {
@@ -67,15 +68,9 @@ Expected<StudioWindowEnd> runStudioWindow(StudioController& controller, const St
   osg::ref_ptr<osg::Group> root = new osg::Group;
   root->addChild(scene.root());
 
-  // The panels are built while the frame draws; they need the input handler for
-  // the help and the save, and the handler needs to know what the panels take.
-  StudioPanels* panels = nullptr;
-  osg::ref_ptr<ImGuiLayer> imgui = new ImGuiLayer([&panels] {
-    if (panels) panels->build();
-  });
-  osg::ref_ptr<StudioInput> input = new StudioInput(controller, scene, *imgui);
-  StudioPanels built(controller, *input);
-  panels = &built;
+  StudioUi ui(controller, scene);  // the panels are built while the frame draws
+  const osg::ref_ptr<ImGuiLayer>& imgui = ui.imgui;
+  const osg::ref_ptr<StudioInput>& input = ui.input;
   root->addChild(imgui->camera());
 
   osgViewer::Viewer viewer;

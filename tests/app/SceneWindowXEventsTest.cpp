@@ -37,11 +37,7 @@ std::optional<Vec3> savedPatella(const std::filesystem::path& file) {
 }
 
 TEST(SceneWindowXEvents, EnterStepsOnBackspaceStepsBackAndTheStudentsUndoableMovesPassTheCheck) {
-  for (const char* tool : {"xdotool", "Xvfb"})
-    if (!test::installed(tool)) {
-      if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set";
-      GTEST_SKIP() << tool << " is not installed";
-    }
+  OSTEON_REQUIRE_X_TOOLS();
   test::TempDir dir;
   const test::PrivateXServer xserver(dir.path(), kLessonWidth, kLessonHeight);
   ASSERT_FALSE(xserver.display().empty()) << "Xvfb did not start";

@@ -18,11 +18,10 @@
 #include <thread>
 
 #include "CliRunner.h"
-#include "ImGuiLayer.h"
 #include "RenderTestSupport.h"
-#include "StudioInput.h"
 #include "StudioPanels.h"
 #include "StudioScene.h"
+#include "StudioUi.h"
 #include "XWindowDriver.h"
 #include "formats/MarkupsJson.h"
 #include "io/VolumeIO.h"
@@ -49,13 +48,7 @@ std::vector<StudioActionKind> loggedKinds(const std::filesystem::path& session) 
 // folder of its own; without xdotool or Xvfb it skips, or fails under CI.
 class StudioWindowXEvents : public ::testing::Test {
  protected:
-  void SetUp() override {
-    for (const char* tool : {"xdotool", "Xvfb"})
-      if (!test::installed(tool)) {
-        if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set";
-        GTEST_SKIP() << tool << " is not installed";
-      }
-  }
+  void SetUp() override { OSTEON_REQUIRE_X_TOOLS(); }
   test::TempDir dir;
   const std::string d = dir.path().string();
 };
@@ -309,15 +302,9 @@ std::string panelWidgetCentre(const std::filesystem::path& dir, const std::strin
   studio_app::StudioController controller(**opened, view, studio_app::studioFilesBeside(dir / "knee.nrrd"));
   controller.showAllAgain();
   studio_app::StudioScene scene(g);
-  studio_app::StudioPanels* panels = nullptr;
-  osg::ref_ptr<studio_app::ImGuiLayer> imgui = new studio_app::ImGuiLayer([&panels] {
-    if (panels) panels->build();
-  });
-  osg::ref_ptr<studio_app::StudioInput> input = new studio_app::StudioInput(controller, scene, *imgui);
-  studio_app::StudioPanels built(controller, *input);
-  panels = &built;
-  for (int frame = 0; frame < 3; ++frame) imgui->layOut(kWidth, kHeight);  // windows settle their size
-  const auto rect = built.drawnAt(id);
+  studio_app::StudioUi ui(controller, scene);
+  for (int frame = 0; frame < 3; ++frame) ui.imgui->layOut(kWidth, kHeight);  // windows settle their size
+  const auto rect = ui.panels->drawnAt(id);
   EXPECT_TRUE(rect) << id << " was not drawn";
   if (!rect) return "";
   return std::to_string(static_cast<int>((rect->x0 + rect->x1) / 2)) + " " +
@@ -382,24 +369,12 @@ TEST_F(StudioWindowXEvents, ACtInAReadOnlyFolderKeepsItsWorkInTheUsersDataFolder
   ASSERT_FALSE(xserver.display().empty()) << "Xvfb did not start";
   const std::filesystem::path ct = dir / "scans", data = dir / "data";
   ASSERT_EQ(test::osteon("phantom -q --size 64,64,40 -o " + ct.string()).exit_code, 0);
-  std::filesystem::create_directories(data);
-  std::filesystem::permissions(data, std::filesystem::perms::all);
-  const bool root = ::geteuid() == 0;
-  if (!root)
-    std::filesystem::permissions(ct, std::filesystem::perms::owner_write, std::filesystem::perm_options::remove);
   const auto files_before = std::distance(std::filesystem::directory_iterator(ct), {});
-  const std::string as_user = root ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
-  const test::WindowProcess studio(xserver,
-                                   as_user + "env HOME=" + data.string() + " XDG_DATA_HOME=" + data.string() + " " +
-                                       OSTEON_EXECUTABLE + " studio " + (ct / "knee.nrrd").string(),
-                                   dir.path());
-  std::filesystem::path mine;  // made as the window opens
-  ASSERT_TRUE(test::waitFor([&] {
-    std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(data / "osteon", ec)) mine = entry.path();
-    return !mine.empty();
-  })) << "no folder in the user's data folder"
-      << studio.printed();
+  const test::WindowProcess studio(
+      xserver, test::asUserWhoCannotWrite(ct, data) + OSTEON_EXECUTABLE + " studio " + (ct / "knee.nrrd").string(),
+      dir.path());
+  const std::filesystem::path mine = test::userDataFolderMade(data);  // made as the window opens
+  ASSERT_FALSE(mine.empty()) << "no folder in the user's data folder" << studio.printed();
   const std::string window = test::takeKeyboard(xserver, "Osteon studio", mine / "knee.mrk.json", studio);
   ASSERT_FALSE(window.empty());
   EXPECT_TRUE(std::filesystem::exists(mine / "knee.session.json")) << studio.printed();
@@ -414,7 +389,7 @@ TEST_F(StudioWindowXEvents, ACtInAReadOnlyFolderKeepsItsWorkInTheUsersDataFolder
       << "something was written beside the CT";
   EXPECT_EQ(std::system(xserver.on("xdotool key Escape").c_str()), 0);
   EXPECT_TRUE(test::waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); })) << studio.printed();
-  std::filesystem::permissions(ct, std::filesystem::perms::owner_all, std::filesystem::perm_options::add);
+  test::restoreWrite(ct);
 }
 
 }  // namespace

@@ -20,11 +20,7 @@ namespace {
 class ViewerWorkFolder : public ::testing::Test {
  protected:
   void SetUp() override {
-    for (const char* tool : {"xdotool", "Xvfb"})
-      if (!test::installed(tool)) {
-        if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set";
-        GTEST_SKIP() << tool << " is not installed";
-      }
+    OSTEON_REQUIRE_X_TOOLS();
     std::filesystem::create_directories(labels);
     ASSERT_TRUE(io::writeLabelVolume(test::twoLabelBlocks(), labels / "blocks.seg.nrrd"));
   }
@@ -50,24 +46,12 @@ TEST_F(ViewerWorkFolder, LabelsInAReadOnlyFolderHaveTheirPlacementsSavedInTheUse
   const test::PrivateXServer xserver(dir.path(), 800, 600);
   ASSERT_FALSE(xserver.display().empty()) << "Xvfb did not start";
   const std::filesystem::path data = dir / "data";
-  std::filesystem::create_directories(data);
-  std::filesystem::permissions(data, std::filesystem::perms::all);
-  const bool root = ::geteuid() == 0;
-  if (!root)
-    std::filesystem::permissions(labels, std::filesystem::perms::owner_write, std::filesystem::perm_options::remove);
-  const std::string as_user = root ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
   const test::WindowProcess view(xserver,
-                                 as_user + "env HOME=" + data.string() + " XDG_DATA_HOME=" + data.string() + " " +
-                                     OSTEON_EXECUTABLE + " view " + (labels / "blocks.seg.nrrd").string() +
-                                     " --size 640x480",
+                                 test::asUserWhoCannotWrite(labels, data) + OSTEON_EXECUTABLE + " view " +
+                                     (labels / "blocks.seg.nrrd").string() + " --size 640x480",
                                  dir.path());
-  std::filesystem::path mine;  // made before the window opens
-  ASSERT_TRUE(test::waitFor([&] {
-    std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(data / "osteon", ec)) mine = entry.path();
-    return !mine.empty();
-  })) << "no folder in the user's data folder"
-      << view.printed();
+  const std::filesystem::path mine = test::userDataFolderMade(data);  // made before the window opens
+  ASSERT_FALSE(mine.empty()) << "no folder in the user's data folder" << view.printed();
   EXPECT_EQ(mine.filename().string().rfind("blocks-", 0), 0u) << mine;
   ASSERT_FALSE(test::takeKeyboard(xserver, "Osteon", mine / "blocks.scene.json", view, 50, 50).empty());
   EXPECT_NE(view.printed().find(labels.string() + " is read-only: the placements are saved in " + mine.string()),
@@ -76,7 +60,7 @@ TEST_F(ViewerWorkFolder, LabelsInAReadOnlyFolderHaveTheirPlacementsSavedInTheUse
   EXPECT_EQ(filesBesideTheLabels(), 1u) << "something was written beside the labels";
   EXPECT_EQ(std::system(xserver.on("xdotool key Escape").c_str()), 0);
   EXPECT_TRUE(test::waitFor([&] { return std::filesystem::exists(dir / "exit.txt"); })) << view.printed();
-  std::filesystem::permissions(labels, std::filesystem::perms::owner_all, std::filesystem::perm_options::add);
+  test::restoreWrite(labels);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // window, and polling for what the window wrote.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -13,6 +14,14 @@
 #include <thread>
 
 #include "CliRunner.h"
+
+// In a test body or SetUp: skips without xdotool or Xvfb, or fails when CI is set.
+#define OSTEON_REQUIRE_X_TOOLS()                                                                                   \
+  for (const char* tool : {"xdotool", "Xvfb"})                                                                     \
+    if (!::osteon::test::installed(tool)) {                                                                        \
+      if (std::getenv("CI")) FAIL() << tool << " is missing (scripts/install-deps.sh installs it), and CI is set"; \
+      GTEST_SKIP() << tool << " is not installed";                                                                 \
+    }
 
 namespace osteon::test {
 
@@ -156,6 +165,35 @@ inline std::string takeKeyboard(const PrivateXServer& xserver, const std::string
   }
   std::filesystem::remove(ctrl_s_writes);
   return id;
+}
+
+// A command's prefix that runs it as a user who cannot write `folder`: `nobody` when
+// the test is root (who could write anywhere), else the test's user with the folder
+// made read-only (restoreWrite gives it back). Its HOME and XDG_DATA_HOME are `data`,
+// made and writable by all.
+inline std::string asUserWhoCannotWrite(const std::filesystem::path& folder, const std::filesystem::path& data) {
+  std::filesystem::create_directories(data);
+  std::filesystem::permissions(data, std::filesystem::perms::all);
+  const bool root = ::geteuid() == 0;
+  if (!root)
+    std::filesystem::permissions(folder, std::filesystem::perms::owner_write, std::filesystem::perm_options::remove);
+  return std::string(root ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "") + "env HOME=" + data.string() +
+         " XDG_DATA_HOME=" + data.string() + " ";
+}
+inline void restoreWrite(const std::filesystem::path& folder) {
+  std::filesystem::permissions(folder, std::filesystem::perms::owner_all, std::filesystem::perm_options::add);
+}
+
+// The folder a program made in `data`/osteon (its user data folder), waited for;
+// empty when none came.
+inline std::filesystem::path userDataFolderMade(const std::filesystem::path& data) {
+  std::filesystem::path made;
+  waitFor([&] {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(data / "osteon", ec)) made = entry.path();
+    return !made.empty();
+  });
+  return made;
 }
 
 }  // namespace osteon::test

@@ -11,6 +11,7 @@
 #include "StudioInput.h"
 #include "StudioPanels.h"
 #include "StudioScene.h"
+#include "StudioUi.h"
 #include "osgkit/SliceImages.h"
 #include "support/OsgEvents.h"
 #include "support/SmallKnee.h"
@@ -56,13 +57,10 @@ TEST(ImGuiInput, ClicksBetweenTwoFramesLandOnThePanelsAndTheNextPressElsewhereRe
   StudioScene scene(knee.ct.geometry);
   scene.layout({0, kStatusHeightPx, kWindowWidth - kPanelWidthPx, kWindowHeight - kStatusHeightPx});
   scene.showSlices(view, **opened);
-  StudioPanels* panels = nullptr;
-  osg::ref_ptr<ImGuiLayer> imgui = new ImGuiLayer([&panels] {
-    if (panels) panels->build();
-  });
-  osg::ref_ptr<StudioInput> input = new StudioInput(controller, scene, *imgui);
-  StudioPanels built(controller, *input);
-  panels = &built;
+  StudioUi ui(controller, scene);
+  const osg::ref_ptr<ImGuiLayer>& imgui = ui.imgui;
+  const osg::ref_ptr<StudioInput>& input = ui.input;
+  const StudioPanels& built = *ui.panels;
   for (int frame = 0; frame < 3; ++frame) imgui->layOut(kWindowWidth, kWindowHeight);
   const auto field = built.drawnAt("##newbone"), new_bone = built.drawnAt("New bone");
   ASSERT_TRUE(field && new_bone);
@@ -145,13 +143,10 @@ TEST(ImGuiInput, AClickOnAWarningGoesToItsBone) {
   StudioController controller(session, view, studioFilesBeside(dir / "knee.nrrd"));
   controller.setCurrentBone("tibia");
   StudioScene scene(knee.ct.geometry);
-  StudioPanels* panels = nullptr;
-  osg::ref_ptr<ImGuiLayer> imgui = new ImGuiLayer([&panels] {
-    if (panels) panels->build();
-  });
-  osg::ref_ptr<StudioInput> input = new StudioInput(controller, scene, *imgui);
-  StudioPanels built(controller, *input);
-  panels = &built;
+  StudioUi ui(controller, scene);
+  const osg::ref_ptr<ImGuiLayer>& imgui = ui.imgui;
+  const osg::ref_ptr<StudioInput>& input = ui.input;
+  const StudioPanels& built = *ui.panels;
   for (int frame = 0; frame < 3; ++frame) imgui->layOut(kWindowWidth, kWindowHeight);
   const auto warning = built.drawnAt("warning 0");
   ASSERT_TRUE(warning) << "the warning is not in the panel";
