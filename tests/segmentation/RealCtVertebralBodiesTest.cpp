@@ -268,5 +268,48 @@ TEST(RealCtAutomaticBones, MeshesOfTouchingBonesNeverCrossAtRest) {
     test::expectNoCrossingAtRest(bones->result.labels, ratio, "the real CT, automatic seeds");
 }
 
+// A teacher seeds two lumbar vertebrae alone, one click in each body (L3 and L4,
+// read off the scan's sagittal view). The 3D method gives each about one vertebra:
+// at most 1.5 times the automatic labelling's vertebra that its seed lies in, and
+// hardly a voxel of any other automatic bone; the unseeded spine, ribs and pelvis
+// stay unlabelled. (The paper's path, the default, gave them the whole skeleton:
+// 1,610 and 766 mL; docs/segmentation.md.)
+TEST(RealCtAutomaticBones, TwoSeededVertebraeTakeNoUnseededBoneWithTheThreeDMethod) {
+  OSTEON_REQUIRE_REAL_CT(folder);
+  const AutomaticBones* bones = automaticBones(folder);
+  ASSERT_NE(bones, nullptr);
+  const LabelImage& automatic = bones->result.labels.image;
+  const VolumeGeometry& g = automatic.geometry;
+  const std::vector<BoneSeeds> seeds = {{"L3", {{9.6, 114.1, 250.9}}, std::nullopt, {}},
+                                        {"L4", {{6.4, 109.7, 217.9}}, std::nullopt, {}}};
+  SegmentationParams params;
+  params.method = SegmentationMethod::Watershed;
+  auto result = segmentFromSeeds(bones->prepared, seeds, params);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  const LabelImage& two = result->labels.image;
+  for (uint8_t label : {uint8_t{1}, uint8_t{2}}) {
+    const std::string& name = seeds[label - 1].name;
+    const Index3 at = nearestVoxel(g, seeds[label - 1].points_lps_mm.front());
+    const uint8_t own = automatic.voxels[static_cast<size_t>(g.offset(at[0], at[1], at[2]))];
+    ASSERT_NE(own, 0) << name << "'s seed lies in no automatic bone";
+    int64_t voxels = 0, own_voxels = 0, others = 0;
+    std::map<uint8_t, int64_t> automatic_size;
+    for (size_t v = 0; v < two.voxels.size(); ++v) {
+      ++automatic_size[automatic.voxels[v]];
+      if (two.voxels[v] != label) continue;
+      ++voxels;
+      const uint8_t a = automatic.voxels[v];
+      own_voxels += a == own;
+      others += a != 0 && a != own;
+    }
+    std::printf("%s: %lld voxels (the automatic vertebra its seed lies in: %lld); %lld of another automatic bone\n",
+                name.c_str(), static_cast<long long>(voxels), static_cast<long long>(automatic_size[own]),
+                static_cast<long long>(others));
+    EXPECT_GT(own_voxels, automatic_size[own] / 2) << name << " is not its vertebra";
+    EXPECT_LE(voxels, 1.5 * automatic_size[own]) << name << " swallowed more than its vertebra";
+    EXPECT_LT(others, voxels / 5) << name << " took much of other bones";
+  }
+}
+
 }  // namespace
 }  // namespace osteon::segmentation
