@@ -187,10 +187,10 @@ void StudioController::saveAll() {
 }
 
 void StudioController::saveAllIn(const std::filesystem::path& folder) {
-  std::error_code ec;
-  std::filesystem::create_directories(folder, ec);
-  if (ec || !folderWritable(folder)) {
-    status_ = "Save as: " + folder.string() + " cannot be written" + (ec ? ": " + ec.message() : std::string());
+  if (Status s = makeWritableFolder(folder); !s) {
+    const std::string& why = s.error().message;
+    status_ = "Save as: " + folder.string() + " cannot be written" +
+              (why.rfind(kCannotBeMade, 0) == 0 ? ": " + why.substr(kCannotBeMade.size()) : std::string());
     return;
   }
   files_ = {folder / files_.labels.filename(), folder / files_.seeds.filename(),

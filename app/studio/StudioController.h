@@ -124,8 +124,8 @@ class StudioController {
   studio::StudioSession& session_;
   StudioView& view_;
   StudioFiles files_;
-  uint64_t saved_labels_version_ = 0;
-  bool build_models_ = false;  // the labels' version last saved; 0: not since this session's edits
+  uint64_t saved_labels_version_ = 0;  // the labels' version last saved; 0: not since this session's edits
+  bool build_models_ = false;          // Build models asked for in this window
   std::string status_ = "ready";
   std::string current_bone_ = "bone-1";
   StudioTool tool_ = StudioTool::Seeds;

@@ -53,8 +53,8 @@ class StudioPanels {
   StudioInput& input_;
   char new_bone_[64] = "";
   std::string merge_into_;
-  std::string save_as_;
-  std::map<std::string, WidgetRect> drawn_at_;  // Save as…'s folder: the work's folder until the user types another
+  std::string save_as_;                         // Save as…'s folder: the work's folder until the user types another
+  std::map<std::string, WidgetRect> drawn_at_;  // where the last build drew each remembered widget
   std::optional<int> threshold_hu_;             // the regrow slider's, from the session's bone threshold
   float margin_mm_ = -1;                        // the margin slider's, mm
 };

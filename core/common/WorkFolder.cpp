@@ -21,15 +21,15 @@ std::string pathHash(const std::filesystem::path& path) {
   return hex;
 }
 
-Status makeWritableFolder(const std::filesystem::path& folder, const std::string& what) {
+}  // namespace
+
+Status makeWritableFolder(const std::filesystem::path& folder) {
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
-  if (ec) return badInput(what + " " + folder.string() + ": cannot be made: " + ec.message());
-  if (!folderWritable(folder)) return badInput(what + " " + folder.string() + ": cannot be written");
+  if (ec) return badInput(kCannotBeMade + ec.message());
+  if (!folderWritable(folder)) return badInput("cannot be written");
   return {};
 }
-
-}  // namespace
 
 bool folderWritable(const std::filesystem::path& folder) {
   const std::filesystem::path probe = folder / (".osteon-write-probe-" + std::to_string(::getpid()));
@@ -49,14 +49,16 @@ std::filesystem::path userDataFolder() {
 Expected<WorkFolder> chooseWorkFolder(const std::filesystem::path& beside, const std::string& name,
                                       const std::filesystem::path& out_dir, const std::string& what) {
   if (!out_dir.empty()) {
-    if (Status s = makeWritableFolder(out_dir, "--out"); !s) return s.error();
+    if (Status s = makeWritableFolder(out_dir); !s)
+      return badInput("--out " + out_dir.string() + ": " + s.error().message);
     return WorkFolder{out_dir, ""};
   }
   const std::filesystem::path here = beside.empty() ? std::filesystem::path(".") : beside;
   if (folderWritable(here)) return WorkFolder{beside, ""};
   const std::filesystem::path mine = userDataFolder() / (name + "-" + pathHash(here / name));
-  if (Status s = makeWritableFolder(mine, "the user data folder"); !s)
-    return badInput(here.string() + " is read-only, and " + s.error().message + ": give a folder with --out DIR");
+  if (Status s = makeWritableFolder(mine); !s)
+    return badInput(here.string() + " is read-only, and the user data folder " + mine.string() + ": " +
+                    s.error().message + ": give a folder with --out DIR");
   return WorkFolder{mine, here.string() + " is read-only: " + what + " saved in " + mine.string()};
 }
 

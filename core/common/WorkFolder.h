@@ -24,6 +24,11 @@ struct WorkFolder {
 Expected<WorkFolder> chooseWorkFolder(const std::filesystem::path& beside, const std::string& name,
                                       const std::filesystem::path& out_dir, const std::string& what);
 
+// `folder` made when missing and checked writable. The error says why, without the
+// folder: kCannotBeMade and the system's reason, or "cannot be written".
+inline const std::string kCannotBeMade = "cannot be made: ";
+Status makeWritableFolder(const std::filesystem::path& folder);
+
 // Whether a file can be made in `folder` (tried: a read-only mount, permissions, a full disk).
 bool folderWritable(const std::filesystem::path& folder);
 
